@@ -1,0 +1,42 @@
+#pragma once
+// The recording format of PROTOCOL.md section 5: calibrated samples with an optional reference
+// state, as held in memory.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sensor_layout.hpp"
+
+namespace insoled::core {
+
+// State codes of PROTOCOL.md section 6.
+enum class state : std::int8_t { standing = 0, walking = 1, off_feet = 2 };
+
+inline constexpr std::int8_t no_state = -1;  // an empty `state` field: no reference label
+
+struct recorded_sample {
+  double t_s = 0;            // seconds from the start of the recording
+  force_array force_n{};     // sensor order
+  std::int8_t state = no_state;  // 0, 1, 2 or no_state
+};
+
+struct recording_header {
+  int version = 1;                      // `# insole-recording: N`
+  std::string subject;                  // empty when absent
+  std::string group;                    // "healthy", "patient" or empty when absent
+  std::optional<double> height_m;       // absent is an error only for what needs the geometry
+  double fs_hz = 100;                   // `# fs_hz:`, 100 when absent
+  bool has_state_column = true;         // whether the header row ends in `state`
+  std::map<std::string, std::string> extra;  // every other `# key: value`, kept in order of key
+};
+
+struct recording {
+  std::string name;  // where it came from (file path), for messages
+  recording_header header;
+  std::vector<recorded_sample> samples;
+};
+
+}  // namespace insoled::core

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what is missing and builds insoled into build/ (Release with debug info, warnings as
+# errors). Extra arguments go to cmake's configure step, e.g. -DINSOLED_SANITIZE=ON.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+"$root/scripts/install-deps.sh"
+build="${INSOLED_BUILD_DIR:-$root/build}"
+cmake -S "$root" -B "$build" -G Ninja -DINSOLED_WERROR=ON "$@" >/dev/null
+cmake --build "$build" -j"$(nproc)"

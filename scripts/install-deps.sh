@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian package insoled needs to build, test and run. Idempotent: quiet and quick
+# when everything is already there. Needs root (or sudo) only when something is missing.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ ccache pkg-config
+  libboost-dev libboost-system-dev      # Asio and Beast (Boost 1.74, header-only parts)
+  libeigen3-dev                         # the ANN and the FFT-free linear algebra
+  nlohmann-json3-dev                    # configuration, model files, the server's messages
+  libsqlite3-dev sqlite3                # storage
+  libcli11-dev                          # the command line: subcommands, --help, usage errors
+  libgtest-dev libgmock-dev             # tests
+  libbenchmark-dev                      # benchmarks (BENCHMARKS.md)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" != "install ok installed" ]; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

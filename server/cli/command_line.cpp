@@ -1,0 +1,57 @@
+#include "server/cli/command_line.hpp"
+
+#include <exception>
+#include <iostream>
+
+#include "server/cli/commands.hpp"
+
+namespace insoled::server::cli {
+
+namespace {
+
+void register_all(CLI::App& app, command_registry& out) {
+  (void)app;
+  (void)out;
+}
+
+}  // namespace
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"insoled: standing and walking from force-sensing insoles", "insoled"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Help for every command");
+  command_registry commands;
+  register_all(app, commands);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    // Help of the innermost command named on the line (`insoled factors --help`).
+    const CLI::App* shown = &app;
+    while (!shown->get_subcommands().empty()) shown = shown->get_subcommands().front();
+    std::cout << shown->help();
+    return exit_ok;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return exit_ok;
+  } catch (const CLI::ParseError& e) {
+    // One clear line; CLI11 names the option or argument at fault.
+    std::string where = "insoled";
+    for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+    return exit_usage;
+  }
+
+  for (auto& c : commands) {
+    if (!c.app->parsed()) continue;
+    try {
+      return c.run();
+    } catch (const std::exception& e) {
+      std::cerr << "insoled " << c.app->get_name() << ": " << e.what() << "\n";
+      return exit_failure;
+    }
+  }
+  return exit_usage;
+}
+
+}  // namespace insoled::server::cli

@@ -1,0 +1,13 @@
+#pragma once
+// Every subcommand of `insoled`, one registration function each (defined in <name>_command.cpp).
+
+#include "server/cli/command_line.hpp"
+
+namespace insoled::server::cli {
+
+using command_registry = std::vector<command>;
+
+// Each adds one subcommand to `app` and its runner to `out`.
+// (Commands are added here as they land.)
+
+}  // namespace insoled::server::cli

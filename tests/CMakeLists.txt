@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# insoled_add_test(NAME SOURCES ... LIBS ...): one GoogleTest program, its tests run by ctest.
+function(insoled_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main insoled_warnings)
+  target_compile_definitions(${name} PRIVATE
+    INSOLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    INSOLED_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    INSOLED_BINARY="$<TARGET_FILE:insoled>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(server)

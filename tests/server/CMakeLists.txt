@@ -1,0 +1,6 @@
+insoled_add_test(cli_tests
+  SOURCES
+    command_line_test.cpp
+    process.cpp
+  LIBS insoled_core)
+add_dependencies(cli_tests insoled)

@@ -1,0 +1,26 @@
+#pragma once
+// Runs a child process for a test: feeds stdin, collects stdout and stderr, and kills it when it
+// outlives its time bound, so that no test can leave a process behind or hang CI.
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace insoled::test {
+
+struct process_result {
+  int exit_code = -1;      // exit status, or 128 + signal when killed by one
+  bool timed_out = false;  // true when the bound ran out and the child was killed
+  std::string out;
+  std::string err;
+};
+
+// argv[0] is the program path. The child is killed (SIGKILL) after `timeout`.
+process_result run_process(const std::vector<std::string>& argv, const std::string& stdin_data = {},
+                           std::chrono::milliseconds timeout = std::chrono::seconds(120));
+
+// The built `insoled` executable followed by `args`.
+process_result run_insoled(const std::vector<std::string>& args, const std::string& stdin_data = {},
+                           std::chrono::milliseconds timeout = std::chrono::seconds(120));
+
+}  // namespace insoled::test

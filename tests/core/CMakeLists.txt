@@ -1,5 +1,6 @@
 insoled_add_test(core_tests
   SOURCES
     calibration_test.cpp
+    factors_test.cpp
     sensor_layout_test.cpp
   LIBS insoled_core)

@@ -1,0 +1,31 @@
+#pragma once
+// The interface every standing/walking classifier implements (METHOD.md section 3): streaming,
+// one sample of factors in, one decision out.
+
+#include <memory>
+#include <string_view>
+
+#include "core/factors.hpp"
+#include "core/recording.hpp"
+
+namespace insoled::core {
+
+struct classification {
+  core::state state = core::state::standing;
+  double walking_probability = 0;  // in [0, 1]; threshold methods give 0 or 1
+};
+
+// Not thread-safe; one instance per stream.
+class classifier {
+ public:
+  virtual ~classifier() = default;
+  // Decides the state of the sample whose factors are `f` (computed by factor_stream with the
+  // model's factor parameters). Off feet is decided before this, by the caller's off-feet rule.
+  virtual classification classify(const factor_values& f) = 0;
+  // Forgets any history (post-filters), as for a new recording or after a link gap.
+  virtual void reset() = 0;
+  // "tam", "cop_w" or "ann".
+  virtual std::string_view name() const = 0;
+};
+
+}  // namespace insoled::core

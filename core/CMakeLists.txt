@@ -1,6 +1,7 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
   calibration.cpp
+  clock_mapper.cpp
   factors.cpp
   sensor_layout.cpp
 )

@@ -1,6 +1,7 @@
 insoled_add_test(core_tests
   SOURCES
     calibration_test.cpp
+    clock_mapper_test.cpp
     factors_test.cpp
     sensor_layout_test.cpp
   LIBS insoled_core)

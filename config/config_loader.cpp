@@ -1,0 +1,126 @@
+#include "config/config_loader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "config/config_error.hpp"
+#include "config/config_options.hpp"
+
+namespace insoled::config {
+
+namespace {
+
+using nlohmann::json;
+
+const detail::option* find_option(std::string_view key) {
+  for (const auto& o : detail::options())
+    if (o.key == key) return &o;
+  return nullptr;
+}
+
+bool is_section(std::string_view prefix) {
+  for (const auto& o : detail::options())
+    if (o.key.size() > prefix.size() && o.key.starts_with(prefix) && o.key[prefix.size()] == '.')
+      return true;
+  return false;
+}
+
+// The keys directly below `prefix` ("" for the top level), for the unknown-key message.
+std::string keys_below(std::string_view prefix) {
+  std::string out;
+  std::string last;
+  for (const auto& o : detail::options()) {
+    std::string_view k = o.key;
+    if (!prefix.empty()) {
+      if (!k.starts_with(prefix) || k.size() <= prefix.size() || k[prefix.size()] != '.') continue;
+      k.remove_prefix(prefix.size() + 1);
+    }
+    const std::string head(k.substr(0, k.find('.')));
+    if (head == last) continue;
+    out += (out.empty() ? "" : ", ") + head;
+    last = head;
+  }
+  return out;
+}
+
+[[noreturn]] void unknown_key(const std::string& key) {
+  const auto dot = key.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+  if (!parent.empty() && !is_section(parent)) unknown_key(parent);
+  throw config_error("unknown key " + key + " (allowed" + (parent.empty() ? "" : " in " + parent) +
+                     ": " + keys_below(parent) + ")");
+}
+
+void apply(const std::string& key, const json& value, daemon_config& c) {
+  if (const auto* o = find_option(key)) return o->apply(value, c);
+  if (!is_section(key) && !key.empty()) unknown_key(key);
+  if (!value.is_object())
+    throw config_error((key.empty() ? std::string("the file") : key) + " must be an object, got " +
+                       value.dump());
+  for (const auto& [name, member] : value.items())
+    apply(key.empty() ? name : key + "." + name, member, c);
+}
+
+json read_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw config_error("cannot read " + path + ": " + std::strerror(errno));
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
+  } catch (const json::parse_error& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
+    std::string what = e.what();
+    const auto at = what.find("parse error");
+    throw config_error(path + ": " + (at == std::string::npos ? what : what.substr(at)));
+  }
+}
+
+void apply_override(const std::string& assignment, daemon_config& c) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw config_error("--set expects key=value, got \"" + assignment + "\"");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  if (!find_option(key)) unknown_key(key);
+  json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded() || value.is_object() || value.is_array()) value = text;
+  apply(key, value, c);
+}
+
+void check_combinations(const daemon_config& c) {
+  const auto& s = c.source;
+  if ((s.kind == source_kind::serial || s.kind == source_kind::replay) && s.path.empty())
+    throw config_error(std::string("source.path must be set when source.kind is ") +
+                       (s.kind == source_kind::serial ? "serial" : "replay"));
+  if (s.kind == source_kind::tcp && s.host.empty())
+    throw config_error("source.host must be set when source.kind is tcp");
+  if (s.backoff_initial_s > s.backoff_max_s)
+    throw config_error("source.backoff_initial_s must be at most source.backoff_max_s (" +
+                       detail::number_text(s.backoff_max_s) + "), got " +
+                       detail::number_text(s.backoff_initial_s));
+  const auto& tz = c.wearer.time_zone;
+  const std::filesystem::path zoneinfo = "/usr/share/zoneinfo";
+  std::error_code ec;
+  if (tz != "UTC" && std::filesystem::is_directory(zoneinfo, ec) &&
+      (tz.empty() || tz.find("..") != std::string::npos || tz.front() == '/' ||
+       !std::filesystem::is_regular_file(zoneinfo / tz, ec)))
+    throw config_error("wearer.time_zone must be an IANA time zone name such as Europe/Berlin, got " +
+                       json(tz).dump());
+}
+
+}  // namespace
+
+daemon_config load_config(const std::optional<std::string>& path,
+                          const std::vector<std::string>& overrides) {
+  daemon_config c;
+  if (path) apply("", read_file(*path), c);
+  for (const auto& o : overrides) apply_override(o, c);
+  check_combinations(c);
+  return c;
+}
+
+}  // namespace insoled::config

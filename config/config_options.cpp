@@ -1,0 +1,136 @@
+#include "config/config_options.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "config/config_error.hpp"
+
+namespace insoled::config::detail {
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void reject(std::string_view key, const std::string& allowed, const json& value) {
+  throw config_error(std::string(key) + " must be " + allowed + ", got " + value.dump());
+}
+
+// A number in [lo, hi].
+template <class Member>
+option real(std::string_view key, double lo, double hi, Member member) {
+  return {key, [key, lo, hi, member](const json& v, daemon_config& c) {
+            if (!v.is_number()) reject(key, "a number", v);
+            const double x = v.get<double>();
+            if (!(x >= lo && x <= hi))
+              reject(key, "between " + number_text(lo) + " and " + number_text(hi), v);
+            member(c) = x;
+          }};
+}
+
+template <class Member>
+option integer(std::string_view key, double lo, double hi, Member member) {
+  return {key, [key, lo, hi, member](const json& v, daemon_config& c) {
+            if (!v.is_number()) reject(key, "an integer", v);
+            const double x = v.get<double>();
+            if (x != std::floor(x)) reject(key, "an integer", v);
+            if (!(x >= lo && x <= hi))
+              reject(key, "between " + number_text(lo) + " and " + number_text(hi), v);
+            using target = std::remove_reference_t<decltype(member(c))>;
+            member(c) = static_cast<target>(x);
+          }};
+}
+
+template <class Member>
+option text(std::string_view key, Member member) {
+  return {key, [key, member](const json& v, daemon_config& c) {
+            if (!v.is_string()) reject(key, "a string", v);
+            member(c) = v.get<std::string>();
+          }};
+}
+
+// One of `names`; stores values[i] for names[i].
+template <class Member, class T>
+option one_of(std::string_view key, std::vector<std::pair<std::string, T>> choices, Member member) {
+  return {key, [key, choices = std::move(choices), member](const json& v, daemon_config& c) {
+            std::string allowed = "one of ";
+            for (std::size_t i = 0; i < choices.size(); ++i)
+              allowed += (i ? ", " : "") + choices[i].first;
+            if (!v.is_string() && !v.is_number_integer()) reject(key, allowed, v);
+            for (const auto& [name, value] : choices) {
+              if ((v.is_string() && v.get<std::string>() == name) ||
+                  (v.is_number_integer() && std::to_string(v.get<long long>()) == name)) {
+                member(c) = value;
+                return;
+              }
+            }
+            reject(key, allowed, v);
+          }};
+}
+
+template <class T>
+std::vector<std::pair<std::string, T>> same(std::initializer_list<T> values) {
+  std::vector<std::pair<std::string, T>> out;
+  for (const auto& v : values) {
+    if constexpr (std::is_same_v<T, std::string>) out.emplace_back(v, v);
+    else out.emplace_back(std::to_string(v), v);
+  }
+  return out;
+}
+
+#define INSOLED_MEMBER(path) [](daemon_config& c) -> auto& { return c.path; }
+
+}  // namespace
+
+const std::vector<option>& options() {
+  using S = std::string;
+  static const std::vector<option> table = {
+      one_of("source.kind",
+             std::vector<std::pair<S, source_kind>>{{"serial", source_kind::serial},
+                                                    {"tcp", source_kind::tcp},
+                                                    {"replay", source_kind::replay},
+                                                    {"simulator", source_kind::simulator}},
+             INSOLED_MEMBER(source.kind)),
+      text("source.path", INSOLED_MEMBER(source.path)),
+      text("source.host", INSOLED_MEMBER(source.host)),
+      integer("source.port", 1, 65535, INSOLED_MEMBER(source.port)),
+      one_of("source.baud",
+             same<std::uint32_t>({9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600}),
+             INSOLED_MEMBER(source.baud)),
+      one_of("source.format",
+             std::vector<std::pair<S, frame_format>>{{"binary", frame_format::binary},
+                                                     {"text", frame_format::text}},
+             INSOLED_MEMBER(source.format)),
+      real("source.replay_speed", 0.01, 1000, INSOLED_MEMBER(source.replay_speed)),
+      integer("source.seed", 0, 4294967295.0, INSOLED_MEMBER(source.seed)),
+      real("source.silence_timeout_s", 0.1, 600, INSOLED_MEMBER(source.silence_timeout_s)),
+      real("source.backoff_initial_s", 0.01, 60, INSOLED_MEMBER(source.backoff_initial_s)),
+      real("source.backoff_max_s", 0.1, 3600, INSOLED_MEMBER(source.backoff_max_s)),
+      real("wearer.height_m", 0.5, 2.5, INSOLED_MEMBER(wearer.height_m)),
+      one_of("wearer.group", same<S>({"healthy", "patient"}), INSOLED_MEMBER(wearer.group)),
+      text("wearer.time_zone", INSOLED_MEMBER(wearer.time_zone)),
+      one_of("classifier.method", same<S>({"ann", "tam", "cop_w"}),
+             INSOLED_MEMBER(classifier.method)),
+      text("classifier.model", INSOLED_MEMBER(classifier.model)),
+      text("storage.database", INSOLED_MEMBER(storage.database)),
+      real("storage.checkpoint_interval_s", 0.5, 60, INSOLED_MEMBER(storage.checkpoint_interval_s)),
+      text("http.bind", INSOLED_MEMBER(http.bind)),
+      integer("http.port", 1, 65535, INSOLED_MEMBER(http.port)),
+      one_of("logging.level",
+             std::vector<std::pair<S, log_level>>{{"debug", log_level::debug},
+                                                  {"info", log_level::info},
+                                                  {"warning", log_level::warning},
+                                                  {"error", log_level::error}},
+             INSOLED_MEMBER(logging.level)),
+  };
+  return table;
+}
+
+}  // namespace insoled::config::detail

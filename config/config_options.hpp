@@ -1,0 +1,27 @@
+#pragma once
+// The table of every configuration key: how its JSON value is checked and stored. Internal to
+// config/ (it exposes nlohmann-json).
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/daemon_config.hpp"
+
+namespace insoled::config::detail {
+
+struct option {
+  std::string_view key;  // dotted: "wearer.height_m"
+  // Checks `value` and stores it in `out`; throws config_error naming `key` otherwise.
+  std::function<void(const nlohmann::json& value, daemon_config& out)> apply;
+};
+
+// `v` as a person writes it: 0.5, 17, 65535.
+std::string number_text(double v);
+
+// Every key, grouped by section, in the order of insoled.example.json.
+const std::vector<option>& options();
+
+}  // namespace insoled::config::detail

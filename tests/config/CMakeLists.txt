@@ -1,0 +1,4 @@
+insoled_add_test(config_tests
+  SOURCES
+    config_loader_test.cpp
+  LIBS insoled_config nlohmann_json::nlohmann_json)

@@ -1,0 +1,181 @@
+#include "config/config_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/config_error.hpp"
+#include "config/config_options.hpp"
+
+using namespace insoled::config;
+
+namespace {
+
+const std::string example = INSOLED_SOURCE_DIR "/config/insoled.example.json";
+
+// A temporary file holding `text`, removed at the end of the scope.
+struct temp_file {
+  std::filesystem::path path;
+  explicit temp_file(const std::string& text) {
+    path = std::filesystem::temp_directory_path() /
+           ("insoled_config_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".json");
+    std::ofstream(path) << text;
+  }
+  ~temp_file() { std::filesystem::remove(path); }
+};
+
+std::string error_of(const std::optional<std::string>& path, const std::vector<std::string>& sets) {
+  try {
+    load_config(path, sets);
+  } catch (const config_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(config_loader, no_file_gives_the_defaults_the_simulator) {
+  const auto c = load_config(std::nullopt);
+  EXPECT_EQ(c.source.kind, source_kind::simulator);
+  EXPECT_EQ(c.source.silence_timeout_s, 2);
+  EXPECT_EQ(c.source.backoff_max_s, 30);
+}
+
+TEST(config_loader, the_example_file_documents_every_key_with_its_default) {
+  const auto c = load_config(example);
+  const daemon_config d;
+  EXPECT_EQ(c.source.kind, d.source.kind);
+  EXPECT_EQ(c.source.path, d.source.path);
+  EXPECT_EQ(c.source.host, d.source.host);
+  EXPECT_EQ(c.source.port, d.source.port);
+  EXPECT_EQ(c.source.baud, d.source.baud);
+  EXPECT_EQ(c.source.format, d.source.format);
+  EXPECT_EQ(c.source.replay_speed, d.source.replay_speed);
+  EXPECT_EQ(c.source.seed, d.source.seed);
+  EXPECT_EQ(c.source.silence_timeout_s, d.source.silence_timeout_s);
+  EXPECT_EQ(c.source.backoff_initial_s, d.source.backoff_initial_s);
+  EXPECT_EQ(c.source.backoff_max_s, d.source.backoff_max_s);
+  EXPECT_EQ(c.wearer.height_m, d.wearer.height_m);
+  EXPECT_EQ(c.wearer.group, d.wearer.group);
+  EXPECT_EQ(c.wearer.time_zone, d.wearer.time_zone);
+  EXPECT_EQ(c.classifier.method, d.classifier.method);
+  EXPECT_EQ(c.classifier.model, d.classifier.model);
+  EXPECT_EQ(c.storage.database, d.storage.database);
+  EXPECT_EQ(c.storage.checkpoint_interval_s, d.storage.checkpoint_interval_s);
+  EXPECT_EQ(c.http.bind, d.http.bind);
+  EXPECT_EQ(c.http.port, d.http.port);
+  EXPECT_EQ(c.logging.level, d.logging.level);
+
+  // And every key of the loader's table appears in it.
+  std::ifstream in(example);
+  const auto j = nlohmann::json::parse(in, nullptr, true, true);
+  for (const auto& o : detail::options()) {
+    const std::string key(o.key);
+    const auto dot = key.find('.');
+    EXPECT_TRUE(j.contains(key.substr(0, dot)) && j[key.substr(0, dot)].contains(key.substr(dot + 1)))
+        << key;
+  }
+}
+
+TEST(config_loader, overrides_apply_in_order_after_the_file) {
+  temp_file f(R"({"source": {"kind": "tcp", "port": 9000}, "wearer": {"height_m": 1.6}})");
+  const auto c = load_config(f.path.string(), {"wearer.height_m=1.8", "source.host=10.0.0.2",
+                                               "source.port=9001", "source.port=9002"});
+  EXPECT_EQ(c.source.kind, source_kind::tcp);
+  EXPECT_EQ(c.source.host, "10.0.0.2");
+  EXPECT_EQ(c.source.port, 9002);
+  EXPECT_DOUBLE_EQ(c.wearer.height_m, 1.8);
+}
+
+struct bad_case {
+  const char* legend;
+  const char* file;  // nullptr: no file
+  std::vector<std::string> sets;
+  const char* message;
+};
+
+TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
+  const std::vector<bad_case> cases = {
+      {"height out of range", R"({"wearer": {"height_m": 17}})", {},
+       "config: wearer.height_m must be between 0.5 and 2.5, got 17"},
+      {"height from --set", nullptr, {"wearer.height_m=0.1"},
+       "config: wearer.height_m must be between 0.5 and 2.5, got 0.1"},
+      {"height of the wrong type", R"({"wearer": {"height_m": "tall"}})", {},
+       "config: wearer.height_m must be a number, got \"tall\""},
+      {"unknown top-level key", R"({"sources": {}})", {},
+       "config: unknown key sources (allowed: source, wearer, classifier, storage, http, logging)"},
+      {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
+       "config: unknown key http.prt (allowed in http: bind, port)"},
+      {"unknown --set key", nullptr, {"wearer.weight_kg=70"},
+       "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone)"},
+      {"unknown nested key", R"({"source": {"tcp": {"host": "x"}}})", {},
+       "config: unknown key source.tcp (allowed in source: kind, path, host, port, baud, format, "
+       "replay_speed, seed, silence_timeout_s, backoff_initial_s, backoff_max_s)"},
+      {"section not an object", R"({"source": "serial"})", {},
+       "config: source must be an object, got \"serial\""},
+      {"file not an object", R"([1, 2])", {}, "config: the file must be an object, got [1,2]"},
+      {"bad kind", R"({"source": {"kind": "usb"}})", {},
+       "config: source.kind must be one of serial, tcp, replay, simulator, got \"usb\""},
+      {"bad baud", R"({"source": {"baud": 115201}})", {},
+       "config: source.baud must be one of 9600, 19200, 38400, 57600, 115200, 230400, 460800, "
+       "921600, got 115201"},
+      {"port not an integer", R"({"http": {"port": 80.5}})", {},
+       "config: http.port must be an integer, got 80.5"},
+      {"port out of range", nullptr, {"http.port=70000"},
+       "config: http.port must be between 1 and 65535, got 70000"},
+      {"port as a string", R"({"source": {"port": "7000"}})", {},
+       "config: source.port must be an integer, got \"7000\""},
+      {"path of the wrong type", R"({"source": {"path": 3}})", {},
+       "config: source.path must be a string, got 3"},
+      {"bad method", nullptr, {"classifier.method=svm"},
+       "config: classifier.method must be one of ann, tam, cop_w, got \"svm\""},
+      {"bad group", R"({"wearer": {"group": "athlete"}})", {},
+       "config: wearer.group must be one of healthy, patient, got \"athlete\""},
+      {"bad log level", nullptr, {"logging.level=verbose"},
+       "config: logging.level must be one of debug, info, warning, error, got \"verbose\""},
+      {"silence timeout too short", nullptr, {"source.silence_timeout_s=0"},
+       "config: source.silence_timeout_s must be between 0.1 and 600, got 0"},
+      {"serial without a path", nullptr, {"source.kind=serial"},
+       "config: source.path must be set when source.kind is serial"},
+      {"replay without a path", nullptr, {"source.kind=replay"},
+       "config: source.path must be set when source.kind is replay"},
+      {"backoff start above its cap", nullptr, {"source.backoff_initial_s=40", "source.backoff_max_s=10"},
+       "config: source.backoff_initial_s must be at most source.backoff_max_s (10), got 40"},
+      {"--set without =", nullptr, {"wearer.height_m"},
+       "config: --set expects key=value, got \"wearer.height_m\""},
+      {"syntax error", "{\n  \"wearer\": {\"height_m\": 1.7,}\n}", {},
+       "config: FILE: parse error at line 2, column 30: syntax error while parsing object key - "
+       "unexpected '}'; expected string literal"},
+  };
+  for (const auto& c : cases) {
+    std::optional<temp_file> f;
+    if (c.file) f.emplace(c.file);
+    std::string expected = c.message;
+    if (f) {
+      const auto at = expected.find("FILE");
+      if (at != std::string::npos) expected.replace(at, 4, f->path.string());
+    }
+    EXPECT_EQ(error_of(f ? std::optional(f->path.string()) : std::nullopt, c.sets), expected)
+        << c.legend;
+  }
+}
+
+TEST(config_loader, a_missing_file_names_the_file_and_the_reason) {
+  EXPECT_EQ(error_of("/nonexistent/insoled.json", {}),
+            "config: cannot read /nonexistent/insoled.json: No such file or directory");
+}
+
+TEST(config_loader, a_time_zone_must_exist) {
+  if (!std::filesystem::exists("/usr/share/zoneinfo/Europe/Berlin")) GTEST_SKIP() << "no tzdata";
+  EXPECT_EQ(load_config(std::nullopt, {"wearer.time_zone=Europe/Berlin"}).wearer.time_zone,
+            "Europe/Berlin");
+  EXPECT_EQ(error_of(std::nullopt, {"wearer.time_zone=Mars/Olympus"}),
+            "config: wearer.time_zone must be an IANA time zone name such as Europe/Berlin, got "
+            "\"Mars/Olympus\"");
+}

@@ -1,7 +1,14 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
+  binary_frame.cpp
+  binary_frame_parser.cpp
   calibration.cpp
+  crc16.cpp
+  frame_encoder.cpp
   sensor_layout.cpp
+  seq_tracker.cpp
+  text_frame_parser.cpp
+  text_line.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

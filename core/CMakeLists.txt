@@ -1,6 +1,12 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
   calibration.cpp
+  line_reader.cpp
+  recording_error.cpp
+  recording_header_parser.cpp
+  recording_reader.cpp
+  recording_row_parser.cpp
+  recording_writer.cpp
   sensor_layout.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,193 @@
+#include "core/recording_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/core/recording_test_text.hpp"
+
+using namespace insoled::core;
+using namespace insoled::core::test;
+
+namespace {
+
+recording read_text(const std::string& text) {
+  std::istringstream in(text);
+  return read_recording(in, "rec.csv");
+}
+
+}  // namespace
+
+TEST(recording_reader, reads_the_protocol_example) {
+  const auto rec = read_text(protocol_example);
+  EXPECT_EQ(rec.name, "rec.csv");
+  EXPECT_EQ(rec.header.version, 1);
+  EXPECT_EQ(rec.header.subject, "S07");
+  EXPECT_EQ(rec.header.group, "patient");
+  EXPECT_EQ(rec.header.height_m, 1.67);
+  EXPECT_EQ(rec.header.fs_hz, 100.0);
+  EXPECT_TRUE(rec.header.has_state_column);
+  EXPECT_TRUE(rec.header.extra.empty());
+  ASSERT_EQ(rec.samples.size(), 2u);
+  EXPECT_EQ(rec.samples[0].t_s, 0.0);
+  EXPECT_EQ(rec.samples[0].force_n, (force_array{6.12, 9.80, 4.33, 3.10, 22.40, 5.95, 10.20, 4.01, 2.88, 21.70}));
+  EXPECT_EQ(rec.samples[1].t_s, 0.01);
+  EXPECT_EQ(rec.samples[1].force_n[r_heel], 21.74);
+  EXPECT_EQ(rec.samples[1].state, 0);
+}
+
+TEST(recording_reader, reads_rows_without_a_state_column_as_no_state) {
+  const auto rec = read_text(header_row_without_state + "0,1,2,3,4,5,6,7,8,9,10\n");
+  EXPECT_FALSE(rec.header.has_state_column);
+  ASSERT_EQ(rec.samples.size(), 1u);
+  EXPECT_EQ(rec.samples[0].force_n[r_heel], 10.0);
+  EXPECT_EQ(rec.samples[0].state, no_state);
+}
+
+TEST(recording_reader, reads_empty_state_fields_as_no_state) {
+  const auto rec = read_text(header_row_with_state +
+                             "0,1,2,3,4,5,6,7,8,9,10,\n"
+                             "0.01,1,2,3,4,5,6,7,8,9,10,1\n"
+                             "0.02,1,2,3,4,5,6,7,8,9,10,2\n"
+                             "0.03,1,2,3,4,5,6,7,8,9,10,\n");
+  ASSERT_EQ(rec.samples.size(), 4u);
+  EXPECT_EQ(rec.samples[0].state, no_state);
+  EXPECT_EQ(rec.samples[1].state, 1);
+  EXPECT_EQ(rec.samples[2].state, 2);
+  EXPECT_EQ(rec.samples[3].state, no_state);
+}
+
+TEST(recording_reader, accepts_crlf_line_ends) {
+  const auto rec = read_text(
+      "# insole-recording: 1\r\n# subject: S1\r\n"
+      "t_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel,state\r\n"
+      "0,1,2,3,4,5,6,7,8,9,10,\r\n"
+      "0.01,1,2,3,4,5,6,7,8,9,10,1\r\n");
+  EXPECT_EQ(rec.header.subject, "S1");
+  EXPECT_TRUE(rec.header.has_state_column);
+  ASSERT_EQ(rec.samples.size(), 2u);
+  EXPECT_EQ(rec.samples[0].state, no_state);
+  EXPECT_EQ(rec.samples[1].state, 1);
+}
+
+TEST(recording_reader, keeps_unknown_keys_in_extra) {
+  const auto rec = read_text("# insole-recording: 1\n# source: rig 3: left \n#site:lab\n# note:\n" +
+                             header_row_with_state);
+  EXPECT_EQ(rec.header.extra, (std::map<std::string, std::string>{
+                                  {"source", "rig 3: left"}, {"site", "lab"}, {"note", ""}}));
+}
+
+TEST(recording_reader, accepts_a_missing_final_newline) {
+  const auto rec = read_text(header_row_with_state + "0,1,2,3,4,5,6,7,8,9,10,1");
+  ASSERT_EQ(rec.samples.size(), 1u);
+  EXPECT_EQ(rec.samples[0].state, 1);
+}
+
+TEST(recording_reader, accepts_blank_lines_at_the_end) {
+  EXPECT_EQ(read_text(protocol_example + "\n").samples.size(), 2u);
+  EXPECT_EQ(read_text(protocol_example + "\r\n\n").samples.size(), 2u);
+}
+
+TEST(recording_reader, reads_a_header_without_samples_as_an_empty_recording) {
+  EXPECT_TRUE(read_text("# insole-recording: 1\n" + header_row_with_state).samples.empty());
+  EXPECT_TRUE(read_text(header_row_without_state).samples.empty());
+}
+
+TEST(recording_reader, reads_a_missing_version_line_as_version_1) {
+  const auto rec = read_text(header_row_with_state);
+  EXPECT_EQ(rec.header.version, 1);
+  EXPECT_EQ(rec.header.fs_hz, 100.0);
+  EXPECT_FALSE(rec.header.height_m);
+}
+
+TEST(recording_reader, accepts_exponents_and_negative_zero) {
+  const auto rec = read_text(header_row_without_state + "1e-2,-0,2.5E1,3,4,5,6,7,8,9,10\n");
+  EXPECT_EQ(rec.samples[0].t_s, 0.01);
+  EXPECT_EQ(rec.samples[0].force_n[l_toe], 0.0);
+  EXPECT_EQ(rec.samples[0].force_n[l_met1], 25.0);
+}
+
+TEST(recording_reader, streams_one_sample_at_a_time) {
+  std::istringstream in(protocol_example);
+  recording_reader reader(in, "rec.csv");
+  ASSERT_TRUE(reader.read_header());
+  EXPECT_EQ(reader.line(), 6u);
+  EXPECT_EQ(reader.header().subject, "S07");
+  recorded_sample s;
+  ASSERT_TRUE(reader.next(s));
+  EXPECT_EQ(s.force_n[l_toe], 6.12);
+  EXPECT_EQ(reader.line(), 7u);
+  ASSERT_TRUE(reader.next(s));
+  EXPECT_EQ(s.t_s, 0.01);
+  EXPECT_FALSE(reader.next(s));
+  EXPECT_FALSE(reader.error());
+  EXPECT_FALSE(reader.next(s));
+}
+
+TEST(recording_reader, next_reads_the_header_when_not_asked_first) {
+  std::istringstream in(protocol_example);
+  recording_reader reader(in, "rec.csv");
+  recorded_sample s;
+  ASSERT_TRUE(reader.next(s));
+  EXPECT_EQ(reader.header().group, "patient");
+}
+
+TEST(recording_reader, reports_the_error_with_file_line_and_column) {
+  std::istringstream in(header_row_with_state + "0,1,2,abc,4,5,6,7,8,9,10,\n");
+  recording_reader reader(in, "dir/rec.csv");
+  recorded_sample s;
+  EXPECT_FALSE(reader.next(s));
+  ASSERT_TRUE(reader.error());
+  EXPECT_EQ(reader.error()->file, "dir/rec.csv");
+  EXPECT_EQ(reader.error()->line, 2u);
+  EXPECT_EQ(reader.error()->column, 7u);
+  EXPECT_EQ(reader.error()->message, "expected a number for l_met5, got \"abc\"");
+  EXPECT_EQ(reader.error()->what(), "dir/rec.csv:2:7: expected a number for l_met5, got \"abc\"");
+  EXPECT_FALSE(reader.next(s));
+}
+
+TEST(recording_reader, read_recording_throws_the_structured_error) {
+  try {
+    read_text(header_row_with_state + "0,1,2,3,4,5,6,7,8,9,10,7\n");
+    FAIL() << "no exception";
+  } catch (const recording_format_error& e) {
+    EXPECT_EQ(e.error().line, 2u);
+    EXPECT_EQ(e.error().column, 24u);
+    EXPECT_STREQ(e.what(), "rec.csv:2:24: expected state 0, 1, 2 or empty, got \"7\"");
+  }
+}
+
+TEST(recording_reader, names_a_file_that_cannot_be_opened) {
+  try {
+    read_recording("/nonexistent/rec.csv");
+    FAIL() << "no exception";
+  } catch (const recording_format_error& e) {
+    EXPECT_EQ(e.error().line, 0u);
+    EXPECT_STREQ(e.what(), "/nonexistent/rec.csv: expected a readable file, got \"No such file or directory\"");
+  }
+}
+
+TEST(recording_reader, reads_every_real_recording) {
+  const std::filesystem::path root = INSOLED_SHARED_DIR "/data/real";
+  ASSERT_TRUE(std::filesystem::is_directory(root)) << root;
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    if (entry.path().extension() != ".csv") continue;
+    SCOPED_TRACE(entry.path().string());
+    ++files;
+    recording rec;
+    ASSERT_NO_THROW(rec = read_recording(entry.path().string()));
+    std::ifstream in(entry.path());
+    std::size_t lines = 0;
+    for (std::string l; std::getline(in, l);) ++lines;
+    EXPECT_EQ(rec.samples.size() + 7, lines);  // six comment lines and the header row
+    EXPECT_TRUE(rec.header.has_state_column);
+    EXPECT_TRUE(rec.header.height_m);
+    EXPECT_EQ(rec.header.fs_hz, 100.0);
+    EXPECT_TRUE(rec.header.group == "healthy" || rec.header.group == "patient");
+    EXPECT_EQ(rec.header.extra.count("source"), 1u);
+  }
+  EXPECT_GE(files, 23);
+}

@@ -7,6 +7,12 @@ add_library(insoled_core STATIC
   crc16.cpp
   factors.cpp
   frame_encoder.cpp
+  line_reader.cpp
+  recording_error.cpp
+  recording_header_parser.cpp
+  recording_reader.cpp
+  recording_row_parser.cpp
+  recording_writer.cpp
   sensor_layout.cpp
   seq_tracker.cpp
   text_frame_parser.cpp

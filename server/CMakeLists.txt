@@ -1,9 +1,34 @@
 # server: the wiring. Owns Asio/Beast, threads, signals, the command line and main().
+find_package(Boost 1.74 REQUIRED)
+
+# The daemon: sources, link supervision, the real-time pipeline's wiring, status, logging.
+add_library(insoled_server STATIC
+  capture_feed.cpp
+  classifier_setup.cpp
+  daemon.cpp
+  link_supervisor.cpp
+  live_link.cpp
+  log.cpp
+  paced_source.cpp
+  recording_feed.cpp
+  serial_source.cpp
+  simulator_feed.cpp
+  source_factory.cpp
+  status_board.cpp
+  tcp_source.cpp
+)
+target_include_directories(insoled_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(insoled_server PUBLIC insoled_core insoled_config Boost::headers Threads::Threads
+                      PRIVATE insoled_warnings)
+target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
+
 add_library(insoled_cli STATIC
   cli/command_line.cpp
+  cli/run_command.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_cli PUBLIC insoled_core CLI11::CLI11 PRIVATE insoled_warnings)
+target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_server CLI11::CLI11
+                      PRIVATE insoled_warnings)
 
 add_executable(insoled main.cpp)
 target_link_libraries(insoled PRIVATE insoled_cli insoled_warnings)

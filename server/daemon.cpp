@@ -1,0 +1,66 @@
+#include "server/daemon.hpp"
+
+#include <signal.h>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <boost/asio/strand.hpp>
+
+#include "core/sample_pipeline.hpp"
+#include "core/sensor_layout.hpp"
+#include "server/classifier_setup.hpp"
+#include "server/host_clock.hpp"
+#include "server/live_link.hpp"
+#include "server/log.hpp"
+#include "server/source_factory.hpp"
+#include "server/status_board.hpp"
+
+namespace insoled::server {
+
+namespace {
+
+constexpr double sample_rate_hz = 100;  // PROTOCOL.md section 1
+
+void log_summary(const status_snapshot& s) {
+  const auto& f = s.counters.frames;
+  log(log_level::info, "stopped after ", static_cast<long long>(s.uptime_s), " s: ", s.samples,
+      " samples classified; frames ", f.frames, ", lost samples ", f.lost_samples, ", CRC errors ",
+      f.crc_errors, ", bad lines ", f.bad_lines, ", skipped bytes ", f.bytes_skipped, "; link downs ",
+      s.counters.link_downs, ", open failures ", s.counters.open_failures, ", gaps ", s.counters.gaps);
+}
+
+}  // namespace
+
+int run_daemon(const config::daemon_config& c) {
+  set_log_level(c.logging.level);
+  ::signal(SIGPIPE, SIG_IGN);
+  auto chosen = make_configured_classifier(c);
+  const std::string method(chosen.classifier->name());
+
+  boost::asio::io_context io(1);
+  auto strand = boost::asio::make_strand(io);
+  auto source = make_byte_source(strand, c);
+  status_board status(host_now_s(), source->description(), method);
+  auto pipeline = std::make_unique<core::sample_pipeline>(
+      core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz,
+      chosen.factors, std::move(chosen.classifier));
+  log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
+      " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
+  sample_sink* sink = nullptr;  // the episode builder and store plug in here (issue 6)
+  auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
+                             status, sink);
+
+  boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+  signals.async_wait([&link](const boost::system::error_code& ec, int signal_number) {
+    if (ec) return;
+    log(log_level::info, "insoled: ", signal_number == SIGINT ? "SIGINT" : "SIGTERM", ", stopping");
+    link->stop();
+  });
+  link->start();
+  io.run();  // returns once the link has stopped and its last handler has run
+  if (sink) sink->flush();
+  log_summary(status.snapshot(host_now_s()));
+  return 0;
+}
+
+}  // namespace insoled::server

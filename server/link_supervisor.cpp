@@ -1,0 +1,176 @@
+#include "server/link_supervisor.hpp"
+
+#include <boost/asio/dispatch.hpp>
+#include <boost/asio/error.hpp>
+#include <algorithm>
+#include <cstdio>
+
+#include "server/host_clock.hpp"
+#include "server/log.hpp"
+
+namespace insoled::server {
+
+namespace {
+
+std::chrono::steady_clock::duration seconds(double s) {
+  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(s));
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", s);
+  return buf;
+}
+
+}  // namespace
+
+link_supervisor::link_supervisor(boost::asio::any_io_executor executor,
+                                 std::unique_ptr<byte_source> source, const link_params& params,
+                                 link_handlers handlers, status_board& status)
+    : executor_(executor),
+      source_(std::move(source)),
+      params_(params),
+      handlers_(std::move(handlers)),
+      status_(status),
+      watchdog_(executor),
+      backoff_timer_(executor),
+      backoff_s_(params.backoff_initial_s) {
+  if (params.format == config::frame_format::text) parser_.emplace<core::text_frame_parser>();
+}
+
+void link_supervisor::start() {
+  boost::asio::dispatch(executor_, [self = shared_from_this()] { self->do_open(); });
+}
+
+void link_supervisor::stop() {
+  boost::asio::dispatch(executor_, [self = shared_from_this()] {
+    self->stopping_ = true;
+    ++self->generation_;
+    self->watchdog_.cancel();
+    self->backoff_timer_.cancel();
+    self->source_->close();
+    self->status_.set_link(link_state::stopped);
+  });
+}
+
+void link_supervisor::do_open() {
+  if (stopping_) return;
+  const auto generation = ++generation_;
+  got_frame_ = false;
+  opened_at_ = std::chrono::steady_clock::now();
+  status_.set_link(link_state::connecting);
+  log(log_level::debug, "link: opening ", source_->description());
+  arm_watchdog(opened_at_ + seconds(params_.silence_timeout_s));
+  source_->async_open([self = shared_from_this(), generation](const boost::system::error_code& ec) {
+    self->on_open(generation, ec);
+  });
+}
+
+void link_supervisor::on_open(std::uint64_t generation, const boost::system::error_code& ec) {
+  if (generation != generation_ || stopping_) return;
+  if (ec) {
+    ++counters_.open_failures;
+    return link_down("cannot open " + source_->description() + ": " + ec.message());
+  }
+  ++counters_.connects;
+  log(log_level::info, "link: opened ", source_->description());
+  do_read(generation);
+}
+
+void link_supervisor::do_read(std::uint64_t generation) {
+  source_->async_read_some(buffer_, [self = shared_from_this(), generation](
+                                        const boost::system::error_code& ec, std::size_t n) {
+    self->on_read(generation, ec, n);
+  });
+}
+
+void link_supervisor::fail(const boost::system::error_code& ec, const char* what) {
+  if (ec == boost::asio::error::operation_aborted) return;
+  if (!got_frame_) ++counters_.open_failures;
+  const std::string why = ec == boost::asio::error::eof ? "end of stream" : ec.message();
+  link_down(std::string(what) + " " + source_->description() + ": " + why);
+}
+
+void link_supervisor::on_read(std::uint64_t generation, const boost::system::error_code& ec,
+                              std::size_t n) {
+  if (generation != generation_ || stopping_) return;
+  if (ec) return fail(ec, "read");
+  const double arrival_s = host_now_s();
+  frames_.clear();
+  const std::span<const std::uint8_t> bytes(buffer_.data(), n);
+  std::visit([&](auto& p) { p.feed(bytes, frames_); }, parser_);
+  for (const auto& f : frames_) on_frame(f, arrival_s);
+  publish_counters();
+  do_read(generation);
+}
+
+void link_supervisor::on_frame(const core::raw_frame& f, double arrival_s) {
+  const double t_s = clock_.map(f.t_ms, arrival_s);
+  bool link_gap = false;
+  if (!got_frame_) {
+    got_frame_ = true;
+    backoff_s_ = params_.backoff_initial_s;
+    status_.set_link(link_state::up);
+    if (gap_open_) {
+      gap_open_ = false;
+      link_gap = true;
+      ++counters_.gaps;
+      counters_.gap_s += t_s - gap_start_s_;
+      log(log_level::info, "link: up, data again after a gap of ", seconds_text(t_s - gap_start_s_));
+      if (handlers_.on_gap) handlers_.on_gap(gap_start_s_, t_s);
+    } else {
+      log(log_level::info, "link: up");
+    }
+  }
+  last_good_ = std::chrono::steady_clock::now();
+  have_sample_ = true;
+  last_sample_t_s_ = t_s;
+  if (handlers_.on_sample) handlers_.on_sample(f, t_s, link_gap);
+}
+
+void link_supervisor::arm_watchdog(time_point deadline) {
+  watchdog_.expires_at(deadline);
+  watchdog_.async_wait([self = shared_from_this(), generation = generation_](
+                           const boost::system::error_code& ec) { self->on_watchdog(generation, ec); });
+}
+
+void link_supervisor::on_watchdog(std::uint64_t generation, const boost::system::error_code& ec) {
+  if (ec || generation != generation_ || stopping_) return;
+  const auto deadline = (got_frame_ ? last_good_ : opened_at_) + seconds(params_.silence_timeout_s);
+  if (std::chrono::steady_clock::now() < deadline) return arm_watchdog(deadline);
+  ++counters_.silences;
+  if (!got_frame_) ++counters_.open_failures;
+  link_down("no good frame from " + source_->description() + " for " +
+            seconds_text(params_.silence_timeout_s));
+}
+
+void link_supervisor::link_down(const std::string& why) {
+  const auto generation = ++generation_;
+  watchdog_.cancel();
+  source_->close();
+  std::visit([](auto& p) { p.reset(); }, parser_);
+  clock_.link_restarted();
+  if (got_frame_) ++counters_.link_downs;
+  if (have_sample_ && !gap_open_) {
+    gap_open_ = true;
+    gap_start_s_ = last_sample_t_s_;
+  }
+  got_frame_ = false;
+  publish_counters();
+  status_.set_link(link_state::down, why);
+  log(log_level::warning, "link: down (", why, "); retrying in ", seconds_text(backoff_s_));
+  backoff_timer_.expires_after(seconds(backoff_s_));
+  backoff_s_ = std::min(backoff_s_ * 2, params_.backoff_max_s);
+  backoff_timer_.async_wait([self = shared_from_this(), generation](const boost::system::error_code& ec) {
+    if (ec || generation != self->generation_ || self->stopping_) return;
+    self->do_open();
+  });
+}
+
+void link_supervisor::publish_counters() {
+  counters_.frames = std::visit([](const auto& p) { return p.counters(); }, parser_);
+  status_.set_counters(counters_);
+}
+
+}  // namespace insoled::server

@@ -1,0 +1,24 @@
+#include "server/live_link.hpp"
+
+namespace insoled::server {
+
+std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor executor,
+                                                std::unique_ptr<byte_source> source,
+                                                const link_params& params,
+                                                std::unique_ptr<core::sample_pipeline> pipeline,
+                                                status_board& status, sample_sink* sink) {
+  std::shared_ptr<core::sample_pipeline> shared = std::move(pipeline);
+  link_handlers handlers;
+  handlers.on_sample = [shared, &status, sink](const core::raw_frame& f, double t_s, bool link_gap) {
+    const auto& s = shared->push(f, t_s, link_gap);
+    status.publish(s);
+    if (sink) sink->on_sample(s);
+  };
+  handlers.on_gap = [sink](double start_s, double end_s) {
+    if (sink) sink->on_gap(start_s, end_s);
+  };
+  return std::make_shared<link_supervisor>(executor, std::move(source), params, std::move(handlers),
+                                           status);
+}
+
+}  // namespace insoled::server

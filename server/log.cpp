@@ -1,0 +1,97 @@
+#include "server/log.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <string>
+
+namespace insoled::server {
+
+namespace {
+
+std::atomic<int> min_level{static_cast<int>(log_level::info)};
+
+struct style {
+  bool terminal = ::isatty(STDERR_FILENO) == 1;
+  bool journal = std::getenv("JOURNAL_STREAM") != nullptr;
+};
+
+const style& output_style() {
+  static const style s;
+  return s;
+}
+
+std::string_view name_of(log_level l) {
+  switch (l) {
+    case log_level::debug: return "debug";
+    case log_level::info: return "info";
+    case log_level::warning: return "warning";
+    case log_level::error: return "error";
+  }
+  return "?";
+}
+
+std::string_view syslog_prefix(log_level l) {
+  switch (l) {
+    case log_level::debug: return "<7>";
+    case log_level::info: return "<6>";
+    case log_level::warning: return "<4>";
+    case log_level::error: return "<3>";
+  }
+  return "<6>";
+}
+
+std::string_view colour_of(log_level l) {
+  switch (l) {
+    case log_level::debug: return "\033[2m";
+    case log_level::info: return "";
+    case log_level::warning: return "\033[33m";
+    case log_level::error: return "\033[31m";
+  }
+  return "";
+}
+
+}  // namespace
+
+void set_log_level(log_level level) { min_level = static_cast<int>(level); }
+
+bool log_enabled(log_level level) { return static_cast<int>(level) >= min_level.load(); }
+
+void log_line(log_level level, std::string_view message) {
+  if (!log_enabled(level)) return;
+  const auto& s = output_style();
+  std::string line;
+  if (s.journal && !s.terminal) {
+    line += syslog_prefix(level);
+  } else {
+    // A terminal or a plain file: a UTC time stamp, as journald would add one.
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t t = std::chrono::system_clock::to_time_t(now);
+    const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()) % 1000;
+    std::tm tm{};
+    ::gmtime_r(&t, &tm);
+    char stamp[40];
+    const auto n = std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%S", &tm);
+    line.append(stamp, n);
+    char frac[8];
+    std::snprintf(frac, sizeof frac, ".%03dZ ", static_cast<int>(ms.count()));
+    line += frac;
+  }
+  if (s.terminal) line += colour_of(level);
+  line += name_of(level);
+  line += ": ";
+  line += message;
+  if (s.terminal && !colour_of(level).empty()) line += "\033[0m";
+  line += '\n';
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t w = ::write(STDERR_FILENO, line.data() + done, line.size() - done);
+    if (w <= 0) break;
+    done += static_cast<std::size_t>(w);
+  }
+}
+
+}  // namespace insoled::server

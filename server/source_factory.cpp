@@ -1,0 +1,53 @@
+#include "server/source_factory.hpp"
+
+#include "server/capture_feed.hpp"
+#include "server/paced_source.hpp"
+#include "server/recording_feed.hpp"
+#include "server/serial_source.hpp"
+#include "server/simulator_feed.hpp"
+#include "server/tcp_source.hpp"
+
+namespace insoled::server {
+
+namespace {
+
+constexpr double nominal_rate_hz = 100;  // PROTOCOL.md section 1
+
+bool is_recording(const std::string& path) {
+  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
+}
+
+}  // namespace
+
+std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor executor,
+                                              const config::daemon_config& c) {
+  const auto& s = c.source;
+  switch (s.kind) {
+    case config::source_kind::serial:
+      return std::make_unique<serial_source>(executor, s.path, s.baud);
+    case config::source_kind::tcp:
+      return std::make_unique<tcp_source>(executor, s.host, s.port);
+    case config::source_kind::replay: {
+      std::unique_ptr<chunk_feed> feed;
+      if (is_recording(s.path)) feed = std::make_unique<recording_feed>(s.path, s.format);
+      else feed = std::make_unique<capture_feed>(s.path, s.format);
+      return std::make_unique<paced_source>(executor, std::move(feed),
+                                            1.0 / (nominal_rate_hz * s.replay_speed));
+    }
+    case config::source_kind::simulator:
+      return std::make_unique<paced_source>(executor, make_simulator_feed(c), 1.0 / nominal_rate_hz);
+  }
+  return nullptr;
+}
+
+link_params link_params_of(const config::daemon_config& c) {
+  link_params p;
+  p.format = c.source.kind == config::source_kind::simulator ? config::frame_format::binary
+                                                             : c.source.format;
+  p.silence_timeout_s = c.source.silence_timeout_s;
+  p.backoff_initial_s = c.source.backoff_initial_s;
+  p.backoff_max_s = c.source.backoff_max_s;
+  return p;
+}
+
+}  // namespace insoled::server

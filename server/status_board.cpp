@@ -1,0 +1,50 @@
+#include "server/status_board.hpp"
+
+#include <utility>
+
+namespace insoled::server {
+
+std::string_view to_string(link_state s) {
+  switch (s) {
+    case link_state::connecting: return "connecting";
+    case link_state::up: return "up";
+    case link_state::down: return "down";
+    case link_state::stopped: return "stopped";
+  }
+  return "?";
+}
+
+status_board::status_board(double start_s, std::string source, std::string method)
+    : start_s_(start_s) {
+  status_.source = std::move(source);
+  status_.method = std::move(method);
+}
+
+void status_board::set_link(link_state s, std::string_view error) {
+  std::lock_guard lock(mutex_);
+  status_.link = s;
+  if (!error.empty()) status_.last_error = error;
+}
+
+void status_board::set_counters(const link_counters& c) {
+  std::lock_guard lock(mutex_);
+  status_.counters = c;
+}
+
+void status_board::publish(const core::classified_sample& s) {
+  {
+    std::lock_guard lock(mutex_);
+    status_.current = s;
+    ++status_.samples;
+  }
+  for (const auto& l : listeners_) l(s);
+}
+
+status_snapshot status_board::snapshot(double now_s) const {
+  std::lock_guard lock(mutex_);
+  status_snapshot out = status_;
+  out.uptime_s = now_s - start_s_;
+  return out;
+}
+
+}  // namespace insoled::server

@@ -1,0 +1,54 @@
+#pragma once
+// The daemon's live status for the other parts (status API, live stream): link state, counters,
+// the latest classified sample, uptime. Written by the link's strand, read from any thread.
+
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sample_pipeline.hpp"
+#include "server/link_status.hpp"
+
+namespace insoled::server {
+
+struct status_snapshot {
+  link_state link = link_state::connecting;
+  std::string source;      // "serial /dev/rfcomm0 at 115200 baud"
+  std::string last_error;  // why the link last went down ("" when it never did)
+  link_counters counters;
+  std::string method;      // classifier: "ann", "tam" or "cop_w"
+  std::uint64_t samples = 0;                   // classified since start
+  std::optional<core::classified_sample> current;  // the latest one
+  double uptime_s = 0;
+};
+
+class status_board {
+ public:
+  // `start_s`: host time (host_now_s) the daemon started.
+  status_board(double start_s, std::string source, std::string method);
+
+  // Called on the link's strand only.
+  void set_link(link_state s, std::string_view error = {});
+  void set_counters(const link_counters& c);
+  // Stores `s` as the current sample, then calls every listener with it (outside the lock).
+  void publish(const core::classified_sample& s);
+
+  // Any thread.
+  status_snapshot snapshot(double now_s) const;
+
+  // A listener runs on the publishing thread for every sample, so it must be quick and must not
+  // block (post work elsewhere). REQUIRES: added before the link starts.
+  using listener = std::function<void(const core::classified_sample&)>;
+  void add_listener(listener l) { listeners_.push_back(std::move(l)); }
+
+ private:
+  mutable std::mutex mutex_;
+  double start_s_;
+  status_snapshot status_;
+  std::vector<listener> listeners_;
+};
+
+}  // namespace insoled::server

@@ -1,8 +1,19 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
+  ann.cpp
+  ann_training.cpp
+  apen.cpp
   calibration.cpp
+  cop_w_threshold.cpp
+  evaluation.cpp
   factors.cpp
+  garson.cpp
+  make_classifier.cpp
+  post_filter.cpp
   sensor_layout.cpp
+  surrogate.cpp
+  tam.cpp
+  training.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

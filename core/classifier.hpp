@@ -20,7 +20,9 @@ class classifier {
  public:
   virtual ~classifier() = default;
   // Decides the state of the sample whose factors are `f` (computed by factor_stream with the
-  // model's factor parameters). Off feet is decided before this, by the caller's off-feet rule.
+  // model's factor parameters). The classifiers of make_classifier.hpp decide off feet first,
+  // with the model's off-feet rule; the bare methods (tam.hpp, cop_w_threshold.hpp, ann.hpp)
+  // decide standing or walking only.
   virtual classification classify(const factor_values& f) = 0;
   // Forgets any history (post-filters), as for a new recording or after a link gap.
   virtual void reset() = 0;

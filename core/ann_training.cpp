@@ -1,0 +1,184 @@
+#include "core/ann_training.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+namespace insoled::core {
+
+namespace {
+
+using matrix = Eigen::MatrixXf;
+using vector = Eigen::VectorXf;
+using row = Eigen::RowVectorXf;
+
+// splitmix64: a small generator whose output is the same on every platform (std distributions
+// are not), so training is reproducible everywhere.
+struct rng {
+  std::uint64_t s;
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+};
+
+struct params {
+  matrix w1;  // hidden x inputs
+  vector b1;
+  vector w2;
+  float b2 = 0;
+};
+
+// Adam moment estimates for one parameter block.
+struct adam_state {
+  params m, v;
+};
+
+float clamp_logit(float z) { return std::clamp(z, -30.0f, 30.0f); }
+
+// Weighted cross-entropy of `x` (already normalised) under `p`, in chunks.
+double loss_of(const params& p, const matrix& x, const vector& y, float w0, float w1) {
+  double total = 0, weight = 0;
+  const Eigen::Index chunk = 8192;
+  for (Eigen::Index c = 0; c < x.cols(); c += chunk) {
+    const Eigen::Index n = std::min(chunk, x.cols() - c);
+    const matrix h = ((p.w1 * x.middleCols(c, n)).colwise() + p.b1).array().tanh().matrix();
+    const row z = (p.w2.transpose() * h).array() + p.b2;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const float zz = clamp_logit(z[k]);
+      const float yk = y[c + k];
+      const float w = yk > 0.5f ? w1 : w0;
+      // -log sigmoid(z) = log(1 + e^-z); -log(1 - sigmoid(z)) = log(1 + e^z)
+      total += w * (yk > 0.5f ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
+      weight += w;
+    }
+  }
+  return weight > 0 ? total / weight : 0;
+}
+
+template <typename M>
+void adam_step(M& param, M& m, M& v, const M& g, float lr, float b1t, float b2t) {
+  constexpr float beta1 = 0.9f, beta2 = 0.999f, eps = 1e-8f;
+  m = beta1 * m + (1 - beta1) * g;
+  v = beta2 * v + (1 - beta2) * g.cwiseProduct(g);
+  param.array() -= lr * (m.array() / (1 - b1t)) / ((v.array() / (1 - b2t)).sqrt() + eps);
+}
+
+}  // namespace
+
+ann_training_result train_ann(const matrix& train_x, const vector& train_y, const matrix& val_x,
+                              const vector& val_y, const ann_training_options& opt) {
+  assert(train_x.rows() == static_cast<Eigen::Index>(ann_input_count));
+  assert(train_x.cols() == train_y.size() && train_x.cols() > 0);
+  assert(val_x.cols() == 0 || val_x.rows() == train_x.rows());
+  const auto n_in = static_cast<Eigen::Index>(ann_input_count);
+  const auto n_hid = static_cast<Eigen::Index>(ann_hidden_count);
+
+  ann_training_result result;
+  // Normalisation: divide by the largest |value| of each input (METHOD.md section 3).
+  vector scale = train_x.cwiseAbs().rowwise().maxCoeff();
+  for (Eigen::Index i = 0; i < n_in; ++i)
+    if (!(scale[i] > 0)) scale[i] = 1;
+  const vector inv = scale.cwiseInverse();
+  const matrix x = inv.asDiagonal() * train_x;
+  const matrix vx = val_x.cols() ? matrix(inv.asDiagonal() * val_x) : matrix();
+
+  const double n_walk = train_y.sum();
+  const double n_all = static_cast<double>(train_y.size());
+  float w0 = 1, w1 = 1;
+  if (opt.balance_classes && n_walk > 0 && n_walk < n_all) {
+    w1 = static_cast<float>(n_all / (2 * n_walk));
+    w0 = static_cast<float>(n_all / (2 * (n_all - n_walk)));
+  }
+
+  // Glorot-uniform initialisation.
+  rng gen{opt.seed};
+  params p{matrix(n_hid, n_in), vector::Zero(n_hid), vector(n_hid), 0};
+  const double a1 = std::sqrt(6.0 / static_cast<double>(n_in + n_hid));
+  const double a2 = std::sqrt(6.0 / static_cast<double>(n_hid + 1));
+  for (Eigen::Index j = 0; j < n_hid; ++j)
+    for (Eigen::Index i = 0; i < n_in; ++i) p.w1(j, i) = static_cast<float>((2 * gen.uniform() - 1) * a1);
+  for (Eigen::Index j = 0; j < n_hid; ++j) p.w2[j] = static_cast<float>((2 * gen.uniform() - 1) * a2);
+  adam_state st{{matrix::Zero(n_hid, n_in), vector::Zero(n_hid), vector::Zero(n_hid), 0},
+                {matrix::Zero(n_hid, n_in), vector::Zero(n_hid), vector::Zero(n_hid), 0}};
+  float mb2 = 0, vb2 = 0;
+
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(x.cols()));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  const auto batch = static_cast<Eigen::Index>(std::max<std::size_t>(opt.batch_size, 1));
+  matrix xb(n_in, batch);
+  vector yb(batch), wb(batch);
+  float lr = static_cast<float>(opt.learning_rate);
+  float b1t = 1, b2t = 1;
+  params best = p;
+  double best_loss = std::numeric_limits<double>::infinity();
+  std::size_t since_best = 0;
+
+  for (std::size_t epoch = 1; epoch <= opt.max_epochs; ++epoch) {
+    for (std::size_t k = order.size(); k > 1; --k)  // Fisher-Yates with our own generator
+      std::swap(order[k - 1], order[gen.next() % k]);
+    for (Eigen::Index start = 0; start < x.cols(); start += batch) {
+      const Eigen::Index n = std::min(batch, x.cols() - start);
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const Eigen::Index c = order[static_cast<std::size_t>(start + k)];
+        xb.col(k) = x.col(c);
+        yb[k] = train_y[c];
+        wb[k] = train_y[c] > 0.5f ? w1 : w0;
+      }
+      const auto xn = xb.leftCols(n);
+      const matrix h = ((p.w1 * xn).colwise() + p.b1).array().tanh().matrix();
+      const row z = (p.w2.transpose() * h).array() + p.b2;
+      row dz(n);  // d loss / d z of the mean weighted cross-entropy
+      float wsum = 0;
+      for (Eigen::Index k = 0; k < n; ++k) wsum += wb[k];
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const float prob = 1.0f / (1.0f + std::exp(-clamp_logit(z[k])));
+        dz[k] = wb[k] * (prob - yb[k]) / wsum;
+      }
+      const vector g_w2 = h * dz.transpose();
+      const float g_b2 = dz.sum();
+      const matrix dh = ((p.w2 * dz).array() * (1 - h.array().square())).matrix();
+      const matrix g_w1 = dh * xn.transpose();
+      const vector g_b1 = dh.rowwise().sum();
+      b1t *= 0.9f;
+      b2t *= 0.999f;
+      adam_step(p.w1, st.m.w1, st.v.w1, g_w1, lr, b1t, b2t);
+      adam_step(p.b1, st.m.b1, st.v.b1, g_b1, lr, b1t, b2t);
+      adam_step(p.w2, st.m.w2, st.v.w2, g_w2, lr, b1t, b2t);
+      mb2 = 0.9f * mb2 + 0.1f * g_b2;
+      vb2 = 0.999f * vb2 + 0.001f * g_b2 * g_b2;
+      p.b2 -= lr * (mb2 / (1 - b1t)) / (std::sqrt(vb2 / (1 - b2t)) + 1e-8f);
+    }
+    result.epochs_run = epoch;
+    if (vx.cols() == 0) continue;
+    const double vl = loss_of(p, vx, val_y, w0, w1);
+    if (vl < best_loss) {
+      best_loss = vl;
+      best = p;
+      result.best_epoch = epoch;
+      since_best = 0;
+    } else {
+      lr *= 0.5f;
+      if (++since_best >= opt.patience) break;
+    }
+  }
+  if (vx.cols() == 0) best = p;
+  result.train_loss = loss_of(best, x, train_y, w0, w1);
+  result.validation_loss = vx.cols() ? best_loss : 0;
+
+  ann_network& net = result.net;
+  for (std::size_t i = 0; i < ann_input_count; ++i) net.input_scale[i] = scale[static_cast<Eigen::Index>(i)];
+  net.w1 = best.w1.cast<double>();
+  net.b1 = best.b1.cast<double>();
+  net.w2 = best.w2.cast<double>();
+  net.b2 = best.b2;
+  return result;
+}
+
+}  // namespace insoled::core

@@ -1,0 +1,76 @@
+#include "core/make_classifier.hpp"
+
+#include "core/cop_w_threshold.hpp"
+#include "core/tam.hpp"
+
+namespace insoled::core {
+
+namespace {
+
+// Off feet first, then the method, then the post-filter.
+class model_classifier final : public classifier {
+ public:
+  model_classifier(std::unique_ptr<classifier> inner, const off_feet_params& off, const post_filter_params& pf)
+      : inner_(std::move(inner)), off_(off), filter_(pf) {}
+
+  classification classify(const factor_values& f) override {
+    if (is_off_feet(off_, f.grf_n)) {
+      filter_.reset();
+      inner_->reset();
+      return {state::off_feet, 0.0};
+    }
+    return filter_.apply(inner_->classify(f));
+  }
+  void reset() override {
+    inner_->reset();
+    filter_.reset();
+  }
+  std::string_view name() const override { return inner_->name(); }
+
+ private:
+  std::unique_ptr<classifier> inner_;
+  off_feet_params off_;
+  post_filter filter_;
+};
+
+}  // namespace
+
+const post_filter_params& filter_of(const model& m, std::string_view method) {
+  if (method == "tam") return m.tam_filter;
+  if (method == "cop_w") return m.cop_w_filter;
+  return m.ann_filter;
+}
+
+std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method, bool filtered) {
+  std::unique_ptr<classifier> inner;
+  if (method == "tam") inner = std::make_unique<tam_classifier>(m.tam);
+  else if (method == "cop_w") inner = std::make_unique<cop_w_classifier>(m.cop_w_threshold_deg_s);
+  else if (method == "ann") inner = std::make_unique<ann_classifier>(m.ann);
+  else return nullptr;
+  return std::make_unique<model_classifier>(std::move(inner), m.off_feet,
+                                            filtered ? filter_of(m, method) : post_filter_params{});
+}
+
+std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method) {
+  return make_classifier(m, method, true);
+}
+
+std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+                                      const recording& rec) {
+  const auto factors = compute_factors(rec, m.factors);
+  return classify_recording(m, method, filtered, rec, factors);
+}
+
+std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+                                      const recording& rec, std::span<const factor_values> factors) {
+  auto c = make_classifier(m, method, filtered);
+  std::vector<state> out;
+  out.reserve(factors.size());
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    if (i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, rec.header.fs_hz)) c->reset();
+    out.push_back(c->classify(factors[i]).state);
+  }
+  return out;
+}
+
+}  // namespace insoled::core

@@ -1,0 +1,37 @@
+#pragma once
+// The classifiers the daemon runs: a model and a method name in, a streaming classifier out that
+// applies, in order, the model's off-feet rule (METHOD.md section 5), the method, and (unless
+// asked not to) the method's post-filter from the model.
+
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "core/classifier.hpp"
+#include "core/model.hpp"
+
+namespace insoled::core {
+
+// The method names make_classifier accepts.
+inline constexpr std::string_view method_names[] = {"tam", "cop_w", "ann"};
+
+// REQUIRES: method is one of method_names (nullptr otherwise), m.ann.well_formed() for "ann".
+// The returned classifier copies what it needs from `m`. `filtered` = false gives the paper's
+// unfiltered method (off feet still applied).
+std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method);
+std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method, bool filtered);
+
+// The post-filter of `method` in `m` (tam_filter, cop_w_filter or ann_filter).
+const post_filter_params& filter_of(const model& m, std::string_view method);
+
+// Classifies every sample of a recording with a fresh classifier of `method`: the same streaming
+// code as the daemon over the batch factors (compute_factors with m.factors); the classifier is
+// reset after each gap in the samples. REQUIRES: rec.header.height_m is set.
+std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+                                      const recording& rec);
+// The same over factors already computed with m.factors. REQUIRES: factors.size() == samples.
+std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+                                      const recording& rec, std::span<const factor_values> factors);
+
+}  // namespace insoled::core

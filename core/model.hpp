@@ -1,0 +1,51 @@
+#pragma once
+// Everything a classifier needs, as data (METHOD.md section 3: thresholds and weights differ per
+// group or wearer, so they are loaded from files, never constants in code), and how it was made.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/ann.hpp"
+#include "core/evaluation.hpp"
+#include "core/factors.hpp"
+#include "core/off_feet.hpp"
+#include "core/post_filter.hpp"
+#include "core/tam.hpp"
+
+namespace insoled::core {
+
+inline constexpr int model_version = 1;  // of the model file format
+
+// One row of a model's report: a method's figures on one data set.
+struct model_report {
+  std::string data;       // e.g. "test: 80 simulated healthy trials", "real: gaitpdb-ga"
+  std::string method;     // "tam", "cop_w" or "ann"
+  bool filtered = false;  // whether the post-filter was used (false = the paper's method)
+  evaluation_summary result;
+};
+
+struct training_provenance {
+  std::vector<std::string> data;          // the recordings or folders named to `insoled train`
+  std::uint64_t seed = 0;
+  double test_fraction = 0;               // share of recordings held out for the test
+  std::vector<std::string> train_recordings, validation_recordings, test_recordings;
+  std::string date_utc;                   // ISO 8601, given by the caller (core has no clock)
+  std::size_t ann_epochs = 0;             // epochs run; best epoch below
+  std::size_t ann_best_epoch = 0;
+  std::vector<model_report> reports;
+};
+
+struct model {
+  std::string group;  // "healthy", "patient", or a wearer's name
+  factor_params factors;  // COP_W window, contact threshold, optional COP low-pass
+  off_feet_params off_feet;
+  tam_params tam;                 // eq. 14
+  double cop_w_threshold_deg_s = 0;  // COP_W.TH of eq. 15
+  ann_network ann;
+  // Post-filters chosen on the validation recordings; TAM's stays off (the paper's method).
+  post_filter_params tam_filter, cop_w_filter, ann_filter;
+  training_provenance provenance;
+};
+
+}  // namespace insoled::core

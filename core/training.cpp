@@ -1,0 +1,184 @@
+#include "core/training.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+
+#include "core/ann_training.hpp"
+#include "core/cop_w_threshold.hpp"
+#include "core/make_classifier.hpp"
+#include "core/tam.hpp"
+
+namespace insoled::core {
+
+namespace {
+
+std::uint64_t splitmix(std::uint64_t& s) {
+  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::size_t share_of(std::size_t n, double fraction) {
+  if (fraction <= 0 || n < 2) return 0;
+  const auto k = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(n)));
+  return std::clamp<std::size_t>(k, 1, n - 1);
+}
+
+// The factors of each recording, computed once.
+struct factored {
+  const recording* rec;
+  std::vector<factor_values> f;
+};
+
+bool labelled(std::int8_t s) { return s == 0 || s == 1; }
+
+// Walks the labelled standing/walking samples of `parts` that are on the feet under `off`.
+template <typename Fn>
+void for_each_labelled(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
+                       const off_feet_params& off, Fn fn) {
+  for (std::size_t r : parts)
+    for (std::size_t i = 0; i < all[r].f.size(); ++i) {
+      const std::int8_t s = all[r].rec->samples[i].state;
+      if (labelled(s) && !is_off_feet(off, all[r].f[i].grf_n)) fn(all[r].f[i], s);
+    }
+}
+
+void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
+               const off_feet_params& off, Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+  std::size_t n = 0;
+  for_each_labelled(all, parts, off, [&](const factor_values&, std::int8_t) { ++n; });
+  x.resize(static_cast<Eigen::Index>(ann_input_count), static_cast<Eigen::Index>(n));
+  y.resize(static_cast<Eigen::Index>(n));
+  Eigen::Index c = 0;
+  for_each_labelled(all, parts, off, [&](const factor_values& f, std::int8_t s) {
+    const auto in = ann_inputs(f);
+    for (std::size_t i = 0; i < ann_input_count; ++i) x(static_cast<Eigen::Index>(i), c) = static_cast<float>(in[i]);
+    y[c++] = static_cast<float>(s);
+  });
+}
+
+evaluation_summary score(const model& m, std::string_view method, bool filtered,
+                         const std::vector<factored>& all, const std::vector<std::size_t>& parts) {
+  evaluation e;
+  for (std::size_t r : parts) e.add(*all[r].rec, classify_recording(m, method, filtered, *all[r].rec, all[r].f));
+  return e.summary();
+}
+
+// The post-filter of `method` with the best validation mean accuracy; the unfiltered method
+// unless a filter is strictly better.
+post_filter_params choose_filter(model& m, std::string_view method, const std::vector<post_filter_params>& grid,
+                                 const std::vector<factored>& all, const std::vector<std::size_t>& val) {
+  post_filter_params& slot = method == "ann" ? m.ann_filter : m.cop_w_filter;
+  slot = {};
+  if (val.empty()) return slot;
+  post_filter_params best{};
+  double best_mean = score(m, method, false, all, val).mean;
+  for (const auto& p : grid) {
+    slot = p;
+    const double mean = score(m, method, true, all, val).mean;
+    if (mean > best_mean + 1e-4) {
+      best_mean = mean;
+      best = p;
+    }
+  }
+  slot = best;
+  return best;
+}
+
+}  // namespace
+
+recording_split split_recordings(std::size_t count, double test_fraction, double validation_fraction,
+                                 std::uint64_t seed) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::uint64_t s = seed;
+  for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[splitmix(s) % k]);
+  recording_split out;
+  const std::size_t n_test = share_of(count, test_fraction);
+  const std::size_t n_val = share_of(count - n_test, validation_fraction);
+  out.test.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_test));
+  out.validation.assign(order.begin() + static_cast<std::ptrdiff_t>(n_test),
+                        order.begin() + static_cast<std::ptrdiff_t>(n_test + n_val));
+  out.train.assign(order.begin() + static_cast<std::ptrdiff_t>(n_test + n_val), order.end());
+  for (auto* v : {&out.train, &out.validation, &out.test}) std::sort(v->begin(), v->end());
+  return out;
+}
+
+model train_model(std::span<const recording> recordings, const training_options& opt) {
+  std::vector<factored> all;
+  all.reserve(recordings.size());
+  for (const auto& r : recordings) all.push_back({&r, compute_factors(r, opt.factors)});
+  const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
+
+  model m;
+  m.factors = opt.factors;
+  m.group = recordings.empty() ? "" : recordings.front().header.group;
+  for (const auto& r : recordings)
+    if (r.header.group != m.group) m.group = "mixed";
+
+  // Off feet: the median standing load of the training recordings.
+  std::vector<double> standing_load;
+  std::vector<factor_values> calibration;
+  std::vector<double> cop_w_standing, cop_w_walking;
+  for_each_labelled(all, split.train, off_feet_params{}, [&](const factor_values& f, std::int8_t s) {
+    calibration.push_back(f);
+    (s == 0 ? cop_w_standing : cop_w_walking).push_back(f.cop_w_deg_s);
+    if (s == 0) standing_load.push_back(f.grf_n);
+  });
+  assert(!cop_w_standing.empty() && !cop_w_walking.empty());
+  auto mid = standing_load.begin() + static_cast<std::ptrdiff_t>(standing_load.size() / 2);
+  std::nth_element(standing_load.begin(), mid, standing_load.end());
+  m.off_feet = {*mid, opt.off_feet_fraction};
+
+  m.tam = fit_tam(calibration);                                           // eq. 14
+  m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15
+
+  Eigen::MatrixXf tx, vx;
+  Eigen::VectorXf ty, vy;
+  to_matrix(all, split.train, m.off_feet, tx, ty);
+  to_matrix(all, split.validation, m.off_feet, vx, vy);
+  auto ann_opt = opt.ann;
+  ann_opt.seed = opt.seed;
+  const auto trained = train_ann(tx, ty, vx, vy, ann_opt);
+  m.ann = trained.net;
+
+  std::vector<post_filter_params> ann_grid, cop_w_grid;
+  for (double h : {0.0, 0.2, 0.4})
+    for (std::size_t d : {1, 2, 3})
+      if (h > 0 || d > 1) ann_grid.push_back({h, d});
+  for (std::size_t d : {3, 5, 10, 20}) cop_w_grid.push_back({0.0, d});
+  choose_filter(m, "ann", ann_grid, all, split.validation);
+  choose_filter(m, "cop_w", cop_w_grid, all, split.validation);
+
+  auto& p = m.provenance;
+  p.data = opt.data;
+  p.seed = opt.seed;
+  p.test_fraction = opt.test_fraction;
+  p.date_utc = opt.date_utc;
+  p.ann_epochs = trained.epochs_run;
+  p.ann_best_epoch = trained.best_epoch;
+  for (std::size_t r : split.train) p.train_recordings.push_back(recordings[r].name);
+  for (std::size_t r : split.validation) p.validation_recordings.push_back(recordings[r].name);
+  for (std::size_t r : split.test) p.test_recordings.push_back(recordings[r].name);
+  if (!split.test.empty()) {
+    const std::string data = "test: " + std::to_string(split.test.size()) + " held-out recordings";
+    for (std::string_view method : method_names) {
+      p.reports.push_back({data, std::string(method), false, score(m, method, false, all, split.test)});
+      if (filter_of(m, method).enabled())
+        p.reports.push_back({data, std::string(method), true, score(m, method, true, all, split.test)});
+    }
+  }
+  return m;
+}
+
+evaluation_summary evaluate_model(const model& m, std::string_view method, bool filtered,
+                                  std::span<const recording> recordings) {
+  evaluation e;
+  for (const auto& r : recordings) e.add(r, classify_recording(m, method, filtered, r));
+  return e.summary();
+}
+
+}  // namespace insoled::core

@@ -1,0 +1,48 @@
+#pragma once
+// Fits a whole model (TAM, COP_W threshold, ANN, off-feet load, post-filters) from labelled
+// recordings, split by recording, never by sample (METHOD.md section 3), and reports it on the
+// held-out test recordings.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/ann_training.hpp"
+#include "core/model.hpp"
+#include "core/recording.hpp"
+
+namespace insoled::core {
+
+struct training_options {
+  std::uint64_t seed = 1;                 // the split, the ANN's initialisation and batch order
+  double test_fraction = 80.0 / 280.0;    // the paper's 80 of 280 trials
+  double validation_fraction = 0.15;      // of the rest: early stopping and the post-filter choice
+  factor_params factors;                  // window, contact threshold, COP low-pass
+  double off_feet_fraction = 0.25;        // off_feet_params::fraction
+  ann_training_options ann;               // its seed is replaced by `seed`
+  std::string date_utc;                   // stored in the provenance
+  std::vector<std::string> data;          // what the recordings came from, for the provenance
+};
+
+// The recordings of each part, as indices into the input.
+struct recording_split {
+  std::vector<std::size_t> train, validation, test;
+};
+
+// A seeded shuffle of 0..count-1: the first round(test_fraction count) are the test set (at least
+// one when count >= 2 and test_fraction > 0), the next round(validation_fraction rest) the
+// validation set (at least one when the rest has >= 2), the others train.
+recording_split split_recordings(std::size_t count, double test_fraction, double validation_fraction,
+                                 std::uint64_t seed);
+
+// REQUIRES: every recording has height_m, and the training part holds both standing and walking
+// labels. The model's provenance.reports hold the test figures of each method, unfiltered and,
+// where the post-filter is on, filtered.
+model train_model(std::span<const recording> recordings, const training_options& options);
+
+// Scores `method` of `m` on `recordings` (all of them). REQUIRES: every recording has height_m.
+evaluation_summary evaluate_model(const model& m, std::string_view method, bool filtered,
+                                  std::span<const recording> recordings);
+
+}  // namespace insoled::core

@@ -8,8 +8,14 @@ add_library(insoled_core STATIC
   evaluation.cpp
   factors.cpp
   garson.cpp
+  line_reader.cpp
   make_classifier.cpp
   post_filter.cpp
+  recording_error.cpp
+  recording_header_parser.cpp
+  recording_reader.cpp
+  recording_row_parser.cpp
+  recording_writer.cpp
   sensor_layout.cpp
   surrogate.cpp
   tam.cpp

@@ -1,0 +1,219 @@
+#include "config/model_file.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "config/json_fields.hpp"
+#include "config/summary_json.hpp"
+
+namespace insoled::config {
+
+namespace {
+
+using nlohmann::json;
+using namespace detail;
+
+constexpr const char* format_name = "insoled-model";
+
+json filter_json(const core::post_filter_params& p) {
+  return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples}};
+}
+
+core::post_filter_params filter_from(const json& j, const std::string& w) {
+  core::post_filter_params p;
+  p.hysteresis = number(field(j, w, "hysteresis"), path_of(w, "hysteresis"));
+  if (p.hysteresis < 0 || p.hysteresis >= 0.5) throw field_error(path_of(w, "hysteresis") + ": expected a value in [0, 0.5)");
+  p.min_duration_samples = count(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"));
+  if (p.min_duration_samples < 1) throw field_error(path_of(w, "min_duration_samples") + ": expected >= 1");
+  return p;
+}
+
+json ann_json(const core::ann_network& n) {
+  json inputs = json::array();
+  for (const char* name : {"GRF", "COP_X", "COP_Y", "COP_LX", "COP_RX", "COP_LY", "COP_RY", "COP_gradient",
+                           "COP_dot", "COP_W"})
+    inputs.push_back(name);
+  json w1 = json::array();
+  for (Eigen::Index j = 0; j < n.w1.rows(); ++j) {
+    json row = json::array();
+    for (Eigen::Index i = 0; i < n.w1.cols(); ++i) row.push_back(n.w1(j, i));
+    w1.push_back(row);
+  }
+  return {{"inputs", inputs},
+          {"hidden_activation", "tanh"},
+          {"output_activation", "logistic"},
+          {"input_scale", std::vector<double>(n.input_scale.begin(), n.input_scale.end())},
+          {"w1", w1},
+          {"b1", std::vector<double>(n.b1.data(), n.b1.data() + n.b1.size())},
+          {"w2", std::vector<double>(n.w2.data(), n.w2.data() + n.w2.size())},
+          {"b2", n.b2}};
+}
+
+core::ann_network ann_from(const json& j, const std::string& w) {
+  constexpr auto hidden = core::ann_hidden_count, inputs = core::ann_input_count;
+  core::ann_network n;
+  if (text(field(j, w, "hidden_activation"), path_of(w, "hidden_activation")) != "tanh")
+    throw field_error(path_of(w, "hidden_activation") + ": expected \"tanh\"");
+  if (text(field(j, w, "output_activation"), path_of(w, "output_activation")) != "logistic")
+    throw field_error(path_of(w, "output_activation") + ": expected \"logistic\"");
+  const auto scale = numbers(field(j, w, "input_scale"), path_of(w, "input_scale"), inputs);
+  for (std::size_t i = 0; i < inputs; ++i) {
+    if (!(scale[i] > 0)) throw field_error(path_of(w, "input_scale") + "[" + std::to_string(i) + "]: expected > 0");
+    n.input_scale[i] = scale[i];
+  }
+  const json& w1 = field(j, w, "w1");
+  if (!w1.is_array() || w1.size() != hidden)
+    throw field_error(path_of(w, "w1") + ": expected " + std::to_string(hidden) + " rows (hidden nodes) of " +
+                      std::to_string(inputs) + " numbers, got " + (w1.is_array() ? std::to_string(w1.size()) + " rows" : w1.type_name()));
+  n.w1.resize(hidden, inputs);
+  for (std::size_t r = 0; r < hidden; ++r) {
+    const auto row = numbers(w1[r], path_of(w, "w1") + "[" + std::to_string(r) + "]", inputs);
+    for (std::size_t i = 0; i < inputs; ++i) n.w1(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(i)) = row[i];
+  }
+  const auto b1 = numbers(field(j, w, "b1"), path_of(w, "b1"), hidden);
+  const auto w2 = numbers(field(j, w, "w2"), path_of(w, "w2"), hidden);
+  n.b1 = Eigen::Map<const Eigen::VectorXd>(b1.data(), static_cast<Eigen::Index>(hidden));
+  n.w2 = Eigen::Map<const Eigen::VectorXd>(w2.data(), static_cast<Eigen::Index>(hidden));
+  n.b2 = number(field(j, w, "b2"), path_of(w, "b2"));
+  return n;
+}
+
+json provenance_json(const core::training_provenance& p) {
+  json reports = json::array();
+  for (const auto& r : p.reports) {
+    json s = summary_json(r.result);
+    s["data"] = r.data;
+    s["method"] = r.method;
+    s["filtered"] = r.filtered;
+    reports.push_back(s);
+  }
+  return {{"data", p.data},
+          {"seed", p.seed},
+          {"test_fraction", p.test_fraction},
+          {"date_utc", p.date_utc},
+          {"ann_epochs", p.ann_epochs},
+          {"ann_best_epoch", p.ann_best_epoch},
+          {"split", {{"train", p.train_recordings}, {"validation", p.validation_recordings}, {"test", p.test_recordings}}},
+          {"reports", reports}};
+}
+
+core::training_provenance provenance_from(const json& j, const std::string& w) {
+  core::training_provenance p;
+  p.data = texts(field(j, w, "data"), path_of(w, "data"));
+  p.seed = count(field(j, w, "seed"), path_of(w, "seed"));
+  p.test_fraction = number(field(j, w, "test_fraction"), path_of(w, "test_fraction"));
+  p.date_utc = text(field(j, w, "date_utc"), path_of(w, "date_utc"));
+  p.ann_epochs = count(field(j, w, "ann_epochs"), path_of(w, "ann_epochs"));
+  p.ann_best_epoch = count(field(j, w, "ann_best_epoch"), path_of(w, "ann_best_epoch"));
+  const std::string sw = path_of(w, "split");
+  const json& split = field(j, w, "split");
+  p.train_recordings = texts(field(split, sw, "train"), path_of(sw, "train"));
+  p.validation_recordings = texts(field(split, sw, "validation"), path_of(sw, "validation"));
+  p.test_recordings = texts(field(split, sw, "test"), path_of(sw, "test"));
+  const std::string rw = path_of(w, "reports");
+  const json& reports = field(j, w, "reports");
+  if (!reports.is_array()) throw field_error(rw + ": expected an array, got " + reports.type_name());
+  for (std::size_t i = 0; i < reports.size(); ++i) {
+    const std::string iw = rw + "[" + std::to_string(i) + "]";
+    core::model_report r;
+    r.data = text(field(reports[i], iw, "data"), path_of(iw, "data"));
+    r.method = text(field(reports[i], iw, "method"), path_of(iw, "method"));
+    r.filtered = flag(field(reports[i], iw, "filtered"), path_of(iw, "filtered"));
+    r.result = summary_from_json(reports[i], iw);
+    p.reports.push_back(r);
+  }
+  return p;
+}
+
+core::model model_from(const json& j) {
+  const json& format = field(j, "", "format");
+  if (!format.is_string() || format.get<std::string>() != format_name)
+    throw field_error("format: expected \"insoled-model\", this is not a model file");
+  const auto version = count(field(j, "", "version"), "version");
+  if (version != static_cast<std::uint64_t>(core::model_version))
+    throw field_error("version: this is a version " + std::to_string(version) + " model file; this build reads version " +
+                      std::to_string(core::model_version));
+  core::model m;
+  m.group = text(field(j, "", "group"), "group");
+  const json& f = field(j, "", "factors");
+  m.factors.window_n = count(field(f, "factors", "window_n"), "factors.window_n");
+  if (m.factors.window_n < 1) throw field_error("factors.window_n: expected >= 1");
+  m.factors.contact_n = number(field(f, "factors", "contact_n"), "factors.contact_n");
+  m.factors.lowpass_hz = number(field(f, "factors", "lowpass_hz"), "factors.lowpass_hz");
+  if (m.factors.lowpass_hz < 0 || m.factors.lowpass_hz >= 50)
+    throw field_error("factors.lowpass_hz: expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  const json& o = field(j, "", "off_feet");
+  m.off_feet.standing_load_n = number(field(o, "off_feet", "standing_load_n"), "off_feet.standing_load_n");
+  m.off_feet.fraction = number(field(o, "off_feet", "fraction"), "off_feet.fraction");
+  const json& t = field(j, "", "tam");
+  m.tam.left_th_n = number(field(t, "tam", "left_th_n"), "tam.left_th_n");
+  m.tam.right_th_n = number(field(t, "tam", "right_th_n"), "tam.right_th_n");
+  m.cop_w_threshold_deg_s = number(field(field(j, "", "cop_w"), "cop_w", "threshold_deg_s"), "cop_w.threshold_deg_s");
+  m.ann = ann_from(field(j, "", "ann"), "ann");
+  const json& pf = field(j, "", "post_filters");
+  m.tam_filter = filter_from(field(pf, "post_filters", "tam"), "post_filters.tam");
+  m.cop_w_filter = filter_from(field(pf, "post_filters", "cop_w"), "post_filters.cop_w");
+  m.ann_filter = filter_from(field(pf, "post_filters", "ann"), "post_filters.ann");
+  m.provenance = provenance_from(field(j, "", "provenance"), "provenance");
+  return m;
+}
+
+}  // namespace
+
+std::string model_to_json(const core::model& m) {
+  const json j = {{"format", format_name},
+                  {"version", core::model_version},
+                  {"group", m.group},
+                  {"factors", {{"window_n", m.factors.window_n}, {"contact_n", m.factors.contact_n}, {"lowpass_hz", m.factors.lowpass_hz}}},
+                  {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction}}},
+                  {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
+                  {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}}},
+                  {"ann", ann_json(m.ann)},
+                  {"post_filters", {{"tam", filter_json(m.tam_filter)}, {"cop_w", filter_json(m.cop_w_filter)}, {"ann", filter_json(m.ann_filter)}}},
+                  {"provenance", provenance_json(m.provenance)}};
+  return j.dump(1) + "\n";
+}
+
+core::model parse_model(const std::string& text, const std::string& name) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.byte is the 1-based offset of the problem.
+    throw model_file_error(name + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+  }
+  try {
+    return model_from(j);
+  } catch (const field_error& e) {
+    throw model_file_error(name + ": " + e.what());
+  } catch (const json::exception& e) {
+    throw model_file_error(name + ": " + e.what());
+  }
+}
+
+core::model load_model(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw model_file_error(path + ": cannot open the model file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw model_file_error(path + ": cannot read the model file");
+  return parse_model(text.str(), path);
+}
+
+void save_model(const core::model& m, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw model_file_error(path + ": cannot write the model file");
+    out << model_to_json(m);
+    out.flush();
+    if (!out) throw model_file_error(path + ": cannot write the model file");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw model_file_error(path + ": cannot write the model file");
+  }
+}
+
+}  // namespace insoled::config

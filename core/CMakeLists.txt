@@ -1,13 +1,21 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
+  ann.cpp
+  ann_training.cpp
+  apen.cpp
   binary_frame.cpp
   binary_frame_parser.cpp
   calibration.cpp
   clock_mapper.cpp
+  cop_w_threshold.cpp
   crc16.cpp
+  evaluation.cpp
   factors.cpp
   frame_encoder.cpp
+  garson.cpp
   line_reader.cpp
+  make_classifier.cpp
+  post_filter.cpp
   recording_error.cpp
   recording_header_parser.cpp
   recording_reader.cpp
@@ -16,8 +24,11 @@ add_library(insoled_core STATIC
   sample_pipeline.cpp
   sensor_layout.cpp
   seq_tracker.cpp
+  surrogate.cpp
+  tam.cpp
   text_frame_parser.cpp
   text_line.cpp
+  training.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

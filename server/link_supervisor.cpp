@@ -74,6 +74,7 @@ void link_supervisor::on_open(std::uint64_t generation, const boost::system::err
     return link_down("cannot open " + source_->description() + ": " + ec.message());
   }
   ++counters_.connects;
+  publish_counters();
   log(log_level::info, "link: opened ", source_->description());
   do_read(generation);
 }

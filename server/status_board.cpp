@@ -24,11 +24,13 @@ void status_board::set_link(link_state s, std::string_view error) {
   std::lock_guard lock(mutex_);
   status_.link = s;
   if (!error.empty()) status_.last_error = error;
+  changed_.notify_all();
 }
 
 void status_board::set_counters(const link_counters& c) {
   std::lock_guard lock(mutex_);
   status_.counters = c;
+  changed_.notify_all();
 }
 
 void status_board::publish(const core::classified_sample& s) {
@@ -37,6 +39,7 @@ void status_board::publish(const core::classified_sample& s) {
     status_.current = s;
     ++status_.samples;
   }
+  changed_.notify_all();
   for (const auto& l : listeners_) l(s);
 }
 
@@ -45,6 +48,12 @@ status_snapshot status_board::snapshot(double now_s) const {
   status_snapshot out = status_;
   out.uptime_s = now_s - start_s_;
   return out;
+}
+
+bool status_board::wait_until(const std::function<bool(const status_snapshot&)>& done,
+                              std::chrono::steady_clock::time_point deadline) const {
+  std::unique_lock lock(mutex_);
+  return changed_.wait_until(lock, deadline, [&] { return done(status_); });
 }
 
 }  // namespace insoled::server

@@ -2,6 +2,8 @@
 // The daemon's live status for the other parts (status API, live stream): link state, counters,
 // the latest classified sample, uptime. Written by the link's strand, read from any thread.
 
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <mutex>
@@ -39,6 +41,11 @@ class status_board {
   // Any thread.
   status_snapshot snapshot(double now_s) const;
 
+  // Waits until `done(snapshot)` holds or `deadline` passes; true when it holds. Wakes on every
+  // change (for long-polling clients and tests). Any thread but the strand.
+  bool wait_until(const std::function<bool(const status_snapshot&)>& done,
+                  std::chrono::steady_clock::time_point deadline) const;
+
   // A listener runs on the publishing thread for every sample, so it must be quick and must not
   // block (post work elsewhere). REQUIRES: added before the link starts.
   using listener = std::function<void(const core::classified_sample&)>;
@@ -46,6 +53,7 @@ class status_board {
 
  private:
   mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
   double start_s_;
   status_snapshot status_;
   std::vector<listener> listeners_;

@@ -4,3 +4,11 @@ insoled_add_test(cli_tests
     process.cpp
   LIBS insoled_core)
 add_dependencies(cli_tests insoled)
+
+# The daemon's parts, real ones (ptys, sockets, files), in the test process.
+insoled_add_test(server_tests
+  SOURCES
+    frame_script.cpp
+    link_harness.cpp
+    pty_link_test.cpp
+  LIBS insoled_server util)

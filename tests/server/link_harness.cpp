@@ -1,0 +1,62 @@
+#include "tests/server/link_harness.hpp"
+
+#include <future>
+
+#include "core/make_classifier.hpp"
+#include "core/sample_pipeline.hpp"
+#include "core/sensor_layout.hpp"
+#include "server/host_clock.hpp"
+#include "server/live_link.hpp"
+
+namespace insoled::test {
+
+core::model test_model() {
+  core::model m;
+  m.group = "test";
+  m.tam = {8.0, 8.0};
+  m.off_feet.standing_load_n = 80;  // off feet below 20 N
+  m.tam_filter.min_duration_samples = 3;
+  return m;
+}
+
+link_harness::link_harness(const source_factory& make_source, const server::link_params& params,
+                           const core::model& m, const char* method, double height_m)
+    : status_(server::host_now_s(), "test", method) {
+  auto strand = boost::asio::make_strand(io_);
+  auto pipeline = std::make_unique<core::sample_pipeline>(
+      core::calibration{}, core::make_sensor_geometry(height_m), 100, m.factors,
+      core::make_classifier(m, method, true));
+  status_.add_listener([this](const core::classified_sample& s) {
+    std::lock_guard lock(mutex_);
+    samples_.push_back({s.t_s, s.result.state, s.gap_before});
+  });
+  link_ = server::make_live_link(strand, make_source(strand), params, std::move(pipeline), status_,
+                                 nullptr);
+  link_->start();
+  thread_ = std::thread([this] { io_.run(); });
+}
+
+bool link_harness::wait(const std::function<bool(const server::status_snapshot&)>& done,
+                        std::chrono::milliseconds timeout) {
+  return status_.wait_until(done, std::chrono::steady_clock::now() + timeout);
+}
+
+std::vector<published> link_harness::samples() const {
+  std::lock_guard lock(mutex_);
+  return samples_;
+}
+
+void link_harness::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  link_->stop();
+  link_.reset();
+  // The io thread ends once the stop has closed everything; force it after a bound.
+  auto finished = std::async(std::launch::async, [this] { thread_.join(); });
+  if (finished.wait_for(std::chrono::seconds(5)) != std::future_status::ready) io_.stop();
+  finished.wait();
+}
+
+link_harness::~link_harness() { stop(); }
+
+}  // namespace insoled::test

@@ -1,0 +1,61 @@
+#pragma once
+// Runs the daemon's real-time path in the test process: a real byte_source on an io_context
+// thread, the link supervisor, the sample pipeline with a real classifier, the status board. The
+// test waits on status changes (never sleeps) and reads what was classified.
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/model.hpp"
+#include "server/byte_source.hpp"
+#include "server/link_supervisor.hpp"
+#include "server/status_board.hpp"
+
+namespace insoled::test {
+
+// A small hand-made model: TAM thresholds, off feet below 20 N, a 3-sample minimum duration.
+core::model test_model();
+
+struct published {
+  double t_s;
+  core::state state;
+  bool gap_before;
+};
+
+class link_harness {
+ public:
+  using source_factory =
+      std::function<std::unique_ptr<server::byte_source>(boost::asio::any_io_executor)>;
+
+  // Starts at once. `params` as the daemon would get them from the configuration.
+  link_harness(const source_factory& make_source, const server::link_params& params,
+               const core::model& m = test_model(), const char* method = "tam",
+               double height_m = 1.70);
+  ~link_harness();  // stops the link and joins the io thread (bounded)
+
+  server::status_board& status() { return status_; }
+
+  // Waits up to `timeout` for `done(status)`; false on timeout.
+  bool wait(const std::function<bool(const server::status_snapshot&)>& done,
+            std::chrono::milliseconds timeout = std::chrono::seconds(10));
+
+  std::vector<published> samples() const;
+  void stop();
+
+ private:
+  boost::asio::io_context io_;
+  server::status_board status_;
+  std::shared_ptr<server::link_supervisor> link_;
+  mutable std::mutex mutex_;
+  std::vector<published> samples_;
+  std::thread thread_;
+  bool stopped_ = false;
+};
+
+}  // namespace insoled::test

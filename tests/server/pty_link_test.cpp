@@ -1,0 +1,123 @@
+// The serial source through a real pseudo-terminal pair: frames with garbage, bad CRCs and lost
+// samples, then a hang-up and a reopen of the same path (as /dev/rfcomm0 comes back).
+#include <fcntl.h>
+#include <pty.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "server/serial_source.hpp"
+#include "tests/server/frame_script.hpp"
+#include "tests/server/link_harness.hpp"
+
+using namespace insoled;
+using namespace std::chrono_literals;
+
+namespace {
+
+// One pseudo-terminal pair, reachable through a symlink that the test points at it.
+struct pty_pair {
+  int master = -1, slave = -1;
+  std::string slave_path;
+  pty_pair() {
+    if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
+    slave_path = ::ttyname(slave);
+  }
+  void hang_up() {
+    if (master >= 0) ::close(master);
+    if (slave >= 0) ::close(slave);
+    master = slave = -1;
+  }
+  ~pty_pair() { hang_up(); }
+  void write_all(const std::string& bytes) const {
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::write(master, bytes.data() + done, std::min<std::size_t>(4096, bytes.size() - done));
+      if (n <= 0) throw std::runtime_error("write to pty master failed");
+      done += static_cast<std::size_t>(n);
+    }
+  }
+};
+
+void point(const std::filesystem::path& link, const std::string& target) {
+  const auto tmp = link.string() + ".new";
+  std::filesystem::remove(tmp);
+  std::filesystem::create_symlink(target, tmp);
+  std::filesystem::rename(tmp, link);  // atomic: the daemon sees the old or the new device
+}
+
+}  // namespace
+
+TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_offline_classifier) {
+  const auto link_path = std::filesystem::temp_directory_path() /
+                         ("insoled_pty_test_" + std::to_string(::getpid()));
+  auto first = std::make_unique<pty_pair>();
+  point(link_path, first->slave_path);
+
+  server::link_params params;
+  params.silence_timeout_s = 5;
+  params.backoff_initial_s = 0.02;
+  params.backoff_max_s = 0.2;
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::serial_source>(ex, link_path.string(), 115200);
+      },
+      params);
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 1; }));
+
+  // 3000 samples (30 s of device time) with faults, then the hang-up.
+  const auto a = test::make_wire_segment(0, 3000, {}, 1);
+  first->write_all(a.bytes);
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }))
+      << h.status().snapshot(0).samples << " of " << a.delivered.size();
+  first->hang_up();
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.link_downs == 1; }));
+
+  // The device comes back on a new pty behind the same path; 10 s passed, its clock ran on.
+  auto second = std::make_unique<pty_pair>();
+  point(link_path, second->slave_path);
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 2; }));
+  const auto b = test::make_wire_segment(4000, 2000, {}, 2);
+  second->write_all(b.bytes);
+  const auto total = a.delivered.size() + b.delivered.size();
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total; }));
+
+  const auto st = h.status().snapshot(0);
+  h.stop();
+  std::filesystem::remove(link_path);
+
+  EXPECT_EQ(st.counters.frames.frames, total);
+  EXPECT_EQ(st.counters.frames.crc_errors, a.corrupted + b.corrupted);
+  EXPECT_EQ(st.counters.frames.lost_samples, a.lost + b.lost);
+  EXPECT_EQ(st.counters.frames.bytes_skipped,
+            a.garbage_bytes + b.garbage_bytes + 32 * (a.corrupted + b.corrupted));
+  EXPECT_EQ(st.counters.link_downs, 1u);
+  EXPECT_EQ(st.counters.gaps, 1u);
+  EXPECT_GT(st.counters.gap_s, 0.0);
+  EXPECT_GT(a.corrupted, 0u);
+  EXPECT_GT(a.lost, a.corrupted);
+  EXPECT_GT(a.garbage_bytes, 0u);
+
+  // The states match the classifier run offline on the same frames; time stamps only go forward.
+  auto frames = a.delivered;
+  frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
+  const auto expected = test::offline_states(frames, test::test_model(), "tam");
+  const auto got = h.samples();
+  ASSERT_EQ(got.size(), expected.size());
+  std::size_t walking = 0, off_feet = 0, gaps = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
+    if (i) {
+      ASSERT_GT(got[i].t_s, got[i - 1].t_s) << "sample " << i;
+    }
+    walking += got[i].state == core::state::walking;
+    off_feet += got[i].state == core::state::off_feet;
+    gaps += got[i].gap_before;
+  }
+  EXPECT_GT(walking, total / 5);  // the script walks 4 s of every 11
+  EXPECT_GT(off_feet, total / 10);
+  EXPECT_GE(gaps, 2u);
+}

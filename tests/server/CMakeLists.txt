@@ -11,4 +11,6 @@ insoled_add_test(server_tests
     frame_script.cpp
     link_harness.cpp
     pty_link_test.cpp
+    replay_test.cpp
+    tcp_link_test.cpp
   LIBS insoled_server util)

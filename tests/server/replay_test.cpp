@@ -1,0 +1,114 @@
+// Replay of recordings and captures: the same input gives the same states, run after run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "config/daemon_config.hpp"
+#include "core/calibration.hpp"
+#include "core/frame_encoder.hpp"
+#include "core/recording_writer.hpp"
+#include "server/capture_feed.hpp"
+#include "server/paced_source.hpp"
+#include "server/recording_feed.hpp"
+#include "tests/server/frame_script.hpp"
+#include "tests/server/link_harness.hpp"
+
+using namespace insoled;
+
+namespace {
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("insoled_replay_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// Replays `make_feed()` at 1000x until the end of the stream; the states published.
+std::vector<core::state> replay_once(const std::function<std::unique_ptr<server::chunk_feed>()>& make_feed) {
+  server::link_params params;
+  params.backoff_initial_s = 10;  // stay down after the end: one pass only
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::paced_source>(ex, make_feed(), 1.0 / (100 * 1000.0));
+      },
+      params);
+  EXPECT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  std::vector<core::state> out;
+  for (const auto& p : h.samples()) out.push_back(p.state);
+  return out;
+}
+
+}  // namespace
+
+TEST(replay, a_recording_replays_to_the_same_states_every_time) {
+  const auto path = temp_path("day.csv");
+  {
+    const core::calibration cal;
+    core::recording rec;
+    rec.header.height_m = 1.70;
+    rec.header.has_state_column = false;
+    for (std::uint64_t k = 0; k < 2500; ++k) {
+      const auto f = test::scripted_frame(k);
+      rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(f.adc), core::no_state});
+    }
+    core::write_recording(path.string(), rec);
+  }
+  auto feed = [&] {
+    return std::make_unique<server::recording_feed>(path.string(), config::frame_format::binary);
+  };
+  const auto first = replay_once(feed);
+  const auto second = replay_once(feed);
+  std::filesystem::remove(path);
+  ASSERT_EQ(first.size(), 2500u);
+  EXPECT_EQ(first, second);
+  std::vector<core::raw_frame> frames;
+  for (std::uint64_t k = 0; k < 2500; ++k) frames.push_back(test::scripted_frame(k));
+  EXPECT_EQ(first, test::offline_states(frames, test::test_model(), "tam"));
+}
+
+TEST(replay, a_captured_stream_with_faults_replays_to_the_same_states_every_time) {
+  const auto path = temp_path("capture.bin");
+  const auto w = test::make_wire_segment(0, 3000, {}, 9);
+  std::ofstream(path, std::ios::binary) << w.bytes;
+  auto feed = [&] {
+    return std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary);
+  };
+  const auto first = replay_once(feed);
+  const auto second = replay_once(feed);
+  std::filesystem::remove(path);
+  ASSERT_EQ(first.size(), w.delivered.size());
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(first, test::offline_states(w.delivered, test::test_model(), "tam"));
+}
+
+TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
+  const auto path = temp_path("capture.txt");
+  std::vector<core::raw_frame> frames;
+  {
+    std::ofstream out(path, std::ios::binary);
+    for (std::uint64_t k = 0; k < 1200; ++k) {
+      if (k % 97 == 50) out << "BT: reconnecting...\r\n";
+      const auto f = test::scripted_frame(k);
+      frames.push_back(f);
+      out << core::encode_text_line(f);
+    }
+  }
+  auto feed = [&] {
+    return std::make_unique<server::capture_feed>(path.string(), config::frame_format::text);
+  };
+  server::link_params params;
+  params.format = config::frame_format::text;
+  params.backoff_initial_s = 10;
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::paced_source>(ex, feed(), 1.0 / (100 * 1000.0));
+      },
+      params);
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  const auto st = h.status().snapshot(0);
+  std::filesystem::remove(path);
+  EXPECT_EQ(st.counters.frames.bad_lines, 12u);
+  std::vector<core::state> got;
+  for (const auto& p : h.samples()) got.push_back(p.state);
+  EXPECT_EQ(got, test::offline_states(frames, test::test_model(), "tam"));
+}

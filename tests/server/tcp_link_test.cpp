@@ -1,0 +1,115 @@
+// The TCP source against a listener on 127.0.0.1: frames over one connection, the bridge closes
+// it, the daemon reconnects and the stream goes on.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "server/tcp_source.hpp"
+#include "tests/server/frame_script.hpp"
+#include "tests/server/link_harness.hpp"
+
+using namespace insoled;
+
+namespace {
+
+// A listening socket on 127.0.0.1 and an ephemeral port.
+struct listener {
+  int fd = -1;
+  std::uint16_t port = 0;
+  listener() {
+    fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof a;
+    if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd, 4) != 0 ||
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
+      throw std::runtime_error("listener");
+    port = ntohs(a.sin_port);
+  }
+  ~listener() { ::close(fd); }
+  // The next connection, waiting at most 10 s (-1 on timeout).
+  int accept_one() const {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 10000) != 1) return -1;
+    return ::accept4(fd, nullptr, nullptr, SOCK_CLOEXEC);
+  }
+};
+
+void send_all(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL);
+    if (n <= 0) throw std::runtime_error("send failed");
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace
+
+TEST(tcp_link, reads_frames_from_a_bridge_and_reconnects_when_it_closes) {
+  listener l;
+  server::link_params params;
+  params.backoff_initial_s = 0.02;
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", l.port);
+      },
+      params);
+
+  const auto a = test::make_wire_segment(0, 1500, {}, 3);
+  const auto b = test::make_wire_segment(2000, 1500, {}, 4);
+  int c = l.accept_one();
+  ASSERT_GE(c, 0);
+  send_all(c, a.bytes);
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }));
+  ::close(c);  // the bridge drops the connection: end of stream
+
+  c = l.accept_one();
+  ASSERT_GE(c, 0);
+  send_all(c, b.bytes);
+  const auto total = a.delivered.size() + b.delivered.size();
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total; }));
+  ::close(c);
+  const auto st = h.status().snapshot(0);
+  h.stop();
+
+  EXPECT_EQ(st.counters.connects, 2u);
+  EXPECT_EQ(st.counters.link_downs, 1u);
+  EXPECT_EQ(st.counters.gaps, 1u);
+  EXPECT_EQ(st.counters.frames.crc_errors, a.corrupted + b.corrupted);
+  EXPECT_EQ(st.counters.frames.lost_samples, a.lost + b.lost);
+  auto frames = a.delivered;
+  frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
+  const auto expected = test::offline_states(frames, test::test_model(), "tam");
+  const auto got = h.samples();
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
+}
+
+TEST(tcp_link, a_refused_connection_is_retried_with_backoff_and_never_gives_up) {
+  std::uint16_t port;
+  {
+    listener closed_again;  // an ephemeral port nobody listens on any more
+    port = closed_again.port;
+  }
+  server::link_params params;
+  params.backoff_initial_s = 0.01;
+  params.backoff_max_s = 0.04;
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port);
+      },
+      params);
+  ASSERT_TRUE(h.wait([](const auto& s) {
+    return s.counters.open_failures >= 5 && s.link == server::link_state::down;
+  }));
+  const auto st = h.status().snapshot(0);
+  EXPECT_NE(st.last_error.find("cannot open tcp 127.0.0.1:"), std::string::npos) << st.last_error;
+}

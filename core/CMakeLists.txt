@@ -14,6 +14,16 @@ add_library(insoled_core STATIC
   recording_writer.cpp
   sensor_layout.cpp
   seq_tracker.cpp
+  sim_body.cpp
+  sim_gait.cpp
+  sim_measurement.cpp
+  sim_off_feet.cpp
+  sim_rollover.cpp
+  sim_standing.cpp
+  sim_trial.cpp
+  sim_walk_plan.cpp
+  sim_wearer.cpp
+  simulator.cpp
   text_frame_parser.cpp
   text_line.cpp
 )

@@ -9,10 +9,7 @@ namespace insoled::server::cli {
 
 namespace {
 
-void register_all(CLI::App& app, command_registry& out) {
-  (void)app;
-  (void)out;
-}
+void register_all(CLI::App& app, command_registry& out) { add_simulate_command(app, out); }
 
 }  // namespace
 

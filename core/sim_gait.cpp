@@ -1,0 +1,102 @@
+#include "core/sim_gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "core/sim_smooth.hpp"
+
+namespace insoled::core {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal).
+constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
+
+site_array template_loads(const rollover_profile& p, double phase, double scale_n) {
+  site_array out;
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = bump_load(p[k], phase) * scale_n;
+  return out;
+}
+
+site_array blend(const site_array& a, const site_array& b, double alpha) {
+  site_array out;
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = a[k] + alpha * (b[k] - a[k]);
+  return out;
+}
+
+}  // namespace
+
+gait_model::gait_model(const wearer& w, walk_plan plan) : w_(&w), plan_(std::move(plan)) {}
+
+standing_pose gait_model::apa_pose(standing_pose q, double t) const {
+  const double u = t / plan_.apa_end_s;
+  double toward_swing = 0, tilt = 0;
+  if (u < 0.45) {
+    const double s = std::sin(pi * u / 0.45);
+    toward_swing = 0.12 * s;
+    tilt = -0.012 * s;  // toward the heels
+  } else {
+    const double s = smoothstep((u - 0.45) / 0.55);
+    toward_swing = -0.4 * s;
+    tilt = 0.006 * s;
+  }
+  const double sign = plan_.first_swing == foot_side::right ? 1 : -1;
+  q.right_share = std::clamp(q.right_share + sign * toward_swing, 0.02, 0.98);
+  q.tilt_l_m += tilt;
+  q.tilt_r_m += tilt;
+  return q;
+}
+
+int gait_model::take_heel_strikes() { return std::exchange(heel_strikes_, 0); }
+
+site_array gait_model::foot_loads(foot_side f, double t, const site_array& standing_n) {
+  const auto fi = static_cast<std::size_t>(f);
+  const auto& list = plan_.stances[fi];
+  auto& i = cursor_[fi];
+  while (i + 1 < list.size() && t >= list[i + 1].heel_strike_s) {
+    ++i;
+    ++heel_strikes_;
+  }
+  const auto& s = list[i];
+  const double load_n = w_->standing_load_n * s.load_scale;
+  const auto& prof = plan_.profile[fi];
+
+  if (t >= s.foot_off_s) {
+    // Swing, until the next heel strike: unloaded, or the forefoot dragging.
+    if (!s.dragged_after) return {};
+    const double next_hs = i + 1 < list.size() ? list[i + 1].heel_strike_s : s.foot_off_s + 0.5;
+    const double u = std::clamp((t - s.foot_off_s) / (next_hs - s.foot_off_s), 0.0, 1.0);
+    const double env = std::pow(std::sin(pi * u), 0.3) * (1 + 0.2 * std::sin(6 * pi * u + s.drag_load_n));
+    site_array out;
+    for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = drag_sites[k] * s.drag_load_n * env;
+    return out;
+  }
+
+  double phase = (t - s.heel_strike_s) / s.stance_s;
+  if (i == 0) {
+    // The stance the bout starts in: quiet standing blends into this foot's push-off.
+    const bool swings_first = f == plan_.first_swing;
+    const double ramp_s = swings_first ? 0.5 * (plan_.first_foot_off_s - plan_.apa_end_s)
+                                       : plan_.stances[1 - fi].size() > 1
+                                             ? plan_.stances[1 - fi][1].heel_strike_s - plan_.apa_end_s
+                                             : 0.3;
+    const double alpha = smoothstep((t - plan_.apa_end_s) / ramp_s);
+    phase = std::clamp(phase, 0.0, 1.0);
+    return blend(standing_n, template_loads(prof, phase, load_n), alpha);
+  }
+  if (std::isinf(s.foot_off_s)) {
+    // The last stance: the roll-over stops where it is, then blends into quiet standing.
+    const double freeze = s.heel_strike_s >= plan_.last_heel_strike_s
+                              ? 0.35
+                              : std::min(0.9, (plan_.last_heel_strike_s - s.heel_strike_s) / s.stance_s);
+    phase = std::min(phase, freeze);
+    const double alpha = smoothstep((t - plan_.last_heel_strike_s) / plan_.settle_s);
+    return blend(template_loads(prof, phase, load_n), standing_n, alpha);
+  }
+  return template_loads(prof, phase, load_n);
+}
+
+}  // namespace insoled::core

@@ -1,0 +1,36 @@
+#pragma once
+// Per-site loads of both feet through one walking bout: APA, heel-to-toe roll-over in stance,
+// unloaded or dragged swing, and the blend back into quiet standing at the end.
+
+#include "core/sim_standing.hpp"
+#include "core/sim_walk_plan.hpp"
+
+namespace insoled::core {
+
+// Not thread-safe. Times are seconds from the start of the bout and must not decrease.
+class gait_model {
+ public:
+  gait_model(const wearer& w, walk_plan plan);
+
+  // The quiet-standing pose as changed by the anticipatory postural adjustment: the COP first
+  // moves toward the swing foot's heel, then the load moves onto the stance foot (paper
+  // section 4, Dipaola 2017).
+  standing_pose apa_pose(standing_pose quiet, double t_s) const;
+
+  // Loads (N, sites toe..heel) of foot f at t_s, given what quiet standing would put on it now.
+  // Counts heel strikes passed since the last call in heel_strikes().
+  site_array foot_loads(foot_side f, double t_s, const site_array& standing_n);
+
+  // Heel strikes since the previous call (both feet), then resets the count.
+  int take_heel_strikes();
+
+  const walk_plan& plan() const { return plan_; }
+
+ private:
+  const wearer* w_;
+  walk_plan plan_;
+  std::array<std::size_t, 2> cursor_{0, 0};
+  int heel_strikes_ = 0;
+};
+
+}  // namespace insoled::core

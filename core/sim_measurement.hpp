@@ -1,0 +1,51 @@
+#pragma once
+// The insole as a measuring device: unit-to-unit gain, sensor noise, the insole's own pressure
+// resolution and dead band, held readings on Bluetooth dropouts, the FSR's limited range, and the
+// ADC with the divider curve of PROTOCOL.md section 4 (forces go to counts and back through
+// calibration::to_adc / to_newtons, so quantisation and saturation are those of the real chain).
+
+#include "core/calibration.hpp"
+#include "core/sim_rng.hpp"
+#include "core/sim_wearer.hpp"
+
+namespace insoled::core {
+
+struct measurement_params {
+  double noise_sd_n = 0.015;       // white noise per sensor (N)
+  double noise_rel = 0.002;        // load-proportional noise, sd as a fraction of the load
+  double quantum_n = 0;            // the insole's own force resolution (N); 0 = none
+  double dead_band_n = 0;          // readings below this read 0 (N)
+  double hold_per_s = 0;           // rate of per-foot dropouts that repeat the last reading
+  double hold_mean_s = 0.05;       // mean length of such a dropout
+  double saturation_n = 120;       // FSR full scale: force soft-limited to this (N)
+  calibration cal;                 // counts <-> newtons
+};
+
+// The paper's rig as seen in the real gaitpdb recordings: quiet-standing COP_W mode of some tens
+// of deg/s (paper Table 2: 38-39 deg/s).
+measurement_params clean_insole();
+// A consumer pressure insole like the real Moticon recordings: noise of about 1 N per site, coarse
+// steps, a dead band and held readings; quiet-standing COP_W of well over 1000 deg/s.
+measurement_params noisy_insole();
+
+// Not thread-safe.
+class measurement {
+ public:
+  // REQUIRES: fs_hz > 0.
+  measurement(const wearer& w, measurement_params p, sim_rng rng, double fs_hz = 100);
+
+  // True site loads (N) in; ADC counts and the calibrated forces they read back as out.
+  void measure(const force_array& true_n, adc_array& adc, force_array& read_n);
+
+  const measurement_params& params() const { return p_; }
+
+ private:
+  std::array<double, sensor_count> gain_{};
+  measurement_params p_;
+  sim_rng rng_;
+  std::array<int, 2> hold_left_{0, 0};  // samples still to hold, per foot
+  adc_array last_adc_{};
+  double dt_s_ = 0.01;
+};
+
+}  // namespace insoled::core

@@ -1,0 +1,79 @@
+#include "core/sim_wearer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace insoled::core {
+
+std::string_view to_string(sim_group g) { return g == sim_group::healthy ? "healthy" : "patient"; }
+
+namespace {
+
+// Quiet-standing share per site, from the real gaitpdb controls (../shared/data/real, quiet double
+// stance): heel carries about 43 %, the metatarsal heads 19 % each, toe 14 %, cuboid 5 %.
+constexpr site_array standing_sites_mean{0.14, 0.19, 0.19, 0.05, 0.43};
+
+}  // namespace
+
+wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
+  wearer w;
+  w.subject = std::move(subject);
+  w.group = group;
+  const bool healthy = group == sim_group::healthy;
+  // Table 1: healthy 19 men 1.75 (0.06) m, 9 women 1.61 (0.04) m; patients 1.67 (0.05) m.
+  if (healthy)
+    w.height_m = rng.chance(19.0 / 28.0) ? rng.normal_clamped(1.75, 0.06, 1.55, 1.98)
+                                         : rng.normal_clamped(1.61, 0.04, 1.45, 1.80);
+  else
+    w.height_m = rng.normal_clamped(1.67, 0.05, 1.50, 1.85);
+  w.height_m = std::round(w.height_m * 100) / 100;  // as written in a recording header
+  // Table 2 standing modes: 70 N healthy, 80 N patients.
+  w.standing_load_n = healthy ? rng.normal_clamped(70, 9, 50, 100) : rng.normal_clamped(78, 9, 55, 100);
+  for (auto& g : w.sensor_gain) g = std::clamp(rng.lognormal(1.0, 0.10), 0.75, 1.3);
+  double sum = 0;
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+    w.standing_sites[k] = standing_sites_mean[k] * rng.lognormal(1.0, 0.2);
+    sum += w.standing_sites[k];
+  }
+  for (auto& s : w.standing_sites) s /= sum;
+
+  w.sway_ap_sd_m = rng.lognormal(healthy ? 0.003 : 0.005, 0.3);
+  w.sway_share_sd = rng.lognormal(healthy ? 0.012 : 0.02, 0.3);
+  w.weight_shifts_per_s = rng.lognormal(healthy ? 0.08 : 0.12, 0.3);
+
+  if (healthy) {
+    // Table 3: 0.83 (0.08) m/s over the 5 m walk. Step length about 0.30 H.
+    w.speed_mps = rng.normal_clamped(0.83, 0.08, 0.6, 1.1);
+    w.step_length_m = 0.30 * w.height_m * rng.normal_clamped(1.0, 0.05, 0.85, 1.15);
+    w.stride_cv = rng.lognormal(0.025, 0.2);
+    const double sf = rng.normal_clamped(0.635, 0.015, 0.59, 0.68);
+    w.stance_fraction = {sf + rng.normal(0, 0.005), sf + rng.normal(0, 0.005)};
+    w.peak_scale = {rng.normal_clamped(1.0, 0.05, 0.85, 1.15), rng.normal_clamped(1.0, 0.05, 0.85, 1.15)};
+    w.right_share = rng.normal_clamped(0.5, 0.03, 0.42, 0.58);
+    w.apa_s = rng.normal_clamped(0.45, 0.08, 0.3, 0.65);
+    w.drag_probability = rng.uniform(0.0, 0.04);
+    w.drag_load_fraction = rng.uniform(0.02, 0.05);
+  } else {
+    // Table 3: 0.29 (0.06) m/s; hemiparetic gait: short steps, long stance on the unaffected
+    // side, weight shifted to the unaffected foot, affected foot shuffling (paper section 4).
+    w.speed_mps = rng.normal_clamped(0.29, 0.06, 0.15, 0.45);
+    w.step_length_m = 0.16 * w.height_m * rng.normal_clamped(1.0, 0.10, 0.75, 1.3);
+    w.stride_cv = rng.lognormal(0.06, 0.25);
+    w.has_affected_side = true;
+    w.affected = rng.chance(0.5) ? foot_side::left : foot_side::right;
+    const std::size_t a = static_cast<std::size_t>(w.affected);
+    w.stance_fraction[a] = rng.normal_clamped(0.64, 0.03, 0.56, 0.72);
+    w.stance_fraction[1 - a] = rng.normal_clamped(0.74, 0.03, 0.66, 0.82);
+    w.peak_scale[a] = rng.normal_clamped(0.8, 0.06, 0.65, 0.95);
+    w.peak_scale[1 - a] = rng.normal_clamped(1.08, 0.05, 0.95, 1.2);
+    const double to_unaffected = rng.normal_clamped(0.10, 0.04, 0.03, 0.2);
+    w.right_share = 0.5 + (w.affected == foot_side::left ? to_unaffected : -to_unaffected);
+    w.apa_s = rng.normal_clamped(0.7, 0.12, 0.45, 1.0);
+    w.drag_probability = rng.uniform(0.55, 0.9);
+    w.drag_load_fraction = rng.uniform(0.08, 0.22);
+    w.flat_foot = rng.uniform(0.3, 0.8);
+  }
+  return w;
+}
+
+}  // namespace insoled::core

@@ -1,0 +1,70 @@
+#pragma once
+// A simulated wearer: body, insoles and the way they stand and walk. Drawn once per subject;
+// everything that differs from one stride or trial to the next is drawn later, from these.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/sensor_layout.hpp"
+#include "core/sim_rng.hpp"
+
+namespace insoled::core {
+
+enum class sim_group : std::uint8_t { healthy, patient };
+
+std::string_view to_string(sim_group g);  // "healthy" | "patient"
+
+// Sites within one foot, heel to toe order is NOT the wire order: index with the foot offset
+// (0 left, 5 right) plus this site index, as in PROTOCOL.md section 1.
+inline constexpr std::size_t site_toe = 0, site_met1 = 1, site_met5 = 2, site_mid = 3, site_heel = 4;
+using site_array = std::array<double, sensors_per_foot>;
+
+enum class foot_side : std::uint8_t { left = 0, right = 1 };
+inline constexpr std::size_t foot_offset(foot_side f) { return f == foot_side::left ? 0 : 5; }
+inline constexpr foot_side other(foot_side f) {
+  return f == foot_side::left ? foot_side::right : foot_side::left;
+}
+
+struct wearer {
+  std::string subject;
+  sim_group group = sim_group::healthy;
+  double height_m = 1.70;
+  // Summed load of all ten FSRs in quiet standing (PROTOCOL.md section 4: 50-100 N).
+  double standing_load_n = 70;
+  // Unit-to-unit FSR sensitivity, multiplies the true site force (1 = nominal).
+  std::array<double, sensor_count> sensor_gain{};
+  // Share of one foot's quiet-standing load on each site (sums to 1), same for both feet.
+  site_array standing_sites{};
+  // Share of the standing load on the right foot (0.5 = even); patients lean on the unaffected.
+  double right_share = 0.5;
+  // Postural sway: sd of the AP COP excursion (m) and of the left/right load share.
+  double sway_ap_sd_m = 0.003;
+  double sway_share_sd = 0.015;
+  double weight_shifts_per_s = 0.08;  // rate of spontaneous weight shifts between the feet
+
+  // Walking.
+  double speed_mps = 0.83;       // this wearer's habitual speed for the 5 m walk
+  double step_length_m = 0.5;    // heel strike to opposite heel strike
+  double stride_cv = 0.025;      // stride-to-stride variation of the cycle time
+  std::array<double, 2> stance_fraction{0.61, 0.61};  // of the gait cycle, [left, right]
+  std::array<double, 2> peak_scale{1.0, 1.0};         // stance loads relative to a healthy foot
+  double apa_s = 0.45;           // anticipatory postural adjustment before the first foot-off
+
+  // Patients (paper section 4): the affected foot shuffles, its forefoot keeps part of its load
+  // in swing. For healthy wearers the same model gives rare, light scuffs.
+  bool has_affected_side = false;
+  foot_side affected = foot_side::left;
+  double drag_probability = 0.02;   // per stride of the affected (or any, when healthy) foot
+  double drag_load_fraction = 0.03; // mean forefoot load in a dragged swing, of standing_load_n
+  double flat_foot = 0;             // 0 heel strike .. 1 flat-foot contact of the affected foot
+
+  double cadence_steps_min() const { return 60.0 * speed_mps / step_length_m; }
+  double cycle_s() const { return 2.0 * step_length_m / speed_mps; }
+};
+
+// A wearer of the group, drawn from the cohort spread (paper Table 1 for height; Table 3 for speed).
+wearer make_wearer(sim_group group, std::string subject, sim_rng& rng);
+
+}  // namespace insoled::core

@@ -1,0 +1,34 @@
+#pragma once
+// `insoled simulate trials|day|stream`: the pieces shared by the three subcommands.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+#include "core/sim_measurement.hpp"
+#include "core/sim_wearer.hpp"
+#include "server/cli/command_line.hpp"
+
+namespace insoled::server::cli {
+
+// Options every simulate subcommand takes.
+struct simulate_common {
+  std::string group = "healthy";  // healthy | patient
+  std::uint64_t seed = 1;
+  std::string insole = "clean";   // clean | noisy
+  core::sim_group sim_group() const {
+    return group == "patient" ? core::sim_group::patient : core::sim_group::healthy;
+  }
+  core::measurement_params measurement() const {
+    return insole == "noisy" ? core::noisy_insole() : core::clean_insole();
+  }
+};
+
+void add_simulate_common_options(CLI::App& app, simulate_common& c);
+
+// Each registers one subcommand of `simulate`; the runner returns the exit code.
+std::function<int()> add_simulate_trials(CLI::App& simulate);
+std::function<int()> add_simulate_day(CLI::App& simulate);
+std::function<int()> add_simulate_stream(CLI::App& simulate);
+
+}  // namespace insoled::server::cli

@@ -15,7 +15,11 @@ add_library(insoled_core STATIC
   sensor_layout.cpp
   seq_tracker.cpp
   sim_body.cpp
+  sim_day.cpp
+  sim_episodes.cpp
   sim_gait.cpp
+  sim_link.cpp
+  sim_link_faults.cpp
   sim_measurement.cpp
   sim_off_feet.cpp
   sim_rollover.cpp

@@ -29,7 +29,8 @@ struct activity {
 class activity_source {
  public:
   virtual ~activity_source() = default;
-  virtual std::optional<activity> next(sim_rng& rng) = 0;
+  // The activity that starts at t_s seconds from the start of the simulation.
+  virtual std::optional<activity> next(sim_rng& rng, double t_s) = 0;
 };
 
 }  // namespace insoled::core

@@ -33,6 +33,7 @@ class body_model {
   // The next sample of the current activity.
   body_sample step();
 
+  activity_kind current_activity() const { return act_.kind; }
   // The current walk's plan, when walking.
   const walk_plan* current_walk() const { return gait_ ? &gait_->plan() : nullptr; }
 

@@ -9,7 +9,7 @@ namespace {
 class trial_source final : public activity_source {
  public:
   explicit trial_source(const trial_params& p) : p_(p) {}
-  std::optional<activity> next(sim_rng& rng) override {
+  std::optional<activity> next(sim_rng& rng, double) override {
     switch (step_++) {
       case 0: return activity{activity_kind::stand, rng.uniform(p_.stand_before_min_s, p_.stand_before_max_s), 0, 1};
       case 1: return activity{activity_kind::walk, 0, p_.distance_m, 1};

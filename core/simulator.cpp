@@ -10,11 +10,12 @@ sim_rng seeded(std::uint64_t seed, std::uint64_t salt) { return sim_rng(seed ^ (
 }  // namespace
 
 simulator::simulator(wearer w, std::unique_ptr<activity_source> plan, measurement_params m,
-                     std::uint64_t seed, double fs_hz)
+                     std::uint64_t seed, double fs_hz, std::uint64_t limit_samples)
     : wearer_(std::make_unique<wearer>(std::move(w))),
       plan_(std::move(plan)),
       rng_(seeded(seed, 1)),
       fs_hz_(fs_hz),
+      limit_samples_(limit_samples),
       body_(*wearer_, seeded(seed, 2), fs_hz),
       measurement_(*wearer_, std::move(m), seeded(seed, 3), fs_hz) {
   assert(plan_ && fs_hz > 0);
@@ -23,7 +24,7 @@ simulator::simulator(wearer w, std::unique_ptr<activity_source> plan, measuremen
 
 void simulator::advance_activity() {
   while (body_.activity_done()) {
-    auto a = plan_->next(rng_);
+    auto a = plan_->next(rng_, static_cast<double>(index_) / fs_hz_);
     if (!a) {
       done_ = true;
       return;
@@ -34,6 +35,7 @@ void simulator::advance_activity() {
 
 const sim_sample& simulator::next() {
   assert(!done_);
+  if (limit_samples_ > 0 && index_ + 1 >= limit_samples_) done_ = true;
   const body_sample b = body_.step();
   sample_.index = index_;
   sample_.t_s = static_cast<double>(index_) / fs_hz_;
@@ -42,7 +44,8 @@ const sim_sample& simulator::next() {
   sample_.state = b.state;
   sample_.heel_strikes = b.heel_strikes;
   measurement_.measure(b.force_n, sample_.adc, sample_.force_n);
-  advance_activity();
+  sample_.activity = body_.current_activity();
+  if (!done_) advance_activity();
   return sample_;
 }
 

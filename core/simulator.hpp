@@ -23,6 +23,7 @@ struct sim_sample {
   force_array true_force_n{};   // the load on the sites before the sensors
   std::int8_t state = 0;        // reference label: 0 standing, 1 walking, 2 off feet
   int heel_strikes = 0;         // steps in this sample
+  activity_kind activity = activity_kind::stand;  // what the wearer is doing
 };
 
 // The sample as a recording row: forces rounded to 0.01 N as in the real recordings (the ADC's
@@ -32,9 +33,10 @@ recorded_sample to_recorded(const sim_sample& s);
 // Not thread-safe; one instance per stream.
 class simulator {
  public:
-  // REQUIRES: plan != nullptr, fs_hz > 0.
+  // Samples until the plan is over, or limit_samples when that is not 0 (a day of H hours:
+  // H * 3600 * fs_hz). REQUIRES: plan != nullptr, fs_hz > 0.
   simulator(wearer w, std::unique_ptr<activity_source> plan, measurement_params m, std::uint64_t seed,
-            double fs_hz = 100);
+            double fs_hz = 100, std::uint64_t limit_samples = 0);
   simulator(const simulator&) = delete;
   simulator& operator=(const simulator&) = delete;
 
@@ -56,6 +58,7 @@ class simulator {
   std::unique_ptr<activity_source> plan_;
   sim_rng rng_;
   double fs_hz_;
+  std::uint64_t limit_samples_;
   body_model body_;
   measurement measurement_;
   sim_sample sample_{};

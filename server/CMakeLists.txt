@@ -1,8 +1,10 @@
 # server: the wiring. Owns Asio/Beast, threads, signals, the command line and main().
 add_library(insoled_cli STATIC
+  cli/byte_sink.cpp
   cli/command_line.cpp
   cli/simulate_command.cpp
   cli/simulate_day.cpp
+  cli/simulate_stream.cpp
   cli/simulate_trials.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,6 +24,20 @@ add_library(insoled_core STATIC
   sample_pipeline.cpp
   sensor_layout.cpp
   seq_tracker.cpp
+  sim_body.cpp
+  sim_day.cpp
+  sim_episodes.cpp
+  sim_gait.cpp
+  sim_link.cpp
+  sim_link_faults.cpp
+  sim_measurement.cpp
+  sim_off_feet.cpp
+  sim_rollover.cpp
+  sim_standing.cpp
+  sim_trial.cpp
+  sim_walk_plan.cpp
+  sim_wearer.cpp
+  simulator.cpp
   surrogate.cpp
   tam.cpp
   text_frame_parser.cpp

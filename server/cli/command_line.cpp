@@ -9,7 +9,10 @@ namespace insoled::server::cli {
 
 namespace {
 
-void register_all(CLI::App& app, command_registry& out) { add_run_command(app, out); }
+void register_all(CLI::App& app, command_registry& out) {
+  add_run_command(app, out);
+  add_simulate_command(app, out);
+}
 
 }  // namespace
 

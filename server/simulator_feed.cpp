@@ -1,12 +1,62 @@
 #include "server/simulator_feed.hpp"
 
-#include <stdexcept>
+#include <memory>
+
+#include "core/sim_day.hpp"
+#include "core/sim_link.hpp"
+#include "core/sim_measurement.hpp"
+#include "core/sim_rng.hpp"
+#include "core/simulator.hpp"
 
 namespace insoled::server {
 
-// Seam for the simulator branch's streaming day generator (core): it plugs in here.
-std::unique_ptr<chunk_feed> make_simulator_feed(const config::daemon_config&) {
-  throw std::runtime_error("the built-in simulator is not available in this build");
+namespace {
+
+// The simulated day (core::make_day_source) measured by a clean insole and framed by
+// core::simulated_link; open() starts the day again from its first sample.
+class simulator_feed final : public chunk_feed {
+ public:
+  explicit simulator_feed(const config::daemon_config& c)
+      : group_(c.wearer.group == "patient" ? core::sim_group::patient : core::sim_group::healthy),
+        height_m_(c.wearer.height_m),
+        seed_(c.source.seed) {}
+
+  boost::system::error_code open() override {
+    link_.reset();
+    sim_.reset();
+    core::sim_rng rng(seed_);
+    auto w = core::make_wearer(group_, group_ == core::sim_group::patient ? "P01" : "H01", rng);
+    w.height_m = height_m_;  // the daemon's geometry is the configured wearer's
+    auto plan = core::make_day_source(w);
+    sim_ = std::make_unique<core::simulator>(w, std::move(plan), core::clean_insole(), seed_);
+    link_ = std::make_unique<core::simulated_link>(*sim_, core::wire_format::binary);
+    return {};
+  }
+
+  bool next(std::vector<std::uint8_t>& out) override {
+    if (!link_ || link_->done()) return false;
+    const auto& bytes = link_->next_bytes();
+    out.insert(out.end(), bytes.begin(), bytes.end());
+    return true;
+  }
+
+  std::string description() const override {
+    return std::string("simulated day (") + (group_ == core::sim_group::patient ? "patient" : "healthy") +
+           ", seed " + std::to_string(seed_) + ")";
+  }
+
+ private:
+  core::sim_group group_;
+  double height_m_;
+  std::uint64_t seed_;
+  std::unique_ptr<core::simulator> sim_;
+  std::unique_ptr<core::simulated_link> link_;
+};
+
+}  // namespace
+
+std::unique_ptr<chunk_feed> make_simulator_feed(const config::daemon_config& c) {
+  return std::make_unique<simulator_feed>(c);
 }
 
 }  // namespace insoled::server

@@ -9,7 +9,7 @@
 
 namespace insoled::server {
 
-// The day for `c.wearer` from `c.source.seed`. Throws std::runtime_error when unavailable.
+// The day of a simulated wearer of `c.wearer.group` and height, drawn from `c.source.seed`.
 std::unique_ptr<chunk_feed> make_simulator_feed(const config::daemon_config& c);
 
 }  // namespace insoled::server

@@ -14,3 +14,14 @@ insoled_add_test(server_tests
     replay_test.cpp
     tcp_link_test.cpp
   LIBS insoled_server util)
+
+# `insoled run` as a process (needs the executable).
+insoled_add_test(daemon_tests
+  SOURCES
+    child_process.cpp
+    frame_script.cpp
+    link_harness.cpp
+    process.cpp
+    run_command_test.cpp
+  LIBS insoled_server util)
+add_dependencies(daemon_tests insoled)

@@ -16,6 +16,11 @@ core::model test_model() {
   m.tam = {8.0, 8.0};
   m.off_feet.standing_load_n = 80;  // off feet below 20 N
   m.tam_filter.min_duration_samples = 3;
+  // An untrained ANN of the right shape, so that model files of this model load.
+  m.ann.input_scale.fill(1.0);
+  m.ann.w1 = Eigen::MatrixXd::Zero(20, 10);
+  m.ann.b1 = Eigen::VectorXd::Zero(20);
+  m.ann.w2 = Eigen::VectorXd::Zero(20);
   return m;
 }
 

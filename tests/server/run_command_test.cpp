@@ -1,0 +1,102 @@
+// `insoled run` as a process: bad configurations stop the start with their one line; on a pty
+// fed by `insoled simulate stream` and on the built-in simulator it classifies until SIGTERM or
+// SIGINT and then stops cleanly.
+#include <pty.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "config/model_file.hpp"
+#include "tests/server/child_process.hpp"
+#include "tests/server/link_harness.hpp"
+#include "tests/server/process.hpp"
+
+using namespace insoled;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("insoled_run_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+// A model file the daemon can load (the hand-made TAM model of the link tests).
+struct model_file {
+  std::filesystem::path path = temp_path("model.json");
+  model_file() { config::save_model(test::test_model(), path.string()); }
+  ~model_file() { std::filesystem::remove(path); }
+};
+
+std::uint64_t classified_in(const std::string& log) {
+  std::smatch m;
+  static const std::regex re("stopped after [0-9]+ s: ([0-9]+) samples classified");
+  return std::regex_search(log, m, re) ? std::stoull(m[1]) : 0;
+}
+
+}  // namespace
+
+TEST(run_command, a_bad_value_stops_the_start_with_one_exact_line) {
+  const auto r = test::run_insoled({"run", "--set", "wearer.height_m=17"}, {}, 30s);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "config: wearer.height_m must be between 0.5 and 2.5, got 17\n");
+}
+
+TEST(run_command, a_bad_file_stops_the_start_with_one_exact_line) {
+  const auto path = temp_path("bad.json");
+  std::ofstream(path) << R"({"source": {"kind": "serial", "path": "/dev/rfcomm0", "speed": 9600}})";
+  const auto r = test::run_insoled({"run", "--config", path.string()}, {}, 30s);
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "config: unknown key source.speed (allowed in source: kind, path, host, port, baud, "
+            "format, replay_speed, seed, silence_timeout_s, backoff_initial_s, backoff_max_s)\n");
+}
+
+TEST(run_command, a_missing_model_file_stops_the_start_with_one_line) {
+  const auto r = test::run_insoled({"run", "--set", "classifier.model=/nonexistent/model.json"}, {}, 30s);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/model.json"), std::string::npos) << r.err;
+}
+
+TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) {
+  model_file model;
+  int master = -1, slave = -1;
+  ASSERT_EQ(::openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+  const std::string slave_path = ::ttyname(slave);
+
+  test::child_process daemon(test::insoled_argv(
+      {"run", "--set", "source.kind=serial", "--set", "source.path=" + slave_path, "--set",
+       "classifier.model=" + model.path.string(), "--set", "classifier.method=tam"}));
+  ASSERT_TRUE(daemon.wait_for_stderr("link: opened", 20s)) << daemon.err();
+  // The simulated insole writes to the pty's master, as the Bluetooth stack does for rfcomm.
+  test::child_process insole(test::insoled_argv({"simulate", "stream", "--to", "-", "--speed", "5"}),
+                             master);
+  ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
+  insole.signal(SIGTERM);
+  EXPECT_EQ(insole.wait(20s), 0) << insole.err();
+  daemon.signal(SIGTERM);
+  EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
+  ::close(master);
+  ::close(slave);
+  EXPECT_NE(daemon.err().find("SIGTERM, stopping"), std::string::npos) << daemon.err();
+  EXPECT_GT(classified_in(daemon.err()), 0u) << daemon.err();
+  EXPECT_EQ(daemon.err().find("\033["), std::string::npos) << "colour codes on a pipe";
+}
+
+TEST(run_command, runs_the_built_in_simulator_by_default_and_stops_on_sigint) {
+  model_file model;
+  test::child_process daemon(test::insoled_argv(
+      {"run", "--set", "classifier.model=" + model.path.string(), "--set", "classifier.method=tam"}));
+  ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
+  EXPECT_NE(daemon.err().find("source simulated day"), std::string::npos) << daemon.err();
+  daemon.signal(SIGINT);
+  EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
+  EXPECT_GT(classified_in(daemon.err()), 0u) << daemon.err();
+}

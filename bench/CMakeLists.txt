@@ -7,3 +7,10 @@ function(insoled_add_benchmark name)
 endfunction()
 
 insoled_add_benchmark(bench_core SOURCES bench_main.cpp calibration_bench.cpp LIBS insoled_core)
+
+# The daemon's latency through a pty, and CPU and memory of a running `insoled run` (a plain
+# program printing percentiles; see its header).
+add_executable(bench_daemon daemon_bench.cpp)
+target_link_libraries(bench_daemon PRIVATE insoled_server insoled_config util insoled_warnings)
+target_compile_definitions(bench_daemon PRIVATE INSOLED_BINARY="$<TARGET_FILE:insoled>")
+add_dependencies(bench_daemon insoled)

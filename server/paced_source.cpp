@@ -40,10 +40,12 @@ void paced_source::async_read_some(std::span<std::uint8_t> buffer, read_handler 
     return;
   }
   if (chunk_read_ < chunk_.size()) return deliver(buffer, h);
-  auto due = start_ + period_ * index_;
+  // Signed arithmetic: with an unsigned index, `now - due` would wrap for a due time ahead.
+  const auto elapsed = period_ * static_cast<std::int64_t>(index_);
+  auto due = start_ + elapsed;
   const auto now = std::chrono::steady_clock::now();
   if (now - due > std::chrono::seconds(1)) {
-    start_ = now - period_ * index_;
+    start_ = now - elapsed;
     due = now;
   }
   timer_.expires_at(due);

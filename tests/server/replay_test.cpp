@@ -112,3 +112,23 @@ TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
   for (const auto& p : h.samples()) got.push_back(p.state);
   EXPECT_EQ(got, test::offline_states(frames, test::test_model(), "tam"));
 }
+
+TEST(paced_source, hands_out_samples_at_their_period_not_as_fast_as_it_can) {
+  const auto path = temp_path("paced.bin");
+  const auto w = test::make_wire_segment(0, 50, {false, false, false}, 5);
+  std::ofstream(path, std::ios::binary) << w.bytes;
+  server::link_params params;
+  params.backoff_initial_s = 10;
+  const auto start = std::chrono::steady_clock::now();
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::paced_source>(
+            ex, std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary), 0.01);
+      },
+      params);
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  const auto elapsed = std::chrono::steady_clock::now() - start;
+  std::filesystem::remove(path);
+  EXPECT_EQ(h.samples().size(), 50u);
+  EXPECT_GE(elapsed, std::chrono::milliseconds(490));  // sample 49 is due 0.49 s after the first
+}

@@ -9,6 +9,7 @@ add_library(insoled_core STATIC
   recording_row_parser.cpp
   recording_writer.cpp
   sensor_layout.cpp
+  text_buffer.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

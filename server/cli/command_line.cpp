@@ -10,8 +10,7 @@ namespace insoled::server::cli {
 namespace {
 
 void register_all(CLI::App& app, command_registry& out) {
-  (void)app;
-  (void)out;
+  add_factors_command(app, out);
 }
 
 }  // namespace
@@ -19,7 +18,6 @@ void register_all(CLI::App& app, command_registry& out) {
 int run_command_line(int argc, char** argv) {
   CLI::App app{"insoled: standing and walking from force-sensing insoles", "insoled"};
   app.require_subcommand(1);
-  app.set_help_all_flag("--help-all", "Help for every command");
   command_registry commands;
   register_all(app, commands);
 
@@ -30,9 +28,6 @@ int run_command_line(int argc, char** argv) {
     const CLI::App* shown = &app;
     while (!shown->get_subcommands().empty()) shown = shown->get_subcommands().front();
     std::cout << shown->help();
-    return exit_ok;
-  } catch (const CLI::CallForAllHelp&) {
-    std::cout << app.help("", CLI::AppFormatMode::All);
     return exit_ok;
   } catch (const CLI::ParseError& e) {
     // One clear line; CLI11 names the option or argument at fault.

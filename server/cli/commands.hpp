@@ -8,6 +8,6 @@ namespace insoled::server::cli {
 using command_registry = std::vector<command>;
 
 // Each adds one subcommand to `app` and its runner to `out`.
-// (Commands are added here as they land.)
+void add_factors_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

@@ -1,0 +1,74 @@
+// `insoled factors REC.csv [--window N] [--contact-n F] [--lowpass HZ]`: the factors of METHOD.md
+// section 1 for every sample of a recording, as CSV on stdout.
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "core/factors.hpp"
+#include "core/recording_reader.hpp"
+#include "core/text_buffer.hpp"
+#include "server/cli/commands.hpp"
+
+namespace insoled::server::cli {
+
+namespace {
+
+struct factors_options {
+  std::string path;
+  core::factor_params params;
+};
+
+void write_row(core::text_buffer& out, double t_s, const core::factor_values& v) {
+  const double values[] = {t_s,        v.grf_n,    v.cop_x_m,  v.cop_y_m,          v.cop_lx_m,     v.cop_rx_m,
+                           v.cop_ly_m, v.cop_ry_m, v.cop_gradient_deg, v.cop_dot_deg_s, v.cop_w_deg_s};
+  bool first = true;
+  for (const double x : values) {
+    if (!first) out.put(',');
+    first = false;
+    out.put_number(x);
+  }
+  out.put('\n');
+}
+
+int run_factors(const factors_options& o) {
+  std::ifstream file(o.path, std::ios::binary);
+  if (!file) throw std::runtime_error(o.path + ": cannot open");
+  core::recording_reader reader(file, o.path);
+  if (!reader.read_header()) throw std::runtime_error(reader.error()->what());
+  const auto& h = reader.header();
+  if (!h.height_m) throw std::runtime_error(o.path + ": no height_m in the header; the factors need the sensor geometry");
+  if (o.params.lowpass_hz >= h.fs_hz / 2)
+    throw std::runtime_error("--lowpass must be below half the sampling rate of " + o.path + " (" +
+                             core::shortest_decimal(h.fs_hz / 2) + " Hz)");
+
+  core::factor_stream stream(core::make_sensor_geometry(*h.height_m), h.fs_hz, o.params);
+  core::text_buffer out(std::cout, std::size_t{1} << 18);
+  out.put("t_s,GRF,COP_X,COP_Y,COP_LX,COP_RX,COP_LY,COP_RY,COP_gradient,COP_dot,COP_W\n");
+  core::recorded_sample s;
+  std::optional<double> previous_t_s;
+  while (reader.next(s)) {
+    const bool gap = previous_t_s && core::is_sample_gap(*previous_t_s, s.t_s, h.fs_hz);
+    write_row(out, s.t_s, stream.push(s.force_n, gap));
+    previous_t_s = s.t_s;
+  }
+  out.flush();
+  if (reader.error()) throw std::runtime_error(reader.error()->what());
+  return std::cout ? exit_ok : exit_failure;
+}
+
+}  // namespace
+
+void add_factors_command(CLI::App& app, command_registry& out) {
+  auto o = std::make_shared<factors_options>();
+  auto* sub = app.add_subcommand("factors", "Print the factors of METHOD.md section 1 for every sample of a recording, as CSV");
+  sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--window", o->params.window_n, "COP_W window in samples")
+      ->capture_default_str()->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+  sub->add_option("--contact-n", o->params.contact_n, "Force sum below which a foot has no COP, N")
+      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  sub->add_option("--lowpass", o->params.lowpass_hz, "Causal low-pass of the COPs before COP_gradient, cut-off in Hz (off by default)")
+      ->check(CLI::PositiveNumber);
+  out.push_back({sub, [o] { return run_factors(*o); }});
+}
+
+}  // namespace insoled::server::cli

@@ -14,6 +14,8 @@ struct raw_frame {
   adc_array adc{};         // 0..4095, sensor order
   // Samples lost just before this one, from the gap in `seq` (0 for the first frame).
   std::uint32_t lost_before = 0;
+
+  bool operator==(const raw_frame&) const = default;
 };
 
 inline constexpr std::uint8_t flag_left_link_up = 0x01;
@@ -28,7 +30,9 @@ struct frame_counters {
   std::uint64_t out_of_range = 0;  // frames or lines with an ADC count > 4095 (or a field too big)
   std::uint64_t bad_lines = 0;     // text format only: lines that are not 12 unsigned integers
   std::uint64_t bytes_skipped = 0; // bytes not part of any good frame
-  std::uint64_t lost_samples = 0;  // sum of the gaps in seq
+  std::uint64_t lost_samples = 0;  // sum of the gaps in seq (see core/seq_tracker.hpp)
+
+  bool operator==(const frame_counters&) const = default;
 };
 
 }  // namespace insoled::core

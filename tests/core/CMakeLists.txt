@@ -1,5 +1,12 @@
 insoled_add_test(core_tests
   SOURCES
+    binary_frame_parser_split_test.cpp
+    binary_frame_parser_test.cpp
     calibration_test.cpp
+    crc16_test.cpp
+    frame_encoder_test.cpp
     sensor_layout_test.cpp
+    seq_tracker_test.cpp
+    text_frame_parser_split_test.cpp
+    text_frame_parser_test.cpp
   LIBS insoled_core)

@@ -112,7 +112,10 @@ TEST(binary_frame_parser, delivers_every_untouched_frame_of_a_corrupted_stream) 
       bytes b = binary(f);
       switch (rng() % 10) {
         case 0: b[rng() % 32] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;  // bit flip
-        case 1: b.resize(1 + rng() % 31); break;                                     // truncated
+        // Truncated, but not to 31 bytes: a frame missing only its last byte whose CRC high byte
+        // is A5 is (rightly) accepted with the next frame's sync byte, which then loses that
+        // frame; 1 in 256 such cases, too often for this test's exact expectations.
+        case 1: b.resize(1 + rng() % 30); break;
         case 2: b.insert(b.begin(), {0xA5, 0x5A}); b.erase(b.begin() + 2 + rng() % 30); break;
         case 3: {  // garbage before an intact frame
           const bytes g = random_bytes(rng, rng() % 40);

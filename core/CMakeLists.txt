@@ -4,6 +4,7 @@ add_library(insoled_core STATIC
   binary_frame_parser.cpp
   calibration.cpp
   crc16.cpp
+  device_time.cpp
   factors.cpp
   frame_encoder.cpp
   line_reader.cpp

@@ -1,6 +1,7 @@
 # server: the wiring. Owns Asio/Beast, threads, signals, the command line and main().
 add_library(insoled_cli STATIC
   cli/command_line.cpp
+  cli/decode_command.cpp
   cli/factors_command.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})

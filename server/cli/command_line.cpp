@@ -10,6 +10,7 @@ namespace insoled::server::cli {
 namespace {
 
 void register_all(CLI::App& app, command_registry& out) {
+  add_decode_command(app, out);
   add_factors_command(app, out);
 }
 

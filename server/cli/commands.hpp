@@ -8,6 +8,7 @@ namespace insoled::server::cli {
 using command_registry = std::vector<command>;
 
 // Each adds one subcommand to `app` and its runner to `out`.
+void add_decode_command(CLI::App& app, command_registry& out);
 void add_factors_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

@@ -3,6 +3,7 @@ insoled_add_test(core_tests
     binary_frame_parser_split_test.cpp
     binary_frame_parser_test.cpp
     calibration_test.cpp
+    device_time_test.cpp
     crc16_test.cpp
     factors_test.cpp
     frame_encoder_test.cpp

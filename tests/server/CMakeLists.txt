@@ -1,6 +1,7 @@
 insoled_add_test(cli_tests
   SOURCES
     command_line_test.cpp
+    decode_command_test.cpp
     factors_command_test.cpp
     process.cpp
   LIBS insoled_core)

@@ -6,4 +6,6 @@ function(insoled_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark insoled_warnings)
 endfunction()
 
-insoled_add_benchmark(bench_core SOURCES bench_main.cpp calibration_bench.cpp LIBS insoled_core)
+insoled_add_benchmark(bench_core
+  SOURCES bench_main.cpp calibration_bench.cpp recording_bench_data.cpp recording_reader_bench.cpp
+  LIBS insoled_core)

@@ -1,13 +1,19 @@
 #include "core/line_reader.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <utility>
 
 namespace insoled::core {
 
+namespace {
+constexpr std::size_t block_bytes = std::size_t{1} << 16;
+}
+
 line_reader::line_reader(std::istream& in, std::size_t max_line_bytes)
-    : in_(in), buf_(max_line_bytes + 2) {}  // room for the line, "\r" and "\n"
+    : in_(in), max_line_bytes_(max_line_bytes),
+      buf_(std::min(block_bytes, max_line_bytes + 2)) {}
 
 std::optional<std::string_view> line_reader::next() {
   if (problem_) return std::nullopt;
@@ -29,7 +35,7 @@ std::optional<std::string_view> line_reader::next() {
     }
     ++line_;
     if (len > 0 && first[len - 1] == '\r') --len;
-    if (len > buf_.size() - 2) return fail(too_long());
+    if (len > max_line_bytes_) return fail(too_long());
     return std::string_view(first, len);
   }
 }
@@ -41,7 +47,7 @@ bool line_reader::refill() {
     end_ -= begin_;
     begin_ = 0;
   }
-  if (end_ == buf_.size()) {  // a full buffer and no newline: the line is too long
+  if (end_ == buf_.size() && !grow()) {  // a full buffer and no newline: the line is too long
     ++line_;
     fail(too_long());
     return false;
@@ -58,13 +64,20 @@ bool line_reader::refill() {
   return !eof_;
 }
 
+bool line_reader::grow() {
+  const auto largest = max_line_bytes_ + 2;  // room for the line, "\r" and "\n"
+  if (buf_.size() >= largest) return false;
+  buf_.resize(std::min(largest, 2 * buf_.size()));
+  return true;
+}
+
 std::nullopt_t line_reader::fail(std::string message) {
   problem_ = line_problem{1, std::move(message)};
   return std::nullopt;
 }
 
 std::string line_reader::too_long() const {
-  return "expected a line of at most " + std::to_string(buf_.size() - 2) + " bytes, got a longer one";
+  return "expected a line of at most " + std::to_string(max_line_bytes_) + " bytes, got a longer one";
 }
 
 }  // namespace insoled::core

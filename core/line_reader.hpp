@@ -18,7 +18,8 @@ class line_reader {
   static constexpr std::size_t default_max_line_bytes = std::size_t{1} << 20;
 
   // `in` must outlive the reader. Lines longer than max_line_bytes (without their line end) are
-  // an error; the reader holds about max_line_bytes of memory however long the stream is.
+  // an error. The reader reads blocks of up to 64 KiB and holds at most max_line_bytes + 2 bytes
+  // of memory however long the stream is.
   explicit line_reader(std::istream& in, std::size_t max_line_bytes = default_max_line_bytes);
 
   // The next line without its "\n" or "\r\n", valid until the next call. A last line without a
@@ -33,10 +34,12 @@ class line_reader {
 
  private:
   bool refill();  // false when nothing more can be read
+  bool grow();    // false when the buffer is already as large as a line may be
   std::nullopt_t fail(std::string message);
   std::string too_long() const;
 
   std::istream& in_;
+  std::size_t max_line_bytes_;
   std::vector<char> buf_;
   std::size_t begin_ = 0;  // first unread byte in buf_
   std::size_t end_ = 0;    // one past the last byte read into buf_

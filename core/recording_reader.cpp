@@ -31,7 +31,7 @@ bool recording_reader::fail(std::uint64_t line, line_problem problem) {
 }
 
 bool recording_reader::read_header() {
-  if (phase_ != phase::header) return !error_;
+  if (phase_ != phase::header) return header_ok_;
   std::optional<std::string_view> text;
   while ((text = lines_.next()) && !text->empty() && text->front() == '#') {
     if (auto p = header_parser_.comment_line(*text, lines_.line())) return fail(lines_.line(), *p);
@@ -47,6 +47,7 @@ bool recording_reader::read_header() {
     return fail(1, {1, "expected UTF-8 text without a byte order mark, got \"\\xef\\xbb\\xbf\""});
   if (auto p = header_parser_.header_row(*text)) return fail(lines_.line(), *p);
   phase_ = phase::samples;
+  header_ok_ = true;
   return true;
 }
 

@@ -29,8 +29,8 @@ class recording_reader {
   // `in` must outlive the reader; `name` names the recording in errors (usually its path).
   recording_reader(std::istream& in, std::string name);
 
-  // Reads the comment lines and the header row. False on a problem (error() says which); true
-  // again when called once more after success.
+  // Reads the comment lines and the header row. False on a problem (error() says which). Once
+  // called, later calls read nothing and return the same.
   bool read_header();
 
   // Complete once read_header() returned true.
@@ -54,6 +54,7 @@ class recording_reader {
   std::string name_;
   recording_header_parser header_parser_;
   phase phase_ = phase::header;
+  bool header_ok_ = false;
   std::optional<recording_error> error_;
   std::optional<double> last_t_s_;
   std::uint64_t pending_blank_line_ = 0;  // first of a run of blank lines, 0 when none

@@ -56,3 +56,8 @@ TEST(line_reader, refuses_a_line_over_the_limit) {
     EXPECT_FALSE(reader.next());
   }
 }
+
+TEST(line_reader, grows_its_buffer_for_lines_longer_than_a_block) {
+  const std::string longer(300000, 'y');
+  EXPECT_EQ(lines_of("a\n" + longer + "\nb\n", 400000), (std::vector<std::string>{"a", longer, "b"}));
+}

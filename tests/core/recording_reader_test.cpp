@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "tests/core/recording_test_text.hpp"
@@ -190,4 +192,43 @@ TEST(recording_reader, reads_every_real_recording) {
     EXPECT_EQ(rec.header.extra.count("source"), 1u);
   }
   EXPECT_GE(files, 23);
+}
+
+TEST(recording_reader, read_header_keeps_its_answer_after_a_bad_row) {
+  std::istringstream in(header_row_with_state + "x\n");
+  recording_reader reader(in, "rec.csv");
+  ASSERT_TRUE(reader.read_header());
+  recorded_sample s;
+  EXPECT_FALSE(reader.next(s));
+  EXPECT_TRUE(reader.error());
+  EXPECT_TRUE(reader.read_header());
+}
+
+TEST(recording_reader, mutated_files_read_or_fail_with_a_position_inside_the_text) {
+  std::mt19937 rng(3);
+  const std::string base = protocol_example + "0.02,1,2,3,4,5,6,7,8,9,10,\r\n";
+  const std::string alphabet = "#:,.-+e0123456789\r\n \t\"x";
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string text = base;
+    for (int m = 0; m < 1 + trial % 4; ++m) {
+      const auto at = rng() % text.size();
+      switch (rng() % 3) {
+        case 0: text[at] = alphabet[rng() % alphabet.size()]; break;
+        case 1: text.erase(at, 1 + rng() % 3); break;
+        default: text.insert(at, 1, static_cast<char>(rng() % 256)); break;
+      }
+    }
+    std::istringstream in(text);
+    recording_reader reader(in, "m.csv");
+    recorded_sample s;
+    while (reader.next(s)) {
+    }
+    if (!reader.error()) continue;
+    const auto& e = *reader.error();
+    const auto lines = static_cast<std::uint64_t>(std::count(text.begin(), text.end(), '\n'));
+    ASSERT_GE(e.line, 1u) << e.what();
+    ASSERT_LE(e.line, lines + 1) << e.what();
+    ASSERT_GE(e.column, 1u) << e.what();
+    ASSERT_FALSE(e.message.empty());
+  }
 }

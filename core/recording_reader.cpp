@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -97,6 +98,8 @@ recording read_recording(const std::string& path) {
   if (!in)
     throw recording_format_error({path, 0, 0, std::string("expected a readable file, got \"") +
                                                   std::strerror(errno) + "\""});
+  if (std::filesystem::is_directory(path))  // opens, but every read fails
+    throw recording_format_error({path, 0, 0, "expected a readable file, got a directory"});
   return read_recording(in, path);
 }
 

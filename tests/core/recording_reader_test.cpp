@@ -171,6 +171,16 @@ TEST(recording_reader, names_a_file_that_cannot_be_opened) {
   }
 }
 
+TEST(recording_reader, names_a_directory_given_as_a_file) {
+  const auto dir = std::filesystem::temp_directory_path().string();
+  try {
+    read_recording(dir);
+    FAIL() << "no exception";
+  } catch (const recording_format_error& e) {
+    EXPECT_EQ(e.what(), dir + ": expected a readable file, got a directory");
+  }
+}
+
 TEST(recording_reader, reads_every_real_recording) {
   const std::filesystem::path root = INSOLED_SHARED_DIR "/data/real";
   ASSERT_TRUE(std::filesystem::is_directory(root)) << root;

@@ -101,8 +101,8 @@ TEST(recording_writer, writes_the_shortest_text_that_reads_back) {
   recording rec;
   rec.header.has_state_column = false;
   rec.samples.push_back({1.0 / 3, {0.1, 1e-7, 123456789012.0, 2.5e300, 0, 0, 0, 0, 0, 0}, no_state});
-  EXPECT_EQ(written(rec).substr(written(rec).rfind('\n', written(rec).size() - 2) + 1),
-            "0.3333333333333333,0.1,1e-07,123456789012,2.5e+300,0,0,0,0,0,0\n");
+  EXPECT_EQ(written(rec), "# insole-recording: 1\n# fs_hz: 100\n" + header_row_without_state +
+                              "0.3333333333333333,0.1,1e-07,123456789012,2.5e+300,0,0,0,0,0,0\n");
 }
 
 TEST(recording_writer, round_trip_is_bit_exact) {

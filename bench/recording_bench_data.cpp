@@ -1,5 +1,6 @@
 #include "bench/recording_bench_data.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <random>

@@ -3,13 +3,11 @@
 // shortest form that reads back to the same double (std::to_chars), so reading a written recording
 // gives bit-identical values.
 
-#include <cstddef>
 #include <ostream>
 #include <string>
-#include <string_view>
-#include <vector>
 
 #include "core/recording.hpp"
+#include "core/text_buffer.hpp"
 
 namespace insoled::core {
 
@@ -18,7 +16,6 @@ class recording_writer {
   // `out` must outlive the writer. Bytes are buffered; flush() or the destructor hands them on.
   // Failures show in the stream's state, as with any ostream.
   explicit recording_writer(std::ostream& out);
-  ~recording_writer();  // flushes; never throws
   recording_writer(const recording_writer&) = delete;
   recording_writer& operator=(const recording_writer&) = delete;
 
@@ -37,12 +34,7 @@ class recording_writer {
   void flush();
 
  private:
-  void put(std::string_view text);
-  void drain();  // buffered bytes to the stream
-
-  std::ostream& out_;
-  std::vector<char> buf_;
-  std::size_t used_ = 0;
+  text_buffer out_;  // its destructor flushes and never throws
   bool has_state_column_ = true;
 };
 

@@ -67,7 +67,9 @@ void run(benchmark::State& st, const std::vector<std::uint8_t>& in) {
   st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * out.size()));  // good frames
 }
 
-void bm_binary_parser_clean(benchmark::State& st) { run<binary_frame_parser>(st, binary_stream(0)); }
+void bm_binary_parser_clean(benchmark::State& st) {
+  run<binary_frame_parser>(st, binary_stream(0));
+}
 BENCHMARK(bm_binary_parser_clean)->Arg(4096)->Arg(61);
 
 void bm_binary_parser_1pct_corrupted(benchmark::State& st) {

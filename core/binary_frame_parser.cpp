@@ -7,6 +7,16 @@
 
 namespace insoled::core {
 
+namespace {
+
+// Index of the first A5 at or after `from`, or n.
+std::size_t find_sync_0(const std::uint8_t* data, std::size_t from, std::size_t n) {
+  const void* hit = std::memchr(data + from, sync_0, n - from);
+  return hit ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(hit) - data) : n;
+}
+
+}  // namespace
+
 void binary_frame_parser::feed(std::span<const std::uint8_t> bytes, std::vector<raw_frame>& out) {
   detail::reserve_frames(out, (pending_size_ + bytes.size()) / binary_frame_size);
   if (pending_size_ > 0) {
@@ -37,8 +47,7 @@ std::size_t binary_frame_parser::scan(std::span<const std::uint8_t> bytes,
   raw_frame f;
   while (p < n) {
     if (data[p] != sync_0) {
-      const void* a5 = std::memchr(data + p, sync_0, n - p);
-      const std::size_t q = a5 ? static_cast<std::size_t>(static_cast<const std::uint8_t*>(a5) - data) : n;
+      const std::size_t q = find_sync_0(data, p, n);
       counters_.bytes_skipped += q - p;
       p = q;
       continue;
@@ -50,9 +59,8 @@ std::size_t binary_frame_parser::scan(std::span<const std::uint8_t> bytes,
       continue;
     }
     if (n - p < binary_frame_size) return p;  // wait for the whole candidate
-    switch (decode_binary_frame(std::span<const std::uint8_t, binary_frame_size>(data + p,
-                                                                                  binary_frame_size),
-                                f)) {
+    const std::span<const std::uint8_t, binary_frame_size> candidate(data + p, binary_frame_size);
+    switch (decode_binary_frame(candidate, f)) {
       case frame_check::good:
         detail::deliver_frame(f, seq_, counters_, out);
         p += binary_frame_size;

@@ -3,13 +3,14 @@
 //
 // Resync policy. The parser looks for the sync pair A5 5A. Bytes before a sync pair are skipped.
 // At a sync pair it waits for 32 bytes and checks the candidate: version, then CRC, then every ADC
-// count <= 4095. A good candidate is delivered and scanning continues right after it. A bad one is
-// counted (bad_version, crc_errors or out_of_range), its first byte is skipped, and the search for a
-// sync pair resumes one byte after the candidate's sync byte: the rest of the candidate is scanned
-// again, so a false A5 5A inside garbage or inside a truncated frame never costs the good frame
-// that follows it. Every byte fed ends up either in a good frame or in bytes_skipped, except the
-// at most 31 bytes still pending (a sync pair still waiting for its frame, or a trailing A5).
+// count <= 4095. A good candidate is delivered and scanning continues right after it. A bad one
+// is counted (bad_version, crc_errors or out_of_range), its first byte is skipped, and the search
+// for a sync pair resumes one byte after the candidate's sync byte: the rest of the candidate is
+// scanned again, so a false A5 5A inside garbage or inside a truncated frame never costs the good
+// frame that follows it. Every byte fed ends up either in a good frame or in bytes_skipped, except
+// the at most 31 bytes still pending (a sync pair still waiting for its frame, or a trailing A5).
 // Decisions depend only on the byte sequence, never on how it was split between feed() calls.
+// Lost samples: see core/seq_tracker.hpp.
 
 #include <array>
 #include <cstddef>

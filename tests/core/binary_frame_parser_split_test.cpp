@@ -47,36 +47,18 @@ bytes random_bytes(test_rng& rng, std::size_t n) {
 
 }  // namespace
 
-TEST(binary_frame_parser, gives_the_same_result_at_every_split_point) {
+TEST(binary_frame_parser, gives_the_same_result_in_any_split) {
   const bytes in = mixed_stream();
   const auto whole = feed_whole<binary_frame_parser>(in);
   EXPECT_EQ(whole.frames.size(), 7u);
+  EXPECT_EQ(whole.counters.crc_errors, 3u);
   EXPECT_EQ(whole.counters.bad_version, 1u);
   EXPECT_EQ(whole.pending, 3u);
-  EXPECT_EQ(whole.counters.crc_errors, 3u);
-  for (std::size_t i = 0; i <= in.size(); ++i) {
-    const std::size_t cut[] = {i};
-    ASSERT_EQ(feed_split<binary_frame_parser>(in, cut), whole) << "split at " << i;
-  }
+  expect_split_independent<binary_frame_parser>(in);
 }
 
 TEST(binary_frame_parser, gives_the_same_result_at_every_pair_of_split_points) {
-  const bytes in = mixed_stream();
-  const auto whole = feed_whole<binary_frame_parser>(in);
-  for (std::size_t i = 0; i <= in.size(); ++i)
-    for (std::size_t j = i; j <= in.size(); ++j) {
-      const std::size_t cuts[] = {i, j};
-      ASSERT_EQ(feed_split<binary_frame_parser>(in, cuts), whole) << "splits " << i << ", " << j;
-    }
-}
-
-TEST(binary_frame_parser, gives_the_same_result_bytewise_and_in_random_chunks) {
-  const bytes in = mixed_stream();
-  const auto whole = feed_whole<binary_frame_parser>(in);
-  EXPECT_EQ(feed_bytewise<binary_frame_parser>(in), whole);
-  for (std::uint32_t seed = 1; seed <= 200; ++seed)
-    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, seed, 1 + seed % 70), whole)
-        << "seed " << seed;
+  expect_split_independent_at_every_pair<binary_frame_parser>(mixed_stream());
 }
 
 TEST(binary_frame_parser, survives_random_bytes_and_accounts_for_each_one) {
@@ -92,7 +74,8 @@ TEST(binary_frame_parser, survives_random_bytes_and_accounts_for_each_one) {
       const auto b = binary(f);
       ASSERT_NE(std::search(in.begin(), in.end(), b.begin(), b.end()), in.end());
     }
-    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 50), whole) << "iteration " << iter;
+    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 50), whole)
+        << "iteration " << iter;
   }
 }
 
@@ -138,7 +121,8 @@ TEST(binary_frame_parser, delivers_every_untouched_frame_of_a_corrupted_stream) 
     }
     ASSERT_EQ(next, intact.size()) << "iteration " << iter << ": an intact frame was lost";
     ASSERT_EQ(lost, c.lost_samples);
-    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 64), whole) << "iteration " << iter;
+    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 64), whole)
+        << "iteration " << iter;
   }
   EXPECT_LE(extras, 3u);
 }

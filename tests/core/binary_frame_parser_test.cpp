@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <string>
 #include <vector>
 
 #include "core/crc16.hpp"
@@ -15,14 +14,6 @@ using namespace insoled::core;
 using namespace insoled::core::test;
 
 namespace {
-
-struct binary_case {
-  std::string legend;
-  bytes in;
-  std::vector<raw_frame> frames;
-  frame_counters counters;
-  std::size_t pending = 0;
-};
 
 const raw_frame f0 = make_frame(512, 123446);
 const raw_frame f1 = make_frame(513, 123456);
@@ -55,7 +46,7 @@ bytes with_version(const raw_frame& f, std::uint8_t version) {
   return {b.begin(), b.end()};
 }
 
-const std::vector<binary_case> cases = {
+const std::vector<parser_case> cases = {
     {"empty input", {}, {}, {}},
     {"the protocol example", binary(f1), {f1}, {.frames = 1}},
     {"back-to-back frames", cat({binary(f0), binary(f1), binary(f2)}), {f0, f1, f2},
@@ -113,14 +104,7 @@ const std::vector<binary_case> cases = {
 }  // namespace
 
 TEST(binary_frame_parser, gives_the_frames_and_counters_of_each_table_case) {
-  for (const auto& c : cases) {
-    const parse_result expected{c.frames, c.counters, c.pending};
-    EXPECT_EQ(feed_whole<binary_frame_parser>(c.in), expected) << c.legend << " (whole)";
-    EXPECT_EQ(feed_bytewise<binary_frame_parser>(c.in), expected) << c.legend << " (bytewise)";
-    for (std::uint32_t seed = 1; seed <= 5; ++seed)
-      EXPECT_EQ(feed_random_chunks<binary_frame_parser>(c.in, seed, 40), expected)
-          << c.legend << " (chunks, seed " << seed << ")";
-  }
+  expect_cases<binary_frame_parser>(cases, 40);
 }
 
 TEST(binary_frame_parser, accounts_for_every_byte_of_each_table_case) {

@@ -1,11 +1,14 @@
 #pragma once
 // Helpers for the frame parser tests: building streams, feeding them in any split, printing.
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <ostream>
 #include <random>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -119,6 +122,53 @@ parse_result feed_random_chunks(const bytes& in, std::uint32_t seed, std::size_t
   std::vector<std::size_t> cuts;
   for (std::size_t at = len(rng); at < in.size(); at += len(rng)) cuts.push_back(at);
   return feed_split<Parser>(in, cuts);
+}
+
+// One row of a parser table (gpsd tests/test_packet.c style): a stream and what it must give.
+struct parser_case {
+  std::string legend;
+  bytes in;
+  std::vector<raw_frame> frames;
+  frame_counters counters;
+  std::size_t pending = 0;
+};
+
+// Each case gives its frames, counters and pending bytes fed whole, bytewise and in random chunks.
+template <class Parser>
+void expect_cases(const std::vector<parser_case>& cases, std::size_t max_chunk) {
+  for (const auto& c : cases) {
+    const parse_result expected{c.frames, c.counters, c.pending};
+    EXPECT_EQ(feed_whole<Parser>(c.in), expected) << c.legend << " (whole)";
+    EXPECT_EQ(feed_bytewise<Parser>(c.in), expected) << c.legend << " (bytewise)";
+    for (std::uint32_t seed = 1; seed <= 5; ++seed)
+      EXPECT_EQ(feed_random_chunks<Parser>(c.in, seed, max_chunk), expected)
+          << c.legend << " (chunks, seed " << seed << ")";
+  }
+}
+
+// Feeding `in` split at any one point, one byte at a time or in 200 seeded random chunkings gives
+// what feeding it whole gives.
+template <class Parser>
+void expect_split_independent(const bytes& in) {
+  const auto whole = feed_whole<Parser>(in);
+  for (std::size_t i = 0; i <= in.size(); ++i) {
+    const std::size_t cut[] = {i};
+    ASSERT_EQ(feed_split<Parser>(in, cut), whole) << "split at " << i;
+  }
+  ASSERT_EQ(feed_bytewise<Parser>(in), whole) << "bytewise";
+  for (std::uint32_t seed = 1; seed <= 200; ++seed)
+    ASSERT_EQ(feed_random_chunks<Parser>(in, seed, 1 + seed % 90), whole) << "seed " << seed;
+}
+
+// The same for every pair of split points (quadratic: keep `in` to a few hundred bytes).
+template <class Parser>
+void expect_split_independent_at_every_pair(const bytes& in) {
+  const auto whole = feed_whole<Parser>(in);
+  for (std::size_t i = 0; i <= in.size(); ++i)
+    for (std::size_t j = i; j <= in.size(); ++j) {
+      const std::size_t cuts[] = {i, j};
+      ASSERT_EQ(feed_split<Parser>(in, cuts), whole) << "splits " << i << ", " << j;
+    }
 }
 
 }  // namespace insoled::core::test

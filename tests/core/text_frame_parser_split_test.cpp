@@ -1,10 +1,10 @@
 // The text parser's results do not depend on how the stream is split, and on random and randomly
 // corrupted streams it agrees with a plain reference reader written differently (whole buffer,
-// std::regex).
+// split into lines, then into fields).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -17,9 +17,21 @@ using namespace insoled::core::test;
 
 namespace {
 
+std::vector<std::string> split_fields(const std::string& s) {
+  std::vector<std::string> fields(1);
+  for (const char c : s) {
+    if (c == ',') fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 // Reads a whole buffer by the rules of PROTOCOL.md section 3, the slow and obvious way.
 parse_result reference_read(const std::string& in) {
-  static const std::regex line_re("[0-9]+(,[0-9]+){11}");
   parse_result r;
   seq_tracker seq;
   std::size_t at = 0;
@@ -27,19 +39,17 @@ parse_result reference_read(const std::string& in) {
     std::string content = in.substr(at, nl - at);
     const std::size_t size = content.size() + 1;
     if (!content.empty() && content.back() == '\r') content.pop_back();
-    if (content.size() > 256 || !std::regex_match(content, line_re)) {
+    const auto fields = split_fields(content);
+    if (content.size() > 256 || fields.size() != 12 ||
+        !std::all_of(fields.begin(), fields.end(), all_digits)) {
       ++r.counters.bad_lines;
       r.counters.bytes_skipped += size;
       continue;
     }
     std::vector<std::uint64_t> v;
-    std::size_t p = 0;
-    while (p <= content.size()) {
-      const auto comma = std::min(content.find(',', p), content.size());
-      std::string digits = content.substr(p, comma - p);
+    for (std::string digits : fields) {
       digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));
       v.push_back(digits.size() > 12 ? ~std::uint64_t{0} : std::stoull(digits));
-      p = comma + 1;
     }
     bool ok = v[0] <= 65535 && v[1] <= 4294967295u;
     for (int i = 2; i < 12; ++i) ok = ok && v[i] <= 4095;
@@ -106,34 +116,17 @@ const std::string mixed_stream =
 
 }  // namespace
 
-TEST(text_frame_parser, gives_the_same_result_at_every_split_point) {
+TEST(text_frame_parser, gives_the_same_result_in_any_split) {
   const bytes in = text(mixed_stream);
   const auto whole = feed_whole<text_frame_parser>(in);
   EXPECT_EQ(whole, reference_read(mixed_stream));
   EXPECT_EQ(whole.frames.size(), 4u);
-  for (std::size_t i = 0; i <= in.size(); ++i) {
-    const std::size_t cut[] = {i};
-    ASSERT_EQ(feed_split<text_frame_parser>(in, cut), whole) << "split at " << i;
-  }
+  expect_split_independent<text_frame_parser>(in);
 }
 
 TEST(text_frame_parser, gives_the_same_result_at_every_pair_of_split_points) {
-  const bytes in = text(mixed_stream.substr(0, 140) + mixed_stream.substr(mixed_stream.size() - 60));
-  const auto whole = feed_whole<text_frame_parser>(in);
-  for (std::size_t i = 0; i <= in.size(); ++i)
-    for (std::size_t j = i; j <= in.size(); ++j) {
-      const std::size_t cuts[] = {i, j};
-      ASSERT_EQ(feed_split<text_frame_parser>(in, cuts), whole) << "splits " << i << ", " << j;
-    }
-}
-
-TEST(text_frame_parser, gives_the_same_result_bytewise_and_in_random_chunks) {
-  const bytes in = text(mixed_stream);
-  const auto whole = feed_whole<text_frame_parser>(in);
-  EXPECT_EQ(feed_bytewise<text_frame_parser>(in), whole);
-  for (std::uint32_t seed = 1; seed <= 200; ++seed)
-    ASSERT_EQ(feed_random_chunks<text_frame_parser>(in, seed, 1 + seed % 90), whole)
-        << "seed " << seed;
+  expect_split_independent_at_every_pair<text_frame_parser>(
+      text(mixed_stream.substr(0, 140) + mixed_stream.substr(mixed_stream.size() - 60)));
 }
 
 TEST(text_frame_parser, agrees_with_the_reference_on_corrupted_streams) {
@@ -156,7 +149,8 @@ TEST(text_frame_parser, agrees_with_the_reference_on_random_bytes) {
   static const std::string alphabet = "0123456789,\n\r";
   for (int iter = 0; iter < 2000; ++iter) {
     std::string s(rng() % 400, '\0');
-    for (auto& c : s) c = rng() % 10 == 0 ? static_cast<char>(rng()) : alphabet[rng() % alphabet.size()];
+    for (auto& c : s)
+      c = rng() % 10 == 0 ? static_cast<char>(rng()) : alphabet[rng() % alphabet.size()];
     const auto whole = feed_whole<text_frame_parser>(text(s));
     ASSERT_EQ(whole, reference_read(s)) << "iteration " << iter;
     ASSERT_EQ(feed_random_chunks<text_frame_parser>(text(s), rng(), 30), whole);

@@ -14,14 +14,6 @@ using namespace insoled::core::test;
 
 namespace {
 
-struct text_case {
-  std::string legend;
-  bytes in;
-  std::vector<raw_frame> frames;
-  frame_counters counters;
-  std::size_t pending = 0;
-};
-
 raw_frame sample(std::uint16_t seq, std::uint32_t t_ms, std::uint32_t lost_before = 0) {
   return make_frame(seq, t_ms, 100, 0, lost_before);
 }
@@ -34,7 +26,7 @@ const std::string adcs = "100,200,300,400,500,600,700,800,900,1000";
 const std::string good = line(513, 123456);                         // 52 bytes with its `\n`
 const std::string padded_256 = std::string(256 - 51, '0') + good.substr(0, 51);  // leading zeros
 
-const std::vector<text_case> cases = {
+const std::vector<parser_case> cases = {
     {"empty input", {}, {}, {}},
     {"one line ended by \\n", text(good), {sample(513, 123456)}, {.frames = 1}},
     {"one line ended by \\r\\n", text("513,123456," + adcs + "\r\n"), {sample(513, 123456)},
@@ -106,14 +98,7 @@ const std::vector<text_case> cases = {
 }  // namespace
 
 TEST(text_frame_parser, gives_the_samples_and_counters_of_each_table_case) {
-  for (const auto& c : cases) {
-    const parse_result expected{c.frames, c.counters, c.pending};
-    EXPECT_EQ(feed_whole<text_frame_parser>(c.in), expected) << c.legend << " (whole)";
-    EXPECT_EQ(feed_bytewise<text_frame_parser>(c.in), expected) << c.legend << " (bytewise)";
-    for (std::uint32_t seed = 1; seed <= 5; ++seed)
-      EXPECT_EQ(feed_random_chunks<text_frame_parser>(c.in, seed, 80), expected)
-          << c.legend << " (chunks, seed " << seed << ")";
-  }
+  expect_cases<text_frame_parser>(cases, 80);
 }
 
 TEST(text_frame_parser, never_holds_more_than_one_line) {

@@ -136,3 +136,16 @@ TEST(binary_frame_parser, appends_to_the_output_without_clearing_it) {
   p.feed(binary(f1), out);
   EXPECT_EQ(out, (std::vector{make_frame(1, 1), f1}));
 }
+
+TEST(binary_frame_parser, grows_the_output_once_per_feed_not_per_frame) {
+  bytes in;
+  for (std::uint16_t i = 0; i < 100; ++i) {
+    const auto b = binary(make_frame(i, 10u * i));
+    in.insert(in.end(), b.begin(), b.end());
+  }
+  binary_frame_parser p;
+  std::vector<raw_frame> out;
+  p.feed(in, out);
+  EXPECT_EQ(out.size(), 100u);
+  EXPECT_EQ(out.capacity(), 100u);  // one exact reservation; growth by push_back would overshoot
+}

@@ -132,3 +132,13 @@ TEST(text_frame_parser, reset_ends_the_discarding_of_a_long_line) {
   EXPECT_EQ(out, (std::vector{sample(30, 300)}));
   EXPECT_EQ(p.counters(), (frame_counters{.frames = 1, .bad_lines = 1, .bytes_skipped = 300}));
 }
+
+TEST(text_frame_parser, grows_the_output_once_per_feed_not_per_line) {
+  std::string in;
+  for (std::uint16_t i = 0; i < 100; ++i) in += "0,0,0,0,0,0,0,0,0,0,0,0\n";
+  text_frame_parser p;
+  std::vector<raw_frame> out;
+  p.feed(text(in), out);
+  EXPECT_EQ(out.size(), 100u);
+  EXPECT_EQ(out.capacity(), 100u);  // one exact reservation; growth by push_back would overshoot
+}

@@ -11,6 +11,7 @@ insoled_add_benchmark(bench_core
     bench_main.cpp
     calibration_bench.cpp
     factors_bench.cpp
+    frame_parser_bench.cpp
     recording_bench_data.cpp
     recording_reader_bench.cpp
   LIBS insoled_core)

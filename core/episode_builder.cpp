@@ -1,0 +1,149 @@
+#include "core/episode_builder.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace insoled::core {
+
+namespace {
+std::size_t code(state st) { return static_cast<std::size_t>(st); }
+}  // namespace
+
+void episode_builder::accumulator::add(const classified_sample& s, int strikes) {
+  last_t_s = s.t_s;
+  steps += strikes;
+  confidence_sum += s.confidence;
+  ++samples;
+  ++samples_by_state[code(s.st)];
+}
+
+void episode_builder::accumulator::absorb(const accumulator& o) {
+  last_t_s = std::max(last_t_s, o.last_t_s);
+  steps += o.steps;
+  confidence_sum += o.confidence_sum;
+  samples += o.samples;
+  gap_s += o.gap_s;
+  for (std::size_t i = 0; i < samples_by_state.size(); ++i) samples_by_state[i] += o.samples_by_state[i];
+}
+
+state episode_builder::accumulator::dominant() const {
+  const auto it = std::max_element(samples_by_state.begin(), samples_by_state.end());
+  return static_cast<state>(it - samples_by_state.begin());
+}
+
+episode_builder::episode_builder(episode_rules rules, std::string classifier)
+    : rules_(rules),
+      classifier_(std::move(classifier)),
+      left_(rules.min_swing_s),
+      right_(rules.min_swing_s) {}
+
+episode episode_builder::make_episode(state st, const accumulator& a, double end_t_s,
+                                      bool cut_short) const {
+  episode e;
+  e.st = st;
+  e.start_t_s = a.start_t_s;
+  e.end_t_s = end_t_s;
+  e.steps = a.steps;
+  e.classifier = classifier_;
+  e.mean_confidence = a.samples ? a.confidence_sum / static_cast<double>(a.samples) : 0.0;
+  e.gap_s = a.gap_s;
+  e.cut_short = cut_short;
+  return e;
+}
+
+bool episode_builder::tail_confirmed(double now_t_s) const {
+  const state x = tail_.dominant();
+  double need = rules_.min_duration_s[code(x)];
+  if (open_state_) need = std::max(need, rules_.merge_gap_s);
+  if (now_t_s + rules_.sample_period_s - tail_.start_t_s < need - 1e-9) return false;
+  return x != state::walking || tail_.steps >= rules_.min_walking_steps;
+}
+
+std::optional<episode> episode_builder::flush() {
+  std::optional<episode> out;
+  if (open_state_) {
+    open_.absorb(tail_);
+    out = make_episode(*open_state_, open_, open_.last_t_s + rules_.sample_period_s, true);
+  } else if (!tail_.empty()) {
+    out = make_episode(tail_.dominant(), tail_, tail_.last_t_s + rules_.sample_period_s, true);
+  }
+  open_state_.reset();
+  open_ = {};
+  tail_ = {};
+  left_.reset();
+  right_.reset();
+  return out;
+}
+
+builder_step episode_builder::push(const classified_sample& s) {
+  builder_step out;
+  std::optional<gap> hole;
+  if (last_t_s_) {
+    const double dt = s.t_s - *last_t_s_;
+    if (!(dt > 0)) {
+      ++dropped_;
+      return out;
+    }
+    if (dt > rules_.max_sample_interval_s) {
+      hole = gap{*last_t_s_ + rules_.sample_period_s, s.t_s};
+      out.hole = hole;
+      if (hole->duration_s() > rules_.max_gap_inside_s) {
+        out.closed = flush();
+        hole.reset();  // recorded, but between episodes
+      }
+    }
+  }
+  if (s.gap_before || hole) {
+    left_.reset();
+    right_.reset();
+  }
+  const bool strike_l = left_.push(s.t_s, s.grf_l_n, s.grf_th_l_n);
+  const bool strike_r = right_.push(s.t_s, s.grf_r_n, s.grf_th_r_n);
+  last_t_s_ = s.t_s;
+  add_sample(s, int{strike_l} + int{strike_r}, hole);
+  if (open_state_ && !tail_.empty() && tail_confirmed(s.t_s)) {
+    out.closed = make_episode(*open_state_, open_, tail_.start_t_s, false);
+    open_state_ = tail_.dominant();
+    open_ = tail_;
+    tail_ = {};
+  } else if (!open_state_ && tail_confirmed(s.t_s)) {
+    open_state_ = tail_.dominant();
+    open_ = tail_;
+    tail_ = {};
+  }
+  return out;
+}
+
+void episode_builder::add_sample(const classified_sample& s, int strikes, std::optional<gap> hole) {
+  const double hole_s = hole ? hole->duration_s() : 0.0;
+  if (open_state_ && s.st == *open_state_) {
+    open_.absorb(tail_);
+    tail_ = {};
+    open_.gap_s += hole_s;
+    open_.add(s, strikes);
+    return;
+  }
+  if (tail_.empty()) tail_.start_t_s = hole ? hole->start_t_s : s.t_s;
+  tail_.gap_s += hole_s;
+  tail_.add(s, strikes);
+}
+
+builder_step episode_builder::finish() {
+  builder_step out;
+  out.closed = flush();
+  last_t_s_.reset();
+  return out;
+}
+
+std::optional<episode> episode_builder::in_progress() const {
+  if (open_state_) {
+    accumulator a = open_;
+    a.absorb(tail_);
+    return make_episode(*open_state_, a, a.last_t_s + rules_.sample_period_s, true);
+  }
+  if (!tail_.empty())
+    return make_episode(tail_.dominant(), tail_, tail_.last_t_s + rules_.sample_period_s, true);
+  return std::nullopt;
+}
+
+}  // namespace insoled::core

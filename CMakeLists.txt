@@ -33,6 +33,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(db)
 add_subdirectory(server)
 
 include(CTest)

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev                         # the ANN and the FFT-free linear algebra
   nlohmann-json3-dev                    # configuration, model files, the server's messages
   libsqlite3-dev sqlite3                # storage
+  tzdata                                # IANA time zones for daily summaries (read as TZif files)
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)

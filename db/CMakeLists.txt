@@ -1,0 +1,15 @@
+# db: owns SQLite. RAII connection/statement/transaction, schema and migrations, the episode and
+# summary store, the storage thread, and the time-zone file loader. Depends on core only.
+find_package(SQLite3 REQUIRED)
+add_library(insoled_db STATIC
+  connection.cpp
+  episode_store.cpp
+  episode_writer.cpp
+  schema.cpp
+  statement.cpp
+  summary_table.cpp
+  time_zone_file.cpp
+  transaction.cpp
+)
+target_include_directories(insoled_db PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(insoled_db PUBLIC insoled_core SQLite::SQLite3 Threads::Threads PRIVATE insoled_warnings)

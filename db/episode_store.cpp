@@ -1,0 +1,174 @@
+#include "db/episode_store.hpp"
+
+#include <sqlite3.h>
+
+#include "core/day_summarizer.hpp"
+#include "db/schema.hpp"
+#include "db/sqlite_error.hpp"
+#include "db/statement.hpp"
+#include "db/summary_table.hpp"
+#include "db/transaction.hpp"
+
+namespace insoled::db {
+
+namespace {
+
+constexpr const char* episode_columns =
+    "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s";
+
+void bind_episode(statement& st, const core::episode& e) {
+  st.bind(1, static_cast<int>(e.st)).bind(2, e.start_t_s).bind(3, e.end_t_s)
+      .bind(4, std::int64_t{e.steps}).bind(5, std::string_view(e.classifier))
+      .bind(6, e.mean_confidence).bind(7, e.gap_s);
+}
+
+core::episode read_episode(const statement& st) {
+  core::episode e;
+  e.st = static_cast<core::state>(st.column_int64(0));
+  e.start_t_s = st.column_double(1);
+  e.end_t_s = st.column_double(2);
+  e.steps = static_cast<long>(st.column_int64(3));
+  e.classifier = st.column_text(4);
+  e.mean_confidence = st.column_double(5);
+  e.gap_s = st.column_double(6);
+  return e;
+}
+
+std::string sql(const char* head, const char* tail) { return std::string(head) + episode_columns + tail; }
+
+}  // namespace
+
+struct episode_store::statements {
+  explicit statements(connection& db)
+      : insert_episode(db, sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8)")),
+        clear_checkpoint(db, "DELETE FROM in_progress WHERE start_t_s <= ?1"),
+        put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ", ") "
+                               "SELECT 1,?1,?2,?3,?4,?5,?6,?7 WHERE NOT EXISTS "
+                               "(SELECT 1 FROM episodes WHERE start_t_s >= ?2)")),
+        insert_gap(db, "INSERT OR REPLACE INTO gaps (start_t_s, end_t_s) VALUES (?1, ?2)"),
+        insert_raw(db, "INSERT OR REPLACE INTO raw_minutes (minute_t_s, samples, data) VALUES (?1, ?2, ?3)"),
+        prune_raw(db, "DELETE FROM raw_minutes WHERE minute_t_s < ?1") {}
+  statement insert_episode, clear_checkpoint, put_checkpoint, insert_gap, insert_raw, prune_raw;
+};
+
+episode_store::episode_store(const std::string& path, store_options options)
+    : options_(options),
+      db_(path, options.read_only ? connection::open_mode::read_only : connection::open_mode::read_write_create,
+          options.busy_timeout_ms) {
+  if (options_.read_only) {
+    if (db_.user_version() != schema_version)
+      throw sqlite_error(SQLITE_READONLY, "database " + path + " is at schema version " +
+                                              std::to_string(db_.user_version()) + ", needs " +
+                                              std::to_string(schema_version) + " (open it once for writing)");
+    return;
+  }
+  db_.pragma("journal_mode = WAL");
+  db_.exec(options_.synchronous_full ? "PRAGMA synchronous = FULL" : "PRAGMA synchronous = NORMAL");
+  if (options_.max_size_bytes > 0) {
+    const auto page = std::stoll(db_.pragma("page_size"));
+    db_.pragma("max_page_count = " + std::to_string(std::max<long long>(1, options_.max_size_bytes / page)));
+  }
+  migrate(db_);
+  st_ = std::make_unique<statements>(db_);
+  recover();
+}
+
+episode_store::~episode_store() = default;
+
+void episode_store::recover() {
+  auto open = in_progress();
+  if (!open) return;
+  open->cut_short = true;
+  transaction tx(db_);
+  bind_episode(st_->insert_episode, *open);
+  st_->insert_episode.bind(8, 1).step();
+  st_->insert_episode.reset();
+  db_.exec("DELETE FROM in_progress");
+  tx.commit();
+  recovered_ = std::move(open);
+}
+
+void episode_store::write(std::span<const store_item> items) {
+  if (!st_) throw sqlite_error(SQLITE_READONLY, "episode store " + db_.path() + " is read-only");
+  transaction tx(db_);
+  for (const auto& item : items) {
+    if (const auto* e = std::get_if<core::episode>(&item)) {
+      bind_episode(st_->insert_episode, *e);
+      st_->insert_episode.bind(8, e->cut_short ? 1 : 0);
+      st_->insert_episode.run();
+      st_->clear_checkpoint.bind(1, e->start_t_s + 1e-6);
+      st_->clear_checkpoint.run();
+    } else if (const auto* g = std::get_if<core::gap>(&item)) {
+      st_->insert_gap.bind(1, g->start_t_s).bind(2, g->end_t_s);
+      st_->insert_gap.run();
+    } else if (const auto* c = std::get_if<checkpoint>(&item)) {
+      bind_episode(st_->put_checkpoint, c->open);
+      st_->put_checkpoint.run();
+    } else if (const auto* r = std::get_if<raw_minute>(&item)) {
+      st_->insert_raw.bind(1, r->minute_t_s).bind(2, r->samples).bind(3, std::span<const std::byte>(r->data));
+      st_->insert_raw.run();
+      st_->prune_raw.bind(1, r->minute_t_s - static_cast<std::int64_t>(options_.raw_retention_s));
+      st_->prune_raw.run();
+    }
+  }
+  tx.commit();
+}
+
+std::vector<core::episode> episode_store::episodes_between(double t0, double t1) {
+  statement st(db_, sql("SELECT ", ", cut_short FROM episodes WHERE start_t_s < ?2 AND start_t_s >= "
+                                   "coalesce((SELECT max(start_t_s) FROM episodes WHERE start_t_s <= ?1), ?1) "
+                                   "ORDER BY start_t_s"));
+  st.bind(1, t0).bind(2, t1);
+  std::vector<core::episode> out;
+  while (st.step()) {
+    out.push_back(read_episode(st));
+    out.back().cut_short = st.column_int64(7) != 0;
+  }
+  return out;
+}
+
+std::vector<core::gap> episode_store::gaps_between(double t0, double t1) {
+  statement st(db_, "SELECT start_t_s, end_t_s FROM gaps WHERE start_t_s < ?2 AND start_t_s >= "
+                    "coalesce((SELECT max(start_t_s) FROM gaps WHERE start_t_s <= ?1), ?1) ORDER BY start_t_s");
+  st.bind(1, t0).bind(2, t1);
+  std::vector<core::gap> out;
+  while (st.step()) out.push_back({st.column_double(0), st.column_double(1)});
+  return out;
+}
+
+std::optional<core::episode> episode_store::in_progress() {
+  statement st(db_, sql("SELECT ", " FROM in_progress WHERE id = 1"));
+  if (!st.step()) return std::nullopt;
+  auto e = read_episode(st);
+  e.cut_short = true;
+  return e;
+}
+
+std::vector<raw_minute> episode_store::raw_minutes_between(std::int64_t t0, std::int64_t t1) {
+  statement st(db_, "SELECT minute_t_s, samples, data FROM raw_minutes WHERE minute_t_s >= ?1 AND "
+                    "minute_t_s < ?2 ORDER BY minute_t_s");
+  st.bind(1, t0).bind(2, t1);
+  std::vector<raw_minute> out;
+  while (st.step())
+    out.push_back({st.column_int64(0), static_cast<std::int32_t>(st.column_int64(1)), st.column_blob(2)});
+  return out;
+}
+
+std::vector<core::daily_summary> episode_store::recompute_summaries(const core::time_zone& tz, core::civil_date first,
+                                                                    core::civil_date last,
+                                                                    const core::summary_rules& rules) {
+  const double t0 = tz.day_start_t_s(first), t1 = tz.day_start_t_s(core::next_day(last));
+  const auto eps = episodes_between(t0, t1);
+  const auto gaps = gaps_between(t0, t1);
+  auto days = core::summarize_days(tz, first, last, eps, gaps, rules);
+  transaction tx(db_);
+  put_summaries(db_, days);
+  tx.commit();
+  return days;
+}
+
+std::vector<core::daily_summary> episode_store::summaries_between(core::civil_date first, core::civil_date last) {
+  return get_summaries(db_, first, last);
+}
+
+}  // namespace insoled::db

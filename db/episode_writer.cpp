@@ -1,0 +1,176 @@
+#include "db/episode_writer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <utility>
+
+#include "db/sqlite_error.hpp"
+
+namespace insoled::db {
+
+namespace {
+
+std::chrono::duration<double> seconds(double s) { return std::chrono::duration<double>(s); }
+
+std::string describe(const std::exception& e) {
+  if (const auto* se = dynamic_cast<const sqlite_error*>(&e)) {
+    const int primary = se->code() & 0xff;
+    const char* kind = primary == 13   ? " [disk full]"
+                       : primary == 8  ? " [read-only]"
+                       : primary == 5  ? " [locked by another process]"
+                       : primary == 6  ? " [locked]"
+                       : primary == 10 ? " [I/O error]"
+                                       : "";
+    return std::string(e.what()) + kind;
+  }
+  return e.what();
+}
+
+}  // namespace
+
+episode_writer::episode_writer(std::string path, writer_options options)
+    : path_(std::move(path)), options_(std::move(options)), thread_([this] { run(); }) {}
+
+episode_writer::~episode_writer() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void episode_writer::log(log_level level, const std::string& line) const {
+  if (options_.log) options_.log(level, line);
+}
+
+void episode_writer::append(std::vector<queued>& to, queued q) {
+  if (!to.empty() && std::holds_alternative<db::checkpoint>(to.back().item) &&
+      std::holds_alternative<db::checkpoint>(q.item)) {
+    to.back().item = std::move(q.item);
+    to.back().weight += q.weight;
+    return;
+  }
+  to.push_back(std::move(q));
+}
+
+bool episode_writer::submit(store_item item) {
+  {
+    std::lock_guard lock(mutex_);
+    const bool coalesces = !queue_.empty() && std::holds_alternative<db::checkpoint>(queue_.back().item) &&
+                           std::holds_alternative<db::checkpoint>(item);
+    if (!coalesces && queue_.size() >= options_.queue_capacity) {
+      ++stats_.rejected;
+      return false;
+    }
+    append(queue_, {std::move(item), 1});
+    ++stats_.accepted;
+  }
+  wake_.notify_one();
+  return true;
+}
+
+bool episode_writer::submit(const core::builder_step& step) {
+  bool ok = true;
+  // A closed episode ends no later than the gap that closed it starts; a gap inside the open
+  // episode comes first either way.
+  if (step.closed) ok = submit(store_item{*step.closed}) && ok;
+  if (step.hole) ok = submit(store_item{*step.hole}) && ok;
+  return ok;
+}
+
+bool episode_writer::flush(double timeout_s) {
+  std::unique_lock lock(mutex_);
+  const auto target = stats_.accepted;
+  return written_.wait_for(lock, seconds(timeout_s), [&] { return stats_.committed >= target; });
+}
+
+writer_stats episode_writer::stats() const {
+  std::lock_guard lock(mutex_);
+  return stats_;
+}
+
+bool episode_writer::write_batch(std::vector<queued>& batch) {
+  if (!store_) {
+    store_.emplace(path_, options_.store);
+    if (const auto& r = store_->recovered())
+      log(log_level::warning, "storage: recovered an episode cut short by a crash (state " +
+                                  std::to_string(static_cast<int>(r->st)) + ", " +
+                                  std::to_string(std::lround(r->duration_s())) + " s)");
+  }
+  std::vector<store_item> items;
+  items.reserve(batch.size());
+  std::optional<double> first_t, last_t;
+  for (const auto& q : batch) {
+    items.push_back(q.item);
+    if (const auto* e = std::get_if<core::episode>(&q.item)) {
+      first_t = std::min(first_t.value_or(e->start_t_s), e->start_t_s);
+      last_t = std::max(last_t.value_or(e->end_t_s), e->end_t_s);
+    }
+  }
+  store_->write(items);
+  if (options_.tz && first_t) {
+    if (const auto& r = store_->recovered()) first_t = std::min(*first_t, r->start_t_s);
+    store_->recompute_summaries(*options_.tz, options_.tz->local_date(*first_t),
+                                options_.tz->local_date(*last_t), options_.summary_rules);
+  }
+  return true;
+}
+
+void episode_writer::run() {
+  std::vector<queued> batch;
+  double backoff_s = options_.retry_initial_s;
+  std::optional<std::chrono::steady_clock::time_point> give_up_at;
+  for (;;) {
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stop_ || !queue_.empty() || !batch.empty(); });
+      if (!stop_ && batch.empty())  // let a burst gather into one transaction
+        wake_.wait_for(lock, seconds(options_.max_batch_delay_s), [&] { return stop_; });
+      std::size_t moved = 0;
+      for (; moved < queue_.size() && batch.size() < options_.queue_capacity; ++moved)
+        append(batch, std::move(queue_[moved]));
+      queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(moved));
+      if (stop_ && batch.empty()) return;
+      if (stop_ && !give_up_at)
+        give_up_at = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(options_.shutdown_timeout_s));
+    }
+    std::string error;
+    try {
+      write_batch(batch);
+    } catch (const std::exception& e) {
+      error = describe(e);
+      store_.reset();  // reopen next time: the file may have been fixed, remounted or replaced
+    }
+    std::uint64_t weight = 0;
+    for (const auto& q : batch) weight += q.weight;
+    std::unique_lock lock(mutex_);
+    if (error.empty()) {
+      if (stats_.failing)
+        log(log_level::info, "storage: writing to " + path_ + " again after " + std::to_string(stats_.failures) +
+                                 " failed attempts");
+      stats_.committed += weight;
+      stats_.failing = false;
+      batch.clear();
+      backoff_s = options_.retry_initial_s;
+      lock.unlock();
+      written_.notify_all();
+      continue;
+    }
+    ++stats_.failures;
+    stats_.failing = true;
+    if (give_up_at && std::chrono::steady_clock::now() >= *give_up_at) {
+      log(log_level::error, "storage: giving up at shutdown, " + std::to_string(batch.size()) +
+                                " items not stored: " + error);
+      return;
+    }
+    log(log_level::warning, "storage: cannot write " + std::to_string(batch.size()) + " items: " + error +
+                                "; keeping them, retrying in " + std::to_string(backoff_s).substr(0, 4) + " s");
+    wake_.wait_for(lock, seconds(backoff_s), [&] { return stop_ && !give_up_at; });
+    backoff_s = std::min(backoff_s * 2, options_.retry_max_s);
+  }
+}
+
+}  // namespace insoled::db

@@ -1,0 +1,94 @@
+#pragma once
+// The storage thread: the real-time caller hands it episodes, gaps, checkpoints and raw minutes
+// through a bounded queue and never waits for SQLite; the thread groups them into transactions.
+//
+// Failures (full disk, read-only file, database locked by another process, the file vanishing):
+// one log line through `log`, the batch is kept in memory and retried with exponential backoff
+// (capped), the connection reopened each time. A failed transaction rolls back, so nothing stored
+// is ever damaged. Only when the queue is full are new items refused (and counted).
+
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/daily_summary.hpp"
+#include "core/episode.hpp"
+#include "core/time_zone.hpp"
+#include "db/episode_store.hpp"
+#include "db/store_item.hpp"
+
+namespace insoled::db {
+
+enum class log_level { info, warning, error };
+// Called on the writer thread; must not block for long and must not call back into the writer.
+using log_sink = std::function<void(log_level, const std::string& line)>;
+
+struct writer_options {
+  store_options store;
+  std::size_t queue_capacity = 100000;  // items waiting (an episode every few seconds: days of them)
+  double max_batch_delay_s = 0.2;       // how long an item may wait for company before a commit
+  double retry_initial_s = 0.5;         // first retry after a failure; doubles up to retry_max_s
+  double retry_max_s = 30;
+  double shutdown_timeout_s = 5;        // how long the destructor keeps retrying a failing write
+  std::optional<core::time_zone> tz;    // when set, summaries of the days touched are kept current
+  core::summary_rules summary_rules;
+  log_sink log;                         // none: silent
+};
+
+struct writer_stats {
+  std::uint64_t accepted = 0;   // items submitted and queued
+  std::uint64_t committed = 0;  // of them, in the database (coalesced checkpoints included)
+  std::uint64_t rejected = 0;   // refused because the queue was full
+  std::uint64_t failures = 0;   // failed write attempts
+  bool failing = false;         // the last attempt failed
+};
+
+class episode_writer {
+ public:
+  // Starts the thread, which opens (creating, migrating, recovering) the store at `path`; an open
+  // that fails is retried like a failed write.
+  episode_writer(std::string path, writer_options options);
+  // Writes what is queued (retrying for at most shutdown_timeout_s), then joins.
+  ~episode_writer();
+  episode_writer(const episode_writer&) = delete;
+  episode_writer& operator=(const episode_writer&) = delete;
+
+  // Non-blocking (a short mutex, never SQLite). False when the queue is full. Thread-safe.
+  bool submit(store_item item);
+  // The builder's output for one sample: its closed episode and its gap, in time order.
+  bool submit(const core::builder_step& step);
+  // The open episode; replaces a checkpoint still waiting in the queue.
+  bool checkpoint(const core::episode& open) { return submit(store_item{db::checkpoint{open}}); }
+
+  // Blocks until everything accepted before the call is committed; false after timeout_s.
+  bool flush(double timeout_s);
+  writer_stats stats() const;
+
+ private:
+  struct queued {
+    store_item item;
+    std::uint64_t weight = 1;  // submissions it stands for (coalesced checkpoints)
+  };
+  static void append(std::vector<queued>& to, queued q);
+  void run();
+  bool write_batch(std::vector<queued>& batch);
+  void log(log_level level, const std::string& line) const;
+
+  const std::string path_;
+  writer_options options_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;     // new items or stop
+  std::condition_variable written_;  // committed advanced
+  std::vector<queued> queue_;
+  writer_stats stats_;
+  bool stop_ = false;
+  std::optional<episode_store> store_;  // writer thread only
+  std::thread thread_;
+};
+
+}  // namespace insoled::db

@@ -1,0 +1,19 @@
+#pragma once
+// The database schema, versioned with PRAGMA user_version. Migration N takes a file from version
+// N-1 to N inside one transaction; the list is append-only (never edit a released step).
+//
+//   1: episodes, gaps, in_progress (the checkpoint of the open episode)
+//   2: daily_summaries, raw_minutes
+
+namespace insoled::db {
+
+class connection;
+
+inline constexpr int schema_version = 2;
+
+// Brings the file to `target` (default: the latest), each step in its own transaction. Throws
+// sqlite_error on failure (the file stays at the last completed version) and std::runtime_error
+// for a file newer than this program.
+void migrate(connection& db, int target = schema_version);
+
+}  // namespace insoled::db

@@ -1,0 +1,163 @@
+#include "core/episode_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/core/episode_stream.hpp"
+
+using namespace insoled::core;
+using insoled::test::build;
+using insoled::test::episode_stream;
+
+namespace {
+constexpr double tol_s = 1e-6;
+}
+
+TEST(episode_builder, one_run_is_one_episode_cut_short_at_the_end) {
+  episode_stream s;
+  const double t0 = s.now_t_s();
+  s.run(state::standing, 30);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 1u);
+  const auto& e = b.episodes[0];
+  EXPECT_EQ(e.st, state::standing);
+  EXPECT_NEAR(e.start_t_s, t0, tol_s);
+  EXPECT_NEAR(e.duration_s(), 30.0, 1e-6);
+  EXPECT_TRUE(e.cut_short);
+  EXPECT_EQ(e.classifier, "test");
+  EXPECT_NEAR(e.mean_confidence, 0.9, 1e-12);
+  EXPECT_EQ(e.gap_s, 0);
+  EXPECT_TRUE(b.gaps.empty());
+}
+
+TEST(episode_builder, flicker_shorter_than_min_duration_is_absorbed) {
+  episode_stream s;
+  s.run(state::standing, 10).run(state::walking, 1).run(state::standing, 10);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 1u);
+  EXPECT_EQ(b.episodes[0].st, state::standing);
+  EXPECT_NEAR(b.episodes[0].duration_s(), 21.0, 1e-6);
+}
+
+TEST(episode_builder, pause_shorter_than_merge_gap_does_not_split_a_walk) {
+  episode_stream s;
+  s.run(state::walking, 20).run(state::standing, 2.5).run(state::walking, 20);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 1u);
+  EXPECT_EQ(b.episodes[0].st, state::walking);
+  EXPECT_NEAR(b.episodes[0].duration_s(), 42.5, 1e-6);
+}
+
+TEST(episode_builder, pause_longer_than_merge_gap_splits_and_episodes_tile) {
+  episode_stream s;
+  const double t0 = s.now_t_s();
+  s.run(state::walking, 20).run(state::standing, 5).run(state::walking, 20);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 3u);
+  EXPECT_EQ(b.episodes[0].st, state::walking);
+  EXPECT_EQ(b.episodes[1].st, state::standing);
+  EXPECT_EQ(b.episodes[2].st, state::walking);
+  EXPECT_NEAR(b.episodes[0].end_t_s, t0 + 20, tol_s);
+  EXPECT_FALSE(b.episodes[0].cut_short);
+  EXPECT_NEAR(b.episodes[1].start_t_s, b.episodes[0].end_t_s, tol_s);
+  EXPECT_NEAR(b.episodes[1].duration_s(), 5, tol_s);
+  EXPECT_NEAR(b.episodes[2].start_t_s, b.episodes[1].end_t_s, tol_s);
+  EXPECT_TRUE(b.episodes[2].cut_short);
+}
+
+TEST(episode_builder, min_duration_per_state) {
+  episode_rules r;
+  r.min_duration_s = {4, 3, 10};  // off feet needs 10 s
+  episode_stream s;
+  s.run(state::standing, 20).run(state::off_feet, 8).run(state::standing, 20);
+  EXPECT_EQ(build(s.samples(), r).episodes.size(), 1u);
+  episode_stream s2;
+  s2.run(state::standing, 20).run(state::off_feet, 12).run(state::standing, 20);
+  EXPECT_EQ(build(s2.samples(), r).episodes.size(), 3u);
+}
+
+TEST(episode_builder, steps_are_heel_strikes_after_a_swing) {
+  episode_stream s;
+  s.run(state::standing, 10).run(state::walking, 60).run(state::standing, 10);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 3u);
+  const auto& walk = b.episodes[1];
+  EXPECT_NEAR(static_cast<double>(walk.steps), 120, 1);  // two feet, one strike each per second
+  EXPECT_NEAR(walk.cadence_spm(), 120, 2);
+  EXPECT_EQ(b.episodes[0].steps, 0);
+  EXPECT_EQ(b.episodes[2].steps, 0);
+}
+
+TEST(episode_builder, dip_shorter_than_min_swing_is_not_a_step) {
+  episode_stream s;
+  s.run(state::walking, 30, 0.05);  // 50 ms below GRF_TH: chatter, not a swing
+  EXPECT_EQ(build(s.samples()).episodes.at(0).steps, 0);
+  episode_stream s2;
+  s2.run(state::walking, 30, 0.15);
+  EXPECT_NEAR(static_cast<double>(build(s2.samples()).episodes.at(0).steps), 60, 1);
+}
+
+TEST(episode_builder, min_walking_steps_holds_back_a_walk_without_steps) {
+  episode_rules r;
+  r.min_walking_steps = 8;
+  episode_stream s;
+  s.run(state::standing, 10).run(state::walking, 6, 0.0).run(state::standing, 10);  // no strikes
+  const auto b = build(s.samples(), r);
+  ASSERT_EQ(b.episodes.size(), 1u);
+  EXPECT_EQ(b.episodes[0].st, state::standing);
+}
+
+TEST(episode_builder, short_hole_stays_inside_the_episode_as_a_gap) {
+  episode_stream s;
+  s.run(state::walking, 10).hole(1.0).run(state::walking, 10);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 1u);
+  ASSERT_EQ(b.gaps.size(), 1u);
+  EXPECT_NEAR(b.gaps[0].duration_s(), 1.0, 1e-6);
+  EXPECT_NEAR(b.episodes[0].gap_s, 1.0, 1e-6);
+  EXPECT_NEAR(b.episodes[0].duration_s(), 21.0, 1e-6);
+  EXPECT_NEAR(b.episodes[0].covered_s(), 20.0, 1e-6);
+  EXPECT_GE(b.gaps[0].start_t_s, b.episodes[0].start_t_s);
+  EXPECT_LE(b.gaps[0].end_t_s, b.episodes[0].end_t_s);
+}
+
+TEST(episode_builder, long_hole_closes_the_episode_cut_short) {
+  episode_stream s;
+  s.run(state::standing, 10).hole(60).run(state::standing, 10);
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 2u);
+  ASSERT_EQ(b.gaps.size(), 1u);
+  EXPECT_TRUE(b.episodes[0].cut_short);
+  EXPECT_NEAR(b.episodes[0].duration_s(), 10.0, 1e-6);
+  EXPECT_NEAR(b.gaps[0].start_t_s, b.episodes[0].end_t_s, tol_s);
+  EXPECT_NEAR(b.gaps[0].end_t_s, b.episodes[1].start_t_s, tol_s);
+  EXPECT_NEAR(b.gaps[0].duration_s(), 60.0, 1e-6);
+}
+
+TEST(episode_builder, in_progress_shows_the_open_episode) {
+  episode_builder b;
+  EXPECT_FALSE(b.in_progress());
+  episode_stream s;
+  const double t0 = s.now_t_s();
+  s.run(state::walking, 12).run(state::standing, 1);
+  for (const auto& x : s.samples()) b.push(x);
+  const auto open = b.in_progress();
+  ASSERT_TRUE(open);
+  EXPECT_EQ(open->st, state::walking);
+  EXPECT_NEAR(open->start_t_s, t0, tol_s);
+  EXPECT_NEAR(open->duration_s(), 13, 1e-6);  // the unconfirmed second of standing included
+  EXPECT_TRUE(open->cut_short);
+  b.finish();
+  EXPECT_FALSE(b.in_progress());
+}
+
+TEST(episode_builder, sample_not_later_than_the_previous_is_dropped) {
+  episode_builder b;
+  classified_sample s;
+  s.t_s = 100;
+  b.push(s);
+  s.t_s = 99;
+  b.push(s);
+  s.t_s = 100;
+  b.push(s);
+  EXPECT_EQ(b.dropped_samples(), 2u);
+}

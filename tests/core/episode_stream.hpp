@@ -1,0 +1,79 @@
+#pragma once
+// Builds classified-sample streams for tests: runs of a state at 100 Hz, walking with a regular
+// gait (each foot: swing below GRF_TH, then stance), holes.
+
+#include <vector>
+
+#include "core/classified_sample.hpp"
+#include "core/episode_builder.hpp"
+
+namespace insoled::test {
+
+inline constexpr double grf_th_n = 20;
+
+class episode_stream {
+ public:
+  explicit episode_stream(double t0_s = 1'780'000'000.0) : t0_s_(t0_s) {}
+
+  // `seconds` of state st at 100 Hz. Walking: each foot in a 1 s gait cycle, swing of swing_s
+  // (the right foot half a cycle later): two heel strikes per second.
+  episode_stream& run(core::state st, double seconds, double swing_s = 0.4) {
+    const long n = static_cast<long>(seconds * 100 + 0.5);
+    for (long i = 0; i < n; ++i) {
+      core::classified_sample s;
+      s.t_s = now_t_s();
+      s.st = st;
+      s.confidence = 0.9;
+      s.gap_before = gap_next_;
+      gap_next_ = false;
+      s.grf_th_l_n = s.grf_th_r_n = grf_th_n;
+      const double phase_l = walk_t_s_ - static_cast<long>(walk_t_s_);
+      double phase_r = phase_l + 0.5;
+      phase_r -= static_cast<long>(phase_r);
+      const bool walking = st == core::state::walking;
+      s.grf_l_n = walking && phase_l < swing_s ? 5 : 60;
+      s.grf_r_n = walking && phase_r < swing_s ? 5 : 60;
+      if (st == core::state::off_feet) s.grf_l_n = s.grf_r_n = 1;
+      samples_.push_back(s);
+      ++ticks_;
+      if (walking) walk_t_s_ += 0.01;
+    }
+    return *this;
+  }
+  // No samples for `seconds`; the next sample is flagged gap_before.
+  episode_stream& hole(double seconds) {
+    ticks_ += static_cast<long>(seconds * 100 + 0.5);
+    gap_next_ = true;
+    return *this;
+  }
+  const std::vector<core::classified_sample>& samples() const { return samples_; }
+  // Samples sit on a 10 ms grid from t0_s (computed, not summed, so no rounding drift).
+  double now_t_s() const { return t0_s_ + static_cast<double>(ticks_) * 0.01; }
+
+ private:
+  std::vector<core::classified_sample> samples_;
+  double t0_s_;
+  long ticks_ = 0;
+  double walk_t_s_ = 0.05;
+  bool gap_next_ = false;
+};
+
+struct built {
+  std::vector<core::episode> episodes;
+  std::vector<core::gap> gaps;
+};
+
+// Pushes every sample and finishes the stream.
+inline built build(const std::vector<core::classified_sample>& samples, core::episode_rules rules = {}) {
+  core::episode_builder b(rules, "test");
+  built out;
+  auto take = [&](const core::builder_step& s) {
+    if (s.closed) out.episodes.push_back(*s.closed);
+    if (s.hole) out.gaps.push_back(*s.hole);
+  };
+  for (const auto& s : samples) take(b.push(s));
+  take(b.finish());
+  return out;
+}
+
+}  // namespace insoled::test

@@ -1,0 +1,237 @@
+#include "db/episode_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "core/time_zone.hpp"
+#include "db/schema.hpp"
+#include "db/sqlite_error.hpp"
+#include "db/statement.hpp"
+#include "db/time_zone_file.hpp"
+#include "db/transaction.hpp"
+#include "tests/db/temp_dir.hpp"
+
+using namespace insoled;
+using core::state;
+
+namespace {
+
+core::episode ep(state st, double a, double b, long steps = 0) {
+  core::episode e;
+  e.st = st;
+  e.start_t_s = a;
+  e.end_t_s = b;
+  e.steps = steps;
+  e.classifier = "ann";
+  e.mean_confidence = 0.875;
+  return e;
+}
+
+std::int64_t count(db::connection& c, const std::string& table) {
+  db::statement st(c, "SELECT count(*) FROM " + table);
+  st.step();
+  return st.column_int64(0);
+}
+
+constexpr double t0 = 1'780'000'000.0;
+
+}  // namespace
+
+TEST(episode_store, fresh_file_is_at_the_latest_version_in_wal_mode) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  EXPECT_EQ(store.db().user_version(), db::schema_version);
+  EXPECT_EQ(store.db().pragma("journal_mode"), "wal");
+  EXPECT_EQ(store.db().pragma("integrity_check"), "ok");
+  EXPECT_FALSE(store.recovered());
+}
+
+TEST(episode_store, migrates_a_version_1_file_in_place) {
+  test::temp_dir dir;
+  const auto path = dir.file("old.db");
+  {
+    db::connection c(path);
+    db::migrate(c, 1);
+    c.exec("INSERT INTO episodes (state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
+           "VALUES (1, 100.0, 160.0, 100, 'tam', 0.9, 0, 0)");
+    EXPECT_EQ(c.user_version(), 1);
+  }
+  db::episode_store store(path);
+  EXPECT_EQ(store.db().user_version(), 2);
+  const auto eps = store.episodes_between(0, 1000);
+  ASSERT_EQ(eps.size(), 1u);
+  EXPECT_EQ(eps[0].classifier, "tam");
+  EXPECT_EQ(eps[0].steps, 100);
+  EXPECT_EQ(count(store.db(), "daily_summaries"), 0);
+  EXPECT_EQ(store.db().pragma("integrity_check"), "ok");
+}
+
+TEST(episode_store, refuses_a_file_newer_than_the_program) {
+  test::temp_dir dir;
+  const auto path = dir.file("new.db");
+  {
+    db::connection c(path);
+    c.set_user_version(db::schema_version + 1);
+  }
+  EXPECT_THROW(db::episode_store{path}, std::runtime_error);
+}
+
+TEST(transaction, rolls_back_in_the_destructor_unless_committed) {
+  db::connection c(":memory:");
+  c.exec("CREATE TABLE t (x INTEGER)");
+  {
+    db::transaction tx(c);
+    c.exec("INSERT INTO t VALUES (1)");
+  }
+  EXPECT_EQ(count(c, "t"), 0);
+  {
+    db::transaction tx(c);
+    c.exec("INSERT INTO t VALUES (2)");
+    tx.commit();
+  }
+  EXPECT_EQ(count(c, "t"), 1);
+  try {
+    db::transaction tx(c);
+    c.exec("INSERT INTO t VALUES (3)");
+    c.exec("INSERT INTO nowhere VALUES (4)");
+    tx.commit();
+  } catch (const db::sqlite_error&) {
+  }
+  EXPECT_EQ(count(c, "t"), 1);
+}
+
+TEST(episode_store, write_is_all_or_nothing) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  auto bad = ep(state::walking, t0 + 10, t0 + 5);  // end before start violates a CHECK
+  const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10), bad};
+  EXPECT_THROW(store.write(items), db::sqlite_error);
+  EXPECT_TRUE(store.episodes_between(0, 1e10).empty());
+}
+
+TEST(episode_store, episodes_and_gaps_round_trip_by_time_range) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  auto cut = ep(state::off_feet, t0 + 30, t0 + 40);
+  cut.cut_short = true;
+  cut.gap_s = 2.5;
+  const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10),
+                                          ep(state::walking, t0 + 10, t0 + 30, 40), cut,
+                                          core::gap{t0 + 40, t0 + 100}};
+  store.write(items);
+  const auto all = store.episodes_between(t0, t0 + 1000);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[1].st, state::walking);
+  EXPECT_EQ(all[1].steps, 40);
+  EXPECT_DOUBLE_EQ(all[1].mean_confidence, 0.875);
+  EXPECT_TRUE(all[2].cut_short);
+  EXPECT_DOUBLE_EQ(all[2].gap_s, 2.5);
+  const auto mid = store.episodes_between(t0 + 15, t0 + 31);  // the walk (overlapping) and the cut one
+  ASSERT_EQ(mid.size(), 2u);
+  EXPECT_EQ(mid[0].st, state::walking);
+  ASSERT_EQ(store.gaps_between(t0, t0 + 1000).size(), 1u);
+  store.write(items);  // appending the same again changes nothing
+  EXPECT_EQ(store.episodes_between(t0, t0 + 1000).size(), 3u);
+}
+
+TEST(episode_store, reopen_closes_the_checkpointed_episode_cut_short) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  {
+    db::episode_store store(path);
+    const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10),
+                                            db::checkpoint{ep(state::walking, t0 + 10, t0 + 20, 10)},
+                                            db::checkpoint{ep(state::walking, t0 + 10, t0 + 25, 20)}};
+    store.write(items);
+    // The process dies here: the walk never closes.
+  }
+  {
+    db::episode_store store(path);
+    ASSERT_TRUE(store.recovered());
+    EXPECT_EQ(store.recovered()->st, state::walking);
+    EXPECT_DOUBLE_EQ(store.recovered()->end_t_s, t0 + 25);
+    const auto eps = store.episodes_between(t0, t0 + 100);
+    ASSERT_EQ(eps.size(), 2u);
+    EXPECT_TRUE(eps[1].cut_short);
+    EXPECT_EQ(eps[1].steps, 20);
+    EXPECT_FALSE(store.in_progress());
+  }
+  db::episode_store again(path);
+  EXPECT_FALSE(again.recovered());
+  EXPECT_EQ(again.episodes_between(t0, t0 + 100).size(), 2u);
+  EXPECT_EQ(again.db().pragma("integrity_check"), "ok");
+}
+
+TEST(episode_store, closing_an_episode_clears_its_checkpoint_and_stale_ones_are_ignored) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  const auto walk = ep(state::walking, t0, t0 + 20, 30);
+  store.write(std::vector<db::store_item>{db::checkpoint{walk}, walk});
+  EXPECT_FALSE(store.in_progress());
+  store.write(std::vector<db::store_item>{db::checkpoint{walk}});  // late snapshot of a closed episode
+  EXPECT_FALSE(store.in_progress());
+  store.write(std::vector<db::store_item>{db::checkpoint{ep(state::standing, t0 + 20, t0 + 22)}});
+  EXPECT_TRUE(store.in_progress());
+}
+
+TEST(episode_store, summaries_recompute_and_read_back) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  const auto tz = db::load_time_zone("Europe/Berlin");
+  const double a = tz.day_start_t_s({2026, 10, 24}) + 22 * 3600;  // 22:00 local on the 24th
+  store.write(std::vector<db::store_item>{ep(state::walking, a, a + 4 * 3600, 20000)});
+  const auto made = store.recompute_summaries(tz, {2026, 10, 24}, {2026, 10, 25});
+  const auto read = store.summaries_between({2026, 10, 1}, {2026, 10, 31});
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_EQ(read[0].date, "2026-10-24");
+  EXPECT_EQ(read[1].tz, "Europe/Berlin");
+  EXPECT_DOUBLE_EQ(read[0].walking_s, 2 * 3600);
+  EXPECT_DOUBLE_EQ(read[1].walking_s, 2 * 3600);
+  EXPECT_DOUBLE_EQ(read[1].walking_min_by_hour[0], 60);
+  EXPECT_EQ(read[0].steps + read[1].steps, 20000);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(read[i].walking_min_by_hour, made[i].walking_min_by_hour);
+    EXPECT_EQ(read[i].walking_bouts, made[i].walking_bouts);
+    EXPECT_EQ(read[i].valid, made[i].valid);
+  }
+}
+
+TEST(episode_store, raw_minutes_keep_a_bounded_retention) {
+  test::temp_dir dir;
+  db::store_options o;
+  o.raw_retention_s = 3600;
+  db::episode_store store(dir.file("a.db"), o);
+  std::vector<db::store_item> items;
+  for (int m = 0; m < 180; ++m)
+    items.push_back(db::raw_minute{1'780'000'020 + m * 60, 6000, std::vector<std::byte>(64, std::byte{7})});
+  store.write(items);
+  const auto kept = store.raw_minutes_between(0, std::int64_t{1} << 40);
+  EXPECT_EQ(kept.size(), 61u);  // the newest minute and the hour before it
+  EXPECT_EQ(kept.back().samples, 6000);
+  EXPECT_EQ(kept.back().data.size(), 64u);
+}
+
+TEST(episode_store, read_only_viewer_reads_but_never_writes) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  db::episode_store writer(path);
+  writer.write(std::vector<db::store_item>{ep(state::standing, t0, t0 + 10)});
+  db::store_options o;
+  o.read_only = true;
+  db::episode_store viewer(path, o);
+  EXPECT_EQ(viewer.episodes_between(0, 1e10).size(), 1u);
+  EXPECT_THROW(viewer.write(std::vector<db::store_item>{ep(state::standing, t0 + 10, t0 + 20)}), db::sqlite_error);
+}
+
+TEST(time_zone_file, loads_system_zones_and_names_what_is_wrong) {
+  EXPECT_EQ(db::load_time_zone("Europe/Berlin").name(), "Europe/Berlin");
+  EXPECT_EQ(db::load_time_zone("UTC").utc_offset_s(t0), 0);
+  EXPECT_THROW(db::load_time_zone("Mars/Olympus_Mons"), std::runtime_error);
+  EXPECT_THROW(db::load_time_zone("../etc/passwd"), std::runtime_error);
+  try {
+    db::load_time_zone("Nowhere/City");
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown zone 'Nowhere/City'"), std::string::npos);
+  }
+}

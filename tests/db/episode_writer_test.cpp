@@ -1,0 +1,250 @@
+#include "db/episode_writer.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <random>
+#include <thread>
+
+#include "core/episode_builder.hpp"
+#include "db/statement.hpp"
+#include "tests/db/temp_dir.hpp"
+
+using namespace insoled;
+using core::state;
+
+namespace {
+
+constexpr double t0 = 1'780'000'000.0;
+
+core::episode ep(state st, double a, double b) {
+  core::episode e;
+  e.st = st;
+  e.start_t_s = a;
+  e.end_t_s = b;
+  e.classifier = "ann";
+  return e;
+}
+
+// Collects log lines from the writer thread.
+struct log_lines {
+  std::mutex m;
+  std::vector<std::string> lines;
+  db::log_sink sink() {
+    return [this](db::log_level, const std::string& l) {
+      std::lock_guard g(m);
+      lines.push_back(l);
+    };
+  }
+  bool contains(const std::string& s) {
+    std::lock_guard g(m);
+    for (const auto& l : lines)
+      if (l.find(s) != std::string::npos) return true;
+    return false;
+  }
+};
+
+db::writer_options fast_options(log_lines& log) {
+  db::writer_options o;
+  o.max_batch_delay_s = 0.01;
+  o.retry_initial_s = 0.02;
+  o.retry_max_s = 0.1;
+  o.shutdown_timeout_s = 0.3;
+  o.store.busy_timeout_ms = 20;
+  o.log = log.sink();
+  return o;
+}
+
+bool wait_for(const std::function<bool()>& pred, double seconds = 10) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<int>(seconds * 1000));
+  while (std::chrono::steady_clock::now() < until) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return pred();
+}
+
+std::size_t stored(const std::string& path) {
+  db::episode_store s(path);
+  return s.episodes_between(0, 1e12).size();
+}
+
+}  // namespace
+
+TEST(episode_writer, writes_what_is_submitted_and_keeps_summaries_current) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  log_lines log;
+  auto o = fast_options(log);
+  o.tz = core::time_zone::utc();
+  {
+    db::episode_writer w(path, o);
+    for (int i = 0; i < 100; ++i) {
+      core::builder_step step;
+      step.closed = ep(i % 2 ? state::walking : state::standing, t0 + i * 10, t0 + i * 10 + 10);
+      EXPECT_TRUE(w.submit(step));
+      EXPECT_TRUE(w.checkpoint(ep(state::standing, t0 + i * 10 + 10, t0 + i * 10 + 11)));
+    }
+    EXPECT_TRUE(w.flush(10));
+    EXPECT_EQ(w.stats().committed, w.stats().accepted);
+    EXPECT_EQ(w.stats().failures, 0u);
+  }
+  db::episode_store s(path);
+  EXPECT_EQ(s.episodes_between(0, 1e12).size(), 101u);  // the last checkpoint recovered, cut short
+  const auto day = core::time_zone::utc().local_date(t0);
+  const auto sums = s.summaries_between(day, day);
+  ASSERT_EQ(sums.size(), 1u);
+  EXPECT_DOUBLE_EQ(sums[0].walking_s, 500);
+}
+
+TEST(episode_writer, locked_database_is_retried_and_nothing_is_damaged) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  log_lines log;
+  db::episode_writer w(path, fast_options(log));
+  w.submit(db::store_item{ep(state::standing, t0, t0 + 10)});
+  ASSERT_TRUE(w.flush(10));
+
+  db::connection other(path);  // another process's connection holding the write lock
+  other.exec("BEGIN EXCLUSIVE");
+  w.submit(db::store_item{ep(state::walking, t0 + 10, t0 + 20)});
+  ASSERT_TRUE(wait_for([&] { return w.stats().failures >= 2; }));
+  EXPECT_TRUE(log.contains("locked by another process"));
+  EXPECT_TRUE(log.contains("retrying"));
+  other.exec("ROLLBACK");
+  ASSERT_TRUE(w.flush(10));
+  EXPECT_FALSE(w.stats().failing);
+  EXPECT_TRUE(log.contains("again after"));
+  EXPECT_EQ(other.pragma("integrity_check"), "ok");
+  EXPECT_EQ(stored(path), 2u);
+}
+
+TEST(episode_writer, full_disk_is_reported_and_stored_data_stays_intact) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  log_lines log;
+  auto o = fast_options(log);
+  o.store.max_size_bytes = 96 * 1024;
+  {
+    db::episode_writer w(path, o);
+    for (int i = 0; i < 20; ++i) w.submit(db::store_item{ep(state::standing, t0 + i, t0 + i + 1)});
+    ASSERT_TRUE(w.flush(10));
+    for (int m = 0; m < 40; ++m)
+      w.submit(db::store_item{db::raw_minute{static_cast<std::int64_t>(t0) + m * 60, 6000,
+                                             std::vector<std::byte>(8000, std::byte{1})}});
+    ASSERT_TRUE(wait_for([&] { return w.stats().failures >= 2; }));
+    EXPECT_TRUE(log.contains("[disk full]"));
+    EXPECT_FALSE(w.flush(0.05));
+  }  // gives up at shutdown, with an error line
+  EXPECT_TRUE(log.contains("giving up at shutdown"));
+  db::episode_store s(path);
+  EXPECT_EQ(s.db().pragma("integrity_check"), "ok");
+  EXPECT_EQ(s.episodes_between(0, 1e12).size(), 20u);
+}
+
+TEST(episode_writer, read_only_file_is_retried_and_nothing_is_damaged) {
+  test::temp_dir dir;
+  const auto path = dir.file("a.db");
+  {
+    db::episode_store s(path);
+    s.write(std::vector<db::store_item>{ep(state::standing, t0, t0 + 10)});
+  }
+  // Root ignores permission bits; the immutable attribute stops root too, where supported.
+  ::chmod(path.c_str(), 0444);
+  const bool immutable = std::system(("chattr +i '" + path + "' 2>/dev/null").c_str()) == 0;
+  const int fd = ::open(path.c_str(), O_RDWR);
+  if (fd >= 0) {
+    ::close(fd);
+    ::chmod(path.c_str(), 0644);
+    GTEST_SKIP() << "cannot make a file read-only here (root without chattr)";
+  }
+  log_lines log;
+  {
+    db::episode_writer w(path, fast_options(log));
+    w.submit(db::store_item{ep(state::walking, t0 + 10, t0 + 20)});
+    ASSERT_TRUE(wait_for([&] { return w.stats().failures >= 2; }));
+    EXPECT_TRUE(log.contains("cannot write 1 items"));
+    if (immutable) {
+      EXPECT_EQ(std::system(("chattr -i '" + path + "'").c_str()), 0);
+    }
+    ::chmod(path.c_str(), 0644);
+    ASSERT_TRUE(w.flush(10));
+  }
+  db::episode_store s(path);
+  EXPECT_EQ(s.db().pragma("integrity_check"), "ok");
+  EXPECT_EQ(s.episodes_between(0, 1e12).size(), 2u);
+}
+
+TEST(episode_writer, full_queue_refuses_and_counts) {
+  test::temp_dir dir;
+  log_lines log;
+  auto o = fast_options(log);
+  o.queue_capacity = 4;
+  o.max_batch_delay_s = 1;  // the thread sits on its first batch for a while
+  db::episode_writer w(dir.file("a.db"), o);
+  int refused = 0;
+  for (int i = 0; i < 100; ++i) refused += w.submit(db::store_item{core::gap{t0 + i, t0 + i + 0.5}}) ? 0 : 1;
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(w.stats().rejected, static_cast<std::uint64_t>(refused));
+  EXPECT_TRUE(w.flush(10));
+}
+
+// The child: a live stream at 100 Hz in wall-clock time, checkpointed every 0.5 s, until killed.
+[[noreturn]] void run_child(const std::string& path) {
+  db::writer_options o;
+  o.max_batch_delay_s = 0.05;
+  db::episode_writer w(path, o);
+  core::episode_builder b({}, "ann");
+  double last_checkpoint = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < give_up) {
+    core::classified_sample s;
+    s.t_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    s.st = static_cast<long>(s.t_s / 1.3) % 2 ? state::walking : state::off_feet;  // flips as a stress
+    s.st = static_cast<long>(s.t_s / 4.0) % 2 ? state::walking : s.st;
+    s.confidence = 0.8;
+    w.submit(b.push(s));
+    if (s.t_s - last_checkpoint >= 0.5) {
+      if (const auto open = b.in_progress()) w.checkpoint(*open);
+      last_checkpoint = s.t_s;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::_exit(3);
+}
+
+TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
+  test::temp_dir dir;
+  const auto path = dir.file("kill.db");
+  std::mt19937 rng(6);
+  std::uniform_int_distribution<int> run_ms(1500, 2500);
+  for (int round = 0; round < 5; ++round) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) run_child(path);
+    std::this_thread::sleep_for(std::chrono::milliseconds(run_ms(rng)));
+    ASSERT_EQ(::kill(pid, SIGKILL), 0);
+    const double killed_t =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status));
+
+    db::episode_store s(path);
+    EXPECT_EQ(s.db().pragma("integrity_check"), "ok");
+    const auto eps = s.episodes_between(0, 1e12);
+    ASSERT_FALSE(eps.empty());
+    for (std::size_t i = 1; i < eps.size(); ++i) EXPECT_LE(eps[i - 1].end_t_s, eps[i].start_t_s + 1e-6);
+    EXPECT_TRUE(s.recovered()) << "round " << round;
+    EXPECT_TRUE(eps.back().cut_short);
+    EXPECT_GE(eps.back().end_t_s, killed_t - 1.5) << "round " << round;  // checkpoint 0.5 s + commit
+  }
+}

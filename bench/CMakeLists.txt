@@ -7,3 +7,5 @@ function(insoled_add_benchmark name)
 endfunction()
 
 insoled_add_benchmark(bench_core SOURCES bench_main.cpp calibration_bench.cpp LIBS insoled_core)
+insoled_add_benchmark(bench_db SOURCES bench_main.cpp db_bench.cpp LIBS insoled_db)
+target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})

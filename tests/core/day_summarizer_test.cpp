@@ -34,6 +34,12 @@ time_zone berlin() {
 
 double sum(const std::array<double, 24>& h) { return std::accumulate(h.begin(), h.end(), 0.0); }
 
+// The summary of local day d when the wearer walks from its first instant to its last.
+daily_summary walking_all_day(const time_zone& tz, civil_date d) {
+  const std::vector<episode> eps{ep(state::walking, tz.day_start_t_s(d), tz.day_start_t_s(next_day(d)))};
+  return summarize_day(tz, d, eps, {});
+}
+
 }  // namespace
 
 TEST(day_summarizer, episode_crossing_midnight_is_split) {
@@ -56,11 +62,7 @@ TEST(day_summarizer, episode_crossing_midnight_is_split) {
 }
 
 TEST(day_summarizer, berlin_23_hour_day_has_no_hour_2) {
-  const auto tz = berlin();
-  const civil_date d{2026, 3, 29};
-  const double a = tz.day_start_t_s(d), b = tz.day_start_t_s(next_day(d));
-  const std::vector<episode> eps{ep(state::walking, a, b)};
-  const auto s = summarize_day(tz, d, eps, {});
+  const auto s = walking_all_day(berlin(), {2026, 3, 29});
   EXPECT_DOUBLE_EQ(s.coverage_s, 23 * 3600);
   EXPECT_DOUBLE_EQ(s.walking_s, 23 * 3600);
   EXPECT_DOUBLE_EQ(s.walking_min_by_hour[2], 0);
@@ -71,11 +73,7 @@ TEST(day_summarizer, berlin_23_hour_day_has_no_hour_2) {
 }
 
 TEST(day_summarizer, berlin_25_hour_day_sums_the_repeated_hour) {
-  const auto tz = berlin();
-  const civil_date d{2026, 10, 25};
-  const double a = tz.day_start_t_s(d), b = tz.day_start_t_s(next_day(d));
-  const std::vector<episode> eps{ep(state::walking, a, b)};
-  const auto s = summarize_day(tz, d, eps, {});
+  const auto s = walking_all_day(berlin(), {2026, 10, 25});
   EXPECT_DOUBLE_EQ(s.coverage_s, 25 * 3600);
   EXPECT_DOUBLE_EQ(s.walking_min_by_hour[2], 120);
   EXPECT_DOUBLE_EQ(s.walking_min_by_hour[1], 60);

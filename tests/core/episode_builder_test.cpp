@@ -10,7 +10,14 @@ using insoled::test::episode_stream;
 
 namespace {
 constexpr double tol_s = 1e-6;
+
+void expect_one_episode(const episode_stream& s, state st, double duration_s) {
+  const auto b = build(s.samples());
+  ASSERT_EQ(b.episodes.size(), 1u);
+  EXPECT_EQ(b.episodes[0].st, st);
+  EXPECT_NEAR(b.episodes[0].duration_s(), duration_s, tol_s);
 }
+}  // namespace
 
 TEST(episode_builder, one_run_is_one_episode_cut_short_at_the_end) {
   episode_stream s;
@@ -32,19 +39,13 @@ TEST(episode_builder, one_run_is_one_episode_cut_short_at_the_end) {
 TEST(episode_builder, flicker_shorter_than_min_duration_is_absorbed) {
   episode_stream s;
   s.run(state::standing, 10).run(state::walking, 1).run(state::standing, 10);
-  const auto b = build(s.samples());
-  ASSERT_EQ(b.episodes.size(), 1u);
-  EXPECT_EQ(b.episodes[0].st, state::standing);
-  EXPECT_NEAR(b.episodes[0].duration_s(), 21.0, 1e-6);
+  expect_one_episode(s, state::standing, 21.0);
 }
 
 TEST(episode_builder, pause_shorter_than_merge_gap_does_not_split_a_walk) {
   episode_stream s;
   s.run(state::walking, 20).run(state::standing, 2.5).run(state::walking, 20);
-  const auto b = build(s.samples());
-  ASSERT_EQ(b.episodes.size(), 1u);
-  EXPECT_EQ(b.episodes[0].st, state::walking);
-  EXPECT_NEAR(b.episodes[0].duration_s(), 42.5, 1e-6);
+  expect_one_episode(s, state::walking, 42.5);
 }
 
 TEST(episode_builder, pause_longer_than_merge_gap_splits_and_episodes_tile) {

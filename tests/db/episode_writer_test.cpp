@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "core/episode_builder.hpp"
+#include "db/episode_recorder.hpp"
 #include "db/statement.hpp"
 #include "tests/db/temp_dir.hpp"
 
@@ -197,13 +198,13 @@ TEST(episode_writer, full_queue_refuses_and_counts) {
   EXPECT_TRUE(w.flush(10));
 }
 
-// The child: a live stream at 100 Hz in wall-clock time, checkpointed every 0.5 s, until killed.
+// The child: a live stream at 100 Hz in wall-clock time through the daemon's recorder
+// (checkpoint every 0.5 s), until killed.
 [[noreturn]] void run_child(const std::string& path) {
   db::writer_options o;
   o.max_batch_delay_s = 0.05;
   db::episode_writer w(path, o);
-  core::episode_builder b({}, "ann");
-  double last_checkpoint = 0;
+  db::episode_recorder rec(w, {}, "ann", 0.5);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (std::chrono::steady_clock::now() < give_up) {
     core::classified_sample s;
@@ -211,11 +212,7 @@ TEST(episode_writer, full_queue_refuses_and_counts) {
     s.st = static_cast<long>(s.t_s / 1.3) % 2 ? state::walking : state::off_feet;  // flips as a stress
     s.st = static_cast<long>(s.t_s / 4.0) % 2 ? state::walking : s.st;
     s.confidence = 0.8;
-    w.submit(b.push(s));
-    if (s.t_s - last_checkpoint >= 0.5) {
-      if (const auto open = b.in_progress()) w.checkpoint(*open);
-      last_checkpoint = s.t_s;
-    }
+    rec.push(s);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ::_exit(3);

@@ -168,7 +168,9 @@ void episode_writer::run() {
     }
     log(log_level::warning, "storage: cannot write " + std::to_string(batch.size()) + " items: " + error +
                                 "; keeping them, retrying in " + std::to_string(backoff_s).substr(0, 4) + " s");
-    wake_.wait_for(lock, seconds(backoff_s), [&] { return stop_ && !give_up_at; });
+    auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(backoff_s));
+    if (give_up_at) wait = std::min(wait, *give_up_at - std::chrono::steady_clock::now());
+    wake_.wait_for(lock, wait, [&] { return stop_ && !give_up_at; });
     backoff_s = std::min(backoff_s * 2, options_.retry_max_s);
   }
 }

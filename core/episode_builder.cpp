@@ -26,9 +26,13 @@ void episode_builder::accumulator::absorb(const accumulator& o) {
   for (std::size_t i = 0; i < samples_by_state.size(); ++i) samples_by_state[i] += o.samples_by_state[i];
 }
 
-state episode_builder::accumulator::dominant() const {
-  const auto it = std::max_element(samples_by_state.begin(), samples_by_state.end());
-  return static_cast<state>(it - samples_by_state.begin());
+state episode_builder::accumulator::dominant(std::optional<state> except) const {
+  std::size_t best = 3;
+  for (std::size_t i = 0; i < samples_by_state.size(); ++i) {
+    if (except && i == code(*except)) continue;
+    if (best == 3 || samples_by_state[i] > samples_by_state[best]) best = i;
+  }
+  return static_cast<state>(best);
 }
 
 episode_builder::episode_builder(episode_rules rules, std::string classifier)
@@ -52,9 +56,13 @@ episode episode_builder::make_episode(state st, const accumulator& a, double end
 }
 
 bool episode_builder::tail_confirmed(double now_t_s) const {
-  const state x = tail_.dominant();
+  const state x = tail_.dominant(open_state_);
   double need = rules_.min_duration_s[code(x)];
-  if (open_state_) need = std::max(need, rules_.merge_gap_s);
+  if (open_state_) {
+    need = std::max(need, rules_.merge_gap_s);
+    // Flickers of the open state inside the tail must not outnumber the new state.
+    if (tail_.samples_by_state[code(x)] <= tail_.samples_by_state[code(*open_state_)]) return false;
+  }
   if (now_t_s + rules_.sample_period_s - tail_.start_t_s < need - 1e-9) return false;
   return x != state::walking || tail_.steps >= rules_.min_walking_steps;
 }
@@ -63,6 +71,7 @@ std::optional<episode> episode_builder::flush() {
   std::optional<episode> out;
   if (open_state_) {
     open_.absorb(tail_);
+    open_.absorb(back_);
     out = make_episode(*open_state_, open_, open_.last_t_s + rules_.sample_period_s, true);
   } else if (!tail_.empty()) {
     out = make_episode(tail_.dominant(), tail_, tail_.last_t_s + rules_.sample_period_s, true);
@@ -70,6 +79,7 @@ std::optional<episode> episode_builder::flush() {
   open_state_.reset();
   open_ = {};
   tail_ = {};
+  back_ = {};
   left_.reset();
   right_.reset();
   return out;
@@ -101,9 +111,9 @@ builder_step episode_builder::push(const classified_sample& s) {
   const bool strike_r = right_.push(s.t_s, s.grf_r_n, s.grf_th_r_n);
   last_t_s_ = s.t_s;
   add_sample(s, int{strike_l} + int{strike_r}, hole);
-  if (open_state_ && !tail_.empty() && tail_confirmed(s.t_s)) {
+  if (open_state_ && !tail_.empty() && back_.empty() && tail_confirmed(s.t_s)) {
     out.closed = make_episode(*open_state_, open_, tail_.start_t_s, false);
-    open_state_ = tail_.dominant();
+    open_state_ = tail_.dominant(open_state_);
     open_ = tail_;
     tail_ = {};
   } else if (!open_state_ && tail_confirmed(s.t_s)) {
@@ -116,16 +126,32 @@ builder_step episode_builder::push(const classified_sample& s) {
 
 void episode_builder::add_sample(const classified_sample& s, int strikes, std::optional<gap> hole) {
   const double hole_s = hole ? hole->duration_s() : 0.0;
+  auto start_at = [&](accumulator& a) {
+    if (a.empty()) a.start_t_s = hole ? hole->start_t_s : s.t_s;
+    a.gap_s += hole_s;
+    a.add(s, strikes);
+  };
   if (open_state_ && s.st == *open_state_) {
-    open_.absorb(tail_);
-    tail_ = {};
-    open_.gap_s += hole_s;
-    open_.add(s, strikes);
+    if (tail_.empty()) {
+      open_.gap_s += hole_s;
+      open_.add(s, strikes);
+      return;
+    }
+    // The open state is back: once it has held for settle_s, the tail was a pause.
+    start_at(back_);
+    if (s.t_s + rules_.sample_period_s - back_.start_t_s >= rules_.settle_s - 1e-9) {
+      open_.absorb(tail_);
+      open_.absorb(back_);
+      tail_ = {};
+      back_ = {};
+    }
     return;
   }
-  if (tail_.empty()) tail_.start_t_s = hole ? hole->start_t_s : s.t_s;
-  tail_.gap_s += hole_s;
-  tail_.add(s, strikes);
+  if (!back_.empty()) {  // it was a flicker of the open state inside the tail
+    tail_.absorb(back_);
+    back_ = {};
+  }
+  start_at(tail_);
 }
 
 builder_step episode_builder::finish() {
@@ -139,6 +165,7 @@ std::optional<episode> episode_builder::in_progress() const {
   if (open_state_) {
     accumulator a = open_;
     a.absorb(tail_);
+    a.absorb(back_);
     return make_episode(*open_state_, a, a.last_t_s + rules_.sample_period_s, true);
   }
   if (!tail_.empty())

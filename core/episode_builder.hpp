@@ -4,9 +4,10 @@
 // Cleaning (rules in episode_rules.hpp, rationale in docs/episodes.md): samples of the open
 // episode's state extend it. Samples of other states collect in a "tail" behind it; the tail
 // becomes an episode of its own, of the state most of its samples have, once it has lasted
-// max(min_duration of that state, merge_gap) (and, for walking, counted min_walking_steps). A
-// sample of the open episode's state before that absorbs the tail: a pause shorter than the
-// merge gap does not split a walk and a flicker is not an episode.
+// max(min_duration of that state, merge_gap) (and, for walking, counted min_walking_steps), unless
+// flickers of the open state in it are as many. When the open state comes back and holds for
+// settle_s, the tail is absorbed: a pause shorter than the merge gap does not split a walk, a
+// flicker is not an episode, and a noisy classifier's odd sample does not stop a change.
 //
 // Memory is O(1) in the length of the stream: a handful of accumulators, no sample is kept.
 
@@ -59,7 +60,8 @@ class episode_builder {
     bool empty() const { return samples == 0; }
     void add(const classified_sample& s, int strikes);
     void absorb(const accumulator& other);
-    state dominant() const;
+    // The state with the most samples, `except` left out.
+    state dominant(std::optional<state> except = std::nullopt) const;
   };
 
   void add_sample(const classified_sample& s, int strikes, std::optional<gap> hole);
@@ -72,7 +74,8 @@ class episode_builder {
   step_detector left_, right_;
   std::optional<state> open_state_;  // state of the open episode, if any
   accumulator open_;                 // the open episode (valid when open_state_)
-  accumulator tail_;                 // samples of other states behind it
+  accumulator tail_;                 // samples of other states behind it (with flickers of its own)
+  accumulator back_;                 // the open state again after the tail, not yet long enough
   std::optional<double> last_t_s_;   // last accepted sample
   std::uint64_t dropped_ = 0;
 };

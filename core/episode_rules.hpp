@@ -13,6 +13,10 @@ struct episode_rules {
   // A run of another state shorter than this between two runs of the same state does not split
   // them (a pause inside a walk). A new state is confirmed after max(min_duration, merge_gap).
   double merge_gap_s = 3.0;
+  // The open episode's state must hold this long after a run of others to end it as a pause;
+  // shorter returns are flickers inside the other run. Longer than a classifier's flicker,
+  // shorter than any real bout.
+  double settle_s = 0.5;
   // Walking needs at least this many heel strikes (both feet) to be confirmed; 0: duration only.
   long min_walking_steps = 0;
   // Nominal sample period: the end of the last sample before a hole or the end of the stream.

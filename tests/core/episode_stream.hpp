@@ -2,6 +2,7 @@
 // Builds classified-sample streams for tests: runs of a state at 100 Hz, walking with a regular
 // gait (each foot: swing below GRF_TH, then stance), holes.
 
+#include <cstdint>
 #include <vector>
 
 #include "core/classified_sample.hpp"
@@ -23,6 +24,7 @@ class episode_stream {
       core::classified_sample s;
       s.t_s = now_t_s();
       s.st = st;
+      if (flicker_ > 0 && uniform() < flicker_) s.st = static_cast<core::state>((static_cast<int>(st) + 1 + (uniform() < 0.5)) % 3);
       s.confidence = 0.9;
       s.gap_before = gap_next_;
       gap_next_ = false;
@@ -46,6 +48,17 @@ class episode_stream {
     gap_next_ = true;
     return *this;
   }
+  // From now on this share of samples is reported as another state (a noisy classifier); the
+  // forces stay those of the true state.
+  episode_stream& flicker(double share) {
+    flicker_ = share;
+    return *this;
+  }
+  // Uniform in [0, 1), deterministic.
+  double uniform() {
+    rng_ = rng_ * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(rng_ >> 11) * (1.0 / 9007199254740992.0);
+  }
   const std::vector<core::classified_sample>& samples() const { return samples_; }
   // Samples sit on a 10 ms grid from t0_s (computed, not summed, so no rounding drift).
   double now_t_s() const { return t0_s_ + static_cast<double>(ticks_) * 0.01; }
@@ -56,6 +69,8 @@ class episode_stream {
   long ticks_ = 0;
   double walk_t_s_ = 0.05;
   bool gap_next_ = false;
+  double flicker_ = 0;
+  std::uint64_t rng_ = 6;
 };
 
 struct built {

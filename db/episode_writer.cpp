@@ -122,6 +122,7 @@ void episode_writer::run() {
   std::vector<queued> batch;
   double backoff_s = options_.retry_initial_s;
   std::optional<std::chrono::steady_clock::time_point> give_up_at;
+  std::uint64_t rejected_reported = 0;
   for (;;) {
     {
       std::unique_lock lock(mutex_);
@@ -146,28 +147,44 @@ void episode_writer::run() {
     }
     std::uint64_t weight = 0;
     for (const auto& q : batch) weight += q.weight;
-    std::unique_lock lock(mutex_);
+    bool recovered = false, give_up = false;
+    std::uint64_t rejected = 0, failures = 0;
+    {
+      std::lock_guard lock(mutex_);
+      rejected = stats_.rejected;
+      if (error.empty()) {
+        recovered = stats_.failing;
+        stats_.committed += weight;
+        stats_.failing = false;
+      } else {
+        ++stats_.failures;
+        stats_.failing = true;
+        give_up = give_up_at && std::chrono::steady_clock::now() >= *give_up_at;
+      }
+      failures = stats_.failures;
+    }
+    // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
+    if (rejected > rejected_reported) {
+      log(log_level::warning, "storage: queue full, " + std::to_string(rejected) + " items refused so far");
+      rejected_reported = rejected;
+    }
     if (error.empty()) {
-      if (stats_.failing)
-        log(log_level::info, "storage: writing to " + path_ + " again after " + std::to_string(stats_.failures) +
+      if (recovered)
+        log(log_level::info, "storage: writing to " + path_ + " again after " + std::to_string(failures) +
                                  " failed attempts");
-      stats_.committed += weight;
-      stats_.failing = false;
       batch.clear();
       backoff_s = options_.retry_initial_s;
-      lock.unlock();
       written_.notify_all();
       continue;
     }
-    ++stats_.failures;
-    stats_.failing = true;
-    if (give_up_at && std::chrono::steady_clock::now() >= *give_up_at) {
+    if (give_up) {
       log(log_level::error, "storage: giving up at shutdown, " + std::to_string(batch.size()) +
                                 " items not stored: " + error);
       return;
     }
     log(log_level::warning, "storage: cannot write " + std::to_string(batch.size()) + " items: " + error +
                                 "; keeping them, retrying in " + std::to_string(backoff_s).substr(0, 4) + " s");
+    std::unique_lock lock(mutex_);
     auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(backoff_s));
     if (give_up_at) wait = std::min(wait, *give_up_at - std::chrono::steady_clock::now());
     wake_.wait_for(lock, wait, [&] { return stop_ && !give_up_at; });

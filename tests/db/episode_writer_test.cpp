@@ -123,7 +123,7 @@ TEST(episode_writer, locked_database_is_retried_and_nothing_is_damaged) {
   other.exec("ROLLBACK");
   ASSERT_TRUE(w.flush(10));
   EXPECT_FALSE(w.stats().failing);
-  EXPECT_TRUE(log.contains("again after"));
+  EXPECT_TRUE(wait_for([&] { return log.contains("again after"); }));
   EXPECT_EQ(other.pragma("integrity_check"), "ok");
   EXPECT_EQ(stored(path), 2u);
 }
@@ -196,6 +196,7 @@ TEST(episode_writer, full_queue_refuses_and_counts) {
   EXPECT_GT(refused, 0);
   EXPECT_EQ(w.stats().rejected, static_cast<std::uint64_t>(refused));
   EXPECT_TRUE(w.flush(10));
+  EXPECT_TRUE(wait_for([&] { return log.contains("queue full"); }));
 }
 
 // The child: a live stream at 100 Hz in wall-clock time through the daemon's recorder

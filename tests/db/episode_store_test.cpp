@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <ctime>
+#include <random>
 #include <stdexcept>
 
 #include "core/time_zone.hpp"
@@ -234,4 +237,22 @@ TEST(time_zone_file, loads_system_zones_and_names_what_is_wrong) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("unknown zone 'Nowhere/City'"), std::string::npos);
   }
+}
+
+TEST(time_zone_file, offsets_agree_with_the_c_library_from_1970_to_2100) {
+  std::mt19937_64 rng(1);
+  for (const char* z : {"Europe/Berlin", "America/New_York", "Australia/Lord_Howe", "Africa/Casablanca",
+                        "Pacific/Chatham", "America/Santiago", "Antarctica/Troll"}) {
+    const auto tz = db::load_time_zone(z);
+    ::setenv("TZ", z, 1);
+    ::tzset();
+    for (int i = 0; i < 3000; ++i) {
+      const auto t = static_cast<std::time_t>(rng() % 4'102'444'800ULL);
+      std::tm tm{};
+      ::localtime_r(&t, &tm);
+      ASSERT_EQ(tz.utc_offset_s(static_cast<double>(t)), tm.tm_gmtoff) << z << " at " << t;
+    }
+  }
+  ::unsetenv("TZ");
+  ::tzset();
 }

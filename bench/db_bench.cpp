@@ -6,8 +6,7 @@
 #include <unistd.h>
 
 #include "bench/simulated_day.hpp"
-#include "core/day_summarizer.hpp"
-#include "core/episode_builder.hpp"
+#include "core/activity_record.hpp"
 #include "db/episode_store.hpp"
 #include "db/summary_table.hpp"
 #include "db/time_zone_file.hpp"
@@ -19,22 +18,11 @@ using namespace insoled;
 
 const core::civil_date bench_day{2026, 3, 29};  // Berlin's 23-hour day
 
-struct day_result {
-  std::vector<core::episode> episodes;
-  std::vector<core::gap> gaps;
-};
-
-day_result ingest_day(const core::time_zone& tz) {
+core::activity_record ingest_day(const core::time_zone& tz) {
   bench::simulated_day day(tz.day_start_t_s(bench_day));
-  core::episode_builder b({}, "ann");
-  day_result out;
-  auto take = [&](const core::builder_step& s) {
-    if (s.closed) out.episodes.push_back(*s.closed);
-    if (s.hole) out.gaps.push_back(*s.hole);
-  };
-  for (long i = 0; i < bench::simulated_day::samples_per_day; ++i) take(b.push(day.next()));
-  take(b.finish());
-  return out;
+  core::record_builder b({}, "ann");
+  for (long i = 0; i < bench::simulated_day::samples_per_day; ++i) b.push(day.next());
+  return b.finish(tz);
 }
 
 std::string temp_file(const char* name) {
@@ -46,15 +34,13 @@ void remove_db(const std::string& path) {
 }
 
 // 8.64 million classified samples (generated on the fly, included in the time) through the
-// episode builder, then the daily summaries of the days they touch.
+// episode builder, then the daily summaries of the days they touch (core::record_builder).
 void bm_ingest_day(benchmark::State& st) {
   const auto tz = db::load_time_zone("Europe/Berlin");
   std::size_t episodes = 0, gaps = 0;
   for (auto _ : st) {
     auto day = ingest_day(tz);
-    const auto last = tz.local_date(day.episodes.back().end_t_s);
-    auto sums = core::summarize_days(tz, bench_day, last, day.episodes, day.gaps);
-    benchmark::DoNotOptimize(sums);
+    benchmark::DoNotOptimize(day.days);
     episodes = day.episodes.size();
     gaps = day.gaps.size();
   }

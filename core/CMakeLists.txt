@@ -1,6 +1,7 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
   calibration.cpp
+  activity_record.cpp
   civil_date.cpp
   day_summarizer.cpp
   episode_builder.cpp

@@ -1,5 +1,6 @@
 insoled_add_test(core_tests
   SOURCES
+    activity_record_test.cpp
     calibration_test.cpp
     day_summarizer_test.cpp
     episode_accuracy_test.cpp

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/classified_sample.hpp"
-#include "core/episode_builder.hpp"
+#include "core/activity_record.hpp"
 
 namespace insoled::test {
 
@@ -73,22 +73,12 @@ class episode_stream {
   std::uint64_t rng_ = 6;
 };
 
-struct built {
-  std::vector<core::episode> episodes;
-  std::vector<core::gap> gaps;
-};
-
-// Pushes every sample and finishes the stream.
-inline built build(const std::vector<core::classified_sample>& samples, core::episode_rules rules = {}) {
-  core::episode_builder b(rules, "test");
-  built out;
-  auto take = [&](const core::builder_step& s) {
-    if (s.closed) out.episodes.push_back(*s.closed);
-    if (s.hole) out.gaps.push_back(*s.hole);
-  };
-  for (const auto& s : samples) take(b.push(s));
-  take(b.finish());
-  return out;
+// Pushes every sample and finishes the stream (days summarized in UTC).
+inline core::activity_record build(const std::vector<core::classified_sample>& samples,
+                                   core::episode_rules rules = {}) {
+  core::record_builder b(rules, "test");
+  for (const auto& s : samples) b.push(s);
+  return b.finish(core::time_zone::utc());
 }
 
 }  // namespace insoled::test

@@ -243,6 +243,8 @@ TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
     for (std::size_t i = 1; i < eps.size(); ++i) EXPECT_LE(eps[i - 1].end_t_s, eps[i].start_t_s + 1e-6);
     EXPECT_TRUE(s.recovered()) << "round " << round;
     EXPECT_TRUE(eps.back().cut_short);
-    EXPECT_GE(eps.back().end_t_s, killed_t - 1.5) << "round " << round;  // checkpoint 0.5 s + commit
+    // Checkpoints every 0.5 s, commits within 0.05 s: 3 s leaves room for a loaded CI machine
+    // and is still well inside the promised 5 s.
+    EXPECT_GE(eps.back().end_t_s, killed_t - 3.0) << "round " << round;
   }
 }

@@ -224,6 +224,7 @@ TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
   const auto path = dir.file("kill.db");
   std::mt19937 rng(6);
   std::uniform_int_distribution<int> run_ms(1500, 2500);
+  double worst_loss_s = 0;
   for (int round = 0; round < 5; ++round) {
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
@@ -246,5 +247,7 @@ TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
     // Checkpoints every 0.5 s, commits within 0.05 s: 3 s leaves room for a loaded CI machine
     // and is still well inside the promised 5 s.
     EXPECT_GE(eps.back().end_t_s, killed_t - 3.0) << "round " << round;
+    worst_loss_s = std::max(worst_loss_s, killed_t - eps.back().end_t_s);
   }
+  RecordProperty("worst_loss_s", std::to_string(worst_loss_s));
 }

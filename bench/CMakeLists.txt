@@ -15,3 +15,9 @@ insoled_add_benchmark(bench_core
     recording_bench_data.cpp
     recording_reader_bench.cpp
   LIBS insoled_core)
+insoled_add_benchmark(bench_db
+  SOURCES
+    bench_main.cpp
+    db_bench.cpp
+  LIBS insoled_db)
+target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})

@@ -3,8 +3,12 @@ add_library(insoled_core STATIC
   binary_frame.cpp
   binary_frame_parser.cpp
   calibration.cpp
+  activity_record.cpp
+  civil_date.cpp
   crc16.cpp
+  day_summarizer.cpp
   device_time.cpp
+  episode_builder.cpp
   factors.cpp
   frame_encoder.cpp
   line_reader.cpp
@@ -18,6 +22,8 @@ add_library(insoled_core STATIC
   text_buffer.cpp
   text_frame_parser.cpp
   text_line.cpp
+  time_zone.cpp
+  tzif_parser.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

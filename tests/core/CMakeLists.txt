@@ -1,10 +1,14 @@
 insoled_add_test(core_tests
   SOURCES
+    activity_record_test.cpp
     binary_frame_parser_split_test.cpp
     binary_frame_parser_test.cpp
     calibration_test.cpp
-    device_time_test.cpp
     crc16_test.cpp
+    day_summarizer_test.cpp
+    device_time_test.cpp
+    episode_accuracy_test.cpp
+    episode_builder_test.cpp
     factors_test.cpp
     frame_encoder_test.cpp
     line_reader_test.cpp
@@ -15,4 +19,5 @@ insoled_add_test(core_tests
     seq_tracker_test.cpp
     text_frame_parser_split_test.cpp
     text_frame_parser_test.cpp
+    time_zone_test.cpp
   LIBS insoled_core)

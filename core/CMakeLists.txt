@@ -1,14 +1,19 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
+  activity_record.cpp
   ann.cpp
   ann_training.cpp
   apen.cpp
   binary_frame.cpp
   binary_frame_parser.cpp
   calibration.cpp
+  civil_date.cpp
   clock_mapper.cpp
   cop_w_threshold.cpp
   crc16.cpp
+  day_summarizer.cpp
+  device_time.cpp
+  episode_builder.cpp
   evaluation.cpp
   factors.cpp
   frame_encoder.cpp
@@ -40,9 +45,12 @@ add_library(insoled_core STATIC
   simulator.cpp
   surrogate.cpp
   tam.cpp
+  text_buffer.cpp
   text_frame_parser.cpp
   text_line.cpp
+  time_zone.cpp
   training.cpp
+  tzif_parser.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

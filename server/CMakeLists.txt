@@ -25,6 +25,8 @@ target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
 add_library(insoled_cli STATIC
   cli/byte_sink.cpp
   cli/command_line.cpp
+  cli/decode_command.cpp
+  cli/factors_command.cpp
   cli/run_command.cpp
   cli/simulate_command.cpp
   cli/simulate_day.cpp

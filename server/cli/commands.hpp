@@ -8,7 +8,8 @@ namespace insoled::server::cli {
 using command_registry = std::vector<command>;
 
 // Each adds one subcommand to `app` and its runner to `out`.
-// (Commands are added here as they land.)
+void add_decode_command(CLI::App& app, command_registry& out);
+void add_factors_command(CLI::App& app, command_registry& out);
 void add_run_command(CLI::App& app, command_registry& out);  // run_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);
 

@@ -10,15 +10,14 @@ clock_mapper::clock_mapper(const clock_mapper_params& params) : params_(params) 
   assert(params.window_s > 0 && params.windows >= 2);
 }
 
-void clock_mapper::anchor(std::uint32_t device_ms, double host_arrival_s) {
+void clock_mapper::anchor(std::int64_t unwrapped_ms, double host_arrival_s) {
   anchored_ = true;
-  device_ms_ = 0;
+  anchor_ms_ = unwrapped_ms;
   base_host_s_ = host_arrival_s;
   window_index_ = 0;
   have_window_min_ = false;
   minima_.clear();
   have_fit_ = false;  // drift_ is kept: the crystal did not change
-  last_raw_ms_ = device_ms;
 }
 
 void clock_mapper::close_window() {
@@ -52,22 +51,17 @@ double clock_mapper::offset_at(double device_s) const {
 }
 
 double clock_mapper::map(std::uint32_t device_ms, double host_arrival_s) {
-  if (!anchored_) {
-    anchor(device_ms, host_arrival_s);
+  const auto resets = unwrap_.clock_resets();
+  const std::int64_t unwrapped_ms = unwrap_.elapsed_ms(device_ms);
+  if (!anchored_ || unwrap_.clock_resets() != resets) {  // first, relinked, or went backwards
+    anchor(unwrapped_ms, host_arrival_s);
   } else {
-    const std::uint32_t step = device_ms - last_raw_ms_;  // modular: a wrap is a forward step
-    const bool backwards = step >= 0x80000000u;
-    const double next_device_s = static_cast<double>(device_ms_ + step) * 1e-3;
+    const double next_device_s = static_cast<double>(unwrapped_ms - anchor_ms_) * 1e-3;
     // Arrived earlier than the mapping says it was taken: the device clock jumped forward.
-    const bool jumped = !backwards && host_arrival_s - base_host_s_ - next_device_s <
-                                          offset_at(next_device_s) - params_.resync_s;
-    if (backwards || jumped) {
-      anchor(device_ms, host_arrival_s);
-    } else {
-      device_ms_ += step;
-      last_raw_ms_ = device_ms;
-    }
+    if (host_arrival_s - base_host_s_ - next_device_s < offset_at(next_device_s) - params_.resync_s)
+      anchor(unwrapped_ms, host_arrival_s);
   }
+  device_ms_ = unwrapped_ms - anchor_ms_;
   const double device_s = static_cast<double>(device_ms_) * 1e-3;
   const auto index = static_cast<std::int64_t>(std::floor(device_s / params_.window_s));
   if (index != window_index_) {

@@ -8,7 +8,8 @@
 // the last minima (default 30, i.e. 5 min) gives offset and drift (crystal error, ppm). Until two
 // windows exist the minimum so far is used with the last known drift.
 //
-// Re-anchoring: the device clock is unwrapped (t_ms wraps at 2^32 ms). When it goes backwards, or
+// Re-anchoring: the device clock is unwrapped by device_time (t_ms wraps at 2^32 ms). When it
+// goes backwards or repeats (device_time's clock resets), or
 // a sample arrives more than `resync_s` before the mapping says it was taken (the clock jumped
 // forward), or after link_restarted(), the fit starts again; the drift is kept.
 //
@@ -17,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+
+#include "core/device_time.hpp"
 
 namespace insoled::core {
 
@@ -47,14 +50,15 @@ class clock_mapper {
     double device_s;
     double offset_s;
   };
-  void anchor(std::uint32_t device_ms, double host_arrival_s);
+  void anchor(std::int64_t unwrapped_ms, double host_arrival_s);
   void close_window();
   double offset_at(double device_s) const;
 
   clock_mapper_params params_;
   bool anchored_ = false;
-  std::uint32_t last_raw_ms_ = 0;
-  std::int64_t device_ms_ = 0;  // unwrapped, since the anchor
+  device_time unwrap_;          // t_ms unwrapped; a backward step counts as a clock reset
+  std::int64_t anchor_ms_ = 0;  // unwrapped device ms of the anchor sample
+  std::int64_t device_ms_ = 0;  // since the anchor
   double base_host_s_ = 0;      // host time of the anchor sample's arrival
   std::int64_t window_index_ = 0;
   bool have_window_min_ = false;

@@ -90,7 +90,7 @@ void latency_through_pty(int seconds) {
   boost::asio::io_context io;
   auto strand = boost::asio::make_strand(io);
   server::status_board status(server::host_now_s(), "bench", "ann");
-  status.add_listener([&](const core::classified_sample&) {
+  status.add_listener([&](const core::pipeline_sample&) {
     const auto i = n_published.load(std::memory_order_relaxed);
     if (i < published.size()) published[i] = clock_type::now();
     n_published.store(i + 1, std::memory_order_release);

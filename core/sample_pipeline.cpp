@@ -7,20 +7,35 @@ namespace insoled::core {
 
 sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry,
                                  double fs_hz, const factor_params& factors,
-                                 std::unique_ptr<classifier> decide)
-    : calibration_(cal), factors_(geometry, fs_hz, factors), classifier_(std::move(decide)) {
+                                 std::unique_ptr<classifier> decide, const tam_params& steps)
+    : calibration_(cal),
+      factors_(geometry, fs_hz, factors),
+      classifier_(std::move(decide)),
+      steps_(steps) {
   assert(classifier_);
 }
 
-const classified_sample& sample_pipeline::push(const raw_frame& f, double t_s, bool link_gap) {
+const pipeline_sample& sample_pipeline::push(const raw_frame& f, double t_s, bool link_gap) {
   const bool gap = !first_ && (link_gap || f.lost_before > 0);
   first_ = false;
-  current_.t_s = t_s;
-  current_.gap_before = gap;
   current_.force_n = calibration_.to_newtons(f.adc);
   current_.factors = factors_.push(current_.force_n, gap);
   if (gap) classifier_->reset();
-  current_.result = classifier_->classify(current_.factors);
+  const classification c = classifier_->classify(current_.factors);
+  current_.walking_probability = c.walking_probability;
+
+  auto& s = current_.sample;
+  s.t_s = t_s;
+  s.st = c.state;
+  // The probability of the state decided; off feet is a rule, certain when it fires.
+  s.confidence = c.state == state::walking    ? c.walking_probability
+                 : c.state == state::standing ? 1 - c.walking_probability
+                                              : 1.0;
+  s.gap_before = gap;
+  s.grf_l_n = current_.factors.grf_l_n;
+  s.grf_r_n = current_.factors.grf_r_n;
+  s.grf_th_l_n = steps_.left_th_n;
+  s.grf_th_r_n = steps_.right_th_n;
   return current_;
 }
 

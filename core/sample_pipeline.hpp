@@ -1,37 +1,42 @@
 #pragma once
 // The per-sample path of the daemon: raw counts -> newtons (PROTOCOL.md section 4) -> factors
-// (METHOD.md section 1) -> the configured classifier, off feet included (METHOD.md sections 3, 5).
-// The same steps as classify_recording() over a recording, one sample at a time: after any gap
-// (lost samples or a link gap) the factors restart and the classifier is reset.
+// (METHOD.md section 1) -> the configured classifier, off feet included (METHOD.md sections 3, 5)
+// -> the episode builder's input. The same steps as classify_recording() over a recording, one
+// sample at a time: after any gap (lost samples or a link gap) the factors restart and the
+// classifier is reset.
 //
 // Pure: time comes with the sample. Not thread-safe; one instance per stream.
 
 #include <memory>
 
 #include "core/calibration.hpp"
+#include "core/classified_sample.hpp"
 #include "core/classifier.hpp"
 #include "core/factors.hpp"
 #include "core/raw_frame.hpp"
+#include "core/tam.hpp"
 
 namespace insoled::core {
 
-struct classified_sample {
-  double t_s = 0;              // host time of the sample (clock_mapper), s
-  force_array force_n{};       // calibrated forces, sensor order
-  factor_values factors;       // of this sample
-  classification result;       // state (off feet included) and walking probability
-  bool gap_before = false;     // samples were lost or the link was down just before this one
+struct pipeline_sample {
+  classified_sample sample;          // what the episode builder takes: t_s, state, confidence, ...
+  double walking_probability = 0;    // the classifier's, in [0, 1]
+  force_array force_n{};             // calibrated forces, sensor order
+  factor_values factors;             // of this sample
 };
 
 class sample_pipeline {
  public:
-  // REQUIRES: `decide` is not null; fs_hz > 0 (factor_stream's requirements).
+  // `steps`: the GRF_TH per foot (eq. 14) that step detection uses downstream (the model's TAM
+  // thresholds; zeros switch step detection off). REQUIRES: `decide` is not null; fs_hz > 0.
   sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
-                  const factor_params& factors, std::unique_ptr<classifier> decide);
+                  const factor_params& factors, std::unique_ptr<classifier> decide,
+                  const tam_params& steps = {});
 
-  // Processes the next sample. `link_gap` says the link was down before it (a reconnect); a seq
-  // gap (f.lost_before > 0) counts as a gap too. The reference is valid until the next call.
-  const classified_sample& push(const raw_frame& f, double t_s, bool link_gap = false);
+  // Processes the next sample. `t_s`: its host time (clock_mapper), s since the Unix epoch.
+  // `link_gap` says the link was down before it (a reconnect); a seq gap (f.lost_before > 0)
+  // counts as a gap too. The reference is valid until the next call.
+  const pipeline_sample& push(const raw_frame& f, double t_s, bool link_gap = false);
 
   std::string_view method() const { return classifier_->name(); }
 
@@ -39,8 +44,9 @@ class sample_pipeline {
   calibration calibration_;
   factor_stream factors_;
   std::unique_ptr<classifier> classifier_;
+  tam_params steps_;
   bool first_ = true;
-  classified_sample current_;
+  pipeline_sample current_;
 };
 
 }  // namespace insoled::core

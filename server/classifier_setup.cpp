@@ -56,6 +56,7 @@ configured_classifier make_configured_classifier(const config::daemon_config& c)
   if (!out.classifier)
     throw std::runtime_error("classifier: unknown method " + c.classifier.method);
   out.factors = m.factors;
+  out.steps = m.tam;
   return out;
 }
 

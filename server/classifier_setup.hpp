@@ -8,12 +8,14 @@
 #include "config/daemon_config.hpp"
 #include "core/classifier.hpp"
 #include "core/factors.hpp"
+#include "core/tam.hpp"
 
 namespace insoled::server {
 
 struct configured_classifier {
   std::unique_ptr<core::classifier> classifier;
   core::factor_params factors;  // the model's factor parameters
+  core::tam_params steps;       // the model's GRF_TH per foot, for step detection
   std::string model_path;       // where the model came from, for the log
 };
 

@@ -43,7 +43,7 @@ int run_daemon(const config::daemon_config& c) {
   status_board status(host_now_s(), source->description(), method);
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz,
-      chosen.factors, std::move(chosen.classifier));
+      chosen.factors, std::move(chosen.classifier), chosen.steps);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
   sample_sink* sink = nullptr;  // the episode builder and store plug in here (issue 6)

@@ -10,7 +10,7 @@ class sample_sink {
  public:
   virtual ~sample_sink() = default;
   // Every classified sample. Must not block: hand heavy work (SQLite) to another thread.
-  virtual void on_sample(const core::classified_sample& s) = 0;
+  virtual void on_sample(const core::pipeline_sample& s) = 0;
   // A link gap from the last sample before it to the first after it (host seconds).
   virtual void on_gap(double start_s, double end_s) = 0;
   // The daemon is stopping: store everything pending. May block; called once, after the link

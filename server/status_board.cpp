@@ -33,7 +33,7 @@ void status_board::set_counters(const link_counters& c) {
   changed_.notify_all();
 }
 
-void status_board::publish(const core::classified_sample& s) {
+void status_board::publish(const core::pipeline_sample& s) {
   {
     std::lock_guard lock(mutex_);
     status_.current = s;

@@ -23,7 +23,7 @@ struct status_snapshot {
   link_counters counters;
   std::string method;      // classifier: "ann", "tam" or "cop_w"
   std::uint64_t samples = 0;                   // classified since start
-  std::optional<core::classified_sample> current;  // the latest one
+  std::optional<core::pipeline_sample> current;  // the latest one (state, probability, forces)
   double uptime_s = 0;
 };
 
@@ -36,7 +36,7 @@ class status_board {
   void set_link(link_state s, std::string_view error = {});
   void set_counters(const link_counters& c);
   // Stores `s` as the current sample, then calls every listener with it (outside the lock).
-  void publish(const core::classified_sample& s);
+  void publish(const core::pipeline_sample& s);
 
   // Any thread.
   status_snapshot snapshot(double now_s) const;
@@ -48,7 +48,7 @@ class status_board {
 
   // A listener runs on the publishing thread for every sample, so it must be quick and must not
   // block (post work elsewhere). REQUIRES: added before the link starts.
-  using listener = std::function<void(const core::classified_sample&)>;
+  using listener = std::function<void(const core::pipeline_sample&)>;
   void add_listener(listener l) { listeners_.push_back(std::move(l)); }
 
  private:

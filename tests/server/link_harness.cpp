@@ -31,9 +31,9 @@ link_harness::link_harness(const source_factory& make_source, const server::link
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(height_m), 100, m.factors,
       core::make_classifier(m, method, true));
-  status_.add_listener([this](const core::classified_sample& s) {
+  status_.add_listener([this](const core::pipeline_sample& s) {
     std::lock_guard lock(mutex_);
-    samples_.push_back({s.t_s, s.result.state, s.gap_before});
+    samples_.push_back({s.sample.t_s, s.sample.st, s.sample.gap_before});
   });
   link_ = server::make_live_link(strand, make_source(strand), params, std::move(pipeline), status_,
                                  nullptr);

@@ -3,8 +3,9 @@
 //  1. Latency from the last byte of a frame arriving through a real pseudo-terminal to its
 //     classified state being published on the status board (the ANN, post-filter and off-feet
 //     rule of a full-size model), frames at 100 Hz; p50, p90, p99, max.
-//  2. CPU (utime + stime from /proc/PID/stat) and peak RSS (VmHWM) of a running `insoled run`,
-//     on a pty fed by `insoled simulate stream`, and on the built-in simulator.
+//  2. CPU (utime + stime from /proc/PID/stat) and peak RSS (VmHWM) of a running `insoled run`
+//     (storing episodes in a temporary SQLite file), on a pty fed by `insoled simulate stream`,
+//     and on the built-in simulator.
 //
 // Usage: bench_daemon [SECONDS_PER_RUN]   (default 60; the latency run takes a third of it)
 //        bench_daemon --save-model PATH     (writes the full-size bench model, for manual runs)
@@ -180,7 +181,9 @@ void stop(pid_t pid) {
 void resources_of_insoled_run(const std::string& insoled, const std::string& model, bool on_pty,
                               int seconds) {
   int master = -1, slave = -1;
-  std::vector<std::string> argv{insoled, "run", "--set", "classifier.model=" + model};
+  const auto database = (std::filesystem::temp_directory_path() / "insoled_bench.db").string();
+  std::vector<std::string> argv{insoled, "run", "--set", "classifier.model=" + model, "--set",
+                                "storage.database=" + database};
   if (on_pty) {
     if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
     argv.insert(argv.end(), {"--set", "source.kind=serial", "--set", std::string("source.path=") + ::ttyname(slave)});
@@ -204,6 +207,7 @@ void resources_of_insoled_run(const std::string& insoled, const std::string& mod
     ::close(master);
     ::close(slave);
   }
+  for (const auto* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database + suffix);
 }
 
 }  // namespace

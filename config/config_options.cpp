@@ -120,7 +120,7 @@ const std::vector<option>& options() {
              INSOLED_MEMBER(classifier.method)),
       text("classifier.model", INSOLED_MEMBER(classifier.model)),
       text("storage.database", INSOLED_MEMBER(storage.database)),
-      real("storage.checkpoint_interval_s", 0.5, 60, INSOLED_MEMBER(storage.checkpoint_interval_s)),
+      real("storage.checkpoint_interval_s", 0.1, 5, INSOLED_MEMBER(storage.checkpoint_interval_s)),
       text("http.bind", INSOLED_MEMBER(http.bind)),
       integer("http.port", 1, 65535, INSOLED_MEMBER(http.port)),
       one_of("logging.level",

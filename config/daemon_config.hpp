@@ -37,8 +37,8 @@ struct classifier_config {
 };
 
 struct storage_config {
-  std::string database = "insoled.db";  // SQLite file
-  double checkpoint_interval_s = 5;     // the most of an episode in progress a crash may lose
+  std::string database = "insoled.db";  // SQLite file; empty: store nothing
+  double checkpoint_interval_s = 1;     // the most of an episode in progress a crash may lose
 };
 
 struct http_config {

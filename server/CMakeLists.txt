@@ -15,10 +15,12 @@ add_library(insoled_server STATIC
   simulator_feed.cpp
   source_factory.cpp
   status_board.cpp
+  storage_sink.cpp
   tcp_source.cpp
 )
 target_include_directories(insoled_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_server PUBLIC insoled_core insoled_config Boost::headers Threads::Threads
+target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_db Boost::headers
+                      Threads::Threads
                       PRIVATE insoled_warnings)
 target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
 

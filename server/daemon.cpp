@@ -14,6 +14,7 @@
 #include "server/log.hpp"
 #include "server/source_factory.hpp"
 #include "server/status_board.hpp"
+#include "server/storage_sink.hpp"
 
 namespace insoled::server {
 
@@ -46,7 +47,12 @@ int run_daemon(const config::daemon_config& c) {
       chosen.factors, std::move(chosen.classifier), chosen.steps);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
-  sample_sink* sink = nullptr;  // the episode builder and store plug in here (issue 6)
+  std::unique_ptr<storage_sink> storage;
+  if (!c.storage.database.empty()) {
+    storage = std::make_unique<storage_sink>(c, method);
+    log(log_level::info, "insoled: storing episodes in ", c.storage.database);
+  }
+  sample_sink* sink = storage.get();
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);
 

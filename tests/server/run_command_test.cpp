@@ -71,9 +71,11 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
   ASSERT_EQ(::openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
   const std::string slave_path = ::ttyname(slave);
 
+  const auto database = temp_path("pty.db");
   test::child_process daemon(test::insoled_argv(
       {"run", "--set", "source.kind=serial", "--set", "source.path=" + slave_path, "--set",
-       "classifier.model=" + model.path.string(), "--set", "classifier.method=tam"}));
+       "classifier.model=" + model.path.string(), "--set", "classifier.method=tam", "--set",
+       "storage.database=" + database.string()}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: opened", 20s)) << daemon.err();
   // The simulated insole writes to the pty's master, as the Bluetooth stack does for rfcomm.
   test::child_process insole(test::insoled_argv({"simulate", "stream", "--to", "-", "--speed", "5"}),
@@ -88,12 +90,21 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
   EXPECT_NE(daemon.err().find("SIGTERM, stopping"), std::string::npos) << daemon.err();
   EXPECT_GT(classified_in(daemon.err()), 0u) << daemon.err();
   EXPECT_EQ(daemon.err().find("\033["), std::string::npos) << "colour codes on a pipe";
+  // The episode in progress was closed and stored at the stop.
+  EXPECT_TRUE(std::filesystem::exists(database));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(daemon.err(), m, std::regex("storage: ([0-9]+) of ([0-9]+) items committed")))
+      << daemon.err();
+  EXPECT_GT(std::stoull(m[1]), 0u);
+  EXPECT_EQ(m[1], m[2]);
+  for (const auto* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
 }
 
 TEST(run_command, runs_the_built_in_simulator_by_default_and_stops_on_sigint) {
   model_file model;
-  test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "classifier.model=" + model.path.string(), "--set", "classifier.method=tam"}));
+  test::child_process daemon(test::insoled_argv({"run", "--set", "classifier.model=" + model.path.string(),
+                                                 "--set", "classifier.method=tam", "--set",
+                                                 "storage.database="}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
   EXPECT_NE(daemon.err().find("source simulated day"), std::string::npos) << daemon.err();
   daemon.signal(SIGINT);

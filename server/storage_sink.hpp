@@ -1,0 +1,34 @@
+#pragma once
+// The daemon's storage (issue 6) as a sample_sink: each classified sample goes to the episode
+// builder (db::episode_recorder, on the link's strand, never blocking) and from there to the
+// storage thread (db::episode_writer), with a checkpoint of the episode in progress every
+// storage.checkpoint_interval_s. The writer logs through the daemon's log.
+
+#include <string>
+
+#include "config/daemon_config.hpp"
+#include "db/episode_recorder.hpp"
+#include "db/episode_writer.hpp"
+#include "server/sample_sink.hpp"
+
+namespace insoled::server {
+
+class storage_sink final : public sample_sink {
+ public:
+  // Starts the storage thread on c.storage.database (opened, migrated and recovered there; a
+  // failing open is retried and logged, never fatal). Throws std::runtime_error (one line) for a
+  // time zone that cannot be loaded. `classifier` names the method in the stored episodes.
+  storage_sink(const config::daemon_config& c, const std::string& classifier);
+
+  void on_sample(const core::pipeline_sample& s) override { recorder_.push(s.sample); }
+  // Holes reach the episode builder through the samples' gap_before; nothing more to do here.
+  void on_gap(double, double) override {}
+  // Closes the episode in progress (cut short) and waits, bounded, until everything is committed.
+  void flush() override;
+
+ private:
+  db::episode_writer writer_;
+  db::episode_recorder recorder_;
+};
+
+}  // namespace insoled::server

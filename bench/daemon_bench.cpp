@@ -8,6 +8,7 @@
 //     and on the built-in simulator.
 //
 // Usage: bench_daemon [SECONDS_PER_RUN]   (default 60; the latency run takes a third of it)
+//        bench_daemon --latency-only SECONDS
 //        bench_daemon --save-model PATH     (writes the full-size bench model, for manual runs)
 #include <pty.h>
 #include <signal.h>
@@ -106,7 +107,7 @@ void latency_through_pty(int seconds) {
   status.wait_until([](const auto& s) { return s.counters.connects == 1; },
                     clock_type::now() + std::chrono::seconds(10));
 
-  std::vector<clock_type::time_point> last_byte(count);
+  std::vector<clock_type::time_point> last_byte(count), last_written(count);
   const auto start = clock_type::now();
   for (std::size_t k = 0; k < count; ++k) {
     std::this_thread::sleep_until(start + std::chrono::milliseconds(10 * k));
@@ -114,6 +115,7 @@ void latency_through_pty(int seconds) {
     if (::write(master, bytes.data(), bytes.size() - 1) != static_cast<ssize_t>(bytes.size() - 1)) break;
     last_byte[k] = clock_type::now();
     if (::write(master, bytes.data() + bytes.size() - 1, 1) != 1) break;
+    last_written[k] = clock_type::now();
   }
   status.wait_until([&](const auto& s) { return s.samples >= count; },
                     clock_type::now() + std::chrono::seconds(10));
@@ -122,13 +124,20 @@ void latency_through_pty(int seconds) {
   ::close(master);
   ::close(slave);
 
-  std::vector<double> ms;
+  // Upper bound: from just before the write(2) of the last byte (the writer may be preempted in
+  // between, which counts against the daemon). The write itself is reported beside it.
+  std::vector<double> ms, write_ms;
   const std::size_t got = std::min(n_published.load(), count);
-  for (std::size_t k = 0; k < got; ++k)
+  for (std::size_t k = 0; k < got; ++k) {
     ms.push_back(std::chrono::duration<double, std::milli>(published[k] - last_byte[k]).count());
+    write_ms.push_back(std::chrono::duration<double, std::milli>(last_written[k] - last_byte[k]).count());
+  }
   std::printf("latency, last byte through a pty to the published state (ANN), %zu frames at 100 Hz:\n", got);
   std::printf("  p50 %.3f ms  p90 %.3f ms  p99 %.3f ms  max %.3f ms\n", percentile(ms, 0.5),
               percentile(ms, 0.9), percentile(ms, 0.99), percentile(ms, 1.0));
+  std::printf("  (the write(2) of that byte itself: p50 %.3f ms  p99 %.3f ms  max %.3f ms)\n",
+              percentile(write_ms, 0.5), percentile(write_ms, 0.99), percentile(write_ms, 1.0));
+  std::fflush(stdout);
 }
 
 // utime + stime of `pid` in seconds, and its peak RSS in MiB.
@@ -215,6 +224,11 @@ void resources_of_insoled_run(const std::string& insoled, const std::string& mod
 int main(int argc, char** argv) {
   if (argc > 2 && std::string(argv[1]) == "--save-model") {  // a model file for manual runs
     config::save_model(bench_model(), argv[2]);
+    return 0;
+  }
+  if (argc > 2 && std::string(argv[1]) == "--latency-only") {
+    server::set_log_level(server::log_level::warning);
+    latency_through_pty(std::atoi(argv[2]));
     return 0;
   }
   const int seconds = argc > 1 ? std::atoi(argv[1]) : 60;

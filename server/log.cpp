@@ -24,35 +24,18 @@ const style& output_style() {
   return s;
 }
 
-std::string_view name_of(log_level l) {
-  switch (l) {
-    case log_level::debug: return "debug";
-    case log_level::info: return "info";
-    case log_level::warning: return "warning";
-    case log_level::error: return "error";
-  }
-  return "?";
-}
+// Name, syslog priority prefix (sd-daemon(3)) and terminal colour of each level, by its value.
+struct level_style {
+  std::string_view name, syslog_prefix, colour;
+};
+constexpr level_style level_styles[] = {
+    {"debug", "<7>", "\033[2m"},
+    {"info", "<6>", ""},
+    {"warning", "<4>", "\033[33m"},
+    {"error", "<3>", "\033[31m"},
+};
 
-std::string_view syslog_prefix(log_level l) {
-  switch (l) {
-    case log_level::debug: return "<7>";
-    case log_level::info: return "<6>";
-    case log_level::warning: return "<4>";
-    case log_level::error: return "<3>";
-  }
-  return "<6>";
-}
-
-std::string_view colour_of(log_level l) {
-  switch (l) {
-    case log_level::debug: return "\033[2m";
-    case log_level::info: return "";
-    case log_level::warning: return "\033[33m";
-    case log_level::error: return "\033[31m";
-  }
-  return "";
-}
+const level_style& style_of(log_level l) { return level_styles[static_cast<int>(l)]; }
 
 }  // namespace
 
@@ -65,7 +48,7 @@ void log_line(log_level level, std::string_view message) {
   const auto& s = output_style();
   std::string line;
   if (s.journal && !s.terminal) {
-    line += syslog_prefix(level);
+    line += style_of(level).syslog_prefix;
   } else {
     // A terminal or a plain file: a UTC time stamp, as journald would add one.
     const auto now = std::chrono::system_clock::now();
@@ -80,11 +63,12 @@ void log_line(log_level level, std::string_view message) {
     std::snprintf(frac, sizeof frac, ".%03dZ ", static_cast<int>(ms.count()));
     line += frac;
   }
-  if (s.terminal) line += colour_of(level);
-  line += name_of(level);
+  const auto& ls = style_of(level);
+  if (s.terminal) line += ls.colour;
+  line += ls.name;
   line += ": ";
   line += message;
-  if (s.terminal && !colour_of(level).empty()) line += "\033[0m";
+  if (s.terminal && !ls.colour.empty()) line += "\033[0m";
   line += '\n';
   std::size_t done = 0;
   while (done < line.size()) {

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <stdexcept>
 
+#include "tests/server/process.hpp"
+
 namespace insoled::test {
 
 child_process::child_process(const std::vector<std::string>& argv, int stdout_fd) {
@@ -21,11 +23,7 @@ child_process::child_process(const std::vector<std::string>& argv, int stdout_fd
     ::dup2(null_fd, 0);
     ::dup2(stdout_fd >= 0 ? stdout_fd : null_fd, 1);
     ::dup2(err[1], 2);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execv(args[0], args.data());
-    ::_exit(127);
+    exec_or_exit(argv);
   }
   ::close(err[1]);
   err_fd_ = err[0];

@@ -15,6 +15,9 @@ struct process_result {
   std::string err;
 };
 
+// In a forked child: replaces the process with argv (argv[0] is the program path), or exits 127.
+[[noreturn]] void exec_or_exit(const std::vector<std::string>& argv);
+
 // argv[0] is the program path. The child is killed (SIGKILL) after `timeout`.
 process_result run_process(const std::vector<std::string>& argv, const std::string& stdin_data = {},
                            std::chrono::milliseconds timeout = std::chrono::seconds(120));

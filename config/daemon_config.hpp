@@ -38,7 +38,8 @@ struct classifier_config {
 
 struct storage_config {
   std::string database = "insoled.db";  // SQLite file; empty: store nothing
-  double checkpoint_interval_s = 1;     // the most of an episode in progress a crash may lose
+  double checkpoint_interval_s = 4;     // the most of an episode in progress a crash may lose
+                                        // (plus the writer's 0.2 s batch delay)
 };
 
 struct http_config {

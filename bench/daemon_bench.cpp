@@ -8,9 +8,11 @@
 //     and on the built-in simulator.
 //
 // Usage: bench_daemon [SECONDS_PER_RUN]   (default 60; the latency run takes a third of it)
-//        bench_daemon --latency-only SECONDS
+//        bench_daemon --latency-only SECONDS [--fifo]   (--fifo: the daemon thread SCHED_FIFO 20)
 //        bench_daemon --save-model PATH     (writes the full-size bench model, for manual runs)
+#include <pthread.h>
 #include <pty.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -81,7 +83,7 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
-void latency_through_pty(int seconds) {
+void latency_through_pty(int seconds, bool fifo = false) {
   int master = -1, slave = -1;
   if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
   const std::string path = ::ttyname(slave);
@@ -103,7 +105,15 @@ void latency_through_pty(int seconds) {
   auto link = server::make_live_link(strand, std::make_unique<server::serial_source>(strand, path, 115200),
                                      server::link_params{}, std::move(pipeline), status, nullptr);
   link->start();
-  std::thread io_thread([&] { io.run(); });
+  std::thread io_thread([&] {
+    if (fifo) {  // as config/insoled.service runs the daemon: SCHED_FIFO, priority 20
+      sched_param p{};
+      p.sched_priority = 20;
+      if (::pthread_setschedparam(::pthread_self(), SCHED_FIFO, &p) != 0)
+        std::printf("  (SCHED_FIFO not permitted; default scheduling)\n");
+    }
+    io.run();
+  });
   status.wait_until([](const auto& s) { return s.counters.connects == 1; },
                     clock_type::now() + std::chrono::seconds(10));
 
@@ -132,7 +142,8 @@ void latency_through_pty(int seconds) {
     ms.push_back(std::chrono::duration<double, std::milli>(published[k] - last_byte[k]).count());
     write_ms.push_back(std::chrono::duration<double, std::milli>(last_written[k] - last_byte[k]).count());
   }
-  std::printf("latency, last byte through a pty to the published state (ANN), %zu frames at 100 Hz:\n", got);
+  std::printf("latency, last byte through a pty to the published state (ANN), %zu frames at 100 Hz%s:\n",
+              got, fifo ? ", daemon thread SCHED_FIFO 20" : "");
   std::printf("  p50 %.3f ms  p90 %.3f ms  p99 %.3f ms  max %.3f ms\n", percentile(ms, 0.5),
               percentile(ms, 0.9), percentile(ms, 0.99), percentile(ms, 1.0));
   std::printf("  (the write(2) of that byte itself: p50 %.3f ms  p99 %.3f ms  max %.3f ms)\n",
@@ -228,7 +239,7 @@ int main(int argc, char** argv) {
   }
   if (argc > 2 && std::string(argv[1]) == "--latency-only") {
     server::set_log_level(server::log_level::warning);
-    latency_through_pty(std::atoi(argv[2]));
+    latency_through_pty(std::atoi(argv[2]), argc > 3 && std::string(argv[3]) == "--fifo");
     return 0;
   }
   const int seconds = argc > 1 ? std::atoi(argv[1]) : 60;

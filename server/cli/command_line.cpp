@@ -10,8 +10,10 @@ namespace insoled::server::cli {
 namespace {
 
 void register_all(CLI::App& app, command_registry& out) {
-  (void)app;
-  (void)out;
+  add_train_command(app, out);
+  add_evaluate_command(app, out);
+  add_importance_command(app, out);
+  add_apen_command(app, out);
 }
 
 }  // namespace

@@ -9,5 +9,9 @@ using command_registry = std::vector<command>;
 
 // Each adds one subcommand to `app` and its runner to `out`.
 // (Commands are added here as they land.)
+void add_train_command(CLI::App& app, command_registry& out);       // train_command.cpp
+void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
+void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
+void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 
 }  // namespace insoled::server::cli

@@ -1,0 +1,34 @@
+#include "server/cli/model_summary.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace insoled::server::cli {
+
+namespace {
+
+std::string filter_text(const core::post_filter_params& p) {
+  if (!p.enabled()) return "off";
+  char b[96];
+  std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples", p.hysteresis, p.min_duration_samples);
+  return b;
+}
+
+}  // namespace
+
+void print_model_summary(std::ostream& out, const core::model& m) {
+  char b[512];
+  std::snprintf(b, sizeof b,
+                "group %s; factors: COP_W window %zu samples, contact %.1f N, COP low-pass %s\n"
+                "TAM GRF_TH (eq. 14): left %.2f N, right %.2f N; COP_W.TH (eq. 15): %.1f deg/s\n"
+                "off feet below %.1f N (%.2f x standing load %.1f N)\n",
+                m.group.c_str(), m.factors.window_n, m.factors.contact_n,
+                m.factors.lowpass_hz > 0 ? (std::to_string(m.factors.lowpass_hz) + " Hz").c_str() : "off",
+                m.tam.left_th_n, m.tam.right_th_n, m.cop_w_threshold_deg_s, m.off_feet.threshold_n(),
+                m.off_feet.fraction, m.off_feet.standing_load_n);
+  out << b;
+  out << "post-filters: tam " << filter_text(m.tam_filter) << "; cop_w " << filter_text(m.cop_w_filter) << "; ann "
+      << filter_text(m.ann_filter) << "\n";
+}
+
+}  // namespace insoled::server::cli

@@ -1,0 +1,87 @@
+// `insoled train --out MODEL.json [--seed S] [--test-fraction F] RECORDINGS...`: fits TAM, the
+// COP_W threshold and the ANN on labelled recordings split by recording, saves the model, prints
+// the test report.
+#include <chrono>
+#include <ctime>
+#include <iostream>
+
+#include "config/model_file.hpp"
+#include "core/training.hpp"
+#include "server/cli/commands.hpp"
+#include "server/cli/model_summary.hpp"
+#include "server/cli/recording_inputs.hpp"
+#include "server/cli/report_table.hpp"
+
+namespace insoled::server::cli {
+
+namespace {
+
+struct train_args {
+  std::string out;
+  std::vector<std::string> inputs;
+  core::training_options opt;
+};
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return b;
+}
+
+int run_train(train_args& a) {
+  const auto recs = read_recording_inputs(a.inputs);
+  std::size_t standing = 0, walking = 0;
+  for (const auto& r : recs)
+    for (const auto& s : r.samples) {
+      standing += s.state == 0;
+      walking += s.state == 1;
+    }
+  if (standing == 0 || walking == 0)
+    throw std::runtime_error("the recordings need samples labelled standing (0) and walking (1)");
+  if (recs.size() < 3) throw std::runtime_error("need at least 3 recordings to split into train, validation and test");
+  a.opt.date_utc = utc_now();
+  a.opt.data = a.inputs;
+  const auto m = core::train_model(recs, a.opt);
+  config::save_model(m, a.out);
+
+  const auto& p = m.provenance;
+  std::cout << "trained on " << recs.size() << " recordings: " << p.train_recordings.size() << " train, "
+            << p.validation_recordings.size() << " validation, " << p.test_recordings.size() << " test (seed "
+            << p.seed << "); ANN " << p.ann_epochs << " epochs, best " << p.ann_best_epoch << "\n";
+  print_model_summary(std::cout, m);
+  std::vector<config::method_result> rows;
+  for (const auto& r : p.reports) rows.push_back({r.method, r.filtered, r.result});
+  if (!rows.empty()) {
+    std::cout << "\n" << p.reports.front().data << ":\n";
+    print_report_table(std::cout, rows);
+  }
+  std::cout << "model written to " << a.out << "\n";
+  return exit_ok;
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, command_registry& out) {
+  auto args = std::make_shared<train_args>();
+  auto* sub = app.add_subcommand("train", "Fit TAM, the COP_W threshold and the ANN on labelled recordings");
+  sub->add_option("--out", args->out, "Model file to write (JSON)")->required();
+  sub->add_option("--seed", args->opt.seed, "Seed of the split and of the ANN (default 1)");
+  sub->add_option("--test-fraction", args->opt.test_fraction, "Share of recordings held out for the test (default 80/280)")
+      ->check(CLI::Range(0.0, 0.9));
+  sub->add_option("--window", args->opt.factors.window_n, "COP_W window N in samples (default 10)")->check(CLI::Range(1, 1000));
+  sub->add_option("--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N (default 2)")
+      ->check(CLI::Range(0.0, 1000.0));
+  sub->add_option("--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass, 0 = off (default 0)")
+      ->check(CLI::Range(0.0, 49.0));
+  sub->add_option("--off-feet-fraction", args->opt.off_feet_fraction,
+                  "Off feet below this share of the standing load (default 0.25)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs (default 25)")->check(CLI::Range(1, 10000));
+  sub->add_option("recordings", args->inputs, "Labelled recordings: files or folders of .csv")->required();
+  out.push_back({sub, [args] { return run_train(*args); }});
+}
+
+}  // namespace insoled::server::cli

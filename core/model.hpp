@@ -43,7 +43,8 @@ struct model {
   tam_params tam;                 // eq. 14
   double cop_w_threshold_deg_s = 0;  // COP_W.TH of eq. 15
   ann_network ann;
-  // Post-filters chosen on the validation recordings; TAM's stays off (the paper's method).
+  // Post-filters chosen on the validation recordings (off unless one raises the validation mean
+  // accuracy); the paper's unfiltered methods stay available beside them.
   post_filter_params tam_filter, cop_w_filter, ann_filter;
   training_provenance provenance;
 };

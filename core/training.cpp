@@ -71,7 +71,7 @@ evaluation_summary score(const model& m, std::string_view method, bool filtered,
 // unless a filter is strictly better.
 post_filter_params choose_filter(model& m, std::string_view method, const std::vector<post_filter_params>& grid,
                                  const std::vector<factored>& all, const std::vector<std::size_t>& val) {
-  post_filter_params& slot = method == "ann" ? m.ann_filter : m.cop_w_filter;
+  post_filter_params& slot = method == "ann" ? m.ann_filter : method == "tam" ? m.tam_filter : m.cop_w_filter;
   slot = {};
   if (val.empty()) return slot;
   post_filter_params best{};
@@ -145,13 +145,16 @@ model train_model(std::span<const recording> recordings, const training_options&
   const auto trained = train_ann(tx, ty, vx, vy, ann_opt);
   m.ann = trained.net;
 
-  std::vector<post_filter_params> ann_grid, cop_w_grid;
+  std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
       if (h > 0 || d > 1) ann_grid.push_back({h, d});
   for (std::size_t d : {3, 5, 10, 20}) cop_w_grid.push_back({0.0, d});
+  // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
+  for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
   choose_filter(m, "ann", ann_grid, all, split.validation);
   choose_filter(m, "cop_w", cop_w_grid, all, split.validation);
+  choose_filter(m, "tam", tam_grid, all, split.validation);
 
   auto& p = m.provenance;
   p.data = opt.data;

@@ -1,10 +1,19 @@
 insoled_add_test(core_tests
   SOURCES
+    ann_test.cpp
+    apen_test.cpp
     calibration_test.cpp
+    cop_w_threshold_test.cpp
+    evaluation_test.cpp
     factors_test.cpp
+    garson_test.cpp
     line_reader_test.cpp
+    post_filter_test.cpp
     recording_reader_errors_test.cpp
     recording_reader_test.cpp
     recording_writer_test.cpp
     sensor_layout_test.cpp
+    surrogate_test.cpp
+    tam_test.cpp
+    training_test.cpp
   LIBS insoled_core)

@@ -1,0 +1,105 @@
+#include "core/ann.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/ann_training.hpp"
+
+using namespace insoled::core;
+
+namespace {
+
+// A constructed problem with a known answer: walking iff COP_W > 100 deg/s; GRF and the COPs
+// vary as noise.
+struct problem {
+  Eigen::MatrixXf x;
+  Eigen::VectorXf y;
+};
+
+problem make_problem(std::size_t n, unsigned seed) {
+  problem p{Eigen::MatrixXf(10, static_cast<Eigen::Index>(n)), Eigen::VectorXf(static_cast<Eigen::Index>(n))};
+  unsigned s = seed;
+  const auto u = [&s] {
+    s = s * 1664525u + 1013904223u;
+    return static_cast<float>(s >> 8) / 16777216.0f;
+  };
+  for (Eigen::Index c = 0; c < p.x.cols(); ++c) {
+    for (Eigen::Index i = 0; i < 9; ++i) p.x(i, c) = u() - 0.5f;
+    p.x(0, c) = 50 + 40 * u();          // GRF, N
+    const bool walk = c % 3 == 0;
+    p.x(9, c) = walk ? 130 + 500 * u() : 70 * u();  // COP_W, deg/s
+    p.y[c] = walk ? 1.0f : 0.0f;
+  }
+  return p;
+}
+
+factor_values from_column(const Eigen::MatrixXf& x, Eigen::Index c) {
+  factor_values f;
+  f.grf_n = x(0, c); f.cop_x_m = x(1, c); f.cop_y_m = x(2, c); f.cop_lx_m = x(3, c); f.cop_rx_m = x(4, c);
+  f.cop_ly_m = x(5, c); f.cop_ry_m = x(6, c); f.cop_gradient_deg = x(7, c); f.cop_dot_deg_s = x(8, c);
+  f.cop_w_deg_s = x(9, c);
+  return f;
+}
+
+}  // namespace
+
+TEST(ann, learns_a_separable_problem_and_normalises_by_the_largest_value) {
+  const auto train = make_problem(6000, 1), val = make_problem(1500, 2), test = make_problem(1500, 3);
+  ann_training_options opt;
+  opt.max_epochs = 30;
+  const auto r = train_ann(train.x, train.y, val.x, val.y, opt);
+  ASSERT_TRUE(r.net.well_formed());
+  EXPECT_FLOAT_EQ(static_cast<float>(r.net.input_scale[9]), train.x.row(9).cwiseAbs().maxCoeff());
+  ann_classifier c(r.net);
+  std::size_t right = 0;
+  for (Eigen::Index k = 0; k < test.x.cols(); ++k)
+    right += (c.classify(from_column(test.x, k)).state == state::walking) == (test.y[k] > 0.5f);
+  EXPECT_GT(static_cast<double>(right) / static_cast<double>(test.x.cols()), 0.99);
+  EXPECT_GE(r.best_epoch, 1u);
+}
+
+TEST(ann, training_is_reproducible_for_a_seed) {
+  const auto train = make_problem(3000, 1), val = make_problem(600, 2);
+  ann_training_options opt;
+  opt.max_epochs = 5;
+  opt.seed = 42;
+  const auto a = train_ann(train.x, train.y, val.x, val.y, opt);
+  const auto b = train_ann(train.x, train.y, val.x, val.y, opt);
+  EXPECT_EQ(a.net.w1, b.net.w1);
+  EXPECT_EQ(a.net.w2, b.net.w2);
+  EXPECT_EQ(a.net.b2, b.net.b2);
+  opt.seed = 43;
+  const auto c = train_ann(train.x, train.y, val.x, val.y, opt);
+  EXPECT_NE(a.net.w1, c.net.w1);
+}
+
+TEST(ann, streaming_single_precision_path_agrees_with_the_reference) {
+  const auto train = make_problem(3000, 1);
+  ann_training_options opt;
+  opt.max_epochs = 3;
+  const auto r = train_ann(train.x, train.y, Eigen::MatrixXf(), Eigen::VectorXf(), opt);
+  ann_classifier c(r.net);
+  for (Eigen::Index k = 0; k < 500; ++k) {
+    const auto f = from_column(train.x, k);
+    const double p = r.net.probability(f);
+    const auto got = c.classify(f);
+    EXPECT_NEAR(got.walking_probability, p, 1e-5);
+    if (std::abs(p - 0.5) > 1e-4) {
+      EXPECT_EQ(got.state == state::walking, p >= 0.5);
+    }
+  }
+}
+
+TEST(ann, malformed_networks_are_detected) {
+  ann_network n;
+  EXPECT_FALSE(n.well_formed());
+  n.input_scale.fill(1);
+  n.w1 = Eigen::MatrixXd::Zero(20, 10);
+  n.b1 = Eigen::VectorXd::Zero(20);
+  n.w2 = Eigen::VectorXd::Zero(20);
+  EXPECT_TRUE(n.well_formed());
+  EXPECT_DOUBLE_EQ(n.probability(factor_values{}), 0.5);
+  n.input_scale[4] = 0;
+  EXPECT_FALSE(n.well_formed());
+}

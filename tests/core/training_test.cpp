@@ -1,0 +1,110 @@
+#include "core/training.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "core/make_classifier.hpp"
+#include "tests/core/synthetic_gait.hpp"
+
+using namespace insoled::core;
+using insoled::test::gait_shape;
+using insoled::test::synthetic_gait;
+
+namespace {
+
+std::vector<recording> cohort(std::size_t n, double shuffle_n = 0) {
+  std::vector<recording> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    gait_shape g;
+    g.noise_seed = static_cast<unsigned>(i + 1);
+    g.stride_s = 1.0 + 0.05 * static_cast<double>(i % 4);
+    g.shuffle_n = shuffle_n;
+    out.push_back(synthetic_gait(g, "trial" + std::to_string(i)));
+  }
+  return out;
+}
+
+training_options quick() {
+  training_options o;
+  o.ann.max_epochs = 8;
+  return o;
+}
+
+}  // namespace
+
+TEST(training, split_is_by_recording_disjoint_and_seeded) {
+  const auto s = split_recordings(280, 80.0 / 280.0, 0.15, 5);
+  EXPECT_EQ(s.test.size(), 80u);
+  EXPECT_EQ(s.validation.size(), 30u);
+  EXPECT_EQ(s.train.size(), 170u);
+  std::set<std::size_t> all(s.train.begin(), s.train.end());
+  all.insert(s.validation.begin(), s.validation.end());
+  all.insert(s.test.begin(), s.test.end());
+  EXPECT_EQ(all.size(), 280u);
+  EXPECT_EQ(split_recordings(280, 80.0 / 280.0, 0.15, 5).test, s.test);
+  EXPECT_NE(split_recordings(280, 80.0 / 280.0, 0.15, 6).test, s.test);
+}
+
+TEST(training, fits_every_method_and_reports_the_test_set) {
+  const auto recs = cohort(10);
+  const auto m = train_model(recs, quick());
+  EXPECT_EQ(m.group, "healthy");
+  EXPECT_GT(m.tam.left_th_n, 0);
+  EXPECT_GT(m.cop_w_threshold_deg_s, 0);
+  EXPECT_NEAR(m.off_feet.standing_load_n, 80, 10);
+  EXPECT_EQ(m.provenance.test_recordings.size(), 3u);
+  ASSERT_GE(m.provenance.reports.size(), 3u);
+  for (const auto& r : m.provenance.reports) {
+    // TAM calls double support standing (METHOD.md section 3), so it stays lower.
+    EXPECT_GT(r.result.mean, r.method == "tam" && !r.filtered ? 0.8 : 0.9) << r.method;
+    EXPECT_EQ(r.result.recordings, 3u);
+  }
+}
+
+TEST(training, is_reproducible_for_a_seed) {
+  const auto recs = cohort(8);
+  const auto a = train_model(recs, quick());
+  const auto b = train_model(recs, quick());
+  EXPECT_EQ(a.ann.w1, b.ann.w1);
+  EXPECT_EQ(a.cop_w_threshold_deg_s, b.cop_w_threshold_deg_s);
+  EXPECT_EQ(a.provenance.test_recordings, b.provenance.test_recordings);
+}
+
+TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
+  const auto recs = cohort(10, 25.0);  // the swing foot keeps 25 N
+  const auto m = train_model(recs, quick());
+  const auto tam = evaluate_model(m, "tam", false, recs);
+  const auto ann = evaluate_model(m, "ann", false, recs);
+  EXPECT_LT(tam.walking, 0.9);
+  EXPECT_GT(ann.walking, tam.walking);
+}
+
+TEST(make_classifier, streaming_and_batch_paths_agree) {
+  const auto recs = cohort(6);
+  const auto m = train_model(recs, quick());
+  for (std::string_view method : method_names) {
+    const auto batch = classify_recording(m, method, true, recs[0]);
+    auto c = make_classifier(m, method);
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->name(), method);
+    factor_stream fs(make_sensor_geometry(*recs[0].header.height_m), 100, m.factors);
+    for (std::size_t i = 0; i < recs[0].samples.size(); ++i)
+      ASSERT_EQ(c->classify(fs.push(recs[0].samples[i].force_n)).state, batch[i]) << method << " sample " << i;
+  }
+}
+
+TEST(make_classifier, off_feet_comes_first_and_unknown_methods_give_null) {
+  model m;
+  m.off_feet = {80, 0.25};
+  m.cop_w_threshold_deg_s = 10;
+  auto c = make_classifier(m, "cop_w");
+  factor_values f;
+  f.grf_n = 19.9;
+  f.cop_w_deg_s = 500;
+  EXPECT_EQ(c->classify(f).state, state::off_feet);
+  f.grf_n = 20;
+  EXPECT_EQ(c->classify(f).state, state::walking);
+  EXPECT_EQ(make_classifier(m, "svm"), nullptr);
+}

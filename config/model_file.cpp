@@ -180,8 +180,10 @@ core::model parse_model(const std::string& text, const std::string& name) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    // e.byte is the 1-based offset of the problem.
-    throw model_file_error(name + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+    // "[json.exception.parse_error.101] parse error at line 1, column 12: ...": keep the reason.
+    std::string why = e.what();
+    if (const auto at = why.find("] "); at != std::string::npos) why = why.substr(at + 2);
+    throw model_file_error(name + ": not valid JSON: " + why);
   }
   try {
     return model_from(j);

@@ -13,4 +13,5 @@ function(insoled_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(server)

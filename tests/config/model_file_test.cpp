@@ -1,0 +1,125 @@
+#include "config/model_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace insoled;
+
+namespace {
+
+core::model sample_model() {
+  core::model m;
+  m.group = "patient";
+  m.factors.window_n = 12;
+  m.factors.lowpass_hz = 3.5;
+  m.off_feet = {71.5, 0.25};
+  m.tam = {9.25, 10.5};
+  m.cop_w_threshold_deg_s = 212.125;
+  m.ann.input_scale.fill(2.0);
+  m.ann.input_scale[9] = 1234.5;
+  m.ann.w1 = Eigen::MatrixXd::Zero(20, 10);
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 10; ++i) m.ann.w1(j, i) = 0.1 * j - 0.37 * i + 1e-17;
+  m.ann.b1 = Eigen::VectorXd::LinSpaced(20, -1, 1);
+  m.ann.w2 = Eigen::VectorXd::LinSpaced(20, 2, -3);
+  m.ann.b2 = -0.3;
+  m.ann_filter = {0.2, 2};
+  m.provenance.seed = 7;
+  m.provenance.test_fraction = 0.25;
+  m.provenance.date_utc = "2026-12-13T12:00:00Z";
+  m.provenance.data = {"cohort/"};
+  m.provenance.test_recordings = {"a.csv"};
+  core::model_report r;
+  r.data = "test";
+  r.method = "ann";
+  r.filtered = true;
+  r.result.standing = 0.99;
+  r.result.walking = 0.98;
+  r.result.mean = 0.985;
+  r.result.off_feet = std::nan("");
+  r.result.delay_start_ms = {3.5, 2.0, 4};
+  r.result.samples = 1000;
+  m.provenance.reports.push_back(r);
+  return m;
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    config::parse_model(text, "m.json");
+  } catch (const config::model_file_error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+}  // namespace
+
+TEST(model_file, round_trip_keeps_every_value_exactly) {
+  const auto m = sample_model();
+  const auto path = (std::filesystem::temp_directory_path() / "insoled_model_file_test.json").string();
+  config::save_model(m, path);
+  const auto back = config::load_model(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.group, "patient");
+  EXPECT_EQ(back.factors.window_n, 12u);
+  EXPECT_EQ(back.factors.lowpass_hz, 3.5);
+  EXPECT_EQ(back.off_feet.standing_load_n, 71.5);
+  EXPECT_EQ(back.tam.right_th_n, 10.5);
+  EXPECT_EQ(back.cop_w_threshold_deg_s, 212.125);
+  EXPECT_EQ(back.ann.w1, m.ann.w1);
+  EXPECT_EQ(back.ann.b1, m.ann.b1);
+  EXPECT_EQ(back.ann.w2, m.ann.w2);
+  EXPECT_EQ(back.ann.input_scale, m.ann.input_scale);
+  EXPECT_EQ(back.ann_filter.min_duration_samples, 2u);
+  EXPECT_EQ(back.provenance.seed, 7u);
+  ASSERT_EQ(back.provenance.reports.size(), 1u);
+  EXPECT_EQ(back.provenance.reports[0].result.mean, 0.985);
+  EXPECT_TRUE(std::isnan(back.provenance.reports[0].result.off_feet));
+  EXPECT_EQ(back.provenance.reports[0].result.delay_start_ms.count, 4u);
+}
+
+TEST(model_file, a_missing_file_is_named) {
+  try {
+    config::load_model("/no/such/model.json");
+    FAIL();
+  } catch (const config::model_file_error& e) {
+    EXPECT_STREQ(e.what(), "/no/such/model.json: cannot open the model file");
+  }
+}
+
+TEST(model_file, each_problem_has_its_one_line_message) {
+  const auto good = config::model_to_json(sample_model());
+  EXPECT_EQ(message_of("{\"format\": ").rfind("m.json: not valid JSON: parse error at line 1, column 12: ", 0), 0u)
+      << message_of("{\"format\": ");
+  EXPECT_EQ(message_of("[1, 2]"), "m.json: top level: expected an object, got array");
+  EXPECT_EQ(message_of("{\"format\": \"other\"}"), "m.json: format: expected \"insoled-model\", this is not a model file");
+  EXPECT_EQ(message_of(replaced(good, "\"version\": 1", "\"version\": 2")),
+            "m.json: version: this is a version 2 model file; this build reads version 1");
+  EXPECT_EQ(message_of(replaced(good, "\"group\"", "\"grup\"")), "m.json: group: missing");
+  EXPECT_EQ(message_of(replaced(good, "\"b2\": -0.3", "\"b2\": \"x\"")), "m.json: ann.b2: expected a number, got string");
+  EXPECT_EQ(message_of(replaced(good, "\"input_scale\": [\n   2.0,", "\"input_scale\": [")),
+            "m.json: ann.input_scale: expected 10 numbers, got 9");
+  EXPECT_EQ(message_of(replaced(good, "\"window_n\": 12", "\"window_n\": 0")), "m.json: factors.window_n: expected >= 1");
+  for (const auto& e : {message_of("{\"format\": "), message_of(replaced(good, "\"version\": 1", "\"version\": 2"))})
+    EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+TEST(model_file, a_wrong_number_of_hidden_nodes_is_a_shape_error) {
+  auto m = sample_model();
+  m.ann.w1 = Eigen::MatrixXd::Zero(19, 10);
+  EXPECT_EQ(message_of(config::model_to_json(m)),
+            "m.json: ann.w1: expected 20 rows (hidden nodes) of 10 numbers, got 19 rows");
+  m.ann.w1 = Eigen::MatrixXd::Zero(20, 9);
+  EXPECT_EQ(message_of(config::model_to_json(m)), "m.json: ann.w1[0]: expected 10 numbers, got 9");
+}

@@ -14,6 +14,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_evaluate_command(app, out);
   add_importance_command(app, out);
   add_apen_command(app, out);
+  add_simulate_command(app, out);
 }
 
 }  // namespace

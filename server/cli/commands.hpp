@@ -13,5 +13,6 @@ void add_train_command(CLI::App& app, command_registry& out);       // train_com
 void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
+void add_simulate_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

@@ -46,18 +46,47 @@ void for_each_labelled(const std::vector<factored>& all, const std::vector<std::
     }
 }
 
+// `gains[k]` multiplies the GRF input of parts[k] (empty: no gain).
+// Per sample of `r`: whether it lies within guard_s of a change between standing and walking.
+std::vector<bool> near_transition(const recording& r, double guard_s) {
+  std::vector<bool> out(r.samples.size(), false);
+  if (guard_s <= 0) return out;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    const std::int8_t a = r.samples[i - 1].state, b = r.samples[i].state;
+    if (!labelled(a) || !labelled(b) || a == b) continue;
+    const double t = r.samples[i].t_s;
+    for (std::size_t k = i; k-- > 0 && t - r.samples[k].t_s <= guard_s;) out[k] = true;
+    for (std::size_t k = i; k < r.samples.size() && r.samples[k].t_s - t < guard_s; ++k) out[k] = true;
+  }
+  return out;
+}
+
+// The ANN's samples of `parts`: labelled, on the feet, not near a transition.
 void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
-               const off_feet_params& off, Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+               const off_feet_params& off, double guard_s, const std::vector<double>& gains,
+               Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+  std::vector<std::vector<bool>> skip;
   std::size_t n = 0;
-  for_each_labelled(all, parts, off, [&](const factor_values&, std::int8_t) { ++n; });
+  for (std::size_t r : parts) {
+    skip.push_back(near_transition(*all[r].rec, guard_s));
+    for (std::size_t i = 0; i < all[r].f.size(); ++i)
+      n += labelled(all[r].rec->samples[i].state) && !skip.back()[i] && !is_off_feet(off, all[r].f[i].grf_n);
+  }
   x.resize(static_cast<Eigen::Index>(ann_input_count), static_cast<Eigen::Index>(n));
   y.resize(static_cast<Eigen::Index>(n));
   Eigen::Index c = 0;
-  for_each_labelled(all, parts, off, [&](const factor_values& f, std::int8_t s) {
-    const auto in = ann_inputs(f);
-    for (std::size_t i = 0; i < ann_input_count; ++i) x(static_cast<Eigen::Index>(i), c) = static_cast<float>(in[i]);
-    y[c++] = static_cast<float>(s);
-  });
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const double gain = gains.empty() ? 1.0 : gains[k];
+    const factored& r = all[parts[k]];
+    for (std::size_t i = 0; i < r.f.size(); ++i) {
+      const std::int8_t s = r.rec->samples[i].state;
+      if (!labelled(s) || skip[k][i] || is_off_feet(off, r.f[i].grf_n)) continue;
+      auto in = ann_inputs(r.f[i]);
+      in[0] *= gain;  // GRF is the first input
+      for (std::size_t j = 0; j < ann_input_count; ++j) x(static_cast<Eigen::Index>(j), c) = static_cast<float>(in[j]);
+      y[c++] = static_cast<float>(s);
+    }
+  }
 }
 
 evaluation_summary score(const model& m, std::string_view method, bool filtered,
@@ -138,8 +167,15 @@ model train_model(std::span<const recording> recordings, const training_options&
 
   Eigen::MatrixXf tx, vx;
   Eigen::VectorXf ty, vy;
-  to_matrix(all, split.train, m.off_feet, tx, ty);
-  to_matrix(all, split.validation, m.off_feet, vx, vy);
+  std::vector<double> gains;
+  if (opt.grf_gain_spread > 0) {
+    std::uint64_t s = opt.seed ^ 0x5bd1e995ULL;
+    const double top = std::log1p(opt.grf_gain_spread);
+    for (std::size_t k = 0; k < split.train.size(); ++k)
+      gains.push_back(std::exp(top * (2.0 * static_cast<double>(splitmix(s) >> 11) * 0x1.0p-53 - 1.0)));
+  }
+  to_matrix(all, split.train, m.off_feet, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(all, split.validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
   const auto trained = train_ann(tx, ty, vx, vy, ann_opt);

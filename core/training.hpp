@@ -21,6 +21,18 @@ struct training_options {
   factor_params factors;                  // window, contact threshold, COP low-pass
   double off_feet_fraction = 0.25;        // off_feet_params::fraction
   ann_training_options ann;               // its seed is replaced by `seed`
+  // Augmentation of the ANN's training recordings (not the validation or test ones): each one's
+  // GRF input is multiplied by a gain drawn log-uniformly from [1 / (1 + s), 1 + s], seeded, so the
+  // network cannot lean on the absolute load, which varies with the wearer's weight and the insole.
+  // The COPs and COP_W do not change with a gain on all forces. 0 = off.
+  double grf_gain_spread = 0.4;
+  // The ANN's training and validation samples leave out those within this many seconds of a
+  // reference change between standing and walking. Where exactly a walk starts and ends is the
+  // least certain part of any labelling (trunk motion in the paper, foot contacts in gaitpdb,
+  // a model in the simulator), and a network fitted to one rule's first and last steps learns to
+  // call real double support standing. The evaluation still scores every labelled sample.
+  // 0 = off (every labelled sample trains).
+  double transition_guard_s = 0.3;
   std::string date_utc;                   // stored in the provenance
   std::vector<std::string> data;          // what the recordings came from, for the provenance
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -33,10 +35,23 @@ std::optional<double> approximate_entropy(std::span<const double> x, std::size_t
   const std::size_t n = x.size();
   if (n < apen_min_samples || m == 0 || m + 1 >= n) return std::nullopt;
   const std::size_t n_m = n - m + 1, n_m1 = n - m, w = m + 1;
+  // Grid of cells of side h >= r over the first one or two values of each vector: vectors within
+  // r of each other lie in the same or adjacent cells. Sorting by cell gives each cell a block.
+  const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
+  const double range = *hi_it - *lo_it;
+  const double h = r > 0 ? r * (1 + 1e-9) : (range > 0 ? range * 1e-6 : 1.0);
+  const std::size_t dims = std::min<std::size_t>(m, 2);
+  using cell = std::pair<std::int64_t, std::int64_t>;
+  const auto cell_of = [&](std::size_t i) {
+    const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor((v - *lo_it) / h)); };
+    return cell{c(x[i]), dims > 1 ? c(x[i + 1]) : 0};
+  };
   std::vector<std::size_t> idx(n_m);
   std::iota(idx.begin(), idx.end(), std::size_t{0});
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
-  // Each vector's m + 1 values, in sorted order; the last is NaN where X(i) has no (m+1)th value,
+  std::vector<cell> cells(n_m);
+  for (std::size_t i = 0; i < n_m; ++i) cells[i] = cell_of(i);
+  std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return cells[a] < cells[b]; });
+  // Each vector's m + 1 values in sorted order; the last is NaN where X(i) has no (m+1)th value,
   // so it never matches at length m + 1.
   std::vector<double> v(n_m * w);
   for (std::size_t p = 0; p < n_m; ++p) {
@@ -44,28 +59,47 @@ std::optional<double> approximate_entropy(std::span<const double> x, std::size_t
     for (std::size_t k = 0; k < m; ++k) v[p * w + k] = x[i + k];
     v[p * w + m] = i < n_m1 ? x[i + m] : std::numeric_limits<double>::quiet_NaN();
   }
-  std::vector<std::size_t> cm(n_m, 0), cm1(n_m, 0);
-  std::size_t lo = 0, hi = 0;  // candidate window [lo, hi) in sorted order
+  struct block {
+    cell c;
+    std::size_t begin, end;
+  };
+  std::vector<block> blocks;
   for (std::size_t p = 0; p < n_m; ++p) {
-    const double* a = &v[p * w];
-    // A slack keeps the window a superset of the exact |a - b| <= r test done below.
-    const double slack = 1e-9 * (r + std::abs(a[0])) + 1e-300;
-    while (v[lo * w] < a[0] - r - slack) ++lo;
-    if (hi < p + 1) hi = p + 1;
-    while (hi < n_m && v[hi * w] <= a[0] + r + slack) ++hi;
-    std::size_t c_m = 0, c_m1 = 0;
-    for (std::size_t q = lo; q < hi; ++q) {
-      const double* b = &v[q * w];
-      bool match = true;
-      for (std::size_t k = 0; k < m && match; ++k) match = std::abs(a[k] - b[k]) <= r;
-      if (!match) continue;
-      ++c_m;
-      c_m1 += std::abs(a[m] - b[m]) <= r;
-    }
-    cm[idx[p]] = c_m;
-    cm1[idx[p]] = c_m1;
+    const cell c = cells[idx[p]];
+    if (blocks.empty() || blocks.back().c != c) blocks.push_back({c, p, p});
+    blocks.back().end = p + 1;
   }
-  return from_counts(cm, n_m, cm1, n_m1);
+  std::vector<std::size_t> cm(n_m, 0), cm1(n_m, 0);  // per sorted position, self included
+  const std::int64_t reach1 = dims > 1 ? 1 : 0;
+  for (const block& b : blocks) {
+    for (std::int64_t d0 = -1; d0 <= 1; ++d0)
+      for (std::int64_t d1 = -reach1; d1 <= reach1; ++d1) {
+        const cell want{b.c.first + d0, b.c.second + d1};
+        const auto it = std::lower_bound(blocks.begin(), blocks.end(), want,
+                                         [](const block& a, const cell& c) { return a.c < c; });
+        if (it == blocks.end() || it->c != want) continue;
+        for (std::size_t p = b.begin; p < b.end; ++p) {
+          const double* a = &v[p * w];
+          std::size_t c_m = 0, c_m1 = 0;
+          for (std::size_t q = it->begin; q < it->end; ++q) {
+            const double* o = &v[q * w];
+            bool match = true;
+            for (std::size_t k = 0; k < m && match; ++k) match = std::abs(a[k] - o[k]) <= r;
+            if (!match) continue;
+            ++c_m;
+            c_m1 += std::abs(a[m] - o[m]) <= r;  // false when either value is NaN
+          }
+          cm[p] += c_m;
+          cm1[p] += c_m1;
+        }
+      }
+  }
+  // The Phi sums run over all vectors, so the sorted order can stay; X(n_m - 1) has no X^{m+1}.
+  std::vector<std::size_t> cm1_only;
+  cm1_only.reserve(n_m1);
+  for (std::size_t p = 0; p < n_m; ++p)
+    if (idx[p] < n_m1) cm1_only.push_back(cm1[p]);
+  return from_counts(cm, n_m, cm1_only, n_m1);
 }
 
 std::optional<double> approximate_entropy_naive(std::span<const double> x, std::size_t m, double r) {

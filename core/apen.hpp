@@ -15,8 +15,9 @@ inline constexpr std::size_t apen_min_samples = 15;  // fewer are refused
 double apen_tolerance(std::span<const double> x, double r_factor = 0.2);
 
 // ApEn(m, r) with the absolute tolerance `r` (>= 0). Refused (nullopt) when x.size() < 15 or
-// m == 0. Sort-based: the vectors are sorted by their first value, so each one is compared only
-// with those within r of it in that value; O(N log N + N k m) for k such neighbours.
+// m == 0. Grid-based: the vectors are sorted into cells of side r over their first two values, so
+// each is compared only with those in the 3 x 3 cells around its own; O(N log N + N k m) for k
+// such candidates, against N^2 m for the naive loop. Counts are exact (the same as the naive loop).
 std::optional<double> approximate_entropy(std::span<const double> x, std::size_t m, double r);
 
 // The same by the naive O(N^2 m) double loop: the baseline for the benchmark and the tests.

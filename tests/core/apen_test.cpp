@@ -62,8 +62,18 @@ TEST(apen, sort_based_search_equals_the_naive_loop) {
   for (std::size_t m : {1u, 2u, 3u})
     for (double rf : {0.0, 0.1, 0.2, 0.5}) {
       const double r = apen_tolerance(x, rf);
-      EXPECT_DOUBLE_EQ(*approximate_entropy(x, m, r), *approximate_entropy_naive(x, m, r)) << m << " " << rf;
+      // Same counts; only the order of the log sums differs.
+      EXPECT_NEAR(*approximate_entropy(x, m, r), *approximate_entropy_naive(x, m, r), 1e-12) << m << " " << rf;
     }
+}
+
+TEST(apen, grid_search_equals_the_naive_loop_on_a_smooth_series) {
+  std::vector<double> x;
+  for (int k = 0; k < 1500; ++k) x.push_back(std::sin(0.05 * k) + 0.3 * std::sin(0.71 * k));
+  for (std::size_t m : {1u, 2u, 3u}) {
+    const double r = apen_tolerance(x, 0.2);
+    EXPECT_NEAR(*approximate_entropy(x, m, r), *approximate_entropy_naive(x, m, r), 1e-12) << m;
+  }
 }
 
 TEST(apen, tolerance_uses_the_population_sd) {

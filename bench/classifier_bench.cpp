@@ -1,0 +1,69 @@
+// ANN training on 500,000 samples (target < 10 s on one core) and streaming ANN classification
+// (target >= 10 M samples/s per core), as in issue 4.
+#include <benchmark/benchmark.h>
+
+#include "core/ann.hpp"
+#include "core/ann_training.hpp"
+
+namespace {
+
+using namespace insoled::core;
+
+// Constructed samples: walking iff COP_W is high, the other inputs noise of realistic size.
+void make_samples(std::size_t n, Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+  x.resize(10, static_cast<Eigen::Index>(n));
+  y.resize(static_cast<Eigen::Index>(n));
+  unsigned s = 12345;
+  const auto u = [&s] {
+    s = s * 1664525u + 1013904223u;
+    return static_cast<float>(s >> 8) / 16777216.0f;
+  };
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const bool walk = (c / 700) % 2 == 1;  // 7 s episodes
+    x(0, c) = 40 + 40 * u();
+    for (Eigen::Index i = 1; i < 7; ++i) x(i, c) = 0.3f * u() - 0.15f;
+    x(7, c) = 50 * u() - 25;
+    x(8, c) = 200 * u() - 100;
+    x(9, c) = walk ? 150 + 800 * u() : 120 * u();
+    y[c] = walk ? 1.0f : 0.0f;
+  }
+}
+
+void bm_ann_training_500k(benchmark::State& st) {
+  Eigen::MatrixXf x, vx;
+  Eigen::VectorXf y, vy;
+  make_samples(500000, x, y);
+  make_samples(50000, vx, vy);
+  std::size_t epochs = 0;
+  for (auto _ : st) {
+    const auto r = train_ann(x, y, vx, vy, ann_training_options{});
+    epochs = r.epochs_run;
+    benchmark::DoNotOptimize(r.net.b2);
+  }
+  st.counters["epochs"] = static_cast<double>(epochs);
+  st.SetItemsProcessed(st.iterations() * 500000);
+}
+BENCHMARK(bm_ann_training_500k)->Unit(benchmark::kSecond)->Iterations(1);
+
+void bm_ann_streaming_classify(benchmark::State& st) {
+  Eigen::MatrixXf x, vx;
+  Eigen::VectorXf y, vy;
+  make_samples(4096, x, y);
+  ann_training_options opt;
+  opt.max_epochs = 2;
+  ann_classifier c(train_ann(x, y, vx, vy, opt).net);
+  std::vector<factor_values> f(4096);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    f[k] = {x(0, i), x(0, i) / 2, x(0, i) / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
+  }
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(c.classify(f[k]));
+    k = (k + 1) & 4095;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(bm_ann_streaming_classify);
+
+}  // namespace

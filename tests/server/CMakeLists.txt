@@ -1,5 +1,6 @@
 insoled_add_test(cli_tests
   SOURCES
+    classifier_commands_test.cpp
     command_line_test.cpp
     process.cpp
   LIBS insoled_core)

@@ -11,6 +11,9 @@ body_model::body_model(const wearer& w, sim_rng rng, double fs_hz)
     : w_(&w), rng_(rng), dt_s_(1.0 / fs_hz), standing_(w, rng_.fork()), off_feet_(w, rng_.fork()) {
   const auto g = make_sensor_geometry(w.height_m);
   for (std::size_t k = 0; k < sensors_per_foot; ++k) site_y_m_[k] = g.y_m[k];
+  constexpr double texture_tau_s = 0.06;
+  texture_decay_ = std::exp(-dt_s_ / texture_tau_s);
+  texture_kick_ = w.load_texture_sd * std::sqrt(1 - texture_decay_ * texture_decay_);
 }
 
 void body_model::start(const activity& a) {
@@ -77,10 +80,17 @@ body_sample body_model::step() {
         const std::size_t o = foot_offset(f);
         site_array s;
         for (std::size_t k = 0; k < sensors_per_foot; ++k) s[k] = stand[o + k];
-        const auto loads = gait_->foot_loads(f, t, s);
+        site_array texture;
+        for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+          double& x = texture_[o + k];
+          x = texture_decay_ * x + texture_kick_ * rng_.normal();
+          texture[k] = std::max(0.0, 1 + x);
+        }
+        const auto loads = gait_->foot_loads(f, t, s, texture);
         for (std::size_t k = 0; k < sensors_per_foot; ++k) out.force_n[o + k] = loads[k];
       }
       out.heel_strikes = gait_->take_heel_strikes();
+      out.swing = {gait_->in_swing(foot_side::left), gait_->in_swing(foot_side::right)};
       out.state = (t >= plan.label_start_s && t < plan.label_end_s) ? 1 : 0;
       if (!settled_ && t >= plan.last_heel_strike_s) {
         // Settling after the stop: more sway for a second or two (paper section 4).

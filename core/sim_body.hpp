@@ -16,6 +16,7 @@ struct body_sample {
   force_array force_n{};        // true site loads, before the sensors (N)
   std::int8_t state = 0;        // 0 standing, 1 walking, 2 off feet (PROTOCOL.md section 6)
   int heel_strikes = 0;         // heel strikes in this sample (steps)
+  std::array<bool, 2> swing{false, false};  // [left, right] foot in swing (walking only)
 };
 
 // Not thread-safe. `w` must outlive the model.
@@ -52,6 +53,8 @@ class body_model {
   bool settled_ = false;
   bool sit_prepared_ = false;
   force_array transition_from_{};
+  force_array texture_{};  // per-site OU state of the step-load irregularity
+  double texture_decay_ = 0, texture_kick_ = 0;
 };
 
 }  // namespace insoled::core

@@ -15,9 +15,9 @@ constexpr double pi = std::numbers::pi;
 // Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal).
 constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
 
-site_array template_loads(const rollover_profile& p, double phase, double scale_n) {
+site_array template_loads(const rollover_profile& p, double phase, double scale_n, const site_array& texture) {
   site_array out;
-  for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = bump_load(p[k], phase) * scale_n;
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = bump_load(p[k], phase) * scale_n * texture[k];
   return out;
 }
 
@@ -52,7 +52,8 @@ standing_pose gait_model::apa_pose(standing_pose q, double t) const {
 
 int gait_model::take_heel_strikes() { return std::exchange(heel_strikes_, 0); }
 
-site_array gait_model::foot_loads(foot_side f, double t, const site_array& standing_n) {
+site_array gait_model::foot_loads(foot_side f, double t, const site_array& standing_n,
+                                  const site_array& texture) {
   const auto fi = static_cast<std::size_t>(f);
   const auto& list = plan_.stances[fi];
   auto& i = cursor_[fi];
@@ -63,6 +64,7 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
   const auto& s = list[i];
   const double load_n = w_->standing_load_n * s.load_scale;
   const auto& prof = plan_.profile[fi];
+  swing_[fi] = t >= s.foot_off_s;
 
   if (t >= s.foot_off_s) {
     // Swing, until the next heel strike: unloaded, or the forefoot dragging.
@@ -71,7 +73,7 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
     const double u = std::clamp((t - s.foot_off_s) / (next_hs - s.foot_off_s), 0.0, 1.0);
     const double env = std::pow(std::sin(pi * u), 0.3) * (1 + 0.2 * std::sin(6 * pi * u + s.drag_load_n));
     site_array out;
-    for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = drag_sites[k] * s.drag_load_n * env;
+    for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = drag_sites[k] * s.drag_load_n * env * texture[k];
     return out;
   }
 
@@ -85,7 +87,7 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
                                              : 0.3;
     const double alpha = smoothstep((t - plan_.apa_end_s) / ramp_s);
     phase = std::clamp(phase, 0.0, 1.0);
-    return blend(standing_n, template_loads(prof, phase, load_n), alpha);
+    return blend(standing_n, template_loads(prof, phase, load_n, texture), alpha);
   }
   if (std::isinf(s.foot_off_s)) {
     // The last stance: the roll-over stops where it is, then blends into quiet standing.
@@ -94,9 +96,9 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
                               : std::min(0.9, (plan_.last_heel_strike_s - s.heel_strike_s) / s.stance_s);
     phase = std::min(phase, freeze);
     const double alpha = smoothstep((t - plan_.last_heel_strike_s) / plan_.settle_s);
-    return blend(template_loads(prof, phase, load_n), standing_n, alpha);
+    return blend(template_loads(prof, phase, load_n, texture), standing_n, alpha);
   }
-  return template_loads(prof, phase, load_n);
+  return template_loads(prof, phase, load_n, texture);
 }
 
 }  // namespace insoled::core

@@ -19,7 +19,11 @@ class gait_model {
 
   // Loads (N, sites toe..heel) of foot f at t_s, given what quiet standing would put on it now.
   // Counts heel strikes passed since the last call in heel_strikes().
-  site_array foot_loads(foot_side f, double t_s, const site_array& standing_n);
+  // texture: per-site multipliers of the step's loads (1 = none), see wearer::load_texture_sd.
+  site_array foot_loads(foot_side f, double t_s, const site_array& standing_n, const site_array& texture);
+
+  // Whether foot f was in swing at the last foot_loads() call for it.
+  bool in_swing(foot_side f) const { return swing_[static_cast<std::size_t>(f)]; }
 
   // Heel strikes since the previous call (both feet), then resets the count.
   int take_heel_strikes();
@@ -31,6 +35,7 @@ class gait_model {
   walk_plan plan_;
   std::array<std::size_t, 2> cursor_{0, 0};
   int heel_strikes_ = 0;
+  std::array<bool, 2> swing_{false, false};
 };
 
 }  // namespace insoled::core

@@ -15,7 +15,7 @@ double standing_model::ou::step(double dt_s, double scale, sim_rng& rng) {
 standing_model::standing_model(const wearer& w, sim_rng rng) : w_(&w), rng_(rng) {
   ap_fast_ = {0, 0.5, 0.6 * w.sway_ap_sd_m};
   ap_slow_ = {0, 3.0, 0.8 * w.sway_ap_sd_m};
-  ap_diff_ = {0, 0.4, 0.35 * w.sway_ap_sd_m};
+  ap_diff_ = {0, 0.4, 0.25 * w.sway_ap_sd_m};
   share_ = {0, 1.2, w.sway_share_sd};
   // Start the slow processes in their stationary state.
   ap_slow_.x = ap_slow_.sd * rng_.normal();

@@ -51,6 +51,10 @@ struct wearer {
   std::array<double, 2> stance_fraction{0.61, 0.61};  // of the gait cycle, [left, right]
   std::array<double, 2> peak_scale{1.0, 1.0};         // stance loads relative to a healthy foot
   double apa_s = 0.45;           // anticipatory postural adjustment before the first foot-off
+  // Irregularity of the loading within a step (sd of a fast multiplicative fluctuation per site,
+  // correlation time about 60 ms): small for healthy gait, large for the jerky, hesitant loading
+  // of hemiparetic gait; it moves each foot's COP and so COP_W in walking (paper Table 2).
+  double load_texture_sd = 0.05;
 
   // Patients (paper section 4): the affected foot shuffles, its forefoot keeps part of its load
   // in swing. For healthy wearers the same model gives rare, light scuffs.

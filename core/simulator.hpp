@@ -23,6 +23,7 @@ struct sim_sample {
   force_array true_force_n{};   // the load on the sites before the sensors
   std::int8_t state = 0;        // reference label: 0 standing, 1 walking, 2 off feet
   int heel_strikes = 0;         // steps in this sample
+  std::array<bool, 2> swing{false, false};  // [left, right] foot in swing, by the gait model
   activity_kind activity = activity_kind::stand;  // what the wearer is doing
 };
 

@@ -105,9 +105,13 @@ TEST(simulator, off_feet_load_is_far_below_standing) {
     const auto& s = sim.next();
     double sum = 0;
     for (double f : s.force_n) sum += f;
-    if (s.state == 2) {
-      // Standing up and sitting down switch state at the halfway load (with the seat-off overshoot).
-      ASSERT_LT(sum, 0.6 * w.standing_load_n);
+    // Standing up and sitting down switch state at the halfway load; the spells themselves
+    // carry a small residual load (sitting) or next to none.
+    const bool spell = s.activity == core::activity_kind::sit || s.activity == core::activity_kind::lie ||
+                       s.activity == core::activity_kind::not_worn;
+    if (spell) {
+      ASSERT_EQ(s.state, 2);
+      ASSERT_LT(sum, 0.3 * w.standing_load_n);
     }
   }
 }

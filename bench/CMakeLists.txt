@@ -6,4 +6,4 @@ function(insoled_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark insoled_warnings)
 endfunction()
 
-insoled_add_benchmark(bench_core SOURCES bench_main.cpp calibration_bench.cpp LIBS insoled_core)
+insoled_add_benchmark(bench_core SOURCES bench_main.cpp calibration_bench.cpp simulator_bench.cpp LIBS insoled_core)

@@ -9,8 +9,9 @@ measurement_params clean_insole() { return {}; }
 
 measurement_params noisy_insole() {
   measurement_params p;
-  p.noise_sd_n = 0.9;
-  p.noise_rel = 0.08;
+  p.noise_sd_n = 0.45;
+  p.noise_rel = 0.09;
+  p.noise_knee_n = 2.0;
   p.quantum_n = 0.65;
   p.dead_band_n = 0.5;
   p.hold_per_s = 0.5;
@@ -35,7 +36,8 @@ void measurement::measure(const force_array& true_n, adc_array& adc, force_array
       adc[i] = last_adc_[i];
     } else {
       double f = true_n[i] * gain_[i];
-      f += rng_.normal() * (p_.noise_sd_n + p_.noise_rel * f);
+      const double white = p_.noise_knee_n > 0 ? p_.noise_sd_n * std::min(1.0, f / p_.noise_knee_n) : p_.noise_sd_n;
+      f += rng_.normal() * (white + p_.noise_rel * f);
       f = std::max(0.0, f);
       if (p_.quantum_n > 0) f = p_.quantum_n * std::floor(f / p_.quantum_n + 0.5);
       if (f < p_.dead_band_n) f = 0;

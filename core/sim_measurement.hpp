@@ -13,6 +13,8 @@ namespace insoled::core {
 struct measurement_params {
   double noise_sd_n = 0.015;       // white noise per sensor (N)
   double noise_rel = 0.002;        // load-proportional noise, sd as a fraction of the load
+  double noise_knee_n = 0;         // below this load the white noise fades out (an unloaded
+                                   // pressure cell reads 0); 0 = white noise at every load
   double quantum_n = 0;            // the insole's own force resolution (N); 0 = none
   double dead_band_n = 0;          // readings below this read 0 (N)
   double hold_per_s = 0;           // rate of per-foot dropouts that repeat the last reading

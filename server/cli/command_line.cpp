@@ -9,7 +9,13 @@ namespace insoled::server::cli {
 
 namespace {
 
-void register_all(CLI::App& app, command_registry& out) { add_simulate_command(app, out); }
+void register_all(CLI::App& app, command_registry& out) {
+  add_train_command(app, out);
+  add_evaluate_command(app, out);
+  add_importance_command(app, out);
+  add_apen_command(app, out);
+  add_simulate_command(app, out);
+}
 
 }  // namespace
 

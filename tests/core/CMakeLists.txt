@@ -13,6 +13,10 @@ insoled_add_test(core_tests
     recording_reader_test.cpp
     recording_writer_test.cpp
     sensor_layout_test.cpp
+    sim_link_faults_test.cpp
+    simulator_fixture.cpp
+    simulator_test.cpp
+    simulator_trial_test.cpp
     surrogate_test.cpp
     tam_test.cpp
     training_test.cpp

@@ -31,8 +31,8 @@ struct training_options {
   // least certain part of any labelling (trunk motion in the paper, foot contacts in gaitpdb,
   // a model in the simulator), and a network fitted to one rule's first and last steps learns to
   // call real double support standing. The evaluation still scores every labelled sample.
-  // 0 = off (every labelled sample trains).
-  double transition_guard_s = 0.3;
+  // 0 = off (every labelled sample trains, as in the paper; the default).
+  double transition_guard_s = 0;
   std::string date_utc;                   // stored in the provenance
   std::vector<std::string> data;          // what the recordings came from, for the provenance
 };

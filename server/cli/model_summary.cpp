@@ -14,6 +14,13 @@ std::string filter_text(const core::post_filter_params& p) {
   return b;
 }
 
+std::string lowpass_text(double hz) {
+  if (hz <= 0) return "off";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2g Hz (causal Butterworth)", hz);
+  return b;
+}
+
 }  // namespace
 
 void print_model_summary(std::ostream& out, const core::model& m) {
@@ -23,7 +30,7 @@ void print_model_summary(std::ostream& out, const core::model& m) {
                 "TAM GRF_TH (eq. 14): left %.2f N, right %.2f N; COP_W.TH (eq. 15): %.1f deg/s\n"
                 "off feet below %.1f N (%.2f x standing load %.1f N)\n",
                 m.group.c_str(), m.factors.window_n, m.factors.contact_n,
-                m.factors.lowpass_hz > 0 ? (std::to_string(m.factors.lowpass_hz) + " Hz").c_str() : "off",
+                lowpass_text(m.factors.lowpass_hz).c_str(),
                 m.tam.left_th_n, m.tam.right_th_n, m.cop_w_threshold_deg_s, m.off_feet.threshold_n(),
                 m.off_feet.fraction, m.off_feet.standing_load_n);
   out << b;

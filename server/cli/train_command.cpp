@@ -83,7 +83,7 @@ void add_train_command(CLI::App& app, command_registry& out) {
                   "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")
       ->check(CLI::Range(0.0, 4.0));
   sub->add_option("--transition-guard-s", args->opt.transition_guard_s,
-                  "ANN training leaves out samples this close to a reference transition (default 0.3, 0 = off)")
+                  "ANN training leaves out samples this close to a reference transition (default 0 = off)")
       ->check(CLI::Range(0.0, 5.0));
   sub->add_option("--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs (default 25)")->check(CLI::Range(1, 10000));
   sub->add_option("recordings", args->inputs, "Labelled recordings: files or folders of .csv")->required();

@@ -16,7 +16,7 @@ std::string filter_text(const core::post_filter_params& p) {
 
 std::string lowpass_text(double hz) {
   if (hz <= 0) return "off";
-  char b[32];
+  char b[64];
   std::snprintf(b, sizeof b, "%.2g Hz (causal Butterworth)", hz);
   return b;
 }

@@ -13,7 +13,7 @@
 #include "db/statement.hpp"
 #include "db/time_zone_file.hpp"
 #include "db/transaction.hpp"
-#include "tests/db/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
 using core::state;

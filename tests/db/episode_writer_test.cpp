@@ -17,7 +17,7 @@
 #include "core/episode_builder.hpp"
 #include "db/episode_recorder.hpp"
 #include "db/statement.hpp"
-#include "tests/db/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
 using core::state;

@@ -7,7 +7,7 @@
 #include "core/factors.hpp"
 #include "core/recording_reader.hpp"
 #include "tests/server/process.hpp"
-#include "tests/server/temp_dir.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
 using insoled::test::run_insoled;

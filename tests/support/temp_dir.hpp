@@ -1,9 +1,10 @@
 #pragma once
-// A fresh directory under the system temp dir, removed with everything in it at scope exit.
+// A fresh directory under the system temp dir (mkdtemp), removed with everything in it at scope
+// exit. Every test that writes files writes them here.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <string>
 
 namespace insoled::test {
@@ -11,9 +12,8 @@ namespace insoled::test {
 class temp_dir {
  public:
   temp_dir() {
-    std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("insoled-test-" + std::to_string(rd()) + std::to_string(rd()));
-    std::filesystem::create_directories(path_);
+    std::string tmpl = (std::filesystem::temp_directory_path() / "insoled-test-XXXXXX").string();
+    path_ = ::mkdtemp(tmpl.data());
   }
   ~temp_dir() {
     std::error_code ec;

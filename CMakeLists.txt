@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(config)
+add_subdirectory(db)
 add_subdirectory(server)
 
 include(CTest)

@@ -6,5 +6,21 @@ function(insoled_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark insoled_warnings)
 endfunction()
 
-insoled_add_benchmark(bench_core SOURCES bench_main.cpp apen_bench.cpp calibration_bench.cpp classifier_bench.cpp
-  simulator_bench.cpp LIBS insoled_core)
+insoled_add_benchmark(bench_core
+  SOURCES
+    apen_bench.cpp
+    bench_main.cpp
+    calibration_bench.cpp
+    classifier_bench.cpp
+    factors_bench.cpp
+    frame_parser_bench.cpp
+    recording_bench_data.cpp
+    recording_reader_bench.cpp
+    simulator_bench.cpp
+  LIBS insoled_core)
+insoled_add_benchmark(bench_db
+  SOURCES
+    bench_main.cpp
+    db_bench.cpp
+  LIBS insoled_db)
+target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})

@@ -14,5 +14,7 @@ void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);    // simulate_command.cpp
+void add_decode_command(CLI::App& app, command_registry& out);
+void add_factors_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <vector>
 
+#include "core/sim_rng.hpp"
+
 namespace insoled::core {
 
 namespace {
@@ -14,19 +16,6 @@ namespace {
 using matrix = Eigen::MatrixXf;
 using vector = Eigen::VectorXf;
 using row = Eigen::RowVectorXf;
-
-// splitmix64: a small generator whose output is the same on every platform (std distributions
-// are not), so training is reproducible everywhere.
-struct rng {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
-};
 
 struct params {
   matrix w1;  // hidden x inputs
@@ -98,7 +87,7 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
   }
 
   // Glorot-uniform initialisation.
-  rng gen{opt.seed};
+  sim_rng gen(opt.seed);  // the same numbers with every standard library
   params p{matrix(n_hid, n_in), vector::Zero(n_hid), vector(n_hid), 0};
   const double a1 = std::sqrt(6.0 / static_cast<double>(n_in + n_hid));
   const double a2 = std::sqrt(6.0 / static_cast<double>(n_hid + 1));
@@ -122,7 +111,7 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
 
   for (std::size_t epoch = 1; epoch <= opt.max_epochs; ++epoch) {
     for (std::size_t k = order.size(); k > 1; --k)  // Fisher-Yates with our own generator
-      std::swap(order[k - 1], order[gen.next() % k]);
+      std::swap(order[k - 1], order[gen.next_u64() % k]);
     for (Eigen::Index start = 0; start < x.cols(); start += batch) {
       const Eigen::Index n = std::min(batch, x.cols() - start);
       for (Eigen::Index k = 0; k < n; ++k) {

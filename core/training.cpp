@@ -8,18 +8,12 @@
 #include "core/ann_training.hpp"
 #include "core/cop_w_threshold.hpp"
 #include "core/make_classifier.hpp"
+#include "core/sim_rng.hpp"
 #include "core/tam.hpp"
 
 namespace insoled::core {
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 std::size_t share_of(std::size_t n, double fraction) {
   if (fraction <= 0 || n < 2) return 0;
@@ -123,8 +117,8 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
                                  std::uint64_t seed) {
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::uint64_t s = seed;
-  for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[splitmix(s) % k]);
+  sim_rng gen(seed);
+  for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[gen.next_u64() % k]);
   recording_split out;
   const std::size_t n_test = share_of(count, test_fraction);
   const std::size_t n_val = share_of(count - n_test, validation_fraction);
@@ -169,10 +163,9 @@ model train_model(std::span<const recording> recordings, const training_options&
   Eigen::VectorXf ty, vy;
   std::vector<double> gains;
   if (opt.grf_gain_spread > 0) {
-    std::uint64_t s = opt.seed ^ 0x5bd1e995ULL;
+    sim_rng gen(opt.seed ^ 0x5bd1e995ULL);
     const double top = std::log1p(opt.grf_gain_spread);
-    for (std::size_t k = 0; k < split.train.size(); ++k)
-      gains.push_back(std::exp(top * (2.0 * static_cast<double>(splitmix(s) >> 11) * 0x1.0p-53 - 1.0)));
+    for (std::size_t k = 0; k < split.train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
   }
   to_matrix(all, split.train, m.off_feet, opt.transition_guard_s, gains, tx, ty);
   to_matrix(all, split.validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);

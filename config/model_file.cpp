@@ -31,9 +31,7 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
 
 json ann_json(const core::ann_network& n) {
   json inputs = json::array();
-  for (const char* name : {"GRF", "COP_X", "COP_Y", "COP_LX", "COP_RX", "COP_LY", "COP_RY", "COP_gradient",
-                           "COP_dot", "COP_W"})
-    inputs.push_back(name);
+  for (std::string_view name : core::ann_input_names) inputs.push_back(std::string(name));
   json w1 = json::array();
   for (Eigen::Index j = 0; j < n.w1.rows(); ++j) {
     json row = json::array();

@@ -1,5 +1,7 @@
 #include "core/apen.hpp"
 
+#include "core/population_stats.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,11 +26,7 @@ double from_counts(const std::vector<std::size_t>& cm, std::size_t n_m, const st
 }  // namespace
 
 double apen_tolerance(std::span<const double> x, double r_factor) {
-  if (x.empty()) return 0;
-  const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
-  double ss = 0;
-  for (double v : x) ss += (v - mean) * (v - mean);
-  return r_factor * std::sqrt(ss / static_cast<double>(x.size()));
+  return x.empty() ? 0.0 : r_factor * population_sd(x);
 }
 
 std::optional<double> approximate_entropy(std::span<const double> x, std::size_t m, double r) {

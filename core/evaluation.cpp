@@ -1,5 +1,7 @@
 #include "core/evaluation.hpp"
 
+#include "core/population_stats.hpp"
+
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -34,10 +36,8 @@ delay_summary summarise(const std::vector<double>& d) {
   delay_summary s;
   s.count = d.size();
   if (d.empty()) return s;
-  for (double v : d) s.mean_ms += v;
-  s.mean_ms /= static_cast<double>(d.size());
-  for (double v : d) s.sd_ms += (v - s.mean_ms) * (v - s.mean_ms);
-  s.sd_ms = std::sqrt(s.sd_ms / static_cast<double>(d.size()));
+  s.mean_ms = mean_of(d);
+  s.sd_ms = population_sd(d);
   return s;
 }
 

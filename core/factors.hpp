@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "core/recording.hpp"
@@ -35,6 +36,9 @@ struct factor_values {
 // The ten ANN inputs of METHOD.md section 3, in this order.
 inline constexpr std::size_t ann_input_count = 10;
 std::array<double, ann_input_count> ann_inputs(const factor_values& f);
+// Their names, as the paper writes them, in the same order.
+inline constexpr std::array<std::string_view, ann_input_count> ann_input_names = {
+    "GRF", "COP_X", "COP_Y", "COP_LX", "COP_RX", "COP_LY", "COP_RY", "COP_gradient", "COP_dot", "COP_W"};
 
 // True when two consecutive sample times are further apart than 1.5 sample periods: a lost
 // sample, which restarts COP_dot and the COP_W window (METHOD.md section 1).

@@ -8,6 +8,7 @@
 
 #include "core/apen.hpp"
 #include "core/factors.hpp"
+#include "core/population_stats.hpp"
 #include "core/surrogate.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_inputs.hpp"
@@ -15,9 +16,6 @@
 namespace insoled::server::cli {
 
 namespace {
-
-constexpr const char* factor_names[] = {"GRF",    "COP_X",  "COP_Y",        "COP_LX",  "COP_RX",
-                                        "COP_LY", "COP_RY", "COP_gradient", "COP_dot", "COP_W"};
 
 struct apen_args {
   std::size_t m = 2;
@@ -29,19 +27,6 @@ struct apen_args {
 struct stats {
   std::vector<double> original, surrogate;
 };
-
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
-}
-
-double sd(const std::vector<double>& v) {
-  const double mu = mean(v);
-  double s = 0;
-  for (double x : v) s += (x - mu) * (x - mu);
-  return v.empty() ? std::nan("") : std::sqrt(s / static_cast<double>(v.size()));
-}
 
 int run_apen(const apen_args& a) {
   const auto recs = read_recording_inputs(a.inputs);
@@ -77,12 +62,12 @@ int run_apen(const apen_args& a) {
   std::size_t least = 0;
   double least_diff = INFINITY;
   for (std::size_t k = 0; k < core::ann_input_count; ++k) {
-    std::printf("%-13s", factor_names[k]);
+    std::printf("%-13s", std::string(core::ann_input_names[k]).c_str());
     std::vector<double> means;
     for (const auto& [group, s] : by_group) {
-      std::snprintf(line, sizeof line, "%.4f +- %.4f", mean(s[k].original), sd(s[k].original));
+      std::snprintf(line, sizeof line, "%.4f +- %.4f", core::mean_of(s[k].original), core::population_sd(s[k].original));
       std::printf(" %22s", line);
-      means.push_back(mean(s[k].original));
+      means.push_back(core::mean_of(s[k].original));
     }
     std::printf("\n");
     if (means.size() >= 2 && std::abs(means[0] - means[1]) < least_diff) {
@@ -92,14 +77,14 @@ int run_apen(const apen_args& a) {
   }
   if (by_group.size() >= 2)
     std::printf("least difference between %s and %s: %s (|diff| %.4f)\n", by_group.begin()->first.c_str(),
-                std::next(by_group.begin())->first.c_str(), factor_names[least], least_diff);
+                std::next(by_group.begin())->first.c_str(), std::string(core::ann_input_names[least]).c_str(), least_diff);
 
   std::printf("\nphase-randomised Fourier surrogates (Appendix B): mean ApEn, original vs surrogate\n");
   std::printf("%-13s %-10s %10s %10s %10s\n", "factor", "group", "original", "surrogate", "difference");
   for (std::size_t k = 0; k < core::ann_input_count; ++k)
     for (const auto& [group, s] : by_group) {
-      const double o = mean(s[k].original), su = mean(s[k].surrogate);
-      std::printf("%-13s %-10s %10.4f %10.4f %10.4f\n", factor_names[k], group.c_str(), o, su, su - o);
+      const double o = core::mean_of(s[k].original), su = core::mean_of(s[k].surrogate);
+      std::printf("%-13s %-10s %10.4f %10.4f %10.4f\n", std::string(core::ann_input_names[k]).c_str(), group.c_str(), o, su, su - o);
     }
   if (refused) std::printf("%zu factor series refused (fewer than 15 samples)\n", refused);
   std::fflush(stdout);

@@ -11,16 +11,13 @@ namespace insoled::server::cli {
 
 namespace {
 
-constexpr const char* input_names[] = {"GRF",    "COP_X",        "COP_Y",   "COP_LX", "COP_RX",
-                                       "COP_LY", "COP_RY", "COP_gradient", "COP_dot", "COP_W"};
-
 int run_importance(const std::string& path) {
   const auto m = config::load_model(path);
   const auto ri = core::garson_importance(m.ann);
   std::cout << "Garson's relative importance (eq. 16), model " << path << " (group " << m.group << ")\n";
   char line[128];
   for (std::size_t i = 0; i < ri.size(); ++i) {
-    std::snprintf(line, sizeof line, "%-13s %6.2f %%  %s\n", input_names[i], 100 * ri[i],
+    std::snprintf(line, sizeof line, "%-13s %6.2f %%  %s\n", std::string(core::ann_input_names[i]).c_str(), 100 * ri[i],
                   std::string(static_cast<std::size_t>(ri[i] * 200 + 0.5), '#').c_str());
     std::cout << line;
   }

@@ -8,12 +8,15 @@ endfunction()
 
 insoled_add_benchmark(bench_core
   SOURCES
+    apen_bench.cpp
     bench_main.cpp
     calibration_bench.cpp
+    classifier_bench.cpp
     factors_bench.cpp
     frame_parser_bench.cpp
     recording_bench_data.cpp
     recording_reader_bench.cpp
+    simulator_bench.cpp
   LIBS insoled_core)
 insoled_add_benchmark(bench_db
   SOURCES

@@ -31,9 +31,7 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
 
 json ann_json(const core::ann_network& n) {
   json inputs = json::array();
-  for (const char* name : {"GRF", "COP_X", "COP_Y", "COP_LX", "COP_RX", "COP_LY", "COP_RY", "COP_gradient",
-                           "COP_dot", "COP_W"})
-    inputs.push_back(name);
+  for (std::string_view name : core::ann_input_names) inputs.push_back(std::string(name));
   json w1 = json::array();
   for (Eigen::Index j = 0; j < n.w1.rows(); ++j) {
     json row = json::array();
@@ -180,8 +178,10 @@ core::model parse_model(const std::string& text, const std::string& name) {
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    // e.byte is the 1-based offset of the problem.
-    throw model_file_error(name + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+    // "[json.exception.parse_error.101] parse error at line 1, column 12: ...": keep the reason.
+    std::string why = e.what();
+    if (const auto at = why.find("] "); at != std::string::npos) why = why.substr(at + 2);
+    throw model_file_error(name + ": not valid JSON: " + why);
   }
   try {
     return model_from(j);

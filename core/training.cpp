@@ -8,18 +8,12 @@
 #include "core/ann_training.hpp"
 #include "core/cop_w_threshold.hpp"
 #include "core/make_classifier.hpp"
+#include "core/sim_rng.hpp"
 #include "core/tam.hpp"
 
 namespace insoled::core {
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 std::size_t share_of(std::size_t n, double fraction) {
   if (fraction <= 0 || n < 2) return 0;
@@ -46,18 +40,47 @@ void for_each_labelled(const std::vector<factored>& all, const std::vector<std::
     }
 }
 
+// `gains[k]` multiplies the GRF input of parts[k] (empty: no gain).
+// Per sample of `r`: whether it lies within guard_s of a change between standing and walking.
+std::vector<bool> near_transition(const recording& r, double guard_s) {
+  std::vector<bool> out(r.samples.size(), false);
+  if (guard_s <= 0) return out;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    const std::int8_t a = r.samples[i - 1].state, b = r.samples[i].state;
+    if (!labelled(a) || !labelled(b) || a == b) continue;
+    const double t = r.samples[i].t_s;
+    for (std::size_t k = i; k-- > 0 && t - r.samples[k].t_s <= guard_s;) out[k] = true;
+    for (std::size_t k = i; k < r.samples.size() && r.samples[k].t_s - t < guard_s; ++k) out[k] = true;
+  }
+  return out;
+}
+
+// The ANN's samples of `parts`: labelled, on the feet, not near a transition.
 void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
-               const off_feet_params& off, Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+               const off_feet_params& off, double guard_s, const std::vector<double>& gains,
+               Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+  std::vector<std::vector<bool>> skip;
   std::size_t n = 0;
-  for_each_labelled(all, parts, off, [&](const factor_values&, std::int8_t) { ++n; });
+  for (std::size_t r : parts) {
+    skip.push_back(near_transition(*all[r].rec, guard_s));
+    for (std::size_t i = 0; i < all[r].f.size(); ++i)
+      n += labelled(all[r].rec->samples[i].state) && !skip.back()[i] && !is_off_feet(off, all[r].f[i].grf_n);
+  }
   x.resize(static_cast<Eigen::Index>(ann_input_count), static_cast<Eigen::Index>(n));
   y.resize(static_cast<Eigen::Index>(n));
   Eigen::Index c = 0;
-  for_each_labelled(all, parts, off, [&](const factor_values& f, std::int8_t s) {
-    const auto in = ann_inputs(f);
-    for (std::size_t i = 0; i < ann_input_count; ++i) x(static_cast<Eigen::Index>(i), c) = static_cast<float>(in[i]);
-    y[c++] = static_cast<float>(s);
-  });
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const double gain = gains.empty() ? 1.0 : gains[k];
+    const factored& r = all[parts[k]];
+    for (std::size_t i = 0; i < r.f.size(); ++i) {
+      const std::int8_t s = r.rec->samples[i].state;
+      if (!labelled(s) || skip[k][i] || is_off_feet(off, r.f[i].grf_n)) continue;
+      auto in = ann_inputs(r.f[i]);
+      in[0] *= gain;  // GRF is the first input
+      for (std::size_t j = 0; j < ann_input_count; ++j) x(static_cast<Eigen::Index>(j), c) = static_cast<float>(in[j]);
+      y[c++] = static_cast<float>(s);
+    }
+  }
 }
 
 evaluation_summary score(const model& m, std::string_view method, bool filtered,
@@ -71,7 +94,7 @@ evaluation_summary score(const model& m, std::string_view method, bool filtered,
 // unless a filter is strictly better.
 post_filter_params choose_filter(model& m, std::string_view method, const std::vector<post_filter_params>& grid,
                                  const std::vector<factored>& all, const std::vector<std::size_t>& val) {
-  post_filter_params& slot = method == "ann" ? m.ann_filter : m.cop_w_filter;
+  post_filter_params& slot = method == "ann" ? m.ann_filter : method == "tam" ? m.tam_filter : m.cop_w_filter;
   slot = {};
   if (val.empty()) return slot;
   post_filter_params best{};
@@ -94,8 +117,8 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
                                  std::uint64_t seed) {
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::uint64_t s = seed;
-  for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[splitmix(s) % k]);
+  sim_rng gen(seed);
+  for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[gen.next_u64() % k]);
   recording_split out;
   const std::size_t n_test = share_of(count, test_fraction);
   const std::size_t n_val = share_of(count - n_test, validation_fraction);
@@ -138,20 +161,29 @@ model train_model(std::span<const recording> recordings, const training_options&
 
   Eigen::MatrixXf tx, vx;
   Eigen::VectorXf ty, vy;
-  to_matrix(all, split.train, m.off_feet, tx, ty);
-  to_matrix(all, split.validation, m.off_feet, vx, vy);
+  std::vector<double> gains;
+  if (opt.grf_gain_spread > 0) {
+    sim_rng gen(opt.seed ^ 0x5bd1e995ULL);
+    const double top = std::log1p(opt.grf_gain_spread);
+    for (std::size_t k = 0; k < split.train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
+  }
+  to_matrix(all, split.train, m.off_feet, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(all, split.validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
   const auto trained = train_ann(tx, ty, vx, vy, ann_opt);
   m.ann = trained.net;
 
-  std::vector<post_filter_params> ann_grid, cop_w_grid;
+  std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
       if (h > 0 || d > 1) ann_grid.push_back({h, d});
   for (std::size_t d : {3, 5, 10, 20}) cop_w_grid.push_back({0.0, d});
+  // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
+  for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
   choose_filter(m, "ann", ann_grid, all, split.validation);
   choose_filter(m, "cop_w", cop_w_grid, all, split.validation);
+  choose_filter(m, "tam", tam_grid, all, split.validation);
 
   auto& p = m.provenance;
   p.data = opt.data;

@@ -25,15 +25,22 @@ target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_
 target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
 
 add_library(insoled_cli STATIC
+  cli/apen_command.cpp
   cli/byte_sink.cpp
   cli/command_line.cpp
   cli/decode_command.cpp
+  cli/evaluate_command.cpp
   cli/factors_command.cpp
+  cli/importance_command.cpp
+  cli/model_summary.cpp
+  cli/recording_inputs.cpp
+  cli/report_table.cpp
   cli/run_command.cpp
   cli/simulate_command.cpp
   cli/simulate_day.cpp
   cli/simulate_stream.cpp
   cli/simulate_trials.cpp
+  cli/train_command.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_server CLI11::CLI11

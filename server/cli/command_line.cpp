@@ -11,9 +11,13 @@ namespace {
 
 void register_all(CLI::App& app, command_registry& out) {
   add_run_command(app, out);
-  add_simulate_command(app, out);
   add_decode_command(app, out);
   add_factors_command(app, out);
+  add_train_command(app, out);
+  add_evaluate_command(app, out);
+  add_importance_command(app, out);
+  add_apen_command(app, out);
+  add_simulate_command(app, out);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 insoled_add_test(cli_tests
   SOURCES
+    classifier_commands_test.cpp
     command_line_test.cpp
     decode_command_test.cpp
     factors_command_test.cpp

@@ -100,13 +100,13 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
   for (const auto* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(database.string() + suffix);
 }
 
-TEST(run_command, runs_the_built_in_simulator_by_default_and_stops_on_sigint) {
-  model_file model;
-  test::child_process daemon(test::insoled_argv({"run", "--set", "classifier.model=" + model.path.string(),
-                                                 "--set", "classifier.method=tam", "--set",
-                                                 "storage.database="}));
+TEST(run_command, runs_the_built_in_simulator_with_the_default_model_and_stops_on_sigint) {
+  // Everything default (simulated day, ANN of models/healthy.json) but the database.
+  test::child_process daemon(test::insoled_argv({"run", "--set", "storage.database="}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
   EXPECT_NE(daemon.err().find("source simulated day"), std::string::npos) << daemon.err();
+  EXPECT_NE(daemon.err().find("classifier ann (model "), std::string::npos) << daemon.err();
+  EXPECT_NE(daemon.err().find("models/healthy.json"), std::string::npos) << daemon.err();
   daemon.signal(SIGINT);
   EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
   EXPECT_GT(classified_in(daemon.err()), 0u) << daemon.err();

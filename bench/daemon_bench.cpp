@@ -198,12 +198,11 @@ void stop(pid_t pid) {
   }
 }
 
-void resources_of_insoled_run(const std::string& insoled, const std::string& model, bool on_pty,
-                              int seconds) {
+// `insoled run` with its defaults (the ANN of models/healthy.json) but a temporary database.
+void resources_of_insoled_run(const std::string& insoled, bool on_pty, int seconds) {
   int master = -1, slave = -1;
   const auto database = (std::filesystem::temp_directory_path() / "insoled_bench.db").string();
-  std::vector<std::string> argv{insoled, "run", "--set", "classifier.model=" + model, "--set",
-                                "storage.database=" + database};
+  std::vector<std::string> argv{insoled, "run", "--set", "storage.database=" + database};
   if (on_pty) {
     if (::openpty(&master, &slave, nullptr, nullptr, nullptr) != 0) throw std::runtime_error("openpty");
     argv.insert(argv.end(), {"--set", "source.kind=serial", "--set", std::string("source.path=") + ::ttyname(slave)});
@@ -245,10 +244,7 @@ int main(int argc, char** argv) {
   const int seconds = argc > 1 ? std::atoi(argv[1]) : 60;
   server::set_log_level(server::log_level::warning);
   latency_through_pty(std::max(5, seconds / 3));
-  const auto model = (std::filesystem::temp_directory_path() / "insoled_bench_model.json").string();
-  config::save_model(bench_model(), model);
-  resources_of_insoled_run(INSOLED_BINARY, model, true, seconds);
-  resources_of_insoled_run(INSOLED_BINARY, model, false, seconds);
-  std::filesystem::remove(model);
+  resources_of_insoled_run(INSOLED_BINARY, true, seconds);
+  resources_of_insoled_run(INSOLED_BINARY, false, seconds);
   return 0;
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, and runs insoled. Until the daemon (`insoled run`)
-# lands, this runs the signal pipeline on a real recording and prints its factors.
+# The main job: installs what is missing, builds, and runs the daemon, `insoled run` (with no
+# configuration: the built-in simulated day, the default model, episodes in ./insoled.db) until
+# Ctrl-C. Extra arguments go to `insoled run`, e.g. --config FILE or --set key=value.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
-exec "$root/build/server/insoled" factors "$root/../shared/data/real/gaitpdb-ga/GaCo01_01.csv" "$@"
+exec "$root/build/server/insoled" run "$@"

@@ -31,21 +31,28 @@ struct drifting_device {
   }
 };
 
+// Maps samples first_k .. first_k + count - 1 of `dev`; checks that time stamps strictly increase
+// (from `previous` on) and returns the worst error from sample `warmup` on. Updates `previous`.
+double worst_error(clock_mapper& m, drifting_device& dev, int count, int warmup, double& previous) {
+  double worst = 0;
+  for (int k = 0; k < count; ++k) {
+    const double true_s = dev.host_start_s + k * 0.01;
+    const double t = m.map(dev.device_ms(true_s), dev.arrival_s(true_s));
+    EXPECT_GT(t, previous) << "sample " << k;
+    previous = t;
+    if (k >= warmup) worst = std::max(worst, std::abs(t - true_s));
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(clock_mapper, stays_within_10_ms_over_an_hour_of_drift_and_a_clock_wrap) {
   drifting_device dev;
   dev.start_ms = 0xFFFFFFFFu - 120000;  // wraps two minutes in
   clock_mapper m;
-  double previous = -1, worst_after_warmup = 0;
-  for (int k = 0; k < 360000; ++k) {
-    const double true_s = dev.host_start_s + k * 0.01;
-    const double t = m.map(dev.device_ms(true_s), dev.arrival_s(true_s));
-    ASSERT_GT(t, previous) << "sample " << k;
-    previous = t;
-    if (k >= 6000) worst_after_warmup = std::max(worst_after_warmup, std::abs(t - true_s));
-  }
-  EXPECT_LT(worst_after_warmup, 0.010);
+  double previous = -1;
+  EXPECT_LT(worst_error(m, dev, 360000, 6000, previous), 0.010);
   EXPECT_NEAR(m.drift(), -80e-6 / (1 + 80e-6), 5e-6);
 }
 
@@ -53,22 +60,11 @@ TEST(clock_mapper, reanchors_after_a_device_restart_and_stays_monotonic) {
   drifting_device dev;
   clock_mapper m;
   double previous = -1;
-  for (int k = 0; k < 60000; ++k) {
-    const double true_s = dev.host_start_s + k * 0.01;
-    previous = m.map(dev.device_ms(true_s), dev.arrival_s(true_s));
-  }
+  worst_error(m, dev, 60000, 0, previous);
   // The link is down 20 s; the insole restarts and its clock begins again at 0.
   m.link_restarted();
   dev.host_start_s += 620;
-  double worst = 0;
-  for (int k = 0; k < 6000; ++k) {
-    const double true_s = dev.host_start_s + k * 0.01;
-    const double t = m.map(dev.device_ms(true_s), dev.arrival_s(true_s));
-    ASSERT_GT(t, previous) << "sample " << k;
-    previous = t;
-    if (k >= 100) worst = std::max(worst, std::abs(t - true_s));
-  }
-  EXPECT_LT(worst, 0.010);
+  EXPECT_LT(worst_error(m, dev, 6000, 100, previous), 0.010);
 }
 
 TEST(clock_mapper, reanchors_when_the_device_clock_jumps_without_a_reconnect) {

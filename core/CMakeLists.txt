@@ -22,6 +22,7 @@ add_library(insoled_core STATIC
   text_buffer.cpp
   text_frame_parser.cpp
   text_line.cpp
+  wall_time.cpp
   time_zone.cpp
   tzif_parser.cpp
 )

@@ -16,6 +16,7 @@ insoled_add_test(core_tests
     recording_reader_test.cpp
     recording_writer_test.cpp
     sensor_layout_test.cpp
+    wall_time_test.cpp
     seq_tracker_test.cpp
     text_frame_parser_split_test.cpp
     text_frame_parser_test.cpp

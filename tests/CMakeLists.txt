@@ -13,5 +13,6 @@ function(insoled_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(db)
 add_subdirectory(server)

@@ -94,7 +94,7 @@ body_sample body_model::step() {
       out.state = (t >= plan.label_start_s && t < plan.label_end_s) ? 1 : 0;
       if (!settled_ && t >= plan.last_heel_strike_s) {
         // Settling after the stop: more sway for a second or two (paper section 4).
-        standing_.excite(w_->group == sim_group::patient ? 3.0 : 2.0, 1.2);
+        standing_.excite(w_->group == sim_group::patient ? 2.0 : 1.0, 0.8);
         settled_ = true;
       }
       break;

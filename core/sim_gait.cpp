@@ -81,7 +81,7 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
   if (i == 0) {
     // The stance the bout starts in: quiet standing blends into this foot's push-off.
     const bool swings_first = f == plan_.first_swing;
-    const double ramp_s = swings_first ? 0.5 * (plan_.first_foot_off_s - plan_.apa_end_s)
+    const double ramp_s = swings_first ? (plan_.first_foot_off_s - plan_.apa_end_s)
                                        : plan_.stances[1 - fi].size() > 1
                                              ? plan_.stances[1 - fi][1].heel_strike_s - plan_.apa_end_s
                                              : 0.3;

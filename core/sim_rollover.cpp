@@ -7,17 +7,21 @@ namespace insoled::core {
 
 namespace {
 
+// Fitted to the stance-phase profile of the real gaitpdb controls (per decile of stance: heel
+// highest at heel strike and gone by 85 %, cuboid peaking at 60 %, metatarsal heads at 80 %, toe at
+// 87 %; the foot's sum climbs to its push-off peak at 70 %). An onset before 0 means the site is
+// already loaded at heel strike.
 //                              on     peak   off    amplitude   (site order toe..heel)
-constexpr rollover_profile healthy{{{0.25, 0.88, 1.00, 0.27},
-                                    {0.12, 0.74, 0.98, 0.38},
-                                    {0.08, 0.62, 0.95, 0.34},
-                                    {0.02, 0.32, 0.78, 0.29},
-                                    {0.00, 0.09, 0.60, 0.37}}};
-constexpr rollover_profile flat{{{0.15, 0.80, 1.00, 0.22},
-                                 {0.04, 0.55, 0.96, 0.34},
-                                 {0.02, 0.50, 0.93, 0.31},
-                                 {0.00, 0.25, 0.70, 0.31},
-                                 {0.00, 0.20, 0.45, 0.24}}};
+constexpr rollover_profile healthy{{{0.10, 0.87, 1.00, 0.25},
+                                    {0.00, 0.78, 1.00, 0.36},
+                                    {-0.05, 0.80, 0.99, 0.33},
+                                    {-0.15, 0.60, 0.92, 0.27},
+                                    {-0.02, 0.05, 0.85, 0.34}}};
+constexpr rollover_profile flat{{{0.05, 0.85, 1.00, 0.20},
+                                 {-0.05, 0.70, 0.98, 0.33},
+                                 {-0.10, 0.70, 0.97, 0.31},
+                                 {-0.20, 0.45, 0.90, 0.30},
+                                 {-0.02, 0.15, 0.70, 0.24}}};
 
 }  // namespace
 

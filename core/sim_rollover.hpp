@@ -9,7 +9,7 @@
 namespace insoled::core {
 
 struct site_bump {
-  double on = 0, peak = 0.5, off = 1;  // stance phases, on <= peak <= off
+  double on = 0, peak = 0.5, off = 1;  // stance phases, on < peak < off (on may be < 0)
   double amplitude = 0;                // peak load, as a fraction of the standing load
 };
 

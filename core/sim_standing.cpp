@@ -36,8 +36,17 @@ standing_pose standing_model::step(double dt_s) {
                                       : rng_.normal(0, 0.05);
   }
   shift_ += (shift_target_ - shift_) * (1 - std::exp(-dt_s / 0.6));
+  // Fidgets: a quick differential roll of one foot, held, then released.
+  if (fidget_hold_s_ > 0) {
+    fidget_hold_s_ -= dt_s;
+    if (fidget_hold_s_ <= 0) fidget_target_ = 0;
+  } else if (rng_.chance(w_->fidgets_per_s * dt_s)) {
+    fidget_target_ = (rng_.chance(0.5) ? 1 : -1) * rng_.uniform(0.01, 0.025);
+    fidget_hold_s_ = rng_.uniform(0.3, 1.5);
+  }
+  fidget_ += (fidget_target_ - fidget_) * (1 - std::exp(-dt_s / (fidget_target_ != 0 ? 0.05 : 0.12)));
   const double common = ap_fast_.step(dt_s, scale, rng_) + ap_slow_.step(dt_s, 1, rng_);
-  const double diff = ap_diff_.step(dt_s, scale, rng_);
+  const double diff = ap_diff_.step(dt_s, scale, rng_) + fidget_;
   standing_pose p;
   p.right_share = std::clamp(w_->right_share + shift_ + share_.step(dt_s, scale, rng_), 0.1, 0.9);
   p.tilt_l_m = common - 0.5 * diff;

@@ -35,6 +35,7 @@ class standing_model {
   ou ap_fast_, ap_slow_, ap_diff_, share_;
   double shift_ = 0, shift_target_ = 0;
   double extra_ = 0, extra_tau_s_ = 1;
+  double fidget_ = 0, fidget_target_ = 0, fidget_hold_s_ = 0;
 };
 
 // Per-site loads (N) of one foot carrying foot_load_n, its COP moved by tilt_m along the foot:

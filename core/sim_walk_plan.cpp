@@ -41,7 +41,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
 
   p.apa_end_s = w.apa_s * rng.lognormal(1.0, 0.12);
   // The first foot-off ends the push-off that follows the APA.
-  const double push_s = 0.25 * sf_a * T;
+  const double push_s = 0.12 * sf_a * T;
   p.first_foot_off_s = p.apa_end_s + push_s;
 
   // Heel strikes alternate a, b, a, ...; the step into the affected foot is longer in time for
@@ -90,14 +90,16 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
 
   const bool patient = w.group == sim_group::patient;
   // Motion-capture rule: walking from when the trunk starts to move to when it comes to rest.
-  // Calibrated to the paper's TAM delays (Table 3): healthy trunk onset at the first foot-off and
-  // at rest with the last heel strike; patients start moving during the slow weight transfer and
-  // come to rest about 0.3 s after the shuffled last step has touched down.
+  // Healthy: the trunk starts during the push-off of the first step (shortly before its foot-off;
+  // paper Table 3: TAM -11.8 ms, COP_W -24.8 ms) and comes to rest while the weight settles onto
+  // the closing foot, about 0.1 s after the last heel strike (COP_W +193 ms includes this and the
+  // window). Patients start moving during the slow weight transfer and come to rest about 0.3 s
+  // after the shuffled last step has touched down (TAM -283 ms).
   p.label_start_s = patient ? p.first_foot_off_s - rng.normal_clamped(0.07, 0.03, 0.0, 0.15)
-                            : p.first_foot_off_s + rng.normal_clamped(0.0, 0.01, -0.03, 0.03);
+                            : p.first_foot_off_s - rng.normal_clamped(0.5 * push_s, 0.01, 0.0, push_s);
   p.label_end_s = patient ? p.last_heel_strike_s + rng.normal_clamped(0.28, 0.10, 0.05, 0.6)
-                          : p.last_heel_strike_s + rng.normal_clamped(0.02, 0.012, -0.02, 0.06);
-  p.settle_s = patient ? rng.uniform(0.5, 0.8) : rng.uniform(0.3, 0.45);
+                          : p.last_heel_strike_s + rng.normal_clamped(0.12, 0.04, 0.03, 0.25);
+  p.settle_s = patient ? rng.uniform(0.4, 0.7) : rng.uniform(0.15, 0.3);
   p.end_s = std::max(p.label_end_s, p.last_heel_strike_s + p.settle_s) + 0.05;
   return p;
 }

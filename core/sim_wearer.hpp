@@ -43,6 +43,10 @@ struct wearer {
   double sway_ap_sd_m = 0.003;
   double sway_share_sd = 0.015;
   double weight_shifts_per_s = 0.08;  // rate of spontaneous weight shifts between the feet
+  // Rate of quick fidgets in standing (one foot rolls onto its heel or toes by 1-2.5 cm within
+  // about 0.1 s, holds, returns): the body wavering that the paper blames for COP_W's standing
+  // errors (section 4).
+  double fidgets_per_s = 0.05;
 
   // Walking.
   double speed_mps = 0.83;       // this wearer's habitual speed for the 5 m walk

@@ -15,9 +15,11 @@ constexpr double pi = std::numbers::pi;
 // Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal).
 constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
 
-site_array template_loads(const rollover_profile& p, double phase, double scale_n, const site_array& texture) {
+site_array template_loads(const rollover_profile& p, double phase, double scale_n, const site_array& texture,
+                          const site_array& site_scale) {
   site_array out;
-  for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = bump_load(p[k], phase) * scale_n * texture[k];
+  for (std::size_t k = 0; k < sensors_per_foot; ++k)
+    out[k] = bump_load(p[k], phase) * scale_n * texture[k] * site_scale[k];
   return out;
 }
 
@@ -87,7 +89,7 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
                                              : 0.3;
     const double alpha = smoothstep((t - plan_.apa_end_s) / ramp_s);
     phase = std::clamp(phase, 0.0, 1.0);
-    return blend(standing_n, template_loads(prof, phase, load_n, texture), alpha);
+    return blend(standing_n, template_loads(prof, phase, load_n, texture, s.site_scale), alpha);
   }
   if (std::isinf(s.foot_off_s)) {
     // The last stance: the roll-over stops where it is, then blends into quiet standing.
@@ -96,9 +98,9 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
                               : std::min(0.9, (plan_.last_heel_strike_s - s.heel_strike_s) / s.stance_s);
     phase = std::min(phase, freeze);
     const double alpha = smoothstep((t - plan_.last_heel_strike_s) / plan_.settle_s);
-    return blend(template_loads(prof, phase, load_n, texture), standing_n, alpha);
+    return blend(template_loads(prof, phase, load_n, texture, s.site_scale), standing_n, alpha);
   }
-  return template_loads(prof, phase, load_n, texture);
+  return template_loads(prof, phase, load_n, texture, s.site_scale);
 }
 
 }  // namespace insoled::core

@@ -9,19 +9,20 @@ namespace {
 
 // Fitted to the stance-phase profile of the real gaitpdb controls (per decile of stance: heel
 // highest at heel strike and gone by 85 %, cuboid peaking at 60 %, metatarsal heads at 80 %, toe at
-// 87 %; the foot's sum climbs to its push-off peak at 70 %). An onset before 0 means the site is
-// already loaded at heel strike.
+// 87 %; the foot's sum climbs to its push-off peak at 70 %; walking sum about 0.9 of standing).
+// An onset before 0 means the site is already loaded at heel strike. Each stride scales each site
+// by its own random factor (walk plan), so per-stride peaks spread as in the real data.
 //                              on     peak   off    amplitude   (site order toe..heel)
-constexpr rollover_profile healthy{{{0.10, 0.87, 1.00, 0.25},
-                                    {0.00, 0.78, 1.00, 0.36},
-                                    {-0.05, 0.80, 0.99, 0.33},
-                                    {-0.15, 0.60, 0.92, 0.27},
-                                    {-0.02, 0.05, 0.85, 0.34}}};
-constexpr rollover_profile flat{{{0.05, 0.85, 1.00, 0.20},
-                                 {-0.05, 0.70, 0.98, 0.33},
-                                 {-0.10, 0.70, 0.97, 0.31},
-                                 {-0.20, 0.45, 0.90, 0.30},
-                                 {-0.02, 0.15, 0.70, 0.24}}};
+constexpr rollover_profile healthy{{{0.10, 0.87, 1.00, 0.23},
+                                    {0.00, 0.78, 1.00, 0.34},
+                                    {-0.05, 0.80, 0.99, 0.30},
+                                    {-0.15, 0.60, 0.92, 0.25},
+                                    {-0.02, 0.05, 0.85, 0.31}}};
+constexpr rollover_profile flat{{{0.05, 0.85, 1.00, 0.18},
+                                 {-0.05, 0.70, 0.98, 0.30},
+                                 {-0.10, 0.70, 0.97, 0.28},
+                                 {-0.20, 0.45, 0.90, 0.28},
+                                 {-0.02, 0.15, 0.70, 0.22}}};
 
 }  // namespace
 

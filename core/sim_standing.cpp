@@ -49,8 +49,8 @@ standing_pose standing_model::step(double dt_s) {
   const double diff = ap_diff_.step(dt_s, scale, rng_) + fidget_;
   standing_pose p;
   p.right_share = std::clamp(w_->right_share + shift_ + share_.step(dt_s, scale, rng_), 0.1, 0.9);
-  p.tilt_l_m = common - 0.5 * diff;
-  p.tilt_r_m = common + 0.5 * diff;
+  p.tilt_l_m = common - 0.5 * (diff + w_->stance_offset_m);
+  p.tilt_r_m = common + 0.5 * (diff + w_->stance_offset_m);
   return p;
 }
 

@@ -62,10 +62,17 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
   // ending before a's first heel strike plus the double support.
   auto& sa = p.stances[ia];
   auto& sb = p.stances[ib];
-  sa.push_back({p.first_foot_off_s - sf_a * T, p.first_foot_off_s, sf_a * T, 1, false, 0});
+  auto virtual_stance = [](double foot_off_s, double stance_s) {
+    stance_interval s;
+    s.heel_strike_s = foot_off_s - stance_s;
+    s.foot_off_s = foot_off_s;
+    s.stance_s = stance_s;
+    return s;
+  };
+  sa.push_back(virtual_stance(p.first_foot_off_s, sf_a * T));
   draw_drag(w, a, true, sa.back(), rng);
   const double fo_b = hs[0] + std::max(0.06, (sf_b - 0.5) * T);
-  sb.push_back({fo_b - sf_b * T, fo_b, sf_b * T, 1, false, 0});
+  sb.push_back(virtual_stance(fo_b, sf_b * T));
   draw_drag(w, b, true, sb.back(), rng);
   for (std::size_t k = 0; k < hs.size(); ++k) {
     const foot_side f = (k % 2 == 0) ? a : b;
@@ -76,6 +83,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     s.heel_strike_s = hs[k];
     s.stance_s = sf * T;
     s.load_scale = w.peak_scale[fi] * rng.lognormal(1.0, 0.06);
+    for (auto& x : s.site_scale) x = rng.lognormal(1.0, 0.12);
     // This foot lifts again only if it strikes again (k + 2 exists); the opposite foot's heel
     // strike k + 1 must come first, so the foot-off is at least a double support after it.
     if (k + 2 < hs.size()) {

@@ -17,7 +17,8 @@ struct stance_interval {
   double heel_strike_s = 0;
   double foot_off_s = 0;
   double stance_s = 0;          // nominal stance duration, for the roll-over phase
-  double load_scale = 1;        // stride-to-stride load variation
+  double load_scale = 1;        // stride-to-stride load variation of the whole foot
+  site_array site_scale{1, 1, 1, 1, 1};  // ... and of each site (how the foot lands differs)
   // The swing that follows this stance: dragged (forefoot kept loaded) and with what load (N).
   bool dragged_after = false;
   double drag_load_n = 0;

@@ -39,6 +39,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
 
   w.sway_ap_sd_m = rng.lognormal(healthy ? 0.003 : 0.004, 0.3);
   w.sway_share_sd = rng.lognormal(healthy ? 0.012 : 0.02, 0.3);
+  w.stance_offset_m = rng.normal_clamped(0, 0.008, -0.025, 0.025);
   w.weight_shifts_per_s = rng.lognormal(healthy ? 0.08 : 0.12, 0.3);
   w.fidgets_per_s = rng.lognormal(healthy ? 0.15 : 0.10, 0.4);
 

@@ -42,6 +42,9 @@ struct wearer {
   // Postural sway: sd of the AP COP excursion (m) and of the left/right load share.
   double sway_ap_sd_m = 0.003;
   double sway_share_sd = 0.015;
+  // One foot stands a little ahead of the other: constant AP offset of the right foot's COP
+  // relative to the left (m), so quiet-standing COP_gradient is not exactly 0.
+  double stance_offset_m = 0;
   double weight_shifts_per_s = 0.08;  // rate of spontaneous weight shifts between the feet
   // Rate of quick fidgets in standing (one foot rolls onto its heel or toes by 1-2.5 cm within
   // about 0.1 s, holds, returns): the body wavering that the paper blames for COP_W's standing

@@ -189,3 +189,20 @@ TEST(simulator_trial, no_method_is_perfect_on_standing) {
     EXPECT_LT(above / static_cast<double>(st.size()), 0.2);
   }
 }
+
+TEST(simulator_trial, the_other_foot_carries_the_body_during_every_swing) {
+  // Regression: the first stance of the stance foot once lost its roll-over loads (a stance record
+  // built positionally after a new member), so both feet were unloaded during the first swing.
+  for (const auto* data : {&healthy(), &patients()}) {
+    for (const auto& d : *data) {
+      for (const auto& s : d.samples) {
+        for (std::size_t f = 0; f < 2; ++f) {
+          if (!s.swing[f]) continue;
+          double other = 0;
+          for (std::size_t k = 0; k < 5; ++k) other += s.true_force_n[5 * (1 - f) + k];
+          ASSERT_GT(other, 0.25 * d.wearer.standing_load_n) << d.wearer.subject << " t " << s.t_s;
+        }
+      }
+    }
+  }
+}

@@ -44,6 +44,15 @@ walk_numbers walking(const std::vector<sim_trial_data>& data) {
   return out;
 }
 
+// COP_W of the standing and of the walking samples.
+std::pair<std::vector<double>, std::vector<double>> cop_w_by_state(const std::vector<sim_trial_data>& data) {
+  std::vector<double> st, wk;
+  for (const auto& d : data)
+    for (std::size_t i = 0; i < d.samples.size(); ++i)
+      (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+  return {st, wk};
+}
+
 // TAM without a post-filter (eq. 14): walking when either foot is below GRF_TH.
 double tam_walking_accuracy(const std::vector<sim_trial_data>& data) {
   const double th = tam_threshold_n(data);
@@ -157,10 +166,7 @@ TEST(simulator_trial, cop_w_modes_are_in_the_papers_regimes) {
   // Table 2: standing modes 38-39 deg/s; walking several hundred. The real gaitpdb walking mode
   // is about 225 deg/s; ours is within a factor two of it.
   for (const auto* data : {&healthy(), &patients()}) {
-    std::vector<double> st, wk;
-    for (const auto& d : *data)
-      for (std::size_t i = 0; i < d.samples.size(); ++i)
-        (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+    const auto [st, wk] = cop_w_by_state(*data);
     EXPECT_LT(histogram_mode(st, 0, 2000, 100), 80);
     EXPECT_GT(histogram_mode(wk, 0, 3000, 60), 110);
     EXPECT_GT(quantile(wk, 0.5), 4 * quantile(st, 0.5));
@@ -179,12 +185,10 @@ TEST(simulator_trial, no_method_is_perfect_on_standing) {
   // APAs before the first step and settling after the last make standing COP_W overlap walking
   // (paper section 4): some standing samples must lie above the walking median's fifth.
   for (const auto* data : {&healthy(), &patients()}) {
-    std::vector<double> st, wk;
-    for (const auto& d : *data)
-      for (std::size_t i = 0; i < d.samples.size(); ++i)
-        (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+    const auto [st, wk] = cop_w_by_state(*data);
     const double th = quantile(wk, 0.05);
-    const double above = static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
+    const double above =
+        static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
     EXPECT_GT(above / static_cast<double>(st.size()), 0.02);
     EXPECT_LT(above / static_cast<double>(st.size()), 0.2);
   }

@@ -1,6 +1,7 @@
 insoled_add_test(cli_tests
   SOURCES
     command_line_test.cpp
+    simulate_command_test.cpp
     process.cpp
   LIBS insoled_core)
 add_dependencies(cli_tests insoled)

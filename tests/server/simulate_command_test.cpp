@@ -1,0 +1,100 @@
+// `insoled simulate trials|day|stream` end to end, through the built executable.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <algorithm>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "core/binary_frame_parser.hpp"
+#include "core/recording_reader.hpp"
+#include "tests/server/process.hpp"
+
+using namespace insoled;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  auto p = fs::temp_directory_path() / ("insoled_sim_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(simulate_command, trials_writes_one_labelled_recording_per_trial) {
+  const auto dir = temp_dir("trials");
+  const auto r = test::run_insoled({"simulate", "trials", "--group", "patient", "--subjects", "2", "--trials", "2",
+                                    "--seed", "4", "--out", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"P01_T1.csv", "P01_T2.csv", "P02_T1.csv", "P02_T2.csv"}) {
+    const auto rec = core::read_recording((dir / name).string());
+    EXPECT_EQ(rec.header.group, "patient");
+    ASSERT_TRUE(rec.header.height_m);
+    ASSERT_GT(rec.samples.size(), 1000u);
+    EXPECT_EQ(rec.samples.front().state, 0);
+    bool walked = false;
+    for (const auto& s : rec.samples) walked |= s.state == 1;
+    EXPECT_TRUE(walked) << name;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(simulate_command, day_writes_the_recording_and_its_episodes) {
+  const auto dir = temp_dir("day");
+  const auto rec_path = (dir / "day.csv").string(), ep_path = (dir / "episodes.csv").string();
+  const auto r = test::run_insoled({"simulate", "day", "--hours", "0.05", "--group", "healthy", "--seed", "2",
+                                    "--out", rec_path, "--episodes", ep_path});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(core::read_recording(rec_path).samples.size(), 18000u);
+  std::ifstream ep(ep_path);
+  std::string line, last;
+  std::getline(ep, line);
+  EXPECT_EQ(line, "# insole-episodes: 1");
+  while (std::getline(ep, line)) last = line;
+  EXPECT_NE(last.find("180,"), std::string::npos) << last;  // the last episode ends at 180 s
+  fs::remove_all(dir);
+}
+
+TEST(simulate_command, stream_to_stdout_sends_parsable_binary_frames) {
+  const auto r = test::run_insoled({"simulate", "stream", "--speed", "0", "--hours", "0.001", "--to", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.out.size(), 360u * 32u);
+  core::binary_frame_parser parser;
+  std::vector<core::raw_frame> frames;
+  parser.feed({reinterpret_cast<const std::uint8_t*>(r.out.data()), r.out.size()}, frames);
+  EXPECT_EQ(frames.size(), 360u);
+  EXPECT_EQ(parser.counters().bytes_skipped, 0u);
+}
+
+TEST(simulate_command, stream_text_with_dropped_samples_leaves_seq_gaps) {
+  const auto r = test::run_insoled(
+      {"simulate", "stream", "--format", "text", "--speed", "0", "--hours", "0.001", "--faults", "drop=0.5", "--to", "-"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(lines(r.out), 100u);
+  EXPECT_LT(lines(r.out), 260u);
+}
+
+TEST(simulate_command, bad_fault_spec_is_a_usage_error_on_one_line) {
+  const auto r = test::run_insoled({"simulate", "stream", "--faults", "drop=2", "--to", "-"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(simulate_command, stream_stops_cleanly_on_sigterm_and_on_a_closed_pipe) {
+  const std::string bin = INSOLED_BINARY;
+  const auto term = test::run_process(
+      {"/bin/bash", "-c", bin + " simulate stream --to /dev/null & p=$!; sleep 0.5; kill -TERM $p; wait $p; echo rc=$?"},
+      {}, std::chrono::seconds(20));
+  EXPECT_NE(term.out.find("rc=0"), std::string::npos) << term.out << term.err;
+  const auto pipe = test::run_process(
+      {"/bin/bash", "-c", bin + " simulate stream --speed 0 --to - | head -c 100 >/dev/null; echo rc=${PIPESTATUS[0]}"},
+      {}, std::chrono::seconds(20));
+  EXPECT_NE(pipe.out.find("rc=0"), std::string::npos) << pipe.out << pipe.err;
+}

@@ -1,8 +1,8 @@
 // `insoled simulate trials|day|stream` end to end, through the built executable.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include <unistd.h>

@@ -6,8 +6,13 @@ add_library(insoled_core STATIC
   binary_frame.cpp
   binary_frame_parser.cpp
   calibration.cpp
+  activity_record.cpp
+  civil_date.cpp
   cop_w_threshold.cpp
   crc16.cpp
+  day_summarizer.cpp
+  device_time.cpp
+  episode_builder.cpp
   evaluation.cpp
   factors.cpp
   frame_encoder.cpp
@@ -38,9 +43,12 @@ add_library(insoled_core STATIC
   simulator.cpp
   surrogate.cpp
   tam.cpp
+  text_buffer.cpp
   text_frame_parser.cpp
   text_line.cpp
+  time_zone.cpp
   training.cpp
+  tzif_parser.cpp
 )
 target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)

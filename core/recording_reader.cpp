@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -31,7 +32,7 @@ bool recording_reader::fail(std::uint64_t line, line_problem problem) {
 }
 
 bool recording_reader::read_header() {
-  if (phase_ != phase::header) return !error_;
+  if (phase_ != phase::header) return header_ok_;
   std::optional<std::string_view> text;
   while ((text = lines_.next()) && !text->empty() && text->front() == '#') {
     if (auto p = header_parser_.comment_line(*text, lines_.line())) return fail(lines_.line(), *p);
@@ -47,6 +48,7 @@ bool recording_reader::read_header() {
     return fail(1, {1, "expected UTF-8 text without a byte order mark, got \"\\xef\\xbb\\xbf\""});
   if (auto p = header_parser_.header_row(*text)) return fail(lines_.line(), *p);
   phase_ = phase::samples;
+  header_ok_ = true;
   return true;
 }
 
@@ -96,6 +98,8 @@ recording read_recording(const std::string& path) {
   if (!in)
     throw recording_format_error({path, 0, 0, std::string("expected a readable file, got \"") +
                                                   std::strerror(errno) + "\""});
+  if (std::filesystem::is_directory(path))  // opens, but every read fails
+    throw recording_format_error({path, 0, 0, "expected a readable file, got a directory"});
   return read_recording(in, path);
 }
 

@@ -3,7 +3,9 @@ add_library(insoled_cli STATIC
   cli/apen_command.cpp
   cli/byte_sink.cpp
   cli/command_line.cpp
+  cli/decode_command.cpp
   cli/evaluate_command.cpp
+  cli/factors_command.cpp
   cli/importance_command.cpp
   cli/model_summary.cpp
   cli/recording_inputs.cpp

@@ -14,4 +14,5 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(config)
+add_subdirectory(db)
 add_subdirectory(server)

@@ -2,33 +2,24 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <fstream>
-
-#include <unistd.h>
 
 #include "core/binary_frame_parser.hpp"
 #include "core/recording_reader.hpp"
 #include "tests/server/process.hpp"
+#include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
-namespace fs = std::filesystem;
 
 namespace {
-
-fs::path temp_dir(const std::string& name) {
-  auto p = fs::temp_directory_path() / ("insoled_sim_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace
 
 TEST(simulate_command, trials_writes_one_labelled_recording_per_trial) {
-  const auto dir = temp_dir("trials");
+  const test::temp_dir tmp;
+  const auto& dir = tmp.path();
   const auto r = test::run_insoled({"simulate", "trials", "--group", "patient", "--subjects", "2", "--trials", "2",
                                     "--seed", "4", "--out", dir.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -42,12 +33,11 @@ TEST(simulate_command, trials_writes_one_labelled_recording_per_trial) {
     for (const auto& s : rec.samples) walked |= s.state == 1;
     EXPECT_TRUE(walked) << name;
   }
-  fs::remove_all(dir);
 }
 
 TEST(simulate_command, day_writes_the_recording_and_its_episodes) {
-  const auto dir = temp_dir("day");
-  const auto rec_path = (dir / "day.csv").string(), ep_path = (dir / "episodes.csv").string();
+  const test::temp_dir tmp;
+  const auto rec_path = tmp.file("day.csv"), ep_path = tmp.file("episodes.csv");
   const auto r = test::run_insoled({"simulate", "day", "--hours", "0.05", "--group", "healthy", "--seed", "2",
                                     "--out", rec_path, "--episodes", ep_path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -58,7 +48,6 @@ TEST(simulate_command, day_writes_the_recording_and_its_episodes) {
   EXPECT_EQ(line, "# insole-episodes: 1");
   while (std::getline(ep, line)) last = line;
   EXPECT_NE(last.find("180,"), std::string::npos) << last;  // the last episode ends at 180 s
-  fs::remove_all(dir);
 }
 
 TEST(simulate_command, stream_to_stdout_sends_parsable_binary_frames) {

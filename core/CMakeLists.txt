@@ -33,6 +33,7 @@ add_library(insoled_core STATIC
   sim_gait.cpp
   sim_link.cpp
   sim_link_faults.cpp
+  sim_source.cpp
   sim_measurement.cpp
   sim_off_feet.cpp
   sim_rollover.cpp

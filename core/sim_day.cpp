@@ -62,7 +62,7 @@ class day_source final : public activity_source {
  private:
   enum class phase { night_start, seated_after_night, off_feet, standing_up, on_feet_stand, on_feet_walk,
                      sitting_down };
-  const wearer& w_;
+  wearer w_;  // a copy: the source may outlive the caller's wearer
   day_params p_;
   phase phase_ = phase::off_feet;
   int bouts_left_ = 0;

@@ -9,9 +9,7 @@
 #include <iostream>
 #include <thread>
 
-#include "core/sim_day.hpp"
-#include "core/sim_link.hpp"
-#include "core/sim_trial.hpp"
+#include "core/sim_source.hpp"
 #include "server/cli/byte_sink.hpp"
 #include "server/cli/simulate_command.hpp"
 
@@ -33,22 +31,6 @@ struct stream_options {
   double hours = 0;
 };
 
-// Trials back to back, for ever: stand, walk 5 m, stand, ...
-class endless_trials final : public core::activity_source {
- public:
-  std::optional<core::activity> next(core::sim_rng& rng, double t_s) override {
-    if (!current_ || !(a = current_->next(rng, t_s))) {
-      current_ = core::make_trial_source();
-      a = current_->next(rng, t_s);
-    }
-    return a;
-  }
-
- private:
-  std::unique_ptr<core::activity_source> current_;
-  std::optional<core::activity> a;
-};
-
 int run_stream(const stream_options& o) {
   std::string why;
   const auto faults = core::parse_link_fault_spec(o.faults, &why);
@@ -56,15 +38,15 @@ int run_stream(const stream_options& o) {
     std::cerr << "insoled simulate stream: --faults: " << why << "\n";
     return exit_usage;
   }
-  core::sim_rng rng(o.common.seed);
-  auto w = core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? "P01" : "H01", rng);
-  std::unique_ptr<core::activity_source> plan;
-  if (o.scenario == "trials") plan = std::make_unique<endless_trials>();
-  else plan = core::make_day_source(w);
-  const auto limit = static_cast<std::uint64_t>(std::llround(o.hours * 3600 * 100));
-  core::simulator sim(w, std::move(plan), o.common.measurement(), o.common.seed, 100, limit);
-  core::simulated_link link(sim, o.format == "text" ? core::wire_format::text : core::wire_format::binary,
-                            *faults, o.common.seed + 7);
+  core::sim_source_params p;
+  p.group = o.common.sim_group();
+  p.seed = o.common.seed;
+  p.noisy_insole = o.common.insole == "noisy";
+  p.scenario = o.scenario == "trials" ? core::sim_scenario::trials : core::sim_scenario::day;
+  p.format = o.format == "text" ? core::wire_format::text : core::wire_format::binary;
+  p.faults = *faults;
+  p.hours = o.hours;
+  core::simulated_insole link(p);
 
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;  // no SA_RESTART: a blocked write returns EINTR
@@ -93,7 +75,7 @@ int run_stream(const stream_options& o) {
     }
     if (r == byte_sink::result::interrupted) break;
     if (o.speed > 0) {
-      const double next_s = (link.sample_t_s() + 1.0 / sim.fs_hz()) / o.speed;
+      const double next_s = (link.sample_t_s() + 1.0 / link.fs_hz()) / o.speed;
       std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
                                                 std::chrono::duration<double>(next_s)));
     }

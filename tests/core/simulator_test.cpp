@@ -5,6 +5,7 @@
 
 #include "core/sim_day.hpp"
 #include "core/sim_episodes.hpp"
+#include "core/sim_source.hpp"
 #include "tests/core/simulator_fixture.hpp"
 
 using namespace insoled;
@@ -114,4 +115,32 @@ TEST(simulator, off_feet_load_is_far_below_standing) {
       ASSERT_LT(sum, 0.3 * w.standing_load_n);
     }
   }
+}
+
+TEST(simulator, simulated_insole_is_an_endless_deterministic_byte_source) {
+  core::sim_source_params p;
+  p.scenario = core::sim_scenario::trials;
+  p.group = core::sim_group::patient;
+  core::simulated_insole a(p), b(p);
+  std::size_t walking = 0, trials_started = 0;
+  std::int8_t previous = 0;
+  for (int i = 0; i < 100 * 120; ++i) {  // two minutes: several trials back to back
+    ASSERT_FALSE(a.done());
+    const std::string bytes = a.next_bytes();
+    ASSERT_EQ(bytes, b.next_bytes());
+    ASSERT_EQ(bytes.size(), 32u);
+    walking += a.sample().state == 1;
+    trials_started += previous == 0 && a.sample().state == 1;
+    previous = a.sample().state;
+  }
+  EXPECT_GT(trials_started, 2u);
+  EXPECT_GT(walking, 100u * 20);
+  p.hours = 0.001;
+  core::simulated_insole limited(p);
+  int n = 0;
+  while (!limited.done()) {
+    limited.next_bytes();
+    ++n;
+  }
+  EXPECT_EQ(n, 360);
 }

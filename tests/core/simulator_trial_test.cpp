@@ -44,6 +44,15 @@ walk_numbers walking(const std::vector<sim_trial_data>& data) {
   return out;
 }
 
+// COP_W of the standing and of the walking samples.
+std::pair<std::vector<double>, std::vector<double>> cop_w_by_state(const std::vector<sim_trial_data>& data) {
+  std::vector<double> st, wk;
+  for (const auto& d : data)
+    for (std::size_t i = 0; i < d.samples.size(); ++i)
+      (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+  return {st, wk};
+}
+
 // TAM without a post-filter (eq. 14): walking when either foot is below GRF_TH.
 double tam_walking_accuracy(const std::vector<sim_trial_data>& data) {
   const double th = tam_threshold_n(data);
@@ -157,10 +166,7 @@ TEST(simulator_trial, cop_w_modes_are_in_the_papers_regimes) {
   // Table 2: standing modes 38-39 deg/s; walking several hundred. The real gaitpdb walking mode
   // is about 225 deg/s; ours is within a factor two of it.
   for (const auto* data : {&healthy(), &patients()}) {
-    std::vector<double> st, wk;
-    for (const auto& d : *data)
-      for (std::size_t i = 0; i < d.samples.size(); ++i)
-        (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+    const auto [st, wk] = cop_w_by_state(*data);
     EXPECT_LT(histogram_mode(st, 0, 2000, 100), 80);
     EXPECT_GT(histogram_mode(wk, 0, 3000, 60), 110);
     EXPECT_GT(quantile(wk, 0.5), 4 * quantile(st, 0.5));
@@ -179,13 +185,28 @@ TEST(simulator_trial, no_method_is_perfect_on_standing) {
   // APAs before the first step and settling after the last make standing COP_W overlap walking
   // (paper section 4): some standing samples must lie above the walking median's fifth.
   for (const auto* data : {&healthy(), &patients()}) {
-    std::vector<double> st, wk;
-    for (const auto& d : *data)
-      for (std::size_t i = 0; i < d.samples.size(); ++i)
-        (d.samples[i].state == 0 ? st : wk).push_back(d.factors[i].cop_w_deg_s);
+    const auto [st, wk] = cop_w_by_state(*data);
     const double th = quantile(wk, 0.05);
-    const double above = static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
+    const double above =
+        static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
     EXPECT_GT(above / static_cast<double>(st.size()), 0.02);
     EXPECT_LT(above / static_cast<double>(st.size()), 0.2);
+  }
+}
+
+TEST(simulator_trial, the_other_foot_carries_the_body_during_every_swing) {
+  // Regression: the first stance of the stance foot once lost its roll-over loads (a stance record
+  // built positionally after a new member), so both feet were unloaded during the first swing.
+  for (const auto* data : {&healthy(), &patients()}) {
+    for (const auto& d : *data) {
+      for (const auto& s : d.samples) {
+        for (std::size_t f = 0; f < 2; ++f) {
+          if (!s.swing[f]) continue;
+          double other = 0;
+          for (std::size_t k = 0; k < 5; ++k) other += s.true_force_n[5 * (1 - f) + k];
+          ASSERT_GT(other, 0.25 * d.wearer.standing_load_n) << d.wearer.subject << " t " << s.t_s;
+        }
+      }
+    }
   }
 }

@@ -35,6 +35,7 @@ add_library(insoled_core STATIC
   sim_gait.cpp
   sim_link.cpp
   sim_link_faults.cpp
+  sim_source.cpp
   sim_measurement.cpp
   sim_off_feet.cpp
   sim_rollover.cpp
@@ -48,6 +49,7 @@ add_library(insoled_core STATIC
   text_buffer.cpp
   text_frame_parser.cpp
   text_line.cpp
+  wall_time.cpp
   time_zone.cpp
   training.cpp
   tzif_parser.cpp

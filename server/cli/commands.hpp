@@ -8,13 +8,13 @@ namespace insoled::server::cli {
 using command_registry = std::vector<command>;
 
 // Each adds one subcommand to `app` and its runner to `out`.
+void add_decode_command(CLI::App& app, command_registry& out);
+void add_factors_command(CLI::App& app, command_registry& out);
 void add_train_command(CLI::App& app, command_registry& out);       // train_command.cpp
 void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);    // simulate_command.cpp
-void add_decode_command(CLI::App& app, command_registry& out);
-void add_factors_command(CLI::App& app, command_registry& out);
 void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
 
 }  // namespace insoled::server::cli

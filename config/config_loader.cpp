@@ -9,6 +9,7 @@
 
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
+#include "core/sim_link_faults.hpp"
 
 namespace insoled::config {
 
@@ -102,6 +103,10 @@ void check_combinations(const daemon_config& c) {
     throw config_error("source.backoff_initial_s must be at most source.backoff_max_s (" +
                        detail::number_text(s.backoff_max_s) + "), got " +
                        detail::number_text(s.backoff_initial_s));
+  std::string why;
+  if (!core::parse_link_fault_spec(s.faults, &why))
+    throw config_error("source.faults must be none, bluetooth, harsh or a fault list, got " +
+                       json(s.faults).dump() + ": " + why);
   const auto& tz = c.wearer.time_zone;
   const std::filesystem::path zoneinfo = "/usr/share/zoneinfo";
   std::error_code ec;

@@ -110,6 +110,7 @@ const std::vector<option>& options() {
              INSOLED_MEMBER(source.format)),
       real("source.replay_speed", 0.01, 1000, INSOLED_MEMBER(source.replay_speed)),
       integer("source.seed", 0, 4294967295.0, INSOLED_MEMBER(source.seed)),
+      text("source.faults", INSOLED_MEMBER(source.faults)),
       real("source.silence_timeout_s", 0.1, 600, INSOLED_MEMBER(source.silence_timeout_s)),
       real("source.backoff_initial_s", 0.01, 60, INSOLED_MEMBER(source.backoff_initial_s)),
       real("source.backoff_max_s", 0.1, 3600, INSOLED_MEMBER(source.backoff_max_s)),

@@ -20,6 +20,7 @@ struct source_config {
   frame_format format = frame_format::binary;
   double replay_speed = 1;          // replay: 1 = real time, N = N times faster
   std::uint64_t seed = 1;           // simulator: the seed of the simulated day
+  std::string faults = "none";      // simulator: link faults, as `insoled simulate stream --faults`
   double silence_timeout_s = 2;     // no good frame for this long: the link is down
   double backoff_initial_s = 0.5;   // first reconnect delay, doubled per failure ...
   double backoff_max_s = 30;        // ... up to this

@@ -13,13 +13,16 @@ namespace insoled::server {
 namespace {
 
 // The simulated day (core::make_day_source) measured by a clean insole and framed by
-// core::simulated_link; open() starts the day again from its first sample.
+// core::simulated_link with the configured faults; open() starts the day again from its first
+// sample. (Not core::simulated_insole: the wearer here takes the configured height, so that the
+// daemon's sensor geometry is the simulated wearer's.)
 class simulator_feed final : public chunk_feed {
  public:
   explicit simulator_feed(const config::daemon_config& c)
       : group_(c.wearer.group == "patient" ? core::sim_group::patient : core::sim_group::healthy),
         height_m_(c.wearer.height_m),
-        seed_(c.source.seed) {}
+        seed_(c.source.seed),
+        faults_(*core::parse_link_fault_spec(c.source.faults, nullptr)) {}  // checked by config
 
   boost::system::error_code open() override {
     link_.reset();
@@ -29,7 +32,7 @@ class simulator_feed final : public chunk_feed {
     w.height_m = height_m_;  // the daemon's geometry is the configured wearer's
     auto plan = core::make_day_source(w);
     sim_ = std::make_unique<core::simulator>(w, std::move(plan), core::clean_insole(), seed_);
-    link_ = std::make_unique<core::simulated_link>(*sim_, core::wire_format::binary);
+    link_ = std::make_unique<core::simulated_link>(*sim_, core::wire_format::binary, faults_, seed_ + 7);
     return {};
   }
 
@@ -49,6 +52,7 @@ class simulator_feed final : public chunk_feed {
   core::sim_group group_;
   double height_m_;
   std::uint64_t seed_;
+  core::link_fault_spec faults_;
   std::unique_ptr<core::simulator> sim_;
   std::unique_ptr<core::simulated_link> link_;
 };

@@ -58,6 +58,7 @@ TEST(config_loader, the_example_file_documents_every_key_with_its_default) {
   EXPECT_EQ(c.source.format, d.source.format);
   EXPECT_EQ(c.source.replay_speed, d.source.replay_speed);
   EXPECT_EQ(c.source.seed, d.source.seed);
+  EXPECT_EQ(c.source.faults, d.source.faults);
   EXPECT_EQ(c.source.silence_timeout_s, d.source.silence_timeout_s);
   EXPECT_EQ(c.source.backoff_initial_s, d.source.backoff_initial_s);
   EXPECT_EQ(c.source.backoff_max_s, d.source.backoff_max_s);
@@ -116,7 +117,7 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone)"},
       {"unknown nested key", R"({"source": {"tcp": {"host": "x"}}})", {},
        "config: unknown key source.tcp (allowed in source: kind, path, host, port, baud, format, "
-       "replay_speed, seed, silence_timeout_s, backoff_initial_s, backoff_max_s)"},
+       "replay_speed, seed, faults, silence_timeout_s, backoff_initial_s, backoff_max_s)"},
       {"section not an object", R"({"source": "serial"})", {},
        "config: source must be an object, got \"serial\""},
       {"file not an object", R"([1, 2])", {}, "config: the file must be an object, got [1,2]"},
@@ -137,6 +138,9 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: classifier.method must be one of ann, tam, cop_w, got \"svm\""},
       {"bad group", R"({"wearer": {"group": "athlete"}})", {},
        "config: wearer.group must be one of healthy, patient, got \"athlete\""},
+      {"bad simulator faults", nullptr, {"source.faults=lots"},
+       "config: source.faults must be none, bluetooth, harsh or a fault list, got \"lots\": "
+       "expected KEY=VALUE, got 'lots'"},
       {"bad log level", nullptr, {"logging.level=verbose"},
        "config: logging.level must be one of debug, info, warning, error, got \"verbose\""},
       {"silence timeout too short", nullptr, {"source.silence_timeout_s=0"},

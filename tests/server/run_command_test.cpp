@@ -55,7 +55,7 @@ TEST(run_command, a_bad_file_stops_the_start_with_one_exact_line) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "config: unknown key source.speed (allowed in source: kind, path, host, port, baud, "
-            "format, replay_speed, seed, silence_timeout_s, backoff_initial_s, backoff_max_s)\n");
+            "format, replay_speed, seed, faults, silence_timeout_s, backoff_initial_s, backoff_max_s)\n");
 }
 
 TEST(run_command, a_missing_model_file_stops_the_start_with_one_line) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "config/model_file.hpp"
 #include "server/serial_source.hpp"
 #include "tests/server/frame_script.hpp"
 #include "tests/server/link_harness.hpp"
@@ -49,9 +50,9 @@ void point(const std::filesystem::path& link, const std::string& target) {
   std::filesystem::rename(tmp, link);  // atomic: the daemon sees the old or the new device
 }
 
-}  // namespace
-
-TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_offline_classifier) {
+// The whole scenario with model `m` and `method`; the states it published, checked against
+// classify_recording on the same frames. Returns how many were walking and off feet.
+std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, const char* method) {
   const auto link_path = std::filesystem::temp_directory_path() /
                          ("insoled_pty_test_" + std::to_string(::getpid()));
   auto first = std::make_unique<pty_pair>();
@@ -65,25 +66,25 @@ TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_off
       [&](boost::asio::any_io_executor ex) {
         return std::make_unique<server::serial_source>(ex, link_path.string(), 115200);
       },
-      params);
-  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 1; }));
+      params, m, method);
+  EXPECT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 1; }));
 
   // 3000 samples (30 s of device time) with faults, then the hang-up.
   const auto a = test::make_wire_segment(0, 3000, {}, 1);
   first->write_all(a.bytes);
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }))
+  EXPECT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }))
       << h.status().snapshot(0).samples << " of " << a.delivered.size();
   first->hang_up();
-  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.link_downs == 1; }));
+  EXPECT_TRUE(h.wait([](const auto& s) { return s.counters.link_downs == 1; }));
 
   // The device comes back on a new pty behind the same path; 10 s passed, its clock ran on.
   auto second = std::make_unique<pty_pair>();
   point(link_path, second->slave_path);
-  ASSERT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 2; }));
+  EXPECT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 2; }));
   const auto b = test::make_wire_segment(4000, 2000, {}, 2);
   second->write_all(b.bytes);
   const auto total = a.delivered.size() + b.delivered.size();
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total; }));
+  EXPECT_TRUE(h.wait([&](const auto& s) { return s.samples == total; }));
 
   const auto st = h.status().snapshot(0);
   h.stop();
@@ -104,20 +105,32 @@ TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_off
   // The states match the classifier run offline on the same frames; time stamps only go forward.
   auto frames = a.delivered;
   frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
-  const auto expected = test::offline_states(frames, test::test_model(), "tam");
+  const auto expected = test::offline_states(frames, m, method);
   const auto got = h.samples();
-  ASSERT_EQ(got.size(), expected.size());
-  std::size_t walking = 0, off_feet = 0, gaps = 0;
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
+  EXPECT_EQ(got.size(), expected.size());
+  std::size_t walking = 0, off_feet = 0, gaps = 0, mismatches = 0;
+  for (std::size_t i = 0; i < std::min(got.size(), expected.size()); ++i) {
+    mismatches += got[i].state != expected[i];
     if (i) {
-      ASSERT_GT(got[i].t_s, got[i - 1].t_s) << "sample " << i;
+      EXPECT_GT(got[i].t_s, got[i - 1].t_s) << "sample " << i;
     }
     walking += got[i].state == core::state::walking;
     off_feet += got[i].state == core::state::off_feet;
     gaps += got[i].gap_before;
   }
-  EXPECT_GT(walking, total / 5);  // the script walks 4 s of every 11
-  EXPECT_GT(off_feet, total / 10);
+  EXPECT_EQ(mismatches, 0u);
   EXPECT_GE(gaps, 2u);
+  return {walking, off_feet};
+}
+
+}  // namespace
+
+TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_offline_classifier) {
+  const auto [walking, off_feet] = hang_up_and_reopen(test::test_model(), "tam");
+  EXPECT_GT(walking, 5000u / 5);  // the script walks 4 s of every 11
+  EXPECT_GT(off_feet, 5000u / 10);
+}
+
+TEST(pty_link, the_default_ann_model_gives_the_offline_states_through_a_hang_up_too) {
+  hang_up_and_reopen(config::load_model(INSOLED_SOURCE_DIR "/models/healthy.json"), "ann");
 }

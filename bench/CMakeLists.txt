@@ -24,3 +24,10 @@ insoled_add_benchmark(bench_db
     db_bench.cpp
   LIBS insoled_db)
 target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The daemon's latency through a pty, and CPU and memory of a running `insoled run` (a plain
+# program printing percentiles; see its header).
+add_executable(bench_daemon daemon_bench.cpp)
+target_link_libraries(bench_daemon PRIVATE insoled_server insoled_config util insoled_warnings)
+target_compile_definitions(bench_daemon PRIVATE INSOLED_BINARY="$<TARGET_FILE:insoled>")
+add_dependencies(bench_daemon insoled)

@@ -1,13 +1,14 @@
 # core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
 add_library(insoled_core STATIC
+  activity_record.cpp
   ann.cpp
   ann_training.cpp
   apen.cpp
   binary_frame.cpp
   binary_frame_parser.cpp
   calibration.cpp
-  activity_record.cpp
   civil_date.cpp
+  clock_mapper.cpp
   cop_w_threshold.cpp
   crc16.cpp
   day_summarizer.cpp
@@ -25,6 +26,7 @@ add_library(insoled_core STATIC
   recording_reader.cpp
   recording_row_parser.cpp
   recording_writer.cpp
+  sample_pipeline.cpp
   sensor_layout.cpp
   seq_tracker.cpp
   sim_body.cpp

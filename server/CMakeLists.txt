@@ -1,4 +1,29 @@
 # server: the wiring. Owns Asio/Beast, threads, signals, the command line and main().
+find_package(Boost 1.74 REQUIRED)
+
+# The daemon: sources, link supervision, the real-time pipeline's wiring, status, logging.
+add_library(insoled_server STATIC
+  capture_feed.cpp
+  classifier_setup.cpp
+  daemon.cpp
+  link_supervisor.cpp
+  live_link.cpp
+  log.cpp
+  paced_source.cpp
+  recording_feed.cpp
+  serial_source.cpp
+  simulator_feed.cpp
+  source_factory.cpp
+  status_board.cpp
+  storage_sink.cpp
+  tcp_source.cpp
+)
+target_include_directories(insoled_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_db Boost::headers
+                      Threads::Threads
+                      PRIVATE insoled_warnings)
+target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
+
 add_library(insoled_cli STATIC
   cli/apen_command.cpp
   cli/byte_sink.cpp
@@ -10,6 +35,7 @@ add_library(insoled_cli STATIC
   cli/model_summary.cpp
   cli/recording_inputs.cpp
   cli/report_table.cpp
+  cli/run_command.cpp
   cli/simulate_command.cpp
   cli/simulate_day.cpp
   cli/simulate_stream.cpp
@@ -17,7 +43,8 @@ add_library(insoled_cli STATIC
   cli/train_command.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config CLI11::CLI11 PRIVATE insoled_warnings)
+target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_server CLI11::CLI11
+                      PRIVATE insoled_warnings)
 
 add_executable(insoled main.cpp)
 target_link_libraries(insoled PRIVATE insoled_cli insoled_warnings)

@@ -15,5 +15,6 @@ void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);    // simulate_command.cpp
+void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
 
 }  // namespace insoled::server::cli

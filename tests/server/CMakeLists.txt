@@ -8,3 +8,24 @@ insoled_add_test(cli_tests
     process.cpp
   LIBS insoled_core)
 add_dependencies(cli_tests insoled)
+
+# The daemon's parts, real ones (ptys, sockets, files), in the test process.
+insoled_add_test(server_tests
+  SOURCES
+    frame_script.cpp
+    link_harness.cpp
+    pty_link_test.cpp
+    replay_test.cpp
+    tcp_link_test.cpp
+  LIBS insoled_server util)
+
+# `insoled run` as a process (needs the executable).
+insoled_add_test(daemon_tests
+  SOURCES
+    child_process.cpp
+    frame_script.cpp
+    link_harness.cpp
+    process.cpp
+    run_command_test.cpp
+  LIBS insoled_server util)
+add_dependencies(daemon_tests insoled)

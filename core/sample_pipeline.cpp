@@ -16,9 +16,13 @@ sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& 
 }
 
 const pipeline_sample& sample_pipeline::push(const raw_frame& f, double t_s, bool link_gap) {
-  const bool gap = !first_ && (link_gap || f.lost_before > 0);
+  return push_forces(calibration_.to_newtons(f.adc), t_s, link_gap || f.lost_before > 0);
+}
+
+const pipeline_sample& sample_pipeline::push_forces(const force_array& force_n, double t_s, bool any_gap) {
+  const bool gap = !first_ && any_gap;
   first_ = false;
-  current_.force_n = calibration_.to_newtons(f.adc);
+  current_.force_n = force_n;
   current_.factors = factors_.push(current_.force_n, gap);
   if (gap) classifier_->reset();
   const classification c = classifier_->classify(current_.factors);

@@ -38,6 +38,10 @@ class sample_pipeline {
   // counts as a gap too. The reference is valid until the next call.
   const pipeline_sample& push(const raw_frame& f, double t_s, bool link_gap = false);
 
+  // The same for a sample already in newtons (a recording: `insoled summarize`); `gap` says
+  // samples were lost just before it.
+  const pipeline_sample& push_forces(const force_array& force_n, double t_s, bool gap);
+
   std::string_view method() const { return classifier_->name(); }
 
  private:

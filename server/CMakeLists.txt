@@ -3,6 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 
 # The daemon: sources, link supervision, the real-time pipeline's wiring, status, logging.
 add_library(insoled_server STATIC
+  activity_json.cpp
   capture_feed.cpp
   classifier_setup.cpp
   daemon.cpp
@@ -20,6 +21,7 @@ add_library(insoled_server STATIC
 )
 target_include_directories(insoled_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_db Boost::headers
+                      nlohmann_json::nlohmann_json
                       Threads::Threads
                       PRIVATE insoled_warnings)
 target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
@@ -38,6 +40,7 @@ add_library(insoled_cli STATIC
   cli/run_command.cpp
   cli/simulate_command.cpp
   cli/simulate_day.cpp
+  cli/summarize_command.cpp
   cli/simulate_stream.cpp
   cli/simulate_trials.cpp
   cli/train_command.cpp

@@ -14,7 +14,8 @@ void add_train_command(CLI::App& app, command_registry& out);       // train_com
 void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
-void add_simulate_command(CLI::App& app, command_registry& out);    // simulate_command.cpp
+void add_simulate_command(CLI::App& app, command_registry& out);
+void add_summarize_command(CLI::App& app, command_registry& out);  // summarize_command.cpp    // simulate_command.cpp
 void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
 
 }  // namespace insoled::server::cli

@@ -5,8 +5,9 @@ insoled_add_test(cli_tests
     decode_command_test.cpp
     factors_command_test.cpp
     simulate_command_test.cpp
+    summarize_command_test.cpp
     process.cpp
-  LIBS insoled_core)
+  LIBS insoled_core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests insoled)
 
 # The daemon's parts, real ones (ptys, sockets, files), in the test process.

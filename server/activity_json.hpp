@@ -1,0 +1,20 @@
+#pragma once
+// The record of daily living as JSON: the server's message layer, shared by `insoled summarize`
+// and the REST export. Field names are those of core/episode.hpp and core/daily_summary.hpp.
+
+#include <nlohmann/json.hpp>
+
+#include "core/activity_record.hpp"
+
+namespace insoled::server {
+
+// "standing", "walking" or "off_feet" (PROTOCOL.md section 6).
+const char* state_name(core::state s);
+
+nlohmann::json episode_json(const core::episode& e);
+nlohmann::json gap_json(const core::gap& g);
+nlohmann::json day_json(const core::daily_summary& d);
+// {"episodes": [...], "gaps": [...], "days": [...]}
+nlohmann::json activity_json(const core::activity_record& r);
+
+}  // namespace insoled::server

@@ -1,0 +1,133 @@
+// `insoled summarize REC.csv [--tz ZONE] [--start ISO-8601] [--json] [--method M] [--model FILE]
+// [--group G]`: the daemon's pipeline (core::sample_pipeline: factors, classifier, off feet, then
+// the episode builder) over a recording, and the episodes and daily summaries it makes.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "config/daemon_config.hpp"
+#include "core/activity_record.hpp"
+#include "core/recording_reader.hpp"
+#include "core/sample_pipeline.hpp"
+#include "core/wall_time.hpp"
+#include "db/time_zone_file.hpp"
+#include "server/activity_json.hpp"
+#include "server/classifier_setup.hpp"
+#include "server/cli/commands.hpp"
+
+namespace insoled::server::cli {
+
+namespace {
+
+struct summarize_options {
+  std::string path;
+  std::string tz;     // empty: the system's zone
+  std::string start;  // empty: local midnight of today in tz
+  bool json = false;
+  std::string method = "ann";
+  std::string model;  // empty: the default model of the group
+  std::string group;  // empty: the recording's group, else healthy
+};
+
+// The machine's zone: $TZ, else the zoneinfo file /etc/localtime links to, else UTC.
+std::string system_zone_name() {
+  if (const char* tz = std::getenv("TZ"); tz && *tz) return tz[0] == ':' ? tz + 1 : tz;
+  std::error_code ec;
+  const auto target = std::filesystem::read_symlink("/etc/localtime", ec).string();
+  const auto at = target.find("zoneinfo/");
+  if (!ec && at != std::string::npos) return target.substr(at + 9);
+  return "UTC";
+}
+
+std::string local_time_text(double t_s, const core::time_zone& tz) {
+  const double local = tz.local_s(t_s);
+  const long days = static_cast<long>(std::floor(local / 86400.0));
+  const double sod = local - static_cast<double>(days) * 86400.0;
+  char hms[64];
+  const int s = static_cast<int>(sod);
+  std::snprintf(hms, sizeof hms, "%02d:%02d:%05.2f", s / 3600, s / 60 % 60, sod - (s / 60) * 60);
+  return core::to_string(core::civil_from_days(days)) + "T" + hms;
+}
+
+void print_text(const core::activity_record& r, const core::time_zone& tz) {
+  std::printf("episodes (%zu, times in %s)\n", r.episodes.size(), tz.name().c_str());
+  std::printf("%-22s %-9s %10s %6s %8s %6s %s\n", "start", "state", "duration_s", "steps", "cadence", "conf", "notes");
+  for (const auto& e : r.episodes) {
+    std::string notes = e.cut_short ? "cut short" : "";
+    if (e.gap_s > 0) notes += (notes.empty() ? "" : ", ") + std::string("gap ") + std::to_string(e.gap_s) + " s";
+    std::printf("%-22s %-9s %10.2f %6ld %8.1f %6.3f %s\n", local_time_text(e.start_t_s, tz).c_str(),
+                state_name(e.st), e.duration_s(), e.steps, e.cadence_spm(), e.mean_confidence, notes.c_str());
+  }
+  std::printf("\ndays\n%-10s %10s %5s %9s %10s %10s %6s %6s %10s %8s\n", "date", "coverage_s", "valid", "walking_s",
+              "standing_s", "off_feet_s", "bouts", "steps", "cadence", "sit2st");
+  for (const auto& d : r.days)
+    std::printf("%-10s %10.0f %5s %9.0f %10.0f %10.0f %6ld %6ld %10.1f %8ld\n", d.date.c_str(), d.coverage_s,
+                d.valid ? "yes" : "no", d.walking_s, d.standing_s, d.off_feet_s, d.walking_bouts, d.steps,
+                d.cadence_spm, d.sit_to_stand);
+}
+
+int run_summarize(const summarize_options& o) {
+  const core::time_zone tz = db::load_time_zone(o.tz.empty() ? system_zone_name() : o.tz);
+  double start_t_s;
+  if (o.start.empty()) {
+    const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    start_t_s = tz.day_start_t_s(tz.local_date(now_s));
+  } else {
+    const auto w = core::parse_wall_time(o.start);
+    if (!w) throw std::runtime_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or 2026-03-29T08:00:00+02:00, got \"" + o.start + "\"");
+    start_t_s = core::to_utc_s(*w, tz);
+  }
+
+  std::ifstream file(o.path, std::ios::binary);
+  if (!file) throw std::runtime_error(o.path + ": cannot open");
+  core::recording_reader reader(file, o.path);
+  if (!reader.read_header()) throw std::runtime_error(reader.error()->what());
+  const auto& h = reader.header();
+  if (!h.height_m) throw std::runtime_error(o.path + ": no height_m in the header; the pipeline needs the sensor geometry");
+
+  config::daemon_config c;
+  c.wearer.height_m = *h.height_m;
+  c.wearer.group = !o.group.empty() ? o.group : !h.group.empty() ? h.group : "healthy";
+  c.classifier.method = o.method;
+  c.classifier.model = o.model;
+  auto cls = make_configured_classifier(c);
+  core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(*h.height_m), h.fs_hz, cls.factors,
+                                 std::move(cls.classifier), cls.steps);
+  core::record_builder builder(core::episode_rules{}, std::string(pipeline.method()));
+
+  core::recorded_sample s;
+  std::optional<double> previous_t_s;
+  while (reader.next(s)) {
+    const bool gap = previous_t_s && core::is_sample_gap(*previous_t_s, s.t_s, h.fs_hz);
+    builder.push(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap).sample);
+    previous_t_s = s.t_s;
+  }
+  if (reader.error()) throw std::runtime_error(reader.error()->what());
+  const core::activity_record record = builder.finish(tz);
+  if (o.json) std::cout << activity_json(record).dump() << "\n";
+  else print_text(record, tz);
+  return std::cout ? exit_ok : exit_failure;
+}
+
+}  // namespace
+
+void add_summarize_command(CLI::App& app, command_registry& out) {
+  auto o = std::make_shared<summarize_options>();
+  auto* sub = app.add_subcommand("summarize", "Episodes and daily summaries of a recording, by the daemon's pipeline");
+  sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: the system's)");
+  sub->add_option("--start", o->start, "Wall-clock time of the first sample, ISO-8601 (default: midnight of today in the zone)");
+  sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
+  sub->add_option("--method", o->method, "Classifier")->capture_default_str()->check(CLI::IsMember({"ann", "tam", "cop_w"}));
+  sub->add_option("--model", o->model, "Model file (default: models/<group>.json)")->check(CLI::ExistingFile);
+  sub->add_option("--group", o->group, "Wearer group for the default model (default: the recording's)")
+      ->check(CLI::IsMember({"healthy", "patient"}));
+  out.push_back({sub, [o] { return run_summarize(*o); }});
+}
+
+}  // namespace insoled::server::cli

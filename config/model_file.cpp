@@ -144,6 +144,9 @@ core::model model_from(const json& j) {
   const json& o = field(j, "", "off_feet");
   m.off_feet.standing_load_n = number(field(o, "off_feet", "standing_load_n"), "off_feet.standing_load_n");
   m.off_feet.fraction = number(field(o, "off_feet", "fraction"), "off_feet.fraction");
+  // Added within version 1: files written before it decide per sample.
+  m.off_feet.window_n = o.contains("window_n") ? count(o["window_n"], "off_feet.window_n") : 1;
+  if (m.off_feet.window_n < 1) throw field_error("off_feet.window_n: expected >= 1");
   const json& t = field(j, "", "tam");
   m.tam.left_th_n = number(field(t, "tam", "left_th_n"), "tam.left_th_n");
   m.tam.right_th_n = number(field(t, "tam", "right_th_n"), "tam.right_th_n");
@@ -164,7 +167,8 @@ std::string model_to_json(const core::model& m) {
                   {"version", core::model_version},
                   {"group", m.group},
                   {"factors", {{"window_n", m.factors.window_n}, {"contact_n", m.factors.contact_n}, {"lowpass_hz", m.factors.lowpass_hz}}},
-                  {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction}}},
+                  {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction},
+                                {"window_n", m.off_feet.window_n}}},
                   {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
                   {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}}},
                   {"ann", ann_json(m.ann)},

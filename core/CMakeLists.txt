@@ -20,6 +20,7 @@ add_library(insoled_core STATIC
   garson.cpp
   line_reader.cpp
   make_classifier.cpp
+  off_feet.cpp
   post_filter.cpp
   recording_error.cpp
   recording_header_parser.cpp

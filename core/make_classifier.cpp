@@ -14,7 +14,7 @@ class model_classifier final : public classifier {
       : inner_(std::move(inner)), off_(off), filter_(pf) {}
 
   classification classify(const factor_values& f) override {
-    if (is_off_feet(off_, f.grf_n)) {
+    if (off_.push(f.grf_n)) {
       filter_.reset();
       inner_->reset();
       return {state::off_feet, 0.0};
@@ -24,12 +24,13 @@ class model_classifier final : public classifier {
   void reset() override {
     inner_->reset();
     filter_.reset();
+    off_.reset();
   }
   std::string_view name() const override { return inner_->name(); }
 
  private:
   std::unique_ptr<classifier> inner_;
-  off_feet_params off_;
+  off_feet_detector off_;
   post_filter filter_;
 };
 

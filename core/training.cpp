@@ -154,7 +154,8 @@ model train_model(std::span<const recording> recordings, const training_options&
   assert(!cop_w_standing.empty() && !cop_w_walking.empty());
   auto mid = standing_load.begin() + static_cast<std::ptrdiff_t>(standing_load.size() / 2);
   std::nth_element(standing_load.begin(), mid, standing_load.end());
-  m.off_feet = {*mid, opt.off_feet_fraction};
+  m.off_feet.standing_load_n = *mid;
+  m.off_feet.fraction = opt.off_feet_fraction;
 
   m.tam = fit_tam(calibration);                                           // eq. 14
   m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15

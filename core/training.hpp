@@ -19,7 +19,7 @@ struct training_options {
   double test_fraction = 80.0 / 280.0;    // the paper's 80 of 280 trials
   double validation_fraction = 0.15;      // of the rest: early stopping and the post-filter choice
   factor_params factors;                  // window, contact threshold, COP low-pass
-  double off_feet_fraction = 0.25;        // off_feet_params::fraction
+  double off_feet_fraction = off_feet_params{}.fraction;
   ann_training_options ann;               // its seed is replaced by `seed`
   // Augmentation of the ANN's training recordings (not the validation or test ones): each one's
   // GRF input is multiplied by a gain drawn log-uniformly from [1 / (1 + s), 1 + s], seeded, so the

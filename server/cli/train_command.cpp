@@ -77,7 +77,7 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass, 0 = off (default 0)")
       ->check(CLI::Range(0.0, 49.0));
   sub->add_option("--off-feet-fraction", args->opt.off_feet_fraction,
-                  "Off feet below this share of the standing load (default 0.25)")
+                  "Off feet when the mean load over 1 s is below this share of the standing load (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
   sub->add_option("--grf-gain-spread", args->opt.grf_gain_spread,
                   "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")

@@ -22,6 +22,7 @@ insoled_add_test(core_tests
     recording_reader_errors_test.cpp
     recording_reader_test.cpp
     recording_writer_test.cpp
+    off_feet_detector_test.cpp
     sensor_layout_test.cpp
     wall_time_test.cpp
     seq_tracker_test.cpp

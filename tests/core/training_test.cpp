@@ -97,7 +97,7 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
 
 TEST(make_classifier, off_feet_comes_first_and_unknown_methods_give_null) {
   model m;
-  m.off_feet = {80, 0.25};
+  m.off_feet = {80, 0.25, 1};  // per sample: the threshold exactly
   m.cop_w_threshold_deg_s = 10;
   auto c = make_classifier(m, "cop_w");
   factor_values f;

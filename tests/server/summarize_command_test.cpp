@@ -73,39 +73,20 @@ TEST(summarize_command, a_simulated_day_matches_its_ground_truth) {
   EXPECT_NEAR(d["coverage_s"].get<double>(), 6 * 3600, 1.0);
 
   const auto truth = read_truth(eps);
-  double walking_s = 0, standing_s = 0;
+  double walking_s = 0, standing_s = 0, off_feet_s = 0;
   long steps = 0;
   for (const auto& e : truth) {
     if (e.state == 1) walking_s += e.end_s - e.start_s, steps += e.steps;
     if (e.state == 0) standing_s += e.end_s - e.start_s;
+    if (e.state == 2) off_feet_s += e.end_s - e.start_s;
   }
   EXPECT_NEAR(d["walking_s"].get<double>(), walking_s, 0.05 * walking_s);
-  (void)standing_s;  // see DISABLED_standing_minutes_match_the_ground_truth
+  EXPECT_NEAR(d["standing_s"].get<double>(), standing_s, 0.05 * standing_s);
+  EXPECT_NEAR(d["off_feet_s"].get<double>(), off_feet_s, 0.05 * off_feet_s);
   EXPECT_NEAR(d["steps"].get<double>(), static_cast<double>(steps), 0.05 * static_cast<double>(steps));
   const double bouts = static_cast<double>(cleaned_walking_bouts(truth));
   EXPECT_NEAR(d["walking_bouts"].get<double>(), bouts, 0.10 * bouts);
   for (const auto& e : j["episodes"]) EXPECT_EQ(e["classifier"], "ann");
-}
-
-// Known defect (issue 6 note): the default models' off-feet rule (GRF < 0.25 x standing load, per
-// sample) calls part of the simulator's sitting (feet resting with up to ~40 % of the standing
-// load) standing, so standing minutes come out far above the truth. Enable once the off-feet
-// rule is fixed.
-TEST(summarize_command, DISABLED_standing_minutes_match_the_ground_truth) {
-  insoled::test::temp_dir dir;
-  const auto rec = dir.file("day.csv"), eps = dir.file("episodes.csv");
-  ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "6", "--group", "healthy", "--seed", "11", "--out", rec,
-                         "--episodes", eps}).exit_code, 0);
-  const auto r = run_insoled({"summarize", rec, "--tz", "UTC", "--start", "2026-06-01T06:00:00Z", "--json"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  double standing_s = 0, off_feet_s = 0;
-  for (const auto& e : read_truth(eps)) {
-    if (e.state == 0) standing_s += e.end_s - e.start_s;
-    if (e.state == 2) off_feet_s += e.end_s - e.start_s;
-  }
-  EXPECT_NEAR(j["days"][0]["standing_s"].get<double>(), standing_s, 0.05 * standing_s);
-  EXPECT_NEAR(j["days"][0]["off_feet_s"].get<double>(), off_feet_s, 0.05 * off_feet_s);
 }
 
 TEST(summarize_command, days_follow_the_wearers_zone_across_a_25_hour_day) {

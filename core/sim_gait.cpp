@@ -15,11 +15,25 @@ constexpr double pi = std::numbers::pi;
 // Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal).
 constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
 
+// The vertical force of a stance has two humps (weight acceptance and push-off) around a
+// mid-stance valley. Real insoles (gaitpdb-ga) show it as a total load in double support of about
+// 1.1-1.2 times quiet standing, single support about 0.65-0.8 times; the site bumps alone give a
+// single late hump and a double-support dip. This gain on the whole foot adds the loading-response
+// hump (peak at 15 % of stance) and the mid-stance valley (about 45 %), keeping each site's timing.
+double stance_envelope(double phase) {
+  auto bell = [](double x, double c, double w) {
+    const double z = (x - c) / w;
+    return std::exp(-0.5 * z * z);
+  };
+  return 1 + 0.9 * bell(phase, 0.13, 0.08) - 0.25 * bell(phase, 0.45, 0.1) + 0.15 * bell(phase, 0.9, 0.05);
+}
+
 site_array template_loads(const rollover_profile& p, double phase, double scale_n, const site_array& texture,
                           const site_array& site_scale) {
   site_array out;
+  const double env = stance_envelope(phase);
   for (std::size_t k = 0; k < sensors_per_foot; ++k)
-    out[k] = bump_load(p[k], phase) * scale_n * texture[k] * site_scale[k];
+    out[k] = bump_load(p[k], phase) * scale_n * texture[k] * site_scale[k] * env;
   return out;
 }
 

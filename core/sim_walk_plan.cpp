@@ -107,7 +107,9 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
                             : p.first_foot_off_s - rng.normal_clamped(0.5 * push_s, 0.01, 0.0, push_s);
   p.label_end_s = patient ? p.last_heel_strike_s + rng.normal_clamped(0.28, 0.10, 0.05, 0.6)
                           : p.last_heel_strike_s + rng.normal_clamped(0.12, 0.04, 0.03, 0.25);
-  p.settle_s = patient ? rng.uniform(0.4, 0.7) : rng.uniform(0.15, 0.3);
+  // After the last step the weight evens out between the feet over about half a second or more
+  // (real gaitpdb and Moticon stops), mostly after the trunk has come to rest.
+  p.settle_s = patient ? rng.uniform(0.5, 0.9) : rng.uniform(0.3, 0.7);
   p.end_s = std::max(p.label_end_s, p.last_heel_strike_s + p.settle_s) + 0.05;
   return p;
 }

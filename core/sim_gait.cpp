@@ -16,16 +16,17 @@ constexpr double pi = std::numbers::pi;
 constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
 
 // The vertical force of a stance has two humps (weight acceptance and push-off) around a
-// mid-stance valley. Real insoles (gaitpdb-ga) show it as a total load in double support of about
-// 1.1-1.2 times quiet standing, single support about 0.65-0.8 times; the site bumps alone give a
-// single late hump and a double-support dip. This gain on the whole foot adds the loading-response
-// hump (peak at 15 % of stance) and the mid-stance valley (about 45 %), keeping each site's timing.
+// mid-stance valley. In the real gaitpdb-ga controls the total of both feet is about 1.04 times
+// quiet standing in double support (median, both feet above 10 N) and 0.72 times in single
+// support; the site bumps alone gave 1.08 and 0.91 (single support too heavy, no valley). This
+// gain on the whole foot deepens mid-stance (about 45 % of stance) and adds a slight
+// weight-acceptance peak, keeping each site's timing: simulated now 1.08 and 0.72.
 double stance_envelope(double phase) {
   auto bell = [](double x, double c, double w) {
     const double z = (x - c) / w;
     return std::exp(-0.5 * z * z);
   };
-  return 1 + 0.9 * bell(phase, 0.13, 0.08) - 0.25 * bell(phase, 0.45, 0.1) + 0.15 * bell(phase, 0.9, 0.05);
+  return 1 + 0.05 * bell(phase, 0.13, 0.08) - 0.3 * bell(phase, 0.45, 0.12);
 }
 
 site_array template_loads(const rollover_profile& p, double phase, double scale_n, const site_array& texture,

@@ -36,6 +36,7 @@ add_library(insoled_cli STATIC
   cli/importance_command.cpp
   cli/model_summary.cpp
   cli/recording_inputs.cpp
+  cli/recording_stream.cpp
   cli/report_table.cpp
   cli/run_command.cpp
   cli/simulate_command.cpp

@@ -1,13 +1,12 @@
 // `insoled factors REC.csv [--window N] [--contact-n F] [--lowpass HZ]`: the factors of METHOD.md
 // section 1 for every sample of a recording, as CSV on stdout.
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "core/factors.hpp"
-#include "core/recording_reader.hpp"
 #include "core/text_buffer.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/recording_stream.hpp"
 
 namespace insoled::server::cli {
 
@@ -31,28 +30,19 @@ void write_row(core::text_buffer& out, double t_s, const core::factor_values& v)
 }
 
 int run_factors(const factors_options& o) {
-  std::ifstream file(o.path, std::ios::binary);
-  if (!file) throw std::runtime_error(o.path + ": cannot open");
-  core::recording_reader reader(file, o.path);
-  if (!reader.read_header()) throw std::runtime_error(reader.error()->what());
-  const auto& h = reader.header();
-  if (!h.height_m) throw std::runtime_error(o.path + ": no height_m in the header; the factors need the sensor geometry");
+  recording_stream rec(o.path, "the factors need");
+  const auto& h = rec.header();
   if (o.params.lowpass_hz >= h.fs_hz / 2)
     throw std::runtime_error("--lowpass must be below half the sampling rate of " + o.path + " (" +
                              core::shortest_decimal(h.fs_hz / 2) + " Hz)");
 
-  core::factor_stream stream(core::make_sensor_geometry(*h.height_m), h.fs_hz, o.params);
+  core::factor_stream stream(core::make_sensor_geometry(rec.height_m()), h.fs_hz, o.params);
   core::text_buffer out(std::cout, std::size_t{1} << 18);
   out.put("t_s,GRF,COP_X,COP_Y,COP_LX,COP_RX,COP_LY,COP_RY,COP_gradient,COP_dot,COP_W\n");
   core::recorded_sample s;
-  std::optional<double> previous_t_s;
-  while (reader.next(s)) {
-    const bool gap = previous_t_s && core::is_sample_gap(*previous_t_s, s.t_s, h.fs_hz);
-    write_row(out, s.t_s, stream.push(s.force_n, gap));
-    previous_t_s = s.t_s;
-  }
-  out.flush();
-  if (reader.error()) throw std::runtime_error(reader.error()->what());
+  bool gap = false;
+  while (rec.next(s, gap)) write_row(out, s.t_s, stream.push(s.force_n, gap));  // on a bad row,
+  out.flush();  // the buffer's destructor hands on the rows before it, then the error is printed
   return std::cout ? exit_ok : exit_failure;
 }
 

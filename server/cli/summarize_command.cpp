@@ -6,19 +6,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 #include "config/daemon_config.hpp"
 #include "core/activity_record.hpp"
-#include "core/recording_reader.hpp"
 #include "core/sample_pipeline.hpp"
 #include "core/wall_time.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/activity_json.hpp"
 #include "server/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/recording_stream.hpp"
 
 namespace insoled::server::cli {
 
@@ -83,31 +82,21 @@ int run_summarize(const summarize_options& o) {
     start_t_s = core::to_utc_s(*w, tz);
   }
 
-  std::ifstream file(o.path, std::ios::binary);
-  if (!file) throw std::runtime_error(o.path + ": cannot open");
-  core::recording_reader reader(file, o.path);
-  if (!reader.read_header()) throw std::runtime_error(reader.error()->what());
-  const auto& h = reader.header();
-  if (!h.height_m) throw std::runtime_error(o.path + ": no height_m in the header; the pipeline needs the sensor geometry");
-
+  recording_stream rec(o.path, "the pipeline needs");
+  const auto& h = rec.header();
   config::daemon_config c;
-  c.wearer.height_m = *h.height_m;
+  c.wearer.height_m = rec.height_m();
   c.wearer.group = !o.group.empty() ? o.group : !h.group.empty() ? h.group : "healthy";
   c.classifier.method = o.method;
   c.classifier.model = o.model;
   auto cls = make_configured_classifier(c);
-  core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(*h.height_m), h.fs_hz, cls.factors,
-                                 std::move(cls.classifier), cls.steps);
+  core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(rec.height_m()), h.fs_hz,
+                                 cls.factors, std::move(cls.classifier), cls.steps);
   core::record_builder builder(core::episode_rules{}, std::string(pipeline.method()));
 
   core::recorded_sample s;
-  std::optional<double> previous_t_s;
-  while (reader.next(s)) {
-    const bool gap = previous_t_s && core::is_sample_gap(*previous_t_s, s.t_s, h.fs_hz);
-    builder.push(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap).sample);
-    previous_t_s = s.t_s;
-  }
-  if (reader.error()) throw std::runtime_error(reader.error()->what());
+  bool gap = false;
+  while (rec.next(s, gap)) builder.push(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap).sample);
   const core::activity_record record = builder.finish(tz);
   if (o.json) std::cout << activity_json(record).dump() << "\n";
   else print_text(record, tz);

@@ -6,10 +6,11 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ ccache pkg-config
   libboost-dev libboost-system-dev      # Asio and Beast (Boost 1.74, header-only parts)
-  libeigen3-dev                         # the ANN and the FFT-free linear algebra
+  libeigen3-dev                         # the ANN, and the FFT of the ApEn surrogates
   nlohmann-json3-dev                    # configuration, model files, the server's messages
   libsqlite3-dev sqlite3                # storage
   tzdata                                # IANA time zones for daily summaries (read as TZif files)
+  e2fsprogs                             # chattr, for the read-only database test
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)

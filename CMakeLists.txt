@@ -23,8 +23,10 @@ add_library(insoled_warnings INTERFACE)
 target_compile_options(insoled_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${INSOLED_WERROR}>:-Werror>)
 if(INSOLED_SANITIZE)
+  # GCC 12 reports false maybe-uninitialized warnings inside <regex> and <functional> when the
+  # sanitizers instrument them; the ordinary build keeps the warning.
   target_compile_options(insoled_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=all)
+                         -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   target_link_options(insoled_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -15,9 +15,12 @@ using nlohmann::json;
 using namespace detail;
 
 constexpr const char* format_name = "insoled-model";
+// 10 s at 100 Hz: the bridge holds every decision back this long, so a file cannot ask for more.
+constexpr std::size_t max_bridge_samples = 1000;
 
 json filter_json(const core::post_filter_params& p) {
-  return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples}};
+  return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples},
+          {"bridge_samples", p.bridge_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
@@ -26,6 +29,12 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   if (p.hysteresis < 0 || p.hysteresis >= 0.5) throw field_error(path_of(w, "hysteresis") + ": expected a value in [0, 0.5)");
   p.min_duration_samples = count(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"));
   if (p.min_duration_samples < 1) throw field_error(path_of(w, "min_duration_samples") + ": expected >= 1");
+  // Absent in files written before the bridge existed: no bridge.
+  if (j.contains("bridge_samples")) {
+    p.bridge_samples = count(j["bridge_samples"], path_of(w, "bridge_samples"));
+    if (p.bridge_samples > max_bridge_samples)
+      throw field_error(path_of(w, "bridge_samples") + ": expected at most " + std::to_string(max_bridge_samples));
+  }
   return p;
 }
 

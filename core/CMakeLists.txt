@@ -27,6 +27,7 @@ add_library(insoled_core STATIC
   recording_reader.cpp
   recording_row_parser.cpp
   recording_writer.cpp
+  run_bridge.cpp
   sample_pipeline.cpp
   sensor_layout.cpp
   seq_tracker.cpp

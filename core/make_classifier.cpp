@@ -1,6 +1,7 @@
 #include "core/make_classifier.hpp"
 
 #include "core/cop_w_threshold.hpp"
+#include "core/run_bridge.hpp"
 #include "core/tam.hpp"
 
 namespace insoled::core {
@@ -65,12 +66,23 @@ std::vector<state> classify_recording(const model& m, std::string_view method, b
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec, std::span<const factor_values> factors) {
   auto c = make_classifier(m, method, filtered);
+  run_bridge bridge(filtered ? filter_of(m, method).bridge_samples : 0);
   std::vector<state> out;
   out.reserve(factors.size());
+  const auto release = [&] {
+    while (bridge.ready()) out.push_back(bridge.pop());
+  };
   for (std::size_t i = 0; i < factors.size(); ++i) {
-    if (i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, rec.header.fs_hz)) c->reset();
-    out.push_back(c->classify(factors[i]).state);
+    if (i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, rec.header.fs_hz)) {
+      c->reset();
+      bridge.finish();
+      release();
+    }
+    bridge.push(c->classify(factors[i]).state);
+    release();
   }
+  bridge.finish();
+  release();
   return out;
 }
 

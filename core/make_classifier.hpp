@@ -26,8 +26,9 @@ std::unique_ptr<classifier> make_classifier(const model& m, std::string_view met
 const post_filter_params& filter_of(const model& m, std::string_view method);
 
 // Classifies every sample of a recording with a fresh classifier of `method`: the same streaming
-// code as the daemon over the batch factors (compute_factors with m.factors); the classifier is
-// reset after each gap in the samples. REQUIRES: rec.header.height_m is set.
+// code as the daemon over the batch factors (compute_factors with m.factors), the post-filter's
+// bridge (core/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
+// finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec);
 // The same over factors already computed with m.factors. REQUIRES: factors.size() == samples.

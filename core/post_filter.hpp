@@ -1,7 +1,9 @@
 #pragma once
 // An optional post-filter of a classifier's decisions (not in the paper): hysteresis on the walking
-// probability and a minimum state duration. Both are causal, so every transition they keep comes
-// at most (min_duration_samples - 1) samples later than the unfiltered one.
+// probability and a minimum state duration, both causal, so every transition they keep comes at
+// most (min_duration_samples - 1) samples later than the unfiltered one; then a bridge over short
+// runs (core/run_bridge.hpp), which does not shift transitions but releases every decision
+// bridge_samples - 1 samples late.
 
 #include <cstddef>
 
@@ -16,8 +18,12 @@ struct post_filter_params {
   // A new state is taken only after it has been proposed for this many consecutive samples.
   // 1 = take every change at once.
   std::size_t min_duration_samples = 1;
+  // After the two above: a run of standing or walking shorter than this between two runs of the
+  // other state takes their state (core/run_bridge.hpp). 0 or 1 = no bridge. Applied by
+  // sample_pipeline and classify_recording, not by post_filter::apply.
+  std::size_t bridge_samples = 0;
 
-  bool enabled() const { return hysteresis > 0 || min_duration_samples > 1; }
+  bool enabled() const { return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1; }
 };
 
 // Not thread-safe; one instance per stream.

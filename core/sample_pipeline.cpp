@@ -7,40 +7,72 @@ namespace insoled::core {
 
 sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry,
                                  double fs_hz, const factor_params& factors,
-                                 std::unique_ptr<classifier> decide, const tam_params& steps)
+                                 std::unique_ptr<classifier> decide, const tam_params& steps,
+                                 std::size_t bridge_samples)
     : calibration_(cal),
       factors_(geometry, fs_hz, factors),
       classifier_(std::move(decide)),
-      steps_(steps) {
+      steps_(steps),
+      bridge_(bridge_samples) {
   assert(classifier_);
 }
 
-const pipeline_sample& sample_pipeline::push(const raw_frame& f, double t_s, bool link_gap) {
+std::span<const pipeline_sample> sample_pipeline::push(const raw_frame& f, double t_s, bool link_gap) {
   return push_forces(calibration_.to_newtons(f.adc), t_s, link_gap || f.lost_before > 0);
 }
 
-const pipeline_sample& sample_pipeline::push_forces(const force_array& force_n, double t_s, bool any_gap) {
-  const bool gap = !first_ && any_gap;
+std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array& force_n, double t_s,
+                                                              bool any_gap) {
+  const bool gap = !first_ && (any_gap || restart_);
   first_ = false;
-  current_.force_n = force_n;
-  current_.factors = factors_.push(current_.force_n, gap);
-  if (gap) classifier_->reset();
-  const classification c = classifier_->classify(current_.factors);
-  current_.walking_probability = c.walking_probability;
+  restart_ = false;
+  released_.clear();
+  if (gap) {
+    bridge_.finish();
+    release();
+    classifier_->reset();
+  }
+  pipeline_sample current;
+  current.force_n = force_n;
+  current.factors = factors_.push(current.force_n, gap);
+  const classification c = classifier_->classify(current.factors);
+  current.walking_probability = c.walking_probability;
 
-  auto& s = current_.sample;
+  auto& s = current.sample;
   s.t_s = t_s;
   s.st = c.state;
-  // The probability of the state decided; off feet is a rule, certain when it fires.
-  s.confidence = c.state == state::walking    ? c.walking_probability
-                 : c.state == state::standing ? 1 - c.walking_probability
-                                              : 1.0;
   s.gap_before = gap;
-  s.grf_l_n = current_.factors.grf_l_n;
-  s.grf_r_n = current_.factors.grf_r_n;
+  s.grf_l_n = current.factors.grf_l_n;
+  s.grf_r_n = current.factors.grf_r_n;
   s.grf_th_l_n = steps_.left_th_n;
   s.grf_th_r_n = steps_.right_th_n;
-  return current_;
+  pending_.push_back(current);
+  bridge_.push(c.state);
+  release();
+  return released_;
+}
+
+std::span<const pipeline_sample> sample_pipeline::finish() {
+  released_.clear();
+  bridge_.finish();
+  release();
+  restart_ = !first_;
+  return released_;
+}
+
+void sample_pipeline::release() {
+  while (bridge_.ready()) {
+    pipeline_sample p = std::move(pending_.front());
+    pending_.pop_front();
+    auto& s = p.sample;
+    s.st = bridge_.pop();
+    // The probability of the state decided (below 0.5 where the bridge overruled the
+    // classifier); off feet is a rule, certain when it fires.
+    s.confidence = s.st == state::walking    ? p.walking_probability
+                   : s.st == state::standing ? 1 - p.walking_probability
+                                             : 1.0;
+    released_.push_back(std::move(p));
+  }
 }
 
 }  // namespace insoled::core

@@ -7,13 +7,18 @@
 //
 // Pure: time comes with the sample. Not thread-safe; one instance per stream.
 
+#include <cstddef>
+#include <deque>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "core/calibration.hpp"
 #include "core/classified_sample.hpp"
 #include "core/classifier.hpp"
 #include "core/factors.hpp"
 #include "core/raw_frame.hpp"
+#include "core/run_bridge.hpp"
 #include "core/tam.hpp"
 
 namespace insoled::core {
@@ -28,29 +33,44 @@ struct pipeline_sample {
 class sample_pipeline {
  public:
   // `steps`: the GRF_TH per foot (eq. 14) that step detection uses downstream (the model's TAM
-  // thresholds; zeros switch step detection off). REQUIRES: `decide` is not null; fs_hz > 0.
+  // thresholds; zeros switch step detection off). `bridge_samples`: the post-filter's bridge
+  // over short runs (core/run_bridge.hpp; 0 = none), which holds every sample back
+  // bridge_samples - 1 samples. REQUIRES: `decide` is not null; fs_hz > 0.
   sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
                   const factor_params& factors, std::unique_ptr<classifier> decide,
-                  const tam_params& steps = {});
+                  const tam_params& steps = {}, std::size_t bridge_samples = 0);
 
   // Processes the next sample. `t_s`: its host time (clock_mapper), s since the Unix epoch.
   // `link_gap` says the link was down before it (a reconnect); a seq gap (f.lost_before > 0)
-  // counts as a gap too. The reference is valid until the next call.
-  const pipeline_sample& push(const raw_frame& f, double t_s, bool link_gap = false);
+  // counts as a gap too. Returns the samples whose decision is now final, oldest first: without
+  // a bridge this one; with one, the sample bridge_samples - 1 before it (none while the first
+  // ones come in), and after a gap first all those held back from before it. The span is valid
+  // until the next call.
+  std::span<const pipeline_sample> push(const raw_frame& f, double t_s, bool link_gap = false);
 
   // The same for a sample already in newtons (a recording: `insoled summarize`); `gap` says
   // samples were lost just before it.
-  const pipeline_sample& push_forces(const force_array& force_n, double t_s, bool gap);
+  std::span<const pipeline_sample> push_forces(const force_array& force_n, double t_s, bool gap);
+
+  // The stream has ended or the link went down: releases every sample held back (their open run
+  // kept). The next sample starts afresh, as after a gap.
+  std::span<const pipeline_sample> finish();
 
   std::string_view method() const { return classifier_->name(); }
+  std::size_t lag_samples() const { return bridge_.lag_samples(); }
 
  private:
+  void release();
+
   calibration calibration_;
   factor_stream factors_;
   std::unique_ptr<classifier> classifier_;
   tam_params steps_;
+  run_bridge bridge_;
   bool first_ = true;
-  pipeline_sample current_;
+  bool restart_ = false;                 // finish() was called: the next sample follows a gap
+  std::deque<pipeline_sample> pending_;  // decided, held back by the bridge
+  std::vector<pipeline_sample> released_;
 };
 
 }  // namespace insoled::core

@@ -176,9 +176,12 @@ model train_model(std::span<const recording> recordings, const training_options&
   m.ann = trained.net;
 
   std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
+  // The bridge (core/run_bridge.hpp) over pauses inside walks and flickers inside standing:
+  // up to 0.8 s, below the 1 s of double stance that the real recordings' labels call a stop.
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
-      if (h > 0 || d > 1) ann_grid.push_back({h, d});
+      for (std::size_t b : {0, 20, 40, 60, 80})
+        if (h > 0 || d > 1 || b > 0) ann_grid.push_back({h, d, b});
   for (std::size_t d : {3, 5, 10, 20}) cop_w_grid.push_back({0.0, d});
   // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
   for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});

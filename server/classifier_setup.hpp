@@ -2,6 +2,7 @@
 // The classifier and factor parameters the configuration asks for: the model file (or the
 // default model of the wearer's group) and the method.
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,7 @@ struct configured_classifier {
   std::unique_ptr<core::classifier> classifier;
   core::factor_params factors;  // the model's factor parameters
   core::tam_params steps;       // the model's GRF_TH per foot, for step detection
+  std::size_t bridge_samples = 0;  // the method's post-filter bridge (core/run_bridge.hpp)
   std::string model_path;       // where the model came from, for the log
 };
 

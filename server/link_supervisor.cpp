@@ -156,6 +156,7 @@ void link_supervisor::link_down(const std::string& why) {
   if (have_sample_ && !gap_open_) {
     gap_open_ = true;
     gap_start_s_ = last_sample_t_s_;
+    if (handlers_.on_link_down) handlers_.on_link_down();
   }
   got_frame_ = false;
   publish_counters();

@@ -41,6 +41,9 @@ struct link_handlers {
   std::function<void(const core::raw_frame& f, double t_s, bool link_gap)> on_sample;
   // A link gap, from the last sample before it to the first after it (host seconds).
   std::function<void(double start_s, double end_s)> on_gap;
+  // The link went down after delivering samples (before the reconnect attempts): whatever is
+  // held back downstream can be released now rather than after the gap.
+  std::function<void()> on_link_down;
 };
 
 class link_supervisor : public std::enable_shared_from_this<link_supervisor> {

@@ -9,11 +9,16 @@ std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor exe
                                                 status_board& status, sample_sink* sink) {
   std::shared_ptr<core::sample_pipeline> shared = std::move(pipeline);
   link_handlers handlers;
-  handlers.on_sample = [shared, &status, sink](const core::raw_frame& f, double t_s, bool link_gap) {
-    const auto& s = shared->push(f, t_s, link_gap);
-    status.publish(s);
-    if (sink) sink->on_sample(s);
+  const auto deliver = [&status, sink](std::span<const core::pipeline_sample> released) {
+    for (const auto& s : released) {
+      status.publish(s);
+      if (sink) sink->on_sample(s);
+    }
   };
+  handlers.on_sample = [shared, deliver](const core::raw_frame& f, double t_s, bool link_gap) {
+    deliver(shared->push(f, t_s, link_gap));
+  };
+  handlers.on_link_down = [shared, deliver] { deliver(shared->finish()); };
   handlers.on_gap = [sink](double start_s, double end_s) {
     if (sink) sink->on_gap(start_s, end_s);
   };

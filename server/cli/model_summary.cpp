@@ -9,8 +9,9 @@ namespace {
 
 std::string filter_text(const core::post_filter_params& p) {
   if (!p.enabled()) return "off";
-  char b[96];
-  std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples", p.hysteresis, p.min_duration_samples);
+  char b[128];
+  std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples, bridge %zu samples", p.hysteresis,
+                p.min_duration_samples, p.bridge_samples);
   return b;
 }
 

@@ -91,12 +91,16 @@ int run_summarize(const summarize_options& o) {
   c.classifier.model = o.model;
   auto cls = make_configured_classifier(c);
   core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(rec.height_m()), h.fs_hz,
-                                 cls.factors, std::move(cls.classifier), cls.steps);
+                                 cls.factors, std::move(cls.classifier), cls.steps, cls.bridge_samples);
   core::record_builder builder(core::episode_rules{}, std::string(pipeline.method()));
 
   core::recorded_sample s;
   bool gap = false;
-  while (rec.next(s, gap)) builder.push(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap).sample);
+  const auto build = [&builder](std::span<const core::pipeline_sample> released) {
+    for (const auto& p : released) builder.push(p.sample);
+  };
+  while (rec.next(s, gap)) build(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap));
+  build(pipeline.finish());
   const core::activity_record record = builder.finish(tz);
   if (o.json) std::cout << activity_json(record).dump() << "\n";
   else print_text(record, tz);

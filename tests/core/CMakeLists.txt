@@ -19,6 +19,7 @@ insoled_add_test(core_tests
     garson_test.cpp
     line_reader_test.cpp
     post_filter_test.cpp
+    run_bridge_test.cpp
     recording_reader_errors_test.cpp
     recording_reader_test.cpp
     recording_writer_test.cpp

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/make_classifier.hpp"
+#include "core/sample_pipeline.hpp"
 #include "tests/core/synthetic_gait.hpp"
 
 using namespace insoled::core;
@@ -83,15 +84,34 @@ TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
 
 TEST(make_classifier, streaming_and_batch_paths_agree) {
   const auto recs = cohort(6);
-  const auto m = train_model(recs, quick());
+  auto m = train_model(recs, quick());
+  // A bridge on every method, and a gap in the recording: the daemon's pipeline (which holds
+  // samples back for the bridge and flushes them at the gap) must give the batch path's states.
+  for (auto* f : {&m.tam_filter, &m.cop_w_filter, &m.ann_filter}) f->bridge_samples = 30;
+  recording rec = recs[0];
+  rec.samples.erase(rec.samples.begin() + 400, rec.samples.begin() + 450);
   for (std::string_view method : method_names) {
-    const auto batch = classify_recording(m, method, true, recs[0]);
+    const auto batch = classify_recording(m, method, true, rec);
     auto c = make_classifier(m, method);
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->name(), method);
-    factor_stream fs(make_sensor_geometry(*recs[0].header.height_m), 100, m.factors);
-    for (std::size_t i = 0; i < recs[0].samples.size(); ++i)
-      ASSERT_EQ(c->classify(fs.push(recs[0].samples[i].force_n)).state, batch[i]) << method << " sample " << i;
+    sample_pipeline pipeline(calibration{}, make_sensor_geometry(*rec.header.height_m), 100, m.factors,
+                             std::move(c), m.tam, filter_of(m, method).bridge_samples);
+    std::vector<state> streamed;
+    std::vector<double> times;
+    const auto take = [&](std::span<const pipeline_sample> released) {
+      for (const auto& p : released) {
+        streamed.push_back(p.sample.st);
+        times.push_back(p.sample.t_s);
+      }
+    };
+    for (std::size_t i = 0; i < rec.samples.size(); ++i)
+      take(pipeline.push_forces(rec.samples[i].force_n, rec.samples[i].t_s,
+                                i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, 100)));
+    take(pipeline.finish());
+    ASSERT_EQ(streamed.size(), rec.samples.size()) << method;
+    EXPECT_EQ(streamed, batch) << method;
+    for (std::size_t i = 0; i < times.size(); ++i) ASSERT_EQ(times[i], rec.samples[i].t_s) << method << " " << i;
   }
 }
 

@@ -1,0 +1,131 @@
+#include "core/run_bridge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+using namespace insoled::core;
+
+namespace {
+
+constexpr auto S = state::standing;
+constexpr auto W = state::walking;
+constexpr auto O = state::off_feet;
+
+// Streams `in` through a bridge and returns every decision with the number of inputs that had
+// been pushed when it came out.
+struct released {
+  std::vector<state> states;
+  std::vector<std::size_t> pushed_at;
+};
+
+released run(std::size_t bridge, const std::vector<state>& in) {
+  run_bridge b(bridge);
+  released out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    b.push(in[i]);
+    while (b.ready()) {
+      out.states.push_back(b.pop());
+      out.pushed_at.push_back(i + 1);
+    }
+  }
+  b.finish();
+  while (b.ready()) {
+    out.states.push_back(b.pop());
+    out.pushed_at.push_back(in.size());
+  }
+  return out;
+}
+
+// The rule written offline, run by run from the left: a run of standing or walking shorter than
+// `bridge` whose neighbours on both sides (the left one as already decided) are the other of
+// the two takes their state.
+std::vector<state> offline(std::size_t bridge, const std::vector<state>& in) {
+  std::vector<state> out = in;
+  std::size_t i = 0;
+  while (i < in.size()) {
+    std::size_t j = i;
+    while (j < in.size() && in[j] == in[i]) ++j;
+    if (i > 0 && j < in.size() && j - i < bridge && in[i] != O && out[i - 1] != O &&
+        out[i - 1] != in[i] && in[j] == out[i - 1])
+      for (std::size_t k = i; k < j; ++k) out[k] = out[i - 1];
+    i = j;
+  }
+  return out;
+}
+
+std::vector<state> repeat(std::initializer_list<std::pair<state, int>> runs) {
+  std::vector<state> v;
+  for (auto [s, n] : runs) v.insert(v.end(), static_cast<std::size_t>(n), s);
+  return v;
+}
+
+}  // namespace
+
+TEST(run_bridge, a_pause_shorter_than_the_bridge_inside_a_walk_is_walking) {
+  const auto in = repeat({{W, 10}, {S, 4}, {W, 10}});
+  EXPECT_EQ(run(5, in).states, repeat({{W, 24}}));
+  // As long as the bridge or longer: a stop.
+  EXPECT_EQ(run(4, in).states, in);
+}
+
+TEST(run_bridge, a_flicker_inside_standing_is_standing) {
+  EXPECT_EQ(run(3, repeat({{S, 5}, {W, 2}, {S, 5}})).states, repeat({{S, 12}}));
+}
+
+TEST(run_bridge, transitions_are_not_moved_and_the_lag_is_fixed) {
+  const auto in = repeat({{S, 20}, {W, 30}, {S, 20}});
+  const auto out = run(8, in);
+  EXPECT_EQ(out.states, in);
+  run_bridge b(8);
+  EXPECT_EQ(b.lag_samples(), 7u);
+  // Every decision comes out 7 samples after its own, except those the end releases.
+  for (std::size_t k = 0; k + 7 < in.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 8) << k;
+}
+
+TEST(run_bridge, runs_next_to_off_feet_and_the_first_run_are_kept) {
+  EXPECT_EQ(run(5, repeat({{W, 2}, {S, 6}})).states, repeat({{W, 2}, {S, 6}}));
+  EXPECT_EQ(run(5, repeat({{W, 6}, {S, 2}, {O, 6}})).states, repeat({{W, 6}, {S, 2}, {O, 6}}));
+  EXPECT_EQ(run(5, repeat({{O, 6}, {S, 2}, {O, 6}})).states, repeat({{O, 6}, {S, 2}, {O, 6}}));
+  EXPECT_EQ(run(5, repeat({{W, 6}, {O, 2}, {W, 6}})).states, repeat({{W, 6}, {O, 2}, {W, 6}}));
+}
+
+TEST(run_bridge, finish_releases_everything_and_keeps_the_open_run) {
+  run_bridge b(10);
+  for (state s : repeat({{W, 12}, {S, 3}})) b.push(s);
+  std::vector<state> out;
+  while (b.ready()) out.push_back(b.pop());
+  EXPECT_EQ(out.size(), 6u);
+  EXPECT_EQ(b.pending(), 9u);
+  b.finish();
+  while (b.ready()) out.push_back(b.pop());
+  EXPECT_EQ(out, repeat({{W, 12}, {S, 3}}));  // the stop was not bridged: nothing came after it
+  // A new stream: its first run has nothing to its left.
+  for (state s : repeat({{S, 3}, {W, 10}})) b.push(s);
+  b.finish();
+  out.clear();
+  while (b.ready()) out.push_back(b.pop());
+  EXPECT_EQ(out, repeat({{S, 3}, {W, 10}}));
+}
+
+TEST(run_bridge, no_bridge_passes_every_decision_at_once) {
+  for (std::size_t bridge : {0u, 1u}) {
+    const auto in = repeat({{W, 1}, {S, 1}, {W, 1}, {O, 1}});
+    const auto out = run(bridge, in);
+    EXPECT_EQ(out.states, in);
+    EXPECT_EQ(out.pushed_at, (std::vector<std::size_t>{1, 2, 3, 4}));
+  }
+}
+
+TEST(run_bridge, streaming_agrees_with_the_rule_written_offline) {
+  std::mt19937 gen(7);
+  std::discrete_distribution<int> pick({6, 6, 1});
+  std::uniform_int_distribution<int> length(1, 12);
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<state> in;
+    while (in.size() < 200) in.insert(in.end(), static_cast<std::size_t>(length(gen)), static_cast<state>(pick(gen)));
+    const std::size_t bridge = static_cast<std::size_t>(trial % 9);
+    ASSERT_EQ(run(bridge, in).states, offline(bridge, in)) << "trial " << trial << ", bridge " << bridge;
+  }
+}

@@ -18,6 +18,22 @@ constexpr const char* format_name = "insoled-model";
 // 10 s at 100 Hz: the bridge holds every decision back this long, so a file cannot ask for more.
 constexpr std::size_t max_bridge_samples = 1000;
 
+json factors_json(const core::factor_params& f) {
+  return {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
+}
+
+// `w`: where the object is, for messages ("factors", "cop_w.factors").
+core::factor_params factors_from(const json& f, const std::string& w) {
+  core::factor_params p;
+  p.window_n = count(field(f, w, "window_n"), path_of(w, "window_n"));
+  if (p.window_n < 1) throw field_error(path_of(w, "window_n") + ": expected >= 1");
+  p.contact_n = number(field(f, w, "contact_n"), path_of(w, "contact_n"));
+  p.lowpass_hz = number(field(f, w, "lowpass_hz"), path_of(w, "lowpass_hz"));
+  if (p.lowpass_hz < 0 || p.lowpass_hz >= 50)
+    throw field_error(path_of(w, "lowpass_hz") + ": expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  return p;
+}
+
 json filter_json(const core::post_filter_params& p) {
   return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples},
           {"bridge_samples", p.bridge_samples}};
@@ -143,13 +159,7 @@ core::model model_from(const json& j) {
                       std::to_string(core::model_version));
   core::model m;
   m.group = text(field(j, "", "group"), "group");
-  const json& f = field(j, "", "factors");
-  m.factors.window_n = count(field(f, "factors", "window_n"), "factors.window_n");
-  if (m.factors.window_n < 1) throw field_error("factors.window_n: expected >= 1");
-  m.factors.contact_n = number(field(f, "factors", "contact_n"), "factors.contact_n");
-  m.factors.lowpass_hz = number(field(f, "factors", "lowpass_hz"), "factors.lowpass_hz");
-  if (m.factors.lowpass_hz < 0 || m.factors.lowpass_hz >= 50)
-    throw field_error("factors.lowpass_hz: expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  m.factors = factors_from(field(j, "", "factors"), "factors");
   const json& o = field(j, "", "off_feet");
   m.off_feet.standing_load_n = number(field(o, "off_feet", "standing_load_n"), "off_feet.standing_load_n");
   m.off_feet.fraction = number(field(o, "off_feet", "fraction"), "off_feet.fraction");
@@ -159,7 +169,10 @@ core::model model_from(const json& j) {
   const json& t = field(j, "", "tam");
   m.tam.left_th_n = number(field(t, "tam", "left_th_n"), "tam.left_th_n");
   m.tam.right_th_n = number(field(t, "tam", "right_th_n"), "tam.right_th_n");
-  m.cop_w_threshold_deg_s = number(field(field(j, "", "cop_w"), "cop_w", "threshold_deg_s"), "cop_w.threshold_deg_s");
+  const json& cw = field(j, "", "cop_w");
+  m.cop_w_threshold_deg_s = number(field(cw, "cop_w", "threshold_deg_s"), "cop_w.threshold_deg_s");
+  // Added within version 1: files written before it read the model's factors.
+  m.cop_w_factors = cw.contains("factors") ? factors_from(cw["factors"], "cop_w.factors") : m.factors;
   m.ann = ann_from(field(j, "", "ann"), "ann");
   const json& pf = field(j, "", "post_filters");
   m.tam_filter = filter_from(field(pf, "post_filters", "tam"), "post_filters.tam");
@@ -175,11 +188,11 @@ std::string model_to_json(const core::model& m) {
   const json j = {{"format", format_name},
                   {"version", core::model_version},
                   {"group", m.group},
-                  {"factors", {{"window_n", m.factors.window_n}, {"contact_n", m.factors.contact_n}, {"lowpass_hz", m.factors.lowpass_hz}}},
+                  {"factors", factors_json(m.factors)},
                   {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction},
                                 {"window_n", m.off_feet.window_n}}},
                   {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
-                  {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}}},
+                  {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}, {"factors", factors_json(m.cop_w_factors)}}},
                   {"ann", ann_json(m.ann)},
                   {"post_filters", {{"tam", filter_json(m.tam_filter)}, {"cop_w", filter_json(m.cop_w_filter)}, {"ann", filter_json(m.ann_filter)}}},
                   {"provenance", provenance_json(m.provenance)}};

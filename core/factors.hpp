@@ -16,6 +16,8 @@ struct factor_params {
   std::size_t window_n = 10;  // COP_W window N in samples (eq. 13); >= 1
   double contact_n = 2.0;     // below this force sum a foot (or both) has no COP of its own
   double lowpass_hz = 0;      // cut-off of the optional causal COP low-pass filter; 0 = off
+
+  bool operator==(const factor_params&) const = default;
 };
 
 struct factor_values {

@@ -37,6 +37,10 @@ class model_classifier final : public classifier {
 
 }  // namespace
 
+const factor_params& factors_of(const model& m, std::string_view method) {
+  return method == "cop_w" ? m.cop_w_factors : m.factors;
+}
+
 const post_filter_params& filter_of(const model& m, std::string_view method) {
   if (method == "tam") return m.tam_filter;
   if (method == "cop_w") return m.cop_w_filter;
@@ -59,7 +63,7 @@ std::unique_ptr<classifier> make_classifier(const model& m, std::string_view met
 
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec) {
-  const auto factors = compute_factors(rec, m.factors);
+  const auto factors = compute_factors(rec, factors_of(m, method));
   return classify_recording(m, method, filtered, rec, factors);
 }
 

@@ -22,16 +22,20 @@ inline constexpr std::string_view method_names[] = {"tam", "cop_w", "ann"};
 std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method);
 std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method, bool filtered);
 
+// The factor parameters `method` reads: m.cop_w_factors for "cop_w", m.factors otherwise.
+const factor_params& factors_of(const model& m, std::string_view method);
+
 // The post-filter of `method` in `m` (tam_filter, cop_w_filter or ann_filter).
 const post_filter_params& filter_of(const model& m, std::string_view method);
 
 // Classifies every sample of a recording with a fresh classifier of `method`: the same streaming
-// code as the daemon over the batch factors (compute_factors with m.factors), the post-filter's
+// code as the daemon over the batch factors (compute_factors with factors_of), the post-filter's
 // bridge (core/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
 // finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec);
-// The same over factors already computed with m.factors. REQUIRES: factors.size() == samples.
+// The same over factors already computed with factors_of(m, method). REQUIRES: factors.size() ==
+// samples.
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec, std::span<const factor_values> factors);
 

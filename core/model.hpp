@@ -42,6 +42,11 @@ struct model {
   off_feet_params off_feet;
   tam_params tam;                 // eq. 14
   double cop_w_threshold_deg_s = 0;  // COP_W.TH of eq. 15
+  // The factors the COP_W threshold reads (factors_of in make_classifier.hpp). A noisy insole
+  // needs a strong COP low-pass for COP_W to separate the states at all, while the ANN, which
+  // also sees GRF and the COP itself, does not, and the low-pass's group delay (some 75 ms at
+  // 3 Hz) would make it late; so the two may differ. Same as `factors` unless trained apart.
+  factor_params cop_w_factors;
   ann_network ann;
   // Post-filters chosen on the validation recordings (off unless one raises the validation mean
   // accuracy); the paper's unfiltered methods stay available beside them.

@@ -21,22 +21,29 @@ std::size_t share_of(std::size_t n, double fraction) {
   return std::clamp<std::size_t>(k, 1, n - 1);
 }
 
-// The factors of each recording, computed once.
+// The factors of each recording, computed once: with the model's factors, and with the COP_W
+// threshold's where they differ (else cop_w is empty and f serves both).
 struct factored {
   const recording* rec;
   std::vector<factor_values> f;
+  std::vector<factor_values> cop_w;
+
+  const std::vector<factor_values>& of(std::string_view method) const {
+    return method == "cop_w" && !cop_w.empty() ? cop_w : f;
+  }
 };
 
 bool labelled(std::int8_t s) { return s == 0 || s == 1; }
 
-// Walks the labelled standing/walking samples of `parts` that are on the feet under `off`.
+// Walks the labelled standing/walking samples of `parts` that are on the feet under `off`:
+// fn(recording's factors, sample index, state).
 template <typename Fn>
 void for_each_labelled(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
                        const off_feet_params& off, Fn fn) {
   for (std::size_t r : parts)
     for (std::size_t i = 0; i < all[r].f.size(); ++i) {
       const std::int8_t s = all[r].rec->samples[i].state;
-      if (labelled(s) && !is_off_feet(off, all[r].f[i].grf_n)) fn(all[r].f[i], s);
+      if (labelled(s) && !is_off_feet(off, all[r].f[i].grf_n)) fn(all[r], i, s);
     }
 }
 
@@ -86,7 +93,8 @@ void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>&
 evaluation_summary score(const model& m, std::string_view method, bool filtered,
                          const std::vector<factored>& all, const std::vector<std::size_t>& parts) {
   evaluation e;
-  for (std::size_t r : parts) e.add(*all[r].rec, classify_recording(m, method, filtered, *all[r].rec, all[r].f));
+  for (std::size_t r : parts)
+    e.add(*all[r].rec, classify_recording(m, method, filtered, *all[r].rec, all[r].of(method)));
   return e.summary();
 }
 
@@ -133,11 +141,15 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
 model train_model(std::span<const recording> recordings, const training_options& opt) {
   std::vector<factored> all;
   all.reserve(recordings.size());
-  for (const auto& r : recordings) all.push_back({&r, compute_factors(r, opt.factors)});
+  const factor_params cop_w_factors = opt.cop_w_factors.value_or(opt.factors);
+  for (const auto& r : recordings)
+    all.push_back({&r, compute_factors(r, opt.factors),
+                   cop_w_factors == opt.factors ? std::vector<factor_values>{} : compute_factors(r, cop_w_factors)});
   const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
 
   model m;
   m.factors = opt.factors;
+  m.cop_w_factors = cop_w_factors;
   m.group = recordings.empty() ? "" : recordings.front().header.group;
   for (const auto& r : recordings)
     if (r.header.group != m.group) m.group = "mixed";
@@ -146,9 +158,10 @@ model train_model(std::span<const recording> recordings, const training_options&
   std::vector<double> standing_load;
   std::vector<factor_values> calibration;
   std::vector<double> cop_w_standing, cop_w_walking;
-  for_each_labelled(all, split.train, off_feet_params{}, [&](const factor_values& f, std::int8_t s) {
+  for_each_labelled(all, split.train, off_feet_params{}, [&](const factored& r, std::size_t i, std::int8_t s) {
+    const factor_values& f = r.f[i];
     calibration.push_back(f);
-    (s == 0 ? cop_w_standing : cop_w_walking).push_back(f.cop_w_deg_s);
+    (s == 0 ? cop_w_standing : cop_w_walking).push_back(r.of("cop_w")[i].cop_w_deg_s);
     if (s == 0) standing_load.push_back(f.grf_n);
   });
   assert(!cop_w_standing.empty() && !cop_w_walking.empty());

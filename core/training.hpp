@@ -4,6 +4,7 @@
 // held-out test recordings.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct training_options {
   double test_fraction = 80.0 / 280.0;    // the paper's 80 of 280 trials
   double validation_fraction = 0.15;      // of the rest: early stopping and the post-filter choice
   factor_params factors;                  // window, contact threshold, COP low-pass
+  // The COP_W threshold's own factors (model::cop_w_factors); unset: `factors`.
+  std::optional<factor_params> cop_w_factors;
   double off_feet_fraction = off_feet_params{}.fraction;
   ann_training_options ann;               // its seed is replaced by `seed`
   // Augmentation of the ANN's training recordings (not the validation or test ones): each one's

@@ -9,6 +9,13 @@ def pct(x):
 def delay(d):
     return "-" if not d or not d.get("count") else f"{d['mean']:.1f} ± {d['sd']:.1f}"
 
+def filter_text(f):
+    parts = []
+    if f.get("hysteresis", 0) > 0: parts.append(f"hysteresis {f['hysteresis']:.2f}")
+    if f.get("min_duration_samples", 1) > 1: parts.append(f"min {f['min_duration_samples']}")
+    if f.get("bridge_samples", 0) > 1: parts.append(f"bridge {f['bridge_samples']}")
+    return ", ".join(parts)
+
 for path in sys.argv[1:]:
     m = json.load(open(path))
     filters = m["post_filters"]
@@ -17,7 +24,7 @@ for path in sys.argv[1:]:
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in m["provenance"]["reports"]:
         f = filters[r["method"]]
-        post = f"post (min {f.get('min_duration_samples', 0)})" if r["filtered"] else "none (paper)"
+        post = f"post ({filter_text(f)})" if r["filtered"] else "none (paper)"
         print(f"| {r['data']} | {r['method']} | {post} | {pct(r['standing'])} | {pct(r['walking'])} | **{pct(r['mean'])}** | "
               f"{delay(r['delay_start_ms'])} | {delay(r['delay_stop_ms'])} | {r['missed']} | {r['samples']} / {r['recordings']} |")
     print()

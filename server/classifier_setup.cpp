@@ -55,7 +55,7 @@ configured_classifier make_configured_classifier(const config::daemon_config& c)
   out.classifier = core::make_classifier(m, c.classifier.method);
   if (!out.classifier)
     throw std::runtime_error("classifier: unknown method " + c.classifier.method);
-  out.factors = m.factors;
+  out.factors = core::factors_of(m, c.classifier.method);
   out.steps = m.tam;
   out.bridge_samples = core::filter_of(m, c.classifier.method).bridge_samples;
   return out;

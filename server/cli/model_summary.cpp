@@ -35,6 +35,11 @@ void print_model_summary(std::ostream& out, const core::model& m) {
                 m.tam.left_th_n, m.tam.right_th_n, m.cop_w_threshold_deg_s, m.off_feet.threshold_n(),
                 m.off_feet.fraction, m.off_feet.standing_load_n, m.off_feet.window_n);
   out << b;
+  if (!(m.cop_w_factors == m.factors)) {
+    std::snprintf(b, sizeof b, "COP_W threshold's own factors: COP_W window %zu samples, contact %.1f N, COP low-pass %s\n",
+                  m.cop_w_factors.window_n, m.cop_w_factors.contact_n, lowpass_text(m.cop_w_factors.lowpass_hz).c_str());
+    out << b;
+  }
   out << "post-filters: tam " << filter_text(m.tam_filter) << "; cop_w " << filter_text(m.cop_w_filter) << "; ann "
       << filter_text(m.ann_filter) << "\n";
 }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <ctime>
 #include <iostream>
+#include <optional>
 
 #include "config/model_file.hpp"
 #include "core/training.hpp"
@@ -20,6 +21,7 @@ struct train_args {
   std::string out;
   std::vector<std::string> inputs;
   core::training_options opt;
+  std::optional<double> cop_w_lowpass_hz;  // unset: the COP_W threshold reads opt.factors
 };
 
 std::string utc_now() {
@@ -42,6 +44,10 @@ int run_train(train_args& a) {
   if (standing == 0 || walking == 0)
     throw std::runtime_error("the recordings need samples labelled standing (0) and walking (1)");
   if (recs.size() < 3) throw std::runtime_error("need at least 3 recordings to split into train, validation and test");
+  if (a.cop_w_lowpass_hz) {
+    a.opt.cop_w_factors = a.opt.factors;
+    a.opt.cop_w_factors->lowpass_hz = *a.cop_w_lowpass_hz;
+  }
   a.opt.date_utc = utc_now();
   a.opt.data = a.inputs;
   const auto m = core::train_model(recs, a.opt);
@@ -75,6 +81,9 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N (default 2)")
       ->check(CLI::Range(0.0, 1000.0));
   sub->add_option("--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass, 0 = off (default 0)")
+      ->check(CLI::Range(0.0, 49.0));
+  sub->add_option("--cop-w-lowpass-hz", args->cop_w_lowpass_hz,
+                  "The COP_W threshold's own COP low-pass cut-off, 0 = off (default: --lowpass-hz)")
       ->check(CLI::Range(0.0, 49.0));
   sub->add_option("--off-feet-fraction", args->opt.off_feet_fraction,
                   "Off feet when the mean load over 1 s is below this share of the standing load (default 0.5)")

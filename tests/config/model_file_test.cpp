@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 using namespace insoled;
 
 namespace {
@@ -27,7 +29,10 @@ core::model sample_model() {
   m.ann.b1 = Eigen::VectorXd::LinSpaced(20, -1, 1);
   m.ann.w2 = Eigen::VectorXd::LinSpaced(20, 2, -3);
   m.ann.b2 = -0.3;
-  m.ann_filter = {0.2, 2};
+  m.ann_filter = {0.2, 2, 60};
+  m.cop_w_factors = m.factors;
+  m.cop_w_factors.lowpass_hz = 2.5;
+  m.cop_w_factors.window_n = 14;
   m.provenance.seed = 7;
   m.provenance.test_fraction = 0.25;
   m.provenance.date_utc = "2026-12-13T12:00:00Z";
@@ -82,6 +87,10 @@ TEST(model_file, round_trip_keeps_every_value_exactly) {
   EXPECT_EQ(back.ann.w2, m.ann.w2);
   EXPECT_EQ(back.ann.input_scale, m.ann.input_scale);
   EXPECT_EQ(back.ann_filter.min_duration_samples, 2u);
+  EXPECT_EQ(back.ann_filter.bridge_samples, 60u);
+  EXPECT_EQ(back.tam_filter.bridge_samples, 0u);
+  EXPECT_EQ(back.cop_w_factors.lowpass_hz, 2.5);
+  EXPECT_EQ(back.cop_w_factors.window_n, 14u);
   EXPECT_EQ(back.provenance.seed, 7u);
   ASSERT_EQ(back.provenance.reports.size(), 1u);
   EXPECT_EQ(back.provenance.reports[0].result.mean, 0.985);
@@ -122,4 +131,24 @@ TEST(model_file, a_wrong_number_of_hidden_nodes_is_a_shape_error) {
             "m.json: ann.w1: expected 20 rows (hidden nodes) of 10 numbers, got 19 rows");
   m.ann.w1 = Eigen::MatrixXd::Zero(20, 9);
   EXPECT_EQ(message_of(config::model_to_json(m)), "m.json: ann.w1[0]: expected 10 numbers, got 9");
+}
+
+TEST(model_file, files_from_before_the_bridge_and_the_cop_w_factors_still_load) {
+  // Both were added within version 1: absent, no bridge, and COP_W reads the model's factors.
+  auto j = nlohmann::json::parse(config::model_to_json(sample_model()));
+  for (const char* method : {"tam", "cop_w", "ann"}) ASSERT_EQ(j["post_filters"][method].erase("bridge_samples"), 1u);
+  ASSERT_EQ(j["cop_w"].erase("factors"), 1u);
+  const auto m = config::parse_model(j.dump(), "m.json");
+  EXPECT_EQ(m.ann_filter.bridge_samples, 0u);
+  EXPECT_EQ(m.ann_filter.min_duration_samples, 2u);
+  EXPECT_EQ(m.cop_w_factors, m.factors);
+  EXPECT_EQ(m.cop_w_threshold_deg_s, 212.125);
+}
+
+TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_refused) {
+  const auto good = config::model_to_json(sample_model());
+  EXPECT_EQ(message_of(replaced(good, "\"bridge_samples\": 60", "\"bridge_samples\": 1001")),
+            "m.json: post_filters.ann.bridge_samples: expected at most 1000");
+  EXPECT_EQ(message_of(replaced(good, "\"lowpass_hz\": 2.5", "\"lowpass_hz\": 50")),
+            "m.json: cop_w.factors.lowpass_hz: expected 0 (off) or a cut-off below fs/2 = 50 Hz");
 }

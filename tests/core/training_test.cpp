@@ -73,6 +73,32 @@ TEST(training, is_reproducible_for_a_seed) {
   EXPECT_EQ(a.provenance.test_recordings, b.provenance.test_recordings);
 }
 
+TEST(training, the_cop_w_threshold_can_read_its_own_factors) {
+  const auto recs = cohort(8);
+  auto opt = quick();
+  opt.factors.lowpass_hz = 0;
+  opt.cop_w_factors = opt.factors;
+  opt.cop_w_factors->lowpass_hz = 3;
+  const auto split = train_model(recs, opt);
+  auto shared_lowpass = quick();
+  shared_lowpass.factors.lowpass_hz = 3;
+  const auto with_lowpass = train_model(recs, shared_lowpass);
+  auto no_lowpass = quick();
+  no_lowpass.factors.lowpass_hz = 0;
+  const auto without = train_model(recs, no_lowpass);
+  // COP_W as if everything had the low-pass; the ANN as if nothing had.
+  EXPECT_EQ(split.cop_w_factors.lowpass_hz, 3);
+  EXPECT_EQ(split.factors.lowpass_hz, 0);
+  EXPECT_EQ(split.cop_w_threshold_deg_s, with_lowpass.cop_w_threshold_deg_s);
+  EXPECT_NE(split.cop_w_threshold_deg_s, without.cop_w_threshold_deg_s);
+  EXPECT_EQ(split.ann.w1, without.ann.w1);
+  EXPECT_EQ(factors_of(split, "cop_w").lowpass_hz, 3);
+  EXPECT_EQ(factors_of(split, "ann").lowpass_hz, 0);
+  const auto cop_w = evaluate_model(split, "cop_w", false, recs);
+  const auto cop_w_shared = evaluate_model(with_lowpass, "cop_w", false, recs);
+  EXPECT_EQ(cop_w.mean, cop_w_shared.mean);
+}
+
 TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
   const auto recs = cohort(10, 25.0);  // the swing foot keeps 25 N
   const auto m = train_model(recs, quick());
@@ -95,7 +121,7 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
     auto c = make_classifier(m, method);
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->name(), method);
-    sample_pipeline pipeline(calibration{}, make_sensor_geometry(*rec.header.height_m), 100, m.factors,
+    sample_pipeline pipeline(calibration{}, make_sensor_geometry(*rec.header.height_m), 100, factors_of(m, method),
                              std::move(c), m.tam, filter_of(m, method).bridge_samples);
     std::vector<state> streamed;
     std::vector<double> times;

@@ -29,7 +29,7 @@ link_harness::link_harness(const source_factory& make_source, const server::link
     : status_(server::host_now_s(), "test", method) {
   auto strand = boost::asio::make_strand(io_);
   auto pipeline = std::make_unique<core::sample_pipeline>(
-      core::calibration{}, core::make_sensor_geometry(height_m), 100, m.factors,
+      core::calibration{}, core::make_sensor_geometry(height_m), 100, core::factors_of(m, method),
       core::make_classifier(m, method, true), m.tam, core::filter_of(m, method).bridge_samples);
   status_.add_listener([this](const core::pipeline_sample& s) {
     std::lock_guard lock(mutex_);

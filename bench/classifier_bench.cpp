@@ -4,6 +4,7 @@
 
 #include "core/ann.hpp"
 #include "core/ann_training.hpp"
+#include "core/run_bridge.hpp"
 
 namespace {
 
@@ -65,5 +66,22 @@ void bm_ann_streaming_classify(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(bm_ann_streaming_classify);
+
+// The post-filter's bridge (core/run_bridge.hpp) at 60 samples over a walk with a double-support
+// pause every 0.5 s and a stop every 10 s: one decision in, one out, per iteration.
+void bm_run_bridge_60(benchmark::State& st) {
+  std::vector<state> in(4096);
+  for (std::size_t k = 0; k < in.size(); ++k)
+    in[k] = (k % 1000) < 300 ? state::standing : (k % 50) < 20 ? state::standing : state::walking;
+  run_bridge b(60);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    b.push(in[k]);
+    if (b.ready()) benchmark::DoNotOptimize(b.pop());
+    k = (k + 1) & 4095;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(bm_run_bridge_60);
 
 }  // namespace

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Reproduces the default models models/healthy.json and models/patient.json: simulates the cohorts
-# with fixed seeds (the paper's 28 healthy wearers x 10 trials and 4 patients x 10 trials, each once
-# on the clean rig and once on the noisy consumer insole), trains with fixed seeds, and records the
-# figures on a fresh simulated cohort and on every folder of ../shared/data/real/ in the model
-# files. The generated cohorts go to a scratch folder and are not kept. Takes about a minute.
+# with fixed seeds (28 wearers x 10 trials per group, as the paper's healthy cohort, each once on
+# the clean rig and once on the noisy consumer insole; the paper had only 4 patients, too few to
+# generalise from), trains with fixed seeds, and records the figures on fresh simulated cohorts
+# of other wearers and on every folder of ../shared/data/real/ (and, where a folder mixes groups,
+# on each group's recordings apart) in the model files. The generated cohorts go to a scratch
+# folder and are not kept. Takes about a minute.
 #   usage: scripts/train-default-models.sh
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -14,14 +16,17 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
 # Factor and training settings of both models (docs/classifiers.md explains each).
-train_opts=(--seed 1 --lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0)
+# The COP_W threshold reads COPs low-passed at 3 Hz (the noisy insole needs it); the ANN reads them
+# unfiltered (it does not need it, and the filter's delay would make it late).
+train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0)
 
 sim() {  # GROUP SUBJECTS TRIALS SEED INSOLE OUT
   "$insoled" simulate trials --group "$1" --subjects "$2" --trials "$3" --seed "$4" --insole "$5" --out "$6" >/dev/null
 }
 
 for group in healthy patient; do
-  if [ "$group" = healthy ]; then subjects=28; base=100; else subjects=4; base=200; fi
+  subjects=28
+  if [ "$group" = healthy ]; then base=100; else base=200; fi
   sim "$group" "$subjects" 10 $((base + 1)) clean "$scratch/$group/clean"
   sim "$group" "$subjects" 10 $((base + 2)) noisy "$scratch/$group/noisy"
   sim "$group" 8 5 $((base + 3)) clean "$scratch/$group/fresh_clean"
@@ -38,6 +43,15 @@ for group in healthy patient; do
     for d in "$real"/*/; do
       name="$(basename "$d")"
       "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name" "$d" >/dev/null
+      # A folder of both groups: each group's recordings apart as well.
+      groups="$(grep -h -m1 '^# group:' "$d"*.csv | awk '{print $3}' | sort -u)"
+      [ "$(echo "$groups" | wc -w)" -gt 1 ] || continue
+      for g in $groups; do
+        subset="$scratch/real/$name-$g"
+        mkdir -p "$subset"
+        cp $(grep -l -m1 "^# group: $g\$" "$d"*.csv) "$subset/"
+        "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name, group $g only" "$subset" >/dev/null
+      done
     done
   done
 done

@@ -22,6 +22,7 @@ insoled_add_benchmark(bench_db
   SOURCES
     bench_main.cpp
     db_bench.cpp
+    raw_samples_bench.cpp
   LIBS insoled_db)
 target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})
 

@@ -49,6 +49,14 @@ option integer(std::string_view key, double lo, double hi, Member member) {
 }
 
 template <class Member>
+option flag(std::string_view key, Member member) {
+  return {key, [key, member](const json& v, daemon_config& c) {
+            if (!v.is_boolean()) reject(key, "true or false", v);
+            member(c) = v.get<bool>();
+          }};
+}
+
+template <class Member>
 option text(std::string_view key, Member member) {
   return {key, [key, member](const json& v, daemon_config& c) {
             if (!v.is_string()) reject(key, "a string", v);
@@ -122,6 +130,16 @@ const std::vector<option>& options() {
       text("classifier.model", INSOLED_MEMBER(classifier.model)),
       text("storage.database", INSOLED_MEMBER(storage.database)),
       real("storage.checkpoint_interval_s", 0.1, 5, INSOLED_MEMBER(storage.checkpoint_interval_s)),
+      flag("storage.raw_samples", INSOLED_MEMBER(storage.raw_samples)),
+      real("storage.raw_retention_days", 1, 3650, INSOLED_MEMBER(storage.raw_retention_days)),
+      real("episodes.min_duration_s.standing", 0, 600, INSOLED_MEMBER(episodes.min_duration_s[0])),
+      real("episodes.min_duration_s.walking", 0, 600, INSOLED_MEMBER(episodes.min_duration_s[1])),
+      real("episodes.min_duration_s.off_feet", 0, 600, INSOLED_MEMBER(episodes.min_duration_s[2])),
+      real("episodes.merge_gap_s", 0, 60, INSOLED_MEMBER(episodes.merge_gap_s)),
+      real("episodes.settle_s", 0, 60, INSOLED_MEMBER(episodes.settle_s)),
+      integer("episodes.min_walking_steps", 0, 1000, INSOLED_MEMBER(episodes.min_walking_steps)),
+      real("episodes.max_gap_inside_s", 0, 600, INSOLED_MEMBER(episodes.max_gap_inside_s)),
+      real("summaries.valid_min_coverage_h", 0, 25, INSOLED_MEMBER(summaries.valid_min_coverage_h)),
       text("http.bind", INSOLED_MEMBER(http.bind)),
       integer("http.port", 1, 65535, INSOLED_MEMBER(http.port)),
       one_of("logging.level",

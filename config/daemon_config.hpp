@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <string>
 
+#include "core/daily_summary.hpp"
+#include "core/episode_rules.hpp"
+
 namespace insoled::config {
 
 enum class source_kind { serial, tcp, replay, simulator };
@@ -41,6 +44,8 @@ struct storage_config {
   std::string database = "insoled.db";  // SQLite file; empty: store nothing
   double checkpoint_interval_s = 4;     // the most of an episode in progress a crash may lose
                                         // (plus the writer's 0.2 s batch delay)
+  bool raw_samples = false;             // also keep every sample's ADC counts, a row per minute
+  double raw_retention_days = 7;        // raw minutes older than this (behind the newest) go
 };
 
 struct http_config {
@@ -57,6 +62,11 @@ struct daemon_config {
   wearer_config wearer;
   classifier_config classifier;
   storage_config storage;
+  // The episode builder's cleaning rules (`episodes.*`; sample_period_s, max_sample_interval_s
+  // and min_swing_s are not configurable) and the daily summaries' validity (`summaries.*`).
+  // The daemon and `insoled summarize` both take them from here.
+  core::episode_rules episodes;
+  core::summary_rules summaries;
   http_config http;
   logging_config logging;
 };

@@ -1,10 +1,12 @@
 # db: owns SQLite. RAII connection/statement/transaction, schema and migrations, the episode and
-# summary store, the storage thread, and the time-zone file loader. Depends on core only.
+# summary store, the raw samples' encoding, the storage thread, and the time-zone file loader. Depends on core only.
 find_package(SQLite3 REQUIRED)
 add_library(insoled_db STATIC
   connection.cpp
   episode_store.cpp
   episode_writer.cpp
+  raw_minute_codec.cpp
+  raw_minute_recorder.cpp
   schema.cpp
   statement.cpp
   summary_table.cpp

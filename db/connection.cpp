@@ -65,6 +65,8 @@ void connection::set_user_version(int v) { exec("PRAGMA user_version = " + std::
 
 std::int64_t connection::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
 
+std::int64_t connection::changes() const { return sqlite3_changes64(db_); }
+
 bool connection::read_only() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
 }  // namespace insoled::db

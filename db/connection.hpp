@@ -34,6 +34,8 @@ class connection {
   int user_version();
   void set_user_version(int v);
   std::int64_t last_insert_rowid() const;
+  // Rows changed by the last INSERT, UPDATE or DELETE.
+  std::int64_t changes() const;
   bool read_only() const;
 
   sqlite3* handle() const { return db_; }

@@ -2,6 +2,11 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+
 #include "core/day_summarizer.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"
@@ -46,8 +51,10 @@ struct episode_store::statements {
                                "SELECT 1,?1,?2,?3,?4,?5,?6,?7 WHERE NOT EXISTS "
                                "(SELECT 1 FROM episodes WHERE start_t_s >= ?2)")),
         insert_gap(db, "INSERT OR REPLACE INTO gaps (start_t_s, end_t_s) VALUES (?1, ?2)"),
-        insert_raw(db, "INSERT OR REPLACE INTO raw_minutes (minute_t_s, samples, data) VALUES (?1, ?2, ?3)"),
-        prune_raw(db, "DELETE FROM raw_minutes WHERE minute_t_s < ?1") {}
+        insert_raw(db, "INSERT OR REPLACE INTO raw_minutes (minute_t_s, first_t_s, samples, data) "
+                       "VALUES (?1, ?2, ?3, ?4)"),
+        prune_raw(db, "DELETE FROM raw_minutes WHERE rowid IN (SELECT rowid FROM raw_minutes "
+                      "WHERE minute_t_s < ?1 ORDER BY minute_t_s LIMIT ?2)") {}
   statement insert_episode, clear_checkpoint, put_checkpoint, insert_gap, insert_raw, prune_raw;
 };
 
@@ -88,10 +95,27 @@ void episode_store::recover() {
   recovered_ = std::move(open);
 }
 
+std::int64_t episode_store::prune_raw_minutes(double newest_t_s) {
+  st_->prune_raw.bind(1, static_cast<std::int64_t>(std::floor(newest_t_s - options_.raw_retention_s)))
+      .bind(2, options_.raw_prune_rows);
+  st_->prune_raw.run();
+  return db_.changes();
+}
+
 void episode_store::write(std::span<const store_item> items) {
   if (!st_) throw sqlite_error(SQLITE_READONLY, "episode store " + db_.path() + " is read-only");
+  std::optional<double> newest_t_s;
+  auto saw = [&](double t_s) { newest_t_s = std::max(newest_t_s.value_or(t_s), t_s); };
   transaction tx(db_);
   for (const auto& item : items) {
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, checkpoint>) saw(x.open.end_t_s);
+          else if constexpr (std::is_same_v<T, raw_minute>) saw(x.first_t_s);
+          else saw(x.end_t_s);
+        },
+        item);
     if (const auto* e = std::get_if<core::episode>(&item)) {
       bind_episode(st_->insert_episode, *e);
       st_->insert_episode.bind(8, e->cut_short ? 1 : 0);
@@ -105,13 +129,16 @@ void episode_store::write(std::span<const store_item> items) {
       bind_episode(st_->put_checkpoint, c->open);
       st_->put_checkpoint.run();
     } else if (const auto* r = std::get_if<raw_minute>(&item)) {
-      st_->insert_raw.bind(1, r->minute_t_s).bind(2, r->samples).bind(3, std::span<const std::byte>(r->data));
+      st_->insert_raw.bind(1, r->minute_t_s).bind(2, r->first_t_s).bind(3, r->samples)
+          .bind(4, std::span<const std::byte>(r->data));
       st_->insert_raw.run();
-      st_->prune_raw.bind(1, r->minute_t_s - static_cast<std::int64_t>(options_.raw_retention_s));
-      st_->prune_raw.run();
     }
   }
+  const bool prune = newest_t_s && *newest_t_s >= next_prune_t_s_;
+  const std::int64_t pruned = prune ? prune_raw_minutes(*newest_t_s) : 0;
   tx.commit();
+  if (prune)
+    next_prune_t_s_ = pruned >= options_.raw_prune_rows ? -1e300 : *newest_t_s + options_.raw_prune_interval_s;
 }
 
 std::vector<core::episode> episode_store::episodes_between(double t0, double t1) {
@@ -145,12 +172,28 @@ std::optional<core::episode> episode_store::in_progress() {
 }
 
 std::vector<raw_minute> episode_store::raw_minutes_between(std::int64_t t0, std::int64_t t1) {
-  statement st(db_, "SELECT minute_t_s, samples, data FROM raw_minutes WHERE minute_t_s >= ?1 AND "
-                    "minute_t_s < ?2 ORDER BY minute_t_s");
+  statement st(db_, "SELECT minute_t_s, first_t_s, samples, data FROM raw_minutes WHERE minute_t_s >= ?1 AND "
+                    "minute_t_s < ?2 ORDER BY minute_t_s, first_t_s");
   st.bind(1, t0).bind(2, t1);
   std::vector<raw_minute> out;
   while (st.step())
-    out.push_back({st.column_int64(0), static_cast<std::int32_t>(st.column_int64(1)), st.column_blob(2)});
+    out.push_back({st.column_int64(0), st.column_double(1), static_cast<std::int32_t>(st.column_int64(2)),
+                   st.column_blob(3)});
+  return out;
+}
+
+std::vector<raw_sample> episode_store::raw_samples_between(double t0, double t1) {
+  std::vector<raw_sample> out;
+  const auto first_minute = static_cast<std::int64_t>(std::floor(t0 / 60)) * 60;
+  const auto end_minute = static_cast<std::int64_t>(std::floor(t1 / 60)) * 60 + 60;
+  for (const auto& row : raw_minutes_between(first_minute, end_minute)) {
+    const auto samples = decode_raw_minute(row.data);
+    if (!samples || samples->size() != static_cast<std::size_t>(row.samples))
+      throw std::runtime_error("raw minute " + std::to_string(row.minute_t_s) + " (first sample at " +
+                               std::to_string(row.first_t_s) + " s) in " + db_.path() + " is not well formed");
+    for (const auto& s : *samples)
+      if (s.t_s >= t0 && s.t_s < t1) out.push_back(s);
+  }
   return out;
 }
 

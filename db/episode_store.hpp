@@ -18,6 +18,7 @@
 #include "core/episode.hpp"
 #include "core/time_zone.hpp"
 #include "db/connection.hpp"
+#include "db/raw_minute_codec.hpp"
 #include "db/store_item.hpp"
 
 namespace insoled::db {
@@ -28,7 +29,13 @@ struct store_options {
   bool synchronous_full = true;      // fsync at each commit (FULL); NORMAL survives process kills
                                      // but may lose the last commits on power loss
   std::int64_t max_size_bytes = 0;   // 0: unlimited; beyond it writes fail as on a full disk
-  double raw_retention_s = 7 * 86400.0;  // raw minutes older than this behind the newest go
+  // Retention of raw minutes: rows of minutes older than raw_retention_s behind the newest time
+  // written (of any item: with raw samples off the old rows still go) are deleted, at most
+  // raw_prune_rows per pass, one pass per raw_prune_interval_s of written time, or at the next
+  // write while a pass found more than it could delete.
+  double raw_retention_s = 7 * 86400.0;
+  std::int64_t raw_prune_rows = 60;
+  double raw_prune_interval_s = 60;
 };
 
 class episode_store {
@@ -49,7 +56,11 @@ class episode_store {
   // Gaps overlapping [t0_s, t1_s) (and the one starting last before t0_s), sorted by start.
   std::vector<core::gap> gaps_between(double t0_s, double t1_s);
   std::optional<core::episode> in_progress();
+  // Rows of minutes in [t0_s, t1_s), by minute and first sample.
   std::vector<raw_minute> raw_minutes_between(std::int64_t t0_s, std::int64_t t1_s);
+  // The raw samples with t0_s <= t_s < t1_s, decoded, in time order. Throws std::runtime_error
+  // naming the row when a stored row is not well formed.
+  std::vector<raw_sample> raw_samples_between(double t0_s, double t1_s);
 
   // Recomputes the summaries of local days first..last from the stored episodes and gaps, stores
   // them (replacing older ones) and returns them.
@@ -64,11 +75,14 @@ class episode_store {
  private:
   struct statements;
   void recover();
+  // One bounded pass of raw retention; returns the rows deleted. Inside write()'s transaction.
+  std::int64_t prune_raw_minutes(double newest_t_s);
 
   store_options options_;
   connection db_;
   std::unique_ptr<statements> st_;
   std::optional<core::episode> recovered_;
+  double next_prune_t_s_ = -1e300;  // written time at which the next retention pass runs
 };
 
 }  // namespace insoled::db

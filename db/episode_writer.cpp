@@ -60,12 +60,15 @@ bool episode_writer::submit(store_item item) {
     std::lock_guard lock(mutex_);
     const bool coalesces = !queue_.empty() && std::holds_alternative<db::checkpoint>(queue_.back().item) &&
                            std::holds_alternative<db::checkpoint>(item);
-    if (!coalesces && queue_.size() >= options_.queue_capacity) {
+    const bool raw = std::holds_alternative<raw_minute>(item);
+    if ((!coalesces && queue_.size() >= options_.queue_capacity) ||
+        (raw && stats_.raw_pending >= options_.max_pending_raw_minutes)) {
       ++stats_.rejected;
       return false;
     }
     append(queue_, {std::move(item), 1});
     ++stats_.accepted;
+    if (raw) ++stats_.raw_pending;
   }
   wake_.notify_one();
   return true;
@@ -145,8 +148,11 @@ void episode_writer::run() {
       error = describe(e);
       store_.reset();  // reopen next time: the file may have been fixed, remounted or replaced
     }
-    std::uint64_t weight = 0;
-    for (const auto& q : batch) weight += q.weight;
+    std::uint64_t weight = 0, raw_minutes = 0;
+    for (const auto& q : batch) {
+      weight += q.weight;
+      raw_minutes += std::holds_alternative<raw_minute>(q.item) ? 1 : 0;
+    }
     bool recovered = false, give_up = false;
     std::uint64_t rejected = 0, failures = 0;
     {
@@ -155,6 +161,7 @@ void episode_writer::run() {
       if (error.empty()) {
         recovered = stats_.failing;
         stats_.committed += weight;
+        stats_.raw_pending -= raw_minutes;
         stats_.failing = false;
       } else {
         ++stats_.failures;
@@ -165,7 +172,8 @@ void episode_writer::run() {
     }
     // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
     if (rejected > rejected_reported) {
-      log(log_level::warning, "storage: queue full, " + std::to_string(rejected) + " items refused so far");
+      log(log_level::warning, "storage: queue full (or too many raw minutes waiting), " + std::to_string(rejected) +
+                                  " items refused so far");
       rejected_reported = rejected;
     }
     if (error.empty()) {

@@ -35,6 +35,10 @@ struct writer_options {
   double retry_initial_s = 0.5;         // first retry after a failure; doubles up to retry_max_s
   double retry_max_s = 30;
   double shutdown_timeout_s = 5;        // how long the destructor keeps retrying a failing write
+  // Raw minutes waiting or being retried (about 30 KB each); more are refused, so that a long
+  // storage failure cannot grow memory with optional data. Episodes, gaps and checkpoints are
+  // bounded by queue_capacity only.
+  std::size_t max_pending_raw_minutes = 120;
   std::optional<core::time_zone> tz;    // when set, summaries of the days touched are kept current
   core::summary_rules summary_rules;
   log_sink log;                         // none: silent
@@ -43,7 +47,8 @@ struct writer_options {
 struct writer_stats {
   std::uint64_t accepted = 0;   // items submitted and queued
   std::uint64_t committed = 0;  // of them, in the database (coalesced checkpoints included)
-  std::uint64_t rejected = 0;   // refused because the queue was full
+  std::uint64_t rejected = 0;   // refused because the queue (or the raw minutes' bound) was full
+  std::uint64_t raw_pending = 0;  // raw minutes accepted and not yet committed
   std::uint64_t failures = 0;   // failed write attempts
   bool failing = false;         // the last attempt failed
 };

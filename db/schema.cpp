@@ -71,6 +71,23 @@ CREATE TABLE raw_minutes (
   data BLOB NOT NULL
 );
 )sql",
+    // 3: raw_minutes holds the encoding of db/raw_minute_codec.hpp. One UTC minute may have
+    // several rows (a restart or a clock step inside it), told apart by their first sample, so
+    // that a row never replaces another. Rows of version 2 (whose format was undefined: nothing
+    // wrote them) are kept, with first_t_s = minute_t_s.
+    R"sql(
+CREATE TABLE raw_minutes_v3 (
+  minute_t_s INTEGER NOT NULL,
+  first_t_s REAL NOT NULL,
+  samples INTEGER NOT NULL,
+  data BLOB NOT NULL,
+  PRIMARY KEY (minute_t_s, first_t_s)
+);
+INSERT INTO raw_minutes_v3 (minute_t_s, first_t_s, samples, data)
+  SELECT minute_t_s, minute_t_s, samples, data FROM raw_minutes;
+DROP TABLE raw_minutes;
+ALTER TABLE raw_minutes_v3 RENAME TO raw_minutes;
+)sql",
 };
 
 }  // namespace

@@ -17,9 +17,11 @@ struct checkpoint {
   core::episode open;
 };
 
-// One minute of raw samples in a format the caller defines (for example packed frames).
+// The raw samples of one UTC minute, or of part of it, encoded (db/raw_minute_codec.hpp). Rows of
+// one minute are told apart by their first sample and never replace each other.
 struct raw_minute {
   std::int64_t minute_t_s = 0;  // start of the UTC minute, seconds since the Unix epoch
+  double first_t_s = 0;         // host time of the row's first sample
   std::int32_t samples = 0;
   std::vector<std::byte> data;
 };

@@ -12,7 +12,7 @@ std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor exe
   handlers.on_sample = [shared, &status, sink](const core::raw_frame& f, double t_s, bool link_gap) {
     const auto& s = shared->push(f, t_s, link_gap);
     status.publish(s);
-    if (sink) sink->on_sample(s);
+    if (sink) sink->on_sample(f, s);
   };
   handlers.on_gap = [sink](double start_s, double end_s) {
     if (sink) sink->on_gap(start_s, end_s);

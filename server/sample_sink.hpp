@@ -2,6 +2,7 @@
 // Where classified samples go after the status board: the episode builder and its store (issue
 // 6) implement this. Calls come on the link's strand, in order.
 
+#include "core/raw_frame.hpp"
 #include "core/sample_pipeline.hpp"
 
 namespace insoled::server {
@@ -9,8 +10,9 @@ namespace insoled::server {
 class sample_sink {
  public:
   virtual ~sample_sink() = default;
-  // Every classified sample. Must not block: hand heavy work (SQLite) to another thread.
-  virtual void on_sample(const core::pipeline_sample& s) = 0;
+  // Every classified sample `s`, with the frame it was computed from. Must not block: hand heavy
+  // work (SQLite) to another thread.
+  virtual void on_sample(const core::raw_frame& frame, const core::pipeline_sample& s) = 0;
   // A link gap from the last sample before it to the first after it (host seconds).
   virtual void on_gap(double start_s, double end_s) = 0;
   // The daemon is stopping: store everything pending. May block; called once, after the link

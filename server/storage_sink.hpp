@@ -1,14 +1,18 @@
 #pragma once
 // The daemon's storage (issue 6) as a sample_sink: each classified sample goes to the episode
-// builder (db::episode_recorder, on the link's strand, never blocking) and from there to the
-// storage thread (db::episode_writer), with a checkpoint of the episode in progress every
-// storage.checkpoint_interval_s. The writer logs through the daemon's log.
+// builder (db::episode_recorder, on the link's strand, never blocking, with the rules of
+// `episodes.*`) and from there to the storage thread (db::episode_writer), with a checkpoint of
+// the episode in progress every storage.checkpoint_interval_s. With storage.raw_samples the
+// frame's ADC counts also go into rows of a minute (db::raw_minute_recorder), through the same
+// thread. The writer logs through the daemon's log.
 
+#include <optional>
 #include <string>
 
 #include "config/daemon_config.hpp"
 #include "db/episode_recorder.hpp"
 #include "db/episode_writer.hpp"
+#include "db/raw_minute_recorder.hpp"
 #include "server/sample_sink.hpp"
 
 namespace insoled::server {
@@ -20,7 +24,10 @@ class storage_sink final : public sample_sink {
   // time zone that cannot be loaded. `classifier` names the method in the stored episodes.
   storage_sink(const config::daemon_config& c, const std::string& classifier);
 
-  void on_sample(const core::pipeline_sample& s) override { recorder_.push(s.sample); }
+  void on_sample(const core::raw_frame& frame, const core::pipeline_sample& s) override {
+    recorder_.push(s.sample);
+    if (raw_) raw_->push(s.sample.t_s, frame.adc);
+  }
   // Holes reach the episode builder through the samples' gap_before; nothing more to do here.
   void on_gap(double, double) override {}
   // Closes the episode in progress (cut short) and waits, bounded, until everything is committed.
@@ -29,6 +36,7 @@ class storage_sink final : public sample_sink {
  private:
   db::episode_writer writer_;
   db::episode_recorder recorder_;
+  std::optional<db::raw_minute_recorder> raw_;  // when storage.raw_samples
 };
 
 }  // namespace insoled::server

@@ -1,14 +1,20 @@
 // `insoled summarize REC.csv [--tz ZONE] [--start ISO-8601] [--json] [--method M] [--model FILE]
-// [--group G]`: the daemon's pipeline (core::sample_pipeline: factors, classifier, off feet, then
-// the episode builder) over a recording, and the episodes and daily summaries it makes.
+// [--group G] [--config FILE] [--set key=value ...]`: the daemon's pipeline (core::sample_pipeline:
+// factors, classifier, off feet, then the episode builder) over a recording, and the episodes and
+// daily summaries it makes. The cleaning rules (`episodes.*`) and the summaries' validity
+// (`summaries.*`) come from the daemon's configuration, loaded and checked as by `insoled run`.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
+#include <vector>
 
+#include "config/config_loader.hpp"
 #include "config/daemon_config.hpp"
 #include "core/activity_record.hpp"
 #include "core/sample_pipeline.hpp"
@@ -30,7 +36,10 @@ struct summarize_options {
   bool json = false;
   std::string method = "ann";
   std::string model;  // empty: the default model of the group
-  std::string group;  // empty: the recording's group, else healthy
+  std::string group;  // empty: the recording's group, else the configuration's
+  std::string config_file;        // empty: the defaults
+  std::vector<std::string> sets;  // "key=value", as `insoled run --set`
+  const CLI::Option* method_flag = nullptr;  // given on the line: overrides classifier.method
 };
 
 // The machine's zone: $TZ, else the zoneinfo file /etc/localtime links to, else UTC.
@@ -41,6 +50,29 @@ std::string system_zone_name() {
   const auto at = target.find("zoneinfo/");
   if (!ec && at != std::string::npos) return target.substr(at + 9);
   return "UTC";
+}
+
+// The daemon's configuration as the options give it; flags given on the line win. Throws
+// config::config_error (one line) for a bad file or value.
+config::daemon_config configuration_of(const summarize_options& o, const core::recording_header& h,
+                                       double height_m) {
+  config::daemon_config c = config::load_config(
+      o.config_file.empty() ? std::nullopt : std::optional(o.config_file), o.sets);
+  c.wearer.height_m = height_m;
+  if (!o.group.empty()) c.wearer.group = o.group;
+  else if (!h.group.empty()) c.wearer.group = h.group;
+  if (o.method_flag->count() > 0) c.classifier.method = o.method;
+  if (!o.model.empty()) c.classifier.model = o.model;
+  return c;
+}
+
+// --tz, else the configuration's wearer.time_zone when a file or a --set names the configuration
+// (the daemon's zone, UTC unless set), else the system's.
+std::string zone_name_of(const summarize_options& o, const config::daemon_config& c) {
+  if (!o.tz.empty()) return o.tz;
+  const bool zone_set = std::any_of(o.sets.begin(), o.sets.end(),
+                                    [](const std::string& s) { return s.starts_with("wearer.time_zone="); });
+  return !o.config_file.empty() || zone_set ? c.wearer.time_zone : system_zone_name();
 }
 
 std::string local_time_text(double t_s, const core::time_zone& tz) {
@@ -71,7 +103,10 @@ void print_text(const core::activity_record& r, const core::time_zone& tz) {
 }
 
 int run_summarize(const summarize_options& o) {
-  const core::time_zone tz = db::load_time_zone(o.tz.empty() ? system_zone_name() : o.tz);
+  recording_stream rec(o.path, "the pipeline needs");
+  const auto& h = rec.header();
+  const config::daemon_config c = configuration_of(o, h, rec.height_m());
+  const core::time_zone tz = db::load_time_zone(zone_name_of(o, c));
   double start_t_s;
   if (o.start.empty()) {
     const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -82,22 +117,15 @@ int run_summarize(const summarize_options& o) {
     start_t_s = core::to_utc_s(*w, tz);
   }
 
-  recording_stream rec(o.path, "the pipeline needs");
-  const auto& h = rec.header();
-  config::daemon_config c;
-  c.wearer.height_m = rec.height_m();
-  c.wearer.group = !o.group.empty() ? o.group : !h.group.empty() ? h.group : "healthy";
-  c.classifier.method = o.method;
-  c.classifier.model = o.model;
   auto cls = make_configured_classifier(c);
   core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(rec.height_m()), h.fs_hz,
                                  cls.factors, std::move(cls.classifier), cls.steps);
-  core::record_builder builder(core::episode_rules{}, std::string(pipeline.method()));
+  core::record_builder builder(c.episodes, std::string(pipeline.method()));
 
   core::recorded_sample s;
   bool gap = false;
   while (rec.next(s, gap)) builder.push(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap).sample);
-  const core::activity_record record = builder.finish(tz);
+  const core::activity_record record = builder.finish(tz, c.summaries);
   if (o.json) std::cout << activity_json(record).dump() << "\n";
   else print_text(record, tz);
   return std::cout ? exit_ok : exit_failure;
@@ -112,10 +140,17 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: the system's)");
   sub->add_option("--start", o->start, "Wall-clock time of the first sample, ISO-8601 (default: midnight of today in the zone)");
   sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
-  sub->add_option("--method", o->method, "Classifier")->capture_default_str()->check(CLI::IsMember({"ann", "tam", "cop_w"}));
+  o->method_flag = sub->add_option("--method", o->method, "Classifier (default: classifier.method, ann)")
+                       ->check(CLI::IsMember({"ann", "tam", "cop_w"}));
   sub->add_option("--model", o->model, "Model file (default: models/<group>.json)")->check(CLI::ExistingFile);
   sub->add_option("--group", o->group, "Wearer group for the default model (default: the recording's)")
       ->check(CLI::IsMember({"healthy", "patient"}));
+  sub->add_option("--config", o->config_file,
+                  "Daemon configuration (config/insoled.example.json): episodes.*, summaries.*, classifier.*, "
+                  "wearer.group and wearer.time_zone are used")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--set", o->sets, "Override one configuration key, e.g. --set episodes.merge_gap_s=5 (repeatable)")
+      ->type_name("KEY=VALUE");
   out.push_back({sub, [o] { return run_summarize(*o); }});
 }
 

@@ -3,4 +3,5 @@ insoled_add_test(config_tests
     config_loader_test.cpp
     model_file_test.cpp
     report_json_test.cpp
+    rules_config_test.cpp
   LIBS insoled_config nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -69,6 +70,14 @@ TEST(config_loader, the_example_file_documents_every_key_with_its_default) {
   EXPECT_EQ(c.classifier.model, d.classifier.model);
   EXPECT_EQ(c.storage.database, d.storage.database);
   EXPECT_EQ(c.storage.checkpoint_interval_s, d.storage.checkpoint_interval_s);
+  EXPECT_EQ(c.storage.raw_samples, d.storage.raw_samples);
+  EXPECT_EQ(c.storage.raw_retention_days, d.storage.raw_retention_days);
+  EXPECT_EQ(c.episodes.min_duration_s, d.episodes.min_duration_s);
+  EXPECT_EQ(c.episodes.merge_gap_s, d.episodes.merge_gap_s);
+  EXPECT_EQ(c.episodes.settle_s, d.episodes.settle_s);
+  EXPECT_EQ(c.episodes.min_walking_steps, d.episodes.min_walking_steps);
+  EXPECT_EQ(c.episodes.max_gap_inside_s, d.episodes.max_gap_inside_s);
+  EXPECT_EQ(c.summaries.valid_min_coverage_h, d.summaries.valid_min_coverage_h);
   EXPECT_EQ(c.http.bind, d.http.bind);
   EXPECT_EQ(c.http.port, d.http.port);
   EXPECT_EQ(c.logging.level, d.logging.level);
@@ -77,10 +86,9 @@ TEST(config_loader, the_example_file_documents_every_key_with_its_default) {
   std::ifstream in(example);
   const auto j = nlohmann::json::parse(in, nullptr, true, true);
   for (const auto& o : detail::options()) {
-    const std::string key(o.key);
-    const auto dot = key.find('.');
-    EXPECT_TRUE(j.contains(key.substr(0, dot)) && j[key.substr(0, dot)].contains(key.substr(dot + 1)))
-        << key;
+    std::string pointer(o.key);  // "episodes.min_duration_s.walking" -> "/episodes/min_duration_s/walking"
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    EXPECT_TRUE(j.contains(nlohmann::json::json_pointer("/" + pointer))) << o.key;
   }
 }
 
@@ -110,7 +118,8 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
       {"height of the wrong type", R"({"wearer": {"height_m": "tall"}})", {},
        "config: wearer.height_m must be a number, got \"tall\""},
       {"unknown top-level key", R"({"sources": {}})", {},
-       "config: unknown key sources (allowed: source, wearer, classifier, storage, http, logging)"},
+       "config: unknown key sources (allowed: source, wearer, classifier, storage, episodes, summaries, http, "
+       "logging)"},
       {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
        "config: unknown key http.prt (allowed in http: bind, port)"},
       {"unknown --set key", nullptr, {"wearer.weight_kg=70"},
@@ -151,6 +160,36 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: source.path must be set when source.kind is replay"},
       {"backoff start above its cap", nullptr, {"source.backoff_initial_s=40", "source.backoff_max_s=10"},
        "config: source.backoff_initial_s must be at most source.backoff_max_s (10), got 40"},
+      {"raw samples not a boolean", nullptr, {"storage.raw_samples=yes"},
+       "config: storage.raw_samples must be true or false, got \"yes\""},
+      {"raw retention too short", R"({"storage": {"raw_retention_days": 0}})", {},
+       "config: storage.raw_retention_days must be between 1 and 3650, got 0"},
+      {"negative minimum duration", R"({"episodes": {"min_duration_s": {"walking": -1}}})", {},
+       "config: episodes.min_duration_s.walking must be between 0 and 600, got -1"},
+      {"minimum standing from --set", nullptr, {"episodes.min_duration_s.standing=601"},
+       "config: episodes.min_duration_s.standing must be between 0 and 600, got 601"},
+      {"minimum off feet of the wrong type", nullptr, {"episodes.min_duration_s.off_feet=long"},
+       "config: episodes.min_duration_s.off_feet must be a number, got \"long\""},
+      {"minimum durations not an object", R"({"episodes": {"min_duration_s": 3}})", {},
+       "config: episodes.min_duration_s must be an object, got 3"},
+      {"unknown state", R"({"episodes": {"min_duration_s": {"sitting": 3}}})", {},
+       "config: unknown key episodes.min_duration_s.sitting (allowed in episodes.min_duration_s: "
+       "standing, walking, off_feet)"},
+      {"merge gap too long", nullptr, {"episodes.merge_gap_s=61"},
+       "config: episodes.merge_gap_s must be between 0 and 60, got 61"},
+      {"negative settle", R"({"episodes": {"settle_s": -0.5}})", {},
+       "config: episodes.settle_s must be between 0 and 60, got -0.5"},
+      {"fractional steps", nullptr, {"episodes.min_walking_steps=8.5"},
+       "config: episodes.min_walking_steps must be an integer, got 8.5"},
+      {"too many steps", nullptr, {"episodes.min_walking_steps=1001"},
+       "config: episodes.min_walking_steps must be between 0 and 1000, got 1001"},
+      {"gap inside too long", R"({"episodes": {"max_gap_inside_s": 601}})", {},
+       "config: episodes.max_gap_inside_s must be between 0 and 600, got 601"},
+      {"unknown episode key", R"({"episodes": {"min_bout_s": 3}})", {},
+       "config: unknown key episodes.min_bout_s (allowed in episodes: min_duration_s, merge_gap_s, "
+       "settle_s, min_walking_steps, max_gap_inside_s)"},
+      {"validity beyond a day", nullptr, {"summaries.valid_min_coverage_h=26"},
+       "config: summaries.valid_min_coverage_h must be between 0 and 25, got 26"},
       {"--set without =", nullptr, {"wearer.height_m"},
        "config: --set expects key=value, got \"wearer.height_m\""},
       {"syntax error", "{\n  \"wearer\": {\"height_m\": 1.7,}\n}", {},

@@ -2,4 +2,6 @@ insoled_add_test(db_tests
   SOURCES
     episode_store_test.cpp
     episode_writer_test.cpp
+    raw_minute_codec_test.cpp
+    raw_minute_recorder_test.cpp
   LIBS insoled_db)

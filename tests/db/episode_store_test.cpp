@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <random>
 #include <stdexcept>
 
 #include "core/time_zone.hpp"
+#include "db/raw_minute_codec.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
@@ -39,6 +41,17 @@ std::int64_t count(db::connection& c, const std::string& table) {
 
 constexpr double t0 = 1'780'000'000.0;
 
+// A file left at schema `version` by an older program: one walking episode of 100 steps by "tam",
+// plus what `more_sql` inserts.
+void make_old_file(const std::string& path, int version, const std::string& more_sql = "") {
+  db::connection c(path);
+  db::migrate(c, version);
+  c.exec("INSERT INTO episodes (state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
+         "VALUES (1, 100.0, 160.0, 100, 'tam', 0.9, 0, 0)");
+  if (!more_sql.empty()) c.exec(more_sql);
+  EXPECT_EQ(c.user_version(), version);
+}
+
 }  // namespace
 
 TEST(episode_store, fresh_file_is_at_the_latest_version_in_wal_mode) {
@@ -53,15 +66,9 @@ TEST(episode_store, fresh_file_is_at_the_latest_version_in_wal_mode) {
 TEST(episode_store, migrates_a_version_1_file_in_place) {
   test::temp_dir dir;
   const auto path = dir.file("old.db");
-  {
-    db::connection c(path);
-    db::migrate(c, 1);
-    c.exec("INSERT INTO episodes (state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
-           "VALUES (1, 100.0, 160.0, 100, 'tam', 0.9, 0, 0)");
-    EXPECT_EQ(c.user_version(), 1);
-  }
+  make_old_file(path, 1);
   db::episode_store store(path);
-  EXPECT_EQ(store.db().user_version(), 2);
+  EXPECT_EQ(store.db().user_version(), db::schema_version);
   const auto eps = store.episodes_between(0, 1000);
   ASSERT_EQ(eps.size(), 1u);
   EXPECT_EQ(eps[0].classifier, "tam");
@@ -200,19 +207,81 @@ TEST(episode_store, summaries_recompute_and_read_back) {
   }
 }
 
-TEST(episode_store, raw_minutes_keep_a_bounded_retention) {
+namespace {
+
+// A row of `n` samples at 100 Hz from first_t_s, every count 100 + the sample's index.
+db::raw_minute raw_row(double first_t_s, int n = 6000) {
+  db::raw_minute_encoder e;
+  for (int i = 0; i < n; ++i) {
+    core::adc_array a;
+    a.fill(static_cast<std::uint16_t>(100 + i % 3000));
+    e.push(first_t_s + i * 0.01, a);
+  }
+  return {static_cast<std::int64_t>(std::floor(first_t_s / 60)) * 60, first_t_s, n, e.finish()};
+}
+
+}  // namespace
+
+TEST(episode_store, migrates_a_version_2_file_in_place_keeping_its_rows) {
+  test::temp_dir dir;
+  const auto path = dir.file("v2.db");
+  make_old_file(path, 2, "INSERT INTO raw_minutes (minute_t_s, samples, data) VALUES (120, 3, x'0102')");
+  db::episode_store store(path);
+  EXPECT_EQ(store.db().user_version(), 3);
+  const auto eps = store.episodes_between(0, 1000);
+  ASSERT_EQ(eps.size(), 1u);
+  EXPECT_EQ(eps[0].steps, 100);
+  const auto old_rows = store.raw_minutes_between(0, 1000);
+  ASSERT_EQ(old_rows.size(), 1u);
+  EXPECT_EQ(old_rows[0].first_t_s, 120.0);
+  EXPECT_EQ(old_rows[0].samples, 3);
+  // Not format 1: reading its samples names the row instead of inventing samples.
+  EXPECT_THROW(store.raw_samples_between(0, 1000), std::runtime_error);
+  // Two rows of one minute (a restart inside it) no longer replace each other.
+  store.write(std::vector<db::store_item>{raw_row(t0 + 0.5, 1000), raw_row(t0 + 30.5, 1000)});
+  EXPECT_EQ(store.raw_minutes_between(1000, std::int64_t{1} << 40).size(), 2u);
+  EXPECT_EQ(store.db().pragma("integrity_check"), "ok");
+}
+
+TEST(episode_store, raw_samples_read_back_decoded_by_time_range) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  const double start = std::floor(t0 / 60) * 60 + 0.005;
+  store.write(std::vector<db::store_item>{raw_row(start), raw_row(start + 60), raw_row(start + 120)});
+  const auto all = store.raw_samples_between(0, 1e12);
+  ASSERT_EQ(all.size(), 18000u);
+  EXPECT_EQ(all[6000].adc[0], 100);
+  EXPECT_EQ(all[5999].adc[9], 100 + 5999 % 3000);
+  const auto some = store.raw_samples_between(start + 59.5, start + 60.5);  // across two rows
+  ASSERT_EQ(some.size(), 100u);
+  EXPECT_NEAR(some.front().t_s, start + 59.5, 1e-3);
+  for (std::size_t i = 1; i < some.size(); ++i) EXPECT_GT(some[i].t_s, some[i - 1].t_s);
+}
+
+TEST(episode_store, raw_retention_deletes_old_minutes_a_bounded_number_per_pass) {
   test::temp_dir dir;
   db::store_options o;
   o.raw_retention_s = 3600;
+  o.raw_prune_rows = 50;
+  o.raw_prune_interval_s = 120;
   db::episode_store store(dir.file("a.db"), o);
-  std::vector<db::store_item> items;
-  for (int m = 0; m < 180; ++m)
-    items.push_back(db::raw_minute{1'780'000'020 + m * 60, 6000, std::vector<std::byte>(64, std::byte{7})});
-  store.write(items);
-  const auto kept = store.raw_minutes_between(0, std::int64_t{1} << 40);
-  EXPECT_EQ(kept.size(), 61u);  // the newest minute and the hour before it
-  EXPECT_EQ(kept.back().samples, 6000);
-  EXPECT_EQ(kept.back().data.size(), 64u);
+  const double m0 = std::floor(t0 / 60) * 60;
+  std::vector<db::store_item> backlog;
+  for (int m = 0; m < 180; ++m) backlog.push_back(raw_row(m0 + m * 60, 10));
+  store.write(backlog);  // 119 minutes are beyond the hour before the newest: 50 go at once
+  auto kept = [&] { return store.raw_minutes_between(0, std::int64_t{1} << 40).size(); };
+  EXPECT_EQ(kept(), 130u);
+  store.write(std::vector<db::store_item>{ep(state::standing, m0 + 179 * 60 - 2, m0 + 179 * 60 - 1)});
+  EXPECT_EQ(kept(), 80u);  // a full pass: the next write runs another
+  store.write(std::vector<db::store_item>{ep(state::standing, m0 + 179 * 60 - 1, m0 + 179 * 60)});
+  EXPECT_EQ(kept(), 61u);  // the newest minute and the hour before it
+  const auto rows = store.raw_minutes_between(0, std::int64_t{1} << 40);
+  EXPECT_EQ(rows.front().minute_t_s, static_cast<std::int64_t>(m0) + 119 * 60);
+  // The backlog is gone: the next pass waits for raw_prune_interval_s of written time.
+  store.write(std::vector<db::store_item>{raw_row(m0 + 180 * 60, 10)});
+  EXPECT_EQ(kept(), 62u);
+  store.write(std::vector<db::store_item>{raw_row(m0 + 181 * 60, 10)});
+  EXPECT_EQ(kept(), 61u);
 }
 
 TEST(episode_store, read_only_viewer_reads_but_never_writes) {

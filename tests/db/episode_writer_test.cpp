@@ -17,9 +17,13 @@
 #include "core/episode_builder.hpp"
 #include "db/episode_recorder.hpp"
 #include "db/statement.hpp"
+#include "tests/db/writer_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
+using test::fast_options;
+using test::log_lines;
+using test::wait_for;
 using core::state;
 
 namespace {
@@ -33,44 +37,6 @@ core::episode ep(state st, double a, double b) {
   e.end_t_s = b;
   e.classifier = "ann";
   return e;
-}
-
-// Collects log lines from the writer thread.
-struct log_lines {
-  std::mutex m;
-  std::vector<std::string> lines;
-  db::log_sink sink() {
-    return [this](db::log_level, const std::string& l) {
-      std::lock_guard g(m);
-      lines.push_back(l);
-    };
-  }
-  bool contains(const std::string& s) {
-    std::lock_guard g(m);
-    for (const auto& l : lines)
-      if (l.find(s) != std::string::npos) return true;
-    return false;
-  }
-};
-
-db::writer_options fast_options(log_lines& log) {
-  db::writer_options o;
-  o.max_batch_delay_s = 0.01;
-  o.retry_initial_s = 0.02;
-  o.retry_max_s = 0.1;
-  o.shutdown_timeout_s = 0.3;
-  o.store.busy_timeout_ms = 20;
-  o.log = log.sink();
-  return o;
-}
-
-bool wait_for(const std::function<bool()>& pred, double seconds = 10) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(static_cast<int>(seconds * 1000));
-  while (std::chrono::steady_clock::now() < until) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return pred();
 }
 
 std::size_t stored(const std::string& path) {
@@ -139,7 +105,7 @@ TEST(episode_writer, full_disk_is_reported_and_stored_data_stays_intact) {
     for (int i = 0; i < 20; ++i) w.submit(db::store_item{ep(state::standing, t0 + i, t0 + i + 1)});
     ASSERT_TRUE(w.flush(10));
     for (int m = 0; m < 40; ++m)
-      w.submit(db::store_item{db::raw_minute{static_cast<std::int64_t>(t0) + m * 60, 6000,
+      w.submit(db::store_item{db::raw_minute{static_cast<std::int64_t>(t0) + m * 60, t0 + m * 60, 6000,
                                              std::vector<std::byte>(8000, std::byte{1})}});
     ASSERT_TRUE(wait_for([&] { return w.stats().failures >= 2; }));
     EXPECT_TRUE(log.contains("[disk full]"));

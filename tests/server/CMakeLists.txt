@@ -25,6 +25,7 @@ insoled_add_test(daemon_tests
   SOURCES
     child_process.cpp
     daemon_kill_test.cpp
+    daemon_storage_test.cpp
     frame_script.cpp
     link_harness.cpp
     process.cpp

@@ -13,10 +13,12 @@
 
 #include "config/model_file.hpp"
 #include "tests/server/child_process.hpp"
+#include "tests/server/daemon_log.hpp"
 #include "tests/server/link_harness.hpp"
 #include "tests/server/process.hpp"
 
 using namespace insoled;
+using test::classified_in;
 using namespace std::chrono_literals;
 
 namespace {
@@ -32,12 +34,6 @@ struct model_file {
   model_file() { config::save_model(test::test_model(), path.string()); }
   ~model_file() { std::filesystem::remove(path); }
 };
-
-std::uint64_t classified_in(const std::string& log) {
-  std::smatch m;
-  static const std::regex re("stopped after [0-9]+ s: ([0-9]+) samples classified");
-  return std::regex_search(log, m, re) ? std::stoull(m[1]) : 0;
-}
 
 }  // namespace
 

@@ -120,3 +120,52 @@ TEST(summarize_command, bad_start_zone_or_file_is_one_line) {
   const auto usage = run_insoled({"summarize", rec, "--method", "magic"});
   EXPECT_EQ(usage.exit_code, 2);
 }
+
+TEST(summarize_command, takes_rules_validity_and_zone_from_the_daemons_configuration) {
+  insoled::test::temp_dir dir;
+  const auto rec = dir.file("day.csv");
+  ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "0.5", "--group", "healthy", "--seed", "4", "--out", rec}).exit_code, 0);
+  const std::vector<std::string> base = {"summarize", rec, "--start", "2026-06-01T06:00:00Z", "--json"};
+  auto summarize = [&](std::vector<std::string> extra) {
+    auto args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_insoled(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  const auto defaults = summarize({"--tz", "UTC"});
+  const auto file = dir.write("insoled.json", R"({
+    // as the daemon reads it
+    "wearer": {"time_zone": "Europe/Berlin"},
+    "episodes": {"min_duration_s": {"standing": 60, "walking": 60, "off_feet": 60}, "merge_gap_s": 60},
+    "summaries": {"valid_min_coverage_h": 0.25}
+  })");
+  const auto configured = summarize({"--config", file});
+  ASSERT_EQ(defaults["days"].size(), 1u);
+  ASSERT_EQ(configured["days"].size(), 1u);
+  EXPECT_FALSE(defaults["days"][0]["valid"].get<bool>());  // half an hour of the default 10 h
+  EXPECT_TRUE(configured["days"][0]["valid"].get<bool>());
+  EXPECT_EQ(configured["days"][0]["tz"], "Europe/Berlin");
+  EXPECT_LT(configured["episodes"].size(), defaults["episodes"].size());
+  for (const auto& e : configured["episodes"]) {
+    if (e["cut_short"].get<bool>()) continue;  // the last one ends with the recording
+    EXPECT_GE(e["end_t_s"].get<double>() - e["start_t_s"].get<double>(), 60.0 - 1e-6) << e.dump();
+  }
+  // --set overrides the file, --tz the file's zone.
+  const auto both = summarize({"--config", file, "--set", "summaries.valid_min_coverage_h=1", "--tz", "UTC"});
+  EXPECT_FALSE(both["days"][0]["valid"].get<bool>());
+  EXPECT_EQ(both["days"][0]["tz"], "UTC");
+  EXPECT_EQ(both["episodes"].size(), configured["episodes"].size());
+}
+
+TEST(summarize_command, a_bad_configuration_value_is_its_exact_line) {
+  insoled::test::temp_dir dir;
+  const auto rec = dir.write("r.csv", "# height_m: 1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
+  const auto r = run_insoled({"summarize", rec, "--tz", "UTC", "--set", "episodes.merge_gap_s=99"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "insoled summarize: config: episodes.merge_gap_s must be between 0 and 60, got 99\n");
+  const auto f = run_insoled({"summarize", rec, "--tz", "UTC", "--config",
+                              dir.write("c.json", R"({"episodes": {"min_walking_steps": -1}})")});
+  EXPECT_EQ(f.exit_code, 1);
+  EXPECT_EQ(f.err, "insoled summarize: config: episodes.min_walking_steps must be between 0 and 1000, got -1\n");
+}

@@ -50,6 +50,8 @@ void link_supervisor::stop() {
     self->watchdog_.cancel();
     self->backoff_timer_.cancel();
     self->source_->close();
+    // Whatever is held back downstream belongs to the last stretch of data.
+    if (self->have_sample_ && !self->gap_open_ && self->handlers_.on_link_down) self->handlers_.on_link_down();
     self->status_.set_link(link_state::stopped);
   });
 }

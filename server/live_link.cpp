@@ -15,7 +15,8 @@ std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor exe
       if (sink) sink->on_sample(s);
     }
   };
-  handlers.on_sample = [shared, deliver](const core::raw_frame& f, double t_s, bool link_gap) {
+  handlers.on_sample = [shared, deliver, sink](const core::raw_frame& f, double t_s, bool link_gap) {
+    if (sink) sink->on_frame(f, t_s);
     deliver(shared->push(f, t_s, link_gap));
   };
   handlers.on_link_down = [shared, deliver] { deliver(shared->finish()); };

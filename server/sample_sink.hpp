@@ -2,6 +2,7 @@
 // Where classified samples go after the status board: the episode builder and its store (issue
 // 6) implement this. Calls come on the link's strand, in order.
 
+#include "core/raw_frame.hpp"
 #include "core/sample_pipeline.hpp"
 
 namespace insoled::server {
@@ -9,7 +10,12 @@ namespace insoled::server {
 class sample_sink {
  public:
   virtual ~sample_sink() = default;
-  // Every classified sample. Must not block: hand heavy work (SQLite) to another thread.
+  // Every good frame as it arrives, with its host time, before it is classified (the raw record).
+  // Must not block: hand heavy work (SQLite) to another thread. The same for the calls below.
+  virtual void on_frame(const core::raw_frame& frame, double t_s) = 0;
+  // Every classified sample, in order. With a post-filter bridge (core/run_bridge.hpp) a sample
+  // comes bridge_samples - 1 frames after its own frame, and those held back come when the link
+  // goes down.
   virtual void on_sample(const core::pipeline_sample& s) = 0;
   // A link gap from the last sample before it to the first after it (host seconds).
   virtual void on_gap(double start_s, double end_s) = 0;

@@ -113,3 +113,48 @@ TEST(tcp_link, a_refused_connection_is_retried_with_backoff_and_never_gives_up) 
   const auto st = h.status().snapshot(0);
   EXPECT_NE(st.last_error.find("cannot open tcp 127.0.0.1:"), std::string::npos) << st.last_error;
 }
+
+TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_goes_down_and_at_stop) {
+  // The bridge (core/run_bridge.hpp) holds every decision back 39 samples; a link down and the
+  // stop must release them, so that no sample is lost and the states are the offline ones.
+  auto m = test::test_model();
+  m.tam_filter.bridge_samples = 40;
+  listener l;
+  server::link_params params;
+  params.backoff_initial_s = 0.02;
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", l.port);
+      },
+      params, m, "tam");
+
+  const auto a = test::make_wire_segment(0, 1500, {}, 3);
+  const auto b = test::make_wire_segment(2000, 1500, {}, 4);
+  int c = l.accept_one();
+  ASSERT_GE(c, 0);
+  send_all(c, a.bytes);
+  // Everything but the last 39 while the link is up ...
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size() - 39; }));
+  ::close(c);
+  // ... and the rest once it is down.
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }));
+
+  c = l.accept_one();
+  ASSERT_GE(c, 0);
+  send_all(c, b.bytes);
+  const auto total = a.delivered.size() + b.delivered.size();
+  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total - 39; }));
+  h.stop();  // the connection is still open: the stop releases the last 39
+  ::close(c);
+
+  auto frames = a.delivered;
+  frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
+  const auto expected = test::offline_states(frames, m, "tam");
+  const auto got = h.samples();
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
+  std::size_t bridged = 0;
+  const auto unbridged = test::offline_states(frames, test::test_model(), "tam");
+  for (std::size_t i = 0; i < got.size(); ++i) bridged += got[i].state != unbridged[i];
+  EXPECT_GT(bridged, 0u) << "the bridge changed nothing: the test does not test it";
+}

@@ -98,15 +98,23 @@ evaluation_summary score(const model& m, std::string_view method, bool filtered,
   return e.summary();
 }
 
-// The post-filter of `method` with the best validation mean accuracy; the unfiltered method
-// unless a filter is strictly better.
-post_filter_params choose_filter(model& m, std::string_view method, const std::vector<post_filter_params>& grid,
-                                 const std::vector<factored>& all, const std::vector<std::size_t>& val) {
+// The post-filter of `method` with the best validation mean accuracy; without a bridge, the
+// unfiltered method unless a filter is strictly better; with one, the bridge alone unless adding
+// a causal filter of the grid is strictly better.
+post_filter_params choose_filter(model& m, std::string_view method, std::vector<post_filter_params> grid,
+                                 std::size_t bridge_samples, const std::vector<factored>& all,
+                                 const std::vector<std::size_t>& val) {
   post_filter_params& slot = method == "ann" ? m.ann_filter : method == "tam" ? m.tam_filter : m.cop_w_filter;
-  slot = {};
+  // With a fixed bridge: the bridge alone, or with the grid's best causal part.
+  post_filter_params base{};
+  if (bridge_samples > 1) {
+    base.bridge_samples = bridge_samples;
+    for (auto& p : grid) p.bridge_samples = bridge_samples;
+  }
+  slot = base;
   if (val.empty()) return slot;
-  post_filter_params best{};
-  double best_mean = score(m, method, false, all, val).mean;
+  post_filter_params best = base;
+  double best_mean = score(m, method, base.enabled(), all, val).mean;
   for (const auto& p : grid) {
     slot = p;
     const double mean = score(m, method, true, all, val).mean;
@@ -189,18 +197,17 @@ model train_model(std::span<const recording> recordings, const training_options&
   m.ann = trained.net;
 
   std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
-  // The bridge (core/run_bridge.hpp) over pauses inside walks and flickers inside standing:
-  // up to 0.8 s, below the 1 s of double stance that the real recordings' labels call a stop.
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
-      for (std::size_t b : {0, 20, 40, 60, 80})
-        if (h > 0 || d > 1 || b > 0) ann_grid.push_back({h, d, b});
+      if (h > 0 || d > 1) ann_grid.push_back({h, d});
   for (std::size_t d : {3, 5, 10, 20}) cop_w_grid.push_back({0.0, d});
   // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
   for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
-  choose_filter(m, "ann", ann_grid, all, split.validation);
-  choose_filter(m, "cop_w", cop_w_grid, all, split.validation);
-  choose_filter(m, "tam", tam_grid, all, split.validation);
+  const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
+  const auto bridge = static_cast<std::size_t>(std::llround(std::max(0.0, opt.bridge_s) * fs_hz));
+  choose_filter(m, "ann", ann_grid, bridge, all, split.validation);
+  choose_filter(m, "cop_w", cop_w_grid, bridge, all, split.validation);
+  choose_filter(m, "tam", tam_grid, bridge, all, split.validation);
 
   auto& p = m.provenance;
   p.data = opt.data;

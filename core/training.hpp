@@ -36,6 +36,15 @@ struct training_options {
   // call real double support standing. The evaluation still scores every labelled sample.
   // 0 = off (every labelled sample trains, as in the paper; the default).
   double transition_guard_s = 0;
+  // The post-filters' bridge (core/run_bridge.hpp) in seconds, the same for every method: runs of
+  // standing inside walking, or of walking inside standing, shorter than this take the state
+  // around them. Not fitted: a walk cannot stop and start again faster (gait termination takes
+  // the last step and the settling, initiation the anticipatory adjustments, each some 0.5 s),
+  // so a shorter standing run inside a walk is a turn, a hesitation or a long double support,
+  // which the labels (trunk moving) call walking. With a bridge every method's post-filter is
+  // on (the grid then picks the rest on the validation recordings). 0 = no bridge: a filter only
+  // where the validation recordings prefer one.
+  double bridge_s = 0.6;
   std::string date_utc;                   // stored in the provenance
   std::vector<std::string> data;          // what the recordings came from, for the provenance
 };

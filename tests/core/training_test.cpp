@@ -99,6 +99,23 @@ TEST(training, the_cop_w_threshold_can_read_its_own_factors) {
   EXPECT_EQ(cop_w.mean, cop_w_shared.mean);
 }
 
+TEST(training, every_method_gets_the_bridge_unless_it_is_switched_off) {
+  const auto recs = cohort(8);
+  const auto bridged = train_model(recs, quick());  // bridge_s 0.6 at 100 Hz
+  for (const auto* f : {&bridged.tam_filter, &bridged.cop_w_filter, &bridged.ann_filter}) {
+    EXPECT_EQ(f->bridge_samples, 60u);
+    EXPECT_TRUE(f->enabled());
+  }
+  auto opt = quick();
+  opt.bridge_s = 0;
+  const auto plain = train_model(recs, opt);
+  for (const auto* f : {&plain.tam_filter, &plain.cop_w_filter, &plain.ann_filter}) EXPECT_EQ(f->bridge_samples, 0u);
+  // Every filtered report is a bridged one.
+  std::size_t filtered = 0;
+  for (const auto& r : bridged.provenance.reports) filtered += r.filtered;
+  EXPECT_EQ(filtered, 3u);
+}
+
 TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
   const auto recs = cohort(10, 25.0);  // the swing foot keeps 25 N
   const auto m = train_model(recs, quick());

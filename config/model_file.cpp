@@ -36,7 +36,7 @@ core::factor_params factors_from(const json& f, const std::string& w) {
 
 json filter_json(const core::post_filter_params& p) {
   return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples},
-          {"bridge_samples", p.bridge_samples}};
+          {"bridge_samples", p.bridge_samples}, {"bridge_confirm_samples", p.bridge_confirm_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
@@ -50,6 +50,11 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
     p.bridge_samples = count(j["bridge_samples"], path_of(w, "bridge_samples"));
     if (p.bridge_samples > max_bridge_samples)
       throw field_error(path_of(w, "bridge_samples") + ": expected at most " + std::to_string(max_bridge_samples));
+  }
+  if (j.contains("bridge_confirm_samples")) {
+    p.bridge_confirm_samples = count(j["bridge_confirm_samples"], path_of(w, "bridge_confirm_samples"));
+    if (p.bridge_confirm_samples > max_bridge_samples)
+      throw field_error(path_of(w, "bridge_confirm_samples") + ": expected at most " + std::to_string(max_bridge_samples));
   }
   return p;
 }

@@ -70,7 +70,7 @@ std::vector<state> classify_recording(const model& m, std::string_view method, b
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec, std::span<const factor_values> factors) {
   auto c = make_classifier(m, method, filtered);
-  run_bridge bridge(filtered ? filter_of(m, method).bridge_samples : 0);
+  run_bridge bridge = filtered ? bridge_of(filter_of(m, method)) : run_bridge();
   std::vector<state> out;
   out.reserve(factors.size());
   const auto release = [&] {

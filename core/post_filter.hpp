@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "core/classifier.hpp"
+#include "core/run_bridge.hpp"
 
 namespace insoled::core {
 
@@ -22,9 +23,16 @@ struct post_filter_params {
   // other state takes their state (core/run_bridge.hpp). 0 or 1 = no bridge. Applied by
   // sample_pipeline and classify_recording, not by post_filter::apply.
   std::size_t bridge_samples = 0;
+  // ... only where that other state then holds for at least this many samples (run_bridge.hpp).
+  std::size_t bridge_confirm_samples = 0;
 
   bool enabled() const { return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1; }
 };
+
+// The bridge part of `p`, for the pipeline and classify_recording.
+inline run_bridge bridge_of(const post_filter_params& p) {
+  return run_bridge(p.bridge_samples, p.bridge_confirm_samples);
+}
 
 // Not thread-safe; one instance per stream.
 class post_filter {

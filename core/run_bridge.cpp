@@ -1,5 +1,6 @@
 #include "core/run_bridge.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace insoled::core {
@@ -9,11 +10,14 @@ state run_bridge::pop() {
   const state x = pending_.front();
   state out = x;
   if (bridge_ > 1 && last_ && *last_ != x && *last_ != state::off_feet && x != state::off_feet) {
-    // The run of x that starts here: over within the pending decisions, followed by the state
-    // before it, and shorter than the bridge?
+    // The run of x that starts here: shorter than the bridge, and followed by the state before
+    // it for at least confirm_ samples?
     std::size_t k = 1;
     while (k < pending_.size() && pending_[k] == x) ++k;
-    if (k < pending_.size() && k < bridge_ && pending_[k] == *last_) out = *last_;
+    const std::size_t need = std::max<std::size_t>(confirm_, 1);
+    std::size_t back = k;
+    while (back < pending_.size() && back - k < need && pending_[back] == *last_) ++back;
+    if (k < bridge_ && back - k >= need) out = *last_;
   }
   pending_.pop_front();
   last_ = out;

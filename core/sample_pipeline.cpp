@@ -8,12 +8,12 @@ namespace insoled::core {
 sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry,
                                  double fs_hz, const factor_params& factors,
                                  std::unique_ptr<classifier> decide, const tam_params& steps,
-                                 std::size_t bridge_samples)
+                                 run_bridge bridge)
     : calibration_(cal),
       factors_(geometry, fs_hz, factors),
       classifier_(std::move(decide)),
       steps_(steps),
-      bridge_(bridge_samples) {
+      bridge_(std::move(bridge)) {
   assert(classifier_);
 }
 

@@ -33,17 +33,17 @@ struct pipeline_sample {
 class sample_pipeline {
  public:
   // `steps`: the GRF_TH per foot (eq. 14) that step detection uses downstream (the model's TAM
-  // thresholds; zeros switch step detection off). `bridge_samples`: the post-filter's bridge
-  // over short runs (core/run_bridge.hpp; 0 = none), which holds every sample back
-  // bridge_samples - 1 samples. REQUIRES: `decide` is not null; fs_hz > 0.
+  // thresholds; zeros switch step detection off). `bridge`: the post-filter's bridge over short
+  // runs (core/run_bridge.hpp, bridge_of(post-filter); default none), which holds every sample
+  // back bridge.lag_samples(). REQUIRES: `decide` is not null; fs_hz > 0.
   sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
                   const factor_params& factors, std::unique_ptr<classifier> decide,
-                  const tam_params& steps = {}, std::size_t bridge_samples = 0);
+                  const tam_params& steps = {}, run_bridge bridge = run_bridge());
 
   // Processes the next sample. `t_s`: its host time (clock_mapper), s since the Unix epoch.
   // `link_gap` says the link was down before it (a reconnect); a seq gap (f.lost_before > 0)
   // counts as a gap too. Returns the samples whose decision is now final, oldest first: without
-  // a bridge this one; with one, the sample bridge_samples - 1 before it (none while the first
+  // a bridge this one; with one, the sample lag_samples() before it (none while the first
   // ones come in), and after a gap first all those held back from before it. The span is valid
   // until the next call.
   std::span<const pipeline_sample> push(const raw_frame& f, double t_s, bool link_gap = false);

@@ -102,14 +102,19 @@ evaluation_summary score(const model& m, std::string_view method, bool filtered,
 // unfiltered method unless a filter is strictly better; with one, the bridge alone unless adding
 // a causal filter of the grid is strictly better.
 post_filter_params choose_filter(model& m, std::string_view method, std::vector<post_filter_params> grid,
-                                 std::size_t bridge_samples, const std::vector<factored>& all,
+                                 std::size_t bridge_samples, std::size_t confirm_samples,
+                                 const std::vector<factored>& all,
                                  const std::vector<std::size_t>& val) {
   post_filter_params& slot = method == "ann" ? m.ann_filter : method == "tam" ? m.tam_filter : m.cop_w_filter;
   // With a fixed bridge: the bridge alone, or with the grid's best causal part.
   post_filter_params base{};
   if (bridge_samples > 1) {
     base.bridge_samples = bridge_samples;
-    for (auto& p : grid) p.bridge_samples = bridge_samples;
+    base.bridge_confirm_samples = confirm_samples;
+    for (auto& p : grid) {
+      p.bridge_samples = bridge_samples;
+      p.bridge_confirm_samples = confirm_samples;
+    }
   }
   slot = base;
   if (val.empty()) return slot;
@@ -118,7 +123,7 @@ post_filter_params choose_filter(model& m, std::string_view method, std::vector<
   for (const auto& p : grid) {
     slot = p;
     const double mean = score(m, method, true, all, val).mean;
-    if (mean > best_mean + 1e-4) {
+    if (mean > best_mean + 1e-3) {  // 0.1 percentage points: each causal part costs delay
       best_mean = mean;
       best = p;
     }
@@ -204,10 +209,11 @@ model train_model(std::span<const recording> recordings, const training_options&
   // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
   for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
   const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
-  const auto bridge = static_cast<std::size_t>(std::llround(std::max(0.0, opt.bridge_s) * fs_hz));
-  choose_filter(m, "ann", ann_grid, bridge, all, split.validation);
-  choose_filter(m, "cop_w", cop_w_grid, bridge, all, split.validation);
-  choose_filter(m, "tam", tam_grid, bridge, all, split.validation);
+  const auto samples = [fs_hz](double s) { return static_cast<std::size_t>(std::llround(std::max(0.0, s) * fs_hz)); };
+  const std::size_t bridge = samples(opt.bridge_s), confirm = samples(opt.bridge_confirm_s);
+  choose_filter(m, "ann", ann_grid, bridge, confirm, all, split.validation);
+  choose_filter(m, "cop_w", cop_w_grid, bridge, confirm, all, split.validation);
+  choose_filter(m, "tam", tam_grid, bridge, confirm, all, split.validation);
 
   auto& p = m.provenance;
   p.data = opt.data;

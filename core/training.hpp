@@ -45,6 +45,8 @@ struct training_options {
   // on (the grid then picks the rest on the validation recordings). 0 = no bridge: a filter only
   // where the validation recordings prefer one.
   double bridge_s = 0.6;
+  // ... where the state around the short run then holds for at least this long (run_bridge.hpp).
+  double bridge_confirm_s = 0.1;
   std::string date_utc;                   // stored in the provenance
   std::vector<std::string> data;          // what the recordings came from, for the provenance
 };

@@ -57,7 +57,7 @@ configured_classifier make_configured_classifier(const config::daemon_config& c)
     throw std::runtime_error("classifier: unknown method " + c.classifier.method);
   out.factors = core::factors_of(m, c.classifier.method);
   out.steps = m.tam;
-  out.bridge_samples = core::filter_of(m, c.classifier.method).bridge_samples;
+  out.bridge = core::bridge_of(core::filter_of(m, c.classifier.method));
   return out;
 }
 

@@ -44,7 +44,7 @@ int run_daemon(const config::daemon_config& c) {
   status_board status(host_now_s(), source->description(), method);
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz,
-      chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge_samples);
+      chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
   std::unique_ptr<storage_sink> storage;

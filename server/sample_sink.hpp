@@ -14,7 +14,7 @@ class sample_sink {
   // Must not block: hand heavy work (SQLite) to another thread. The same for the calls below.
   virtual void on_frame(const core::raw_frame& frame, double t_s) = 0;
   // Every classified sample, in order. With a post-filter bridge (core/run_bridge.hpp) a sample
-  // comes bridge_samples - 1 frames after its own frame, and those held back come when the link
+  // comes the bridge's lag after its own frame, and those held back come when the link
   // goes down.
   virtual void on_sample(const core::pipeline_sample& s) = 0;
   // A link gap from the last sample before it to the first after it (host seconds).

@@ -9,9 +9,9 @@ namespace {
 
 std::string filter_text(const core::post_filter_params& p) {
   if (!p.enabled()) return "off";
-  char b[128];
-  std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples, bridge %zu samples", p.hysteresis,
-                p.min_duration_samples, p.bridge_samples);
+  char b[160];
+  std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples, bridge %zu samples (confirmed by %zu)",
+                p.hysteresis, p.min_duration_samples, p.bridge_samples, p.bridge_confirm_samples);
   return b;
 }
 

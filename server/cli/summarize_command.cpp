@@ -119,7 +119,7 @@ int run_summarize(const summarize_options& o) {
 
   auto cls = make_configured_classifier(c);
   core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(rec.height_m()), h.fs_hz,
-                                 cls.factors, std::move(cls.classifier), cls.steps, cls.bridge_samples);
+                                 cls.factors, std::move(cls.classifier), cls.steps, cls.bridge);
   core::record_builder builder(c.episodes, std::string(pipeline.method()));
 
   core::recorded_sample s;

@@ -97,6 +97,9 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--bridge-s", args->opt.bridge_s,
                   "Post-filter bridge of every method: shorter runs between two of the other state take their state (default 0.6, 0 = off)")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_option("--bridge-confirm-s", args->opt.bridge_confirm_s,
+                  "... where the state around then holds this long (default 0.1)")
+      ->check(CLI::Range(0.0, 10.0));
   sub->add_option("--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs (default 25)")->check(CLI::Range(1, 10000));
   sub->add_option("recordings", args->inputs, "Labelled recordings: files or folders of .csv")->required();
   out.push_back({sub, [args] { return run_train(*args); }});

@@ -29,7 +29,7 @@ core::model sample_model() {
   m.ann.b1 = Eigen::VectorXd::LinSpaced(20, -1, 1);
   m.ann.w2 = Eigen::VectorXd::LinSpaced(20, 2, -3);
   m.ann.b2 = -0.3;
-  m.ann_filter = {0.2, 2, 60};
+  m.ann_filter = {0.2, 2, 60, 10};
   m.cop_w_factors = m.factors;
   m.cop_w_factors.lowpass_hz = 2.5;
   m.cop_w_factors.window_n = 14;
@@ -88,6 +88,7 @@ TEST(model_file, round_trip_keeps_every_value_exactly) {
   EXPECT_EQ(back.ann.input_scale, m.ann.input_scale);
   EXPECT_EQ(back.ann_filter.min_duration_samples, 2u);
   EXPECT_EQ(back.ann_filter.bridge_samples, 60u);
+  EXPECT_EQ(back.ann_filter.bridge_confirm_samples, 10u);
   EXPECT_EQ(back.tam_filter.bridge_samples, 0u);
   EXPECT_EQ(back.cop_w_factors.lowpass_hz, 2.5);
   EXPECT_EQ(back.cop_w_factors.window_n, 14u);
@@ -136,10 +137,12 @@ TEST(model_file, a_wrong_number_of_hidden_nodes_is_a_shape_error) {
 TEST(model_file, files_from_before_the_bridge_and_the_cop_w_factors_still_load) {
   // Both were added within version 1: absent, no bridge, and COP_W reads the model's factors.
   auto j = nlohmann::json::parse(config::model_to_json(sample_model()));
-  for (const char* method : {"tam", "cop_w", "ann"}) ASSERT_EQ(j["post_filters"][method].erase("bridge_samples"), 1u);
+  for (const char* method : {"tam", "cop_w", "ann"})
+    for (const char* key : {"bridge_samples", "bridge_confirm_samples"}) ASSERT_EQ(j["post_filters"][method].erase(key), 1u);
   ASSERT_EQ(j["cop_w"].erase("factors"), 1u);
   const auto m = config::parse_model(j.dump(), "m.json");
   EXPECT_EQ(m.ann_filter.bridge_samples, 0u);
+  EXPECT_EQ(m.ann_filter.bridge_confirm_samples, 0u);
   EXPECT_EQ(m.ann_filter.min_duration_samples, 2u);
   EXPECT_EQ(m.cop_w_factors, m.factors);
   EXPECT_EQ(m.cop_w_threshold_deg_s, 212.125);

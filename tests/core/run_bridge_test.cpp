@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -20,8 +21,8 @@ struct released {
   std::vector<std::size_t> pushed_at;
 };
 
-released run(std::size_t bridge, const std::vector<state>& in) {
-  run_bridge b(bridge);
+released run(std::size_t bridge, const std::vector<state>& in, std::size_t confirm = 0) {
+  run_bridge b(bridge, confirm);
   released out;
   for (std::size_t i = 0; i < in.size(); ++i) {
     b.push(in[i]);
@@ -40,15 +41,17 @@ released run(std::size_t bridge, const std::vector<state>& in) {
 
 // The rule written offline, run by run from the left: a run of standing or walking shorter than
 // `bridge` whose neighbours on both sides (the left one as already decided) are the other of
-// the two takes their state.
-std::vector<state> offline(std::size_t bridge, const std::vector<state>& in) {
+// the two, the right one at least `confirm` long, takes their state.
+std::vector<state> offline(std::size_t bridge, std::size_t confirm, const std::vector<state>& in) {
   std::vector<state> out = in;
   std::size_t i = 0;
   while (i < in.size()) {
     std::size_t j = i;
     while (j < in.size() && in[j] == in[i]) ++j;
+    std::size_t after = j;
+    while (after < in.size() && in[after] == in[j]) ++after;
     if (i > 0 && j < in.size() && j - i < bridge && in[i] != O && out[i - 1] != O &&
-        out[i - 1] != in[i] && in[j] == out[i - 1])
+        out[i - 1] != in[i] && in[j] == out[i - 1] && after - j >= std::max<std::size_t>(confirm, 1))
       for (std::size_t k = i; k < j; ++k) out[k] = out[i - 1];
     i = j;
   }
@@ -68,6 +71,17 @@ TEST(run_bridge, a_pause_shorter_than_the_bridge_inside_a_walk_is_walking) {
   EXPECT_EQ(run(5, in).states, repeat({{W, 24}}));
   // As long as the bridge or longer: a stop.
   EXPECT_EQ(run(4, in).states, in);
+}
+
+TEST(run_bridge, only_where_the_state_around_comes_back_for_the_confirmation) {
+  // The end of a walk: standing, a last weight shift read as walking, standing for good.
+  const auto stop = repeat({{W, 20}, {S, 4}, {W, 2}, {S, 20}});
+  EXPECT_EQ(run(10, stop, 3).states, repeat({{W, 20}, {S, 26}}));  // the stop stays where it was
+  EXPECT_EQ(run(10, stop, 0).states, repeat({{W, 26}, {S, 20}}));  // unconfirmed: 60 ms late
+  // A pause inside a walk that goes on is bridged all the same.
+  EXPECT_EQ(run(10, repeat({{W, 20}, {S, 4}, {W, 20}}), 3).states, repeat({{W, 44}}));
+  run_bridge b(10, 3);
+  EXPECT_EQ(b.lag_samples(), 12u);
 }
 
 TEST(run_bridge, a_flicker_inside_standing_is_standing) {
@@ -126,6 +140,8 @@ TEST(run_bridge, streaming_agrees_with_the_rule_written_offline) {
     std::vector<state> in;
     while (in.size() < 200) in.insert(in.end(), static_cast<std::size_t>(length(gen)), static_cast<state>(pick(gen)));
     const std::size_t bridge = static_cast<std::size_t>(trial % 9);
-    ASSERT_EQ(run(bridge, in).states, offline(bridge, in)) << "trial " << trial << ", bridge " << bridge;
+    const std::size_t confirm = static_cast<std::size_t>(trial % 4);
+    ASSERT_EQ(run(bridge, in, confirm).states, offline(bridge, confirm, in))
+        << "trial " << trial << ", bridge " << bridge << ", confirm " << confirm;
   }
 }

@@ -130,7 +130,10 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
   auto m = train_model(recs, quick());
   // A bridge on every method, and a gap in the recording: the daemon's pipeline (which holds
   // samples back for the bridge and flushes them at the gap) must give the batch path's states.
-  for (auto* f : {&m.tam_filter, &m.cop_w_filter, &m.ann_filter}) f->bridge_samples = 30;
+  for (auto* f : {&m.tam_filter, &m.cop_w_filter, &m.ann_filter}) {
+    f->bridge_samples = 30;
+    f->bridge_confirm_samples = 5;
+  }
   recording rec = recs[0];
   rec.samples.erase(rec.samples.begin() + 400, rec.samples.begin() + 450);
   for (std::string_view method : method_names) {
@@ -139,7 +142,7 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
     ASSERT_NE(c, nullptr);
     EXPECT_EQ(c->name(), method);
     sample_pipeline pipeline(calibration{}, make_sensor_geometry(*rec.header.height_m), 100, factors_of(m, method),
-                             std::move(c), m.tam, filter_of(m, method).bridge_samples);
+                             std::move(c), m.tam, bridge_of(filter_of(m, method)));
     std::vector<state> streamed;
     std::vector<double> times;
     const auto take = [&](std::span<const pipeline_sample> released) {

@@ -23,6 +23,7 @@ struct activity {
   double duration_s = 0;    // everything but walk (walk lasts as long as its steps take)
   double distance_m = 0;    // walk only; at least two steps are taken
   double speed_scale = 1;   // walk only: speed relative to the wearer's habitual speed
+  double turn_every_m = 0;  // walk only: a turn after every so many metres (0 = straight)
 };
 
 // Not thread-safe. Returns std::nullopt when the scenario is over.

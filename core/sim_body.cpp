@@ -23,8 +23,8 @@ void body_model::start(const activity& a) {
   gait_.reset();
   switch (a.kind) {
     case activity_kind::walk:
-      gait_.emplace(*w_, make_walk_plan(*w_, a.distance_m, a.speed_scale, rng_));
-      duration_s_ = gait_->plan().end_s;
+      gait_.emplace(*w_, make_walk_plan(*w_, a.distance_m, a.speed_scale, rng_, a.turn_every_m));
+      duration_s_ = gait_->plan().duration_s();
       break;
     case activity_kind::sit:
       // After sit_down the spell's posture is already drawn (sit_down ends in it).
@@ -75,7 +75,8 @@ body_sample body_model::step() {
       break;
     case activity_kind::walk: {
       const auto& plan = gait_->plan();
-      const auto stand = standing_loads(gait_->apa_pose(quiet, t));
+      const double pt = gait_->plan_time_at(t);
+      const auto stand = standing_loads(gait_->apa_pose(quiet, pt));
       for (const foot_side f : {foot_side::left, foot_side::right}) {
         const std::size_t o = foot_offset(f);
         site_array s;
@@ -91,8 +92,8 @@ body_sample body_model::step() {
       }
       out.heel_strikes = gait_->take_heel_strikes();
       out.swing = {gait_->in_swing(foot_side::left), gait_->in_swing(foot_side::right)};
-      out.state = (t >= plan.label_start_s && t < plan.label_end_s) ? 1 : 0;
-      if (!settled_ && t >= plan.last_heel_strike_s) {
+      out.state = (pt >= plan.label_start_s && pt < plan.label_end_s) ? 1 : 0;
+      if (!settled_ && pt >= plan.last_heel_strike_s) {
         // Settling after the stop: more sway for a second or two (paper section 4).
         standing_.excite(w_->group == sim_group::patient ? 2.0 : 1.0, 0.8);
         settled_ = true;

@@ -20,41 +20,43 @@ class day_source final : public activity_source {
       case phase::night_start:
         if (clock_s >= p_.awake_h * 3600 - 1) {
           phase_ = phase::seated_after_night;
-          return activity{activity_kind::not_worn, day_s - clock_s, 0, 1};
+          return activity{activity_kind::not_worn, day_s - clock_s, 0, 1, 0};
         }
         phase_ = phase::off_feet;
         return next(rng, t_s);
       case phase::seated_after_night:
         phase_ = phase::standing_up;
-        return activity{activity_kind::sit, rng.uniform(20, 120), 0, 1};
+        return activity{activity_kind::sit, rng.uniform(20, 120), 0, 1, 0};
       case phase::off_feet: {
         const double u = rng.uniform();
         const double median = p_.off_feet_median_s * (patient ? 1.8 : 1.0);
         const double d = std::clamp(rng.lognormal(median, 1.0), 20.0, 3 * 3600.0);
         if (u < 0.7) {
           phase_ = phase::standing_up;
-          return activity{activity_kind::sit, d, 0, 1};
+          return activity{activity_kind::sit, d, 0, 1, 0};
         }
         phase_ = phase::seated_after_night;  // lie down or insoles off, then sit up first
-        return activity{u < 0.88 ? activity_kind::lie : activity_kind::not_worn, d, 0, 1};
+        return activity{u < 0.88 ? activity_kind::lie : activity_kind::not_worn, d, 0, 1, 0};
       }
       case phase::standing_up:
         phase_ = phase::on_feet_stand;
         bouts_left_ = 1 + static_cast<int>(rng.exponential(p_.bouts_per_on_feet - 1) + 0.5);
-        return activity{activity_kind::stand_up, up_s, 0, 1};
+        return activity{activity_kind::stand_up, up_s, 0, 1, 0};
       case phase::on_feet_stand:
         phase_ = bouts_left_-- > 0 ? phase::on_feet_walk : phase::sitting_down;
         return activity{activity_kind::stand,
-                        std::clamp(rng.lognormal(p_.stand_median_s * (patient ? 1.5 : 1.0), 0.9), 1.5, 900.0), 0, 1};
+                        std::clamp(rng.lognormal(p_.stand_median_s * (patient ? 1.5 : 1.0), 0.9), 1.5, 900.0), 0, 1, 0};
       case phase::on_feet_walk: {
         phase_ = phase::on_feet_stand;
         const double steps = std::clamp(2 + rng.lognormal(p_.bout_steps_median, 1.1), 3.0,
                                         patient ? 400.0 : 2500.0);
-        return activity{activity_kind::walk, 0, steps * w_.step_length_m, rng.lognormal(1.0, 0.08)};
+        // Indoors a walk turns often: every few metres (rooms, corridors).
+        return activity{activity_kind::walk, 0, steps * w_.step_length_m, rng.lognormal(1.0, 0.08),
+                        rng.lognormal(5.0, 0.5)};
       }
       case phase::sitting_down:
         phase_ = phase::night_start;
-        return activity{activity_kind::sit_down, up_s, 0, 1};
+        return activity{activity_kind::sit_down, up_s, 0, 1, 0};
     }
     return std::nullopt;
   }

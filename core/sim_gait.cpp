@@ -12,8 +12,14 @@ namespace insoled::core {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-// Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal).
-constexpr site_array drag_sites{0.45, 0.35, 0.20, 0, 0};
+// Where a dragging forefoot's load sits (toe, 1st and 5th metatarsal): on the metatarsal heads as
+// the foot leaves push-off, rolling onto the toe as the leg swings through (u = 0 .. 1 of the swing).
+site_array drag_sites(double u) {
+  const double v = std::clamp(u, 0.0, 1.0);
+  return {0.25 + 0.45 * v, 0.45 - 0.25 * v, 0.30 - 0.20 * v, 0, 0};
+}
+// A pivot on the heel in a turn.
+constexpr site_array pivot_sites{0, 0.05, 0.1, 0.25, 0.6};
 
 // The vertical force of a stance has two humps (weight acceptance and push-off) around a
 // mid-stance valley. In the real gaitpdb-ga controls the total of both feet is about 1.04 times
@@ -69,7 +75,30 @@ standing_pose gait_model::apa_pose(standing_pose q, double t) const {
 
 int gait_model::take_heel_strikes() { return std::exchange(heel_strikes_, 0); }
 
-site_array gait_model::foot_loads(foot_side f, double t, const site_array& standing_n,
+site_array gait_model::foot_loads(foot_side f, double t_real, const site_array& standing_n,
+                                  const site_array& texture) {
+  const time_warp* warp = nullptr;
+  const double t = plan_time(plan_, t_real, &warp);
+  auto out = plan_loads(f, t, standing_n, texture);
+  if (warp && warp->hesitation) {
+    // Hesitation: the weight shifts between the feet and each foot rocks between heel and toe.
+    const double tau = t_real - warp->real_s;
+    const double fade = std::sqrt(std::sin(pi * std::clamp(tau / warp->duration_s, 0.0, 1.0)));
+    const double wave = std::sin(2 * pi * tau / warp->sway_period_s);
+    const double sign = f == foot_side::left ? 1 : -1;
+    const double gain = 1 + sign * warp->sway_share * fade * wave;
+    const double rock = 0.25 * fade * std::cos(2 * pi * tau / warp->sway_period_s) * sign;
+    for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+      const double r = (k == site_mid || k == site_heel) ? 1 - rock : 1 + rock;
+      out[k] *= std::max(0.0, gain * r);
+    }
+  }
+  return out;
+}
+
+double gait_model::plan_time_at(double t_real) const { return plan_time(plan_, t_real); }
+
+site_array gait_model::plan_loads(foot_side f, double t, const site_array& standing_n,
                                   const site_array& texture) {
   const auto fi = static_cast<std::size_t>(f);
   const auto& list = plan_.stances[fi];
@@ -89,8 +118,9 @@ site_array gait_model::foot_loads(foot_side f, double t, const site_array& stand
     const double next_hs = i + 1 < list.size() ? list[i + 1].heel_strike_s : s.foot_off_s + 0.5;
     const double u = std::clamp((t - s.foot_off_s) / (next_hs - s.foot_off_s), 0.0, 1.0);
     const double env = std::pow(std::sin(pi * u), 0.3) * (1 + 0.2 * std::sin(6 * pi * u + s.drag_load_n));
+    const site_array shape = s.pivot_on_heel ? pivot_sites : drag_sites(u);
     site_array out;
-    for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = drag_sites[k] * s.drag_load_n * env * texture[k];
+    for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = shape[k] * s.drag_load_n * env * texture[k];
     return out;
   }
 

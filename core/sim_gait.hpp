@@ -17,7 +17,8 @@ class gait_model {
   // section 4, Dipaola 2017).
   standing_pose apa_pose(standing_pose quiet, double t_s) const;
 
-  // Loads (N, sites toe..heel) of foot f at t_s, given what quiet standing would put on it now.
+  // Loads (N, sites toe..heel) of foot f at t_s (real seconds from the start of the bout), given
+  // what quiet standing would put on it now.
   // Counts heel strikes passed since the last call in heel_strikes().
   // texture: per-site multipliers of the step's loads (1 = none), see wearer::load_texture_sd.
   site_array foot_loads(foot_side f, double t_s, const site_array& standing_n, const site_array& texture);
@@ -29,8 +30,12 @@ class gait_model {
   int take_heel_strikes();
 
   const walk_plan& plan() const { return plan_; }
+  // Plan time (walk_plan) at real time t_s.
+  double plan_time_at(double t_s) const;
 
  private:
+  site_array plan_loads(foot_side f, double plan_t_s, const site_array& standing_n, const site_array& texture);
+
   const wearer* w_;
   walk_plan plan_;
   std::array<std::size_t, 2> cursor_{0, 0};

@@ -11,9 +11,9 @@ class trial_source final : public activity_source {
   explicit trial_source(const trial_params& p) : p_(p) {}
   std::optional<activity> next(sim_rng& rng, double) override {
     switch (step_++) {
-      case 0: return activity{activity_kind::stand, rng.uniform(p_.stand_before_min_s, p_.stand_before_max_s), 0, 1};
-      case 1: return activity{activity_kind::walk, 0, p_.distance_m, 1};
-      case 2: return activity{activity_kind::stand, rng.uniform(p_.stand_after_min_s, p_.stand_after_max_s), 0, 1};
+      case 0: return activity{activity_kind::stand, rng.uniform(p_.stand_before_min_s, p_.stand_before_max_s), 0, 1, 0};
+      case 1: return activity{activity_kind::walk, 0, p_.distance_m, 1, p_.turn_every_m};
+      case 2: return activity{activity_kind::stand, rng.uniform(p_.stand_after_min_s, p_.stand_after_max_s), 0, 1, 0};
       default: return std::nullopt;
     }
   }

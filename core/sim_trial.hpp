@@ -12,6 +12,7 @@ namespace insoled::core {
 
 struct trial_params {
   double distance_m = 5.0;
+  double turn_every_m = 0;  // 0: the paper's straight walk; else a turn after every so many metres
   double stand_before_min_s = 2.5, stand_before_max_s = 6.0;
   double stand_after_min_s = 2.5, stand_after_max_s = 5.0;
 };

@@ -19,14 +19,58 @@ void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s
   s.drag_load_n = s.dragged_after ? mean * w.standing_load_n * rng.lognormal(1.0, 0.5) : 0;
 }
 
+// Which steps of the bout belong to a turn. A turn (real gaitpdb-ga laps, one about every 25 s:
+// GaCo01 at 26.6-29.1 s) takes 3-5 short pivot steps; they cover about a third of a step length
+// each, so a bout with turns has more steps than its straight distance needs.
+std::vector<bool> turning_steps(int straight_steps, double step_m, double distance_m, double turn_every_m,
+                                int& turns, sim_rng& rng) {
+  std::vector<bool> out(static_cast<std::size_t>(straight_steps), false);
+  turns = 0;
+  if (turn_every_m <= 0) return out;
+  std::vector<std::size_t> at;
+  for (double d = turn_every_m; d < distance_m - 1.0; d += turn_every_m)
+    at.push_back(static_cast<std::size_t>(std::clamp<long>(std::lround(d / step_m), 2, straight_steps - 1)));
+  for (auto it = at.rbegin(); it != at.rend(); ++it) {
+    const int n = 3 + static_cast<int>(rng.uniform() * 3);
+    out.insert(out.begin() + static_cast<std::ptrdiff_t>(*it), static_cast<std::size_t>(n), true);
+    ++turns;
+  }
+  return out;
+}
+
 }  // namespace
 
-walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, sim_rng& rng) {
+double walk_plan::duration_s() const {
+  if (warps.empty()) return end_s;
+  const auto& w = warps.back();
+  return end_s + (w.real_s - w.plan_s) + w.duration_s * (1 - w.rate);
+}
+
+double plan_time(const walk_plan& p, double t, const time_warp** inside) {
+  double extra = 0;  // real minus plan time before t
+  if (inside) *inside = nullptr;
+  for (const auto& w : p.warps) {
+    if (t < w.real_s) break;
+    if (t < w.real_s + w.duration_s) {
+      if (inside) *inside = &w;
+      return w.plan_s + (t - w.real_s) * w.rate;
+    }
+    extra = (w.real_s - w.plan_s) + w.duration_s * (1 - w.rate);
+  }
+  return t - extra;
+}
+
+walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, sim_rng& rng,
+                         double turn_every_m) {
   walk_plan p;
-  p.speed_mps = w.speed_mps * speed_scale * rng.lognormal(1.0, 0.04);
+  const bool patient = w.group == sim_group::patient;
+  // Pace differs from bout to bout (within a trial series and across a day).
+  p.speed_mps = w.speed_mps * speed_scale * rng.lognormal(1.0, 0.05);
   const double step_m = w.step_length_m * rng.lognormal(1.0, 0.03) * std::sqrt(speed_scale);
   p.cycle_s = 2 * step_m / p.speed_mps;
-  p.steps = std::max(2, static_cast<int>(std::lround(distance_m / step_m)));
+  const int straight_steps = std::max(2, static_cast<int>(std::lround(distance_m / step_m)));
+  const auto turning = turning_steps(straight_steps, step_m, distance_m, turn_every_m, p.turns, rng);
+  p.steps = static_cast<int>(turning.size());
   const double T = p.cycle_s;
   for (std::size_t f = 0; f < 2; ++f) {
     const bool affected = w.has_affected_side && static_cast<std::size_t>(w.affected) == f;
@@ -45,16 +89,23 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
   p.first_foot_off_s = p.apa_end_s + push_s;
 
   // Heel strikes alternate a, b, a, ...; the step into the affected foot is longer in time for
-  // patients (step-time asymmetry), each stride varies by stride_cv.
+  // patients (step-time asymmetry). Step times vary in two ways, as in real walking: the pace
+  // drifts slowly through the bout (an AR(1) of the log step time over about six steps) and each
+  // step varies on its own by stride_cv. Real stride-time CV (gaitpdb-ga, robust, straight
+  // walking): controls 1.4-3.7 %, PD 2.6-7.8 %. Turn steps take a little longer.
   std::vector<double> hs;
-  hs.reserve(static_cast<std::size_t>(p.steps));
+  hs.reserve(turning.size());
+  const double drift_sd = patient ? 0.03 : 0.02, drift_rho = 0.85;
+  double drift = drift_sd * rng.normal();
   double t = p.first_foot_off_s + (1 - sf_a) * T * 0.85;  // first swing is a short step
-  for (int k = 0; k < p.steps; ++k) {
+  for (std::size_t k = 0; k < turning.size(); ++k) {
     hs.push_back(t);
     const foot_side next = (k % 2 == 0) ? b : a;
     double share = 0.5;
     if (w.has_affected_side) share = next == w.affected ? 0.54 : 0.46;
-    t += share * T * rng.lognormal(1.0, w.stride_cv);
+    drift = drift_rho * drift + std::sqrt(1 - drift_rho * drift_rho) * drift_sd * rng.normal();
+    const bool turn_step = k + 1 < turning.size() && turning[k + 1];
+    t += share * T * std::exp(drift) * rng.lognormal(1.0, w.stride_cv) * (turn_step ? rng.uniform(1.0, 1.2) : 1.0);
   }
   p.last_heel_strike_s = hs.back();
 
@@ -84,25 +135,81 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     s.stance_s = sf * T;
     s.load_scale = w.peak_scale[fi] * rng.lognormal(1.0, 0.06);
     for (auto& x : s.site_scale) x = rng.lognormal(1.0, 0.12);
+    s.turning = turning[k];
+    if (s.turning) {
+      // A pivot step: the foot turns on its heel or forefoot, so the load sits on the heel more
+      // than in a straight step and shifts to one side of the forefoot (the COP rotates).
+      const double side = rng.uniform(-0.4, 0.4);
+      s.site_scale[site_heel] *= rng.uniform(1.1, 1.5);
+      s.site_scale[site_toe] *= rng.uniform(0.5, 0.9);
+      s.site_scale[site_met1] *= 1 + side;
+      s.site_scale[site_met5] *= 1 - side;
+    }
     // This foot lifts again only if it strikes again (k + 2 exists); the opposite foot's heel
     // strike k + 1 must come first, so the foot-off is at least a double support after it.
     if (k + 2 < hs.size()) {
       const double swing = (1 - sf) * (hs[k + 2] - hs[k]);
       s.foot_off_s = std::max(hs[k + 2] - swing, hs[k + 1] + 0.04);
       draw_drag(w, f, false, s, rng);
+      if (s.turning && !s.dragged_after && rng.chance(0.6)) {
+        // In a turn the swing foot often keeps a light contact while it pivots (real turns:
+        // 1-6 N on the heel or the forefoot of the "swing" foot).
+        s.dragged_after = true;
+        s.pivot_on_heel = rng.chance(0.5);
+        s.drag_load_n = w.standing_load_n * rng.uniform(0.02, 0.08);
+      }
     } else {
       s.foot_off_s = inf;
     }
     list.push_back(s);
   }
 
-  const bool patient = w.group == sim_group::patient;
+  // Slowed weight transfers in turns and hesitations, all in double support: after a heel strike
+  // and before the trailing foot lifts. Real turns: double support of 0.4-0.9 s with the load
+  // moving slowly across (GaCo01 27.2-28.0 s); real PD hesitations: 0.4-1 s with both feet
+  // loaded and the weight shifting back and forth (GaPt03 61.9-63.5 s).
+  for (std::size_t k = 1; k + 2 < hs.size(); ++k) {
+    const auto& lead = p.stances[static_cast<std::size_t>((k % 2 == 0) ? a : b)];
+    const auto& trail = p.stances[static_cast<std::size_t>((k % 2 == 0) ? b : a)];
+    const auto& s = lead[k / 2 + 1];  // stance k of its foot (after the virtual first)
+    const auto it = std::find_if(trail.begin(), trail.end(), [&](const stance_interval& x) {
+      return x.heel_strike_s < hs[k] && x.foot_off_s > hs[k];
+    });
+    if (it == trail.end()) continue;
+    const double ds = it->foot_off_s - hs[k];
+    const double last_end = p.warps.empty() ? -inf : p.warps.back().plan_s + p.warps.back().duration_s * p.warps.back().rate;
+    if (hs[k] <= last_end) continue;
+    time_warp wp;
+    if (patient && rng.chance(w.hesitations_per_step)) {
+      wp.hesitation = true;
+      wp.plan_s = hs[k] + 0.3 * ds;
+      wp.rate = rng.uniform(0.03, 0.1);
+      wp.duration_s = std::min(rng.uniform(0.4, 1.0), 0.4 * ds / wp.rate);
+      wp.sway_period_s = rng.uniform(0.35, 0.7);
+      wp.sway_share = rng.uniform(0.1, 0.3);
+      ++p.hesitations;
+    } else if (s.turning) {
+      wp.plan_s = hs[k] + 0.1 * ds;
+      wp.rate = rng.uniform(0.25, 0.5);
+      wp.duration_s = 0.8 * ds / wp.rate;
+    } else {
+      continue;
+    }
+    p.warps.push_back(wp);
+  }
+  double extra = 0;
+  for (auto& wp : p.warps) {
+    wp.real_s = wp.plan_s + extra;
+    extra += wp.duration_s * (1 - wp.rate);
+  }
+
   // Motion-capture rule: walking from when the trunk starts to move to when it comes to rest.
   // Healthy: the trunk starts during the push-off of the first step (shortly before its foot-off;
   // paper Table 3: TAM -11.8 ms, COP_W -24.8 ms) and comes to rest while the weight settles onto
   // the closing foot, about 0.1 s after the last heel strike (COP_W +193 ms includes this and the
   // window). Patients start moving during the slow weight transfer and come to rest about 0.3 s
-  // after the shuffled last step has touched down (TAM -283 ms).
+  // after the shuffled last step has touched down (TAM -283 ms). Turns and hesitations are
+  // walking: the trunk keeps moving.
   p.label_start_s = patient ? p.first_foot_off_s - rng.normal_clamped(0.07, 0.03, 0.0, 0.15)
                             : p.first_foot_off_s - rng.normal_clamped(0.5 * push_s, 0.01, 0.0, push_s);
   p.label_end_s = patient ? p.last_heel_strike_s + rng.normal_clamped(0.28, 0.10, 0.05, 0.6)

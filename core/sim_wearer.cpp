@@ -47,7 +47,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     // Table 3: 0.83 (0.08) m/s over the 5 m walk. Step length about 0.30 H.
     w.speed_mps = rng.normal_clamped(0.83, 0.08, 0.6, 1.1);
     w.step_length_m = 0.30 * w.height_m * rng.normal_clamped(1.0, 0.05, 0.85, 1.15);
-    w.stride_cv = rng.lognormal(0.025, 0.2);
+    w.stride_cv = rng.lognormal(0.018, 0.2);
     const double sf = rng.normal_clamped(0.635, 0.015, 0.59, 0.68);
     w.stance_fraction = {sf + rng.normal(0, 0.005), sf + rng.normal(0, 0.005)};
     w.peak_scale = {rng.normal_clamped(1.0, 0.05, 0.85, 1.15), rng.normal_clamped(1.0, 0.05, 0.85, 1.15)};
@@ -61,7 +61,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     // side, weight shifted to the unaffected foot, affected foot shuffling (paper section 4).
     w.speed_mps = rng.normal_clamped(0.29, 0.06, 0.15, 0.45);
     w.step_length_m = 0.16 * w.height_m * rng.normal_clamped(1.0, 0.10, 0.75, 1.3);
-    w.stride_cv = rng.lognormal(0.06, 0.25);
+    w.stride_cv = rng.lognormal(0.035, 0.25);
     w.has_affected_side = true;
     w.affected = rng.chance(0.5) ? foot_side::left : foot_side::right;
     const std::size_t a = static_cast<std::size_t>(w.affected);
@@ -76,6 +76,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     w.drag_probability = rng.uniform(0.55, 0.9);
     w.drag_load_fraction = rng.uniform(0.08, 0.22);
     w.flat_foot = rng.uniform(0.3, 0.8);
+    w.hesitations_per_step = rng.uniform(0.01, 0.05);
   }
   return w;
 }

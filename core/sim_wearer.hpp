@@ -54,7 +54,8 @@ struct wearer {
   // Walking.
   double speed_mps = 0.83;       // this wearer's habitual speed for the 5 m walk
   double step_length_m = 0.5;    // heel strike to opposite heel strike
-  double stride_cv = 0.025;      // stride-to-stride variation of the cycle time
+  double stride_cv = 0.018;      // step-to-step variation of the step time, on top of the slow
+                                 // drift of the pace within a bout (walk plan)
   std::array<double, 2> stance_fraction{0.61, 0.61};  // of the gait cycle, [left, right]
   std::array<double, 2> peak_scale{1.0, 1.0};         // stance loads relative to a healthy foot
   double apa_s = 0.45;           // anticipatory postural adjustment before the first foot-off
@@ -70,6 +71,9 @@ struct wearer {
   double drag_probability = 0.02;   // per stride of the affected (or any, when healthy) foot
   double drag_load_fraction = 0.03; // mean forefoot load in a dragged swing, of standing_load_n
   double flat_foot = 0;             // 0 heel strike .. 1 flat-foot contact of the affected foot
+  // Hesitations (patients only): chance per step of a freezing-like stop of 0.4-1 s in double
+  // support, the weight shifting between the feet while the trunk keeps moving.
+  double hesitations_per_step = 0;
 
   double cadence_steps_min() const { return 60.0 * speed_mps / step_length_m; }
   double cycle_s() const { return 2.0 * step_length_m / speed_mps; }

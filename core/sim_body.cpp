@@ -1,5 +1,6 @@
 #include "core/sim_body.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,9 @@ body_model::body_model(const wearer& w, sim_rng rng, double fs_hz)
   constexpr double texture_tau_s = 0.06;
   texture_decay_ = std::exp(-dt_s_ / texture_tau_s);
   texture_kick_ = w.load_texture_sd * std::sqrt(1 - texture_decay_ * texture_decay_);
+  constexpr double rock_tau_s = 0.15;
+  rock_decay_ = std::exp(-dt_s_ / rock_tau_s);
+  rock_kick_ = w.load_rock_sd * std::sqrt(1 - rock_decay_ * rock_decay_);
 }
 
 void body_model::start(const activity& a) {
@@ -87,7 +91,17 @@ body_sample body_model::step() {
           x = texture_decay_ * x + texture_kick_ * rng_.normal();
           texture[k] = std::max(0.0, 1 + x);
         }
-        const auto loads = gait_->foot_loads(f, t, s, texture);
+        auto loads = gait_->foot_loads(f, t, s, texture);
+        // Heel-toe rocking: load moves between rearfoot and forefoot, the foot's total kept.
+        double& rock = rock_[static_cast<std::size_t>(f)];
+        rock = rock_decay_ * rock + rock_kick_ * rng_.normal();
+        const double rear = loads[site_mid] + loads[site_heel];
+        const double front = loads[site_toe] + loads[site_met1] + loads[site_met5];
+        const double moved = std::clamp(rock, -0.9, 0.9) * std::min(front, rear);
+        if (front > 0 && rear > 0) {
+          for (std::size_t k = 0; k < sensors_per_foot; ++k)
+            loads[k] *= (k == site_mid || k == site_heel) ? (rear - moved) / rear : (front + moved) / front;
+        }
         for (std::size_t k = 0; k < sensors_per_foot; ++k) out.force_n[o + k] = loads[k];
       }
       out.heel_strikes = gait_->take_heel_strikes();

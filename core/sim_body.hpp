@@ -55,6 +55,8 @@ class body_model {
   force_array transition_from_{};
   force_array texture_{};  // per-site OU state of the step-load irregularity
   double texture_decay_ = 0, texture_kick_ = 0;
+  std::array<double, 2> rock_{};  // per-foot OU state of the heel-toe rocking (wearer::load_rock_sd)
+  double rock_decay_ = 0, rock_kick_ = 0;
 };
 
 }  // namespace insoled::core

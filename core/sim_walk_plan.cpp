@@ -150,6 +150,9 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     if (k + 2 < hs.size()) {
       const double swing = (1 - sf) * (hs[k + 2] - hs[k]);
       s.foot_off_s = std::max(hs[k + 2] - swing, hs[k + 1] + 0.04);
+      // The roll-over follows this stride's own timing (the pace drifts), so the foot is still
+      // loaded until it lifts.
+      s.stance_s = s.foot_off_s - s.heel_strike_s;
       draw_drag(w, f, false, s, rng);
       if (s.turning && !s.dragged_after && rng.chance(0.6)) {
         // In a turn the swing foot often keeps a light contact while it pivots (real turns:
@@ -160,6 +163,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
       }
     } else {
       s.foot_off_s = inf;
+      if (k >= 2) s.stance_s = sf * (hs[k] - hs[k - 2]);  // the pace of the last stride
     }
     list.push_back(s);
   }

@@ -53,7 +53,8 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     w.peak_scale = {rng.normal_clamped(1.0, 0.05, 0.85, 1.15), rng.normal_clamped(1.0, 0.05, 0.85, 1.15)};
     w.right_share = rng.normal_clamped(0.5, 0.03, 0.42, 0.58);
     w.apa_s = rng.normal_clamped(0.45, 0.08, 0.3, 0.65);
-    w.load_texture_sd = rng.uniform(0.03, 0.08);
+    w.load_texture_sd = rng.uniform(0.05, 0.1);
+    w.load_rock_sd = rng.uniform(0.02, 0.06);
     w.drag_probability = rng.uniform(0.0, 0.04);
     w.drag_load_fraction = rng.uniform(0.02, 0.05);
   } else {
@@ -72,7 +73,8 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     const double to_unaffected = rng.normal_clamped(0.10, 0.04, 0.03, 0.2);
     w.right_share = 0.5 + (w.affected == foot_side::left ? to_unaffected : -to_unaffected);
     w.apa_s = rng.normal_clamped(0.7, 0.12, 0.45, 1.0);
-    w.load_texture_sd = rng.uniform(0.15, 0.3);
+    w.load_texture_sd = rng.uniform(0.08, 0.16);
+    w.load_rock_sd = rng.uniform(0.04, 0.1);
     w.drag_probability = rng.uniform(0.55, 0.9);
     w.drag_load_fraction = rng.uniform(0.08, 0.22);
     w.flat_foot = rng.uniform(0.3, 0.8);

@@ -63,6 +63,10 @@ struct wearer {
   // correlation time about 60 ms): small for healthy gait, large for the jerky, hesitant loading
   // of hemiparetic gait; it moves each foot's COP and so COP_W in walking (paper Table 2).
   double load_texture_sd = 0.05;
+  // Slower irregularity of the stance (correlation time about 150 ms, so it passes a 3 Hz
+  // low-pass): the load rocks between rearfoot and forefoot, the COP moving back and forth within
+  // the foot. Small in healthy gait; large in the hesitant, fragmented COP path of hemiparetic gait.
+  double load_rock_sd = 0.04;
 
   // Patients (paper section 4): the affected foot shuffles, its forefoot keeps part of its load
   // in swing. For healthy wearers the same model gives rare, light scuffs.

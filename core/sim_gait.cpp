@@ -78,7 +78,7 @@ int gait_model::take_heel_strikes() { return std::exchange(heel_strikes_, 0); }
 site_array gait_model::foot_loads(foot_side f, double t_real, const site_array& standing_n,
                                   const site_array& texture) {
   const time_warp* warp = nullptr;
-  const double t = plan_time(plan_, t_real, &warp);
+  const double t = locate(t_real, warp);
   auto out = plan_loads(f, t, standing_n, texture);
   if (warp && warp->hesitation) {
     // Hesitation: the weight shifts between the feet and each foot rocks between heel and toe.
@@ -96,7 +96,25 @@ site_array gait_model::foot_loads(foot_side f, double t_real, const site_array& 
   return out;
 }
 
-double gait_model::plan_time_at(double t_real) const { return plan_time(plan_, t_real); }
+double gait_model::plan_time_at(double t_real) {
+  const time_warp* warp = nullptr;
+  return locate(t_real, warp);
+}
+
+double gait_model::locate(double t, const time_warp*& inside) {
+  // Same result as plan_time(), in O(1) per sample: times only move forward.
+  const auto& ws = plan_.warps;
+  while (warp_cursor_ < ws.size() && t >= ws[warp_cursor_].real_s + ws[warp_cursor_].duration_s) ++warp_cursor_;
+  inside = nullptr;
+  if (warp_cursor_ < ws.size() && t >= ws[warp_cursor_].real_s) {
+    const auto& w = ws[warp_cursor_];
+    inside = &w;
+    return w.plan_s + (t - w.real_s) * w.rate;
+  }
+  if (warp_cursor_ == 0) return t;
+  const auto& w = ws[warp_cursor_ - 1];
+  return t - ((w.real_s - w.plan_s) + w.duration_s * (1 - w.rate));
+}
 
 site_array gait_model::plan_loads(foot_side f, double t, const site_array& standing_n,
                                   const site_array& texture) {

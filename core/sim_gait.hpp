@@ -30,15 +30,17 @@ class gait_model {
   int take_heel_strikes();
 
   const walk_plan& plan() const { return plan_; }
-  // Plan time (walk_plan) at real time t_s.
-  double plan_time_at(double t_s) const;
+  // Plan time (walk_plan) at real time t_s; t_s must not decrease from call to call.
+  double plan_time_at(double t_s);
 
  private:
   site_array plan_loads(foot_side f, double plan_t_s, const site_array& standing_n, const site_array& texture);
+  double locate(double t_s, const time_warp*& inside);
 
   const wearer* w_;
   walk_plan plan_;
   std::array<std::size_t, 2> cursor_{0, 0};
+  std::size_t warp_cursor_ = 0;  // first warp that has not ended yet
   int heel_strikes_ = 0;
   std::array<bool, 2> swing_{false, false};
 };

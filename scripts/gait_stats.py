@@ -4,7 +4,8 @@
 Standard library only, so it runs anywhere. Usage: gait_stats.py [--json] FILE.csv...
 Prints one block per group of files (by `# group:`): standing sums, swing-foot sums, stance and
 swing durations, per-site peak loads and loading onset order in stance, COP_W in standing and
-walking (METHOD.md section 1: N = 10, contact 2 N, no low-pass), sample-to-sample noise.
+walking (METHOD.md section 1: N = 10, contact 2 N, no low-pass), sample-to-sample noise, and the
+robust stride-time CV per foot and recording (stride_cv_pct).
 """
 import json
 import math
@@ -80,7 +81,8 @@ def q(vals, p):
 
 def analyse(paths):
     acc = {k: [] for k in ["stand_sum", "swing_sum", "stance_s", "swing_s", "cycle_s",
-                           "copw_stand", "copw_walk", "noise_stand", "walk_sum_mean", "double_s"]}
+                           "copw_stand", "copw_walk", "noise_stand", "walk_sum_mean", "double_s",
+                           "stride_cv_pct"]}
     peaks = {s: [] for s in SITES}
     onset = {s: [] for s in SITES}
     for p in paths:
@@ -123,9 +125,16 @@ def analyse(paths):
                     acc["swing_s"].append(dur)
                     acc["swing_sum"].extend(sums[a:b])
             starts = [e for e in edges if on[e]]
+            cycles = []
             for a, b in zip(starts, starts[1:]):
                 if all(walk[a:b]) and (b - a) < 400:
-                    acc["cycle_s"].append((b - a) / 100.0)
+                    cycles.append((b - a) / 100.0)
+            acc["cycle_s"].extend(cycles)
+            if len(cycles) >= 4:
+                # Stride-time CV of this foot in this recording, robust to the odd turn or split
+                # swing: 1.4826 x median absolute deviation over the median.
+                med = st.median(cycles)
+                acc["stride_cv_pct"].append(100 * 1.4826 * st.median([abs(c - med) for c in cycles]) / med)
     res = {}
     for k, v in acc.items():
         if v:

@@ -30,6 +30,7 @@ insoled_add_test(core_tests
     simulator_fixture.cpp
     simulator_test.cpp
     simulator_trial_test.cpp
+    sim_walk_plan_test.cpp
     surrogate_test.cpp
     tam_test.cpp
     text_frame_parser_split_test.cpp

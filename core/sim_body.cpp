@@ -97,7 +97,11 @@ body_sample body_model::step() {
         rock = rock_decay_ * rock + rock_kick_ * rng_.normal();
         const double rear = loads[site_mid] + loads[site_heel];
         const double front = loads[site_toe] + loads[site_met1] + loads[site_met5];
-        const double moved = std::clamp(rock, -0.9, 0.9) * std::min(front, rear);
+        // Only while stepping: not in the APA before the first foot-off, faded out while the weight
+        // settles after the last heel strike (standing COP_W stays that of standing).
+        const double stepping = smoothstep((pt - plan.apa_end_s) / 0.2) *
+                                (1 - smoothstep((pt - plan.last_heel_strike_s) / 0.3));
+        const double moved = std::clamp(rock, -0.9, 0.9) * stepping * std::min(front, rear);
         if (front > 0 && rear > 0) {
           for (std::size_t k = 0; k < sensors_per_foot; ++k)
             loads[k] *= (k == site_mid || k == site_heel) ? (rear - moved) / rear : (front + moved) / front;

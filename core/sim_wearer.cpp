@@ -76,7 +76,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     w.load_texture_sd = rng.uniform(0.08, 0.16);
     w.load_rock_sd = rng.uniform(0.04, 0.1);
     w.drag_probability = rng.uniform(0.55, 0.9);
-    w.drag_load_fraction = rng.uniform(0.08, 0.22);
+    w.drag_load_fraction = rng.uniform(0.06, 0.16);
     w.flat_foot = rng.uniform(0.3, 0.8);
     w.hesitations_per_step = rng.uniform(0.01, 0.05);
   }

@@ -1,5 +1,6 @@
 #include "core/sim_body.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +15,9 @@ body_model::body_model(const wearer& w, sim_rng rng, double fs_hz)
   constexpr double texture_tau_s = 0.06;
   texture_decay_ = std::exp(-dt_s_ / texture_tau_s);
   texture_kick_ = w.load_texture_sd * std::sqrt(1 - texture_decay_ * texture_decay_);
+  constexpr double rock_tau_s = 0.15;
+  rock_decay_ = std::exp(-dt_s_ / rock_tau_s);
+  rock_kick_ = w.load_rock_sd * std::sqrt(1 - rock_decay_ * rock_decay_);
 }
 
 void body_model::start(const activity& a) {
@@ -23,8 +27,8 @@ void body_model::start(const activity& a) {
   gait_.reset();
   switch (a.kind) {
     case activity_kind::walk:
-      gait_.emplace(*w_, make_walk_plan(*w_, a.distance_m, a.speed_scale, rng_));
-      duration_s_ = gait_->plan().end_s;
+      gait_.emplace(*w_, make_walk_plan(*w_, a.distance_m, a.speed_scale, rng_, a.turn_every_m));
+      duration_s_ = gait_->plan().duration_s();
       break;
     case activity_kind::sit:
       // After sit_down the spell's posture is already drawn (sit_down ends in it).
@@ -75,7 +79,8 @@ body_sample body_model::step() {
       break;
     case activity_kind::walk: {
       const auto& plan = gait_->plan();
-      const auto stand = standing_loads(gait_->apa_pose(quiet, t));
+      const double pt = gait_->plan_time_at(t);
+      const auto stand = standing_loads(gait_->apa_pose(quiet, pt));
       for (const foot_side f : {foot_side::left, foot_side::right}) {
         const std::size_t o = foot_offset(f);
         site_array s;
@@ -86,13 +91,27 @@ body_sample body_model::step() {
           x = texture_decay_ * x + texture_kick_ * rng_.normal();
           texture[k] = std::max(0.0, 1 + x);
         }
-        const auto loads = gait_->foot_loads(f, t, s, texture);
+        auto loads = gait_->foot_loads(f, t, s, texture);
+        // Heel-toe rocking: load moves between rearfoot and forefoot, the foot's total kept.
+        double& rock = rock_[static_cast<std::size_t>(f)];
+        rock = rock_decay_ * rock + rock_kick_ * rng_.normal();
+        const double rear = loads[site_mid] + loads[site_heel];
+        const double front = loads[site_toe] + loads[site_met1] + loads[site_met5];
+        // Only while stepping: not in the APA before the first foot-off, faded out while the weight
+        // settles after the last heel strike (standing COP_W stays that of standing).
+        const double stepping = smoothstep((pt - plan.apa_end_s) / 0.2) *
+                                (1 - smoothstep((pt - plan.last_heel_strike_s) / 0.3));
+        const double moved = std::clamp(rock, -0.9, 0.9) * stepping * std::min(front, rear);
+        if (front > 0 && rear > 0) {
+          for (std::size_t k = 0; k < sensors_per_foot; ++k)
+            loads[k] *= (k == site_mid || k == site_heel) ? (rear - moved) / rear : (front + moved) / front;
+        }
         for (std::size_t k = 0; k < sensors_per_foot; ++k) out.force_n[o + k] = loads[k];
       }
       out.heel_strikes = gait_->take_heel_strikes();
       out.swing = {gait_->in_swing(foot_side::left), gait_->in_swing(foot_side::right)};
-      out.state = (t >= plan.label_start_s && t < plan.label_end_s) ? 1 : 0;
-      if (!settled_ && t >= plan.last_heel_strike_s) {
+      out.state = (pt >= plan.label_start_s && pt < plan.label_end_s) ? 1 : 0;
+      if (!settled_ && pt >= plan.last_heel_strike_s) {
         // Settling after the stop: more sway for a second or two (paper section 4).
         standing_.excite(w_->group == sim_group::patient ? 2.0 : 1.0, 0.8);
         settled_ = true;

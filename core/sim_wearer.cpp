@@ -47,13 +47,14 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     // Table 3: 0.83 (0.08) m/s over the 5 m walk. Step length about 0.30 H.
     w.speed_mps = rng.normal_clamped(0.83, 0.08, 0.6, 1.1);
     w.step_length_m = 0.30 * w.height_m * rng.normal_clamped(1.0, 0.05, 0.85, 1.15);
-    w.stride_cv = rng.lognormal(0.025, 0.2);
+    w.stride_cv = rng.lognormal(0.018, 0.2);
     const double sf = rng.normal_clamped(0.635, 0.015, 0.59, 0.68);
     w.stance_fraction = {sf + rng.normal(0, 0.005), sf + rng.normal(0, 0.005)};
     w.peak_scale = {rng.normal_clamped(1.0, 0.05, 0.85, 1.15), rng.normal_clamped(1.0, 0.05, 0.85, 1.15)};
     w.right_share = rng.normal_clamped(0.5, 0.03, 0.42, 0.58);
     w.apa_s = rng.normal_clamped(0.45, 0.08, 0.3, 0.65);
-    w.load_texture_sd = rng.uniform(0.03, 0.08);
+    w.load_texture_sd = rng.uniform(0.05, 0.1);
+    w.load_rock_sd = rng.uniform(0.02, 0.06);
     w.drag_probability = rng.uniform(0.0, 0.04);
     w.drag_load_fraction = rng.uniform(0.02, 0.05);
   } else {
@@ -61,7 +62,7 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     // side, weight shifted to the unaffected foot, affected foot shuffling (paper section 4).
     w.speed_mps = rng.normal_clamped(0.29, 0.06, 0.15, 0.45);
     w.step_length_m = 0.16 * w.height_m * rng.normal_clamped(1.0, 0.10, 0.75, 1.3);
-    w.stride_cv = rng.lognormal(0.06, 0.25);
+    w.stride_cv = rng.lognormal(0.035, 0.25);
     w.has_affected_side = true;
     w.affected = rng.chance(0.5) ? foot_side::left : foot_side::right;
     const std::size_t a = static_cast<std::size_t>(w.affected);
@@ -72,10 +73,12 @@ wearer make_wearer(sim_group group, std::string subject, sim_rng& rng) {
     const double to_unaffected = rng.normal_clamped(0.10, 0.04, 0.03, 0.2);
     w.right_share = 0.5 + (w.affected == foot_side::left ? to_unaffected : -to_unaffected);
     w.apa_s = rng.normal_clamped(0.7, 0.12, 0.45, 1.0);
-    w.load_texture_sd = rng.uniform(0.15, 0.3);
+    w.load_texture_sd = rng.uniform(0.08, 0.16);
+    w.load_rock_sd = rng.uniform(0.04, 0.1);
     w.drag_probability = rng.uniform(0.55, 0.9);
-    w.drag_load_fraction = rng.uniform(0.08, 0.22);
+    w.drag_load_fraction = rng.uniform(0.06, 0.16);
     w.flat_foot = rng.uniform(0.3, 0.8);
+    w.hesitations_per_step = rng.uniform(0.01, 0.05);
   }
   return w;
 }

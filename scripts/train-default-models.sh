@@ -40,10 +40,26 @@ for group in healthy patient; do
   echo "== $group"
   "$insoled" train --out "$model" "${train_opts[@]}" "$scratch/$group/clean" "$scratch/$group/noisy" \
     "$scratch/$group/turns_clean" "$scratch/$group/turns_noisy"
+  # The held-out test recordings of each insole apart (the paper's rig is the clean one).
+  for insole in clean noisy; do
+    mkdir -p "$scratch/$group/test_$insole"
+    python3 - "$model" "$scratch/$group" "$insole" <<'PY'
+import json, os, shutil, sys
+model, base, insole = sys.argv[1:]
+for path in json.load(open(model))["provenance"]["split"]["test"]:
+    folder = os.path.basename(os.path.dirname(path))
+    if folder in (insole, "turns_" + insole):
+        shutil.copy(path, os.path.join(base, "test_" + insole, folder + "_" + os.path.basename(path)))
+PY
+  done
   # Provenance: the cohorts by their generating command, not by scratch paths.
   sed -i "s|$scratch/$group/clean|simulate trials --group $group --subjects $subjects --trials 10 --seed $((base + 1)) --insole clean|; s|$scratch/$group/noisy|simulate trials --group $group --subjects $subjects --trials 10 --seed $((base + 2)) --insole noisy|; s|$scratch/$group/turns_clean|simulate trials --group $group --subjects $subjects --trials 3 --seed $((base + 5)) --insole clean ${turns[*]}|; s|$scratch/$group/turns_noisy|simulate trials --group $group --subjects $subjects --trials 3 --seed $((base + 6)) --insole noisy ${turns[*]}|; s|$scratch/$group/||g" "$model"
   for method_set in filtered unfiltered; do
     flag=(); [ "$method_set" = unfiltered ] && flag=(--unfiltered)
+    for insole in clean noisy; do
+      n="$(ls "$scratch/$group/test_$insole" | wc -l)"
+      "$insoled" evaluate --model "$model" "${flag[@]}" --record "test: the $n held-out recordings of the $insole insole" "$scratch/$group/test_$insole" >/dev/null
+    done
     "$insoled" evaluate --model "$model" "${flag[@]}" --record "sim: fresh $group cohort, clean (8 x 5, seed $((base + 3)))" "$scratch/$group/fresh_clean" >/dev/null
     "$insoled" evaluate --model "$model" "${flag[@]}" --record "sim: fresh $group cohort, noisy (8 x 5, seed $((base + 4)))" "$scratch/$group/fresh_noisy" >/dev/null
     for d in "$real"/*/; do

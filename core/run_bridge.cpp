@@ -10,16 +10,17 @@ state run_bridge::pop() {
   const state x = pending_.front();
   state out = x;
   if (bridge_ > 1 && last_ && *last_ != x && *last_ != state::off_feet && x != state::off_feet) {
-    // The run of x that starts here: shorter than the bridge, and followed by the state before
-    // it for at least confirm_ samples?
+    // The run of x that starts here: shorter than the bridge, preceded (as released) and
+    // followed by the other state for at least confirm_ samples?
     std::size_t k = 1;
     while (k < pending_.size() && pending_[k] == x) ++k;
     const std::size_t need = std::max<std::size_t>(confirm_, 1);
     std::size_t back = k;
     while (back < pending_.size() && back - k < need && pending_[back] == *last_) ++back;
-    if (k < bridge_ && back - k >= need) out = *last_;
+    if (k < bridge_ && back - k >= need && last_run_ >= need) out = *last_;
   }
   pending_.pop_front();
+  last_run_ = last_ && *last_ == out ? last_run_ + 1 : 1;
   last_ = out;
   if (finishing_ && pending_.empty()) reset();
   return out;
@@ -28,6 +29,7 @@ state run_bridge::pop() {
 void run_bridge::reset() {
   pending_.clear();
   last_.reset();
+  last_run_ = 0;
   finishing_ = false;
 }
 

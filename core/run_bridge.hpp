@@ -6,9 +6,11 @@
 // and a single weight shift inside quiet standing is standing; a classifier that sees 0.1 s of
 // factors cannot tell either from the other state, a filter that sees the next half second can.
 //
-// Only where the state around it comes back for at least `confirm_samples`: at the end of a walk
-// the classifier often says standing, then walking for a few samples (the last weight shift),
-// then standing for good; bridging that first standing would move the stop late.
+// Only where the state around it held for at least `confirm_samples` before it and comes back
+// for at least as long after it: at the end of a walk the classifier often says standing, then
+// walking for a few samples (the last weight shift), then standing for good, and at the start
+// walking for a few samples (the anticipatory adjustments), standing, then walking for good;
+// bridging the short standing run in either would move the transition.
 //
 // Every decision is released exactly bridge_samples - 1 + confirm_samples samples after its
 // sample came in (a fixed lag, so the live state is that much late, but the decisions themselves
@@ -55,6 +57,7 @@ class run_bridge {
   std::size_t confirm_;
   std::deque<state> pending_;
   std::optional<state> last_;  // the last decision released in this stream
+  std::size_t last_run_ = 0;   // how many decisions in a row were released as *last_
   bool finishing_ = false;
 };
 

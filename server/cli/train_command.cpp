@@ -100,6 +100,8 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--bridge-confirm-s", args->opt.bridge_confirm_s,
                   "... where the state around then holds this long (default 0.1)")
       ->check(CLI::Range(0.0, 10.0));
+  sub->add_flag("!--no-class-balance", args->opt.ann.balance_classes,
+                "ANN: weight the two classes alike in the loss rather than by N / (2 N_c)");
   sub->add_option("--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs (default 25)")->check(CLI::Range(1, 10000));
   sub->add_option("recordings", args->inputs, "Labelled recordings: files or folders of .csv")->required();
   out.push_back({sub, [args] { return run_train(*args); }});

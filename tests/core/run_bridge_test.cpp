@@ -41,7 +41,7 @@ released run(std::size_t bridge, const std::vector<state>& in, std::size_t confi
 
 // The rule written offline, run by run from the left: a run of standing or walking shorter than
 // `bridge` whose neighbours on both sides (the left one as already decided) are the other of
-// the two, the right one at least `confirm` long, takes their state.
+// the two, each at least `confirm` long (the left one as decided), takes their state.
 std::vector<state> offline(std::size_t bridge, std::size_t confirm, const std::vector<state>& in) {
   std::vector<state> out = in;
   std::size_t i = 0;
@@ -50,8 +50,11 @@ std::vector<state> offline(std::size_t bridge, std::size_t confirm, const std::v
     while (j < in.size() && in[j] == in[i]) ++j;
     std::size_t after = j;
     while (after < in.size() && in[after] == in[j]) ++after;
+    std::size_t before = i;
+    while (before > 0 && out[before - 1] == out[i - 1]) --before;
+    const std::size_t need = std::max<std::size_t>(confirm, 1);
     if (i > 0 && j < in.size() && j - i < bridge && in[i] != O && out[i - 1] != O &&
-        out[i - 1] != in[i] && in[j] == out[i - 1] && after - j >= std::max<std::size_t>(confirm, 1))
+        out[i - 1] != in[i] && in[j] == out[i - 1] && after - j >= need && i - before >= need)
       for (std::size_t k = i; k < j; ++k) out[k] = out[i - 1];
     i = j;
   }
@@ -78,6 +81,13 @@ TEST(run_bridge, only_where_the_state_around_comes_back_for_the_confirmation) {
   const auto stop = repeat({{W, 20}, {S, 4}, {W, 2}, {S, 20}});
   EXPECT_EQ(run(10, stop, 3).states, repeat({{W, 20}, {S, 26}}));  // the stop stays where it was
   EXPECT_EQ(run(10, stop, 0).states, repeat({{W, 26}, {S, 20}}));  // unconfirmed: 60 ms late
+  // The start of a walk: walking for a moment, standing, then walking for good.
+  const auto start = repeat({{S, 20}, {W, 2}, {S, 4}, {W, 20}});
+  EXPECT_EQ(run(10, start, 3).states, repeat({{S, 26}, {W, 20}}));  // the flicker is standing again
+  // Flicker and pause both shorter than the confirmation: nothing around them held, nothing is
+  // bridged (bridging the pause would start the walk at the flicker, 40 ms early).
+  const auto unsure = repeat({{S, 20}, {W, 2}, {S, 2}, {W, 20}});
+  EXPECT_EQ(run(10, unsure, 3).states, unsure);
   // A pause inside a walk that goes on is bridged all the same.
   EXPECT_EQ(run(10, repeat({{W, 20}, {S, 4}, {W, 20}}), 3).states, repeat({{W, 44}}));
   run_bridge b(10, 3);

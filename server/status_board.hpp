@@ -20,6 +20,9 @@ struct status_snapshot {
   link_state link = link_state::connecting;
   std::string source;      // "serial /dev/rfcomm0 at 115200 baud"
   std::string last_error;  // why the link last went down ("" when it never did)
+  // Published once per read, after the samples of its frames (and their listeners): a snapshot
+  // taken meanwhile has `samples` ahead of counters.frames.frames by up to one read's frames.
+  // counters.frames.frames == N therefore implies that N samples were published and listened to.
   link_counters counters;
   std::string method;      // classifier: "ann", "tam" or "cop_w"
   std::uint64_t samples = 0;                   // classified since start

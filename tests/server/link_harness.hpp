@@ -28,6 +28,14 @@ struct published {
   bool gap_before;
 };
 
+// `n` frames parsed and their samples published and listened to. The counters are published after
+// a read's samples (status_board.hpp): a wait on the sample count alone can return while the last
+// read's frames are not yet in the counters, nor its samples in link_harness::samples() (a
+// failure seen under load).
+inline bool all_published(const server::status_snapshot& s, std::size_t n) {
+  return s.counters.frames.frames == n && s.samples == n;
+}
+
 class link_harness {
  public:
   using source_factory =

@@ -68,14 +68,14 @@ TEST(tcp_link, reads_frames_from_a_bridge_and_reconnects_when_it_closes) {
   int c = l.accept_one();
   ASSERT_GE(c, 0);
   send_all(c, a.bytes);
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }));
+  ASSERT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, a.delivered.size()); }));
   ::close(c);  // the bridge drops the connection: end of stream
 
   c = l.accept_one();
   ASSERT_GE(c, 0);
   send_all(c, b.bytes);
   const auto total = a.delivered.size() + b.delivered.size();
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total; }));
+  ASSERT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, total); }));
   ::close(c);
   const auto st = h.status().snapshot(0);
   h.stop();

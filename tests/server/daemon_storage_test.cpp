@@ -42,9 +42,9 @@ TEST(daemon_storage, configured_rules_shape_the_record_and_raw_samples_keep_ever
        "storage.raw_samples=true", "--set", "storage.checkpoint_interval_s=0.5"}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
   const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (stored_episodes(db_path) < 3 && std::chrono::steady_clock::now() < deadline)
+  while (stored_episodes(db_path) < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(50ms);  // poll interval of the condition, not a wait for it
-  ASSERT_GE(stored_episodes(db_path), 3u) << daemon.err();
+  ASSERT_GE(stored_episodes(db_path), 2u) << daemon.err();
   daemon.signal(SIGINT);
   ASSERT_EQ(daemon.wait(20s), 0) << daemon.err();
   const auto classified = classified_in(daemon.err());

@@ -168,3 +168,27 @@ TEST(raw_minute_codec, rows_that_are_not_well_formed_decode_to_nothing) {
   };
   for (const auto& c : cases) EXPECT_FALSE(db::decode_raw_minute(c.data)) << c.legend;
 }
+
+TEST(raw_minute_codec, corrupted_rows_decode_to_nothing_or_to_counts_in_range) {
+  auto samples = minute_of_samples();
+  samples.resize(500);
+  const auto good = encode(samples);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::size_t> where(0, good.size() - 1);
+  std::uniform_int_distribution<int> value(0, 255), how(0, 2);
+  std::size_t decoded = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    auto d = good;
+    switch (how(rng)) {
+      case 0: d[where(rng)] = static_cast<std::byte>(value(rng)); break;     // a byte changed
+      case 1: d.resize(where(rng)); break;                                     // truncated
+      default: d.insert(d.begin() + static_cast<std::ptrdiff_t>(where(rng)), std::byte{0}); break;  // one more
+    }
+    const auto back = db::decode_raw_minute(d);
+    if (!back) continue;
+    ++decoded;
+    for (const auto& s : *back)
+      for (const auto c : s.adc) ASSERT_LE(c, 4095);
+  }
+  EXPECT_GT(decoded, 0u);  // a changed count or time can still be a well-formed row
+}

@@ -35,7 +35,7 @@ struct writer_options {
   double retry_initial_s = 0.5;         // first retry after a failure; doubles up to retry_max_s
   double retry_max_s = 30;
   double shutdown_timeout_s = 5;        // how long the destructor keeps retrying a failing write
-  // Raw minutes waiting or being retried (about 30 KB each); more are refused, so that a long
+  // Raw minutes waiting or being retried (about 33 KB each); more are refused, so that a long
   // storage failure cannot grow memory with optional data. Episodes, gaps and checkpoints are
   // bounded by queue_capacity only.
   std::size_t max_pending_raw_minutes = 120;

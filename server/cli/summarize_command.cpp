@@ -137,7 +137,7 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   auto o = std::make_shared<summarize_options>();
   auto* sub = app.add_subcommand("summarize", "Episodes and daily summaries of a recording, by the daemon's pipeline");
   sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: the system's)");
+  sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
   sub->add_option("--start", o->start, "Wall-clock time of the first sample, ISO-8601 (default: midnight of today in the zone)");
   sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
   o->method_flag = sub->add_option("--method", o->method, "Classifier (default: classifier.method, ann)")

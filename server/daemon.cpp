@@ -50,7 +50,13 @@ int run_daemon(const config::daemon_config& c) {
   std::unique_ptr<storage_sink> storage;
   if (!c.storage.database.empty()) {
     storage = std::make_unique<storage_sink>(c, method);
-    log(log_level::info, "insoled: storing episodes in ", c.storage.database);
+    const auto& r = c.episodes;
+    log(log_level::info, "insoled: storing episodes in ", c.storage.database, " (minimum standing ",
+        r.min_duration_s[0], " s, walking ", r.min_duration_s[1], " s, off feet ", r.min_duration_s[2],
+        " s, merge gap ", r.merge_gap_s, " s, settle ", r.settle_s, " s, walking steps ", r.min_walking_steps,
+        ", gap inside ", r.max_gap_inside_s, " s; a day is valid from ", c.summaries.valid_min_coverage_h, " h)");
+    if (c.storage.raw_samples)
+      log(log_level::info, "insoled: keeping raw samples for ", c.storage.raw_retention_days, " days");
   }
   sample_sink* sink = storage.get();
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),

@@ -41,6 +41,8 @@ TEST(daemon_storage, configured_rules_shape_the_record_and_raw_samples_keep_ever
        "episodes.max_gap_inside_s=0.2", "--set", "summaries.valid_min_coverage_h=0", "--set",
        "storage.raw_samples=true", "--set", "storage.checkpoint_interval_s=0.5"}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
+  EXPECT_NE(daemon.err().find("gap inside 0.2 s; a day is valid from 0 h"), std::string::npos) << daemon.err();
+  EXPECT_NE(daemon.err().find("keeping raw samples for 7 days"), std::string::npos) << daemon.err();
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (stored_episodes(db_path) < 2 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(50ms);  // poll interval of the condition, not a wait for it

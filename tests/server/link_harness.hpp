@@ -5,7 +5,9 @@
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/strand.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -31,9 +33,10 @@ struct published {
 // `n` frames parsed and their samples published and listened to. The counters are published after
 // a read's samples (status_board.hpp): a wait on the sample count alone can return while the last
 // read's frames are not yet in the counters, nor its samples in link_harness::samples() (a
-// failure seen under load).
-inline bool all_published(const server::status_snapshot& s, std::size_t n) {
-  return s.counters.frames.frames == n && s.samples == n;
+// failure seen under load). `held_back`: samples the post-filter's bridge still holds while the
+// link is up (link_harness::lag_samples()); they are published when it goes down or stops.
+inline bool all_published(const server::status_snapshot& s, std::size_t n, std::size_t held_back = 0) {
+  return s.counters.frames.frames == n && s.samples == n - std::min(n, held_back);
 }
 
 class link_harness {
@@ -48,6 +51,8 @@ class link_harness {
   ~link_harness();  // stops the link and joins the io thread (bounded)
 
   server::status_board& status() { return status_; }
+  // How many samples the model's post-filter bridge holds back (0 without one).
+  std::size_t lag_samples() const { return lag_samples_; }
 
   // Waits up to `timeout` for `done(status)`; false on timeout.
   bool wait(const std::function<bool(const server::status_snapshot&)>& done,
@@ -64,6 +69,7 @@ class link_harness {
   std::vector<published> samples_;
   std::thread thread_;
   bool stopped_ = false;
+  std::size_t lag_samples_ = 0;
 };
 
 }  // namespace insoled::test

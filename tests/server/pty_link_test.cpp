@@ -72,7 +72,7 @@ std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, con
   // 3000 samples (30 s of device time) with faults, then the hang-up.
   const auto a = test::make_wire_segment(0, 3000, {}, 1);
   first->write_all(a.bytes);
-  EXPECT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, a.delivered.size()); }))
+  EXPECT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, a.delivered.size(), h.lag_samples()); }))
       << h.status().snapshot(0).samples << " of " << a.delivered.size();
   // The device goes away (as /dev/rfcomm0 does), then hangs up. The path must not keep naming the
   // closed pty: its /dev/pts number is free again, and another process (a test running in
@@ -88,7 +88,7 @@ std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, con
   const auto b = test::make_wire_segment(4000, 2000, {}, 2);
   second->write_all(b.bytes);
   const auto total = a.delivered.size() + b.delivered.size();
-  EXPECT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, total); }))
+  EXPECT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, total, h.lag_samples()); }))
       << h.status().snapshot(0).counters.frames.frames << " frames of " << total;
 
   const auto st = h.status().snapshot(0);

@@ -128,13 +128,14 @@ TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_
       },
       params, m, "tam");
 
+  ASSERT_EQ(h.lag_samples(), 39u);
   const auto a = test::make_wire_segment(0, 1500, {}, 3);
   const auto b = test::make_wire_segment(2000, 1500, {}, 4);
   int c = l.accept_one();
   ASSERT_GE(c, 0);
   send_all(c, a.bytes);
   // Everything but the last 39 while the link is up ...
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size() - 39; }));
+  ASSERT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, a.delivered.size(), 39); }));
   ::close(c);
   // ... and the rest once it is down.
   ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == a.delivered.size(); }));
@@ -143,7 +144,7 @@ TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_
   ASSERT_GE(c, 0);
   send_all(c, b.bytes);
   const auto total = a.delivered.size() + b.delivered.size();
-  ASSERT_TRUE(h.wait([&](const auto& s) { return s.samples == total - 39; }));
+  ASSERT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, total, 39); }));
   h.stop();  // the connection is still open: the stop releases the last 39
   ::close(c);
 

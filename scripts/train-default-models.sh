@@ -20,7 +20,7 @@ trap 'rm -rf "$scratch"' EXIT
 # Factor and training settings of both models (docs/classifiers.md explains each).
 # The COP_W threshold reads COPs low-passed at 3 Hz (the noisy insole needs it); the ANN reads them
 # unfiltered (it does not need it, and the filter's delay would make it late).
-train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0)
+train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
 
 sim() {  # GROUP SUBJECTS TRIALS SEED INSOLE OUT [EXTRA OPTIONS]
   "$insoled" simulate trials --group "$1" --subjects "$2" --trials "$3" --seed "$4" --insole "$5" --out "$6" "${@:7}" >/dev/null

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 
 #include "server/tcp_source.hpp"
@@ -51,17 +52,24 @@ void send_all(int fd, const std::string& bytes) {
   }
 }
 
+// The daemon's link to the bridge behind `l`, with model `m`'s TAM, reconnecting after 20 ms.
+std::unique_ptr<test::link_harness> link_to(const listener& l, const core::model& m = test::test_model()) {
+  server::link_params params;
+  params.backoff_initial_s = 0.02;
+  const std::uint16_t port = l.port;
+  return std::make_unique<test::link_harness>(
+      [port](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port);
+      },
+      params, m, "tam");
+}
+
 }  // namespace
 
 TEST(tcp_link, reads_frames_from_a_bridge_and_reconnects_when_it_closes) {
   listener l;
-  server::link_params params;
-  params.backoff_initial_s = 0.02;
-  test::link_harness h(
-      [&](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", l.port);
-      },
-      params);
+  auto link = link_to(l);
+  auto& h = *link;
 
   const auto a = test::make_wire_segment(0, 1500, {}, 3);
   const auto b = test::make_wire_segment(2000, 1500, {}, 4);
@@ -120,13 +128,8 @@ TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_
   auto m = test::test_model();
   m.tam_filter.bridge_samples = 40;
   listener l;
-  server::link_params params;
-  params.backoff_initial_s = 0.02;
-  test::link_harness h(
-      [&](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", l.port);
-      },
-      params, m, "tam");
+  auto link = link_to(l, m);
+  auto& h = *link;
 
   ASSERT_EQ(h.lag_samples(), 39u);
   const auto a = test::make_wire_segment(0, 1500, {}, 3);

@@ -37,13 +37,17 @@ std::unique_ptr<activity_source> make_trial_source(const trial_params& p) {
   return std::make_unique<trial_source>(p);
 }
 
-std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t seed) {
+std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t seed, patient_type kind) {
   std::vector<wearer> out;
-  sim_rng rng(mix(seed, group == sim_group::healthy ? 1 : 2, 0));
+  const bool healthy = group == sim_group::healthy;
+  if (healthy) kind = patient_type::hemiparetic;  // not used
+  const std::uint64_t stream = healthy ? 1 : kind == patient_type::hemiparetic ? 2 : kind == patient_type::parkinsonian ? 3 : 4;
+  sim_rng rng(mix(seed, stream, 0));
   for (int i = 1; i <= subjects; ++i) {
+    const patient_type k = kind == patient_type::mixed ? (i % 2 == 1 ? patient_type::hemiparetic : patient_type::parkinsonian) : kind;
     char name[16];
-    std::snprintf(name, sizeof name, "%c%02d", group == sim_group::healthy ? 'H' : 'P', i);
-    out.push_back(make_wearer(group, name, rng));
+    std::snprintf(name, sizeof name, "%c%02d", healthy ? 'H' : k == patient_type::parkinsonian ? 'D' : 'P', i);
+    out.push_back(make_wearer(group, name, rng, k));
   }
   return out;
 }

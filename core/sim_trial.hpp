@@ -20,8 +20,12 @@ struct trial_params {
 // stand, walk distance_m, stand; then over.
 std::unique_ptr<activity_source> make_trial_source(const trial_params& p = {});
 
-// One cohort: N wearers of a group, drawn from `seed`. Subject names are "<H|P><nn>" (H01, P03).
-std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t seed);
+// One cohort: N wearers of a group, drawn from `seed`. Subject names are "<H|P|D><nn>" (H01, P03;
+// D for Parkinsonian patients). `kind` (patients only): hemiparetic (the default, the same cohort
+// as before patient types existed), parkinsonian, or mixed (odd subjects hemiparetic, even ones
+// Parkinsonian, drawn from a stream of their own).
+std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t seed,
+                                patient_type kind = patient_type::hemiparetic);
 
 // The simulator of trial k (1-based) of wearer w of a cohort drawn with `seed`. Deterministic:
 // the same (seed, subject, k) always gives the same trial.

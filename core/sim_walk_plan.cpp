@@ -12,10 +12,10 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s, sim_rng& rng) {
   const bool affected = w.has_affected_side && f == w.affected;
-  double p = w.has_affected_side ? (affected ? w.drag_probability : 0.08) : w.drag_probability;
+  double p = w.has_affected_side ? (affected ? w.drag_probability : w.unaffected_drag_probability) : w.drag_probability;
   if (first_step) p *= 0.5;  // the first step is taken with care: the foot clears more often
   s.dragged_after = rng.chance(p);
-  const double mean = (affected || !w.has_affected_side) ? w.drag_load_fraction : 0.04;
+  const double mean = (affected || !w.has_affected_side) ? w.drag_load_fraction : w.unaffected_drag_load_fraction;
   s.drag_load_n = s.dragged_after ? mean * w.standing_load_n * rng.lognormal(1.0, 0.5) : 0;
 }
 
@@ -64,6 +64,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
                          double turn_every_m) {
   walk_plan p;
   const bool patient = w.group == sim_group::patient;
+  const bool pd = patient && w.kind == patient_type::parkinsonian;
   // Pace differs from bout to bout (within a trial series and across a day).
   p.speed_mps = w.speed_mps * speed_scale * rng.lognormal(1.0, 0.05);
   const double step_m = w.step_length_m * rng.lognormal(1.0, 0.03) * std::sqrt(speed_scale);
@@ -74,10 +75,11 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
   const double T = p.cycle_s;
   for (std::size_t f = 0; f < 2; ++f) {
     const bool affected = w.has_affected_side && static_cast<std::size_t>(w.affected) == f;
-    p.profile[f] = mix_rollover(affected ? w.flat_foot : 0.0);
+    p.profile[f] = mix_rollover(affected ? w.flat_foot : w.flat_foot_unaffected);
   }
-  // Hemiparetic patients mostly lead with the affected leg; healthy wearers with either.
-  p.first_swing = w.has_affected_side ? (rng.chance(0.7) ? w.affected : other(w.affected))
+  // Hemiparetic patients mostly lead with the affected leg (Parkinsonian: either); healthy wearers
+  // with either.
+  p.first_swing = w.has_affected_side ? (rng.chance(pd ? 0.5 : 0.7) ? w.affected : other(w.affected))
                                       : (rng.chance(0.5) ? foot_side::left : foot_side::right);
   const foot_side a = p.first_swing, b = other(a);
   const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
@@ -102,7 +104,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     hs.push_back(t);
     const foot_side next = (k % 2 == 0) ? b : a;
     double share = 0.5;
-    if (w.has_affected_side) share = next == w.affected ? 0.54 : 0.46;
+    if (w.has_affected_side) share = next == w.affected ? w.affected_step_share : w.unaffected_step_share;
     drift = drift_rho * drift + std::sqrt(1 - drift_rho * drift_rho) * drift_sd * rng.normal();
     const bool turn_step = k + 1 < turning.size() && turning[k + 1];
     t += share * T * std::exp(drift) * rng.lognormal(1.0, w.stride_cv) * (turn_step ? rng.uniform(1.0, 1.2) : 1.0);
@@ -134,7 +136,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     s.heel_strike_s = hs[k];
     s.stance_s = sf * T;
     s.load_scale = w.peak_scale[fi] * rng.lognormal(1.0, 0.06);
-    for (auto& x : s.site_scale) x = rng.lognormal(1.0, 0.12);
+    for (std::size_t i = 0; i < sensors_per_foot; ++i) s.site_scale[i] = w.stance_site_scale[i] * rng.lognormal(1.0, 0.12);
     s.turning = turning[k];
     if (s.turning) {
       // A pivot step: the foot turns on its heel or forefoot, so the load sits on the heel more
@@ -214,6 +216,15 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
   // window). Patients start moving during the slow weight transfer and come to rest about 0.3 s
   // after the shuffled last step has touched down (TAM -283 ms). Turns and hesitations are
   // walking: the trunk keeps moving.
+  // Parkinsonian patients walk at a near-normal pace: the trunk comes to rest soon after the last
+  // step (real GaPt09: labelled standing 0.2 s after it), while the weight still evens out.
+  if (pd) {
+    p.label_start_s = p.first_foot_off_s - rng.normal_clamped(0.05, 0.02, 0.0, 0.1);
+    p.label_end_s = p.last_heel_strike_s + rng.normal_clamped(0.15, 0.05, 0.05, 0.3);
+    p.settle_s = rng.uniform(0.5, 0.9);
+    p.end_s = std::max(p.label_end_s, p.last_heel_strike_s + p.settle_s) + 0.05;
+    return p;
+  }
   p.label_start_s = patient ? p.first_foot_off_s - rng.normal_clamped(0.07, 0.03, 0.0, 0.15)
                             : p.first_foot_off_s - rng.normal_clamped(0.5 * push_s, 0.01, 0.0, push_s);
   p.label_end_s = patient ? p.last_heel_strike_s + rng.normal_clamped(0.28, 0.10, 0.05, 0.6)

@@ -16,6 +16,13 @@ enum class sim_group : std::uint8_t { healthy, patient };
 
 std::string_view to_string(sim_group g);  // "healthy" | "patient"
 
+// What kind of patient (group patient only): the paper's hemiparetic stroke survivors (the
+// default) or Parkinsonian patients like the real gaitpdb-ga ones (near-normal cadence, short
+// steps, flat contact, little drag). `mixed` is a cohort of both, alternating.
+enum class patient_type : std::uint8_t { hemiparetic, parkinsonian, mixed };
+
+std::string_view to_string(patient_type t);  // "hemiparetic" | "parkinsonian" | "mixed"
+
 // Sites within one foot, heel to toe order is NOT the wire order: index with the foot offset
 // (0 left, 5 right) plus this site index, as in PROTOCOL.md section 1.
 inline constexpr std::size_t site_toe = 0, site_met1 = 1, site_met5 = 2, site_mid = 3, site_heel = 4;
@@ -30,6 +37,7 @@ inline constexpr foot_side other(foot_side f) {
 struct wearer {
   std::string subject;
   sim_group group = sim_group::healthy;
+  patient_type kind = patient_type::hemiparetic;  // patients only; never mixed for one wearer
   double height_m = 1.70;
   // Summed load of all ten FSRs in quiet standing (PROTOCOL.md section 4: 50-100 N).
   double standing_load_n = 70;
@@ -75,6 +83,15 @@ struct wearer {
   double drag_probability = 0.02;   // per stride of the affected (or any, when healthy) foot
   double drag_load_fraction = 0.03; // mean forefoot load in a dragged swing, of standing_load_n
   double flat_foot = 0;             // 0 heel strike .. 1 flat-foot contact of the affected foot
+  double flat_foot_unaffected = 0;  // the same for the other foot (Parkinsonian: both flatter)
+  // Drags of the unaffected foot (per stride) and its mean drag load (of standing_load_n).
+  double unaffected_drag_probability = 0.08;
+  double unaffected_drag_load_fraction = 0.04;
+  // Share of a stride's time taken by the step into the affected foot (0.5 = symmetric).
+  double affected_step_share = 0.54, unaffected_step_share = 0.46;
+  // Per-site scale of the stance loads of both feet (toe..heel; 1 = the healthy roll-over):
+  // Parkinsonian gait has a weaker heel strike and push-off (real GaPt site peaks).
+  site_array stance_site_scale{1, 1, 1, 1, 1};
   // Hesitations (patients only): chance per step of a freezing-like stop of 0.4-1 s in double
   // support, the weight shifting between the feet while the trunk keeps moving.
   double hesitations_per_step = 0;
@@ -84,6 +101,9 @@ struct wearer {
 };
 
 // A wearer of the group, drawn from the cohort spread (paper Table 1 for height; Table 3 for speed).
-wearer make_wearer(sim_group group, std::string subject, sim_rng& rng);
+// `kind` matters for patients only (mixed is taken as hemiparetic here; make_cohort alternates).
+// The hemiparetic draws are the same as before patient types existed (same seed, same wearer).
+wearer make_wearer(sim_group group, std::string subject, sim_rng& rng,
+                   patient_type kind = patient_type::hemiparetic);
 
 }  // namespace insoled::core

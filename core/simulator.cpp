@@ -67,6 +67,8 @@ recording_header simulator::header() const {
   h.extra["source"] = "insoled simulate";
   if (wearer_->has_affected_side)
     h.extra["affected_side"] = wearer_->affected == foot_side::left ? "left" : "right";
+  if (wearer_->group == sim_group::patient && wearer_->kind == patient_type::parkinsonian)
+    h.extra["patient_type"] = "parkinsonian";
   return h;
 }
 

@@ -12,6 +12,12 @@ void add_simulate_common_options(CLI::App& app, simulate_common& c) {
   app.add_option("--group", c.group, "Who is simulated")
       ->check(CLI::IsMember({"healthy", "patient"}))
       ->capture_default_str();
+  app.add_option("--patient-type", c.patient_type,
+                 "Kind of patient (--group patient only): hemiparetic (the paper's stroke survivors), "
+                 "parkinsonian (like the real gaitpdb-ga patients) or mixed (trials: alternating; day: "
+                 "hemiparetic; stream: ignored)")
+      ->check(CLI::IsMember({"hemiparetic", "parkinsonian", "mixed"}))
+      ->capture_default_str();
   app.add_option("--seed", c.seed, "Seed: the same seed gives the same samples")->capture_default_str();
   app.add_option("--insole", c.insole,
                  "Measurement model: clean (the paper's rig) or noisy (a consumer pressure insole)")

@@ -16,6 +16,12 @@ struct simulate_common {
   std::string group = "healthy";  // healthy | patient
   std::uint64_t seed = 1;
   std::string insole = "clean";   // clean | noisy
+  std::string patient_type = "hemiparetic";  // hemiparetic | parkinsonian | mixed (patients only)
+  core::patient_type sim_patient_type() const {
+    return patient_type == "parkinsonian" ? core::patient_type::parkinsonian
+           : patient_type == "mixed"      ? core::patient_type::mixed
+                                          : core::patient_type::hemiparetic;
+  }
   core::sim_group sim_group() const {
     return group == "patient" ? core::sim_group::patient : core::sim_group::healthy;
   }

@@ -27,7 +27,9 @@ void write_episode(std::ostream& out, const core::sim_episode& e) {
 
 int run_day(const day_options& o) {
   core::sim_rng rng(o.common.seed);
-  auto w = core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? "P01" : "H01", rng);
+  const auto kind = o.common.sim_patient_type();
+  const bool pd = o.common.group == "patient" && kind == core::patient_type::parkinsonian;
+  auto w = core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? (pd ? "D01" : "P01") : "H01", rng, kind);
   const auto limit = static_cast<std::uint64_t>(std::llround(o.hours * 3600 * 100));
   core::simulator sim(w, core::make_day_source(w), o.common.measurement(), o.common.seed, 100, limit);
 

@@ -28,6 +28,7 @@ insoled_add_test(core_tests
     wall_time_test.cpp
     seq_tracker_test.cpp
     sim_link_faults_test.cpp
+    sim_parkinsonian_test.cpp
     simulator_fixture.cpp
     simulator_test.cpp
     simulator_trial_test.cpp

@@ -46,16 +46,15 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   p.min_duration_samples = count(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"));
   if (p.min_duration_samples < 1) throw field_error(path_of(w, "min_duration_samples") + ": expected >= 1");
   // Absent in files written before the bridge existed: no bridge.
-  if (j.contains("bridge_samples")) {
-    p.bridge_samples = count(j["bridge_samples"], path_of(w, "bridge_samples"));
-    if (p.bridge_samples > max_bridge_samples)
-      throw field_error(path_of(w, "bridge_samples") + ": expected at most " + std::to_string(max_bridge_samples));
-  }
-  if (j.contains("bridge_confirm_samples")) {
-    p.bridge_confirm_samples = count(j["bridge_confirm_samples"], path_of(w, "bridge_confirm_samples"));
-    if (p.bridge_confirm_samples > max_bridge_samples)
-      throw field_error(path_of(w, "bridge_confirm_samples") + ": expected at most " + std::to_string(max_bridge_samples));
-  }
+  const auto bridge_field = [&](const char* key) -> std::size_t {
+    if (!j.contains(key)) return 0;
+    const auto n = count(j[key], path_of(w, key));
+    if (n > max_bridge_samples)
+      throw field_error(path_of(w, key) + ": expected at most " + std::to_string(max_bridge_samples));
+    return n;
+  };
+  p.bridge_samples = bridge_field("bridge_samples");
+  p.bridge_confirm_samples = bridge_field("bridge_confirm_samples");
   return p;
 }
 

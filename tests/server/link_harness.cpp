@@ -28,10 +28,10 @@ link_harness::link_harness(const source_factory& make_source, const server::link
                            const core::model& m, const char* method, double height_m)
     : status_(server::host_now_s(), "test", method) {
   auto strand = boost::asio::make_strand(io_);
-  lag_samples_ = core::bridge_of(core::filter_of(m, method)).lag_samples();
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(height_m), 100, core::factors_of(m, method),
       core::make_classifier(m, method, true), m.tam, core::bridge_of(core::filter_of(m, method)));
+  lag_samples_ = pipeline->lag_samples();
   status_.add_listener([this](const core::pipeline_sample& s) {
     std::lock_guard lock(mutex_);
     samples_.push_back({s.sample.t_s, s.sample.st, s.sample.gap_before});

@@ -17,6 +17,7 @@ using namespace detail;
 constexpr const char* format_name = "insoled-model";
 // 10 s at 100 Hz: the bridge holds every decision back this long, so a file cannot ask for more.
 constexpr std::size_t max_bridge_samples = 1000;
+constexpr std::size_t max_learn_blocks = 86400;
 
 json factors_json(const core::factor_params& f) {
   return {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
@@ -170,6 +171,10 @@ core::model model_from(const json& j) {
   // Added within version 1: files written before it decide per sample.
   m.off_feet.window_n = o.contains("window_n") ? count(o["window_n"], "off_feet.window_n") : 1;
   if (m.off_feet.window_n < 1) throw field_error("off_feet.window_n: expected >= 1");
+  // Added within version 1: files written before it keep the cohort's load.
+  m.off_feet.learn_blocks = o.contains("learn_blocks") ? count(o["learn_blocks"], "off_feet.learn_blocks") : 0;
+  if (m.off_feet.learn_blocks > max_learn_blocks)
+    throw field_error("off_feet.learn_blocks: expected at most " + std::to_string(max_learn_blocks) + " (a day of 1 s blocks)");
   const json& t = field(j, "", "tam");
   m.tam.left_th_n = number(field(t, "tam", "left_th_n"), "tam.left_th_n");
   m.tam.right_th_n = number(field(t, "tam", "right_th_n"), "tam.right_th_n");
@@ -194,7 +199,7 @@ std::string model_to_json(const core::model& m) {
                   {"group", m.group},
                   {"factors", factors_json(m.factors)},
                   {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction},
-                                {"window_n", m.off_feet.window_n}}},
+                                {"window_n", m.off_feet.window_n}, {"learn_blocks", m.off_feet.learn_blocks}}},
                   {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
                   {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}, {"factors", factors_json(m.cop_w_factors)}}},
                   {"ann", ann_json(m.ann)},

@@ -14,13 +14,15 @@ class model_classifier final : public classifier {
   model_classifier(std::unique_ptr<classifier> inner, const off_feet_params& off, const post_filter_params& pf)
       : inner_(std::move(inner)), off_(off), filter_(pf) {}
 
+  // The method decides every sample, off feet or not (the bare methods keep no history), so
+  // that the off-feet rule can learn the wearer's load from what the method calls walking.
   classification classify(const factor_values& f) override {
-    if (off_.push(f.grf_n)) {
+    const classification method = inner_->classify(f);
+    if (off_.push(f.grf_n, method.state == state::walking)) {
       filter_.reset();
-      inner_->reset();
       return {state::off_feet, 0.0};
     }
-    return filter_.apply(inner_->classify(f));
+    return filter_.apply(method);
   }
   void reset() override {
     inner_->reset();

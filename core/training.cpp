@@ -182,6 +182,7 @@ model train_model(std::span<const recording> recordings, const training_options&
   std::nth_element(standing_load.begin(), mid, standing_load.end());
   m.off_feet.standing_load_n = *mid;
   m.off_feet.fraction = opt.off_feet_fraction;
+  m.off_feet.learn_blocks = opt.off_feet_learn_blocks;
 
   m.tam = fit_tam(calibration);                                           // eq. 14
   m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15

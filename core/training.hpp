@@ -23,6 +23,9 @@ struct training_options {
   // The COP_W threshold's own factors (model::cop_w_factors); unset: `factors`.
   std::optional<factor_params> cop_w_factors;
   double off_feet_fraction = off_feet_params{}.fraction;
+  // off_feet_params::learn_blocks of the model: the off-feet rule learns the wearer's own load
+  // from the last this many on-feet blocks of 1 s (600 = 10 minutes). 0 = the cohort's load.
+  std::size_t off_feet_learn_blocks = 600;
   ann_training_options ann;               // its seed is replaced by `seed`
   // Augmentation of the ANN's training recordings (not the validation or test ones): each one's
   // GRF input is multiplied by a gain drawn log-uniformly from [1 / (1 + s), 1 + s], seeded, so the

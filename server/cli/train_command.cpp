@@ -88,6 +88,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--off-feet-fraction", args->opt.off_feet_fraction,
                   "Off feet when the mean load over 1 s is below this share of the standing load (default 0.5)")
       ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--off-feet-learn-blocks", args->opt.off_feet_learn_blocks,
+                  "Off feet judged against the wearer's load, learnt from the last N on-feet seconds (default 600, 0 = the "
+                  "training cohort's load)")
+      ->check(CLI::Range(0, 86400));
   sub->add_option("--grf-gain-spread", args->opt.grf_gain_spread,
                   "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")
       ->check(CLI::Range(0.0, 4.0));

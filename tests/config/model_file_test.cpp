@@ -19,6 +19,7 @@ core::model sample_model() {
   m.factors.window_n = 12;
   m.factors.lowpass_hz = 3.5;
   m.off_feet = {71.5, 0.25};
+  m.off_feet.learn_blocks = 600;
   m.tam = {9.25, 10.5};
   m.cop_w_threshold_deg_s = 212.125;
   m.ann.input_scale.fill(2.0);
@@ -80,6 +81,7 @@ TEST(model_file, round_trip_keeps_every_value_exactly) {
   EXPECT_EQ(back.factors.window_n, 12u);
   EXPECT_EQ(back.factors.lowpass_hz, 3.5);
   EXPECT_EQ(back.off_feet.standing_load_n, 71.5);
+  EXPECT_EQ(back.off_feet.learn_blocks, 600u);
   EXPECT_EQ(back.tam.right_th_n, 10.5);
   EXPECT_EQ(back.cop_w_threshold_deg_s, 212.125);
   EXPECT_EQ(back.ann.w1, m.ann.w1);
@@ -135,8 +137,10 @@ TEST(model_file, a_wrong_number_of_hidden_nodes_is_a_shape_error) {
 }
 
 TEST(model_file, files_from_before_the_bridge_and_the_cop_w_factors_still_load) {
-  // Both were added within version 1: absent, no bridge, and COP_W reads the model's factors.
+  // All three were added within version 1: absent, no bridge, COP_W reads the model's factors
+  // and the off-feet rule keeps the cohort's load.
   auto j = nlohmann::json::parse(config::model_to_json(sample_model()));
+  ASSERT_EQ(j["off_feet"].erase("learn_blocks"), 1u);
   for (const char* method : {"tam", "cop_w", "ann"})
     for (const char* key : {"bridge_samples", "bridge_confirm_samples"}) ASSERT_EQ(j["post_filters"][method].erase(key), 1u);
   ASSERT_EQ(j["cop_w"].erase("factors"), 1u);
@@ -146,6 +150,7 @@ TEST(model_file, files_from_before_the_bridge_and_the_cop_w_factors_still_load) 
   EXPECT_EQ(m.ann_filter.min_duration_samples, 2u);
   EXPECT_EQ(m.cop_w_factors, m.factors);
   EXPECT_EQ(m.cop_w_threshold_deg_s, 212.125);
+  EXPECT_EQ(m.off_feet.learn_blocks, 0u);
 }
 
 TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_refused) {
@@ -154,4 +159,6 @@ TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_r
             "m.json: post_filters.ann.bridge_samples: expected at most 1000");
   EXPECT_EQ(message_of(replaced(good, "\"lowpass_hz\": 2.5", "\"lowpass_hz\": 50")),
             "m.json: cop_w.factors.lowpass_hz: expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  EXPECT_EQ(message_of(replaced(good, "\"learn_blocks\": 600", "\"learn_blocks\": 86401")),
+            "m.json: off_feet.learn_blocks: expected at most 86400 (a day of 1 s blocks)");
 }

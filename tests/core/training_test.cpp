@@ -174,3 +174,31 @@ TEST(make_classifier, off_feet_comes_first_and_unknown_methods_give_null) {
   EXPECT_EQ(c->classify(f).state, state::walking);
   EXPECT_EQ(make_classifier(m, "svm"), nullptr);
 }
+
+TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_learnt) {
+  // FSRs carry a different share of each wearer's weight: the same trials with 0.45 x the
+  // cohort's load. Against the cohort's standing load the whole trial is below half of it, off
+  // feet. The learning rule takes blocks the method calls walking as on the feet: after the walk's
+  // first two 1 s blocks it judges against the wearer's load, and the rest of the walk is walking.
+  const auto recs = cohort(6);
+  auto m = train_model(recs, quick());
+  ASSERT_EQ(m.off_feet.learn_blocks, 600u);  // the training default
+  recording light = recs[0];
+  for (auto& s : light.samples)
+    for (auto& f : s.force_n) f *= 0.45;
+  const double learnt_from_s = gait_shape{}.stand_s + 2.0;
+  const auto off_feet_share_of_walking = [&](const model& mm, double from_s) {
+    const auto states = classify_recording(mm, "ann", true, light);
+    std::size_t walking = 0, off = 0;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      if (light.samples[i].state != 1 || light.samples[i].t_s < from_s) continue;
+      ++walking;
+      off += states[i] == state::off_feet;
+    }
+    return static_cast<double>(off) / static_cast<double>(walking);
+  };
+  EXPECT_EQ(off_feet_share_of_walking(m, learnt_from_s), 0.0);
+  EXPECT_LE(off_feet_share_of_walking(m, 0), 2.0 / 6.0 + 0.01);
+  m.off_feet.learn_blocks = 0;
+  EXPECT_GT(off_feet_share_of_walking(m, 0), 0.9);
+}

@@ -22,6 +22,24 @@ trap 'rm -rf "$scratch"' EXIT
 # unfiltered (it does not need it, and the filter's delay would make it late).
 train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
 
+scale_forces() {  # FOLDER OUT GAIN: every recording of FOLDER with its ten forces times GAIN
+  mkdir -p "$2"
+  python3 - "$1" "$2" "$3" <<'PY'
+import glob, os, sys
+src, out, gain = sys.argv[1], sys.argv[2], float(sys.argv[3])
+for path in sorted(glob.glob(os.path.join(src, "*.csv"))):
+    with open(path) as f, open(os.path.join(out, os.path.basename(path)), "w") as g:
+        header = True
+        for line in f:
+            if header:
+                g.write(line)
+                header = line.startswith("#")
+                continue
+            p = line.rstrip("\n").split(",")
+            g.write(",".join([p[0]] + ["%.3f" % (float(x) * gain) for x in p[1:11]] + p[11:]) + "\n")
+PY
+}
+
 sim() {  # GROUP SUBJECTS TRIALS SEED INSOLE OUT [EXTRA OPTIONS]
   "$insoled" simulate trials --group "$1" --subjects "$2" --trials "$3" --seed "$4" --insole "$5" --out "$6" "${@:7}" >/dev/null
 }
@@ -65,6 +83,13 @@ PY
     for d in "$real"/*/; do
       name="$(basename "$d")"
       "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name" "$d" >/dev/null
+      # The same recordings as a lighter and a heavier wearer would give them: FSRs carry 50-100 N
+      # of a wearer's quiet standing (PROTOCOL.md section 4), the folders are scaled to about 70.
+      for gain in 0.7 1.4; do
+        scaled="$scratch/real/$name-x$gain"
+        scale_forces "$d" "$scaled" "$gain"
+        "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name, forces x$gain" "$scaled" >/dev/null
+      done
       # A folder of both groups: each group's recordings apart as well.
       groups="$(grep -h -m1 '^# group:' "$d"*.csv | awk '{print $3}' | sort -u)"
       [ "$(echo "$groups" | wc -w)" -gt 1 ] || continue

@@ -4,6 +4,7 @@
 
 #include "core/ann.hpp"
 #include "core/ann_training.hpp"
+#include "core/make_classifier.hpp"
 #include "core/run_bridge.hpp"
 
 namespace {
@@ -66,6 +67,36 @@ void bm_ann_streaming_classify(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(bm_ann_streaming_classify);
+
+// What the daemon calls per sample: make_classifier's ANN with the off-feet rule learning the
+// wearer's load (1 s blocks, the last 600 kept: a partial sort of 600 values once a second) and
+// the causal post-filter; the loads alternate between 7 s of standing at 70 N, walking at 52 N
+// and sitting at 15 N.
+void bm_model_classifier_ann(benchmark::State& st) {
+  Eigen::MatrixXf x, vx;
+  Eigen::VectorXf y, vy;
+  make_samples(4096, x, y);
+  ann_training_options opt;
+  opt.max_epochs = 2;
+  model m;
+  m.ann = train_ann(x, y, vx, vy, opt).net;
+  m.off_feet = {78.7, 0.5, 100};
+  m.off_feet.learn_blocks = 600;
+  auto c = make_classifier(m, "ann");
+  std::vector<factor_values> f(4096);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    const float load = (k / 700) % 3 == 0 ? 70.0f : (k / 700) % 3 == 1 ? 52.0f : 15.0f;
+    f[k] = {load, load / 2, load / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
+  }
+  std::size_t k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(c->classify(f[k]));
+    k = (k + 1) & 4095;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(bm_model_classifier_ann);
 
 // The post-filter's bridge (core/run_bridge.hpp) at 60 samples over a walk with a double-support
 // pause every 0.5 s and a stop every 10 s: one decision in, one out, per iteration.

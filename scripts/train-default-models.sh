@@ -20,7 +20,7 @@ trap 'rm -rf "$scratch"' EXIT
 # Factor and training settings of both models (docs/classifiers.md explains each).
 # The COP_W threshold reads COPs low-passed at 3 Hz (the noisy insole needs it); the ANN reads them
 # unfiltered (it does not need it, and the filter's delay would make it late).
-train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 3 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
+train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
 
 scale_forces() {  # FOLDER OUT GAIN: every recording of FOLDER with its ten forces times GAIN
   mkdir -p "$2"
@@ -58,16 +58,20 @@ for group in healthy patient; do
   echo "== $group"
   "$insoled" train --out "$model" "${train_opts[@]}" "$scratch/$group/clean" "$scratch/$group/noisy" \
     "$scratch/$group/turns_clean" "$scratch/$group/turns_noisy"
-  # The held-out test recordings of each insole apart (the paper's rig is the clean one).
+  # The held-out test recordings of each insole apart (the paper's rig is the clean one), and of
+  # those the straight trials alone (the paper's protocol: stand, walk 5 m, stop, stand).
   for insole in clean noisy; do
-    mkdir -p "$scratch/$group/test_$insole"
+    mkdir -p "$scratch/$group/test_$insole" "$scratch/$group/test_straight_$insole"
     python3 - "$model" "$scratch/$group" "$insole" <<'PY'
 import json, os, shutil, sys
 model, base, insole = sys.argv[1:]
 for path in json.load(open(model))["provenance"]["split"]["test"]:
     folder = os.path.basename(os.path.dirname(path))
+    name = folder + "_" + os.path.basename(path)
     if folder in (insole, "turns_" + insole):
-        shutil.copy(path, os.path.join(base, "test_" + insole, folder + "_" + os.path.basename(path)))
+        shutil.copy(path, os.path.join(base, "test_" + insole, name))
+    if folder == insole:
+        shutil.copy(path, os.path.join(base, "test_straight_" + insole, name))
 PY
   done
   # Provenance: the cohorts by their generating command, not by scratch paths.
@@ -77,6 +81,8 @@ PY
     for insole in clean noisy; do
       n="$(ls "$scratch/$group/test_$insole" | wc -l)"
       "$insoled" evaluate --model "$model" "${flag[@]}" --record "test: the $n held-out recordings of the $insole insole" "$scratch/$group/test_$insole" >/dev/null
+      n="$(ls "$scratch/$group/test_straight_$insole" | wc -l)"
+      "$insoled" evaluate --model "$model" "${flag[@]}" --record "test: the $n held-out straight trials of the $insole insole" "$scratch/$group/test_straight_$insole" >/dev/null
     done
     "$insoled" evaluate --model "$model" "${flag[@]}" --record "sim: fresh $group cohort, clean (8 x 5, seed $((base + 3)))" "$scratch/$group/fresh_clean" >/dev/null
     "$insoled" evaluate --model "$model" "${flag[@]}" --record "sim: fresh $group cohort, noisy (8 x 5, seed $((base + 4)))" "$scratch/$group/fresh_noisy" >/dev/null

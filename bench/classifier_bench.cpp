@@ -47,24 +47,44 @@ void bm_ann_training_500k(benchmark::State& st) {
 }
 BENCHMARK(bm_ann_training_500k)->Unit(benchmark::kSecond)->Iterations(1);
 
-void bm_ann_streaming_classify(benchmark::State& st) {
+// A network trained briefly on 4096 constructed samples, and those samples as factor_values
+// with the total load of sample k given by `grf_n(k, constructed GRF)`.
+struct bench_inputs {
+  ann_network net;
+  std::vector<factor_values> f;
+};
+
+template <class GrfFn>
+bench_inputs make_inputs(GrfFn grf_n) {
   Eigen::MatrixXf x, vx;
   Eigen::VectorXf y, vy;
   make_samples(4096, x, y);
   ann_training_options opt;
   opt.max_epochs = 2;
-  ann_classifier c(train_ann(x, y, vx, vy, opt).net);
-  std::vector<factor_values> f(4096);
-  for (std::size_t k = 0; k < f.size(); ++k) {
+  bench_inputs in{train_ann(x, y, vx, vy, opt).net, std::vector<factor_values>(4096)};
+  for (std::size_t k = 0; k < in.f.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    f[k] = {x(0, i), x(0, i) / 2, x(0, i) / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
+    const float load = grf_n(k, x(0, i));
+    in.f[k] = {load, load / 2, load / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
   }
+  return in;
+}
+
+// One decision per iteration, cycling through the inputs.
+template <class Classifier>
+void classify_each(benchmark::State& st, Classifier& c, const std::vector<factor_values>& f) {
   std::size_t k = 0;
   for (auto _ : st) {
     benchmark::DoNotOptimize(c.classify(f[k]));
     k = (k + 1) & 4095;
   }
   st.SetItemsProcessed(st.iterations());
+}
+
+void bm_ann_streaming_classify(benchmark::State& st) {
+  const auto in = make_inputs([](std::size_t, float grf_n) { return grf_n; });
+  ann_classifier c(in.net);
+  classify_each(st, c, in.f);
 }
 BENCHMARK(bm_ann_streaming_classify);
 
@@ -73,28 +93,15 @@ BENCHMARK(bm_ann_streaming_classify);
 // the causal post-filter; the loads alternate between 7 s of standing at 70 N, walking at 52 N
 // and sitting at 15 N.
 void bm_model_classifier_ann(benchmark::State& st) {
-  Eigen::MatrixXf x, vx;
-  Eigen::VectorXf y, vy;
-  make_samples(4096, x, y);
-  ann_training_options opt;
-  opt.max_epochs = 2;
+  const auto in = make_inputs([](std::size_t k, float) {
+    return (k / 700) % 3 == 0 ? 70.0f : (k / 700) % 3 == 1 ? 52.0f : 15.0f;
+  });
   model m;
-  m.ann = train_ann(x, y, vx, vy, opt).net;
+  m.ann = in.net;
   m.off_feet = {78.7, 0.5, 100};
   m.off_feet.learn_blocks = 600;
   auto c = make_classifier(m, "ann");
-  std::vector<factor_values> f(4096);
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    const auto i = static_cast<Eigen::Index>(k);
-    const float load = (k / 700) % 3 == 0 ? 70.0f : (k / 700) % 3 == 1 ? 52.0f : 15.0f;
-    f[k] = {load, load / 2, load / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
-  }
-  std::size_t k = 0;
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(c->classify(f[k]));
-    k = (k + 1) & 4095;
-  }
-  st.SetItemsProcessed(st.iterations());
+  classify_each(st, *c, in.f);
 }
 BENCHMARK(bm_model_classifier_ann);
 

@@ -32,6 +32,7 @@ add_library(insoled_cli STATIC
   cli/command_line.cpp
   cli/decode_command.cpp
   cli/evaluate_command.cpp
+  cli/classify_command.cpp
   cli/factors_command.cpp
   cli/importance_command.cpp
   cli/model_summary.cpp

@@ -15,6 +15,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_factors_command(app, out);
   add_train_command(app, out);
   add_evaluate_command(app, out);
+  add_classify_command(app, out);
   add_importance_command(app, out);
   add_apen_command(app, out);
   add_simulate_command(app, out);

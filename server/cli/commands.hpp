@@ -12,6 +12,7 @@ void add_decode_command(CLI::App& app, command_registry& out);
 void add_factors_command(CLI::App& app, command_registry& out);
 void add_train_command(CLI::App& app, command_registry& out);       // train_command.cpp
 void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
+void add_classify_command(CLI::App& app, command_registry& out);    // classify_command.cpp
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);

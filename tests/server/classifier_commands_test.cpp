@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "core/recording_writer.hpp"
@@ -80,12 +81,36 @@ TEST_F(classifier_commands, apen_prints_the_factor_table_and_the_surrogates) {
   EXPECT_NE(r.out.find("surrogate"), std::string::npos);
 }
 
+TEST_F(classifier_commands, classify_prints_every_samples_state_and_reference) {
+  const auto rec = (dir_ / "recs" / "t0.csv").string();
+  const auto r = run_insoled({"classify", "--model", model_, "--method", "tam", rec});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,state,reference");
+  std::size_t rows = 0, agree = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    ASSERT_EQ(line.size() - line.find(','), 4u) << line;  // ",S,R": one-digit state and label
+    const char state = line[line.size() - 3], reference = line.back();
+    ASSERT_TRUE(state >= '0' && state <= '2') << line;
+    agree += state == reference;
+  }
+  EXPECT_EQ(rows, 1200u);  // 12 s at 100 Hz, one row each
+  // TAM with its post-filter on the constructed gait: most samples as labelled, not all (the
+  // filter is late at each transition).
+  EXPECT_GT(agree, 1100u);
+  EXPECT_LT(agree, 1200u);
+}
+
 TEST_F(classifier_commands, usage_errors_are_one_line_and_exit_2) {
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"train", (dir_ / "recs").string()},                                   // no --out
            {"evaluate", "--model", model_, "--method", "svm", (dir_ / "recs").string()},
            {"train", "--out", "x.json", "--test-fraction", "2", (dir_ / "recs").string()},
            {"importance"},
+           {"classify", "--model", model_, "--method", "all", (dir_ / "recs" / "t0.csv").string()},
            {"apen", "--m", "x", (dir_ / "recs").string()}}) {
     const auto r = run_insoled(args);
     EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
@@ -106,6 +131,7 @@ TEST_F(classifier_commands, bad_files_are_one_clear_line_and_exit_1) {
            {{"importance", "--model", bad_model}, "version 9 model file"},
            {{"importance", "--model", (dir_ / "none.json").string()}, "cannot open the model file"},
            {{"evaluate", "--model", model_, bad_rec}, "bad.csv:1:"},
+           {{"classify", "--model", model_, bad_rec}, "bad.csv:1:"},
            {{"evaluate", "--model", model_, (dir_ / "missing.csv").string()}, "no such file or folder"}}) {
     const auto r = run_insoled(e.args);
     EXPECT_EQ(r.exit_code, 1) << r.err;

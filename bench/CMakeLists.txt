@@ -32,3 +32,9 @@ add_executable(bench_daemon daemon_bench.cpp)
 target_link_libraries(bench_daemon PRIVATE insoled_server insoled_config util insoled_warnings)
 target_compile_definitions(bench_daemon PRIVATE INSOLED_BINARY="$<TARGET_FILE:insoled>")
 add_dependencies(bench_daemon insoled)
+
+# The oracle ceiling of the COP_W threshold method on a model's test recordings (a plain analysis
+# program; see its header).
+add_executable(cop_w_ceiling cop_w_ceiling.cpp)
+target_link_libraries(cop_w_ceiling PRIVATE insoled_config insoled_core insoled_warnings)
+target_include_directories(cop_w_ceiling PRIVATE ${PROJECT_SOURCE_DIR})

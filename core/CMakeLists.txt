@@ -9,6 +9,7 @@ add_library(insoled_core STATIC
   calibration.cpp
   civil_date.cpp
   clock_mapper.cpp
+  cop_w_ceiling.cpp
   cop_w_threshold.cpp
   crc16.cpp
   day_summarizer.cpp

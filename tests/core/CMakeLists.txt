@@ -7,6 +7,7 @@ insoled_add_test(core_tests
     binary_frame_parser_test.cpp
     calibration_test.cpp
     clock_mapper_test.cpp
+    cop_w_ceiling_test.cpp
     cop_w_threshold_test.cpp
     crc16_test.cpp
     day_summarizer_test.cpp

@@ -37,7 +37,8 @@ core::factor_params factors_from(const json& f, const std::string& w) {
 
 json filter_json(const core::post_filter_params& p) {
   return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples},
-          {"bridge_samples", p.bridge_samples}, {"bridge_confirm_samples", p.bridge_confirm_samples}};
+          {"bridge_samples", p.bridge_samples}, {"bridge_confirm_samples", p.bridge_confirm_samples},
+          {"stop_advance_samples", p.stop_advance_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
@@ -56,6 +57,8 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   };
   p.bridge_samples = bridge_field("bridge_samples");
   p.bridge_confirm_samples = bridge_field("bridge_confirm_samples");
+  // Absent in files written before the stop advance existed: none.
+  p.stop_advance_samples = bridge_field("stop_advance_samples");
   return p;
 }
 

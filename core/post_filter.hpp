@@ -3,7 +3,8 @@
 // probability and a minimum state duration, both causal, so every transition they keep comes at
 // most (min_duration_samples - 1) samples later than the unfiltered one; then a bridge over short
 // runs (core/run_bridge.hpp), which does not shift transitions but releases every decision
-// bridge_samples - 1 samples late.
+// bridge_samples - 1 samples late, and the optional stop advance, which moves the end of each
+// walk earlier and holds every decision back stop_advance_samples more.
 
 #include <cstddef>
 
@@ -25,13 +26,18 @@ struct post_filter_params {
   std::size_t bridge_samples = 0;
   // ... only where that other state then holds for at least this many samples (run_bridge.hpp).
   std::size_t bridge_confirm_samples = 0;
+  // After the bridge: a walk's end is moved this many samples earlier (run_bridge.hpp), for a
+  // method whose factor lags the end of the motion (COP_W's window and COP low-pass). 0 = off.
+  std::size_t stop_advance_samples = 0;
 
-  bool enabled() const { return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1; }
+  bool enabled() const {
+    return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1 || stop_advance_samples > 0;
+  }
 };
 
 // The bridge part of `p`, for the pipeline and classify_recording.
 inline run_bridge bridge_of(const post_filter_params& p) {
-  return run_bridge(p.bridge_samples, p.bridge_confirm_samples);
+  return run_bridge(p.bridge_samples, p.bridge_confirm_samples, p.stop_advance_samples);
 }
 
 // Not thread-safe; one instance per stream.

@@ -7,6 +7,20 @@ namespace insoled::core {
 
 state run_bridge::pop() {
   assert(ready());
+  state out = bridged_.front();
+  if (out == state::walking && advance_ > 0) {
+    // Does this walking run end, with standing, within advance_ samples?
+    std::size_t k = 1;
+    while (k < bridged_.size() && bridged_[k] == state::walking) ++k;
+    if (k <= advance_ && k < bridged_.size() && bridged_[k] == state::standing) out = state::standing;
+  }
+  bridged_.pop_front();
+  fill();
+  if (finishing_ && pending_.empty() && bridged_.empty()) reset();
+  return out;
+}
+
+state run_bridge::pop_bridged() {
   const state x = pending_.front();
   state out = x;
   if (bridge_ > 1 && last_ && *last_ != x && *last_ != state::off_feet && x != state::off_feet) {
@@ -22,12 +36,12 @@ state run_bridge::pop() {
   pending_.pop_front();
   last_run_ = last_ && *last_ == out ? last_run_ + 1 : 1;
   last_ = out;
-  if (finishing_ && pending_.empty()) reset();
   return out;
 }
 
 void run_bridge::reset() {
   pending_.clear();
+  bridged_.clear();
   last_.reset();
   last_run_ = 0;
   finishing_ = false;

@@ -19,6 +19,14 @@
 // long. Runs next to off feet, and runs that the end of the input (finish) leaves open or
 // unconfirmed, are kept as they are.
 //
+// Then, optionally, the stop advance: a run of walking that the bridge ends with standing loses
+// its last `advance_samples` samples to the standing (a walking run no longer than that becomes
+// standing whole). COP_W (eq. 13) sums the last N |COP_dot| and reads low-passed COPs, so it
+// stays above COP_W.TH for a while after the COP has come to rest (the paper's stop delay of
+// +139 / +193 ms, its section 4); at a start the same lag is offset by the COP moving before
+// the trunk does, so only stops are moved. It holds every decision back advance_samples more.
+// Runs that end at off feet or that the end of the input leaves open are not advanced.
+//
 // Not thread-safe; one instance per stream. The decisions are released in input order.
 
 #include <cstddef>
@@ -31,31 +39,50 @@ namespace insoled::core {
 
 class run_bridge {
  public:
-  // bridge_samples 0 or 1: every decision is released at once, unchanged (confirm_samples unused).
-  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0)
-      : bridge_(bridge_samples), confirm_(bridge_samples > 1 ? confirm_samples : 0) {}
+  // bridge_samples 0 or 1: no bridge (confirm_samples unused); advance_samples 0: no stop advance;
+  // both: every decision is released at once, unchanged.
+  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0,
+                      std::size_t advance_samples = 0)
+      : bridge_(bridge_samples), confirm_(bridge_samples > 1 ? confirm_samples : 0), advance_(advance_samples) {}
 
   // Takes the decision of the next sample.
-  void push(state s) { pending_.push_back(s); }
-  // Whether the oldest pending decision is final: bridge_samples + confirm_samples are pending,
-  // or finish() was called and any are.
-  bool ready() const { return !pending_.empty() && (finishing_ || pending_.size() >= bridge_ + confirm_); }
+  void push(state s) {
+    pending_.push_back(s);
+    fill();
+  }
+  // Whether the oldest pending decision is final: lag_samples() more have come in after it, or
+  // finish() was called and any are pending.
+  bool ready() const {
+    return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty()));
+  }
   // Releases the oldest pending decision, bridged. REQUIRES: ready().
   state pop();
   // No more input in this stream (a gap, the end): every pending decision becomes final (the open
   // run is kept). Once the last one is popped the bridge starts a new stream, as after reset().
   // REQUIRES: no push() between finish() and popping the last pending decision.
-  void finish() { finishing_ = true; }
+  void finish() {
+    finishing_ = true;
+    fill();
+  }
   // Forgets everything, pending decisions included (call after releasing them with finish()).
   void reset();
 
-  std::size_t lag_samples() const { return bridge_ > 1 ? bridge_ - 1 + confirm_ : 0; }
-  std::size_t pending() const { return pending_.size(); }
+  std::size_t lag_samples() const { return (bridge_ > 1 ? bridge_ - 1 + confirm_ : 0) + advance_; }
+  std::size_t pending() const { return pending_.size() + bridged_.size(); }
 
  private:
+  bool bridge_ready() const { return !pending_.empty() && (finishing_ || pending_.size() >= bridge_ + confirm_); }
+  state pop_bridged();
+  // Moves the bridge's final decisions on to the stop advance, up to advance_ + 1 of them.
+  void fill() {
+    while (bridge_ready() && bridged_.size() <= advance_) bridged_.push_back(pop_bridged());
+  }
+
   std::size_t bridge_;
   std::size_t confirm_;
-  std::deque<state> pending_;
+  std::size_t advance_;
+  std::deque<state> pending_;  // not yet bridged
+  std::deque<state> bridged_;  // bridged, waiting for the stop advance
   std::optional<state> last_;  // the last decision released in this stream
   std::size_t last_run_ = 0;   // how many decisions in a row were released as *last_
   bool finishing_ = false;

@@ -14,6 +14,7 @@ def filter_text(f):
     if f.get("hysteresis", 0) > 0: parts.append(f"hysteresis {f['hysteresis']:.2f}")
     if f.get("min_duration_samples", 1) > 1: parts.append(f"min {f['min_duration_samples']}")
     if f.get("bridge_samples", 0) > 1: parts.append(f"bridge {f['bridge_samples']}")
+    if f.get("stop_advance_samples", 0) > 0: parts.append(f"stop advance {f['stop_advance_samples']}")
     return ", ".join(parts)
 
 for path in sys.argv[1:]:

@@ -12,7 +12,9 @@ std::string filter_text(const core::post_filter_params& p) {
   char b[160];
   std::snprintf(b, sizeof b, "hysteresis %.2f, min duration %zu samples, bridge %zu samples (confirmed by %zu)",
                 p.hysteresis, p.min_duration_samples, p.bridge_samples, p.bridge_confirm_samples);
-  return b;
+  std::string out = b;
+  if (p.stop_advance_samples > 0) out += ", stop advance " + std::to_string(p.stop_advance_samples) + " samples";
+  return out;
 }
 
 std::string learn_text(const core::off_feet_params& p) {

@@ -162,3 +162,16 @@ TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_r
   EXPECT_EQ(message_of(replaced(good, "\"learn_blocks\": 600", "\"learn_blocks\": 86401")),
             "m.json: off_feet.learn_blocks: expected at most 86400 (a day of 1 s blocks)");
 }
+
+TEST(model_file, the_stop_advance_round_trips_and_is_none_in_older_files) {
+  auto m = sample_model();
+  m.cop_w_filter.stop_advance_samples = 60;
+  const auto back = config::parse_model(config::model_to_json(m), "m.json");
+  EXPECT_EQ(back.cop_w_filter.stop_advance_samples, 60u);
+  EXPECT_EQ(back.ann_filter.stop_advance_samples, 0u);
+  auto j = nlohmann::json::parse(config::model_to_json(m));
+  for (const char* method : {"tam", "cop_w", "ann"}) ASSERT_EQ(j["post_filters"][method].erase("stop_advance_samples"), 1u);
+  EXPECT_EQ(config::parse_model(j.dump(), "m.json").cop_w_filter.stop_advance_samples, 0u);
+  j["post_filters"]["cop_w"]["stop_advance_samples"] = 1001;
+  EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.cop_w.stop_advance_samples: expected at most 1000");
+}

@@ -155,3 +155,77 @@ TEST(run_bridge, streaming_agrees_with_the_rule_written_offline) {
         << "trial " << trial << ", bridge " << bridge << ", confirm " << confirm;
   }
 }
+
+namespace {
+
+std::vector<state> runs(std::initializer_list<std::pair<state, std::size_t>> parts) {
+  std::vector<state> out;
+  for (const auto& [s, n] : parts) out.insert(out.end(), n, s);
+  return out;
+}
+
+std::vector<state> advanced(std::size_t bridge, std::size_t confirm, std::size_t advance,
+                            const std::vector<state>& in, std::vector<std::size_t>* pushed_at = nullptr) {
+  run_bridge b(bridge, confirm, advance);
+  std::vector<state> out;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    b.push(in[i]);
+    while (b.ready()) {
+      out.push_back(b.pop());
+      if (pushed_at) pushed_at->push_back(i + 1);
+    }
+  }
+  b.finish();
+  while (b.ready()) {
+    out.push_back(b.pop());
+    if (pushed_at) pushed_at->push_back(in.size());
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(run_bridge, stop_advance_moves_the_end_of_a_walk_earlier_and_not_its_start) {
+  const auto in = runs({{S, 20}, {W, 30}, {S, 40}});
+  EXPECT_EQ(advanced(0, 0, 10, in), runs({{S, 20}, {W, 20}, {S, 50}}));
+}
+
+TEST(run_bridge, stop_advance_leaves_a_walk_open_at_the_end_or_ending_off_feet) {
+  const auto open = runs({{S, 20}, {W, 30}});
+  EXPECT_EQ(advanced(0, 0, 10, open), open);
+  const auto off = runs({{S, 20}, {W, 30}, {O, 40}});
+  EXPECT_EQ(advanced(0, 0, 10, off), off);
+}
+
+TEST(run_bridge, stop_advance_turns_a_walk_no_longer_than_it_into_standing) {
+  EXPECT_EQ(advanced(0, 0, 10, runs({{S, 20}, {W, 10}, {S, 20}})), runs({{S, 50}}));
+  EXPECT_EQ(advanced(0, 0, 10, runs({{S, 20}, {W, 11}, {S, 20}})), runs({{S, 20}, {W, 1}, {S, 30}}));
+}
+
+TEST(run_bridge, stop_advance_acts_on_the_bridged_decisions) {
+  // The 5 standing samples inside the walk are bridged, so only the walk's real end moves.
+  const auto in = runs({{S, 30}, {W, 30}, {S, 5}, {W, 30}, {S, 80}});
+  EXPECT_EQ(advanced(10, 2, 10, in), runs({{S, 30}, {W, 55}, {S, 90}}));
+}
+
+TEST(run_bridge, stop_advance_adds_its_samples_to_the_lag) {
+  const run_bridge b(10, 2, 7);
+  EXPECT_EQ(b.lag_samples(), 9u + 2u + 7u);
+  EXPECT_EQ(run_bridge(0, 0, 7).lag_samples(), 7u);
+  std::vector<std::size_t> at;
+  const auto in = runs({{S, 30}, {W, 30}, {S, 40}});
+  const auto out = advanced(10, 2, 7, in, &at);
+  ASSERT_EQ(out.size(), in.size());
+  for (std::size_t i = 0; i + 18 < in.size(); ++i) EXPECT_EQ(at[i], i + 1 + 18) << i;
+  // The stream starts again after the last decision of a finished one.
+  run_bridge again(10, 2, 7);
+  for (const state s : in) {
+    again.push(s);
+    while (again.ready()) again.pop();
+  }
+  again.finish();
+  while (again.ready()) again.pop();
+  EXPECT_EQ(again.pending(), 0u);
+  again.push(W);
+  EXPECT_FALSE(again.ready());
+}

@@ -128,11 +128,12 @@ TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
 TEST(make_classifier, streaming_and_batch_paths_agree) {
   const auto recs = cohort(6);
   auto m = train_model(recs, quick());
-  // A bridge on every method, and a gap in the recording: the daemon's pipeline (which holds
+  // A bridge (and a stop advance) on every method, and a gap in the recording: the daemon's pipeline (which holds
   // samples back for the bridge and flushes them at the gap) must give the batch path's states.
   for (auto* f : {&m.tam_filter, &m.cop_w_filter, &m.ann_filter}) {
     f->bridge_samples = 30;
     f->bridge_confirm_samples = 5;
+    f->stop_advance_samples = 15;  // and a stop advance, which holds them back longer
   }
   recording rec = recs[0];
   rec.samples.erase(rec.samples.begin() + 400, rec.samples.begin() + 450);
@@ -201,4 +202,16 @@ TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_lear
   EXPECT_LE(off_feet_share_of_walking(m, 0), 2.0 / 6.0 + 0.01);
   m.off_feet.learn_blocks = 0;
   EXPECT_GT(off_feet_share_of_walking(m, 0), 0.9);
+}
+
+TEST(training, the_cop_w_stop_advance_is_at_most_the_bridge_and_off_without_one) {
+  const auto recs = cohort(10, 3.0);
+  auto o = quick();
+  const auto with_bridge = train_model(recs, o);
+  EXPECT_LE(with_bridge.cop_w_filter.stop_advance_samples, with_bridge.cop_w_filter.bridge_samples);
+  EXPECT_EQ(with_bridge.cop_w_filter.stop_advance_samples % 10, 0u);
+  EXPECT_EQ(with_bridge.ann_filter.stop_advance_samples, 0u);
+  EXPECT_EQ(with_bridge.tam_filter.stop_advance_samples, 0u);
+  o.bridge_s = 0;
+  EXPECT_EQ(train_model(recs, o).cop_w_filter.stop_advance_samples, 0u);
 }

@@ -42,7 +42,7 @@ struct classifier_config {
 
 struct storage_config {
   std::string database = "insoled.db";  // SQLite file; empty: store nothing
-  double checkpoint_interval_s = 4;     // the most of an episode in progress a crash may lose
+  double checkpoint_interval_s = 3.5;   // the most of an episode in progress a crash may lose
                                         // (plus the writer's 0.2 s batch delay)
   bool raw_samples = false;             // also keep every sample's ADC counts, a row per minute
   double raw_retention_days = 7;        // raw minutes older than this (behind the newest) go

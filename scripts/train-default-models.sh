@@ -18,7 +18,7 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 
 # Factor and training settings of both models (docs/classifiers.md explains each).
-# The COP_W threshold reads COPs low-passed at 3 Hz (the noisy insole needs it); the ANN reads them
+# The COP_W threshold reads COPs low-passed at 2 Hz (the noisy insole needs it); the ANN reads them
 # unfiltered (it does not need it, and the filter's delay would make it late).
 train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --contact-n 5 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
 

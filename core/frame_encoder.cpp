@@ -18,6 +18,13 @@ void store_u32(std::uint8_t* p, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
+// Appends `v` in decimal. (One bounded buffer per number: with a shared one for the whole line,
+// GCC's -O3 -Wstringop-overflow cannot see that to_chars never fails there.)
+void append_decimal(std::string& out, std::uint32_t v) {
+  char digits[10];  // a uint32 has at most 10 decimal digits
+  out.append(digits, std::to_chars(digits, digits + sizeof digits, v).ptr);
+}
+
 }  // namespace
 
 std::array<std::uint8_t, binary_frame_size> encode_binary_frame(const raw_frame& f) {
@@ -35,18 +42,17 @@ std::array<std::uint8_t, binary_frame_size> encode_binary_frame(const raw_frame&
 }
 
 std::string encode_text_line(const raw_frame& f) {
-  std::array<char, 80> buf;  // 5 + 10 + 10 * 4 digits, 11 commas, `\n`
-  char* p = buf.data();
-  char* const end = buf.data() + buf.size();
-  p = std::to_chars(p, end, f.seq).ptr;
-  *p++ = ',';
-  p = std::to_chars(p, end, f.t_ms).ptr;
+  std::string line;
+  line.reserve(64);  // 5 + 10 + 10 * 4 digits, 11 commas, `\n`
+  append_decimal(line, f.seq);
+  line += ',';
+  append_decimal(line, f.t_ms);
   for (const auto a : f.adc) {
-    *p++ = ',';
-    p = std::to_chars(p, end, a).ptr;
+    line += ',';
+    append_decimal(line, a);
   }
-  *p++ = '\n';
-  return std::string(buf.data(), p);
+  line += '\n';
+  return line;
 }
 
 }  // namespace insoled::core

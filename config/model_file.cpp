@@ -107,6 +107,38 @@ core::ann_network ann_from(const json& j, const std::string& w) {
   return n;
 }
 
+// null when the model does not say (files from before the augmentation was recorded).
+json augmentation_json(const std::optional<core::ann_augmentation_record>& a) {
+  if (!a) return nullptr;
+  return {{"grf_gain_spread", a->grf_gain_spread},
+          {"sensor_gain_spread", a->forces.sensor_gain_spread},
+          {"offset_max_n", a->forces.offset_max_n},
+          {"dead_sensor_chance", a->forces.dead_sensor_chance},
+          {"noise_sd_n", a->forces.noise_sd_n},
+          {"share", a->share},
+          {"adds", a->adds}};
+}
+
+std::optional<core::ann_augmentation_record> augmentation_from(const json& j, const std::string& w) {
+  if (!j.contains("ann_augmentation") || j["ann_augmentation"].is_null()) return std::nullopt;
+  const std::string aw = path_of(w, "ann_augmentation");
+  const json& a = j["ann_augmentation"];
+  if (!a.is_object()) throw field_error(aw + ": expected an object, got " + a.type_name());
+  core::ann_augmentation_record r;
+  r.grf_gain_spread = number(field(a, aw, "grf_gain_spread"), path_of(aw, "grf_gain_spread"));
+  r.forces.sensor_gain_spread = number(field(a, aw, "sensor_gain_spread"), path_of(aw, "sensor_gain_spread"));
+  r.forces.offset_max_n = number(field(a, aw, "offset_max_n"), path_of(aw, "offset_max_n"));
+  r.forces.dead_sensor_chance = number(field(a, aw, "dead_sensor_chance"), path_of(aw, "dead_sensor_chance"));
+  r.forces.noise_sd_n = number(field(a, aw, "noise_sd_n"), path_of(aw, "noise_sd_n"));
+  r.share = number(field(a, aw, "share"), path_of(aw, "share"));
+  if (a.contains("adds")) {  // absent: the copies replaced their recordings
+    const json& adds = a["adds"];
+    if (!adds.is_boolean()) throw field_error(path_of(aw, "adds") + ": expected true or false, got " + adds.type_name());
+    r.adds = adds.get<bool>();
+  }
+  return r;
+}
+
 json provenance_json(const core::training_provenance& p) {
   json reports = json::array();
   for (const auto& r : p.reports) {
@@ -122,6 +154,7 @@ json provenance_json(const core::training_provenance& p) {
           {"date_utc", p.date_utc},
           {"ann_epochs", p.ann_epochs},
           {"ann_best_epoch", p.ann_best_epoch},
+          {"ann_augmentation", augmentation_json(p.ann_augmentation)},
           {"split", {{"train", p.train_recordings}, {"validation", p.validation_recordings}, {"test", p.test_recordings}}},
           {"reports", reports}};
 }
@@ -134,6 +167,7 @@ core::training_provenance provenance_from(const json& j, const std::string& w) {
   p.date_utc = text(field(j, w, "date_utc"), path_of(w, "date_utc"));
   p.ann_epochs = count(field(j, w, "ann_epochs"), path_of(w, "ann_epochs"));
   p.ann_best_epoch = count(field(j, w, "ann_best_epoch"), path_of(w, "ann_best_epoch"));
+  p.ann_augmentation = augmentation_from(j, w);
   const std::string sw = path_of(w, "split");
   const json& split = field(j, w, "split");
   p.train_recordings = texts(field(split, sw, "train"), path_of(sw, "train"));

@@ -2,6 +2,7 @@
 add_library(insoled_core STATIC
   activity_record.cpp
   ann.cpp
+  force_augmentation.cpp
   ann_training.cpp
   apen.cpp
   binary_frame.cpp

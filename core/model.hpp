@@ -3,12 +3,14 @@
 // group or wearer, so they are loaded from files, never constants in code), and how it was made.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/ann.hpp"
 #include "core/evaluation.hpp"
 #include "core/factors.hpp"
+#include "core/force_augmentation.hpp"
 #include "core/off_feet.hpp"
 #include "core/post_filter.hpp"
 #include "core/tam.hpp"
@@ -25,6 +27,17 @@ struct model_report {
   evaluation_summary result;
 };
 
+// How the ANN's training recordings were augmented (training_options), so that a model file says
+// what its network has seen.
+struct ann_augmentation_record {
+  double grf_gain_spread = 0;   // training_options::grf_gain_spread
+  force_augmentation forces;    // training_options::ann_force_augmentation
+  double share = 0;             // training_options::ann_force_augmentation_share
+  bool adds = false;            // training_options::ann_force_augmentation_adds
+
+  bool operator==(const ann_augmentation_record&) const = default;
+};
+
 struct training_provenance {
   std::vector<std::string> data;          // the recordings or folders named to `insoled train`
   std::uint64_t seed = 0;
@@ -33,6 +46,7 @@ struct training_provenance {
   std::string date_utc;                   // ISO 8601, given by the caller (core has no clock)
   std::size_t ann_epochs = 0;             // epochs run; best epoch below
   std::size_t ann_best_epoch = 0;
+  std::optional<ann_augmentation_record> ann_augmentation;  // absent in files from before it was kept
   std::vector<model_report> reports;
 };
 

@@ -187,15 +187,36 @@ model train_model(std::span<const recording> recordings, const training_options&
   m.tam = fit_tam(calibration);                                           // eq. 14
   m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15
 
+  // The ANN's training recordings, some of them replaced by force-augmented copies. `augmented`
+  // owns the copies and is reserved up front, so the pointers into it stay valid.
+  std::vector<recording> augmented;
+  std::vector<factored> ann_train;
+  std::vector<std::size_t> ann_parts;
+  const bool augment = opt.ann_force_augmentation.enabled() && opt.ann_force_augmentation_share > 0;
+  {
+    sim_rng gen(opt.seed ^ 0x2545f4914f6cdd1dULL);
+    augmented.reserve(augment ? split.train.size() : 0);
+    for (std::size_t r : split.train) {
+      const std::uint64_t copy_seed = gen.next_u64();
+      const bool copy = augment && gen.chance(opt.ann_force_augmentation_share);
+      if (!copy || opt.ann_force_augmentation_adds) ann_train.push_back(all[r]);
+      if (copy) {
+        augmented.push_back(augment_forces(*all[r].rec, opt.ann_force_augmentation, copy_seed));
+        ann_train.push_back({&augmented.back(), compute_factors(augmented.back(), opt.factors), {}});
+      }
+    }
+    for (std::size_t k = 0; k < ann_train.size(); ++k) ann_parts.push_back(k);
+  }
+
   Eigen::MatrixXf tx, vx;
   Eigen::VectorXf ty, vy;
   std::vector<double> gains;
   if (opt.grf_gain_spread > 0) {
     sim_rng gen(opt.seed ^ 0x5bd1e995ULL);
     const double top = std::log1p(opt.grf_gain_spread);
-    for (std::size_t k = 0; k < split.train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
+    for (std::size_t k = 0; k < ann_train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
   }
-  to_matrix(all, split.train, m.off_feet, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(ann_train, ann_parts, m.off_feet, opt.transition_guard_s, gains, tx, ty);
   to_matrix(all, split.validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
@@ -223,6 +244,9 @@ model train_model(std::span<const recording> recordings, const training_options&
   p.date_utc = opt.date_utc;
   p.ann_epochs = trained.epochs_run;
   p.ann_best_epoch = trained.best_epoch;
+  p.ann_augmentation = ann_augmentation_record{opt.grf_gain_spread, opt.ann_force_augmentation,
+                                               augment ? opt.ann_force_augmentation_share : 0.0,
+                                               augment && opt.ann_force_augmentation_adds};
   for (std::size_t r : split.train) p.train_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.validation) p.validation_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.test) p.test_recordings.push_back(recordings[r].name);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/ann_training.hpp"
+#include "core/force_augmentation.hpp"
 #include "core/model.hpp"
 #include "core/recording.hpp"
 
@@ -32,6 +33,17 @@ struct training_options {
   // network cannot lean on the absolute load, which varies with the wearer's weight and the insole.
   // The COPs and COP_W do not change with a gain on all forces. 0 = off.
   double grf_gain_spread = 0.4;
+  // Augmentation at the force level (core/force_augmentation.hpp): each ANN training recording is
+  // replaced, with chance `ann_force_augmentation_share` (seeded), by a copy as another insole would
+  // have measured it (per-sensor gains and preloads, a dead sensor, noise), whose factors are
+  // computed again from its forces. Validation, test and the fits of TAM, the COP_W threshold and
+  // the off-feet load keep the recordings as they are. Off unless ann_force_augmentation is enabled()
+  // and the share > 0.
+  force_augmentation ann_force_augmentation;
+  double ann_force_augmentation_share = 0.5;
+  // true: the chosen recordings are kept and their copies added (more samples, longer training);
+  // false: the copies replace them.
+  bool ann_force_augmentation_adds = false;
   // The ANN's training and validation samples leave out those within this many seconds of a
   // reference change between standing and walking. Where exactly a walk starts and ends is the
   // least certain part of any labelling (trunk motion in the paper, foot contacts in gaitpdb,

@@ -95,6 +95,24 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--grf-gain-spread", args->opt.grf_gain_spread,
                   "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")
       ->check(CLI::Range(0.0, 4.0));
+  auto& aug = args->opt.ann_force_augmentation;
+  sub->add_option("--aug-share", args->opt.ann_force_augmentation_share,
+                  "ANN augmentation at the force level: share of training recordings replaced by a copy as another "
+                  "insole would measure it, with the --aug-* perturbations below (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_flag("--aug-add", args->opt.ann_force_augmentation_adds,
+                "... the copies are added beside the recordings they come from rather than replacing them");
+  sub->add_option("--aug-sensor-gain-spread", aug.sensor_gain_spread,
+                  "... each sensor's force times a gain in [1/(1+s), 1+s] (default 0 = off)")
+      ->check(CLI::Range(0.0, 4.0));
+  sub->add_option("--aug-offset-n", aug.offset_max_n,
+                  "... each sensor's force plus a preload in [0, F] N (default 0 = off)")
+      ->check(CLI::Range(0.0, 100.0));
+  sub->add_option("--aug-dead-sensor-chance", aug.dead_sensor_chance,
+                  "... per foot, the chance that one sensor reads 0 (default 0 = off)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--aug-noise-n", aug.noise_sd_n, "... Gaussian noise of this SD in N on loaded sensors (default 0 = off)")
+      ->check(CLI::Range(0.0, 100.0));
   sub->add_option("--transition-guard-s", args->opt.transition_guard_s,
                   "ANN training leaves out samples this close to a reference transition (default 0 = off)")
       ->check(CLI::Range(0.0, 5.0));

@@ -162,3 +162,25 @@ TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_r
   EXPECT_EQ(message_of(replaced(good, "\"learn_blocks\": 600", "\"learn_blocks\": 86401")),
             "m.json: off_feet.learn_blocks: expected at most 86400 (a day of 1 s blocks)");
 }
+
+TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
+  auto m = sample_model();
+  core::ann_augmentation_record a;
+  a.grf_gain_spread = 0.4;
+  a.forces.sensor_gain_spread = 0.5;
+  a.forces.offset_max_n = 1.25;
+  a.forces.dead_sensor_chance = 0.1;
+  a.forces.noise_sd_n = 0.3;
+  a.share = 0.5;
+  a.adds = true;
+  m.provenance.ann_augmentation = a;
+  const auto back = config::parse_model(config::model_to_json(m), "m.json");
+  ASSERT_TRUE(back.provenance.ann_augmentation.has_value());
+  EXPECT_EQ(*back.provenance.ann_augmentation, a);
+  // Files from before it was recorded: unknown, not "none".
+  auto j = nlohmann::json::parse(config::model_to_json(m));
+  ASSERT_EQ(j["provenance"].erase("ann_augmentation"), 1u);
+  EXPECT_FALSE(config::parse_model(j.dump(), "m.json").provenance.ann_augmentation.has_value());
+  j["provenance"]["ann_augmentation"] = {{"share", 0.5}};
+  EXPECT_EQ(message_of(j.dump()), "m.json: provenance.ann_augmentation.grf_gain_spread: missing");
+}

@@ -15,6 +15,7 @@ insoled_add_test(core_tests
     episode_builder_test.cpp
     evaluation_test.cpp
     factors_test.cpp
+    force_augmentation_test.cpp
     frame_encoder_test.cpp
     garson_test.cpp
     line_reader_test.cpp

@@ -202,3 +202,50 @@ TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_lear
   m.off_feet.learn_blocks = 0;
   EXPECT_GT(off_feet_share_of_walking(m, 0), 0.9);
 }
+
+TEST(training, force_augmentation_is_seeded_recorded_and_off_by_default) {
+  const auto recs = cohort(8);
+  const auto plain = train_model(recs, quick());
+  ASSERT_TRUE(plain.provenance.ann_augmentation.has_value());
+  EXPECT_EQ(plain.provenance.ann_augmentation->share, 0.0);  // nothing augmented
+  EXPECT_EQ(plain.provenance.ann_augmentation->grf_gain_spread, 0.4);
+  auto opt = quick();
+  opt.ann_force_augmentation.offset_max_n = 2;
+  opt.ann_force_augmentation.sensor_gain_spread = 0.5;
+  opt.ann_force_augmentation_share = 1;
+  const auto a = train_model(recs, opt);
+  const auto b = train_model(recs, opt);
+  EXPECT_EQ(a.ann.w1, b.ann.w1);
+  EXPECT_NE(a.ann.w1, plain.ann.w1);
+  // Only the ANN's training recordings change: TAM, the COP_W threshold and the split do not.
+  EXPECT_EQ(a.tam.left_th_n, plain.tam.left_th_n);
+  EXPECT_EQ(a.cop_w_threshold_deg_s, plain.cop_w_threshold_deg_s);
+  EXPECT_EQ(a.provenance.test_recordings, plain.provenance.test_recordings);
+  ASSERT_TRUE(a.provenance.ann_augmentation.has_value());
+  EXPECT_EQ(a.provenance.ann_augmentation->forces, opt.ann_force_augmentation);
+  EXPECT_EQ(a.provenance.ann_augmentation->share, 1.0);
+  // A share of 0 is the unaugmented model, bit for bit.
+  opt.ann_force_augmentation_share = 0;
+  EXPECT_EQ(train_model(recs, opt).ann.w1, plain.ann.w1);
+}
+
+TEST(training, an_ann_trained_on_preloaded_copies_keeps_walking_under_a_preload) {
+  // +1.5 N on every sensor defines the swing foot's COP all through the swing; the network that
+  // has seen only clean insoles reads it as standing.
+  const auto recs = cohort(10);
+  auto opt = quick();
+  opt.factors.contact_n = 5;
+  const auto plain = train_model(recs, opt);
+  opt.ann_force_augmentation.offset_max_n = 2;
+  opt.ann_force_augmentation_share = 0.5;
+  const auto augmented = train_model(recs, opt);
+  std::vector<recording> preloaded(recs.begin(), recs.end());
+  for (auto& r : preloaded)
+    for (auto& s : r.samples)
+      for (auto& f : s.force_n) f += 1.5;
+  const auto before = evaluate_model(plain, "ann", false, preloaded);
+  const auto after = evaluate_model(augmented, "ann", false, preloaded);
+  EXPECT_GT(after.mean, before.mean);
+  EXPECT_GT(after.mean, 0.9);
+  EXPECT_GT(evaluate_model(augmented, "ann", false, recs).mean, 0.9);
+}

@@ -20,7 +20,9 @@ constexpr std::size_t max_bridge_samples = 1000;
 constexpr std::size_t max_learn_blocks = 86400;
 
 json factors_json(const core::factor_params& f) {
-  return {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
+  json j = {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
+  if (f.swing_zero_ratio > 0) j["swing_zero_ratio"] = f.swing_zero_ratio;  // absent: off
+  return j;
 }
 
 // `w`: where the object is, for messages ("factors", "cop_w.factors").
@@ -32,6 +34,11 @@ core::factor_params factors_from(const json& f, const std::string& w) {
   p.lowpass_hz = number(field(f, w, "lowpass_hz"), path_of(w, "lowpass_hz"));
   if (p.lowpass_hz < 0 || p.lowpass_hz >= 50)
     throw field_error(path_of(w, "lowpass_hz") + ": expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  if (f.contains("swing_zero_ratio")) {
+    p.swing_zero_ratio = number(f["swing_zero_ratio"], path_of(w, "swing_zero_ratio"));
+    if (p.swing_zero_ratio < 0 || p.swing_zero_ratio >= 1)
+      throw field_error(path_of(w, "swing_zero_ratio") + ": expected 0 (off) or a share below 1");
+  }
   return p;
 }
 

@@ -48,6 +48,7 @@ add_library(insoled_core STATIC
   sim_wearer.cpp
   simulator.cpp
   surrogate.cpp
+  swing_zero.cpp
   tam.cpp
   text_buffer.cpp
   text_frame_parser.cpp

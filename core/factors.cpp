@@ -54,6 +54,7 @@ void factor_stream::reset() {
   hold_x_ = mean_of(geometry_.x_m, 0, sensor_count);
   hold_y_ = mean_of(geometry_.y_m, 0, sensor_count);
   for (auto& f : filters_) f = biquad{};
+  if (params_.swing_zero_ratio > 0) zero_.emplace(params_.swing_zero_ratio, fs_hz_);
   have_previous_theta_ = false;
   restart_window();
   current_ = factor_values{};
@@ -65,7 +66,8 @@ void factor_stream::restart_window() {
   window_sum_ = 0;
 }
 
-const factor_values& factor_stream::push(const force_array& force_n, bool gap_before) {
+const factor_values& factor_stream::push(const force_array& raw_force_n, bool gap_before) {
+  const force_array force_n = zero_ ? zero_->push(raw_force_n) : raw_force_n;
   const auto& x = geometry_.x_m;
   const auto& y = geometry_.y_m;
   double fl = 0, fr = 0, mlx = 0, mly = 0, mrx = 0, mry = 0;

@@ -4,11 +4,13 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "core/recording.hpp"
 #include "core/sensor_layout.hpp"
+#include "core/swing_zero.hpp"
 
 namespace insoled::core {
 
@@ -16,6 +18,10 @@ struct factor_params {
   std::size_t window_n = 10;  // COP_W window N in samples (eq. 13); >= 1
   double contact_n = 2.0;     // below this force sum a foot (or both) has no COP of its own
   double lowpass_hz = 0;      // cut-off of the optional causal COP low-pass filter; 0 = off
+  // > 0: each sensor's preload is learnt from the swings of walking and taken off its readings
+  // before the factors (core/swing_zero.hpp, swing: a foot below this share of the other's load).
+  // 0 = off, the readings as they come (METHOD.md).
+  double swing_zero_ratio = 0;
 
   bool operator==(const factor_params&) const = default;
 };
@@ -52,7 +58,8 @@ class factor_stream {
   // REQUIRES: fs_hz > 0, params.window_n >= 1, params.lowpass_hz < fs_hz / 2.
   factor_stream(const sensor_geometry& geometry, double fs_hz, const factor_params& params = {});
 
-  // Adds the next sample. `gap_before` says samples were lost just before it. The reference is
+  // Adds the next sample (with swing_zero_ratio > 0 less the learnt zeros: grf_n and the COPs are
+  // of the corrected forces). `gap_before` says samples were lost just before it. The reference is
   // valid until the next call.
   const factor_values& push(const force_array& force_n, bool gap_before = false);
 
@@ -78,6 +85,7 @@ class factor_stream {
   double b0_ = 1, b1_ = 0, b2_ = 0, a1_ = 0, a2_ = 0;
   bool have_previous_theta_ = false;
   double previous_theta_deg_ = 0;
+  std::optional<swing_zero> zero_;  // set when params.swing_zero_ratio > 0
   std::vector<double> window_;  // ring of the last N |COP_dot|
   std::size_t window_fill_ = 0, window_next_ = 0;
   double window_sum_ = 0;

@@ -80,6 +80,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_option("--window", args->opt.factors.window_n, "COP_W window N in samples (default 10)")->check(CLI::Range(1, 1000));
   sub->add_option("--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N (default 2)")
       ->check(CLI::Range(0.0, 1000.0));
+  sub->add_option("--swing-zero-ratio", args->opt.factors.swing_zero_ratio,
+                  "Learn each sensor's preload from the swings of walking (a foot below this share of the other's "
+                  "load) and take it off its readings, 0 = off (default 0)")
+      ->check(CLI::Range(0.0, 0.9));
   sub->add_option("--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass, 0 = off (default 0)")
       ->check(CLI::Range(0.0, 49.0));
   sub->add_option("--cop-w-lowpass-hz", args->cop_w_lowpass_hz,

@@ -35,6 +35,7 @@ insoled_add_test(core_tests
     simulator_trial_test.cpp
     sim_walk_plan_test.cpp
     surrogate_test.cpp
+    swing_zero_test.cpp
     tam_test.cpp
     text_frame_parser_split_test.cpp
     text_frame_parser_test.cpp

@@ -249,3 +249,34 @@ TEST(training, an_ann_trained_on_preloaded_copies_keeps_walking_under_a_preload)
   EXPECT_GT(after.mean, 0.9);
   EXPECT_GT(evaluate_model(augmented, "ann", false, recs).mean, 0.9);
 }
+
+TEST(training, with_the_swing_zero_a_preload_leaves_the_anns_walking_as_it_was) {
+  // The same +1.5 N per sensor, now learnt from the first swings and taken off before the factors:
+  // from the third stride on, the walk is classified as without the preload. (Before the first
+  // swing has ended the preload is not known yet: the first second of a stream is as without.)
+  const auto recs = cohort(10);
+  auto opt = quick();
+  opt.factors.contact_n = 5;
+  const auto plain = train_model(recs, opt);
+  opt.factors.swing_zero_ratio = 0.3;
+  const auto zeroed = train_model(recs, opt);
+  EXPECT_EQ(zeroed.ann.w1, plain.ann.w1);  // the clean cohort's swings read below min_zero_n
+  const double learnt_from_s = gait_shape{}.stand_s + 2.5;
+  const auto walking_share = [&](const model& m, double offset_n) {
+    std::size_t walking = 0, right = 0;
+    for (recording r : recs) {
+      for (auto& s : r.samples)
+        for (auto& f : s.force_n) f += offset_n;
+      const auto states = classify_recording(m, "ann", false, r);
+      for (std::size_t i = 0; i < states.size(); ++i) {
+        if (r.samples[i].state != 1 || r.samples[i].t_s < learnt_from_s) continue;
+        ++walking;
+        right += states[i] == state::walking;
+      }
+    }
+    return static_cast<double>(right) / static_cast<double>(walking);
+  };
+  const double clean = walking_share(zeroed, 0);
+  EXPECT_GT(walking_share(zeroed, 1.5), clean - 0.01);
+  EXPECT_LT(walking_share(plain, 1.5), clean - 0.05);
+}

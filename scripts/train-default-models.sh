@@ -20,13 +20,15 @@ trap 'rm -rf "$scratch"' EXIT
 # Factor and training settings of both models (docs/classifiers.md explains each).
 # The COP_W threshold reads COPs low-passed at 3 Hz (the noisy insole needs it); the ANN reads them
 # unfiltered (it does not need it, and the filter's delay would make it late).
-train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --contact-n 5 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
+# Each sensor's preload is learnt from the swings and taken off (--swing-zero-ratio): a real insole
+# in a shoe reads some newtons with the foot in the air, which the simulator's insoles do not.
+train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --contact-n 5 --swing-zero-ratio 0.3 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
 
-scale_forces() {  # FOLDER OUT GAIN: every recording of FOLDER with its ten forces times GAIN
+scale_forces() {  # FOLDER OUT GAIN [OFFSET_N]: every recording of FOLDER with its ten forces times GAIN plus OFFSET_N
   mkdir -p "$2"
-  python3 - "$1" "$2" "$3" <<'PY'
+  python3 - "$1" "$2" "$3" "${4:-0}" <<'PY'
 import glob, os, sys
-src, out, gain = sys.argv[1], sys.argv[2], float(sys.argv[3])
+src, out, gain, offset = sys.argv[1], sys.argv[2], float(sys.argv[3]), float(sys.argv[4])
 for path in sorted(glob.glob(os.path.join(src, "*.csv"))):
     with open(path) as f, open(os.path.join(out, os.path.basename(path)), "w") as g:
         header = True
@@ -36,7 +38,7 @@ for path in sorted(glob.glob(os.path.join(src, "*.csv"))):
                 header = line.startswith("#")
                 continue
             p = line.rstrip("\n").split(",")
-            g.write(",".join([p[0]] + ["%.3f" % (float(x) * gain) for x in p[1:11]] + p[11:]) + "\n")
+            g.write(",".join([p[0]] + ["%.3f" % (float(x) * gain + offset) for x in p[1:11]] + p[11:]) + "\n")
 PY
 }
 
@@ -96,6 +98,10 @@ PY
         scale_forces "$d" "$scaled" "$gain"
         "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name, forces x$gain" "$scaled" >/dev/null
       done
+      # ... and as an insole with a preload of 1 N on every sensor (a shoe pressing on it).
+      scaled="$scratch/real/$name-plus1"
+      scale_forces "$d" "$scaled" 1 1
+      "$insoled" evaluate --model "$model" "${flag[@]}" --record "real: $name, forces +1 N per sensor" "$scaled" >/dev/null
       # A folder of both groups: each group's recordings apart as well.
       groups="$(grep -h -m1 '^# group:' "$d"*.csv | awk '{print $3}' | sort -u)"
       [ "$(echo "$groups" | wc -w)" -gt 1 ] || continue

@@ -20,7 +20,9 @@ constexpr std::size_t max_bridge_samples = 1000;
 constexpr std::size_t max_learn_blocks = 86400;
 
 json factors_json(const core::factor_params& f) {
-  return {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
+  json j = {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
+  if (f.swing_zero_ratio > 0) j["swing_zero_ratio"] = f.swing_zero_ratio;  // absent: off
+  return j;
 }
 
 // `w`: where the object is, for messages ("factors", "cop_w.factors").
@@ -32,6 +34,11 @@ core::factor_params factors_from(const json& f, const std::string& w) {
   p.lowpass_hz = number(field(f, w, "lowpass_hz"), path_of(w, "lowpass_hz"));
   if (p.lowpass_hz < 0 || p.lowpass_hz >= 50)
     throw field_error(path_of(w, "lowpass_hz") + ": expected 0 (off) or a cut-off below fs/2 = 50 Hz");
+  if (f.contains("swing_zero_ratio")) {
+    p.swing_zero_ratio = number(f["swing_zero_ratio"], path_of(w, "swing_zero_ratio"));
+    if (p.swing_zero_ratio < 0 || p.swing_zero_ratio >= 1)
+      throw field_error(path_of(w, "swing_zero_ratio") + ": expected 0 (off) or a share below 1");
+  }
   return p;
 }
 
@@ -110,6 +117,38 @@ core::ann_network ann_from(const json& j, const std::string& w) {
   return n;
 }
 
+// null when the model does not say (files from before the augmentation was recorded).
+json augmentation_json(const std::optional<core::ann_augmentation_record>& a) {
+  if (!a) return nullptr;
+  return {{"grf_gain_spread", a->grf_gain_spread},
+          {"sensor_gain_spread", a->forces.sensor_gain_spread},
+          {"offset_max_n", a->forces.offset_max_n},
+          {"dead_sensor_chance", a->forces.dead_sensor_chance},
+          {"noise_sd_n", a->forces.noise_sd_n},
+          {"share", a->share},
+          {"adds", a->adds}};
+}
+
+std::optional<core::ann_augmentation_record> augmentation_from(const json& j, const std::string& w) {
+  if (!j.contains("ann_augmentation") || j["ann_augmentation"].is_null()) return std::nullopt;
+  const std::string aw = path_of(w, "ann_augmentation");
+  const json& a = j["ann_augmentation"];
+  if (!a.is_object()) throw field_error(aw + ": expected an object, got " + a.type_name());
+  core::ann_augmentation_record r;
+  r.grf_gain_spread = number(field(a, aw, "grf_gain_spread"), path_of(aw, "grf_gain_spread"));
+  r.forces.sensor_gain_spread = number(field(a, aw, "sensor_gain_spread"), path_of(aw, "sensor_gain_spread"));
+  r.forces.offset_max_n = number(field(a, aw, "offset_max_n"), path_of(aw, "offset_max_n"));
+  r.forces.dead_sensor_chance = number(field(a, aw, "dead_sensor_chance"), path_of(aw, "dead_sensor_chance"));
+  r.forces.noise_sd_n = number(field(a, aw, "noise_sd_n"), path_of(aw, "noise_sd_n"));
+  r.share = number(field(a, aw, "share"), path_of(aw, "share"));
+  if (a.contains("adds")) {  // absent: the copies replaced their recordings
+    const json& adds = a["adds"];
+    if (!adds.is_boolean()) throw field_error(path_of(aw, "adds") + ": expected true or false, got " + adds.type_name());
+    r.adds = adds.get<bool>();
+  }
+  return r;
+}
+
 json provenance_json(const core::training_provenance& p) {
   json reports = json::array();
   for (const auto& r : p.reports) {
@@ -125,6 +164,7 @@ json provenance_json(const core::training_provenance& p) {
           {"date_utc", p.date_utc},
           {"ann_epochs", p.ann_epochs},
           {"ann_best_epoch", p.ann_best_epoch},
+          {"ann_augmentation", augmentation_json(p.ann_augmentation)},
           {"split", {{"train", p.train_recordings}, {"validation", p.validation_recordings}, {"test", p.test_recordings}}},
           {"reports", reports}};
 }
@@ -137,6 +177,7 @@ core::training_provenance provenance_from(const json& j, const std::string& w) {
   p.date_utc = text(field(j, w, "date_utc"), path_of(w, "date_utc"));
   p.ann_epochs = count(field(j, w, "ann_epochs"), path_of(w, "ann_epochs"));
   p.ann_best_epoch = count(field(j, w, "ann_best_epoch"), path_of(w, "ann_best_epoch"));
+  p.ann_augmentation = augmentation_from(j, w);
   const std::string sw = path_of(w, "split");
   const json& split = field(j, w, "split");
   p.train_recordings = texts(field(split, sw, "train"), path_of(sw, "train"));

@@ -2,6 +2,7 @@
 add_library(insoled_core STATIC
   activity_record.cpp
   ann.cpp
+  force_augmentation.cpp
   ann_training.cpp
   apen.cpp
   binary_frame.cpp
@@ -48,6 +49,7 @@ add_library(insoled_core STATIC
   sim_wearer.cpp
   simulator.cpp
   surrogate.cpp
+  swing_zero.cpp
   tam.cpp
   text_buffer.cpp
   text_frame_parser.cpp

@@ -16,6 +16,7 @@ insoled_add_test(core_tests
     episode_builder_test.cpp
     evaluation_test.cpp
     factors_test.cpp
+    force_augmentation_test.cpp
     frame_encoder_test.cpp
     garson_test.cpp
     line_reader_test.cpp
@@ -35,6 +36,7 @@ insoled_add_test(core_tests
     simulator_trial_test.cpp
     sim_walk_plan_test.cpp
     surrogate_test.cpp
+    swing_zero_test.cpp
     tam_test.cpp
     text_frame_parser_split_test.cpp
     text_frame_parser_test.cpp

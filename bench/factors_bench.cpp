@@ -26,6 +26,7 @@ void bm_factor_stream(benchmark::State& st) {
   const auto loads = make_loads();
   factor_params p;
   p.lowpass_hz = st.range(0) ? 6.0 : 0.0;
+  p.swing_zero_ratio = st.range(1) ? 0.3 : 0.0;  // the default models' swing zero
   factor_stream s(make_sensor_geometry(1.70), 100, p);
   std::size_t i = 0;
   for (auto _ : st) {
@@ -34,6 +35,6 @@ void bm_factor_stream(benchmark::State& st) {
   }
   st.SetItemsProcessed(st.iterations());
 }
-BENCHMARK(bm_factor_stream)->ArgName("lowpass")->Arg(0)->Arg(1);
+BENCHMARK(bm_factor_stream)->ArgNames({"lowpass", "swing_zero"})->Args({0, 0})->Args({1, 0})->Args({0, 1});
 
 }  // namespace

@@ -33,6 +33,13 @@ training_options quick() {
   return o;
 }
 
+// `r` with `offset_n` added to every force: a preload on every sensor, in swing too.
+recording with_preload(recording r, double offset_n) {
+  for (auto& s : r.samples)
+    for (auto& f : s.force_n) f += offset_n;
+  return r;
+}
+
 }  // namespace
 
 TEST(training, split_is_by_recording_disjoint_and_seeded) {
@@ -252,10 +259,8 @@ TEST(training, an_ann_trained_on_preloaded_copies_keeps_walking_under_a_preload)
   opt.ann_force_augmentation.offset_max_n = 2;
   opt.ann_force_augmentation_share = 0.5;
   const auto augmented = train_model(recs, opt);
-  std::vector<recording> preloaded(recs.begin(), recs.end());
-  for (auto& r : preloaded)
-    for (auto& s : r.samples)
-      for (auto& f : s.force_n) f += 1.5;
+  std::vector<recording> preloaded;
+  for (const auto& r : recs) preloaded.push_back(with_preload(r, 1.5));
   const auto before = evaluate_model(plain, "ann", false, preloaded);
   const auto after = evaluate_model(augmented, "ann", false, preloaded);
   EXPECT_GT(after.mean, before.mean);
@@ -277,9 +282,8 @@ TEST(training, with_the_swing_zero_a_preload_leaves_the_anns_walking_as_it_was) 
   const double learnt_from_s = gait_shape{}.stand_s + 2.5;
   const auto walking_share = [&](const model& m, double offset_n) {
     std::size_t walking = 0, right = 0;
-    for (recording r : recs) {
-      for (auto& s : r.samples)
-        for (auto& f : s.force_n) f += offset_n;
+    for (const auto& clean_rec : recs) {
+      const recording r = with_preload(clean_rec, offset_n);
       const auto states = classify_recording(m, "ann", false, r);
       for (std::size_t i = 0; i < states.size(); ++i) {
         if (r.samples[i].state != 1 || r.samples[i].t_s < learnt_from_s) continue;

@@ -225,19 +225,18 @@ model train_model(std::span<const recording> recordings, const training_options&
 
   const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
   const auto samples = [fs_hz](double s) { return static_cast<std::size_t>(std::llround(std::max(0.0, s) * fs_hz)); };
+  const std::size_t bridge = samples(opt.bridge_s), confirm = samples(opt.bridge_confirm_s);
   std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
       if (h > 0 || d > 1) ann_grid.push_back({h, d});
   // COP_W: minimum durations, each also with a stop advance of up to the bridge's length (the
   // window and the COP low-pass keep COP_W high after the COP has come to rest; run_bridge.hpp).
-  const std::size_t advance_max = samples(opt.bridge_s);
   for (std::size_t d : {1, 3, 5, 10, 20})
-    for (std::size_t a = 0; a <= advance_max; a += 10)
+    for (std::size_t a = 0; a <= bridge; a += 10)
       if (d > 1 || a > 0) cop_w_grid.push_back({0.0, d, 0, 0, a});
   // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
   for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
-  const std::size_t bridge = samples(opt.bridge_s), confirm = samples(opt.bridge_confirm_s);
   choose_filter(m, "ann", ann_grid, bridge, confirm, all, split.validation);
   choose_filter(m, "cop_w", cop_w_grid, bridge, confirm, all, split.validation);
   choose_filter(m, "tam", tam_grid, bridge, confirm, all, split.validation);

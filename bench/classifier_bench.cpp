@@ -105,13 +105,14 @@ void bm_model_classifier_ann(benchmark::State& st) {
 }
 BENCHMARK(bm_model_classifier_ann);
 
-// The post-filter's bridge (core/run_bridge.hpp) at 60 samples over a walk with a double-support
-// pause every 0.5 s and a stop every 10 s: one decision in, one out, per iteration.
+// The post-filter's bridge (core/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
+// the stop advance, over a walk with a double-support pause every 0.5 s and a stop every 10 s:
+// one decision in, one out, per iteration.
 void bm_run_bridge_60(benchmark::State& st) {
   std::vector<state> in(4096);
   for (std::size_t k = 0; k < in.size(); ++k)
     in[k] = (k % 1000) < 300 ? state::standing : (k % 50) < 20 ? state::standing : state::walking;
-  run_bridge b(60);
+  run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)));  // the default models' bridge
   std::size_t k = 0;
   for (auto _ : st) {
     b.push(in[k]);
@@ -120,6 +121,6 @@ void bm_run_bridge_60(benchmark::State& st) {
   }
   st.SetItemsProcessed(st.iterations());
 }
-BENCHMARK(bm_run_bridge_60);
+BENCHMARK(bm_run_bridge_60)->ArgName("stop_advance")->Arg(0)->Arg(60);  // 60: the patient COP_W
 
 }  // namespace

@@ -30,6 +30,23 @@ if(INSOLED_SANITIZE)
   target_link_options(insoled_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# insoled_library(NAME DIR SOURCES ... [DEPS ...] [PRIVATE_DEPS ...]): the library of one folder.
+# Its headers are included from the repository root ("core/wire/binary_frame.hpp"), but the
+# repository root is no include directory: the library and its dependents see DIR and the folders
+# of the targets it depends on, nothing else. An include of a folder the target does not declare
+# as a dependency therefore fails to compile ("No such file"), not just to link.
+function(insoled_library name dir)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  set(inc "${PROJECT_BINARY_DIR}/include/${name}")
+  get_filename_component(parent "${inc}/${dir}" DIRECTORY)
+  file(MAKE_DIRECTORY "${parent}")
+  file(REMOVE "${inc}/${dir}")
+  file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}" "${inc}/${dir}" SYMBOLIC)
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PUBLIC "${inc}")
+  target_link_libraries(${name} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS} insoled_warnings)
+endfunction()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)

@@ -1,40 +1,40 @@
-# Google Benchmark programs; results and how they were taken are kept in BENCHMARKS.md.
+# Google Benchmark programs; results and how they were taken are kept in BENCHMARKS.md. The
+# sources mirror the folders they measure.
 # insoled_add_benchmark(NAME SOURCES ... LIBS ...)
 function(insoled_add_benchmark name)
   cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${B_SOURCES})
   target_link_libraries(${name} PRIVATE ${B_LIBS} benchmark::benchmark insoled_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
 endfunction()
 
 insoled_add_benchmark(bench_core
   SOURCES
-    apen_bench.cpp
     bench_main.cpp
-    calibration_bench.cpp
-    classifier_bench.cpp
-    factors_bench.cpp
-    frame_parser_bench.cpp
-    recording_bench_data.cpp
-    recording_reader_bench.cpp
-    simulator_bench.cpp
-  LIBS insoled_core)
+    core/classify/apen_bench.cpp
+    core/classify/classifier_bench.cpp
+    core/insole/calibration_bench.cpp
+    core/recording/recording_bench_data.cpp
+    core/recording/recording_reader_bench.cpp
+    core/signal/factors_bench.cpp
+    core/sim/simulator_bench.cpp
+    core/wire/frame_parser_bench.cpp
+  LIBS insoled_config insoled_sim insoled_classify)
 insoled_add_benchmark(bench_db
   SOURCES
     bench_main.cpp
-    db_bench.cpp
-    raw_samples_bench.cpp
-  LIBS insoled_db)
-target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})
+    db/db_bench.cpp
+    db/raw_samples_bench.cpp
+  LIBS insoled_db insoled_sim)
 
 # The daemon's latency through a pty, and CPU and memory of a running `insoled run` (a plain
 # program printing percentiles; see its header).
-add_executable(bench_daemon daemon_bench.cpp)
-target_link_libraries(bench_daemon PRIVATE insoled_server insoled_config util insoled_warnings)
+add_executable(bench_daemon server/daemon_bench.cpp)
+target_link_libraries(bench_daemon PRIVATE insoled_link insoled_config util insoled_warnings)
 target_compile_definitions(bench_daemon PRIVATE INSOLED_BINARY="$<TARGET_FILE:insoled>")
 add_dependencies(bench_daemon insoled)
 
 # The oracle ceiling of the COP_W threshold method on a model's test recordings (a plain analysis
 # program; see its header).
-add_executable(cop_w_ceiling cop_w_ceiling.cpp)
-target_link_libraries(cop_w_ceiling PRIVATE insoled_config insoled_core insoled_warnings)
-target_include_directories(cop_w_ceiling PRIVATE ${PROJECT_SOURCE_DIR})
+add_executable(cop_w_ceiling core/classify/cop_w_ceiling.cpp)
+target_link_libraries(cop_w_ceiling PRIVATE insoled_config insoled_classify insoled_warnings)

@@ -9,7 +9,7 @@
 
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
-#include "core/sim_link_faults.hpp"
+#include "core/sim/sim_link_faults.hpp"
 
 namespace insoled::config {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/daily_summary.hpp"
-#include "core/episode_rules.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode_rules.hpp"
 
 namespace insoled::config {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/model.hpp"
+#include "core/classify/model.hpp"
 
 namespace insoled::config {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/evaluation.hpp"
+#include "core/classify/evaluation.hpp"
 
 namespace insoled::config {
 

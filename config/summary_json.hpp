@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/evaluation.hpp"
+#include "core/classify/evaluation.hpp"
 
 namespace insoled::config::detail {
 

@@ -1,63 +1,11 @@
-# core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks).
-add_library(insoled_core STATIC
-  activity_record.cpp
-  ann.cpp
-  force_augmentation.cpp
-  ann_training.cpp
-  apen.cpp
-  binary_frame.cpp
-  binary_frame_parser.cpp
-  calibration.cpp
-  civil_date.cpp
-  clock_mapper.cpp
-  cop_w_ceiling.cpp
-  cop_w_threshold.cpp
-  crc16.cpp
-  day_summarizer.cpp
-  device_time.cpp
-  episode_builder.cpp
-  evaluation.cpp
-  factors.cpp
-  frame_encoder.cpp
-  garson.cpp
-  line_reader.cpp
-  make_classifier.cpp
-  off_feet.cpp
-  post_filter.cpp
-  recording_error.cpp
-  recording_header_parser.cpp
-  recording_reader.cpp
-  recording_row_parser.cpp
-  recording_writer.cpp
-  run_bridge.cpp
-  sample_pipeline.cpp
-  sensor_layout.cpp
-  seq_tracker.cpp
-  sim_body.cpp
-  sim_day.cpp
-  sim_episodes.cpp
-  sim_gait.cpp
-  sim_link.cpp
-  sim_link_faults.cpp
-  sim_source.cpp
-  sim_measurement.cpp
-  sim_off_feet.cpp
-  sim_rollover.cpp
-  sim_standing.cpp
-  sim_trial.cpp
-  sim_walk_plan.cpp
-  sim_wearer.cpp
-  simulator.cpp
-  surrogate.cpp
-  swing_zero.cpp
-  tam.cpp
-  text_buffer.cpp
-  text_frame_parser.cpp
-  text_line.cpp
-  wall_time.cpp
-  time_zone.cpp
-  training.cpp
-  tzif_parser.cpp
-)
-target_include_directories(insoled_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_core PUBLIC Eigen3::Eigen PRIVATE insoled_warnings)
+# core: pure computation. std + Eigen only (no Asio, SQLite, JSON, threads or clocks). One library
+# per folder, in the order the data flows; each names exactly the folders it may include
+# (insoled_library, top-level CMakeLists.txt). See core/README.md.
+add_subdirectory(base)
+add_subdirectory(insole)
+add_subdirectory(wire)
+add_subdirectory(recording)
+add_subdirectory(signal)
+add_subdirectory(classify)
+add_subdirectory(daily)
+add_subdirectory(sim)

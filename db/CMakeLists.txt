@@ -1,7 +1,9 @@
 # db: owns SQLite. RAII connection/statement/transaction, schema and migrations, the episode and
-# summary store, the raw samples' encoding, the storage thread, and the time-zone file loader. Depends on core only.
+# summary store, the raw samples' encoding, the storage thread, and the time-zone file loader.
+# Depends on core's value types only.
 find_package(SQLite3 REQUIRED)
-add_library(insoled_db STATIC
+insoled_library(insoled_db db
+  SOURCES
   connection.cpp
   episode_store.cpp
   episode_writer.cpp
@@ -12,6 +14,4 @@ add_library(insoled_db STATIC
   summary_table.cpp
   time_zone_file.cpp
   transaction.cpp
-)
-target_include_directories(insoled_db PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_db PUBLIC insoled_core SQLite::SQLite3 Threads::Threads PRIVATE insoled_warnings)
+  DEPS insoled_daily insoled_classify insoled_insole SQLite::SQLite3 Threads::Threads)

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/classified_sample.hpp"
-#include "core/episode_builder.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/daily/episode_builder.hpp"
 #include "db/episode_writer.hpp"
 
 namespace insoled::db {

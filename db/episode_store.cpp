@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "core/day_summarizer.hpp"
+#include "core/daily/day_summarizer.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"

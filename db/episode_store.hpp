@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "core/civil_date.hpp"
-#include "core/daily_summary.hpp"
-#include "core/episode.hpp"
-#include "core/time_zone.hpp"
+#include "core/daily/civil_date.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode.hpp"
+#include "core/daily/time_zone.hpp"
 #include "db/connection.hpp"
 #include "db/raw_minute_codec.hpp"
 #include "db/store_item.hpp"

@@ -16,9 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/daily_summary.hpp"
-#include "core/episode.hpp"
-#include "core/time_zone.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode.hpp"
+#include "core/daily/time_zone.hpp"
 #include "db/episode_store.hpp"
 #include "db/store_item.hpp"
 

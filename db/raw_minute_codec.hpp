@@ -10,7 +10,7 @@
 //   9   u32      n: samples in the row, >= 1
 //   13  u32      period_us: nominal sample period, microseconds (10000 at 100 Hz)
 //   17  u32      k: time corrections
-//   21  10 x u16 the first sample's ADC counts, sensor order (core/sensor_layout.hpp)
+//   21  10 x u16 the first sample's ADC counts, sensor order (core/insole/sensor_layout.hpp)
 //   41  k x {u32 index, i32 correction_us}: indices strictly increasing, in 1..n-1
 //   41+8k        blocks of the samples 1..n-1, 16 samples each (the last one may be shorter, m):
 //                5 bytes: the bit width w (0..13) of each sensor's values, 4 bits each, sensor
@@ -32,7 +32,7 @@
 #include <span>
 #include <vector>
 
-#include "core/calibration.hpp"
+#include "core/insole/calibration.hpp"
 
 namespace insoled::db {
 

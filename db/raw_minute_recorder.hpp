@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "core/calibration.hpp"
+#include "core/insole/calibration.hpp"
 #include "db/episode_writer.hpp"
 #include "db/raw_minute_codec.hpp"
 

@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-#include "core/episode.hpp"
+#include "core/daily/episode.hpp"
 
 namespace insoled::db {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/civil_date.hpp"
-#include "core/daily_summary.hpp"
+#include "core/daily/civil_date.hpp"
+#include "core/daily/daily_summary.hpp"
 
 namespace insoled::db {
 

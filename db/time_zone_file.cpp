@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/tzif_parser.hpp"
+#include "core/daily/tzif_parser.hpp"
 
 namespace insoled::db {
 

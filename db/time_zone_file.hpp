@@ -1,10 +1,10 @@
 #pragma once
 // Loads an IANA time zone from the system's compiled tz database (Debian package tzdata), the
-// file-reading half of core/tzif_parser.hpp. Lives outside core because core does no I/O.
+// file-reading half of core/daily/tzif_parser.hpp. Lives outside core because core does no I/O.
 
 #include <string>
 
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 
 namespace insoled::db {
 

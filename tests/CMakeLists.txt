@@ -5,6 +5,8 @@ function(insoled_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main insoled_warnings)
+  # Tests include their own helpers as "tests/..." from the repository root.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     INSOLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     INSOLED_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

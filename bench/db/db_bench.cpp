@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "bench/simulated_day.hpp"
-#include "core/activity_record.hpp"
+#include "bench/core/sim/simulated_day.hpp"
+#include "core/daily/activity_record.hpp"
 #include "db/episode_store.hpp"
 #include "db/summary_table.hpp"
 #include "db/time_zone_file.hpp"

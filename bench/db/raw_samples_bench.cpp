@@ -8,8 +8,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/sim_day.hpp"
-#include "core/simulator.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/simulator.hpp"
 #include "db/episode_store.hpp"
 #include "db/raw_minute_recorder.hpp"
 
@@ -21,7 +21,7 @@ constexpr double day_t0_s = 1'780'012'800.0;  // a UTC midnight (2026-05-29)
 
 // `samples` of the simulated day's counts, from its start.
 std::vector<core::adc_array> simulated_counts(long samples, std::uint64_t seed = 2) {
-  core::sim_rng rng(1);
+  core::seeded_rng rng(1);
   const auto w = core::make_wearer(core::sim_group::healthy, "B01", rng);
   core::simulator sim(w, core::make_day_source(w), core::clean_insole(), seed, 100,
                       static_cast<std::uint64_t>(samples));

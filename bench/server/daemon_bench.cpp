@@ -32,14 +32,14 @@
 #include <vector>
 
 #include "config/model_file.hpp"
-#include "core/frame_encoder.hpp"
-#include "core/make_classifier.hpp"
-#include "core/sample_pipeline.hpp"
-#include "server/host_clock.hpp"
-#include "server/live_link.hpp"
-#include "server/log.hpp"
-#include "server/serial_source.hpp"
-#include "server/status_board.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/link/live_link.hpp"
+#include "server/base/log.hpp"
+#include "server/link/serial_source.hpp"
+#include "server/link/status_board.hpp"
 
 using namespace insoled;
 using clock_type = std::chrono::steady_clock;

@@ -9,9 +9,9 @@
 
 namespace insoled::core {
 
-class sim_rng {
+class seeded_rng {
  public:
-  explicit sim_rng(std::uint64_t seed) {
+  explicit seeded_rng(std::uint64_t seed) {
     for (auto& s : s_) s = splitmix(seed);
   }
 
@@ -62,7 +62,7 @@ class sim_rng {
   }
 
   // An independent stream derived from this one (for per-subsystem generators).
-  sim_rng fork() { return sim_rng(next_u64()); }
+  seeded_rng fork() { return seeded_rng(next_u64()); }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

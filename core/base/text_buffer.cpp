@@ -1,4 +1,4 @@
-#include "core/text_buffer.hpp"
+#include "core/base/text_buffer.hpp"
 
 #include <charconv>
 #include <cstring>

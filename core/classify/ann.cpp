@@ -1,4 +1,4 @@
-#include "core/ann.hpp"
+#include "core/classify/ann.hpp"
 
 #include <cassert>
 #include <cmath>

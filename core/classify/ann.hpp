@@ -10,7 +10,7 @@
 #include <array>
 #include <string_view>
 
-#include "core/classifier.hpp"
+#include "core/classify/classifier.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/ann_training.hpp"
+#include "core/classify/ann_training.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -7,7 +7,7 @@
 #include <numeric>
 #include <vector>
 
-#include "core/sim_rng.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
@@ -87,7 +87,7 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
   }
 
   // Glorot-uniform initialisation.
-  sim_rng gen(opt.seed);  // the same numbers with every standard library
+  seeded_rng gen(opt.seed);  // the same numbers with every standard library
   params p{matrix(n_hid, n_in), vector::Zero(n_hid), vector(n_hid), 0};
   const double a1 = std::sqrt(6.0 / static_cast<double>(n_in + n_hid));
   const double a2 = std::sqrt(6.0 / static_cast<double>(n_hid + 1));

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "core/ann.hpp"
+#include "core/classify/ann.hpp"
 
 namespace insoled::core {
 

@@ -1,6 +1,6 @@
-#include "core/apen.hpp"
+#include "core/classify/apen.hpp"
 
-#include "core/population_stats.hpp"
+#include "core/base/population_stats.hpp"
 
 #include <algorithm>
 #include <cmath>

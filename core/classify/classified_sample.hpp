@@ -1,7 +1,7 @@
 #pragma once
 // One classified sample, the input of the episode builder (METHOD.md section 5).
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

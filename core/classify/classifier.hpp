@@ -5,8 +5,8 @@
 #include <memory>
 #include <string_view>
 
-#include "core/factors.hpp"
-#include "core/recording.hpp"
+#include "core/signal/factors.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

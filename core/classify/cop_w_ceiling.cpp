@@ -1,8 +1,8 @@
-#include "core/cop_w_ceiling.hpp"
+#include "core/classify/cop_w_ceiling.hpp"
 
 #include <cassert>
 
-#include "core/make_classifier.hpp"
+#include "core/classify/make_classifier.hpp"
 
 namespace insoled::core {
 

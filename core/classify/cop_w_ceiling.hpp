@@ -1,6 +1,6 @@
 #pragma once
 // An upper bound on what the single-threshold COP_W method (eq. 15) with the post-filter parts of
-// core/post_filter.hpp can score on a set of labelled recordings: the threshold, the COP_W factors
+// core/classify/post_filter.hpp can score on a set of labelled recordings: the threshold, the COP_W factors
 // and the post-filter are all chosen on those same recordings (an oracle). It is not a way to fit
 // a model (that would be tuning to the test set); it answers "can any setting of this method's
 // knobs reach a target on this data", so that a shortfall can be told from a bad fit.
@@ -8,11 +8,11 @@
 #include <span>
 #include <vector>
 
-#include "core/evaluation.hpp"
-#include "core/factors.hpp"
-#include "core/model.hpp"
-#include "core/post_filter.hpp"
-#include "core/recording.hpp"
+#include "core/classify/evaluation.hpp"
+#include "core/signal/factors.hpp"
+#include "core/classify/model.hpp"
+#include "core/classify/post_filter.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

@@ -1,6 +1,6 @@
-#include "core/evaluation.hpp"
+#include "core/classify/evaluation.hpp"
 
-#include "core/population_stats.hpp"
+#include "core/base/population_stats.hpp"
 
 #include <cassert>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

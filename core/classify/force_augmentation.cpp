@@ -1,14 +1,14 @@
-#include "core/force_augmentation.hpp"
+#include "core/classify/force_augmentation.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/sim_rng.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
 recording augment_forces(const recording& rec, const force_augmentation& aug, std::uint64_t seed) {
-  sim_rng gen(seed);
+  seeded_rng gen(seed);
   // The insole's constants first, in a fixed order, so each part draws the same whatever the
   // others are set to.
   std::array<double, sensor_count> gain, offset_n;
@@ -20,7 +20,7 @@ recording augment_forces(const recording& rec, const force_augmentation& aug, st
     const std::size_t k = static_cast<std::size_t>(gen.next_u64() % sensors_per_foot);
     if (fails) dead[foot * sensors_per_foot + k] = true;
   }
-  sim_rng noise = gen.fork();
+  seeded_rng noise = gen.fork();
 
   recording out = rec;
   out.name += " (augmented)";

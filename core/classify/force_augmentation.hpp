@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 
@@ -29,7 +29,7 @@ struct force_augmentation {
 };
 
 // A copy of `rec` with every force perturbed as `aug` says; the same (rec, aug, seed) give the
-// same copy bit for bit on every platform (core/sim_rng.hpp). Times, labels and header are kept;
+// same copy bit for bit on every platform (core/seeded_rng.hpp). Times, labels and header are kept;
 // the name gets the suffix " (augmented)". Forces stay >= 0.
 recording augment_forces(const recording& rec, const force_augmentation& aug, std::uint64_t seed);
 

@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "core/ann.hpp"
+#include "core/classify/ann.hpp"
 
 namespace insoled::core {
 

@@ -1,8 +1,8 @@
-#include "core/make_classifier.hpp"
+#include "core/classify/make_classifier.hpp"
 
-#include "core/cop_w_threshold.hpp"
-#include "core/run_bridge.hpp"
-#include "core/tam.hpp"
+#include "core/classify/cop_w_threshold.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/tam.hpp"
 
 namespace insoled::core {
 

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/classifier.hpp"
-#include "core/model.hpp"
+#include "core/classify/classifier.hpp"
+#include "core/classify/model.hpp"
 
 namespace insoled::core {
 
@@ -30,7 +30,7 @@ const post_filter_params& filter_of(const model& m, std::string_view method);
 
 // Classifies every sample of a recording with a fresh classifier of `method`: the same streaming
 // code as the daemon over the batch factors (compute_factors with factors_of), the post-filter's
-// bridge (core/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
+// bridge (core/classify/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
 // finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
 std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
                                       const recording& rec);

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "core/ann.hpp"
-#include "core/evaluation.hpp"
-#include "core/factors.hpp"
-#include "core/force_augmentation.hpp"
-#include "core/off_feet.hpp"
-#include "core/post_filter.hpp"
-#include "core/tam.hpp"
+#include "core/classify/ann.hpp"
+#include "core/classify/evaluation.hpp"
+#include "core/signal/factors.hpp"
+#include "core/classify/force_augmentation.hpp"
+#include "core/classify/off_feet.hpp"
+#include "core/classify/post_filter.hpp"
+#include "core/classify/tam.hpp"
 
 namespace insoled::core {
 

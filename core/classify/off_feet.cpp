@@ -1,4 +1,4 @@
-#include "core/off_feet.hpp"
+#include "core/classify/off_feet.hpp"
 
 #include <algorithm>
 

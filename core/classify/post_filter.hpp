@@ -2,14 +2,14 @@
 // An optional post-filter of a classifier's decisions (not in the paper): hysteresis on the walking
 // probability and a minimum state duration, both causal, so every transition they keep comes at
 // most (min_duration_samples - 1) samples later than the unfiltered one; then a bridge over short
-// runs (core/run_bridge.hpp), which does not shift transitions but releases every decision
+// runs (core/classify/run_bridge.hpp), which does not shift transitions but releases every decision
 // bridge_samples - 1 samples late, and the optional stop advance, which moves the end of each
 // walk earlier and holds every decision back stop_advance_samples more.
 
 #include <cstddef>
 
-#include "core/classifier.hpp"
-#include "core/run_bridge.hpp"
+#include "core/classify/classifier.hpp"
+#include "core/classify/run_bridge.hpp"
 
 namespace insoled::core {
 
@@ -21,7 +21,7 @@ struct post_filter_params {
   // 1 = take every change at once.
   std::size_t min_duration_samples = 1;
   // After the two above: a run of standing or walking shorter than this between two runs of the
-  // other state takes their state (core/run_bridge.hpp). 0 or 1 = no bridge. Applied by
+  // other state takes their state (core/classify/run_bridge.hpp). 0 or 1 = no bridge. Applied by
   // sample_pipeline and classify_recording, not by post_filter::apply.
   std::size_t bridge_samples = 0;
   // ... only where that other state then holds for at least this many samples (run_bridge.hpp).

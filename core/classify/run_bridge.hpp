@@ -33,7 +33,7 @@
 #include <deque>
 #include <optional>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

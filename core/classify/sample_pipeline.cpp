@@ -1,4 +1,4 @@
-#include "core/sample_pipeline.hpp"
+#include "core/classify/sample_pipeline.hpp"
 
 #include <cassert>
 #include <utility>

@@ -13,13 +13,13 @@
 #include <span>
 #include <vector>
 
-#include "core/calibration.hpp"
-#include "core/classified_sample.hpp"
-#include "core/classifier.hpp"
-#include "core/factors.hpp"
-#include "core/raw_frame.hpp"
-#include "core/run_bridge.hpp"
-#include "core/tam.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/classify/classifier.hpp"
+#include "core/signal/factors.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/tam.hpp"
 
 namespace insoled::core {
 
@@ -34,7 +34,7 @@ class sample_pipeline {
  public:
   // `steps`: the GRF_TH per foot (eq. 14) that step detection uses downstream (the model's TAM
   // thresholds; zeros switch step detection off). `bridge`: the post-filter's bridge over short
-  // runs (core/run_bridge.hpp, bridge_of(post-filter); default none), which holds every sample
+  // runs (core/classify/run_bridge.hpp, bridge_of(post-filter); default none), which holds every sample
   // back bridge.lag_samples(). REQUIRES: `decide` is not null; fs_hz > 0.
   sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
                   const factor_params& factors, std::unique_ptr<classifier> decide,

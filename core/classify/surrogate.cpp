@@ -1,11 +1,11 @@
-#include "core/surrogate.hpp"
+#include "core/classify/surrogate.hpp"
 
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <unsupported/Eigen/FFT>
 
-#include "core/sim_rng.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
@@ -16,7 +16,7 @@ std::vector<double> phase_randomised_surrogate(std::span<const double> x, std::u
   std::vector<double> time(x.begin(), x.end());
   std::vector<std::complex<double>> freq;
   fft.fwd(freq, time);
-  sim_rng gen(seed);  // the same phases with every standard library
+  seeded_rng gen(seed);  // the same phases with every standard library
   for (std::size_t k = 1; k < (n + 1) / 2; ++k) {
     const double phase = 2 * std::numbers::pi * gen.uniform();
     freq[k] = std::polar(std::abs(freq[k]), phase);

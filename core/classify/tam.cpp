@@ -1,4 +1,4 @@
-#include "core/tam.hpp"
+#include "core/classify/tam.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -5,7 +5,7 @@
 #include <span>
 #include <string_view>
 
-#include "core/classifier.hpp"
+#include "core/classify/classifier.hpp"
 
 namespace insoled::core {
 

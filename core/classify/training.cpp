@@ -1,15 +1,15 @@
-#include "core/training.hpp"
+#include "core/classify/training.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <numeric>
 
-#include "core/ann_training.hpp"
-#include "core/cop_w_threshold.hpp"
-#include "core/make_classifier.hpp"
-#include "core/sim_rng.hpp"
-#include "core/tam.hpp"
+#include "core/classify/ann_training.hpp"
+#include "core/classify/cop_w_threshold.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/classify/tam.hpp"
 
 namespace insoled::core {
 
@@ -138,7 +138,7 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
                                  std::uint64_t seed) {
   std::vector<std::size_t> order(count);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  sim_rng gen(seed);
+  seeded_rng gen(seed);
   for (std::size_t k = count; k > 1; --k) std::swap(order[k - 1], order[gen.next_u64() % k]);
   recording_split out;
   const std::size_t n_test = share_of(count, test_fraction);
@@ -194,7 +194,7 @@ model train_model(std::span<const recording> recordings, const training_options&
   std::vector<std::size_t> ann_parts;
   const bool augment = opt.ann_force_augmentation.enabled() && opt.ann_force_augmentation_share > 0;
   {
-    sim_rng gen(opt.seed ^ 0x2545f4914f6cdd1dULL);
+    seeded_rng gen(opt.seed ^ 0x2545f4914f6cdd1dULL);
     augmented.reserve(augment ? split.train.size() : 0);
     for (std::size_t r : split.train) {
       const std::uint64_t copy_seed = gen.next_u64();
@@ -212,7 +212,7 @@ model train_model(std::span<const recording> recordings, const training_options&
   Eigen::VectorXf ty, vy;
   std::vector<double> gains;
   if (opt.grf_gain_spread > 0) {
-    sim_rng gen(opt.seed ^ 0x5bd1e995ULL);
+    seeded_rng gen(opt.seed ^ 0x5bd1e995ULL);
     const double top = std::log1p(opt.grf_gain_spread);
     for (std::size_t k = 0; k < ann_train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
   }

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/ann_training.hpp"
-#include "core/force_augmentation.hpp"
-#include "core/model.hpp"
-#include "core/recording.hpp"
+#include "core/classify/ann_training.hpp"
+#include "core/classify/force_augmentation.hpp"
+#include "core/classify/model.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 
@@ -33,7 +33,7 @@ struct training_options {
   // network cannot lean on the absolute load, which varies with the wearer's weight and the insole.
   // The COPs and COP_W do not change with a gain on all forces. 0 = off.
   double grf_gain_spread = 0.4;
-  // Augmentation at the force level (core/force_augmentation.hpp): each ANN training recording is
+  // Augmentation at the force level (core/classify/force_augmentation.hpp): each ANN training recording is
   // replaced, with chance `ann_force_augmentation_share` (seeded), by a copy as another insole would
   // have measured it (per-sensor gains and preloads, a dead sensor, noise), whose factors are
   // computed again from its forces. Validation, test and the fits of TAM, the COP_W threshold and
@@ -51,7 +51,7 @@ struct training_options {
   // call real double support standing. The evaluation still scores every labelled sample.
   // 0 = off (every labelled sample trains, as in the paper; the default).
   double transition_guard_s = 0;
-  // The post-filters' bridge (core/run_bridge.hpp) in seconds, the same for every method: runs of
+  // The post-filters' bridge (core/classify/run_bridge.hpp) in seconds, the same for every method: runs of
   // standing inside walking, or of walking inside standing, shorter than this take the state
   // around them. Not fitted: a walk cannot stop and start again faster (gait termination takes
   // the last step and the settling, initiation the anticipatory adjustments, each some 0.5 s),

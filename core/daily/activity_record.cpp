@@ -1,8 +1,8 @@
-#include "core/activity_record.hpp"
+#include "core/daily/activity_record.hpp"
 
 #include <utility>
 
-#include "core/day_summarizer.hpp"
+#include "core/daily/day_summarizer.hpp"
 
 namespace insoled::core {
 

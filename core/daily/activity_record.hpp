@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "core/classified_sample.hpp"
-#include "core/daily_summary.hpp"
-#include "core/episode_builder.hpp"
-#include "core/time_zone.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode_builder.hpp"
+#include "core/daily/time_zone.hpp"
 
 namespace insoled::core {
 

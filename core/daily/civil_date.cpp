@@ -1,4 +1,4 @@
-#include "core/civil_date.hpp"
+#include "core/daily/civil_date.hpp"
 
 #include <charconv>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "core/day_summarizer.hpp"
+#include "core/daily/day_summarizer.hpp"
 
 #include <algorithm>
 #include <cmath>

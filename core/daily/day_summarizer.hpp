@@ -4,10 +4,10 @@
 #include <span>
 #include <vector>
 
-#include "core/civil_date.hpp"
-#include "core/daily_summary.hpp"
-#include "core/episode.hpp"
-#include "core/time_zone.hpp"
+#include "core/daily/civil_date.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode.hpp"
+#include "core/daily/time_zone.hpp"
 
 namespace insoled::core {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

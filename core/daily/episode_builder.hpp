@@ -16,10 +16,10 @@
 #include <optional>
 #include <string>
 
-#include "core/classified_sample.hpp"
-#include "core/episode.hpp"
-#include "core/episode_rules.hpp"
-#include "core/step_detector.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/daily/episode.hpp"
+#include "core/daily/episode_rules.hpp"
+#include "core/daily/step_detector.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 
 #include <algorithm>
 #include <cassert>

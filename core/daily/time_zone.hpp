@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/civil_date.hpp"
+#include "core/daily/civil_date.hpp"
 
 namespace insoled::core {
 

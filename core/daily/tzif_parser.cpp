@@ -1,4 +1,4 @@
-#include "core/tzif_parser.hpp"
+#include "core/daily/tzif_parser.hpp"
 
 #include <algorithm>
 #include <cctype>

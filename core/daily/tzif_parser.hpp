@@ -9,7 +9,7 @@
 #include <span>
 #include <string>
 
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 
 namespace insoled::core {
 

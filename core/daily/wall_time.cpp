@@ -1,4 +1,4 @@
-#include "core/wall_time.hpp"
+#include "core/daily/wall_time.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,12 +1,12 @@
 #pragma once
 // ISO-8601 instants as people type them for `--start`, and local wall-clock time to UTC in a
-// time zone. Pure: the zone comes as a table (core/time_zone.hpp).
+// time zone. Pure: the zone comes as a table (core/daily/time_zone.hpp).
 
 #include <optional>
 #include <string>
 #include <string_view>
 
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 
 namespace insoled::core {
 

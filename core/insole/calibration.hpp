@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/sensor_layout.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/sensor_layout.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 #include <cassert>
 

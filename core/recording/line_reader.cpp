@@ -1,4 +1,4 @@
-#include "core/line_reader.hpp"
+#include "core/recording/line_reader.hpp"
 
 #include <algorithm>
 #include <cstring>

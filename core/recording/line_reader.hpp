@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/recording_error.hpp"
+#include "core/recording/recording_error.hpp"
 
 namespace insoled::core {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/sensor_layout.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/recording_error.hpp"
+#include "core/recording/recording_error.hpp"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "core/recording_header_parser.hpp"
+#include "core/recording/recording_header_parser.hpp"
 
 #include <algorithm>
 #include <array>

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/recording.hpp"
-#include "core/recording_error.hpp"
+#include "core/recording/recording.hpp"
+#include "core/recording/recording_error.hpp"
 
 namespace insoled::core {
 

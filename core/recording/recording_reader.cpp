@@ -1,4 +1,4 @@
-#include "core/recording_reader.hpp"
+#include "core/recording/recording_reader.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <utility>
 
-#include "core/recording_row_parser.hpp"
+#include "core/recording/recording_row_parser.hpp"
 
 namespace insoled::core {
 namespace {

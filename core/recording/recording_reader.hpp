@@ -17,10 +17,10 @@
 #include <optional>
 #include <string>
 
-#include "core/line_reader.hpp"
-#include "core/recording.hpp"
-#include "core/recording_error.hpp"
-#include "core/recording_header_parser.hpp"
+#include "core/recording/line_reader.hpp"
+#include "core/recording/recording.hpp"
+#include "core/recording/recording_error.hpp"
+#include "core/recording/recording_header_parser.hpp"
 
 namespace insoled::core {
 

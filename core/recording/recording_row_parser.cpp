@@ -1,4 +1,4 @@
-#include "core/recording_row_parser.hpp"
+#include "core/recording/recording_row_parser.hpp"
 
 #include <algorithm>
 #include <charconv>

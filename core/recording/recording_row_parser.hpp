@@ -4,8 +4,8 @@
 #include <optional>
 #include <string_view>
 
-#include "core/recording.hpp"
-#include "core/recording_error.hpp"
+#include "core/recording/recording.hpp"
+#include "core/recording/recording_error.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/recording_writer.hpp"
+#include "core/recording/recording_writer.hpp"
 
 #include <cassert>
 #include <cerrno>

@@ -1,4 +1,4 @@
-#include "core/factors.hpp"
+#include "core/signal/factors.hpp"
 
 #include <cassert>
 #include <cmath>

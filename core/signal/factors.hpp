@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/recording.hpp"
-#include "core/sensor_layout.hpp"
-#include "core/swing_zero.hpp"
+#include "core/recording/recording.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "core/signal/swing_zero.hpp"
 
 namespace insoled::core {
 
@@ -19,7 +19,7 @@ struct factor_params {
   double contact_n = 2.0;     // below this force sum a foot (or both) has no COP of its own
   double lowpass_hz = 0;      // cut-off of the optional causal COP low-pass filter; 0 = off
   // > 0: each sensor's preload is learnt from the swings of walking and taken off its readings
-  // before the factors (core/swing_zero.hpp, swing: a foot below this share of the other's load).
+  // before the factors (core/signal/swing_zero.hpp, swing: a foot below this share of the other's load).
   // 0 = off, the readings as they come (METHOD.md).
   double swing_zero_ratio = 0;
 

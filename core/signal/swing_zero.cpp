@@ -1,4 +1,4 @@
-#include "core/swing_zero.hpp"
+#include "core/signal/swing_zero.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -16,7 +16,7 @@
 #include <array>
 #include <cstddef>
 
-#include "core/sensor_layout.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::core {
 

@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "core/sim_rng.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
@@ -31,7 +31,7 @@ class activity_source {
  public:
   virtual ~activity_source() = default;
   // The activity that starts at t_s seconds from the start of the simulation.
-  virtual std::optional<activity> next(sim_rng& rng, double t_s) = 0;
+  virtual std::optional<activity> next(seeded_rng& rng, double t_s) = 0;
 };
 
 }  // namespace insoled::core

@@ -1,14 +1,14 @@
-#include "core/sim_body.hpp"
+#include "core/sim/sim_body.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/sim_smooth.hpp"
+#include "core/sim/sim_smooth.hpp"
 
 namespace insoled::core {
 
-body_model::body_model(const wearer& w, sim_rng rng, double fs_hz)
+body_model::body_model(const wearer& w, seeded_rng rng, double fs_hz)
     : w_(&w), rng_(rng), dt_s_(1.0 / fs_hz), standing_(w, rng_.fork()), off_feet_(w, rng_.fork()) {
   const auto g = make_sensor_geometry(w.height_m);
   for (std::size_t k = 0; k < sensors_per_foot; ++k) site_y_m_[k] = g.y_m[k];

@@ -4,11 +4,11 @@
 
 #include <optional>
 
-#include "core/recording.hpp"
-#include "core/sim_activity.hpp"
-#include "core/sim_gait.hpp"
-#include "core/sim_off_feet.hpp"
-#include "core/sim_standing.hpp"
+#include "core/recording/recording.hpp"
+#include "core/sim/sim_activity.hpp"
+#include "core/sim/sim_gait.hpp"
+#include "core/sim/sim_off_feet.hpp"
+#include "core/sim/sim_standing.hpp"
 
 namespace insoled::core {
 
@@ -23,7 +23,7 @@ struct body_sample {
 class body_model {
  public:
   // REQUIRES: fs_hz > 0.
-  body_model(const wearer& w, sim_rng rng, double fs_hz);
+  body_model(const wearer& w, seeded_rng rng, double fs_hz);
 
   // Begins `a`; the previous activity is abandoned where it is (scenarios chain activities so
   // that each starts in the posture the previous one ended in: walks and stands on the feet,
@@ -42,7 +42,7 @@ class body_model {
   force_array standing_loads(const standing_pose& p) const;
 
   const wearer* w_;
-  sim_rng rng_;
+  seeded_rng rng_;
   double dt_s_;
   site_array site_y_m_{};
   standing_model standing_;

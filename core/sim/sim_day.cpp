@@ -1,4 +1,4 @@
-#include "core/sim_day.hpp"
+#include "core/sim/sim_day.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@ class day_source final : public activity_source {
  public:
   day_source(const wearer& w, const day_params& p) : w_(w), p_(p) {}
 
-  std::optional<activity> next(sim_rng& rng, double t_s) override {
+  std::optional<activity> next(seeded_rng& rng, double t_s) override {
     const bool patient = w_.group == sim_group::patient;
     const double day_s = 24 * 3600;
     const double clock_s = std::fmod(t_s, day_s);

@@ -5,8 +5,8 @@
 
 #include <memory>
 
-#include "core/sim_activity.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/sim/sim_activity.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 

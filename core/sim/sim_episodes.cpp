@@ -1,4 +1,4 @@
-#include "core/sim_episodes.hpp"
+#include "core/sim/sim_episodes.hpp"
 
 namespace insoled::core {
 

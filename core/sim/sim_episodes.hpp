@@ -5,7 +5,7 @@
 #include <optional>
 #include <string_view>
 
-#include "core/simulator.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace insoled::core {
 

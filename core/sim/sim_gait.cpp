@@ -1,11 +1,11 @@
-#include "core/sim_gait.hpp"
+#include "core/sim/sim_gait.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
 
-#include "core/sim_smooth.hpp"
+#include "core/sim/sim_smooth.hpp"
 
 namespace insoled::core {
 

@@ -2,8 +2,8 @@
 // Per-site loads of both feet through one walking bout: APA, heel-to-toe roll-over in stance,
 // unloaded or dragged swing, and the blend back into quiet standing at the end.
 
-#include "core/sim_standing.hpp"
-#include "core/sim_walk_plan.hpp"
+#include "core/sim/sim_standing.hpp"
+#include "core/sim/sim_walk_plan.hpp"
 
 namespace insoled::core {
 

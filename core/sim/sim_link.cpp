@@ -1,6 +1,6 @@
-#include "core/sim_link.hpp"
+#include "core/sim/sim_link.hpp"
 
-#include "core/frame_encoder.hpp"
+#include "core/wire/frame_encoder.hpp"
 
 namespace insoled::core {
 

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "core/raw_frame.hpp"
-#include "core/sim_link_faults.hpp"
-#include "core/simulator.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/sim/sim_link_faults.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/sim_link_faults.hpp"
+#include "core/sim/sim_link_faults.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/sim_rng.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
@@ -54,7 +54,7 @@ class link_faults {
 
  private:
   link_fault_spec spec_;
-  sim_rng rng_;
+  seeded_rng rng_;
   double silent_until_s_ = -1;
   double last_t_s_ = 0;
 };

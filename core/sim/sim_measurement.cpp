@@ -1,4 +1,4 @@
-#include "core/sim_measurement.hpp"
+#include "core/sim/sim_measurement.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ measurement_params noisy_insole() {
   return p;
 }
 
-measurement::measurement(const wearer& w, measurement_params p, sim_rng rng, double fs_hz)
+measurement::measurement(const wearer& w, measurement_params p, seeded_rng rng, double fs_hz)
     : gain_(w.sensor_gain), p_(std::move(p)), rng_(rng), dt_s_(1.0 / fs_hz) {}
 
 void measurement::measure(const force_array& true_n, adc_array& adc, force_array& read_n) {

@@ -4,9 +4,9 @@
 // ADC with the divider curve of PROTOCOL.md section 4 (forces go to counts and back through
 // calibration::to_adc / to_newtons, so quantisation and saturation are those of the real chain).
 
-#include "core/calibration.hpp"
-#include "core/sim_rng.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
@@ -34,7 +34,7 @@ measurement_params noisy_insole();
 class measurement {
  public:
   // REQUIRES: fs_hz > 0.
-  measurement(const wearer& w, measurement_params p, sim_rng rng, double fs_hz = 100);
+  measurement(const wearer& w, measurement_params p, seeded_rng rng, double fs_hz = 100);
 
   // True site loads (N) in; ADC counts and the calibrated forces they read back as out.
   void measure(const force_array& true_n, adc_array& adc, force_array& read_n);
@@ -44,7 +44,7 @@ class measurement {
  private:
   std::array<double, sensor_count> gain_{};
   measurement_params p_;
-  sim_rng rng_;
+  seeded_rng rng_;
   std::array<int, 2> hold_left_{0, 0};  // samples still to hold, per foot
   adc_array last_adc_{};
   double dt_s_ = 0.01;

@@ -1,4 +1,4 @@
-#include "core/sim_off_feet.hpp"
+#include "core/sim/sim_off_feet.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ constexpr site_array sitting_sites{0.12, 0.13, 0.12, 0.13, 0.50};
 
 }  // namespace
 
-off_feet_model::off_feet_model(const wearer& w, sim_rng rng) : w_(&w), rng_(rng) {
+off_feet_model::off_feet_model(const wearer& w, seeded_rng rng) : w_(&w), rng_(rng) {
   start(activity_kind::sit);
 }
 

@@ -2,16 +2,16 @@
 // Off feet (PROTOCOL.md section 6, state 2): sitting with the feet resting on the floor (a small
 // residual load, mostly on the heels, fidgeting), lying or insoles not worn (next to nothing).
 
-#include "core/sim_activity.hpp"
-#include "core/sim_rng.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/sim/sim_activity.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
 // Not thread-safe.
 class off_feet_model {
  public:
-  off_feet_model(const wearer& w, sim_rng rng);
+  off_feet_model(const wearer& w, seeded_rng rng);
 
   // Starts a new off-feet spell of the given kind (sit, lie or not_worn): draws its loads.
   void start(activity_kind kind);
@@ -25,7 +25,7 @@ class off_feet_model {
 
  private:
   const wearer* w_;
-  sim_rng rng_;
+  seeded_rng rng_;
   activity_kind kind_ = activity_kind::sit;
   std::array<double, 2> foot_n_{};   // mean per-foot load of the spell
   std::array<double, 2> drift_{};    // slow multiplicative fluctuation per foot

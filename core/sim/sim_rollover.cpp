@@ -1,4 +1,4 @@
-#include "core/sim_rollover.hpp"
+#include "core/sim/sim_rollover.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -4,7 +4,7 @@
 // heel and cuboid peak in loading response, the metatarsal heads and the toe in push-off, so the
 // foot's sum has the double hump of the vertical GRF.
 
-#include "core/sim_wearer.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 

@@ -1,9 +1,9 @@
-#include "core/sim_source.hpp"
+#include "core/sim/sim_source.hpp"
 
 #include <cmath>
 
-#include "core/sim_day.hpp"
-#include "core/sim_trial.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_trial.hpp"
 
 namespace insoled::core {
 
@@ -11,7 +11,7 @@ namespace {
 
 class endless_trials final : public activity_source {
  public:
-  std::optional<activity> next(sim_rng& rng, double t_s) override {
+  std::optional<activity> next(seeded_rng& rng, double t_s) override {
     std::optional<activity> a;
     if (current_) a = current_->next(rng, t_s);
     if (!a) {
@@ -26,7 +26,7 @@ class endless_trials final : public activity_source {
 };
 
 std::unique_ptr<simulator> make_simulator(const sim_source_params& p) {
-  sim_rng rng(p.seed);
+  seeded_rng rng(p.seed);
   wearer w = make_wearer(p.group, p.group == sim_group::patient ? "P01" : "H01", rng);
   auto plan = p.scenario == sim_scenario::trials ? make_endless_trials_source() : make_day_source(w);
   const auto limit = static_cast<std::uint64_t>(std::llround(p.hours * 3600 * 100));

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "core/sim_link.hpp"
+#include "core/sim/sim_link.hpp"
 
 namespace insoled::core {
 

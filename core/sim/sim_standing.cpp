@@ -1,18 +1,18 @@
-#include "core/sim_standing.hpp"
+#include "core/sim/sim_standing.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace insoled::core {
 
-double standing_model::ou::step(double dt_s, double scale, sim_rng& rng) {
+double standing_model::ou::step(double dt_s, double scale, seeded_rng& rng) {
   // Ornstein-Uhlenbeck, exact discretisation; stationary sd = sd * scale.
   const double a = std::exp(-dt_s / tau_s);
   x = a * x + sd * scale * std::sqrt(1 - a * a) * rng.normal();
   return x;
 }
 
-standing_model::standing_model(const wearer& w, sim_rng rng) : w_(&w), rng_(rng) {
+standing_model::standing_model(const wearer& w, seeded_rng rng) : w_(&w), rng_(rng) {
   ap_fast_ = {0, 0.5, 0.6 * w.sway_ap_sd_m};
   ap_slow_ = {0, 3.0, 0.8 * w.sway_ap_sd_m};
   ap_diff_ = {0, 0.4, 0.25 * w.sway_ap_sd_m};

@@ -2,8 +2,8 @@
 // Quiet standing: postural sway (COP moves a few millimetres at below 1 Hz), slow weight shifts
 // between the feet with occasional larger ones, and more sway just after stopping (settling).
 
-#include "core/sim_rng.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
@@ -17,7 +17,7 @@ struct standing_pose {
 // Not thread-safe. Deterministic for a given wearer and rng state.
 class standing_model {
  public:
-  standing_model(const wearer& w, sim_rng rng);
+  standing_model(const wearer& w, seeded_rng rng);
 
   // Advances by dt_s seconds and returns the pose.
   standing_pose step(double dt_s);
@@ -28,10 +28,10 @@ class standing_model {
  private:
   struct ou {
     double x = 0, tau_s = 1, sd = 0;
-    double step(double dt_s, double scale, sim_rng& rng);
+    double step(double dt_s, double scale, seeded_rng& rng);
   };
   const wearer* w_;
-  sim_rng rng_;
+  seeded_rng rng_;
   ou ap_fast_, ap_slow_, ap_diff_, share_;
   double shift_ = 0, shift_target_ = 0;
   double extra_ = 0, extra_tau_s_ = 1;

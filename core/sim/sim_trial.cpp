@@ -1,4 +1,4 @@
-#include "core/sim_trial.hpp"
+#include "core/sim/sim_trial.hpp"
 
 #include <cstdio>
 
@@ -9,7 +9,7 @@ namespace {
 class trial_source final : public activity_source {
  public:
   explicit trial_source(const trial_params& p) : p_(p) {}
-  std::optional<activity> next(sim_rng& rng, double) override {
+  std::optional<activity> next(seeded_rng& rng, double) override {
     switch (step_++) {
       case 0: return activity{activity_kind::stand, rng.uniform(p_.stand_before_min_s, p_.stand_before_max_s), 0, 1, 0};
       case 1: return activity{activity_kind::walk, 0, p_.distance_m, 1, p_.turn_every_m};
@@ -42,7 +42,7 @@ std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t see
   const bool healthy = group == sim_group::healthy;
   if (healthy) kind = patient_type::hemiparetic;  // not used
   const std::uint64_t stream = healthy ? 1 : kind == patient_type::hemiparetic ? 2 : kind == patient_type::parkinsonian ? 3 : 4;
-  sim_rng rng(mix(seed, stream, 0));
+  seeded_rng rng(mix(seed, stream, 0));
   for (int i = 1; i <= subjects; ++i) {
     const patient_type k = kind == patient_type::mixed ? (i % 2 == 1 ? patient_type::hemiparetic : patient_type::parkinsonian) : kind;
     char name[16];

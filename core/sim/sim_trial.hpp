@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/simulator.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/sim_walk_plan.hpp"
+#include "core/sim/sim_walk_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s, sim_rng& rng) {
+void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s, seeded_rng& rng) {
   const bool affected = w.has_affected_side && f == w.affected;
   double p = w.has_affected_side ? (affected ? w.drag_probability : w.unaffected_drag_probability) : w.drag_probability;
   if (first_step) p *= 0.5;  // the first step is taken with care: the foot clears more often
@@ -23,7 +23,7 @@ void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s
 // GaCo01 at 26.6-29.1 s) takes 3-5 short pivot steps; they cover about a third of a step length
 // each, so a bout with turns has more steps than its straight distance needs.
 std::vector<bool> turning_steps(int straight_steps, double step_m, double distance_m, double turn_every_m,
-                                int& turns, sim_rng& rng) {
+                                int& turns, seeded_rng& rng) {
   std::vector<bool> out(static_cast<std::size_t>(straight_steps), false);
   turns = 0;
   if (turn_every_m <= 0) return out;
@@ -60,7 +60,7 @@ double plan_time(const walk_plan& p, double t, const time_warp** inside) {
   return t - extra;
 }
 
-walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, sim_rng& rng,
+walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, seeded_rng& rng,
                          double turn_every_m) {
   walk_plan p;
   const bool patient = w.group == sim_group::patient;

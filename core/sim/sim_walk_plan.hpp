@@ -10,9 +10,9 @@
 
 #include <vector>
 
-#include "core/sim_rng.hpp"
-#include "core/sim_rollover.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/sim/sim_rollover.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
@@ -73,7 +73,7 @@ double plan_time(const walk_plan& p, double t_s, const time_warp** inside = null
 
 // turn_every_m: distance between turns (0 = a straight walk, as in the paper's trials).
 // REQUIRES: distance_m > 0, speed_scale > 0, turn_every_m >= 0.
-walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, sim_rng& rng,
+walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, seeded_rng& rng,
                          double turn_every_m = 0);
 
 }  // namespace insoled::core

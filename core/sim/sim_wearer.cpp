@@ -1,4 +1,4 @@
-#include "core/sim_wearer.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,7 @@ constexpr site_array standing_sites_mean{0.14, 0.19, 0.19, 0.05, 0.43};
 
 }  // namespace
 
-wearer make_wearer(sim_group group, std::string subject, sim_rng& rng, patient_type kind) {
+wearer make_wearer(sim_group group, std::string subject, seeded_rng& rng, patient_type kind) {
   wearer w;
   w.subject = std::move(subject);
   w.group = group;

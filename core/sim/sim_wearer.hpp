@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/sensor_layout.hpp"
-#include "core/sim_rng.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "core/base/seeded_rng.hpp"
 
 namespace insoled::core {
 
@@ -103,7 +103,7 @@ struct wearer {
 // A wearer of the group, drawn from the cohort spread (paper Table 1 for height; Table 3 for speed).
 // `kind` matters for patients only (mixed is taken as hemiparetic here; make_cohort alternates).
 // The hemiparetic draws are the same as before patient types existed (same seed, same wearer).
-wearer make_wearer(sim_group group, std::string subject, sim_rng& rng,
+wearer make_wearer(sim_group group, std::string subject, seeded_rng& rng,
                    patient_type kind = patient_type::hemiparetic);
 
 }  // namespace insoled::core

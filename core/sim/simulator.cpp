@@ -1,4 +1,4 @@
-#include "core/simulator.hpp"
+#include "core/sim/simulator.hpp"
 
 #include <cassert>
 #include <cmath>
@@ -6,7 +6,7 @@
 namespace insoled::core {
 
 namespace {
-sim_rng seeded(std::uint64_t seed, std::uint64_t salt) { return sim_rng(seed ^ (salt * 0x9e3779b97f4a7c15ULL)); }
+seeded_rng seeded(std::uint64_t seed, std::uint64_t salt) { return seeded_rng(seed ^ (salt * 0x9e3779b97f4a7c15ULL)); }
 }  // namespace
 
 simulator::simulator(wearer w, std::unique_ptr<activity_source> plan, measurement_params m,

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <memory>
 
-#include "core/recording.hpp"
-#include "core/sim_activity.hpp"
-#include "core/sim_body.hpp"
-#include "core/sim_measurement.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/recording/recording.hpp"
+#include "core/sim/sim_activity.hpp"
+#include "core/sim/sim_body.hpp"
+#include "core/sim/sim_measurement.hpp"
+#include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
@@ -57,7 +57,7 @@ class simulator {
 
   std::unique_ptr<wearer> wearer_;  // stable address: the models keep pointers to it
   std::unique_ptr<activity_source> plan_;
-  sim_rng rng_;
+  seeded_rng rng_;
   double fs_hz_;
   std::uint64_t limit_samples_;
   body_model body_;

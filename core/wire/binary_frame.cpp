@@ -1,6 +1,6 @@
-#include "core/binary_frame.hpp"
+#include "core/wire/binary_frame.hpp"
 
-#include "core/crc16.hpp"
+#include "core/wire/crc16.hpp"
 
 namespace insoled::core {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "core/raw_frame.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 

@@ -1,9 +1,9 @@
-#include "core/binary_frame_parser.hpp"
+#include "core/wire/binary_frame_parser.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "core/frame_delivery.hpp"
+#include "core/wire/frame_delivery.hpp"
 
 namespace insoled::core {
 

@@ -10,7 +10,7 @@
 // frame that follows it. Every byte fed ends up either in a good frame or in bytes_skipped, except
 // the at most 31 bytes still pending (a sync pair still waiting for its frame, or a trailing A5).
 // Decisions depend only on the byte sequence, never on how it was split between feed() calls.
-// Lost samples: see core/seq_tracker.hpp.
+// Lost samples: see core/wire/seq_tracker.hpp.
 
 #include <array>
 #include <cstddef>
@@ -18,9 +18,9 @@
 #include <span>
 #include <vector>
 
-#include "core/binary_frame.hpp"
-#include "core/raw_frame.hpp"
-#include "core/seq_tracker.hpp"
+#include "core/wire/binary_frame.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/wire/seq_tracker.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/clock_mapper.hpp"
+#include "core/wire/clock_mapper.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <deque>
 
-#include "core/device_time.hpp"
+#include "core/wire/device_time.hpp"
 
 namespace insoled::core {
 

@@ -1,4 +1,4 @@
-#include "core/crc16.hpp"
+#include "core/wire/crc16.hpp"
 
 #include <array>
 #include <cstddef>

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "core/raw_frame.hpp"
-#include "core/seq_tracker.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/wire/seq_tracker.hpp"
 
 namespace insoled::core::detail {
 

@@ -1,9 +1,9 @@
-#include "core/frame_encoder.hpp"
+#include "core/wire/frame_encoder.hpp"
 
 #include <charconv>
 #include <span>
 
-#include "core/crc16.hpp"
+#include "core/wire/crc16.hpp"
 
 namespace insoled::core {
 

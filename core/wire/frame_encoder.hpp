@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/binary_frame.hpp"
-#include "core/raw_frame.hpp"
+#include "core/wire/binary_frame.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "core/calibration.hpp"
+#include "core/insole/calibration.hpp"
 
 namespace insoled::core {
 
@@ -30,7 +30,7 @@ struct frame_counters {
   std::uint64_t out_of_range = 0;  // frames or lines with an ADC count > 4095 (or a field too big)
   std::uint64_t bad_lines = 0;     // text format only: lines that are not 12 unsigned integers
   std::uint64_t bytes_skipped = 0; // bytes not part of any good frame
-  std::uint64_t lost_samples = 0;  // sum of the gaps in seq (see core/seq_tracker.hpp)
+  std::uint64_t lost_samples = 0;  // sum of the gaps in seq (see core/wire/seq_tracker.hpp)
 
   bool operator==(const frame_counters&) const = default;
 };

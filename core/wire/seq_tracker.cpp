@@ -1,4 +1,4 @@
-#include "core/seq_tracker.hpp"
+#include "core/wire/seq_tracker.hpp"
 
 namespace insoled::core {
 

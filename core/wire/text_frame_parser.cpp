@@ -1,9 +1,9 @@
-#include "core/text_frame_parser.hpp"
+#include "core/wire/text_frame_parser.hpp"
 
 #include <algorithm>
 #include <cstring>
 
-#include "core/frame_delivery.hpp"
+#include "core/wire/frame_delivery.hpp"
 
 namespace insoled::core {
 

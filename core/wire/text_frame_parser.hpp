@@ -19,9 +19,9 @@
 #include <string_view>
 #include <vector>
 
-#include "core/raw_frame.hpp"
-#include "core/seq_tracker.hpp"
-#include "core/text_line.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/wire/seq_tracker.hpp"
+#include "core/wire/text_line.hpp"
 
 namespace insoled::core {
 

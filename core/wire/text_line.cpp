@@ -1,4 +1,4 @@
-#include "core/text_line.hpp"
+#include "core/wire/text_line.hpp"
 
 #include <array>
 #include <cstdint>

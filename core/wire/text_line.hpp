@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <string_view>
 
-#include "core/raw_frame.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 

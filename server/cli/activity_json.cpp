@@ -1,4 +1,4 @@
-#include "server/activity_json.hpp"
+#include "server/cli/activity_json.hpp"
 
 namespace insoled::server {
 

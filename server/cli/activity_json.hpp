@@ -1,10 +1,10 @@
 #pragma once
 // The record of daily living as JSON: the server's message layer, shared by `insoled summarize`
-// and the REST export. Field names are those of core/episode.hpp and core/daily_summary.hpp.
+// and the REST export. Field names are those of core/daily/episode.hpp and core/daily/daily_summary.hpp.
 
 #include <nlohmann/json.hpp>
 
-#include "core/activity_record.hpp"
+#include "core/daily/activity_record.hpp"
 
 namespace insoled::server {
 

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <map>
 
-#include "core/apen.hpp"
-#include "core/factors.hpp"
-#include "core/population_stats.hpp"
-#include "core/surrogate.hpp"
+#include "core/classify/apen.hpp"
+#include "core/signal/factors.hpp"
+#include "core/base/population_stats.hpp"
+#include "core/classify/surrogate.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_inputs.hpp"
 

@@ -1,7 +1,7 @@
 // `insoled decode [--text] [--height M] FILE|-`: a binary (PROTOCOL.md section 2) or text
 // (section 3) frame stream to a recording (section 5) on stdout, forces calibrated with the
 // default divider model, t_s from the device clock relative to the first good frame (see
-// core/device_time.hpp for repeated and restarted clocks). At the end one JSON line of counters
+// core/wire/device_time.hpp for repeated and restarted clocks). At the end one JSON line of counters
 // goes to stderr: the six of the issue first, then bad_lines (text format), duplicates and
 // clock_resets.
 #include <cerrno>
@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "core/binary_frame_parser.hpp"
-#include "core/calibration.hpp"
-#include "core/device_time.hpp"
-#include "core/recording_writer.hpp"
-#include "core/text_frame_parser.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/wire/device_time.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "core/wire/text_frame_parser.hpp"
 #include "server/cli/commands.hpp"
 
 namespace insoled::server::cli {

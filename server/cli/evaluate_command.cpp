@@ -4,8 +4,8 @@
 
 #include "config/model_file.hpp"
 #include "config/report_json.hpp"
-#include "core/make_classifier.hpp"
-#include "core/training.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/training.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_summary.hpp"
 #include "server/cli/recording_inputs.hpp"

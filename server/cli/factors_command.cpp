@@ -3,8 +3,8 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/factors.hpp"
-#include "core/text_buffer.hpp"
+#include "core/signal/factors.hpp"
+#include "core/base/text_buffer.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_stream.hpp"
 

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "config/model_file.hpp"
-#include "core/garson.hpp"
+#include "core/classify/garson.hpp"
 #include "server/cli/commands.hpp"
 
 namespace insoled::server::cli {

@@ -3,7 +3,7 @@
 
 #include <ostream>
 
-#include "core/model.hpp"
+#include "core/classify/model.hpp"
 
 namespace insoled::server::cli {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "core/recording_reader.hpp"
+#include "core/recording/recording_reader.hpp"
 
 namespace insoled::server::cli {
 

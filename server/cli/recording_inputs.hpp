@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::server::cli {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/factors.hpp"
+#include "core/signal/factors.hpp"
 
 namespace insoled::server::cli {
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "core/recording_reader.hpp"
+#include "core/recording/recording_reader.hpp"
 
 namespace insoled::server::cli {
 

@@ -6,7 +6,7 @@
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "server/cli/commands.hpp"
-#include "server/daemon.hpp"
+#include "server/daemon/daemon.hpp"
 
 namespace insoled::server::cli {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "core/sim_measurement.hpp"
-#include "core/sim_wearer.hpp"
+#include "core/sim/sim_measurement.hpp"
+#include "core/sim/sim_wearer.hpp"
 #include "server/cli/command_line.hpp"
 
 namespace insoled::server::cli {

@@ -4,9 +4,9 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/recording_writer.hpp"
-#include "core/sim_day.hpp"
-#include "core/sim_episodes.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_episodes.hpp"
 #include "server/cli/simulate_command.hpp"
 
 namespace insoled::server::cli {
@@ -26,7 +26,7 @@ void write_episode(std::ostream& out, const core::sim_episode& e) {
 }
 
 int run_day(const day_options& o) {
-  core::sim_rng rng(o.common.seed);
+  core::seeded_rng rng(o.common.seed);
   const auto kind = o.common.sim_patient_type();
   const bool pd = o.common.group == "patient" && kind == core::patient_type::parkinsonian;
   auto w = core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? (pd ? "D01" : "P01") : "H01", rng, kind);

@@ -9,7 +9,7 @@
 #include <iostream>
 #include <thread>
 
-#include "core/sim_source.hpp"
+#include "core/sim/sim_source.hpp"
 #include "server/cli/byte_sink.hpp"
 #include "server/cli/simulate_command.hpp"
 

@@ -2,8 +2,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "core/recording_writer.hpp"
-#include "core/sim_trial.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "core/sim/sim_trial.hpp"
 #include "server/cli/simulate_command.hpp"
 
 namespace insoled::server::cli {

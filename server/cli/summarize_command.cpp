@@ -16,12 +16,12 @@
 
 #include "config/config_loader.hpp"
 #include "config/daemon_config.hpp"
-#include "core/activity_record.hpp"
-#include "core/sample_pipeline.hpp"
-#include "core/wall_time.hpp"
+#include "core/daily/activity_record.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "core/daily/wall_time.hpp"
 #include "db/time_zone_file.hpp"
-#include "server/activity_json.hpp"
-#include "server/classifier_setup.hpp"
+#include "server/cli/activity_json.hpp"
+#include "server/daemon/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_stream.hpp"
 

@@ -7,7 +7,7 @@
 #include <optional>
 
 #include "config/model_file.hpp"
-#include "core/training.hpp"
+#include "core/classify/training.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_summary.hpp"
 #include "server/cli/recording_inputs.hpp"

@@ -1,4 +1,4 @@
-#include "server/classifier_setup.hpp"
+#include "server/daemon/classifier_setup.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "config/model_file.hpp"
-#include "core/make_classifier.hpp"
+#include "core/classify/make_classifier.hpp"
 
 namespace insoled::server {
 

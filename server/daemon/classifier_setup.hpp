@@ -7,10 +7,10 @@
 #include <string>
 
 #include "config/daemon_config.hpp"
-#include "core/classifier.hpp"
-#include "core/factors.hpp"
-#include "core/run_bridge.hpp"
-#include "core/tam.hpp"
+#include "core/classify/classifier.hpp"
+#include "core/signal/factors.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/tam.hpp"
 
 namespace insoled::server {
 
@@ -18,7 +18,7 @@ struct configured_classifier {
   std::unique_ptr<core::classifier> classifier;
   core::factor_params factors;  // the model's factor parameters
   core::tam_params steps;       // the model's GRF_TH per foot, for step detection
-  core::run_bridge bridge;      // the method's post-filter bridge (core/run_bridge.hpp)
+  core::run_bridge bridge;      // the method's post-filter bridge (core/classify/run_bridge.hpp)
   std::string model_path;       // where the model came from, for the log
 };
 

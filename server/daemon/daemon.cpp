@@ -1,4 +1,4 @@
-#include "server/daemon.hpp"
+#include "server/daemon/daemon.hpp"
 
 #include <signal.h>
 
@@ -6,15 +6,15 @@
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/strand.hpp>
 
-#include "core/sample_pipeline.hpp"
-#include "core/sensor_layout.hpp"
-#include "server/classifier_setup.hpp"
-#include "server/host_clock.hpp"
-#include "server/live_link.hpp"
-#include "server/log.hpp"
-#include "server/source_factory.hpp"
-#include "server/status_board.hpp"
-#include "server/storage_sink.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "server/daemon/classifier_setup.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/link/live_link.hpp"
+#include "server/base/log.hpp"
+#include "server/link/source_factory.hpp"
+#include "server/link/status_board.hpp"
+#include "server/daemon/storage_sink.hpp"
 
 namespace insoled::server {
 

@@ -1,7 +1,7 @@
-#include "server/storage_sink.hpp"
+#include "server/daemon/storage_sink.hpp"
 
 #include "db/time_zone_file.hpp"
-#include "server/log.hpp"
+#include "server/base/log.hpp"
 
 namespace insoled::server {
 

@@ -13,7 +13,7 @@
 #include "db/episode_recorder.hpp"
 #include "db/episode_writer.hpp"
 #include "db/raw_minute_recorder.hpp"
-#include "server/sample_sink.hpp"
+#include "server/link/sample_sink.hpp"
 
 namespace insoled::server {
 

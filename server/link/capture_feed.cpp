@@ -1,9 +1,9 @@
-#include "server/capture_feed.hpp"
+#include "server/link/capture_feed.hpp"
 
 #include <cerrno>
 
-#include "core/binary_frame.hpp"
-#include "core/text_line.hpp"
+#include "core/wire/binary_frame.hpp"
+#include "core/wire/text_line.hpp"
 
 namespace insoled::server {
 

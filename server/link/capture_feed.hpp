@@ -7,7 +7,7 @@
 #include <string>
 
 #include "config/daemon_config.hpp"
-#include "server/chunk_feed.hpp"
+#include "server/link/chunk_feed.hpp"
 
 namespace insoled::server {
 

@@ -1,12 +1,12 @@
-#include "server/link_supervisor.hpp"
+#include "server/link/link_supervisor.hpp"
 
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/error.hpp>
 #include <algorithm>
 #include <cstdio>
 
-#include "server/host_clock.hpp"
-#include "server/log.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/base/log.hpp"
 
 namespace insoled::server {
 

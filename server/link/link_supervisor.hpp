@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "config/daemon_config.hpp"
-#include "core/binary_frame_parser.hpp"
-#include "core/clock_mapper.hpp"
-#include "core/text_frame_parser.hpp"
-#include "server/byte_source.hpp"
-#include "server/status_board.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/wire/clock_mapper.hpp"
+#include "core/wire/text_frame_parser.hpp"
+#include "server/link/byte_source.hpp"
+#include "server/link/status_board.hpp"
 
 namespace insoled::server {
 

@@ -1,4 +1,4 @@
-#include "server/live_link.hpp"
+#include "server/link/live_link.hpp"
 
 namespace insoled::server {
 

@@ -5,11 +5,11 @@
 #include <boost/asio/any_io_executor.hpp>
 #include <memory>
 
-#include "core/sample_pipeline.hpp"
-#include "server/byte_source.hpp"
-#include "server/link_supervisor.hpp"
-#include "server/sample_sink.hpp"
-#include "server/status_board.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "server/link/byte_source.hpp"
+#include "server/link/link_supervisor.hpp"
+#include "server/link/sample_sink.hpp"
+#include "server/link/status_board.hpp"
 
 namespace insoled::server {
 

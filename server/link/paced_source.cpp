@@ -1,4 +1,4 @@
-#include "server/paced_source.hpp"
+#include "server/link/paced_source.hpp"
 
 #include <boost/asio/error.hpp>
 #include <boost/asio/post.hpp>

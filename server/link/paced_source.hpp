@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "server/byte_source.hpp"
-#include "server/chunk_feed.hpp"
+#include "server/link/byte_source.hpp"
+#include "server/link/chunk_feed.hpp"
 
 namespace insoled::server {
 

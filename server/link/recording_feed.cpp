@@ -1,10 +1,10 @@
-#include "server/recording_feed.hpp"
+#include "server/link/recording_feed.hpp"
 
 #include <cerrno>
 #include <cmath>
 
-#include "core/frame_encoder.hpp"
-#include "server/log.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "server/base/log.hpp"
 
 namespace insoled::server {
 

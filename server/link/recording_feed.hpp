@@ -10,9 +10,9 @@
 #include <string>
 
 #include "config/daemon_config.hpp"
-#include "core/calibration.hpp"
-#include "core/recording_reader.hpp"
-#include "server/chunk_feed.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "server/link/chunk_feed.hpp"
 
 namespace insoled::server {
 

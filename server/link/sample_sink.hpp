@@ -2,8 +2,8 @@
 // Where classified samples go after the status board: the episode builder and its store (issue
 // 6) implement this. Calls come on the link's strand, in order.
 
-#include "core/raw_frame.hpp"
-#include "core/sample_pipeline.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/classify/sample_pipeline.hpp"
 
 namespace insoled::server {
 
@@ -13,7 +13,7 @@ class sample_sink {
   // Every good frame as it arrives, with its host time, before it is classified (the raw record).
   // Must not block: hand heavy work (SQLite) to another thread. The same for the calls below.
   virtual void on_frame(const core::raw_frame& frame, double t_s) = 0;
-  // Every classified sample, in order. With a post-filter bridge (core/run_bridge.hpp) a sample
+  // Every classified sample, in order. With a post-filter bridge (core/classify/run_bridge.hpp) a sample
   // comes the bridge's lag after its own frame, and those held back come when the link
   // goes down.
   virtual void on_sample(const core::pipeline_sample& s) = 0;

@@ -1,4 +1,4 @@
-#include "server/serial_source.hpp"
+#include "server/link/serial_source.hpp"
 
 #include <fcntl.h>
 #include <termios.h>

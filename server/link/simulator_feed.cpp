@@ -1,12 +1,12 @@
-#include "server/simulator_feed.hpp"
+#include "server/link/simulator_feed.hpp"
 
 #include <memory>
 
-#include "core/sim_day.hpp"
-#include "core/sim_link.hpp"
-#include "core/sim_measurement.hpp"
-#include "core/sim_rng.hpp"
-#include "core/simulator.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_link.hpp"
+#include "core/sim/sim_measurement.hpp"
+#include "core/base/seeded_rng.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace insoled::server {
 
@@ -27,7 +27,7 @@ class simulator_feed final : public chunk_feed {
   boost::system::error_code open() override {
     link_.reset();
     sim_.reset();
-    core::sim_rng rng(seed_);
+    core::seeded_rng rng(seed_);
     auto w = core::make_wearer(group_, group_ == core::sim_group::patient ? "P01" : "H01", rng);
     w.height_m = height_m_;  // the daemon's geometry is the configured wearer's
     auto plan = core::make_day_source(w);

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "config/daemon_config.hpp"
-#include "server/chunk_feed.hpp"
+#include "server/link/chunk_feed.hpp"
 
 namespace insoled::server {
 

@@ -1,11 +1,11 @@
-#include "server/source_factory.hpp"
+#include "server/link/source_factory.hpp"
 
-#include "server/capture_feed.hpp"
-#include "server/paced_source.hpp"
-#include "server/recording_feed.hpp"
-#include "server/serial_source.hpp"
-#include "server/simulator_feed.hpp"
-#include "server/tcp_source.hpp"
+#include "server/link/capture_feed.hpp"
+#include "server/link/paced_source.hpp"
+#include "server/link/recording_feed.hpp"
+#include "server/link/serial_source.hpp"
+#include "server/link/simulator_feed.hpp"
+#include "server/link/tcp_source.hpp"
 
 namespace insoled::server {
 

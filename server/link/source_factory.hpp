@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "config/daemon_config.hpp"
-#include "server/byte_source.hpp"
-#include "server/link_supervisor.hpp"
+#include "server/link/byte_source.hpp"
+#include "server/link/link_supervisor.hpp"
 
 namespace insoled::server {
 

@@ -1,4 +1,4 @@
-#include "server/status_board.hpp"
+#include "server/link/status_board.hpp"
 
 #include <utility>
 

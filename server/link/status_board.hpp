@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/sample_pipeline.hpp"
-#include "server/link_status.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "server/link/link_status.hpp"
 
 namespace insoled::server {
 

@@ -1,4 +1,4 @@
-#include "server/tcp_source.hpp"
+#include "server/link/tcp_source.hpp"
 
 #include <boost/asio/buffer.hpp>
 #include <boost/asio/connect.hpp>

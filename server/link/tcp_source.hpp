@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "server/byte_source.hpp"
+#include "server/link/byte_source.hpp"
 
 namespace insoled::server {
 

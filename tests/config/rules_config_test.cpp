@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "config/config_loader.hpp"
-#include "core/activity_record.hpp"
-#include "tests/core/episode_stream.hpp"
+#include "core/daily/activity_record.hpp"
+#include "tests/core/daily/episode_stream.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

@@ -1,45 +1,4 @@
-insoled_add_test(core_tests
-  SOURCES
-    activity_record_test.cpp
-    ann_test.cpp
-    apen_test.cpp
-    binary_frame_parser_split_test.cpp
-    binary_frame_parser_test.cpp
-    calibration_test.cpp
-    clock_mapper_test.cpp
-    cop_w_ceiling_test.cpp
-    cop_w_threshold_test.cpp
-    crc16_test.cpp
-    day_summarizer_test.cpp
-    device_time_test.cpp
-    episode_accuracy_test.cpp
-    episode_builder_test.cpp
-    evaluation_test.cpp
-    factors_test.cpp
-    force_augmentation_test.cpp
-    frame_encoder_test.cpp
-    garson_test.cpp
-    line_reader_test.cpp
-    post_filter_test.cpp
-    run_bridge_test.cpp
-    recording_reader_errors_test.cpp
-    recording_reader_test.cpp
-    recording_writer_test.cpp
-    off_feet_detector_test.cpp
-    sensor_layout_test.cpp
-    wall_time_test.cpp
-    seq_tracker_test.cpp
-    sim_link_faults_test.cpp
-    sim_parkinsonian_test.cpp
-    simulator_fixture.cpp
-    simulator_test.cpp
-    simulator_trial_test.cpp
-    sim_walk_plan_test.cpp
-    surrogate_test.cpp
-    swing_zero_test.cpp
-    tam_test.cpp
-    text_frame_parser_split_test.cpp
-    text_frame_parser_test.cpp
-    time_zone_test.cpp
-    training_test.cpp
-  LIBS insoled_core)
+# One test program per core folder, linked with that folder's library (and what its tests use).
+foreach(dir insole wire recording signal classify daily sim)
+  add_subdirectory(${dir})
+endforeach()

@@ -8,7 +8,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 #include "db/raw_minute_codec.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"

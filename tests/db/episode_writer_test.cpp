@@ -14,7 +14,7 @@
 #include <random>
 #include <thread>
 
-#include "core/episode_builder.hpp"
+#include "core/daily/episode_builder.hpp"
 #include "db/episode_recorder.hpp"
 #include "db/statement.hpp"
 #include "tests/db/writer_test_support.hpp"

@@ -1,4 +1,4 @@
-#include "tests/server/child_process.hpp"
+#include "tests/support/child_process.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -9,7 +9,7 @@
 #include <cerrno>
 #include <stdexcept>
 
-#include "tests/server/process.hpp"
+#include "tests/support/process.hpp"
 
 namespace insoled::test {
 

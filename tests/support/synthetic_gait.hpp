@@ -3,12 +3,17 @@
 // walking (each foot 60 % stance with a heel-to-toe roll, 40 % swing, the feet half a stride
 // apart), then standing again. `shuffle_n` leaves that much force on the swing foot's toe, as a
 // shuffling patient would. Deterministic.
+//
+// Kept beside core/sim on purpose: the tests of the classifiers and the signal link only their own
+// libraries (the classifiers must not know the simulator), and they need a walk whose every sample
+// is known in closed form, not a realistic one. Tests that need realism use the simulator
+// (tests/core/sim/simulator_fixture.hpp).
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::test {
 

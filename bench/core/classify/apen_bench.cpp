@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/apen.hpp"
+#include "core/classify/apen.hpp"
 
 namespace {
 

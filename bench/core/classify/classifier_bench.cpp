@@ -2,10 +2,10 @@
 // (target >= 10 M samples/s per core), as in issue 4.
 #include <benchmark/benchmark.h>
 
-#include "core/ann.hpp"
-#include "core/ann_training.hpp"
-#include "core/make_classifier.hpp"
-#include "core/run_bridge.hpp"
+#include "core/classify/ann.hpp"
+#include "core/classify/ann_training.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/run_bridge.hpp"
 
 namespace {
 
@@ -105,7 +105,7 @@ void bm_model_classifier_ann(benchmark::State& st) {
 }
 BENCHMARK(bm_model_classifier_ann);
 
-// The post-filter's bridge (core/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
+// The post-filter's bridge (core/classify/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
 // the stop advance, over a walk with a double-support pause every 0.5 s and a stop every 10 s:
 // one decision in, one out, per iteration.
 void bm_run_bridge_60(benchmark::State& st) {

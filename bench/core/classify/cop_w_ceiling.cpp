@@ -1,4 +1,4 @@
-// The oracle ceiling of the single-threshold COP_W method (core/cop_w_ceiling.hpp) on a model's
+// The oracle ceiling of the single-threshold COP_W method (core/classify/cop_w_ceiling.hpp) on a model's
 // held-out test recordings: for each COP low-pass and window given, the best mean accuracy any
 // threshold and post-filter of the grid reaches, chosen on the test recordings themselves. An
 // analysis program, not part of the daemon; plain output, one line per factor setting.
@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "config/model_file.hpp"
-#include "core/cop_w_ceiling.hpp"
-#include "core/recording_reader.hpp"
+#include "core/classify/cop_w_ceiling.hpp"
+#include "core/recording/recording_reader.hpp"
 
 using namespace insoled;
 

@@ -1,7 +1,7 @@
 // Calibration of one ten-sensor frame from counts to newtons.
 #include <benchmark/benchmark.h>
 
-#include "core/calibration.hpp"
+#include "core/insole/calibration.hpp"
 
 namespace {
 

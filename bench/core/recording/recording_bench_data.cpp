@@ -1,4 +1,4 @@
-#include "bench/recording_bench_data.hpp"
+#include "bench/core/recording/recording_bench_data.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "core/recording_writer.hpp"
+#include "core/recording/recording_writer.hpp"
 
 namespace insoled::bench {
 

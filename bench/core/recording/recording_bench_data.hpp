@@ -7,7 +7,7 @@
 #include <streambuf>
 #include <string>
 
-#include "core/recording.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::bench {
 

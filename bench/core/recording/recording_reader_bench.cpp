@@ -5,9 +5,9 @@
 #include <istream>
 #include <ostream>
 
-#include "bench/recording_bench_data.hpp"
-#include "core/recording_reader.hpp"
-#include "core/recording_writer.hpp"
+#include "bench/core/recording/recording_bench_data.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "core/recording/recording_writer.hpp"
 
 namespace {
 

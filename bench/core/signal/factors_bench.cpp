@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "core/factors.hpp"
+#include "core/signal/factors.hpp"
 
 namespace {
 

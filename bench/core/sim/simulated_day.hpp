@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "core/classified_sample.hpp"
+#include "core/classify/classified_sample.hpp"
 
 namespace insoled::bench {
 

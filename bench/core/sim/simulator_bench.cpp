@@ -2,16 +2,16 @@
 // 100 Hz stream < 1 % of a core (per-sample cost < 100 us).
 #include <benchmark/benchmark.h>
 
-#include "core/sim_day.hpp"
-#include "core/sim_link.hpp"
-#include "core/sim_trial.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_link.hpp"
+#include "core/sim/sim_trial.hpp"
 
 namespace {
 
 using namespace insoled::core;
 
 wearer bench_wearer(sim_group g) {
-  sim_rng rng(1);
+  seeded_rng rng(1);
   return make_wearer(g, "B01", rng);
 }
 

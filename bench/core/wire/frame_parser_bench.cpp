@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
-#include "core/binary_frame_parser.hpp"
-#include "core/crc16.hpp"
-#include "core/frame_encoder.hpp"
-#include "core/text_frame_parser.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/wire/crc16.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/wire/text_frame_parser.hpp"
 
 namespace {
 

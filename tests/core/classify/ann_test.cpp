@@ -1,10 +1,10 @@
-#include "core/ann.hpp"
+#include "core/classify/ann.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/ann_training.hpp"
+#include "core/classify/ann_training.hpp"
 
 using namespace insoled::core;
 

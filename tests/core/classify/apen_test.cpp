@@ -1,4 +1,4 @@
-#include "core/apen.hpp"
+#include "core/classify/apen.hpp"
 
 #include <gtest/gtest.h>
 

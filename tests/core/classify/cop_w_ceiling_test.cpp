@@ -1,9 +1,9 @@
-#include "core/cop_w_ceiling.hpp"
+#include "core/classify/cop_w_ceiling.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/training.hpp"
-#include "tests/core/synthetic_gait.hpp"
+#include "core/classify/training.hpp"
+#include "tests/support/synthetic_gait.hpp"
 
 using namespace insoled::core;
 using insoled::test::gait_shape;

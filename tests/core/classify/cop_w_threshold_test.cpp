@@ -1,4 +1,4 @@
-#include "core/cop_w_threshold.hpp"
+#include "core/classify/cop_w_threshold.hpp"
 
 #include <gtest/gtest.h>
 

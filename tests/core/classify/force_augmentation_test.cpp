@@ -1,8 +1,8 @@
-#include "core/force_augmentation.hpp"
+#include "core/classify/force_augmentation.hpp"
 
 #include <gtest/gtest.h>
 
-#include "tests/core/synthetic_gait.hpp"
+#include "tests/support/synthetic_gait.hpp"
 
 using namespace insoled::core;
 using insoled::test::gait_shape;

@@ -1,4 +1,4 @@
-#include "core/garson.hpp"
+#include "core/classify/garson.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/post_filter.hpp"
+#include "core/classify/post_filter.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/run_bridge.hpp"
+#include "core/classify/run_bridge.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/surrogate.hpp"
+#include "core/classify/surrogate.hpp"
 
 #include <gtest/gtest.h>
 

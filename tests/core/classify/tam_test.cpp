@@ -1,4 +1,4 @@
-#include "core/tam.hpp"
+#include "core/classify/tam.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
-#include "core/training.hpp"
+#include "core/classify/training.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
-#include "core/make_classifier.hpp"
-#include "core/sample_pipeline.hpp"
-#include "tests/core/synthetic_gait.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "tests/support/synthetic_gait.hpp"
 
 using namespace insoled::core;
 using insoled::test::gait_shape;

@@ -1,8 +1,8 @@
-#include "core/activity_record.hpp"
+#include "core/daily/activity_record.hpp"
 
 #include <gtest/gtest.h>
 
-#include "tests/core/episode_stream.hpp"
+#include "tests/core/daily/episode_stream.hpp"
 
 using namespace insoled::core;
 using insoled::test::episode_stream;

@@ -1,4 +1,4 @@
-#include "core/day_summarizer.hpp"
+#include "core/daily/day_summarizer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <iterator>
 #include <numeric>
 
-#include "core/tzif_parser.hpp"
+#include "core/daily/tzif_parser.hpp"
 
 using namespace insoled::core;
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/episode_builder.hpp"
-#include "tests/core/episode_stream.hpp"
+#include "core/daily/episode_builder.hpp"
+#include "tests/core/daily/episode_stream.hpp"
 
 using namespace insoled::core;
 using insoled::test::build;

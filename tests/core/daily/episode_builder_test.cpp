@@ -1,8 +1,8 @@
-#include "core/episode_builder.hpp"
+#include "core/daily/episode_builder.hpp"
 
 #include <gtest/gtest.h>
 
-#include "tests/core/episode_stream.hpp"
+#include "tests/core/daily/episode_stream.hpp"
 
 using namespace insoled::core;
 using insoled::test::build;

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/classified_sample.hpp"
-#include "core/activity_record.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/daily/activity_record.hpp"
 
 namespace insoled::test {
 

@@ -1,4 +1,4 @@
-#include "core/time_zone.hpp"
+#include "core/daily/time_zone.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <iterator>
 #include <vector>
 
-#include "core/tzif_parser.hpp"
+#include "core/daily/tzif_parser.hpp"
 
 using namespace insoled::core;
 

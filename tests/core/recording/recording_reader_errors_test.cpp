@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/recording_reader.hpp"
-#include "tests/core/recording_test_text.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "tests/core/recording/recording_test_text.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

@@ -1,4 +1,4 @@
-#include "core/recording_reader.hpp"
+#include "core/recording/recording_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <random>
 #include <sstream>
 
-#include "tests/core/recording_test_text.hpp"
+#include "tests/core/recording/recording_test_text.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

@@ -1,9 +1,9 @@
-#include "core/swing_zero.hpp"
+#include "core/signal/swing_zero.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/factors.hpp"
-#include "tests/core/synthetic_gait.hpp"
+#include "core/signal/factors.hpp"
+#include "tests/support/synthetic_gait.hpp"
 
 using namespace insoled::core;
 using insoled::test::gait_shape;

@@ -1,12 +1,12 @@
-#include "core/sim_link_faults.hpp"
+#include "core/sim/sim_link_faults.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "core/binary_frame_parser.hpp"
-#include "core/sim_link.hpp"
-#include "core/sim_trial.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/sim/sim_link.hpp"
+#include "core/sim/sim_trial.hpp"
 
 using namespace insoled::core;
 

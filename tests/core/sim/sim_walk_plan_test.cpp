@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/sim_trial.hpp"
-#include "core/sim_walk_plan.hpp"
+#include "core/sim/sim_trial.hpp"
+#include "core/sim/sim_walk_plan.hpp"
 
 using namespace insoled;
 
@@ -25,7 +25,7 @@ double longest_double_support_in_walking(const core::recording& rec) {
 }  // namespace
 
 TEST(sim_walk_plan, plan_time_runs_slower_inside_warps_and_never_backwards) {
-  core::sim_rng rng(7);
+  core::seeded_rng rng(7);
   const auto w = core::make_wearer(core::sim_group::healthy, "H01", rng);
   const auto p = core::make_walk_plan(w, 30, 1, rng, 6);
   ASSERT_GE(p.turns, 3);
@@ -41,7 +41,7 @@ TEST(sim_walk_plan, plan_time_runs_slower_inside_warps_and_never_backwards) {
 }
 
 TEST(sim_walk_plan, a_straight_trial_has_no_turns_and_a_walk_with_turns_has_more_steps) {
-  core::sim_rng a(3), b(3);
+  core::seeded_rng a(3), b(3);
   const auto w = core::make_wearer(core::sim_group::healthy, "H01", a);
   (void)core::make_wearer(core::sim_group::healthy, "H01", b);
   const auto straight = core::make_walk_plan(w, 20, 1, a);
@@ -70,7 +70,7 @@ TEST(sim_walk_plan, turns_are_walking_with_long_double_support) {
 
 TEST(sim_walk_plan, patients_hesitate_now_and_then_healthy_wearers_do_not) {
   int patient_hesitations = 0, healthy_hesitations = 0;
-  core::sim_rng rng(5);
+  core::seeded_rng rng(5);
   for (int i = 0; i < 20; ++i) {
     const auto p = core::make_wearer(core::sim_group::patient, "P", rng);
     const auto h = core::make_wearer(core::sim_group::healthy, "H", rng);
@@ -86,7 +86,7 @@ TEST(sim_walk_plan, stride_time_varies_by_a_few_percent) {
   // Real stride-time CV: about 2-3 % for healthy adults, 3-6 % in PD (gaitpdb-ga: 1.4-3.7 % and
   // 2.6-7.8 %, robust estimate). Measured here on the plan's heel strikes of one foot.
   for (const auto group : {core::sim_group::healthy, core::sim_group::patient}) {
-    core::sim_rng rng(9);
+    core::seeded_rng rng(9);
     double cv_sum = 0;
     int n = 0;
     for (int i = 0; i < 10; ++i) {

@@ -1,4 +1,4 @@
-#include "tests/core/simulator_fixture.hpp"
+#include "tests/core/sim/simulator_fixture.hpp"
 
 #include <algorithm>
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/factors.hpp"
-#include "core/sim_trial.hpp"
+#include "core/signal/factors.hpp"
+#include "core/sim/sim_trial.hpp"
 
 namespace insoled::test {
 

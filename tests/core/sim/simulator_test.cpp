@@ -3,10 +3,10 @@
 
 #include <map>
 
-#include "core/sim_day.hpp"
-#include "core/sim_episodes.hpp"
-#include "core/sim_source.hpp"
-#include "tests/core/simulator_fixture.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_episodes.hpp"
+#include "core/sim/sim_source.hpp"
+#include "tests/core/sim/simulator_fixture.hpp"
 
 using namespace insoled;
 
@@ -58,7 +58,7 @@ TEST(simulator, noisy_insole_lifts_standing_cop_w_like_the_real_moticon_insole) 
 }
 
 TEST(simulator, an_hour_at_home_has_every_state_and_consistent_episodes) {
-  core::sim_rng rng(5);
+  core::seeded_rng rng(5);
   const auto w = core::make_wearer(core::sim_group::healthy, "H01", rng);
   core::simulator sim(w, core::make_day_source(w), core::clean_insole(), 5, 100, 360000);
   core::episode_tracker tracker(100);
@@ -99,7 +99,7 @@ TEST(simulator, an_hour_at_home_has_every_state_and_consistent_episodes) {
 }
 
 TEST(simulator, off_feet_load_is_far_below_standing) {
-  core::sim_rng rng(9);
+  core::seeded_rng rng(9);
   const auto w = core::make_wearer(core::sim_group::patient, "P01", rng);
   core::simulator sim(w, core::make_day_source(w), core::clean_insole(), 9, 100, 200000);
   while (!sim.done()) {

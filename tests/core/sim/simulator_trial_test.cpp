@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "tests/core/simulator_fixture.hpp"
+#include "tests/core/sim/simulator_fixture.hpp"
 
 using namespace insoled;
 using namespace insoled::test;

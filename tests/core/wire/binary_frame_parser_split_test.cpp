@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "core/binary_frame_parser.hpp"
-#include "tests/core/frame_test_support.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "tests/core/wire/frame_test_support.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

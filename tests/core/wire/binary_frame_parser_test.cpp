@@ -1,14 +1,14 @@
 // Table-driven tests of the binary frame parser (gpsd tests/test_packet.c style): each case is a
 // byte stream with the frames and counters it must give, fed whole, one byte at a time and in
 // random chunks.
-#include "core/binary_frame_parser.hpp"
+#include "core/wire/binary_frame_parser.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "core/crc16.hpp"
-#include "tests/core/frame_test_support.hpp"
+#include "core/wire/crc16.hpp"
+#include "tests/core/wire/frame_test_support.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

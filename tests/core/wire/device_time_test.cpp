@@ -1,4 +1,4 @@
-#include "core/device_time.hpp"
+#include "core/wire/device_time.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
-#include "core/frame_encoder.hpp"
+#include "core/wire/frame_encoder.hpp"
 
 #include <gtest/gtest.h>
 
-#include "core/binary_frame.hpp"
-#include "tests/core/frame_test_support.hpp"
+#include "core/wire/binary_frame.hpp"
+#include "tests/core/wire/frame_test_support.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

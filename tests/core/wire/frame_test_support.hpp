@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/frame_encoder.hpp"
-#include "core/raw_frame.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 

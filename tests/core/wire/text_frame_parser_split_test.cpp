@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/seq_tracker.hpp"
-#include "core/text_frame_parser.hpp"
-#include "tests/core/frame_test_support.hpp"
+#include "core/wire/seq_tracker.hpp"
+#include "core/wire/text_frame_parser.hpp"
+#include "tests/core/wire/frame_test_support.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

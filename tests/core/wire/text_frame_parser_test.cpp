@@ -1,13 +1,13 @@
 // Table-driven tests of the text line parser: each case is a byte stream with the samples and
 // counters it must give, fed whole, one byte at a time and in random chunks.
-#include "core/text_frame_parser.hpp"
+#include "core/wire/text_frame_parser.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "tests/core/frame_test_support.hpp"
+#include "tests/core/wire/frame_test_support.hpp"
 
 using namespace insoled::core;
 using namespace insoled::core::test;

@@ -7,9 +7,9 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "core/recording_writer.hpp"
-#include "tests/core/synthetic_gait.hpp"
-#include "tests/server/process.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "tests/support/synthetic_gait.hpp"
+#include "tests/support/process.hpp"
 
 using insoled::test::run_insoled;
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tests/server/process.hpp"
+#include "tests/support/process.hpp"
 
 using insoled::test::run_insoled;
 

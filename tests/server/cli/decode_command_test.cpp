@@ -3,10 +3,10 @@
 
 #include <sstream>
 
-#include "core/calibration.hpp"
-#include "core/frame_encoder.hpp"
-#include "core/recording_reader.hpp"
-#include "tests/server/process.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "tests/support/process.hpp"
 
 using namespace insoled;
 using insoled::test::run_insoled;

@@ -4,9 +4,9 @@
 #include <charconv>
 #include <sstream>
 
-#include "core/factors.hpp"
-#include "core/recording_reader.hpp"
-#include "tests/server/process.hpp"
+#include "core/signal/factors.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

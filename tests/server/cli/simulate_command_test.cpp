@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <fstream>
 
-#include "core/binary_frame_parser.hpp"
-#include "core/recording_reader.hpp"
-#include "tests/server/process.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "db/episode_store.hpp"
-#include "tests/server/child_process.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "db/episode_store.hpp"
-#include "tests/server/child_process.hpp"
-#include "tests/server/daemon_log.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/server/daemon/daemon_log.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

@@ -12,10 +12,10 @@
 #include <regex>
 
 #include "config/model_file.hpp"
-#include "tests/server/child_process.hpp"
-#include "tests/server/daemon_log.hpp"
-#include "tests/server/link_harness.hpp"
-#include "tests/server/process.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/server/daemon/daemon_log.hpp"
+#include "tests/server/link/link_harness.hpp"
+#include "tests/support/process.hpp"
 
 using namespace insoled;
 using test::classified_in;

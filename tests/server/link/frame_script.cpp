@@ -1,11 +1,11 @@
-#include "tests/server/frame_script.hpp"
+#include "tests/server/link/frame_script.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/calibration.hpp"
-#include "core/frame_encoder.hpp"
-#include "core/make_classifier.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/classify/make_classifier.hpp"
 
 namespace insoled::test {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
-#include "core/raw_frame.hpp"
-#include "core/recording.hpp"
+#include "core/classify/model.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::test {
 

@@ -1,12 +1,12 @@
-#include "tests/server/link_harness.hpp"
+#include "tests/server/link/link_harness.hpp"
 
 #include <future>
 
-#include "core/make_classifier.hpp"
-#include "core/sample_pipeline.hpp"
-#include "core/sensor_layout.hpp"
-#include "server/host_clock.hpp"
-#include "server/live_link.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/link/live_link.hpp"
 
 namespace insoled::test {
 

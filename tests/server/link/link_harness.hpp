@@ -14,10 +14,10 @@
 #include <thread>
 #include <vector>
 
-#include "core/model.hpp"
-#include "server/byte_source.hpp"
-#include "server/link_supervisor.hpp"
-#include "server/status_board.hpp"
+#include "core/classify/model.hpp"
+#include "server/link/byte_source.hpp"
+#include "server/link/link_supervisor.hpp"
+#include "server/link/status_board.hpp"
 
 namespace insoled::test {
 

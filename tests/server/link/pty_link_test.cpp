@@ -10,9 +10,9 @@
 #include <string>
 
 #include "config/model_file.hpp"
-#include "server/serial_source.hpp"
-#include "tests/server/frame_script.hpp"
-#include "tests/server/link_harness.hpp"
+#include "server/link/serial_source.hpp"
+#include "tests/server/link/frame_script.hpp"
+#include "tests/server/link/link_harness.hpp"
 
 using namespace insoled;
 using namespace std::chrono_literals;

@@ -5,14 +5,14 @@
 #include <fstream>
 
 #include "config/daemon_config.hpp"
-#include "core/calibration.hpp"
-#include "core/frame_encoder.hpp"
-#include "core/recording_writer.hpp"
-#include "server/capture_feed.hpp"
-#include "server/paced_source.hpp"
-#include "server/recording_feed.hpp"
-#include "tests/server/frame_script.hpp"
-#include "tests/server/link_harness.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/wire/frame_encoder.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "server/link/capture_feed.hpp"
+#include "server/link/paced_source.hpp"
+#include "server/link/recording_feed.hpp"
+#include "tests/server/link/frame_script.hpp"
+#include "tests/server/link/link_harness.hpp"
 
 using namespace insoled;
 

@@ -11,9 +11,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "server/tcp_source.hpp"
-#include "tests/server/frame_script.hpp"
-#include "tests/server/link_harness.hpp"
+#include "server/link/tcp_source.hpp"
+#include "tests/server/link/frame_script.hpp"
+#include "tests/server/link/link_harness.hpp"
 
 using namespace insoled;
 
@@ -123,7 +123,7 @@ TEST(tcp_link, a_refused_connection_is_retried_with_backoff_and_never_gives_up) 
 }
 
 TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_goes_down_and_at_stop) {
-  // The bridge (core/run_bridge.hpp) holds every decision back 39 samples; a link down and the
+  // The bridge (core/classify/run_bridge.hpp) holds every decision back 39 samples; a link down and the
   // stop must release them, so that no sample is lost and the states are the offline ones.
   auto m = test::test_model();
   m.tam_filter.bridge_samples = 40;

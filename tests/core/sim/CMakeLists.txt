@@ -1,0 +1,9 @@
+insoled_add_test(core_sim_tests
+  SOURCES
+    sim_link_faults_test.cpp
+    sim_parkinsonian_test.cpp
+    sim_walk_plan_test.cpp
+    simulator_fixture.cpp
+    simulator_test.cpp
+    simulator_trial_test.cpp
+  LIBS insoled_sim insoled_signal)

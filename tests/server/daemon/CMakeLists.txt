@@ -1,0 +1,12 @@
+# `insoled run` as a process (needs the executable).
+insoled_add_test(daemon_tests
+  SOURCES
+    daemon_kill_test.cpp
+    daemon_storage_test.cpp
+    run_command_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/server/link/frame_script.cpp
+    ${PROJECT_SOURCE_DIR}/tests/server/link/link_harness.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
+  LIBS insoled_link insoled_db util)
+add_dependencies(daemon_tests insoled)

@@ -1,4 +1,4 @@
-#include "core/episode_builder.hpp"
+#include "core/daily/episode_builder.hpp"
 
 #include <algorithm>
 #include <utility>

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/classify/method.hpp"
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode_rules.hpp"
 
@@ -36,7 +37,7 @@ struct wearer_config {
 };
 
 struct classifier_config {
-  std::string method = "ann";       // "ann", "tam" or "cop_w"
+  core::classifier_method method = core::classifier_method::ann;
   std::string model;                // model file; empty: the default model of the wearer's group
 };
 

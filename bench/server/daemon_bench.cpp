@@ -101,7 +101,7 @@ void latency_through_pty(int seconds, bool fifo = false) {
   });
   const auto m = bench_model();
   auto pipeline = std::make_unique<core::sample_pipeline>(core::calibration{}, core::make_sensor_geometry(1.7),
-                                                          100, m.factors, core::make_classifier(m, "ann"));
+                                                          100, m.factors, core::make_classifier(m, core::classifier_method::ann));
   auto link = server::make_live_link(strand, std::make_unique<server::serial_source>(strand, path, 115200),
                                      server::link_params{}, std::move(pipeline), status, nullptr);
   link->start();

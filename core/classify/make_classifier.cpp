@@ -1,5 +1,7 @@
 #include "core/classify/make_classifier.hpp"
 
+#include <utility>
+
 #include "core/classify/cop_w_threshold.hpp"
 #include "core/classify/run_bridge.hpp"
 #include "core/classify/tam.hpp"
@@ -39,37 +41,45 @@ class model_classifier final : public classifier {
 
 }  // namespace
 
-const factor_params& factors_of(const model& m, std::string_view method) {
-  return method == "cop_w" ? m.cop_w_factors : m.factors;
+const factor_params& factors_of(const model& m, classifier_method method) {
+  return method == classifier_method::cop_w ? m.cop_w_factors : m.factors;
 }
 
-const post_filter_params& filter_of(const model& m, std::string_view method) {
-  if (method == "tam") return m.tam_filter;
-  if (method == "cop_w") return m.cop_w_filter;
+const post_filter_params& filter_of(const model& m, classifier_method method) {
+  switch (method) {
+    case classifier_method::tam: return m.tam_filter;
+    case classifier_method::cop_w: return m.cop_w_filter;
+    case classifier_method::ann: return m.ann_filter;
+  }
   return m.ann_filter;
 }
 
-std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method, bool filtered) {
+post_filter_params& filter_of(model& m, classifier_method method) {
+  return const_cast<post_filter_params&>(filter_of(std::as_const(m), method));
+}
+
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method, bool filtered) {
   std::unique_ptr<classifier> inner;
-  if (method == "tam") inner = std::make_unique<tam_classifier>(m.tam);
-  else if (method == "cop_w") inner = std::make_unique<cop_w_classifier>(m.cop_w_threshold_deg_s);
-  else if (method == "ann") inner = std::make_unique<ann_classifier>(m.ann);
-  else return nullptr;
+  switch (method) {
+    case classifier_method::tam: inner = std::make_unique<tam_classifier>(m.tam); break;
+    case classifier_method::cop_w: inner = std::make_unique<cop_w_classifier>(m.cop_w_threshold_deg_s); break;
+    case classifier_method::ann: inner = std::make_unique<ann_classifier>(m.ann); break;
+  }
   return std::make_unique<model_classifier>(std::move(inner), m.off_feet,
                                             filtered ? filter_of(m, method) : post_filter_params{});
 }
 
-std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method) {
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method) {
   return make_classifier(m, method, true);
 }
 
-std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
                                       const recording& rec) {
   const auto factors = compute_factors(rec, factors_of(m, method));
   return classify_recording(m, method, filtered, rec, factors);
 }
 
-std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
                                       const recording& rec, std::span<const factor_values> factors) {
   auto c = make_classifier(m, method, filtered);
   run_bridge bridge = filtered ? bridge_of(filter_of(m, method)) : run_bridge();

@@ -5,38 +5,37 @@
 
 #include <memory>
 #include <span>
-#include <string_view>
 #include <vector>
 
 #include "core/classify/classifier.hpp"
+#include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
 
 namespace insoled::core {
 
-// The method names make_classifier accepts.
-inline constexpr std::string_view method_names[] = {"tam", "cop_w", "ann"};
-
-// REQUIRES: method is one of method_names (nullptr otherwise), m.ann.well_formed() for "ann".
+// REQUIRES: m.ann.well_formed() for the ANN.
 // The returned classifier copies what it needs from `m`. `filtered` = false gives the paper's
 // unfiltered method (off feet still applied).
-std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method);
-std::unique_ptr<classifier> make_classifier(const model& m, std::string_view method, bool filtered);
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method);
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method, bool filtered);
 
-// The factor parameters `method` reads: m.cop_w_factors for "cop_w", m.factors otherwise.
-const factor_params& factors_of(const model& m, std::string_view method);
+// The factor parameters `method` reads: m.cop_w_factors for COP_W, m.factors otherwise.
+const factor_params& factors_of(const model& m, classifier_method method);
 
-// The post-filter of `method` in `m` (tam_filter, cop_w_filter or ann_filter).
-const post_filter_params& filter_of(const model& m, std::string_view method);
+// The post-filter of `method` in `m` (tam_filter, cop_w_filter or ann_filter); training sets it
+// through the second form.
+const post_filter_params& filter_of(const model& m, classifier_method method);
+post_filter_params& filter_of(model& m, classifier_method method);
 
 // Classifies every sample of a recording with a fresh classifier of `method`: the same streaming
 // code as the daemon over the batch factors (compute_factors with factors_of), the post-filter's
 // bridge (core/classify/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
 // finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
-std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
                                       const recording& rec);
 // The same over factors already computed with factors_of(m, method). REQUIRES: factors.size() ==
 // samples.
-std::vector<state> classify_recording(const model& m, std::string_view method, bool filtered,
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
                                       const recording& rec, std::span<const factor_values> factors);
 
 }  // namespace insoled::core

@@ -28,12 +28,14 @@ struct factored {
   std::vector<factor_values> f;
   std::vector<factor_values> cop_w;
 
-  const std::vector<factor_values>& of(std::string_view method) const {
-    return method == "cop_w" && !cop_w.empty() ? cop_w : f;
+  const std::vector<factor_values>& of(classifier_method method) const {
+    return method == classifier_method::cop_w && !cop_w.empty() ? cop_w : f;
   }
 };
 
-bool labelled(std::int8_t s) { return s == 0 || s == 1; }
+// A reference label of standing or walking (PROTOCOL.md section 6), the two states trained on.
+bool labelled(std::int8_t s) { return s == static_cast<std::int8_t>(state::standing) || s == static_cast<std::int8_t>(state::walking); }
+bool is_standing(std::int8_t s) { return s == static_cast<std::int8_t>(state::standing); }
 
 // Walks the labelled standing/walking samples of `parts` that are on the feet under `off`:
 // fn(recording's factors, sample index, state).
@@ -47,7 +49,6 @@ void for_each_labelled(const std::vector<factored>& all, const std::vector<std::
     }
 }
 
-// `gains[k]` multiplies the GRF input of parts[k] (empty: no gain).
 // Per sample of `r`: whether it lies within guard_s of a change between standing and walking.
 std::vector<bool> near_transition(const recording& r, double guard_s) {
   std::vector<bool> out(r.samples.size(), false);
@@ -62,7 +63,8 @@ std::vector<bool> near_transition(const recording& r, double guard_s) {
   return out;
 }
 
-// The ANN's samples of `parts`: labelled, on the feet, not near a transition.
+// The ANN's samples of `parts`: labelled, on the feet, not near a transition. `gains[k]`
+// multiplies the GRF input of parts[k] (empty: no gain).
 void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
                const off_feet_params& off, double guard_s, const std::vector<double>& gains,
                Eigen::MatrixXf& x, Eigen::VectorXf& y) {
@@ -83,14 +85,15 @@ void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>&
       const std::int8_t s = r.rec->samples[i].state;
       if (!labelled(s) || skip[k][i] || is_off_feet(off, r.f[i].grf_n)) continue;
       auto in = ann_inputs(r.f[i]);
-      in[0] *= gain;  // GRF is the first input
+      static_assert(ann_input_names[0] == std::string_view("GRF"), "the gain applies to GRF");
+      in[0] *= gain;
       for (std::size_t j = 0; j < ann_input_count; ++j) x(static_cast<Eigen::Index>(j), c) = static_cast<float>(in[j]);
       y[c++] = static_cast<float>(s);
     }
   }
 }
 
-evaluation_summary score(const model& m, std::string_view method, bool filtered,
+evaluation_summary score(const model& m, classifier_method method, bool filtered,
                          const std::vector<factored>& all, const std::vector<std::size_t>& parts) {
   evaluation e;
   for (std::size_t r : parts)
@@ -101,11 +104,11 @@ evaluation_summary score(const model& m, std::string_view method, bool filtered,
 // The post-filter of `method` with the best validation mean accuracy; without a bridge, the
 // unfiltered method unless a filter is strictly better; with one, the bridge alone unless adding
 // a causal filter of the grid is strictly better.
-post_filter_params choose_filter(model& m, std::string_view method, std::vector<post_filter_params> grid,
-                                 std::size_t bridge_samples, std::size_t confirm_samples,
-                                 const std::vector<factored>& all,
-                                 const std::vector<std::size_t>& val) {
-  post_filter_params& slot = method == "ann" ? m.ann_filter : method == "tam" ? m.tam_filter : m.cop_w_filter;
+// Sets filter_of(m, method) to the choice.
+void choose_filter(model& m, classifier_method method, std::vector<post_filter_params> grid,
+                   std::size_t bridge_samples, std::size_t confirm_samples, const std::vector<factored>& all,
+                   const std::vector<std::size_t>& val) {
+  post_filter_params& slot = filter_of(m, method);
   // With a fixed bridge: the bridge alone, or with the grid's best causal part.
   post_filter_params base{};
   if (bridge_samples > 1) {
@@ -117,7 +120,7 @@ post_filter_params choose_filter(model& m, std::string_view method, std::vector<
     }
   }
   slot = base;
-  if (val.empty()) return slot;
+  if (val.empty()) return;
   post_filter_params best = base;
   double best_mean = score(m, method, base.enabled(), all, val).mean;
   for (const auto& p : grid) {
@@ -129,7 +132,6 @@ post_filter_params choose_filter(model& m, std::string_view method, std::vector<
     }
   }
   slot = best;
-  return best;
 }
 
 }  // namespace
@@ -151,31 +153,46 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
   return out;
 }
 
-model train_model(std::span<const recording> recordings, const training_options& opt) {
+namespace {
+
+// Seeds of the training's random draws, each derived from the one training seed (--seed) by its
+// own constant, so that the draws are independent of each other and a change to one (say, more
+// augmented copies) leaves the others, and so the split and the ANN's initial weights, as they were.
+constexpr std::uint64_t augmentation_seed_salt = 0x2545f4914f6cdd1dULL;  // which recordings are copied
+constexpr std::uint64_t grf_gain_seed_salt = 0x5bd1e995ULL;             // each recording's GRF gain
+
+// The factors of every recording, once with the model's factors and once with COP_W's.
+std::vector<factored> factor_all(std::span<const recording> recordings, const factor_params& factors,
+                                 const factor_params& cop_w_factors) {
   std::vector<factored> all;
   all.reserve(recordings.size());
-  const factor_params cop_w_factors = opt.cop_w_factors.value_or(opt.factors);
   for (const auto& r : recordings)
-    all.push_back({&r, compute_factors(r, opt.factors),
-                   cop_w_factors == opt.factors ? std::vector<factor_values>{} : compute_factors(r, cop_w_factors)});
-  const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
+    all.push_back({.rec = &r,
+                   .f = compute_factors(r, factors),
+                   .cop_w = cop_w_factors == factors ? std::vector<factor_values>{} : compute_factors(r, cop_w_factors)});
+  return all;
+}
 
-  model m;
-  m.factors = opt.factors;
-  m.cop_w_factors = cop_w_factors;
-  m.group = recordings.empty() ? "" : recordings.front().header.group;
+// The training recordings' group, "mixed" when they differ, "" for none.
+std::string group_of(std::span<const recording> recordings) {
+  std::string group = recordings.empty() ? "" : recordings.front().header.group;
   for (const auto& r : recordings)
-    if (r.header.group != m.group) m.group = "mixed";
+    if (r.header.group != group) return "mixed";
+  return group;
+}
 
-  // Off feet: the median standing load of the training recordings.
+// The off-feet rule's standing load (the median standing GRF), TAM's GRF_TH (eq. 14) and
+// COP_W.TH (eq. 15), from the labelled training samples.
+void fit_thresholds(model& m, const training_options& opt, const std::vector<factored>& all,
+                    const std::vector<std::size_t>& train) {
   std::vector<double> standing_load;
   std::vector<factor_values> calibration;
   std::vector<double> cop_w_standing, cop_w_walking;
-  for_each_labelled(all, split.train, off_feet_params{}, [&](const factored& r, std::size_t i, std::int8_t s) {
+  for_each_labelled(all, train, off_feet_params{}, [&](const factored& r, std::size_t i, std::int8_t s) {
     const factor_values& f = r.f[i];
     calibration.push_back(f);
-    (s == 0 ? cop_w_standing : cop_w_walking).push_back(r.of("cop_w")[i].cop_w_deg_s);
-    if (s == 0) standing_load.push_back(f.grf_n);
+    (is_standing(s) ? cop_w_standing : cop_w_walking).push_back(r.of(classifier_method::cop_w)[i].cop_w_deg_s);
+    if (is_standing(s)) standing_load.push_back(f.grf_n);
   });
   assert(!cop_w_standing.empty() && !cop_w_walking.empty());
   auto mid = standing_load.begin() + static_cast<std::ptrdiff_t>(standing_load.size() / 2);
@@ -183,64 +200,77 @@ model train_model(std::span<const recording> recordings, const training_options&
   m.off_feet.standing_load_n = *mid;
   m.off_feet.fraction = opt.off_feet_fraction;
   m.off_feet.learn_blocks = opt.off_feet_learn_blocks;
-
-  m.tam = fit_tam(calibration);                                           // eq. 14
+  m.tam = fit_tam(calibration);                                                  // eq. 14
   m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15
+}
 
-  // The ANN's training recordings, some of them replaced by force-augmented copies. `augmented`
-  // owns the copies and is reserved up front, so the pointers into it stay valid.
-  std::vector<recording> augmented;
-  std::vector<factored> ann_train;
-  std::vector<std::size_t> ann_parts;
+// The ANN's training recordings: those of the split, some replaced (or joined) by force-augmented
+// copies, which `augmented` owns. REQUIRES: `augmented` empty; it must outlive the result.
+std::vector<factored> ann_training_set(const training_options& opt, const std::vector<factored>& all,
+                                       const std::vector<std::size_t>& train, std::vector<recording>& augmented) {
+  std::vector<factored> out;
   const bool augment = opt.ann_force_augmentation.enabled() && opt.ann_force_augmentation_share > 0;
-  {
-    seeded_rng gen(opt.seed ^ 0x2545f4914f6cdd1dULL);
-    augmented.reserve(augment ? split.train.size() : 0);
-    for (std::size_t r : split.train) {
-      const std::uint64_t copy_seed = gen.next_u64();
-      const bool copy = augment && gen.chance(opt.ann_force_augmentation_share);
-      if (!copy || opt.ann_force_augmentation_adds) ann_train.push_back(all[r]);
-      if (copy) {
-        augmented.push_back(augment_forces(*all[r].rec, opt.ann_force_augmentation, copy_seed));
-        ann_train.push_back({&augmented.back(), compute_factors(augmented.back(), opt.factors), {}});
-      }
+  seeded_rng gen(opt.seed ^ augmentation_seed_salt);
+  augmented.reserve(augment ? train.size() : 0);  // no reallocation: `out` points into it
+  for (std::size_t r : train) {
+    const std::uint64_t copy_seed = gen.next_u64();
+    const bool copy = augment && gen.chance(opt.ann_force_augmentation_share);
+    if (!copy || opt.ann_force_augmentation_adds) out.push_back(all[r]);
+    if (copy) {
+      augmented.push_back(augment_forces(*all[r].rec, opt.ann_force_augmentation, copy_seed));
+      out.push_back({.rec = &augmented.back(), .f = compute_factors(augmented.back(), opt.factors), .cop_w = {}});
     }
-    for (std::size_t k = 0; k < ann_train.size(); ++k) ann_parts.push_back(k);
   }
+  return out;
+}
 
-  Eigen::MatrixXf tx, vx;
-  Eigen::VectorXf ty, vy;
+// Trains m.ann on `ann_train`, validated on the validation recordings of `all`.
+ann_training_result fit_ann(model& m, const training_options& opt, const std::vector<factored>& ann_train,
+                            const std::vector<factored>& all, const std::vector<std::size_t>& validation) {
+  std::vector<std::size_t> parts(ann_train.size());
+  std::iota(parts.begin(), parts.end(), std::size_t{0});
   std::vector<double> gains;
   if (opt.grf_gain_spread > 0) {
-    seeded_rng gen(opt.seed ^ 0x5bd1e995ULL);
+    seeded_rng gen(opt.seed ^ grf_gain_seed_salt);
     const double top = std::log1p(opt.grf_gain_spread);
     for (std::size_t k = 0; k < ann_train.size(); ++k) gains.push_back(std::exp(top * gen.uniform(-1.0, 1.0)));
   }
-  to_matrix(ann_train, ann_parts, m.off_feet, opt.transition_guard_s, gains, tx, ty);
-  to_matrix(all, split.validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
+  Eigen::MatrixXf tx, vx;
+  Eigen::VectorXf ty, vy;
+  to_matrix(ann_train, parts, m.off_feet, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(all, validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
-  const auto trained = train_ann(tx, ty, vx, vy, ann_opt);
+  auto trained = train_ann(tx, ty, vx, vy, ann_opt);
   m.ann = trained.net;
+  return trained;
+}
 
-  const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
+// Each method's post-filter, chosen on the validation recordings from its own grid.
+void choose_filters(model& m, const training_options& opt, double fs_hz, const std::vector<factored>& all,
+                    const std::vector<std::size_t>& validation) {
   const auto samples = [fs_hz](double s) { return static_cast<std::size_t>(std::llround(std::max(0.0, s) * fs_hz)); };
   const std::size_t bridge = samples(opt.bridge_s), confirm = samples(opt.bridge_confirm_s);
   std::vector<post_filter_params> ann_grid, cop_w_grid, tam_grid;
   for (double h : {0.0, 0.2, 0.4})
     for (std::size_t d : {1, 2, 3})
-      if (h > 0 || d > 1) ann_grid.push_back({h, d});
+      if (h > 0 || d > 1) ann_grid.push_back({.hysteresis = h, .min_duration_samples = d});
   // COP_W: minimum durations, each also with a stop advance of up to the bridge's length (the
   // window and the COP low-pass keep COP_W high after the COP has come to rest; run_bridge.hpp).
   for (std::size_t d : {1, 3, 5, 10, 20})
     for (std::size_t a = 0; a <= bridge; a += 10)
-      if (d > 1 || a > 0) cop_w_grid.push_back({0.0, d, 0, 0, a});
+      if (d > 1 || a > 0) cop_w_grid.push_back({.min_duration_samples = d, .stop_advance_samples = a});
   // TAM reads double support as standing; a minimum duration longer than it bridges the gap.
-  for (std::size_t d : {10, 20, 30}) tam_grid.push_back({0.0, d});
-  choose_filter(m, "ann", ann_grid, bridge, confirm, all, split.validation);
-  choose_filter(m, "cop_w", cop_w_grid, bridge, confirm, all, split.validation);
-  choose_filter(m, "tam", tam_grid, bridge, confirm, all, split.validation);
+  for (std::size_t d : {10, 20, 30}) tam_grid.push_back({.min_duration_samples = d});
+  choose_filter(m, classifier_method::ann, ann_grid, bridge, confirm, all, validation);
+  choose_filter(m, classifier_method::cop_w, cop_w_grid, bridge, confirm, all, validation);
+  choose_filter(m, classifier_method::tam, tam_grid, bridge, confirm, all, validation);
+}
 
+// What the model was made from and how, and each method's figures on the test recordings.
+void record_provenance(model& m, const training_options& opt, std::span<const recording> recordings,
+                       const recording_split& split, const ann_training_result& trained,
+                       const std::vector<factored>& all) {
   auto& p = m.provenance;
   p.data = opt.data;
   p.seed = opt.seed;
@@ -248,24 +278,51 @@ model train_model(std::span<const recording> recordings, const training_options&
   p.date_utc = opt.date_utc;
   p.ann_epochs = trained.epochs_run;
   p.ann_best_epoch = trained.best_epoch;
-  p.ann_augmentation = ann_augmentation_record{opt.grf_gain_spread, opt.ann_force_augmentation,
-                                               augment ? opt.ann_force_augmentation_share : 0.0,
-                                               augment && opt.ann_force_augmentation_adds};
+  const bool augment = opt.ann_force_augmentation.enabled() && opt.ann_force_augmentation_share > 0;
+  p.ann_augmentation = ann_augmentation_record{
+      .grf_gain_spread = opt.grf_gain_spread,
+      .forces = opt.ann_force_augmentation,
+      .share = augment ? opt.ann_force_augmentation_share : 0.0,
+      .adds = augment && opt.ann_force_augmentation_adds};
   for (std::size_t r : split.train) p.train_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.validation) p.validation_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.test) p.test_recordings.push_back(recordings[r].name);
-  if (!split.test.empty()) {
-    const std::string data = "test: " + std::to_string(split.test.size()) + " held-out recordings";
-    for (std::string_view method : method_names) {
-      p.reports.push_back({data, std::string(method), false, score(m, method, false, all, split.test)});
-      if (filter_of(m, method).enabled())
-        p.reports.push_back({data, std::string(method), true, score(m, method, true, all, split.test)});
-    }
+  if (split.test.empty()) return;
+  const std::string data = "test: " + std::to_string(split.test.size()) + " held-out recordings";
+  for (classifier_method method : all_methods) {
+    const std::string name(method_name(method));
+    p.reports.push_back({.data = data, .method = name, .filtered = false,
+                         .result = score(m, method, false, all, split.test)});
+    if (filter_of(m, method).enabled())
+      p.reports.push_back({.data = data, .method = name, .filtered = true,
+                           .result = score(m, method, true, all, split.test)});
   }
+}
+
+}  // namespace
+
+model train_model(std::span<const recording> recordings, const training_options& opt) {
+  const factor_params cop_w_factors = opt.cop_w_factors.value_or(opt.factors);
+  const std::vector<factored> all = factor_all(recordings, opt.factors, cop_w_factors);
+  const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
+
+  model m;
+  m.factors = opt.factors;
+  m.cop_w_factors = cop_w_factors;
+  m.group = group_of(recordings);
+  fit_thresholds(m, opt, all, split.train);
+
+  std::vector<recording> augmented;
+  const std::vector<factored> ann_train = ann_training_set(opt, all, split.train, augmented);
+  const ann_training_result trained = fit_ann(m, opt, ann_train, all, split.validation);
+
+  const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
+  choose_filters(m, opt, fs_hz, all, split.validation);
+  record_provenance(m, opt, recordings, split, trained, all);
   return m;
 }
 
-evaluation_summary evaluate_model(const model& m, std::string_view method, bool filtered,
+evaluation_summary evaluate_model(const model& m, classifier_method method, bool filtered,
                                   std::span<const recording> recordings) {
   evaluation e;
   for (const auto& r : recordings) e.add(r, classify_recording(m, method, filtered, r));

@@ -11,6 +11,7 @@
 
 #include "core/classify/ann_training.hpp"
 #include "core/classify/force_augmentation.hpp"
+#include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
 #include "core/recording/recording.hpp"
 
@@ -83,7 +84,7 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
 model train_model(std::span<const recording> recordings, const training_options& options);
 
 // Scores `method` of `m` on `recordings` (all of them). REQUIRES: every recording has height_m.
-evaluation_summary evaluate_model(const model& m, std::string_view method, bool filtered,
+evaluation_summary evaluate_model(const model& m, classifier_method method, bool filtered,
                                   std::span<const recording> recordings);
 
 }  // namespace insoled::core

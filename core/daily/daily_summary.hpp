@@ -1,5 +1,5 @@
 #pragma once
-// The daily summary of activity (issue 6). Field names are the contract: JSON keys, CSV columns,
+// The daily summary of activity (docs/episodes.md). Field names are the contract: JSON keys, CSV columns,
 // database columns and REST fields use exactly these.
 
 #include <array>

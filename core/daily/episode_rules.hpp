@@ -21,7 +21,8 @@ struct episode_rules {
   long min_walking_steps = 0;
   // Nominal sample period: the end of the last sample before a hole or the end of the stream.
   double sample_period_s = 0.01;
-  // A jump between samples longer than this, or a sample flagged gap_before, is a hole.
+  // A jump between samples longer than this is a hole. A sample flagged gap_before (samples lost
+  // on the link, a time step too short to be a hole) only restarts step detection.
   double max_sample_interval_s = 0.1;
   // A hole up to this long stays inside the episode (recorded as a gap and in gap_s); a longer
   // one closes the episode, cut short.

@@ -9,6 +9,7 @@
 #include "core/recording/recording_reader.hpp"
 #include "core/base/text_buffer.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/method_option.hpp"
 
 namespace insoled::server::cli {
 
@@ -16,7 +17,7 @@ namespace {
 
 struct classify_args {
   std::string model_path;
-  std::string method = "ann";
+  core::classifier_method method = core::classifier_method::ann;
   bool unfiltered = false;
   std::string path;
 };
@@ -48,7 +49,7 @@ void add_classify_command(CLI::App& app, command_registry& out) {
   auto args = std::make_shared<classify_args>();
   auto* sub = app.add_subcommand("classify", "The state of every sample of a recording by a model's method, as CSV");
   sub->add_option("--model", args->model_path, "Model file (JSON)")->required();
-  sub->add_option("--method", args->method, "tam, cop_w or ann (default ann)")->check(CLI::IsMember({"tam", "cop_w", "ann"}));
+  add_method_option(*sub, args->method, "The method (default ann)");
   sub->add_flag("--unfiltered", args->unfiltered, "The paper's method without the model's post-filter");
   sub->add_option("recording", args->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
   out.push_back({sub, [args] { return run_classify(*args); }});

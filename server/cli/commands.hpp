@@ -7,16 +7,16 @@ namespace insoled::server::cli {
 
 using command_registry = std::vector<command>;
 
-// Each adds one subcommand to `app` and its runner to `out`.
+// Each adds one subcommand to `app` and its runner to `out`; add_X_command is in X_command.cpp.
 void add_decode_command(CLI::App& app, command_registry& out);
 void add_factors_command(CLI::App& app, command_registry& out);
-void add_train_command(CLI::App& app, command_registry& out);       // train_command.cpp
-void add_evaluate_command(CLI::App& app, command_registry& out);    // evaluate_command.cpp
-void add_classify_command(CLI::App& app, command_registry& out);    // classify_command.cpp
-void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
-void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
+void add_train_command(CLI::App& app, command_registry& out);
+void add_evaluate_command(CLI::App& app, command_registry& out);
+void add_classify_command(CLI::App& app, command_registry& out);
+void add_importance_command(CLI::App& app, command_registry& out);
+void add_apen_command(CLI::App& app, command_registry& out);
 void add_simulate_command(CLI::App& app, command_registry& out);
-void add_summarize_command(CLI::App& app, command_registry& out);  // summarize_command.cpp    // simulate_command.cpp
-void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
+void add_summarize_command(CLI::App& app, command_registry& out);
+void add_run_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

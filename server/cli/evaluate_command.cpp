@@ -28,10 +28,11 @@ int run_evaluate(const evaluate_args& a) {
   auto m = config::load_model(a.model_path);
   const auto recs = read_recording_inputs(a.inputs);
   std::vector<config::method_result> rows;
-  for (std::string_view method : core::method_names) {
-    if (a.method != "all" && a.method != method) continue;
+  for (core::classifier_method method : core::all_methods) {
+    const std::string name(core::method_name(method));
+    if (a.method != "all" && a.method != name) continue;
     const bool filtered = !a.unfiltered && core::filter_of(m, method).enabled();
-    rows.push_back({std::string(method), filtered, core::evaluate_model(m, method, filtered, recs)});
+    rows.push_back({.method = name, .filtered = filtered, .result = core::evaluate_model(m, method, filtered, recs)});
   }
   if (a.json) {
     std::cout << config::evaluation_json(rows) << "\n";
@@ -46,7 +47,7 @@ int run_evaluate(const evaluate_args& a) {
       std::erase_if(reports, [&](const core::model_report& o) {
         return o.data == a.record && o.method == r.method && o.filtered == r.filtered;
       });
-      reports.push_back({a.record, r.method, r.filtered, r.result});
+      reports.push_back({.data = a.record, .method = r.method, .filtered = r.filtered, .result = r.result});
     }
     config::save_model(m, a.model_path);
   }

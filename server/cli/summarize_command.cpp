@@ -23,6 +23,7 @@
 #include "server/cli/activity_json.hpp"
 #include "server/daemon/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/method_option.hpp"
 #include "server/cli/recording_stream.hpp"
 
 namespace insoled::server::cli {
@@ -34,7 +35,7 @@ struct summarize_options {
   std::string tz;     // empty: the system's zone
   std::string start;  // empty: local midnight of today in tz
   bool json = false;
-  std::string method = "ann";
+  core::classifier_method method = core::classifier_method::ann;
   std::string model;  // empty: the default model of the group
   std::string group;  // empty: the recording's group, else the configuration's
   std::string config_file;        // empty: the defaults
@@ -144,8 +145,7 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
   sub->add_option("--start", o->start, "Wall-clock time of the first sample, ISO-8601 (default: midnight of today in the zone)");
   sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
-  o->method_flag = sub->add_option("--method", o->method, "Classifier (default: classifier.method, ann)")
-                       ->check(CLI::IsMember({"ann", "tam", "cop_w"}));
+  o->method_flag = add_method_option(*sub, o->method, "Classifier (default: classifier.method, ann)");
   sub->add_option("--model", o->model, "Model file (default: models/<group>.json)")->check(CLI::ExistingFile);
   sub->add_option("--group", o->group, "Wearer group for the default model (default: the recording's)")
       ->check(CLI::IsMember({"healthy", "patient"}));

@@ -49,12 +49,10 @@ configured_classifier make_configured_classifier(const config::daemon_config& c)
   configured_classifier out;
   out.model_path = c.classifier.model.empty() ? default_model_path(c.wearer.group) : c.classifier.model;
   const core::model m = config::load_model(out.model_path);  // throws one line naming the file
-  if (c.classifier.method == "ann" && !m.ann.well_formed())
+  if (c.classifier.method == core::classifier_method::ann && !m.ann.well_formed())
     throw std::runtime_error("classifier: " + out.model_path + " has no trained ANN; set "
                              "classifier.method to tam or cop_w");
   out.classifier = core::make_classifier(m, c.classifier.method);
-  if (!out.classifier)
-    throw std::runtime_error("classifier: unknown method " + c.classifier.method);
   out.factors = core::factors_of(m, c.classifier.method);
   out.steps = m.tam;
   out.bridge = core::bridge_of(core::filter_of(m, c.classifier.method));

@@ -1,5 +1,5 @@
 #pragma once
-// The daemon's storage (issue 6) as a sample_sink: each classified sample goes to the episode
+// The daemon's storage (docs/episodes.md) as a sample_sink: each classified sample goes to the episode
 // builder (db::episode_recorder, on the link's strand, never blocking, with the rules of
 // `episodes.*`) and from there to the storage thread (db::episode_writer), with a checkpoint of
 // the episode in progress every storage.checkpoint_interval_s. With storage.raw_samples the

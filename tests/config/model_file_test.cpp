@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/temp_dir.hpp"
+
 using namespace insoled;
 
 namespace {
@@ -73,10 +75,10 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 TEST(model_file, round_trip_keeps_every_value_exactly) {
   const auto m = sample_model();
-  const auto path = (std::filesystem::temp_directory_path() / "insoled_model_file_test.json").string();
+  test::temp_dir dir;
+  const auto path = dir.file("model.json");
   config::save_model(m, path);
   const auto back = config::load_model(path);
-  std::remove(path.c_str());
   EXPECT_EQ(back.group, "patient");
   EXPECT_EQ(back.factors.window_n, 12u);
   EXPECT_EQ(back.factors.lowpass_hz, 3.5);

@@ -1,6 +1,7 @@
 #pragma once
 // A fresh directory under the system temp dir (mkdtemp), removed with everything in it at scope
-// exit. Every test that writes files writes them here.
+// exit. Tests that write files should write them here, so that parallel runs never collide and
+// nothing is left behind.
 
 #include <cstdlib>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // ANN training on 500,000 samples (target < 10 s on one core) and streaming ANN classification
-// (target >= 10 M samples/s per core), as in issue 4.
+// (target >= 10 M samples/s per core).
 #include <benchmark/benchmark.h>
 
 #include "core/classify/ann.hpp"
@@ -100,7 +100,7 @@ void bm_model_classifier_ann(benchmark::State& st) {
   m.ann = in.net;
   m.off_feet = {78.7, 0.5, 100};
   m.off_feet.learn_blocks = 600;
-  auto c = make_classifier(m, "ann");
+  auto c = make_classifier(m, classifier_method::ann);
   classify_each(st, *c, in.f);
 }
 BENCHMARK(bm_model_classifier_ann);

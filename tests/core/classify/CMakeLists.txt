@@ -7,6 +7,7 @@ insoled_add_test(core_classify_tests
     evaluation_test.cpp
     force_augmentation_test.cpp
     garson_test.cpp
+    method_test.cpp
     off_feet_detector_test.cpp
     post_filter_test.cpp
     run_bridge_test.cpp

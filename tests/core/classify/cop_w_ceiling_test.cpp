@@ -42,7 +42,7 @@ TEST(cop_w_ceiling, is_at_least_the_score_of_any_setting_in_its_grid) {
   EXPECT_EQ(points[0].factors, m.cop_w_factors);
   EXPECT_EQ(points[1].factors.window_n, 20u);
   // The model's own threshold lies inside the searched range, so the oracle cannot do worse...
-  const double own = evaluate_model(m, "cop_w", true, recs).mean;
+  const double own = evaluate_model(m, classifier_method::cop_w, true, recs).mean;
   EXPECT_GE(points[0].result.mean + 0.02, own);  // ...than the nearest grid threshold allows
   for (const auto& p : points) {
     EXPECT_GT(p.threshold_deg_s, 0);
@@ -62,7 +62,7 @@ TEST(cop_w_ceiling, best_point_reproduces_its_figures) {
   again.cop_w_factors = p.factors;
   again.cop_w_threshold_deg_s = p.threshold_deg_s;
   again.cop_w_filter = p.filter;
-  const auto s = evaluate_model(again, "cop_w", true, recs);
+  const auto s = evaluate_model(again, classifier_method::cop_w, true, recs);
   EXPECT_DOUBLE_EQ(s.mean, p.result.mean);
   EXPECT_EQ(s.standing_samples, p.result.standing_samples);
 }

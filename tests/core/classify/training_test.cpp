@@ -99,10 +99,10 @@ TEST(training, the_cop_w_threshold_can_read_its_own_factors) {
   EXPECT_EQ(split.cop_w_threshold_deg_s, with_lowpass.cop_w_threshold_deg_s);
   EXPECT_NE(split.cop_w_threshold_deg_s, without.cop_w_threshold_deg_s);
   EXPECT_EQ(split.ann.w1, without.ann.w1);
-  EXPECT_EQ(factors_of(split, "cop_w").lowpass_hz, 3);
-  EXPECT_EQ(factors_of(split, "ann").lowpass_hz, 0);
-  const auto cop_w = evaluate_model(split, "cop_w", false, recs);
-  const auto cop_w_shared = evaluate_model(with_lowpass, "cop_w", false, recs);
+  EXPECT_EQ(factors_of(split, classifier_method::cop_w).lowpass_hz, 3);
+  EXPECT_EQ(factors_of(split, classifier_method::ann).lowpass_hz, 0);
+  const auto cop_w = evaluate_model(split, classifier_method::cop_w, false, recs);
+  const auto cop_w_shared = evaluate_model(with_lowpass, classifier_method::cop_w, false, recs);
   EXPECT_EQ(cop_w.mean, cop_w_shared.mean);
 }
 
@@ -126,8 +126,8 @@ TEST(training, every_method_gets_the_bridge_unless_it_is_switched_off) {
 TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
   const auto recs = cohort(10, 25.0);  // the swing foot keeps 25 N
   const auto m = train_model(recs, quick());
-  const auto tam = evaluate_model(m, "tam", false, recs);
-  const auto ann = evaluate_model(m, "ann", false, recs);
+  const auto tam = evaluate_model(m, classifier_method::tam, false, recs);
+  const auto ann = evaluate_model(m, classifier_method::ann, false, recs);
   EXPECT_LT(tam.walking, 0.9);
   EXPECT_GT(ann.walking, tam.walking);
 }
@@ -144,11 +144,11 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
   }
   recording rec = recs[0];
   rec.samples.erase(rec.samples.begin() + 400, rec.samples.begin() + 450);
-  for (std::string_view method : method_names) {
+  for (classifier_method method : all_methods) {
     const auto batch = classify_recording(m, method, true, rec);
     auto c = make_classifier(m, method);
     ASSERT_NE(c, nullptr);
-    EXPECT_EQ(c->name(), method);
+    EXPECT_EQ(c->name(), method_name(method));
     sample_pipeline pipeline(calibration{}, make_sensor_geometry(*rec.header.height_m), 100, factors_of(m, method),
                              std::move(c), m.tam, bridge_of(filter_of(m, method)));
     std::vector<state> streamed;
@@ -163,9 +163,9 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
       take(pipeline.push_forces(rec.samples[i].force_n, rec.samples[i].t_s,
                                 i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, 100)));
     take(pipeline.finish());
-    ASSERT_EQ(streamed.size(), rec.samples.size()) << method;
-    EXPECT_EQ(streamed, batch) << method;
-    for (std::size_t i = 0; i < times.size(); ++i) ASSERT_EQ(times[i], rec.samples[i].t_s) << method << " " << i;
+    ASSERT_EQ(streamed.size(), rec.samples.size()) << method_name(method);
+    EXPECT_EQ(streamed, batch) << method_name(method);
+    for (std::size_t i = 0; i < times.size(); ++i) ASSERT_EQ(times[i], rec.samples[i].t_s) << method_name(method) << " " << i;
   }
 }
 
@@ -173,14 +173,13 @@ TEST(make_classifier, off_feet_comes_first_and_unknown_methods_give_null) {
   model m;
   m.off_feet = {80, 0.25, 1};  // per sample: the threshold exactly
   m.cop_w_threshold_deg_s = 10;
-  auto c = make_classifier(m, "cop_w");
+  auto c = make_classifier(m, classifier_method::cop_w);
   factor_values f;
   f.grf_n = 19.9;
   f.cop_w_deg_s = 500;
   EXPECT_EQ(c->classify(f).state, state::off_feet);
   f.grf_n = 20;
   EXPECT_EQ(c->classify(f).state, state::walking);
-  EXPECT_EQ(make_classifier(m, "svm"), nullptr);
 }
 
 TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_learnt) {
@@ -196,7 +195,7 @@ TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_lear
     for (auto& f : s.force_n) f *= 0.45;
   const double learnt_from_s = gait_shape{}.stand_s + 2.0;
   const auto off_feet_share_of_walking = [&](const model& mm, double from_s) {
-    const auto states = classify_recording(mm, "ann", true, light);
+    const auto states = classify_recording(mm, classifier_method::ann, true, light);
     std::size_t walking = 0, off = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
       if (light.samples[i].state != 1 || light.samples[i].t_s < from_s) continue;
@@ -261,11 +260,11 @@ TEST(training, an_ann_trained_on_preloaded_copies_keeps_walking_under_a_preload)
   const auto augmented = train_model(recs, opt);
   std::vector<recording> preloaded;
   for (const auto& r : recs) preloaded.push_back(with_preload(r, 1.5));
-  const auto before = evaluate_model(plain, "ann", false, preloaded);
-  const auto after = evaluate_model(augmented, "ann", false, preloaded);
+  const auto before = evaluate_model(plain, classifier_method::ann, false, preloaded);
+  const auto after = evaluate_model(augmented, classifier_method::ann, false, preloaded);
   EXPECT_GT(after.mean, before.mean);
   EXPECT_GT(after.mean, 0.9);
-  EXPECT_GT(evaluate_model(augmented, "ann", false, recs).mean, 0.9);
+  EXPECT_GT(evaluate_model(augmented, classifier_method::ann, false, recs).mean, 0.9);
 }
 
 TEST(training, with_the_swing_zero_a_preload_leaves_the_anns_walking_as_it_was) {
@@ -284,7 +283,7 @@ TEST(training, with_the_swing_zero_a_preload_leaves_the_anns_walking_as_it_was) 
     std::size_t walking = 0, right = 0;
     for (const auto& clean_rec : recs) {
       const recording r = with_preload(clean_rec, offset_n);
-      const auto states = classify_recording(m, "ann", false, r);
+      const auto states = classify_recording(m, classifier_method::ann, false, r);
       for (std::size_t i = 0; i < states.size(); ++i) {
         if (r.samples[i].state != 1 || r.samples[i].t_s < learnt_from_s) continue;
         ++walking;

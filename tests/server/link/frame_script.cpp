@@ -87,7 +87,7 @@ wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const
 }
 
 std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered,
-                                        const core::model& m, const char* method, double height_m) {
+                                        const core::model& m, core::classifier_method method, double height_m) {
   const core::calibration cal;
   core::recording rec;
   rec.name = "offline";

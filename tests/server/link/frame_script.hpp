@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
 #include "core/wire/raw_frame.hpp"
 #include "core/recording/recording.hpp"
@@ -39,7 +40,7 @@ wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const
 // What the classifier run offline says about the delivered frames: the frames as a recording
 // (t_s from t_ms, forces from the default calibration) through classify_recording.
 std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered,
-                                        const core::model& m, const char* method,
+                                        const core::model& m, core::classifier_method method,
                                         double height_m = 1.70);
 
 }  // namespace insoled::test

@@ -25,8 +25,8 @@ core::model test_model() {
 }
 
 link_harness::link_harness(const source_factory& make_source, const server::link_params& params,
-                           const core::model& m, const char* method, double height_m)
-    : status_(server::host_now_s(), "test", method) {
+                           const core::model& m, core::classifier_method method, double height_m)
+    : status_(server::host_now_s(), "test", std::string(core::method_name(method))) {
   auto strand = boost::asio::make_strand(io_);
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(height_m), 100, core::factors_of(m, method),
@@ -64,5 +64,18 @@ void link_harness::stop() {
 }
 
 link_harness::~link_harness() { stop(); }
+
+offline_comparison compare_with_offline(const std::vector<published>& got, const std::vector<core::state>& expected) {
+  offline_comparison c;
+  c.sizes_differ = got.size() != expected.size();
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    if (i < expected.size()) c.mismatches += got[i].state != expected[i];
+    if (i > 0 && !(got[i].t_s > got[i - 1].t_s)) c.times_increase = false;
+    c.walking += got[i].state == core::state::walking;
+    c.off_feet += got[i].state == core::state::off_feet;
+    c.gaps += got[i].gap_before;
+  }
+  return c;
+}
 
 }  // namespace insoled::test

@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
 #include "server/link/byte_source.hpp"
 #include "server/link/link_supervisor.hpp"
@@ -39,6 +40,17 @@ inline bool all_published(const server::status_snapshot& s, std::size_t n, std::
   return s.counters.frames.frames == n && s.samples == n - std::min(n, held_back);
 }
 
+// What the link published against the states the classifier gives the same frames offline
+// (offline_states): `mismatches` counts the samples whose state differs, `sizes_differ` whether
+// the two have different lengths; the rest counts what was published.
+struct offline_comparison {
+  bool sizes_differ = false;
+  std::size_t mismatches = 0;
+  std::size_t walking = 0, off_feet = 0, gaps = 0;
+  bool times_increase = true;  // every published t_s after the one before
+};
+offline_comparison compare_with_offline(const std::vector<published>& got, const std::vector<core::state>& expected);
+
 class link_harness {
  public:
   using source_factory =
@@ -46,7 +58,7 @@ class link_harness {
 
   // Starts at once. `params` as the daemon would get them from the configuration.
   link_harness(const source_factory& make_source, const server::link_params& params,
-               const core::model& m = test_model(), const char* method = "tam",
+               const core::model& m = test_model(), core::classifier_method method = core::classifier_method::tam,
                double height_m = 1.70);
   ~link_harness();  // stops the link and joins the io thread (bounded)
 

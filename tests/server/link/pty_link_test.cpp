@@ -52,7 +52,7 @@ void point(const std::filesystem::path& link, const std::string& target) {
 
 // The whole scenario with model `m` and `method`; the states it published, checked against
 // classify_recording on the same frames. Returns how many were walking and off feet.
-std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, const char* method) {
+std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, core::classifier_method method) {
   const auto link_path = std::filesystem::temp_directory_path() /
                          ("insoled_pty_test_" + std::to_string(::getpid()));
   auto first = std::make_unique<pty_pair>();
@@ -99,7 +99,7 @@ std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, con
   EXPECT_EQ(st.counters.frames.crc_errors, a.corrupted + b.corrupted);
   EXPECT_EQ(st.counters.frames.lost_samples, a.lost + b.lost);
   EXPECT_EQ(st.counters.frames.bytes_skipped,
-            a.garbage_bytes + b.garbage_bytes + 32 * (a.corrupted + b.corrupted));
+            a.garbage_bytes + b.garbage_bytes + core::binary_frame_size * (a.corrupted + b.corrupted));
   EXPECT_EQ(st.counters.link_downs, 1u);
   EXPECT_EQ(st.counters.gaps, 1u);
   EXPECT_GT(st.counters.gap_s, 0.0);
@@ -111,31 +111,22 @@ std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, con
   auto frames = a.delivered;
   frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
   const auto expected = test::offline_states(frames, m, method);
-  const auto got = h.samples();
-  EXPECT_EQ(got.size(), expected.size());
-  std::size_t walking = 0, off_feet = 0, gaps = 0, mismatches = 0;
-  for (std::size_t i = 0; i < std::min(got.size(), expected.size()); ++i) {
-    mismatches += got[i].state != expected[i];
-    if (i) {
-      EXPECT_GT(got[i].t_s, got[i - 1].t_s) << "sample " << i;
-    }
-    walking += got[i].state == core::state::walking;
-    off_feet += got[i].state == core::state::off_feet;
-    gaps += got[i].gap_before;
-  }
-  EXPECT_EQ(mismatches, 0u);
-  EXPECT_GE(gaps, 2u);
-  return {walking, off_feet};
+  const auto c = test::compare_with_offline(h.samples(), expected);
+  EXPECT_FALSE(c.sizes_differ);
+  EXPECT_EQ(c.mismatches, 0u);
+  EXPECT_TRUE(c.times_increase);
+  EXPECT_GE(c.gaps, 2u);
+  return {c.walking, c.off_feet};
 }
 
 }  // namespace
 
 TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_offline_classifier) {
-  const auto [walking, off_feet] = hang_up_and_reopen(test::test_model(), "tam");
+  const auto [walking, off_feet] = hang_up_and_reopen(test::test_model(), core::classifier_method::tam);
   EXPECT_GT(walking, 5000u / 5);  // the script walks 4 s of every 11
   EXPECT_GT(off_feet, 5000u / 10);
 }
 
 TEST(pty_link, the_default_ann_model_gives_the_offline_states_through_a_hang_up_too) {
-  hang_up_and_reopen(config::load_model(INSOLED_SOURCE_DIR "/models/healthy.json"), "ann");
+  hang_up_and_reopen(config::load_model(INSOLED_SOURCE_DIR "/models/healthy.json"), core::classifier_method::ann);
 }

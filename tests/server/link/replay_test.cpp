@@ -63,7 +63,7 @@ TEST(replay, a_recording_replays_to_the_same_states_every_time) {
   EXPECT_EQ(first, second);
   std::vector<core::raw_frame> frames;
   for (std::uint64_t k = 0; k < 2500; ++k) frames.push_back(test::scripted_frame(k));
-  EXPECT_EQ(first, test::offline_states(frames, test::test_model(), "tam"));
+  EXPECT_EQ(first, test::offline_states(frames, test::test_model(), core::classifier_method::tam));
 }
 
 TEST(replay, a_captured_stream_with_faults_replays_to_the_same_states_every_time) {
@@ -78,7 +78,7 @@ TEST(replay, a_captured_stream_with_faults_replays_to_the_same_states_every_time
   std::filesystem::remove(path);
   ASSERT_EQ(first.size(), w.delivered.size());
   EXPECT_EQ(first, second);
-  EXPECT_EQ(first, test::offline_states(w.delivered, test::test_model(), "tam"));
+  EXPECT_EQ(first, test::offline_states(w.delivered, test::test_model(), core::classifier_method::tam));
 }
 
 TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
@@ -110,7 +110,7 @@ TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
   EXPECT_EQ(st.counters.frames.bad_lines, 12u);
   std::vector<core::state> got;
   for (const auto& p : h.samples()) got.push_back(p.state);
-  EXPECT_EQ(got, test::offline_states(frames, test::test_model(), "tam"));
+  EXPECT_EQ(got, test::offline_states(frames, test::test_model(), core::classifier_method::tam));
 }
 
 TEST(paced_source, hands_out_samples_at_their_period_not_as_fast_as_it_can) {

@@ -61,7 +61,7 @@ std::unique_ptr<test::link_harness> link_to(const listener& l, const core::model
       [port](boost::asio::any_io_executor ex) {
         return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port);
       },
-      params, m, "tam");
+      params, m, core::classifier_method::tam);
 }
 
 }  // namespace
@@ -95,10 +95,9 @@ TEST(tcp_link, reads_frames_from_a_bridge_and_reconnects_when_it_closes) {
   EXPECT_EQ(st.counters.frames.lost_samples, a.lost + b.lost);
   auto frames = a.delivered;
   frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
-  const auto expected = test::offline_states(frames, test::test_model(), "tam");
-  const auto got = h.samples();
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
+  const auto cmp = test::compare_with_offline(h.samples(), test::offline_states(frames, test::test_model(), core::classifier_method::tam));
+  EXPECT_FALSE(cmp.sizes_differ);
+  EXPECT_EQ(cmp.mismatches, 0u);
 }
 
 TEST(tcp_link, a_refused_connection_is_retried_with_backoff_and_never_gives_up) {
@@ -153,12 +152,10 @@ TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_
 
   auto frames = a.delivered;
   frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
-  const auto expected = test::offline_states(frames, m, "tam");
   const auto got = h.samples();
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].state, expected[i]) << "sample " << i;
-  std::size_t bridged = 0;
-  const auto unbridged = test::offline_states(frames, test::test_model(), "tam");
-  for (std::size_t i = 0; i < got.size(); ++i) bridged += got[i].state != unbridged[i];
-  EXPECT_GT(bridged, 0u) << "the bridge changed nothing: the test does not test it";
+  const auto cmp = test::compare_with_offline(got, test::offline_states(frames, m, core::classifier_method::tam));
+  EXPECT_FALSE(cmp.sizes_differ);
+  EXPECT_EQ(cmp.mismatches, 0u);
+  const auto unbridged = test::compare_with_offline(got, test::offline_states(frames, test::test_model(), core::classifier_method::tam));
+  EXPECT_GT(unbridged.mismatches, 0u) << "the bridge changed nothing: the test does not test it";
 }

@@ -1,6 +1,7 @@
 #include "core/daily/episode_builder.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <utility>
 
 namespace insoled::core {
@@ -27,12 +28,13 @@ void episode_builder::accumulator::absorb(const accumulator& o) {
 }
 
 state episode_builder::accumulator::dominant(std::optional<state> except) const {
-  std::size_t best = 3;
+  std::optional<std::size_t> best;
   for (std::size_t i = 0; i < samples_by_state.size(); ++i) {
     if (except && i == code(*except)) continue;
-    if (best == 3 || samples_by_state[i] > samples_by_state[best]) best = i;
+    if (!best || samples_by_state[i] > samples_by_state[*best]) best = i;
   }
-  return static_cast<state>(best);
+  assert(best);  // `except` leaves two states
+  return static_cast<state>(*best);
 }
 
 episode_builder::episode_builder(episode_rules rules, std::string classifier)

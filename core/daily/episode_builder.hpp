@@ -55,7 +55,7 @@ class episode_builder {
     double confidence_sum = 0;
     std::uint64_t samples = 0;
     double gap_s = 0;
-    std::array<std::uint64_t, 3> samples_by_state{};
+    std::array<std::uint64_t, 3> samples_by_state{};  // indexed by the state code (PROTOCOL.md section 6)
 
     bool empty() const { return samples == 0; }
     void add(const classified_sample& s, int strikes);

@@ -3,6 +3,7 @@ insoled_add_test(link_tests
   SOURCES
     frame_script.cpp
     link_harness.cpp
+    link_supervisor_test.cpp
     pty_link_test.cpp
     replay_test.cpp
     tcp_link_test.cpp

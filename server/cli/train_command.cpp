@@ -38,8 +38,8 @@ int run_train(train_args& a) {
   std::size_t standing = 0, walking = 0;
   for (const auto& r : recs)
     for (const auto& s : r.samples) {
-      standing += s.state == 0;
-      walking += s.state == 1;
+      standing += s.state == static_cast<std::int8_t>(core::state::standing);
+      walking += s.state == static_cast<std::int8_t>(core::state::walking);
     }
   if (standing == 0 || walking == 0)
     throw std::runtime_error("the recordings need samples labelled standing (0) and walking (1)");

@@ -1,5 +1,7 @@
 #include "config/config_loader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -107,6 +109,25 @@ void check_combinations(const daemon_config& c) {
   if (!core::parse_link_fault_spec(s.faults, &why))
     throw config_error("source.faults must be none, bluetooth, harsh or a fault list, got " +
                        json(s.faults).dump() + ": " + why);
+  const auto& id = c.wearer.id;
+  if (id.size() > 64 || !std::all_of(id.begin(), id.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
+      }))
+    throw config_error("wearer.id must be 1 to 64 letters, digits, - or _ (or empty: a random id "
+                       "kept in the database), got " + json(id).dump());
+  if (c.wearer.name.empty() || c.wearer.name.size() > 200)
+    throw config_error("wearer.name must be 1 to 200 characters, got " + json(c.wearer.name).dump());
+  const auto& h = c.http;
+  if (h.tls_cert.empty() != h.tls_key.empty())
+    throw config_error("http.tls.cert and http.tls.key must be set together");
+  if (!h.tls_cert.empty())
+    throw config_error("http.tls.cert is set, but this build serves plain HTTP only (loopback); "
+                       "put a TLS proxy in front for remote access");
+  const bool loopback = h.bind == "127.0.0.1" || h.bind == "::1" || h.bind == "localhost" ||
+                        h.bind.starts_with("127.");
+  if (h.enabled && !loopback && !h.allow_plain_remote)
+    throw config_error("http.bind " + json(h.bind).dump() + " is not a loopback address: without "
+                       "TLS that needs http.allow_plain_remote=true");
   const auto& tz = c.wearer.time_zone;
   const std::filesystem::path zoneinfo = "/usr/share/zoneinfo";
   std::error_code ec;

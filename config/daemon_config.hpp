@@ -33,6 +33,10 @@ struct wearer_config {
   double height_m = 1.70;           // sensor geometry (PROTOCOL.md section 1)
   std::string group = "healthy";    // "healthy" or "patient": which default model
   std::string time_zone = "UTC";    // IANA name, for calendar days
+  // In every API path and export row: [A-Za-z0-9_-], 1..64 characters. Empty: a random id made
+  // once and kept in the database (db/meta.hpp).
+  std::string id;
+  std::string name = "wearer";      // the label a clinician reads
 };
 
 struct classifier_config {
@@ -48,9 +52,31 @@ struct storage_config {
   double raw_retention_days = 7;        // raw minutes older than this (behind the newest) go
 };
 
+// The clinicians' server (server/http/). Every limit bounds what a peer controls (STYLE habit 7).
 struct http_config {
-  std::string bind = "127.0.0.1";
-  std::uint16_t port = 8080;
+  bool enabled = true;
+  std::string bind = "127.0.0.1";   // without TLS only loopback, unless allow_plain_remote
+  std::uint16_t port = 8080;        // 0: any free port (the log says which)
+  std::string web_root = "web";     // the dashboard's files; relative to the working directory
+  std::string tls_cert;             // PEM files; both set: HTTPS and WSS (not built yet: refused)
+  std::string tls_key;
+  bool allow_plain_remote = false;  // bind a non-loopback address without TLS (warned at start)
+  std::uint32_t threads = 1;        // I/O threads of the server
+  std::uint32_t max_header_bytes = 8192;      // request line + headers; more: 431
+  std::uint32_t max_body_bytes = 65536;       // request body; more: 413
+  std::uint32_t max_target_bytes = 2048;      // request target; more: 414
+  double read_timeout_s = 10;       // a request must arrive whole within this
+  double idle_timeout_s = 60;       // a keep-alive connection without a request is closed
+  std::uint32_t max_connections = 1024;             // open TCP connections in all
+  std::uint32_t max_connections_per_address = 600;  // from one remote address
+  std::uint32_t max_stream_clients = 600;           // WebSocket clients in all
+  double requests_per_s_per_token = 50;  // sustained API requests per token or session (burst: 4 s of it)
+  double stream_rate_hz = 25;       // samples per second on the live stream (averaged)
+  double stream_history_s = 10;     // samples a new stream client gets first
+  std::uint32_t stream_queue_messages = 256;  // per client; samples dropped oldest first beyond
+  double stream_slow_close_s = 5;   // a client whose queue stays full this long is closed
+  double stream_idle_timeout_s = 30;  // no pong (or message) from the client for this long
+  std::uint32_t stream_max_message_bytes = 4096;  // inbound WebSocket message limit
 };
 
 struct logging_config {

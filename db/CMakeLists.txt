@@ -3,12 +3,16 @@
 find_package(SQLite3 REQUIRED)
 add_library(insoled_db STATIC
   connection.cpp
+  episode_row.cpp
   episode_store.cpp
   episode_writer.cpp
+  meta.cpp
   raw_minute_codec.cpp
   raw_minute_recorder.cpp
+  reader_pool.cpp
   schema.cpp
   statement.cpp
+  store_reader.cpp
   summary_table.cpp
   time_zone_file.cpp
   transaction.cpp

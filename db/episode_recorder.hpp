@@ -19,18 +19,23 @@ class episode_recorder {
                    double checkpoint_interval_s = 1.0)
       : writer_(writer), builder_(rules, std::move(classifier)), interval_s_(checkpoint_interval_s) {}
 
-  // One sample; never blocks on SQLite. Called on the real-time thread only.
-  void push(const core::classified_sample& s) {
-    writer_.submit(builder_.push(s));
+  // One sample; never blocks on SQLite. Called on the real-time thread only. Returns what the
+  // builder made of it (already handed to the writer).
+  core::builder_step push(const core::classified_sample& s) {
+    auto step = builder_.push(s);
+    writer_.submit(step);
     if (!last_checkpoint_t_s_ || s.t_s - *last_checkpoint_t_s_ >= interval_s_) {
       if (const auto open = builder_.in_progress()) writer_.checkpoint(*open);
       last_checkpoint_t_s_ = s.t_s;
     }
+    return step;
   }
   // At a clean stop: closes the open episode (cut short) and hands it to the writer.
-  void finish() {
-    writer_.submit(builder_.finish());
+  core::builder_step finish() {
+    auto step = builder_.finish();
+    writer_.submit(step);
     last_checkpoint_t_s_.reset();
+    return step;
   }
   // For live status.
   std::optional<core::episode> in_progress() const { return builder_.in_progress(); }

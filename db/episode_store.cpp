@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/day_summarizer.hpp"
+#include "db/episode_row.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
@@ -18,26 +19,9 @@ namespace insoled::db {
 
 namespace {
 
-constexpr const char* episode_columns =
-    "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s";
-
-void bind_episode(statement& st, const core::episode& e) {
-  st.bind(1, static_cast<int>(e.st)).bind(2, e.start_t_s).bind(3, e.end_t_s)
-      .bind(4, std::int64_t{e.steps}).bind(5, std::string_view(e.classifier))
-      .bind(6, e.mean_confidence).bind(7, e.gap_s);
-}
-
-core::episode read_episode(const statement& st) {
-  core::episode e;
-  e.st = static_cast<core::state>(st.column_int64(0));
-  e.start_t_s = st.column_double(1);
-  e.end_t_s = st.column_double(2);
-  e.steps = static_cast<long>(st.column_int64(3));
-  e.classifier = st.column_text(4);
-  e.mean_confidence = st.column_double(5);
-  e.gap_s = st.column_double(6);
-  return e;
-}
+using detail::bind_episode;
+using detail::episode_columns;
+using detail::read_episode;
 
 std::string sql(const char* head, const char* tail) { return std::string(head) + episode_columns + tail; }
 

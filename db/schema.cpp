@@ -88,6 +88,13 @@ INSERT INTO raw_minutes_v3 (minute_t_s, first_t_s, samples, data)
 DROP TABLE raw_minutes;
 ALTER TABLE raw_minutes_v3 RENAME TO raw_minutes;
 )sql",
+    // 4: facts about the file that outlive a run, e.g. the wearer id made on first start.
+    R"sql(
+CREATE TABLE meta (
+  key TEXT PRIMARY KEY,
+  value TEXT NOT NULL
+) WITHOUT ROWID;
+)sql",
 };
 
 }  // namespace

@@ -5,12 +5,13 @@
 //   1: episodes, gaps, in_progress (the checkpoint of the open episode)
 //   2: daily_summaries, raw_minutes
 //   3: raw_minutes keyed by (minute_t_s, first_t_s), data as db/raw_minute_codec.hpp
+//   4: meta (key/value facts about the file: the wearer's id, db/meta.hpp)
 
 namespace insoled::db {
 
 class connection;
 
-inline constexpr int schema_version = 3;
+inline constexpr int schema_version = 4;
 
 // Brings the file to `target` (default: the latest), each step in its own transaction. Throws
 // sqlite_error on failure (the file stays at the last completed version) and std::runtime_error

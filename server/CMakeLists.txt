@@ -6,7 +6,6 @@ add_library(insoled_server STATIC
   activity_json.cpp
   capture_feed.cpp
   classifier_setup.cpp
-  daemon.cpp
   link_supervisor.cpp
   live_link.cpp
   log.cpp
@@ -25,6 +24,14 @@ target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_
                       Threads::Threads
                       PRIVATE insoled_warnings)
 target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
+
+add_subdirectory(http)
+
+# `insoled run`: the link, the storage and the clinicians' server wired together.
+add_library(insoled_daemon STATIC daemon.cpp)
+target_include_directories(insoled_daemon PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(insoled_daemon PUBLIC insoled_http insoled_server PRIVATE insoled_warnings)
+target_compile_definitions(insoled_daemon PRIVATE INSOLED_VERSION="${PROJECT_VERSION}")
 
 add_library(insoled_cli STATIC
   cli/apen_command.cpp
@@ -48,7 +55,7 @@ add_library(insoled_cli STATIC
   cli/train_command.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_server CLI11::CLI11
+target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_daemon insoled_http insoled_server CLI11::CLI11
                       PRIVATE insoled_warnings)
 
 add_executable(insoled main.cpp)

@@ -6,9 +6,19 @@
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/strand.hpp>
 
+#include <iomanip>
+#include <random>
+#include <sstream>
+
 #include "core/sample_pipeline.hpp"
 #include "core/sensor_layout.hpp"
+#include "db/connection.hpp"
+#include "db/meta.hpp"
+#include "db/reader_pool.hpp"
+#include "db/schema.hpp"
+#include "db/time_zone_file.hpp"
 #include "server/classifier_setup.hpp"
+#include "server/http/http_server.hpp"
 #include "server/host_clock.hpp"
 #include "server/live_link.hpp"
 #include "server/log.hpp"
@@ -30,6 +40,26 @@ void log_summary(const status_snapshot& s) {
       s.counters.link_downs, ", open failures ", s.counters.open_failures, ", gaps ", s.counters.gaps);
 }
 
+// wearer.id, or the id kept in the database (made there on first start), or, without a
+// database, a random one for this run.
+std::string wearer_id_of(const config::daemon_config& c) {
+  if (!c.wearer.id.empty()) return c.wearer.id;
+  if (!c.storage.database.empty()) {
+    try {
+      db::connection conn(c.storage.database);
+      db::migrate(conn);
+      return db::ensure_wearer_id(conn);
+    } catch (const std::exception& e) {
+      log(log_level::warning, "insoled: cannot keep a wearer id in ", c.storage.database, " (", e.what(),
+          "); a random one for this run");
+    }
+  }
+  std::random_device rd;
+  std::ostringstream id;
+  id << std::hex << std::setfill('0') << std::setw(8) << rd() << std::setw(8) << rd();
+  return id.str();
+}
+
 }  // namespace
 
 int run_daemon(const config::daemon_config& c) {
@@ -47,9 +77,11 @@ int run_daemon(const config::daemon_config& c) {
       chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
+  // Before the storage thread opens the file: the migration runs here first.
+  const std::string wearer_id = c.http.enabled ? wearer_id_of(c) : std::string();
   std::unique_ptr<storage_sink> storage;
   if (!c.storage.database.empty()) {
-    storage = std::make_unique<storage_sink>(c, method);
+    storage = std::make_unique<storage_sink>(c, method, &status);
     const auto& r = c.episodes;
     log(log_level::info, "insoled: storing episodes in ", c.storage.database, " (minimum standing ",
         r.min_duration_s[0], " s, walking ", r.min_duration_s[1], " s, off feet ", r.min_duration_s[2],
@@ -59,6 +91,24 @@ int run_daemon(const config::daemon_config& c) {
       log(log_level::info, "insoled: keeping raw samples for ", c.storage.raw_retention_days, " days");
   }
   sample_sink* sink = storage.get();
+
+  std::unique_ptr<db::reader_pool> readers;
+  std::unique_ptr<http::http_server> server;
+  if (c.http.enabled) {
+    if (!c.storage.database.empty()) readers = std::make_unique<db::reader_pool>(c.storage.database);
+    http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
+                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
+                        &status, readers.get()};
+    server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, nullptr, INSOLED_VERSION,
+                                                 1 / sample_rate_hz);
+    server->attach({&status});
+    server->start();
+    log(log_level::info, "insoled: wearer ", server->wearers().front().id, " (", c.wearer.name,
+        "); dashboard at http://", c.http.bind, ":", server->port(), "/");
+    if (c.http.bind != "127.0.0.1" && c.http.bind != "::1" && c.http.bind != "localhost")
+      log(log_level::warning, "insoled: serving plain HTTP on ", c.http.bind,
+          " (http.allow_plain_remote): logins and patient data cross the network unencrypted");
+  }
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);
 
@@ -71,6 +121,7 @@ int run_daemon(const config::daemon_config& c) {
   link->start();
   io.run();  // returns once the link has stopped and its last handler has run
   if (sink) sink->flush();
+  if (server) server->stop();
   log_summary(status.snapshot(host_now_s()));
   return 0;
 }

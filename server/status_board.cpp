@@ -43,6 +43,17 @@ void status_board::publish(const core::pipeline_sample& s) {
   for (const auto& l : listeners_) l(s);
 }
 
+void status_board::publish_episode(const episode_event& e) {
+  {
+    std::lock_guard lock(mutex_);
+    if (e.what == episode_event::kind::started) status_.open_episode = e.episode;
+    else if (status_.open_episode && status_.open_episode->start_t_s <= e.episode.start_t_s)
+      status_.open_episode.reset();
+  }
+  changed_.notify_all();
+  for (const auto& l : episode_listeners_) l(e);
+}
+
 status_snapshot status_board::snapshot(double now_s) const {
   std::lock_guard lock(mutex_);
   status_snapshot out = status_;

@@ -11,10 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "core/episode.hpp"
 #include "core/sample_pipeline.hpp"
 #include "server/link_status.hpp"
 
 namespace insoled::server {
+
+// An episode the episode builder opened (as far as it is known then) or closed.
+struct episode_event {
+  enum class kind { started, ended } what = kind::started;
+  core::episode episode;
+};
 
 struct status_snapshot {
   link_state link = link_state::connecting;
@@ -27,6 +34,7 @@ struct status_snapshot {
   std::string method;      // classifier: "ann", "tam" or "cop_w"
   std::uint64_t samples = 0;                   // classified since start
   std::optional<core::pipeline_sample> current;  // the latest one (state, probability, forces)
+  std::optional<core::episode> open_episode;  // the episode in progress, as it was when it started
   double uptime_s = 0;
 };
 
@@ -41,6 +49,9 @@ class status_board {
   // Stores `s` as the current sample, then calls every listener with it (outside the lock).
   void publish(const core::pipeline_sample& s);
 
+  // Records the event (open_episode), then calls every episode listener with it.
+  void publish_episode(const episode_event& e);
+
   // Any thread.
   status_snapshot snapshot(double now_s) const;
 
@@ -53,6 +64,9 @@ class status_board {
   // block (post work elsewhere). REQUIRES: added before the link starts.
   using listener = std::function<void(const core::pipeline_sample&)>;
   void add_listener(listener l) { listeners_.push_back(std::move(l)); }
+  // The same for episode events.
+  using episode_listener = std::function<void(const episode_event&)>;
+  void add_episode_listener(episode_listener l) { episode_listeners_.push_back(std::move(l)); }
 
  private:
   mutable std::mutex mutex_;
@@ -60,6 +74,7 @@ class status_board {
   double start_s_;
   status_snapshot status_;
   std::vector<listener> listeners_;
+  std::vector<episode_listener> episode_listeners_;
 };
 
 }  // namespace insoled::server

@@ -23,14 +23,25 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
 
 }  // namespace
 
-storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier)
+storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier,
+                           status_board* status)
     : writer_(c.storage.database, writer_options_of(c)),
-      recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s) {
+      recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s),
+      status_(status) {
   if (c.storage.raw_samples) raw_.emplace(writer_);
 }
 
+void storage_sink::publish(const core::builder_step& step) {
+  if (!status_) return;
+  if (step.closed) status_->publish_episode({episode_event::kind::ended, *step.closed});
+  const auto open = recorder_.in_progress();
+  const std::optional<double> start = open ? std::optional(open->start_t_s) : std::nullopt;
+  if (open && start != open_start_t_s_) status_->publish_episode({episode_event::kind::started, *open});
+  open_start_t_s_ = start;
+}
+
 void storage_sink::flush() {
-  recorder_.finish();
+  publish(recorder_.finish());
   if (raw_) {
     raw_->finish();
     if (raw_->refused_rows() > 0 || raw_->dropped_samples() > 0)

@@ -14,6 +14,7 @@
 #include "db/episode_writer.hpp"
 #include "db/raw_minute_recorder.hpp"
 #include "server/sample_sink.hpp"
+#include "server/status_board.hpp"
 
 namespace insoled::server {
 
@@ -22,21 +23,27 @@ class storage_sink final : public sample_sink {
   // Starts the storage thread on c.storage.database (opened, migrated and recovered there; a
   // failing open is retried and logged, never fatal). Throws std::runtime_error (one line) for a
   // time zone that cannot be loaded. `classifier` names the method in the stored episodes.
-  storage_sink(const config::daemon_config& c, const std::string& classifier);
+  // Episodes opened and closed are published on `status` (may be null; must outlive the sink).
+  storage_sink(const config::daemon_config& c, const std::string& classifier, status_board* status = nullptr);
 
   void on_frame(const core::raw_frame& frame, double t_s) override {
     if (raw_) raw_->push(t_s, frame.adc);
   }
-  void on_sample(const core::pipeline_sample& s) override { recorder_.push(s.sample); }
+  void on_sample(const core::pipeline_sample& s) override { publish(recorder_.push(s.sample)); }
   // Holes reach the episode builder through the samples' gap_before; nothing more to do here.
   void on_gap(double, double) override {}
   // Closes the episode in progress (cut short) and waits, bounded, until everything is committed.
   void flush() override;
 
  private:
+  // Publishes step's closed episode and a newly opened one on status_.
+  void publish(const core::builder_step& step);
+
   db::episode_writer writer_;
   db::episode_recorder recorder_;
   std::optional<db::raw_minute_recorder> raw_;  // when storage.raw_samples
+  status_board* status_;
+  std::optional<double> open_start_t_s_;  // of the open episode last published
 };
 
 }  // namespace insoled::server

@@ -1,0 +1,72 @@
+#pragma once
+// One HTTP request in, one response out: the API's routing, authentication (Bearer token or
+// session cookie through access_gate), Origin and CSRF checks on state-changing requests, the
+// per-token rate limit, the session routes, the dashboard's static files, and errors as JSON
+// {"error","detail"} (docs/api.md). No I/O of its own besides the store and the files, so the
+// session classes, the tests and the fuzzer call it the same way.
+//
+// Threading: handle() and authorize_stream() from any I/O thread at once. Lifetime: the
+// wearers, the gate and the config must outlive the handler.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "config/daemon_config.hpp"
+#include "server/http/access_gate.hpp"
+#include "server/http/http_types.hpp"
+#include "server/http/rate_limiter.hpp"
+#include "server/http/static_files.hpp"
+#include "server/http/wearer_routes.hpp"
+#include "server/http/wearer_view.hpp"
+
+namespace insoled::server::http {
+
+inline constexpr std::string_view session_cookie = "insoled_session";
+
+struct stream_grant {
+  caller who;
+  const wearer_view* wearer = nullptr;
+};
+
+class request_handler {
+ public:
+  // `gate` null: no authentication available, every route but /health answers 401.
+  // `now_s`: the host clock (host_now_s), replaceable in tests.
+  request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate,
+                  std::string version, std::function<double()> now_s);
+
+  response handle(const request& req, std::string_view remote_address);
+
+  // The WebSocket handshake of /api/v1/wearers/{id}/stream: the caller and the wearer, or the
+  // error response to send instead. Checks Origin unless a Bearer token is sent (browsers send
+  // cookies cross-site, never an Authorization header).
+  std::variant<response, stream_grant> authorize_stream(const request& req, std::string_view remote_address);
+
+  // Whether `target` is a stream path (/api/v1/wearers/{id}/stream).
+  static bool is_stream_target(std::string_view target);
+
+ private:
+  response dispatch(const request& req, std::string_view remote_address, double now_s);
+  response session_route(const request& req, std::string_view remote_address, double now_s);
+  response static_route(const request& req, std::string_view path);
+  // The caller of an API request, or throws api_error 401 / 429.
+  caller authenticate(const request& req, std::string_view remote_address, double now_s);
+  // 403 unless Origin is this server (state-changing requests and stream handshakes).
+  void check_origin(const request& req) const;
+
+  const config::http_config& cfg_;
+  const wearer_list& wearers_;
+  access_gate* gate_;
+  std::string version_;
+  std::function<double()> now_s_;
+  std::unique_ptr<wearer_routes> routes_;
+  static_files files_;
+  rate_limiter per_token_;
+  rate_limiter failed_auth_;  // per address: guessing tokens or session ids
+};
+
+}  // namespace insoled::server::http

@@ -1,0 +1,35 @@
+#pragma once
+// What the server knows of one wearer: identity, zone, live status and store. The home daemon
+// serves one; the clinic hub will serve many through the same routes.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/time_zone.hpp"
+#include "db/reader_pool.hpp"
+#include "server/status_board.hpp"
+
+namespace insoled::server::http {
+
+struct wearer_view {
+  std::string id;          // in every path and export row
+  std::string name;        // label
+  std::string group;       // "healthy" or "patient"
+  core::time_zone tz = core::time_zone::utc();
+  double lag_s = 0;        // how far the live state lags the insole (the post-filter's hold-back)
+  std::string source;      // the link's source description
+  // Lifetime: both must outlive the server. status is never null; store is null without storage.
+  const status_board* status = nullptr;
+  db::reader_pool* store = nullptr;
+};
+
+using wearer_list = std::vector<wearer_view>;
+
+inline const wearer_view* find_wearer(const wearer_list& all, std::string_view id) {
+  for (const auto& w : all)
+    if (w.id == id) return &w;
+  return nullptr;
+}
+
+}  // namespace insoled::server::http

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include "db/episode_row.hpp"
+#include "db/meta.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
 #include "db/summary_table.hpp"
@@ -46,6 +47,11 @@ std::vector<core::gap> store_reader::gaps(double from_t_s, double to_t_s) {
   std::vector<core::gap> out;
   while (st.step()) out.push_back({st.column_double(0), st.column_double(1)});
   return out;
+}
+
+std::optional<std::string> store_reader::wearer_id() {
+  if (db_.user_version() < 4) return std::nullopt;
+  return stored_wearer_id(db_);
 }
 
 std::optional<double> store_reader::last_stored_t_s() {

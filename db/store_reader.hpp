@@ -40,6 +40,8 @@ class store_reader {
   std::optional<core::episode> in_progress();
   // Gaps overlapping [from_t_s, to_t_s), by start.
   std::vector<core::gap> gaps(double from_t_s, double to_t_s);
+  // The wearer id kept in the file (db/meta.hpp), if any (none before schema version 4).
+  std::optional<std::string> wearer_id();
   // The newest time anything was stored (an episode's or a gap's end), if any.
   std::optional<double> last_stored_t_s();
 

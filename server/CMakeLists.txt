@@ -31,7 +31,7 @@ add_subdirectory(http)
 add_library(insoled_daemon STATIC daemon.cpp)
 target_include_directories(insoled_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_daemon PUBLIC insoled_http insoled_server PRIVATE insoled_warnings)
-target_compile_definitions(insoled_daemon PRIVATE INSOLED_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(insoled_daemon PRIVATE INSOLED_VERSION="${PROJECT_VERSION}" BOOST_BEAST_USE_STD_STRING_VIEW)
 
 add_library(insoled_cli STATIC
   cli/apen_command.cpp
@@ -39,6 +39,7 @@ add_library(insoled_cli STATIC
   cli/command_line.cpp
   cli/decode_command.cpp
   cli/evaluate_command.cpp
+  cli/export_command.cpp
   cli/classify_command.cpp
   cli/factors_command.cpp
   cli/importance_command.cpp

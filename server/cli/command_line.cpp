@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "server/cli/commands.hpp"
+#include "server/cli/export_command.hpp"
 
 namespace insoled::server::cli {
 
@@ -20,6 +21,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_apen_command(app, out);
   add_simulate_command(app, out);
   add_summarize_command(app, out);
+  add_export_commands(app, out);
 }
 
 }  // namespace

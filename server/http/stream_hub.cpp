@@ -3,6 +3,7 @@
 #include <boost/asio/post.hpp>
 
 #include "server/host_clock.hpp"
+#include "server/log.hpp"
 
 namespace insoled::server::http {
 
@@ -73,10 +74,11 @@ std::size_t stream_hub::clients() const {
 
 void stream_hub::broadcast(const shared_text& m, message_kind kind) {
   std::size_t live = 0;
-  for (auto& w : clients_) {
-    if (auto c = w.lock()) {
+  for (std::size_t i = 0; i < clients_.size(); ++i) {
+    if (auto c = clients_[i].lock()) {
       c->deliver(m, kind);
-      clients_[live++] = std::move(w);
+      if (live != i) clients_[live] = std::move(clients_[i]);  // (a self-move would empty it)
+      ++live;
     }
   }
   clients_.resize(live);

@@ -8,6 +8,7 @@
 #include "server/activity_json.hpp"
 #include "server/http/activity_export.hpp"
 #include "server/http/api_error.hpp"
+#include "server/http/episode_listing.hpp"
 #include "server/http/query_params.hpp"
 #include "server/http/time_text.hpp"
 
@@ -221,21 +222,9 @@ response wearer_routes::episodes(const request& req, const wearer_view& w, std::
     if (!page.before_start_t_s) throw bad_parameter("cursor", "not a cursor this server gave out");
   }
   const auto format = format_of(req, q, false);
-  std::vector<listed_episode> out;
-  bool more = false;
-  read_store(w, [&](db::store_reader& r) {
-    if (!page.before_start_t_s) {
-      const auto open = r.in_progress();
-      if (open && open->start_t_s < page.to_t_s && open->end_t_s > page.from_t_s && (!page.state || *page.state == open->st))
-        out.push_back({*open, true});
-    }
-    page.limit = limit - out.size() + 1;
-    auto closed = r.episodes(page);
-    more = closed.size() == page.limit;
-    if (more) closed.pop_back();
-    for (auto& e : closed) out.push_back({std::move(e), false});
-    return 0;
-  });
+  const auto result = read_store(w, [&](db::store_reader& r) { return list_episodes(r, page, limit); });
+  const auto& out = result.episodes;
+  const bool more = result.more;
   const auto ew = export_of(w);
   if (format == export_format::csv) {
     auto res = make_response(req, status::ok, episodes_csv(ew, out), "text/csv; charset=utf-8");

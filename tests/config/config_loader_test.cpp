@@ -121,9 +121,12 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: unknown key sources (allowed: source, wearer, classifier, storage, episodes, summaries, http, "
        "logging)"},
       {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
-       "config: unknown key http.prt (allowed in http: bind, port)"},
+       "config: unknown key http.prt (allowed in http: enabled, bind, port, web_root, tls, allow_plain_remote, threads, "
+       "max_header_bytes, max_body_bytes, max_target_bytes, read_timeout_s, idle_timeout_s, max_connections, "
+       "max_connections_per_address, max_stream_clients, requests_per_s_per_token, stream_rate_hz, stream_history_s, "
+       "stream_queue_messages, stream_slow_close_s, stream_idle_timeout_s, stream_max_message_bytes)"},
       {"unknown --set key", nullptr, {"wearer.weight_kg=70"},
-       "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone)"},
+       "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone, id, name)"},
       {"unknown nested key", R"({"source": {"tcp": {"host": "x"}}})", {},
        "config: unknown key source.tcp (allowed in source: kind, path, host, port, baud, format, "
        "replay_speed, seed, faults, silence_timeout_s, backoff_initial_s, backoff_max_s)"},
@@ -138,7 +141,12 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
       {"port not an integer", R"({"http": {"port": 80.5}})", {},
        "config: http.port must be an integer, got 80.5"},
       {"port out of range", nullptr, {"http.port=70000"},
-       "config: http.port must be between 1 and 65535, got 70000"},
+       "config: http.port must be between 0 and 65535, got 70000"},
+      {"wearer id with a slash", nullptr, {"wearer.id=a/b"},
+       "config: wearer.id must be 1 to 64 letters, digits, - or _ (or empty: a random id kept in the database), got \"a/b\""},
+      {"plain HTTP on a public address", nullptr, {"http.bind=0.0.0.0"},
+       "config: http.bind \"0.0.0.0\" is not a loopback address: without TLS that needs http.allow_plain_remote=true"},
+      {"TLS half set", nullptr, {"http.tls.cert=/x.pem"}, "config: http.tls.cert and http.tls.key must be set together"},
       {"port as a string", R"({"source": {"port": "7000"}})", {},
        "config: source.port must be an integer, got \"7000\""},
       {"path of the wrong type", R"({"source": {"path": 3}})", {},

@@ -68,7 +68,7 @@ TEST(daemon_kill, kill_9_during_ingest_never_loses_committed_episodes) {
   constexpr int rounds = 5;
   for (int round = 0; round < rounds; ++round) {
     test::child_process daemon(test::insoled_argv(
-        {"run", "--set", "storage.database=" + db_path, "--set", "storage.checkpoint_interval_s=0.5", "--set",
+        {"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set", "storage.checkpoint_interval_s=0.5", "--set",
          "source.seed=" + std::to_string(round + 1), "--set", "logging.level=info"}));
     ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
     const double started_s = now_s();

@@ -37,7 +37,7 @@ TEST(daemon_storage, configured_rules_shape_the_record_and_raw_samples_keep_ever
   // Silences of 0.5 s about every second: with max_gap_inside_s = 0.2 each one ends an episode
   // (by default they would stay inside, as gap_s).
   test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "storage.database=" + db_path, "--set", "source.faults=silence=1:0.5", "--set",
+      {"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set", "source.faults=silence=1:0.5", "--set",
        "episodes.max_gap_inside_s=0.2", "--set", "summaries.valid_min_coverage_h=0", "--set",
        "storage.raw_samples=true", "--set", "storage.checkpoint_interval_s=0.5"}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();

@@ -69,7 +69,7 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
 
   const auto database = temp_path("pty.db");
   test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "source.kind=serial", "--set", "source.path=" + slave_path, "--set",
+      {"run", "--set", "http.port=0", "--set", "source.kind=serial", "--set", "source.path=" + slave_path, "--set",
        "classifier.model=" + model.path.string(), "--set", "classifier.method=tam", "--set",
        "storage.database=" + database.string()}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: opened", 20s)) << daemon.err();
@@ -98,7 +98,7 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
 
 TEST(run_command, runs_the_built_in_simulator_with_the_default_model_and_stops_on_sigint) {
   // Everything default (simulated day, ANN of models/healthy.json) but the database.
-  test::child_process daemon(test::insoled_argv({"run", "--set", "storage.database="}));
+  test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database="}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
   EXPECT_NE(daemon.err().find("source simulated day"), std::string::npos) << daemon.err();
   EXPECT_NE(daemon.err().find("classifier ann (model "), std::string::npos) << daemon.err();

@@ -1,9 +1,13 @@
 # The clinicians' server, real sockets on 127.0.0.1, a real SQLite file.
 insoled_add_test(http_tests
   SOURCES
+    ../child_process.cpp
     api_test.cpp
+    daemon_http_test.cpp
     http_test_support.cpp
     parsing_test.cpp
     static_files_test.cpp
     stream_test.cpp
   LIBS insoled_http)
+add_dependencies(http_tests insoled)
+target_compile_definitions(http_tests PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

@@ -1,0 +1,58 @@
+// `insoled run` as a process with its server on: the log names the dashboard's URL, /health
+// answers on it, the wearer id made on first start stays across restarts, and the stop is bounded.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "tests/server/child_process.hpp"
+#include "tests/server/http/http_test_support.hpp"
+
+using namespace insoled;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct started {
+  std::uint16_t port = 0;
+  std::string wearer;
+};
+
+started wait_for_dashboard(test::child_process& daemon) {
+  started s;
+  // The log writes each line whole: once "dashboard at" shows, its URL is there too.
+  if (!daemon.wait_for_stderr("dashboard at", 30s)) return s;
+  std::smatch m;
+  static const std::regex re("wearer ([0-9a-f]+) \\(wearer\\); dashboard at http://127\\.0\\.0\\.1:([0-9]+)/");
+  const std::string err = daemon.err();
+  if (std::regex_search(err, m, re)) {
+    s.wearer = m[1];
+    s.port = static_cast<std::uint16_t>(std::stoi(m[2]));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(daemon_http, run_serves_health_on_the_logged_url_and_keeps_the_wearer_id) {
+  test::temp_dir dir;
+  const auto db = dir.file("insoled.db");
+  std::string first_id;
+  for (int round = 0; round < 2; ++round) {
+    test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db,
+                                                   "--set", "http.web_root=" + std::string(INSOLED_SOURCE_DIR) + "/web"}));
+    const auto s = wait_for_dashboard(daemon);
+    ASSERT_NE(s.port, 0) << daemon.err();
+    const auto health = test::get(s.port, "/api/v1/health", "");
+    EXPECT_EQ(health.status, 200u);
+    EXPECT_EQ(nlohmann::json::parse(health.body)["status"], "ok");
+    EXPECT_EQ(test::get(s.port, "/", "").status, 200u);
+    EXPECT_EQ(test::get(s.port, "/api/v1/wearers/" + s.wearer + "/status", "").status, 401u);
+    if (round == 0) first_id = s.wearer;
+    else EXPECT_EQ(s.wearer, first_id);
+    EXPECT_EQ(s.wearer.size(), 16u);
+    daemon.signal(SIGTERM);
+    EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
+  }
+}

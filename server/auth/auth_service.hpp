@@ -1,0 +1,191 @@
+#pragma once
+// Who may read the clinicians' API: users with a role and an Argon2id password, browser sessions
+// (cookie + CSRF token) and API tokens for scripts, the failed-login limiter and the access log.
+// Everything lives in the daemon's SQLite file (tables of schema version 5, db/schema.hpp).
+//
+// Secrets: session ids, CSRF tokens and API tokens are 256 random bits from libsodium, encoded
+// base64url without padding (43 characters; API tokens carry the prefix "insoled_"). Only their
+// BLAKE2b-256 hashes are stored and they are found by hash, so the database never holds a usable
+// secret and no comparison runs over secret bytes. Passwords are stored as crypto_pwhash_str
+// (Argon2id, OPSLIMIT/MEMLIMIT_INTERACTIVE: about 64 MiB and 0.1 s per hash or check).
+//
+// Time: every `now_s` is seconds since the Unix epoch (UTC), passed in by the caller (tests
+// inject it; the server passes the wall clock). Nothing here sleeps or reads a clock.
+//
+// Threading: every member function is thread-safe. login() and the password operations block for
+// one Argon2id computation (about 0.1 s) and at most one runs at a time (64 MiB bound): call them
+// off the I/O threads. session(), bearer() and record_access() are short (one indexed SQLite
+// query; record_access usually only appends to a memory buffer).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/auth_limits.hpp"
+
+namespace insoled::server::auth {
+
+enum class role { clinician, admin };
+
+// "clinician" or "admin"; anything else (other case included) gives nullopt.
+std::optional<role> parse_role(std::string_view name);
+std::string_view role_name(role r);
+
+// Who made a request. From a session: token_id empty, csrf_token the session's CSRF token. From an
+// API token: token_id set, csrf_token empty.
+struct principal {
+  std::int64_t user_id = 0;
+  std::string user;
+  role r = role::clinician;
+  std::optional<std::int64_t> token_id;
+  std::string csrf_token;  // empty for bearer
+};
+
+// May `p` manage users and tokens and read the access log?
+inline bool is_admin(const principal& p) { return p.r == role::admin; }
+
+// True when `p` came from an API token (no CSRF token applies: browsers never send a bearer header
+// on their own) or `presented` equals the session's CSRF token (compared in constant time).
+bool csrf_ok(const principal& p, std::string_view presented);
+
+struct login_result {
+  enum class outcome { ok, bad_credentials, rate_limited };
+  outcome result = outcome::bad_credentials;
+  std::string session_id;         // ok: the cookie's value (the only copy; stored as a hash)
+  std::string csrf_token;         // ok: to hand to the page (also in principal.csrf_token)
+  std::int64_t retry_after_s = 0; // rate_limited: whole seconds until a new attempt is counted
+  std::optional<principal> who;   // ok only
+};
+
+struct user_info {
+  std::int64_t id = 0;
+  std::string name;
+  role r = role::clinician;
+  double created_t_s = 0;
+};
+
+struct token_info {
+  std::int64_t id = 0;
+  std::string user;
+  double created_t_s = 0;
+  std::optional<double> expires_t_s;  // empty: never expires
+  std::optional<double> revoked_t_s;  // set once revoked
+};
+
+// A new API token: `token` is shown once (only its hash is kept).
+struct created_token {
+  std::int64_t id = 0;
+  std::string token;
+  std::optional<double> expires_t_s;
+};
+
+struct access_entry {
+  std::int64_t id = 0;
+  double t_s = 0;          // the first access of this row
+  std::int64_t count = 1;  // identical accesses folded into this row (same second's batch)
+  std::int64_t user_id = 0;
+  std::string user;
+  std::optional<std::int64_t> token_id;
+  std::string action;      // what was done, the HTTP helper's words ("episodes", "export.csv")
+  std::string wearer_id;   // empty when not about one wearer
+  std::string remote_addr;
+};
+
+// An admin operation refused; `what()` is one line for a person, `kind` is for an HTTP status.
+class auth_error : public std::runtime_error {
+ public:
+  enum class kind {
+    invalid_name,    // 400: user names are 1-64 of [a-z0-9._-], starting with a letter or digit
+    weak_password,   // 400: passwords are 8-1024 bytes
+    invalid_value,   // 400: e.g. expires_days out of 1..3650
+    not_found,       // 404: no such user / token
+    already_exists,  // 409: the user name is taken
+    last_admin,      // 409: removing this user would leave no admin
+  };
+  auth_error(kind k, const std::string& what) : std::runtime_error(what), kind_(k) {}
+  kind code() const { return kind_; }
+
+ private:
+  kind kind_;
+};
+
+class auth_service {
+ public:
+  // Opens its own connection to the SQLite file at `database_path` (":memory:" for a private
+  // database, e.g. when storage.database is empty) and migrates it to the latest schema.
+  // Throws db::sqlite_error / std::runtime_error when the file cannot be opened or migrated, and
+  // std::runtime_error when libsodium cannot be initialised.
+  auth_service(const std::string& database_path, const config::auth_limits& limits = {});
+  ~auth_service();
+  auth_service(const auth_service&) = delete;
+  auth_service& operator=(const auth_service&) = delete;
+
+  // --- logins and sessions ---
+
+  // Checks the password and opens a session. Unknown user and wrong password give the same
+  // answer after the same work (a dummy hash is checked). After limits.login_max_failures failed
+  // attempts within login_window_s for one user name or from one address, attempts for that name
+  // or from that address are answered rate_limited for login_lockout_s, without checking the
+  // password. `remote_addr` is the peer's address as text (IPv6: whatever prefix the caller
+  // chooses to key on). Blocking (one Argon2id check).
+  login_result login(std::string_view user, std::string_view password, std::string_view remote_addr,
+                     double now_s);
+
+  // The session's principal, or nullopt when unknown, idle longer than session_idle_min or older
+  // than session_max_h (then it is deleted). Refreshes the idle expiry (written at most once a
+  // minute per session, so the idle expiry may come up to 60 s early). The role and user are read
+  // afresh: a removed user's sessions end at once.
+  std::optional<principal> session(std::string_view session_id, double now_s);
+
+  // Ends the session; false when there was none.
+  bool logout(std::string_view session_id);
+
+  // The API token's principal, or nullopt when unknown, revoked, expired or its user removed.
+  std::optional<principal> bearer(std::string_view token, double now_s);
+
+  // --- admin operations (the HTTP layer checks is_admin first; the CLI runs them directly) ---
+
+  std::vector<user_info> users();
+  // Throws auth_error (invalid_name, weak_password, already_exists). Blocking (one hash).
+  user_info add_user(std::string_view name, role r, std::string_view password, double now_s);
+  // Removes the user, its sessions and its tokens (the access log keeps the name). Throws
+  // auth_error (not_found, last_admin).
+  void remove_user(std::string_view name);
+  // Sets the password and ends the user's sessions. Throws auth_error (not_found, weak_password).
+  // Blocking (one hash).
+  void set_password(std::string_view name, std::string_view password);
+
+  // `expires_days` empty: never expires. Throws auth_error (not_found, invalid_value).
+  created_token create_token(std::string_view user, std::optional<int> expires_days, double now_s);
+  std::vector<token_info> tokens();  // every token, revoked and expired ones included, by id
+  // Revokes the token at once (its row stays, for the list). Throws auth_error (not_found).
+  void revoke_token(std::int64_t id, double now_s);
+
+  // --- access log ---
+
+  // Notes that `who` did `action` (on `wearer_id`, empty if none) from `remote_addr`. Buffered:
+  // written within about a second (on a later call with a later now_s, on access_log() or
+  // flush(), and at destruction); identical accesses in one batch fold into one row. Never throws
+  // (a failed write is logged to stderr and dropped).
+  void record_access(const principal& who, std::string_view action, std::string_view wearer_id,
+                     std::string_view remote_addr, double now_s);
+  // Rows with from_s <= t_s < to_s, newest first, at most `limit` (1..10000). Flushes first.
+  std::vector<access_entry> access_log(double from_s, double to_s, int limit);
+  void flush();
+
+  // --- first start ---
+
+  // When the database has no user at all, creates `admin` (role admin) with a random password of
+  // 20 characters and returns that password (the only time it is known); otherwise nullopt.
+  std::optional<std::string> ensure_admin(double now_s);
+
+ private:
+  struct impl;
+  std::unique_ptr<impl> impl_;
+};
+
+}  // namespace insoled::server::auth

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "config/auth_limits.hpp"
 #include "core/daily_summary.hpp"
 #include "core/episode_rules.hpp"
 
@@ -51,6 +52,7 @@ struct storage_config {
 struct http_config {
   std::string bind = "127.0.0.1";
   std::uint16_t port = 8080;
+  auth_limits auth;  // http.session_*, http.login_*
 };
 
 struct logging_config {

@@ -11,6 +11,8 @@ packages=(
   libsqlite3-dev sqlite3                # storage
   tzdata                                # IANA time zones for daily summaries (read as TZif files)
   e2fsprogs                             # chattr, for the read-only database test
+  libsodium-dev                         # clinicians' logins: Argon2id password hashes, random
+                                        # session ids and API tokens, constant-time comparisons
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)

@@ -80,6 +80,12 @@ TEST(config_loader, the_example_file_documents_every_key_with_its_default) {
   EXPECT_EQ(c.summaries.valid_min_coverage_h, d.summaries.valid_min_coverage_h);
   EXPECT_EQ(c.http.bind, d.http.bind);
   EXPECT_EQ(c.http.port, d.http.port);
+  EXPECT_EQ(c.http.auth.session_idle_min, d.http.auth.session_idle_min);
+  EXPECT_EQ(c.http.auth.session_max_h, d.http.auth.session_max_h);
+  EXPECT_EQ(c.http.auth.login_max_failures, d.http.auth.login_max_failures);
+  EXPECT_EQ(c.http.auth.login_window_s, d.http.auth.login_window_s);
+  EXPECT_EQ(c.http.auth.login_lockout_s, d.http.auth.login_lockout_s);
+  EXPECT_EQ(c.http.auth.login_tracked_max, d.http.auth.login_tracked_max);
   EXPECT_EQ(c.logging.level, d.logging.level);
 
   // And every key of the loader's table appears in it.
@@ -102,6 +108,18 @@ TEST(config_loader, overrides_apply_in_order_after_the_file) {
   EXPECT_DOUBLE_EQ(c.wearer.height_m, 1.8);
 }
 
+TEST(config_loader, login_and_session_limits_come_from_http_keys) {
+  temp_file f(R"({"http": {"session_idle_min": 10, "login_max_failures": 3}})");
+  const auto c = load_config(f.path.string(), {"http.session_max_h=2", "http.login_window_s=60",
+                                               "http.login_lockout_s=120", "http.login_tracked_max=500"});
+  EXPECT_EQ(c.http.auth.session_idle_min, 10);
+  EXPECT_EQ(c.http.auth.session_max_h, 2);
+  EXPECT_EQ(c.http.auth.login_max_failures, 3);
+  EXPECT_EQ(c.http.auth.login_window_s, 60);
+  EXPECT_EQ(c.http.auth.login_lockout_s, 120);
+  EXPECT_EQ(c.http.auth.login_tracked_max, 500u);
+}
+
 struct bad_case {
   const char* legend;
   const char* file;  // nullptr: no file
@@ -121,7 +139,7 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: unknown key sources (allowed: source, wearer, classifier, storage, episodes, summaries, http, "
        "logging)"},
       {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
-       "config: unknown key http.prt (allowed in http: bind, port)"},
+       "config: unknown key http.prt (allowed in http: bind, port, session_idle_min, session_max_h, login_max_failures, login_window_s, login_lockout_s, login_tracked_max)"},
       {"unknown --set key", nullptr, {"wearer.weight_kg=70"},
        "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone)"},
       {"unknown nested key", R"({"source": {"tcp": {"host": "x"}}})", {},
@@ -139,6 +157,8 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: http.port must be an integer, got 80.5"},
       {"port out of range", nullptr, {"http.port=70000"},
        "config: http.port must be between 1 and 65535, got 70000"},
+      {"no failed login allowed", nullptr, {"http.login_max_failures=0"},
+       "config: http.login_max_failures must be between 1 and 1000, got 0"},
       {"port as a string", R"({"source": {"port": "7000"}})", {},
        "config: source.port must be an integer, got \"7000\""},
       {"path of the wrong type", R"({"source": {"path": 3}})", {},

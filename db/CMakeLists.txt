@@ -1,17 +1,21 @@
 # db: owns SQLite. RAII connection/statement/transaction, schema and migrations, the episode and
-# summary store, the raw samples' encoding, the storage thread, and the time-zone file loader. Depends on core only.
+# summary store, the clinicians' users, sessions, tokens and access log, the raw samples' encoding, the storage thread, and the time-zone file loader. Depends on core only.
 find_package(SQLite3 REQUIRED)
 add_library(insoled_db STATIC
+  access_log_store.cpp
   connection.cpp
   episode_store.cpp
   episode_writer.cpp
   raw_minute_codec.cpp
   raw_minute_recorder.cpp
   schema.cpp
+  session_store.cpp
   statement.cpp
   summary_table.cpp
   time_zone_file.cpp
+  token_store.cpp
   transaction.cpp
+  user_store.cpp
 )
 target_include_directories(insoled_db PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_db PUBLIC insoled_core SQLite::SQLite3 Threads::Threads PRIVATE insoled_warnings)

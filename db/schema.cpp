@@ -88,19 +88,68 @@ INSERT INTO raw_minutes_v3 (minute_t_s, first_t_s, samples, data)
 DROP TABLE raw_minutes;
 ALTER TABLE raw_minutes_v3 RENAME TO raw_minutes;
 )sql",
+    // 4: the HTTP server's (meta); a placeholder until its branch is merged.
+    R"sql(SELECT 1;)sql",
+    // 5: the clinicians' logins (server/auth/auth_service.hpp). Secrets are stored only as
+    // BLAKE2b-256 hashes (32-byte BLOBs) of their text; passwords as crypto_pwhash_str strings.
+    // The access log keeps the user's name and ids after the user is removed (no foreign key).
+    R"sql(
+CREATE TABLE users (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL UNIQUE,
+  role TEXT NOT NULL CHECK (role IN ('clinician', 'admin')),
+  password_hash TEXT NOT NULL,
+  created_t_s REAL NOT NULL
+);
+CREATE TABLE api_tokens (
+  id INTEGER PRIMARY KEY,
+  user_id INTEGER NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+  token_hash BLOB NOT NULL UNIQUE,
+  created_t_s REAL NOT NULL,
+  expires_t_s REAL,
+  revoked_t_s REAL
+);
+CREATE TABLE sessions (
+  id INTEGER PRIMARY KEY,
+  user_id INTEGER NOT NULL REFERENCES users (id) ON DELETE CASCADE,
+  session_hash BLOB NOT NULL UNIQUE,
+  csrf_token TEXT NOT NULL,
+  created_t_s REAL NOT NULL,
+  last_seen_t_s REAL NOT NULL
+);
+CREATE INDEX sessions_user ON sessions (user_id);
+CREATE INDEX api_tokens_user ON api_tokens (user_id);
+CREATE TABLE access_log (
+  id INTEGER PRIMARY KEY,
+  t_s REAL NOT NULL,
+  count INTEGER NOT NULL,
+  user_id INTEGER NOT NULL,
+  user TEXT NOT NULL,
+  token_id INTEGER,
+  action TEXT NOT NULL,
+  wearer_id TEXT NOT NULL,
+  remote_addr TEXT NOT NULL
+);
+CREATE INDEX access_log_time ON access_log (t_s);
+)sql",
 };
 
 }  // namespace
 
 void migrate(connection& db, int target) {
-  const int have = db.user_version();
-  if (have > schema_version)
-    throw std::runtime_error("database " + db.path() + " has schema version " + std::to_string(have) +
-                             ", newer than this program's " + std::to_string(schema_version));
-  for (int v = have + 1; v <= target; ++v) {
+  auto too_new = [&db](int have) {
+    return std::runtime_error("database " + db.path() + " has schema version " + std::to_string(have) +
+                              ", newer than this program's " + std::to_string(schema_version));
+  };
+  if (db.user_version() > schema_version) throw too_new(db.user_version());
+  for (;;) {
+    if (db.user_version() >= target) return;  // without a write lock when there is nothing to do
     transaction tx(db);
-    db.exec(migrations[static_cast<std::size_t>(v - 1)]);
-    db.set_user_version(v);
+    const int have = db.user_version();  // again, under the lock
+    if (have > schema_version) throw too_new(have);
+    if (have >= target) return;
+    db.exec(migrations[static_cast<std::size_t>(have)]);
+    db.set_user_version(have + 1);
     tx.commit();
   }
 }

@@ -5,14 +5,18 @@
 //   1: episodes, gaps, in_progress (the checkpoint of the open episode)
 //   2: daily_summaries, raw_minutes
 //   3: raw_minutes keyed by (minute_t_s, first_t_s), data as db/raw_minute_codec.hpp
+//   4: (the HTTP server's: meta, with the wearer id)
+//   5: users, api_tokens, sessions, access_log (the clinicians' logins, server/auth/)
 
 namespace insoled::db {
 
 class connection;
 
-inline constexpr int schema_version = 3;
+inline constexpr int schema_version = 5;
 
-// Brings the file to `target` (default: the latest), each step in its own transaction. Throws
+// Brings the file to `target` (default: the latest), each step in its own transaction, which
+// reads the version again under the write lock (so connections that migrate the same file at
+// once, such as the daemon's storage and its logins, each run a step at most once). Throws
 // sqlite_error on failure (the file stays at the last completed version) and std::runtime_error
 // for a file newer than this program.
 void migrate(connection& db, int target = schema_version);

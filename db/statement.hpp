@@ -48,4 +48,17 @@ class statement {
   sqlite3_stmt* st_ = nullptr;
 };
 
+// Resets a statement kept for reuse when the scope ends, so that it is ready for its next use
+// even when reading a row threw. Lifetime: must not outlive the statement.
+class reset_on_exit {
+ public:
+  explicit reset_on_exit(statement& st) : st_(st) {}
+  ~reset_on_exit() { st_.reset(); }
+  reset_on_exit(const reset_on_exit&) = delete;
+  reset_on_exit& operator=(const reset_on_exit&) = delete;
+
+ private:
+  statement& st_;
+};
+
 }  // namespace insoled::db

@@ -1,6 +1,8 @@
 # server: the wiring. Owns Asio/Beast, threads, signals, the command line and main().
 find_package(Boost 1.74 REQUIRED)
 
+add_subdirectory(auth)
+
 # The daemon: sources, link supervision, the real-time pipeline's wiring, status, logging.
 add_library(insoled_server STATIC
   activity_json.cpp
@@ -20,7 +22,7 @@ add_library(insoled_server STATIC
   tcp_source.cpp
 )
 target_include_directories(insoled_server PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_db Boost::headers
+target_link_libraries(insoled_server PUBLIC insoled_core insoled_config insoled_db insoled_auth Boost::headers
                       nlohmann_json::nlohmann_json
                       Threads::Threads
                       PRIVATE insoled_warnings)
@@ -28,14 +30,17 @@ target_compile_definitions(insoled_server PUBLIC BOOST_ASIO_NO_DEPRECATED)
 
 add_library(insoled_cli STATIC
   cli/apen_command.cpp
+  cli/auth_database.cpp
   cli/byte_sink.cpp
   cli/command_line.cpp
+  cli/config_flags.cpp
   cli/decode_command.cpp
   cli/evaluate_command.cpp
   cli/classify_command.cpp
   cli/factors_command.cpp
   cli/importance_command.cpp
   cli/model_summary.cpp
+  cli/password_prompt.cpp
   cli/recording_inputs.cpp
   cli/recording_stream.cpp
   cli/report_table.cpp
@@ -45,7 +50,10 @@ add_library(insoled_cli STATIC
   cli/summarize_command.cpp
   cli/simulate_stream.cpp
   cli/simulate_trials.cpp
+  cli/token_command.cpp
   cli/train_command.cpp
+  cli/user_command.cpp
+  cli/utc_text.cpp
 )
 target_include_directories(insoled_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(insoled_cli PUBLIC insoled_core insoled_config insoled_server CLI11::CLI11

@@ -8,6 +8,7 @@
 
 #include "core/sample_pipeline.hpp"
 #include "core/sensor_layout.hpp"
+#include "server/auth/auth_service.hpp"
 #include "server/classifier_setup.hpp"
 #include "server/host_clock.hpp"
 #include "server/live_link.hpp"
@@ -28,6 +29,12 @@ void log_summary(const status_snapshot& s) {
       " samples classified; frames ", f.frames, ", lost samples ", f.lost_samples, ", CRC errors ",
       f.crc_errors, ", bad lines ", f.bad_lines, ", skipped bytes ", f.bytes_skipped, "; link downs ",
       s.counters.link_downs, ", open failures ", s.counters.open_failures, ", gaps ", s.counters.gaps);
+}
+
+// "http://127.0.0.1:8080/" ("http://[::1]:8080/" for an IPv6 address).
+std::string dashboard_url(const config::http_config& h) {
+  const bool v6 = h.bind.find(':') != std::string::npos;
+  return "http://" + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(h.port) + "/";
 }
 
 }  // namespace
@@ -58,6 +65,10 @@ int run_daemon(const config::daemon_config& c) {
     if (c.storage.raw_samples)
       log(log_level::info, "insoled: keeping raw samples for ", c.storage.raw_retention_days, " days");
   }
+  // The clinicians' logins; on the first start (no user) `admin` gets a random password, shown once.
+  auth::auth_service logins(c.storage.database.empty() ? ":memory:" : c.storage.database, c.http.auth);
+  if (const auto password = logins.ensure_admin(host_now_s()))
+    log(log_level::warning, "dashboard: ", dashboard_url(c.http), " — log in as admin with password ", *password);
   sample_sink* sink = storage.get();
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);

@@ -12,6 +12,10 @@
 // Time: every `now_s` is seconds since the Unix epoch (UTC), passed in by the caller (tests
 // inject it; the server passes the wall clock). Nothing here sleeps or reads a clock.
 //
+// Errors: besides what each function names, any of them may throw db::sqlite_error when the
+// database fails (SQLITE_BUSY after the busy timeout while another process writes, a full disk):
+// an HTTP layer answers 503.
+//
 // Threading: every member function is thread-safe. login() and the password operations block for
 // one Argon2id computation (about 0.1 s) and at most one runs at a time (64 MiB bound): call them
 // off the I/O threads. session(), bearer() and record_access() are short (one indexed SQLite
@@ -26,6 +30,8 @@
 #include <vector>
 
 #include "config/auth_limits.hpp"
+#include "db/access_log_store.hpp"
+#include "server/auth/password_hash.hpp"
 
 namespace insoled::server::auth {
 
@@ -83,17 +89,9 @@ struct created_token {
   std::optional<double> expires_t_s;
 };
 
-struct access_entry {
-  std::int64_t id = 0;
-  double t_s = 0;          // the first access of this row
-  std::int64_t count = 1;  // identical accesses folded into this row (same second's batch)
-  std::int64_t user_id = 0;
-  std::string user;
-  std::optional<std::int64_t> token_id;
-  std::string action;      // what was done, the HTTP helper's words ("episodes", "export.csv")
-  std::string wearer_id;   // empty when not about one wearer
-  std::string remote_addr;
-};
+// One row of the access log: t_s, count (identical accesses of one batch folded), user_id, user,
+// token_id, action, wearer_id, remote_addr (db/access_log_store.hpp).
+using access_entry = db::access_row;
 
 // An admin operation refused; `what()` is one line for a person, `kind` is for an HTTP status.
 class auth_error : public std::runtime_error {
@@ -118,8 +116,10 @@ class auth_service {
   // Opens its own connection to the SQLite file at `database_path` (":memory:" for a private
   // database, e.g. when storage.database is empty) and migrates it to the latest schema.
   // Throws db::sqlite_error / std::runtime_error when the file cannot be opened or migrated, and
-  // std::runtime_error when libsodium cannot be initialised.
-  auth_service(const std::string& database_path, const config::auth_limits& limits = {});
+  // std::runtime_error when libsodium cannot be initialised. `cost`: password_cost::minimal only
+  // in tests (fast logins), and then for every hash of that database.
+  auth_service(const std::string& database_path, const config::auth_limits& limits = {},
+               password_cost cost = password_cost::interactive);
   ~auth_service();
   auth_service(const auth_service&) = delete;
   auth_service& operator=(const auth_service&) = delete;

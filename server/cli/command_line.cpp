@@ -20,6 +20,15 @@ void register_all(CLI::App& app, command_registry& out) {
   add_apen_command(app, out);
   add_simulate_command(app, out);
   add_summarize_command(app, out);
+  add_user_command(app, out);
+  add_token_command(app, out);
+}
+
+// "user add" for `insoled user add`: the command's names below the application.
+std::string command_path(const CLI::App* a) {
+  std::string path = a->get_name();
+  for (const CLI::App* p = a->get_parent(); p && p->get_parent(); p = p->get_parent()) path = p->get_name() + " " + path;
+  return path;
 }
 
 }  // namespace
@@ -41,7 +50,10 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // One clear line; CLI11 names the option or argument at fault.
     std::string where = "insoled";
-    for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
+    for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
+      sub = sub->get_subcommands().front();
+      where += " " + sub->get_name();
+    }
     std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
     return exit_usage;
   }
@@ -51,7 +63,7 @@ int run_command_line(int argc, char** argv) {
     try {
       return c.run();
     } catch (const std::exception& e) {
-      std::cerr << "insoled " << c.app->get_name() << ": " << e.what() << "\n";
+      std::cerr << "insoled " << command_path(c.app) << ": " << e.what() << "\n";
       return exit_failure;
     }
   }

@@ -18,5 +18,7 @@ void add_apen_command(CLI::App& app, command_registry& out);        // apen_comm
 void add_simulate_command(CLI::App& app, command_registry& out);
 void add_summarize_command(CLI::App& app, command_registry& out);  // summarize_command.cpp    // simulate_command.cpp
 void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
+void add_user_command(CLI::App& app, command_registry& out);        // user_command.cpp
+void add_token_command(CLI::App& app, command_registry& out);       // token_command.cpp
 
 }  // namespace insoled::server::cli

@@ -1,8 +1,6 @@
 // `insoled train --out MODEL.json [--seed S] [--test-fraction F] RECORDINGS...`: fits TAM, the
 // COP_W threshold and the ANN on labelled recordings split by recording, saves the model, prints
 // the test report.
-#include <chrono>
-#include <ctime>
 #include <iostream>
 #include <optional>
 
@@ -12,6 +10,7 @@
 #include "server/cli/model_summary.hpp"
 #include "server/cli/recording_inputs.hpp"
 #include "server/cli/report_table.hpp"
+#include "server/cli/utc_text.hpp"
 
 namespace insoled::server::cli {
 
@@ -23,15 +22,6 @@ struct train_args {
   core::training_options opt;
   std::optional<double> cop_w_lowpass_hz;  // unset: the COP_W threshold reads opt.factors
 };
-
-std::string utc_now() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char b[32];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return b;
-}
 
 int run_train(train_args& a) {
   const auto recs = read_recording_inputs(a.inputs);

@@ -4,4 +4,5 @@ insoled_add_test(db_tests
     episode_writer_test.cpp
     raw_minute_codec_test.cpp
     raw_minute_recorder_test.cpp
+    user_store_test.cpp
   LIBS insoled_db)

@@ -32,3 +32,5 @@ insoled_add_test(daemon_tests
     run_command_test.cpp
   LIBS insoled_server util)
 add_dependencies(daemon_tests insoled)
+
+add_subdirectory(auth)

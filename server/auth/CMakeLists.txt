@@ -1,0 +1,13 @@
+# The clinicians' logins: users, sessions, API tokens, the failed-login limiter and the access
+# log, over db/'s stores. libsodium lives here: Argon2id password hashes, random secrets, their
+# BLAKE2b hashes and constant-time comparisons.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+add_library(insoled_auth STATIC
+  auth_service.cpp
+  login_limiter.cpp
+  password_hash.cpp
+  secret.cpp
+)
+target_include_directories(insoled_auth PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(insoled_auth PUBLIC insoled_config insoled_db PRIVATE PkgConfig::SODIUM insoled_warnings)

@@ -25,6 +25,11 @@ insoled_add_benchmark(bench_db
     raw_samples_bench.cpp
   LIBS insoled_db)
 target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})
+insoled_add_benchmark(bench_auth
+  SOURCES
+    auth_bench.cpp
+    bench_main.cpp
+  LIBS insoled_auth)
 
 # The daemon's latency through a pty, and CPU and memory of a running `insoled run` (a plain
 # program printing percentiles; see its header).

@@ -227,7 +227,7 @@ TEST(episode_store, migrates_a_version_2_file_in_place_keeping_its_rows) {
   const auto path = dir.file("v2.db");
   make_old_file(path, 2, "INSERT INTO raw_minutes (minute_t_s, samples, data) VALUES (120, 3, x'0102')");
   db::episode_store store(path);
-  EXPECT_EQ(store.db().user_version(), 3);
+  EXPECT_EQ(store.db().user_version(), db::schema_version);
   const auto eps = store.episodes_between(0, 1000);
   ASSERT_EQ(eps.size(), 1u);
   EXPECT_EQ(eps[0].steps, 100);

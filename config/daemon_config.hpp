@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "config/auth_limits.hpp"
 #include "core/daily_summary.hpp"
 #include "core/episode_rules.hpp"
 
@@ -77,6 +78,7 @@ struct http_config {
   double stream_slow_close_s = 5;   // a client whose queue stays full this long is closed
   double stream_idle_timeout_s = 30;  // no pong (or message) from the client for this long
   std::uint32_t stream_max_message_bytes = 4096;  // inbound WebSocket message limit
+  auth_limits auth;  // http.session_*, http.login_*
 };
 
 struct logging_config {

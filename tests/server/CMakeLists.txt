@@ -33,3 +33,5 @@ insoled_add_test(daemon_tests
   LIBS insoled_server util)
 add_dependencies(daemon_tests insoled)
 add_subdirectory(http)
+
+add_subdirectory(auth)

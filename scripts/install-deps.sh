@@ -16,6 +16,8 @@ packages=(
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)
+  zlib1g-dev                            # gzip of the dashboard's files (server/http/static_files)
+  wrk                                   # the HTTP server's load benchmark (BENCHMARKS.md)
 )
 
 missing=()

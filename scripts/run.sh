@@ -1,8 +1,32 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, and runs the daemon, `insoled run` (with no
-# configuration: the built-in simulated day, the default model, episodes in ./insoled.db) until
-# Ctrl-C. Extra arguments go to `insoled run`, e.g. --config FILE or --set key=value.
+# configuration: the built-in simulated day, the default model, episodes in ./insoled.db, the
+# dashboard and REST API on http://127.0.0.1:8080/) until Ctrl-C. Extra arguments go to
+# `insoled run`, e.g. --config FILE or --set key=value. Once the link is up, the dashboard's URL
+# and, on the first start, the admin's password are repeated on the last lines.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
-exec "$root/build/server/insoled" run "$@"
+log="$(mktemp)"
+"$root/build/server/insoled" run --set http.web_root="$root/web" "$@" 2> >(tee "$log" >&2) &
+pid=$!
+trap 'kill -INT "$pid" 2>/dev/null || true' INT TERM
+for _ in $(seq 300); do
+  grep -q "link: up" "$log" && break
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+url="$(grep -o 'dashboard at [^ ]*' "$log" | tail -n 1 | cut -d' ' -f3 || true)"
+password="$(grep -o 'log in as admin with password [^ ]*' "$log" | tail -n 1 | awk '{print $NF}' || true)"
+if [ -n "$url" ]; then
+  echo "insoled: the dashboard is at $url" >&2
+  if [ -n "$password" ]; then
+    echo "insoled: log in as admin with password $password (shown on the first start only)" >&2
+  else
+    echo "insoled: log in with your user (insoled user add NAME --role admin makes one)" >&2
+  fi
+fi
+status=0
+wait "$pid" || status=$?
+rm -f "$log"
+exit "$status"

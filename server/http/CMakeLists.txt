@@ -2,6 +2,7 @@
 find_package(ZLIB REQUIRED)
 add_library(insoled_http STATIC
   activity_export.cpp
+  admin_routes.cpp
   auth_gate.cpp
   connection_limits.cpp
   episode_listing.cpp

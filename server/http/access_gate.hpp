@@ -10,6 +10,10 @@
 #include <string>
 #include <string_view>
 
+namespace insoled::server::auth {
+class auth_service;
+}
+
 namespace insoled::server::http {
 
 enum class caller_role { clinician, admin };
@@ -42,6 +46,8 @@ class access_gate {
   // The access log: `who` read or exported `action` ("summaries", "episodes", ...) of a wearer.
   virtual void record_access(const caller& who, std::string_view action, std::string_view wearer_id,
                              std::string_view remote_address, double now_s) = 0;
+  // The service behind the admin routes (/users, /tokens, /audit); null: those answer 501.
+  virtual auth::auth_service* admin_service() { return nullptr; }
 };
 
 }  // namespace insoled::server::http

@@ -22,7 +22,7 @@ class auth_gate final : public access_gate {
   void record_access(const caller& who, std::string_view action, std::string_view wearer_id,
                      std::string_view remote_address, double now_s) override;
 
-  auth::auth_service& service() { return service_; }
+  auth::auth_service* admin_service() override { return &service_; }
 
  private:
   auth::auth_service& service_;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "server/http/admin_routes.hpp"
 #include "server/http/api_error.hpp"
 
 namespace insoled::server::http {
@@ -14,6 +15,7 @@ using nlohmann::json;
 using beast_http::field;
 using beast_http::status;
 using beast_http::verb;
+using beast_http::to_string;
 
 std::vector<std::string_view> split_path(std::string_view path) {
   std::vector<std::string_view> out;
@@ -169,7 +171,11 @@ response request_handler::dispatch(const request& req, std::string_view remote_a
   }
   if (seg[0] == "users" || seg[0] == "tokens" || seg[0] == "audit") {
     if (who.role != caller_role::admin) throw api_error(status::forbidden, "forbidden", "only an admin may do this");
-    throw api_error(status::not_implemented, "not_implemented", "user and token administration is not wired yet");
+    auto* service = gate_->admin_service();
+    if (!service) throw api_error(status::not_implemented, "not_implemented", "no user administration on this server");
+    gate_->record_access(who, std::string("admin ") + std::string(to_string(req.method())) + " " + std::string(seg[0]), "",
+                         remote_address, now_s);
+    return admin_route(*service, req, seg, query, now_s);
   }
   throw api_error(status::not_found, "not_found", "no such API route");
 }

@@ -2,6 +2,8 @@
 insoled_add_test(http_tests
   SOURCES
     ../child_process.cpp
+    ../process.cpp
+    admin_test.cpp
     api_test.cpp
     daemon_http_test.cpp
     http_test_support.cpp

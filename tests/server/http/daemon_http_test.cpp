@@ -49,8 +49,29 @@ TEST(daemon_http, run_serves_health_on_the_logged_url_and_keeps_the_wearer_id) {
     EXPECT_EQ(nlohmann::json::parse(health.body)["status"], "ok");
     EXPECT_EQ(test::get(s.port, "/", "").status, 200u);
     EXPECT_EQ(test::get(s.port, "/api/v1/wearers/" + s.wearer + "/status", "").status, 401u);
-    if (round == 0) first_id = s.wearer;
-    else EXPECT_EQ(s.wearer, first_id);
+    // First start: admin with a random password, printed once with the URL (right after the
+    // URL line, before the link comes up); it logs in.
+    daemon.wait_for_stderr(round == 0 ? "log in as admin" : "link: up", 30s);
+    std::smatch m;
+    const std::string err = daemon.err();
+    const bool printed = std::regex_search(
+        err, m, std::regex("dashboard: http://127\\.0\\.0\\.1:[0-9]+/ .* log in as admin with password ([^ \n]+)"));
+    if (round == 0) {
+      first_id = s.wearer;
+      ASSERT_TRUE(printed) << err;
+      const std::string origin = "http://127.0.0.1:" + std::to_string(s.port);
+      const auto login = test::fetch(s.port, boost::beast::http::verb::post, "/api/v1/session",
+                                     {{"Origin", origin}, {"Content-Type", "application/json"}},
+                                     nlohmann::json{{"user", "admin"}, {"password", m[1].str()}}.dump());
+      ASSERT_EQ(login.status, 200u) << login.body;
+      const auto cookie = login.header("set-cookie").substr(0, login.header("set-cookie").find(';'));
+      const auto wearers = test::fetch(s.port, boost::beast::http::verb::get, "/api/v1/wearers", {{"Cookie", cookie}});
+      EXPECT_EQ(wearers.status, 200u) << wearers.body;
+      EXPECT_NE(wearers.body.find(s.wearer), std::string::npos);
+    } else {
+      EXPECT_EQ(s.wearer, first_id);
+      EXPECT_FALSE(printed) << "the password is printed on the first start only";
+    }
     EXPECT_EQ(s.wearer.size(), 16u);
     daemon.signal(SIGTERM);
     EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();

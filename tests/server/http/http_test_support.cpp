@@ -9,6 +9,7 @@
 #include "db/summary_table.hpp"
 #include "db/transaction.hpp"
 #include "server/host_clock.hpp"
+#include "server/http/auth_gate.hpp"
 
 namespace insoled::test {
 
@@ -140,7 +141,7 @@ config::http_config http_fixture::default_config() {
   return c;
 }
 
-http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_store)
+http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_store, bool real_auth)
     : db_path_(dir_.file("insoled.db")), cfg_(std::move(cfg)), status_(server::host_now_s(), "test source", "ann") {
   const double now = server::host_now_s();
   data_.today_start_t_s = std::floor(now / 86400) * 86400;
@@ -193,7 +194,17 @@ http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_stor
   }
   server::http::wearer_view w{wearer_id, "Test Wearer", "patient", core::time_zone::utc(), 0.69, "test source",
                               &status_, readers_.get()};
-  server_ = std::make_unique<server::http::http_server>(cfg_, server::http::wearer_list{w}, &gate_, "test-version", 0.01);
+  server::http::access_gate* gate = &gate_;
+  if (real_auth) {
+    auth_ = std::make_unique<server::auth::auth_service>(db_path_, config::auth_limits{}, server::auth::password_cost::minimal);
+    auth_->add_user("root", server::auth::role::admin, "root-password", now);
+    auth_->add_user("ann", server::auth::role::clinician, "ann-password", now);
+    root_token_ = auth_->create_token("root", std::nullopt, now).token;
+    ann_token_ = auth_->create_token("ann", std::nullopt, now).token;
+    auth_gate_ = std::make_unique<server::http::auth_gate>(*auth_);
+    gate = auth_gate_.get();
+  }
+  server_ = std::make_unique<server::http::http_server>(cfg_, server::http::wearer_list{w}, gate, "test-version", 0.01);
   server_->attach({&status_});
   server_->start();
 }

@@ -17,6 +17,7 @@
 #include "config/daemon_config.hpp"
 #include "db/episode_store.hpp"
 #include "db/reader_pool.hpp"
+#include "server/auth/auth_service.hpp"
 #include "server/http/access_gate.hpp"
 #include "server/http/http_server.hpp"
 #include "server/status_board.hpp"
@@ -75,7 +76,10 @@ class http_fixture {
  public:
   // Stores 30 days of summaries, `episodes` walking/standing episodes across the last hours, two
   // gaps and an in-progress checkpoint; then starts the server with `cfg` tweaks applied.
-  explicit http_fixture(config::http_config cfg = default_config(), int episodes = 250, bool with_store = true);
+  // `real_auth`: server/auth's auth_service on the same file (users root/root-password, admin, and
+  // ann/ann-password, clinician, each with a token: real_token(...)) instead of the fake gate.
+  explicit http_fixture(config::http_config cfg = default_config(), int episodes = 250, bool with_store = true,
+                        bool real_auth = false);
   ~http_fixture();
   static config::http_config default_config();
 
@@ -85,6 +89,8 @@ class http_fixture {
   const stored_data& data() const { return data_; }
   const std::string& db_path() const { return db_path_; }
   temp_dir& dir() { return dir_; }
+  // With real_auth: the API token of "root" (admin) or "ann" (clinician).
+  const std::string& real_token(bool admin) const { return admin ? root_token_ : ann_token_; }
   server::http::http_server& server() { return *server_; }
 
  private:
@@ -93,6 +99,9 @@ class http_fixture {
   stored_data data_;
   config::http_config cfg_;
   fake_gate gate_;
+  std::unique_ptr<server::auth::auth_service> auth_;
+  std::unique_ptr<server::http::access_gate> auth_gate_;
+  std::string root_token_, ann_token_;
   server::status_board status_;
   std::unique_ptr<db::reader_pool> readers_;
   std::unique_ptr<server::http::http_server> server_;

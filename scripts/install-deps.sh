@@ -11,9 +11,13 @@ packages=(
   libsqlite3-dev sqlite3                # storage
   tzdata                                # IANA time zones for daily summaries (read as TZif files)
   e2fsprogs                             # chattr, for the read-only database test
+  libsodium-dev                         # clinicians' logins: Argon2id password hashes, random
+                                        # session ids and API tokens, constant-time comparisons
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)
+  zlib1g-dev                            # gzip of the dashboard's files (server/http/static_files)
+  wrk                                   # the HTTP server's load benchmark (BENCHMARKS.md)
 )
 
 missing=()

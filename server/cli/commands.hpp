@@ -18,5 +18,7 @@ void add_apen_command(CLI::App& app, command_registry& out);
 void add_simulate_command(CLI::App& app, command_registry& out);
 void add_summarize_command(CLI::App& app, command_registry& out);
 void add_run_command(CLI::App& app, command_registry& out);
+void add_user_command(CLI::App& app, command_registry& out);
+void add_token_command(CLI::App& app, command_registry& out);
 
 }  // namespace insoled::server::cli

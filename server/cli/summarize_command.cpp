@@ -20,7 +20,7 @@
 #include "core/classify/sample_pipeline.hpp"
 #include "core/daily/wall_time.hpp"
 #include "db/time_zone_file.hpp"
-#include "server/cli/activity_json.hpp"
+#include "server/http/activity_json.hpp"
 #include "server/daemon/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/method_option.hpp"

@@ -1,3 +1,5 @@
 add_subdirectory(cli)
 add_subdirectory(link)
 add_subdirectory(daemon)
+add_subdirectory(http)
+add_subdirectory(auth)

@@ -1,4 +1,4 @@
-#include "server/cli/activity_json.hpp"
+#include "server/http/activity_json.hpp"
 
 namespace insoled::server {
 

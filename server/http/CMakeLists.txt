@@ -1,0 +1,30 @@
+# server/http: the clinicians' server: REST API v1, the live stream, the dashboard's files, and
+# the JSON of activity records shared with the command line.
+find_package(ZLIB REQUIRED)
+insoled_library(insoled_http server/http
+  SOURCES
+    activity_export.cpp
+    activity_json.cpp
+    admin_routes.cpp
+    auth_gate.cpp
+    connection_limits.cpp
+    episode_listing.cpp
+    http_server.cpp
+    http_session.cpp
+    http_types.cpp
+    query_params.cpp
+    rate_limiter.cpp
+    request_handler.cpp
+    sample_decimator.cpp
+    static_files.cpp
+    stream_hub.cpp
+    stream_messages.cpp
+    stream_session.cpp
+    time_text.cpp
+    wearer_routes.cpp
+  DEPS insoled_link insoled_auth insoled_server_base insoled_db insoled_config insoled_daily insoled_classify
+       insoled_recording insoled_insole Boost::headers nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE_DEPS ZLIB::ZLIB)
+# Beast's string_view is std::string_view: for every target whose sources include Beast (this
+# one, the daemon, the tests, the benchmarks), not for the rest (the command line's files).
+target_compile_definitions(insoled_http PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

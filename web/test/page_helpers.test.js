@@ -1,0 +1,35 @@
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { parseRoute, wearerLink } from '../src/lib/route.js';
+import { dispositionName, rangeProblem } from '../src/lib/download.js';
+import { flatStatus, mergeStatus } from '../src/lib/status.js';
+
+test('routes', () => {
+  assert.deepEqual(parseRoute('#/w/abc%2F1/live'), { view: 'live', wearer: 'abc/1' });
+  assert.deepEqual(parseRoute(wearerLink('a b', 'today')), { view: 'today', wearer: 'a b' });
+  assert.deepEqual(parseRoute('#/admin'), { view: 'admin' });
+  assert.deepEqual(parseRoute(''), { view: 'wearers' });
+  assert.deepEqual(parseRoute('#/w/%E0%A4%A/live'), { view: 'live', wearer: '%E0%A4%A' });
+  assert.deepEqual(parseRoute('#/w/x/nonsense'), { view: 'wearers' });
+});
+
+test('download names and date ranges', () => {
+  assert.equal(dispositionName('attachment; filename="insoled-w1-2026.csv"', 'x'), 'insoled-w1-2026.csv');
+  assert.equal(dispositionName(null, 'fallback.csv'), 'fallback.csv');
+  assert.equal(rangeProblem('2026-12-10', '2026-12-01', '2026-12-16'), 'The first date is after the last.');
+  assert.equal(rangeProblem('2026-12-10', '2026-12-17', '2026-12-16'), 'The last date is in the future.');
+  assert.equal(rangeProblem('2026-12-10', '2026-12-16', '2026-12-16'), '');
+});
+
+test('status from REST and stream merge, the stream winning', () => {
+  const rest = { link: { state: 'up', source: 'simulator', counters: { lost_samples: 3 } }, state: 'standing', method: 'ann', lag_s: 0.69 };
+  const s = flatStatus(rest);
+  assert.equal(s.link_up, true);
+  assert.equal(s.lost_samples, 3);
+  assert.equal(s.lag_s, 0.69);
+  const m = mergeStatus(rest, { type: 'status', link: 'down', counters: { lost_samples: 5 } });
+  assert.equal(m.link_up, false);
+  assert.equal(m.lost_samples, 5);
+  assert.equal(m.method, 'ann');
+  assert.equal(flatStatus(null), null);
+});

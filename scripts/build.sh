@@ -4,6 +4,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
+"$root/scripts/web-build.sh"          # the dashboard into web/dist/
 build="${INSOLED_BUILD_DIR:-$root/build}"
 cmake -S "$root" -B "$build" -G Ninja -DINSOLED_WERROR=ON "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"

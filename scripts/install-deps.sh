@@ -14,6 +14,8 @@ packages=(
   libcli11-dev                          # the command line: subcommands, --help, usage errors
   libgtest-dev libgmock-dev             # tests
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)
+  nodejs                                # the dashboard's build and tests (the machine's Node.js 20 brings npm)
+  chromium                              # the dashboard's browser tests (playwright-core drives it)
 )
 
 missing=()

@@ -3,32 +3,36 @@
 
 import { ring } from './ring.js';
 
+const finite = (x) => typeof x === 'number' && Number.isFinite(x);
+
+// {x_m, y_m} from [x, y], {x, y} or {x_m, y_m}; null when absent or not finite (an unloaded foot:
+// the server sends null for a COP it cannot compute).
 const pair = (v) => {
-  if (Array.isArray(v) && v.length >= 2) return { x_m: Number(v[0]), y_m: Number(v[1]) };
-  if (v && typeof v === 'object' && 'x_m' in v) return { x_m: Number(v.x_m), y_m: Number(v.y_m) };
-  if (v && typeof v === 'object' && 'x' in v) return { x_m: Number(v.x), y_m: Number(v.y) };
-  return null;
+  let x, y;
+  if (Array.isArray(v)) [x, y] = v;
+  else if (v && typeof v === 'object') { x = v.x_m ?? v.x; y = v.y_m ?? v.y; }
+  return finite(x) && finite(y) ? { x_m: x, y_m: y } : null;
 };
 
-// One sample message in the page's own shape: {t_s, forces_n[10], cop_l, cop_r, cop (each
-// {x_m, y_m} or null when that foot carries no load), grf_l_n, grf_r_n, state, probability}.
-// Returns null for a message that is not a usable sample.
+// One sample message (docs/api.md, "Live stream": {"type":"sample", "t_s", "force_n":[10],
+// "grf_l_n", "grf_r_n", "cop_m":{"x","y"}, "cop_l_m", "cop_r_m", "state", "probability"}) in the
+// page's own shape: {t_s, forces_n[10], cop_l, cop_r, cop (each {x_m, y_m} or null), grf_l_n,
+// grf_r_n, state, probability}. null for a message that is not a usable sample.
 export function normalizeSample(m) {
-  const forces = m.forces_n ?? m.force_n ?? m.forces;
-  if (!Array.isArray(forces) || forces.length !== 10 || typeof m.t_s !== 'number') return null;
-  const f = forces.map(Number);
-  const sumL = f.slice(0, 5).reduce((a, b) => a + b, 0), sumR = f.slice(5).reduce((a, b) => a + b, 0);
-  const cop = m.cop_m ?? m.cop ?? {};
+  const forces = m.force_n ?? m.forces_n;
+  if (!Array.isArray(forces) || forces.length !== 10 || !finite(m.t_s)) return null;
+  const f = forces.map((x) => (finite(x) ? x : 0));
+  const sum = (a) => a.reduce((x, y) => x + y, 0);
   return {
     t_s: m.t_s,
     forces_n: f,
-    cop_l: pair(m.cop_l_m ?? cop.l ?? cop.left),
-    cop_r: pair(m.cop_r_m ?? cop.r ?? cop.right),
-    cop: pair(m.cop_c_m ?? m.cop_combined_m ?? cop.combined ?? cop.c ?? (Array.isArray(cop) ? cop : null)),
-    grf_l_n: Number(m.grf_l_n ?? m.grf_n?.[0] ?? m.grf?.l ?? sumL),
-    grf_r_n: Number(m.grf_r_n ?? m.grf_n?.[1] ?? m.grf?.r ?? sumR),
+    cop_l: pair(m.cop_l_m),
+    cop_r: pair(m.cop_r_m),
+    cop: pair(m.cop_m),
+    grf_l_n: finite(m.grf_l_n) ? m.grf_l_n : sum(f.slice(0, 5)),
+    grf_r_n: finite(m.grf_r_n) ? m.grf_r_n : sum(f.slice(5)),
     state: m.state ?? null,
-    probability: typeof m.probability === 'number' ? m.probability : null,
+    probability: finite(m.probability) ? m.probability : null,
   };
 }
 

@@ -3,27 +3,31 @@
 
 const num = (x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);
 
+// REST (docs/api.md): {link: {state, source, counters: {...}}, method, lag_s, current: {state,
+// probability, t_s}, episode_in_progress, uptime_s, version}. Stream: {type: "status", link:
+// "up"|"down"|"connecting"|"stopped", counters, state, last_sample_t_s, lag_s}.
 export function flatStatus(s) {
   if (!s || typeof s !== 'object') return null;
   const link = typeof s.link === 'object' && s.link ? s.link : {};
   const counters = s.counters ?? link.counters ?? {};
-  const cls = typeof s.state === 'object' && s.state ? s.state : {};
-  const linkState = typeof s.link === 'string' ? s.link : (link.state ?? s.link_state ?? null);
+  const current = s.current ?? {};
+  const linkState = typeof s.link === 'string' ? s.link : (link.state ?? null);
   return {
     link_state: linkState,
-    link_up: linkState === 'up' || link.up === true || s.link_up === true,
-    source: link.source ?? s.source ?? null,
-    frames: num(counters.frames ?? s.frames),
-    crc_errors: num(counters.crc_errors ?? s.crc_errors),
-    lost_samples: num(counters.lost_samples ?? s.lost_samples),
-    link_downs: num(counters.link_downs ?? s.link_downs),
-    gaps: num(counters.gaps ?? s.gaps),
-    last_sample_t_s: num(s.last_sample_t_s ?? link.last_sample_t_s),
-    state: typeof s.state === 'string' ? s.state : (cls.state ?? cls.name ?? null),
-    probability: num(s.probability ?? cls.probability),
-    method: s.method ?? s.classifier ?? cls.method ?? null,
-    lag_s: num(s.lag_s ?? s.live_lag_s ?? cls.lag_s),
-    episode: s.episode ?? s.episode_in_progress ?? null,
+    link_up: linkState === null ? null : linkState === 'up',
+    source: link.source ?? null,
+    last_error: link.last_error || null,
+    frames: num(counters.frames),
+    crc_errors: num(counters.crc_errors),
+    lost_samples: num(counters.lost_samples),
+    link_downs: num(counters.link_downs),
+    gaps: num(counters.gaps),
+    last_sample_t_s: num(s.last_sample_t_s ?? current.t_s),
+    state: typeof s.state === 'string' ? s.state : (current.state ?? null),
+    probability: num(current.probability),
+    method: s.method ?? null,
+    lag_s: num(s.lag_s),
+    episode: s.episode_in_progress ?? null,
     uptime_s: num(s.uptime_s),
     version: s.version ?? null,
   };

@@ -18,7 +18,7 @@ export function walkingAgainstWeek(today, last7, hour_now) {
 // usual by now).
 export function flags(w) {
   const out = [];
-  if (w.link_state && w.link_state !== 'up') out.push('link down');
+  if (w.link && w.link !== 'up') out.push('link down');
   const c = w.walking;
   if (c && c.expected_min >= 10 && c.ratio !== null && c.ratio < 0.5) out.push('walking fell');
   return out;
@@ -28,7 +28,7 @@ const KEYS = {
   name: (w) => (w.name ?? '').toLowerCase(),
   state: (w) => w.state ?? '',
   last_sample: (w) => w.last_sample_t_s ?? -Infinity,
-  link: (w) => (w.link_state === 'up' ? 1 : 0),
+  link: (w) => (w.link === 'up' ? 1 : 0),
   walking: (w) => w.walking?.today_min ?? -Infinity,
   flags: (w) => flags(w).length,
 };

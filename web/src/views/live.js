@@ -121,7 +121,7 @@ export function LiveView({ wearer }) {
         </dl>
         <h2>Link</h2>
         <dl class="figures" id="link-health">
-          <div class="figure"><dt>Insole link</dt><dd id="link-state"><span class=${`chip link-${st.link_up ? 'up' : 'down'}`}>${st.link_up ? 'Connected' : 'Down'}</span>${st.source ? ` (${st.source})` : ''}</dd></div>
+          <div class="figure"><dt>Insole link</dt><dd id="link-state" data-state=${st.link_state ?? 'unknown'}><span class=${`chip link-${st.link_up ? 'up' : 'down'}`}>${st.link_up ? 'Connected' : st.link_state === 'connecting' ? 'Connecting' : st.link_state ? 'Down' : 'Unknown'}</span>${st.source ? ` (${st.source})` : ''}${st.last_error && !st.link_up ? html`<div class="small">${st.last_error}</div>` : ''}</dd></div>
           <div class="figure"><dt>Browser stream</dt><dd id="stream-state" data-state=${conn.state}>${connText}</dd></div>
           <div class="figure"><dt>Last sample</dt><dd>${lastT ? `${localTime(lastT, tz, { seconds: true })} (${fmt.ago(lastT, now)})` : 'none yet'}</dd></div>
           <div class="figure"><dt>Samples lost</dt><dd>${fmt.count(st.lost_samples, 'samples')}</dd></div>

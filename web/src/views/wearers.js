@@ -62,7 +62,7 @@ export function WearersView({ link }) {
           <th scope="row"><a href=${link(w.id, 'live')}>${w.name ?? w.id}</a><div class="muted small">${w.id}${w.group ? ` · ${w.group}` : ''}</div></th>
           <td><${StateChip} state=${w.state} /></td>
           <td>${w.last_sample_t_s ? html`${localTime(w.last_sample_t_s, tz, { seconds: true })} <span class="muted">${tz} UTC${offsetLabel(w.last_sample_t_s, tz)}</span><div class="small">${ago(w.last_sample_t_s, now)}</div>` : 'never'}</td>
-          <td><span class=${`chip link-${w.link_state === 'up' ? 'up' : 'down'}`}>${w.link_state === 'up' ? 'Connected' : `Down${w.link_state && w.link_state !== 'down' ? ` (${w.link_state})` : ''}`}</span></td>
+          <td><span class=${`chip link-${w.link === 'up' ? 'up' : 'down'}`}>${w.link === 'up' ? 'Connected' : (w.link === 'connecting' ? 'Connecting' : 'Down')}</span></td>
           <td>${c ? html`${minutes(c.today_min * 60)} <span class="muted">usual by now: ${c.expected_min === null ? MISSING : minutes(c.expected_min * 60)}</span>` : MISSING}</td>
           <td>${f.length ? f.map((x) => html`<span class="chip warn">${x}</span> `) : html`<span class="muted">no</span>`}</td>
         </tr>`;

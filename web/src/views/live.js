@@ -59,6 +59,7 @@ export function LiveView({ wearer }) {
       if (state === 'open' && info.connects > 1) stats.reconnects = info.connects - 1;
       setConn({ state, ...info });
     });
+    window.__insoledStream = stream;  // for the browser tests (they drop the socket)
     let drawn = -1, raf = 0, lastSlow = 0, lastStatus = null;
     const frame = () => {
       raf = requestAnimationFrame(frame);

@@ -1,0 +1,19 @@
+# The dashboard's tests, run by node: its unit tests (web/test/, node's test runner) and the
+# browser tests (Debian's Chromium through playwright-core against a real `insoled run`).
+# scripts/build.sh installs node's packages (npm ci) and builds web/dist/ before cmake runs.
+find_program(INSOLED_NODE node)
+if(NOT INSOLED_NODE)
+  message(WARNING "node not found: the dashboard's tests are not registered")
+  return()
+endif()
+
+add_test(NAME web_unit COMMAND ${INSOLED_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/)
+set_tests_properties(web_unit PROPERTIES TIMEOUT 120)
+
+add_test(NAME web_browser
+         COMMAND ${INSOLED_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.e2e.test.mjs)
+set_tests_properties(web_browser PROPERTIES
+  TIMEOUT 600
+  ENVIRONMENT "INSOLED_BINARY=$<TARGET_FILE:insoled>;INSOLED_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  # Chromium and a daemon at once: not beside the other heavy tests on 2 cores.
+  RUN_SERIAL TRUE)

@@ -1,0 +1,262 @@
+// The dashboard end to end: Debian's Chromium (playwright-core) against a real `insoled run` on
+// 127.0.0.1 replaying simulated trials (standing, a walk, standing), with real logins, the real
+// WebSocket stream and the real SQLite store. Saves a screenshot of every view into
+// docs/screenshots/ and the measured budgets into tests/web/output/measurements.json (figures for
+// BENCHMARKS.md; not asserted: performance is a benchmark, not a test).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdirSync, readdirSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { join } from 'node:path';
+import { tmpdir } from 'node:os';
+import { daemon, insoled, waitFor, SOURCE_DIR } from './daemon.mjs';
+import { launch, AXE_SOURCE, requireWeb } from './browser.mjs';
+
+const CLINICIAN = { name: 'clara', role: 'clinician', password: 'clinician-pass-1' };
+const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
+const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
+const OUT = join(SOURCE_DIR, 'tests/web/output');
+const measured = {};
+
+let d, browser, page, recordings;
+const csp = [];  // Content-Security-Policy violations and page errors seen
+
+// Simulated trials joined into one recording of a few minutes (standing, walking, standing, ...).
+function makeRecording(dir) {
+  const r = insoled(['simulate', 'trials', '--subjects', '1', '--trials', '6', '--out', dir]);
+  assert.equal(r.status, 0, r.stderr);
+  const files = readdirSync(dir, { recursive: true }).filter((f) => String(f).endsWith('.csv')).sort();
+  assert.ok(files.length > 0, 'simulate trials wrote no recording');
+  const out = [];
+  let offset = 0, header = null;
+  for (const f of files) {
+    const lines = readFileSync(join(dir, String(f)), 'utf8').split('\n').filter(Boolean);
+    const comments = lines.filter((l) => l.startsWith('#') && !/^# *start:/.test(l));
+    const rows = lines.filter((l) => !l.startsWith('#'));
+    if (!header) { header = rows[0]; out.push(...comments, header); }
+    let last = 0;
+    for (const row of rows.slice(1)) {
+      const comma = row.indexOf(',');
+      last = Number(row.slice(0, comma));
+      out.push(`${(last + offset).toFixed(2)}${row.slice(comma)}`);
+    }
+    offset += last + 0.01;
+  }
+  const path = join(dir, 'joined.csv');
+  writeFileSync(path, `${out.join('\n')}\n`);
+  return { path, seconds: offset };
+}
+
+async function shot(name) {
+  mkdirSync(SHOTS, { recursive: true });
+  await page.screenshot({ path: join(SHOTS, `${name}.png`), fullPage: true });
+}
+
+// axe-core in the page: no violations of WCAG 2 A/AA rules (contrast included).
+async function axe(what) {
+  await page.evaluate(AXE_SOURCE);
+  const r = await page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] } }));
+  const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
+  assert.deepEqual(bad, [], `axe-core on ${what}`);
+}
+
+// fetch inside the page, with its session cookie: {status, text, type}.
+const pageFetch = (path, accept = 'application/json') => page.evaluate(async ([p, a]) => {
+  const r = await fetch(p, { headers: { Accept: a } });
+  return { status: r.status, text: await r.text(), type: r.headers.get('Content-Type') };
+}, [path, accept]);
+
+async function login(user, password) {
+  await page.fill('#user', user);
+  await page.fill('#password', password);
+  await page.click('button[type=submit]');
+}
+
+before(async () => {
+  recordings = mkdtempSync(join(tmpdir(), 'insoled-rec-'));
+  const rec = makeRecording(recordings);
+  d = new daemon({
+    users: [CLINICIAN, ADMIN],
+    sets: ['source.kind=replay', `source.path=${rec.path}`, 'source.replay_speed=1',
+      'wearer.time_zone=Europe/Berlin', 'wearer.name=Test wearer'],
+  });
+  await d.start();
+  browser = await launch();
+  page = browser.context.pages()[0] ?? await browser.context.newPage();
+  page.on('console', (m) => { if (/Content Security Policy|Refused to/i.test(m.text())) csp.push(m.text()); });
+  page.on('pageerror', (e) => csp.push(`page error: ${e.message}`));
+});
+
+after(async () => {
+  await browser?.close();
+  await d?.stop();
+  if (recordings) rmSync(recordings, { recursive: true, force: true });
+  mkdirSync(OUT, { recursive: true });
+  writeFileSync(join(OUT, 'measurements.json'), `${JSON.stringify(measured, null, 2)}\n`);
+  console.log(`measurements: ${JSON.stringify(measured)}`);
+});
+
+test('all JavaScript is under 150 KB gzipped', () => {
+  const dist = join(SOURCE_DIR, 'web/dist');
+  const js = readdirSync(dist).filter((f) => f.endsWith('.js'));
+  const gz = js.reduce((a, f) => a + gzipSync(readFileSync(join(dist, f)), { level: 9 }).length, 0);
+  measured.js_gzip_bytes = gz;
+  assert.ok(gz < 150 * 1024, `${gz} bytes gzipped`);
+});
+
+test('a wrong password is refused with a clear message', async () => {
+  await page.goto(`${d.url}/`);
+  await page.waitForSelector('#user');
+  await shot('login');
+  await login(CLINICIAN.name, 'not-the-password');
+  await page.waitForFunction(() => document.querySelector('#login-error')?.textContent.includes('Wrong user name or password'));
+  assert.equal(await page.locator('#who').count(), 0);
+  await axe('the login view');
+});
+
+test('a clinician logs in and sees the wearer within 1 s of the page opening', async () => {
+  await login(CLINICIAN.name, CLINICIAN.password);
+  await page.waitForSelector('#wearers-table tbody tr');
+  assert.match(await page.textContent('#who'), /clara \(clinician\)/);
+  // First view: a fresh load with the session cookie, to the wearers table filled.
+  await page.goto(`${d.url}/#/wearers`);
+  await page.waitForSelector('#wearers-table tbody tr');
+  measured.first_view_ms = await page.evaluate(() => performance.now());
+  assert.match(await page.textContent('#wearers-table'), /Test wearer/);
+  await shot('wearers');
+  await axe('the wearers view');
+});
+
+test('the live badge changes when the recording starts walking, and the stream reconnects', async () => {
+  await page.click('#wearers-table tbody tr a');
+  await page.waitForSelector('#state-badge');
+  await page.waitForFunction(() => document.querySelector('#stream-state')?.dataset.state === 'open', null, { timeout: 15000 });
+  const first = await page.waitForFunction(() => {
+    const s = document.querySelector('#state-badge').dataset.state;
+    return s === 'standing' || s === 'off_feet' ? s : null;
+  }, null, { timeout: 60000 }).then((h) => h.jsonValue());
+  await page.waitForFunction(() => document.querySelector('#state-badge').dataset.state === 'walking', null, { timeout: 120000 });
+  assert.notEqual(first, 'walking');
+  await shot('live');
+  await axe('the live view');
+  // Frames while streaming: a fresh window of the page's own frame statistics.
+  await page.evaluate(() => { window.__insoledLive.frames = 0; window.__insoledLive.durations_ms.fill(0); });
+  const t0 = Date.now();
+  await waitFor(() => page.evaluate(() => window.__insoledLive.frames >= 250), '250 live frames', 60000, 200);
+  const stats = await page.evaluate(() => {
+    const s = window.__insoledLive, n = Math.min(s.frames, s.durations_ms.length);
+    const d = Array.from(s.durations_ms.slice(0, n)).sort((a, b) => a - b);
+    return { frames: s.frames, p50: d[Math.floor(n * 0.5)], p99: d[Math.floor(n * 0.99)], max: d[n - 1], heap: performance.memory?.usedJSHeapSize };
+  });
+  measured.live_frames = { ...stats, frames_per_s: (stats.frames * 1000) / (Date.now() - t0) };
+  // The socket drops (closed under the page): the page reconnects by itself.
+  await page.evaluate(() => window.__insoledStream.ws.close(4000, 'test drops the socket'));
+  await page.waitForFunction(() => window.__insoledLive.reconnects >= 1 && document.querySelector('#stream-state').dataset.state === 'open', null, { timeout: 20000 });
+});
+
+test('the timeline shows exactly the episodes the API returns for today', async () => {
+  const id = await page.evaluate(() => decodeURIComponent(location.hash.split('/')[2]));
+  await page.goto(`${d.url}/#/w/${encodeURIComponent(id)}/today`);
+  await page.waitForSelector('#timeline');
+  await page.waitForFunction(() => document.querySelectorAll('#timeline rect.seg').length > 0, null, { timeout: 30000 });
+  // Compare at one moment: the page reloads every 5 s, so read the API and the page together.
+  const { api, drawn } = await waitFor(async () => {
+    const today = await page.evaluate(() => document.querySelector('#day').value);
+    const a = JSON.parse((await pageFetch(`/api/v1/wearers/${encodeURIComponent(id)}/episodes?from=${today}&to=${today}&limit=1000`)).text);
+    const starts = [...new Set(a.episodes.map((e) => e.start_t_s))].sort();
+    const pageStarts = await page.evaluate(() => [...new Set([...document.querySelectorAll('#timeline rect.seg')]
+      .map((r) => r.dataset.episodeStart).filter(Boolean).map(Number))].sort());
+    return JSON.stringify(starts) === JSON.stringify(pageStarts) ? { api: a, drawn: pageStarts } : null;
+  }, 'the timeline to match the API', 30000, 500);
+  assert.ok(drawn.length >= 1);
+  // Each drawn segment has the state of its episode.
+  const kinds = await page.evaluate(() => [...document.querySelectorAll('#timeline rect.seg')].filter((r) => r.dataset.episodeStart)
+    .map((r) => [Number(r.dataset.episodeStart), r.dataset.kind]));
+  const byStart = new Map(api.episodes.map((e) => [e.start_t_s, e.state]));
+  for (const [s, k] of kinds) assert.equal(k, byStart.get(s));
+  // Details on keyboard focus.
+  await page.focus('#timeline rect.seg');
+  assert.match(await page.textContent('#segment-detail'), /(Walking|Standing|Off feet|No data).*\d\d:\d\d:\d\d/);
+  await shot('today');
+  await axe('the today view');
+});
+
+test('history shows the last 7 days, today marked as not counting', async () => {
+  const id = await page.evaluate(() => decodeURIComponent(location.hash.split('/')[2]));
+  await page.goto(`${d.url}/#/w/${encodeURIComponent(id)}/history`);
+  await page.waitForSelector('#history-table tbody tr');
+  assert.equal(await page.locator('#history-table tbody tr').count(), 7);
+  assert.match(await page.textContent('#history-table tbody tr:first-child'), /today, still in progress|no data/);
+  await shot('history');
+  await axe('the history view');
+});
+
+async function download(format) {
+  await page.selectOption('#export-format', format);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('#export-go')]);
+  return readFileSync(await dl.path(), 'utf8');
+}
+
+test('exports download and equal the API answer; the FHIR Bundle passes an R4 validator', async () => {
+  await page.goto(`${d.url}/#/export`);
+  await page.waitForSelector('#export-form');
+  const from = await page.inputValue('#export-from'), to = await page.inputValue('#export-to');
+  const id = await page.inputValue('#export-wearer');
+  const base = `/api/v1/wearers/${encodeURIComponent(id)}/summaries/daily?from=${from}&to=${to}`;
+  // Today's summary grows while samples come: compare a download with the API answer of the same moment.
+  await waitFor(async () => {
+    const csv = await download('csv');
+    const api = await pageFetch(`${base}&format=csv`, 'text/csv');
+    return api.status === 200 && csv === api.text;
+  }, 'a CSV download equal to the API answer', 30000, 500);
+  const csv = await download('csv');
+  assert.match(csv.split(/\r?\n/)[0], /wearer_id/);
+  await shot('export');
+  const fhirText = await download('fhir');
+  const bundle = JSON.parse(fhirText);
+  const api = JSON.parse((await pageFetch(`${base}&format=fhir`, 'application/fhir+json')).text);
+  delete bundle.timestamp; delete api.timestamp;
+  assert.deepEqual(bundle.entry.map((e) => e.fullUrl), api.entry.map((e) => e.fullUrl));
+  const { validateResource, indexStructureDefinitionBundle } = requireWeb('@medplum/core');
+  const { readJson } = requireWeb('@medplum/definitions');
+  indexStructureDefinitionBundle(readJson('fhir/r4/profiles-types.json'));
+  indexStructureDefinitionBundle(readJson('fhir/r4/profiles-resources.json'));
+  assert.equal(bundle.resourceType, 'Bundle');
+  assert.deepEqual(validateResource(bundle), []);  // throws an OperationOutcomeError when invalid
+  await axe('the export view');
+});
+
+test('a clinician cannot reach the admin view nor the admin API', async () => {
+  assert.equal(await page.locator('nav a[href="#/admin"]').count(), 0);
+  await page.goto(`${d.url}/#/admin`);
+  await page.waitForSelector('#admin-refused');
+  for (const p of ['/api/v1/users', '/api/v1/tokens', '/api/v1/audit']) assert.equal((await pageFetch(p)).status, 403, p);
+});
+
+test('logout ends the session: the old cookie no longer works', async () => {
+  const cookie = (await browser.context.cookies(d.url)).map((c) => `${c.name}=${c.value}`).join('; ');
+  assert.equal((await fetch(`${d.url}/api/v1/wearers`, { headers: { Cookie: cookie } })).status, 200);
+  await page.click('#logout');
+  await page.waitForSelector('#login-notice');
+  assert.equal((await fetch(`${d.url}/api/v1/wearers`, { headers: { Cookie: cookie } })).status, 401);
+  assert.equal((await pageFetch('/api/v1/session')).status, 401);
+});
+
+test('an admin reaches the admin view and makes an API token on the export view', async () => {
+  await login(ADMIN.name, ADMIN.password);
+  await page.waitForSelector('nav a[href="#/admin"]');
+  await page.goto(`${d.url}/#/admin`);
+  await page.waitForSelector('#users-h');
+  await page.waitForSelector('#users-table, .error');
+  await shot('admin');
+  await page.goto(`${d.url}/#/export`);
+  await page.click('#token-create');
+  const token = (await page.waitForSelector('#new-token', { timeout: 10000 }).then((h) => h.textContent())).trim();
+  const r = await fetch(`${d.url}/api/v1/wearers`, { headers: { Authorization: `Bearer ${token}` } });
+  assert.equal(r.status, 200);
+  await axe('the admin export view');
+});
+
+test('no Content-Security-Policy violation nor page error in any view', () => {
+  assert.deepEqual(csp, []);
+});

@@ -4,8 +4,9 @@ import { live_model, normalizeSample } from '../src/lib/live_model.js';
 import { ring } from '../src/lib/ring.js';
 import { reconnectDelay_ms } from '../src/lib/reconnect.js';
 
-const sample = (t_s, extra = {}) => ({ type: 'sample', t_s, forces_n: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10],
-  cop_l_m: [-0.15, 0.1], cop_r_m: [0.15, 0.12], cop_m: [0.01, 0.11], state: 'walking', probability: 0.9, ...extra });
+// The server's shape (docs/api.md, "Live stream").
+const sample = (t_s, extra = {}) => ({ type: 'sample', t_s, force_n: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10], grf_n: 55,
+  cop_l_m: { x: -0.15, y: 0.1 }, cop_r_m: { x: 0.15, y: 0.12 }, cop_m: { x: 0.01, y: 0.11 }, state: 'walking', probability: 0.9, ...extra });
 
 test('the ring keeps the newest rows in age order', () => {
   const r = new ring(['a'], 3);
@@ -20,7 +21,10 @@ test('samples are normalized; GRF defaults to the sum of the foot forces', () =>
   assert.equal(s.grf_l_n, 15);
   assert.equal(s.grf_r_n, 40);
   assert.deepEqual(s.cop_l, { x_m: -0.15, y_m: 0.1 });
-  assert.equal(normalizeSample({ type: 'sample', t_s: 1, forces_n: [1] }), null);
+  assert.deepEqual(s.cop, { x_m: 0.01, y_m: 0.11 });
+  assert.equal(normalizeSample(sample(1, { grf_l_n: 7 })).grf_l_n, 7);
+  assert.equal(normalizeSample(sample(1, { cop_l_m: { x: null, y: null } })).cop_l, null);
+  assert.equal(normalizeSample({ type: 'sample', t_s: 1, force_n: [1] }), null);
 });
 
 test('the strip chart holds the last 10 s and the traces the last 2 s', () => {

@@ -22,11 +22,13 @@ test('download names and date ranges', () => {
 });
 
 test('status from REST and stream merge, the stream winning', () => {
-  const rest = { link: { state: 'up', source: 'simulator', counters: { lost_samples: 3 } }, state: 'standing', method: 'ann', lag_s: 0.69 };
+  const rest = { link: { state: 'up', source: 'simulator', counters: { lost_samples: 3 } }, current: { state: 'standing', probability: 0.9, t_s: 5 }, method: 'ann', lag_s: 0.69 };
   const s = flatStatus(rest);
   assert.equal(s.link_up, true);
   assert.equal(s.lost_samples, 3);
   assert.equal(s.lag_s, 0.69);
+  assert.equal(s.state, 'standing');
+  assert.equal(s.last_sample_t_s, 5);
   const m = mergeStatus(rest, { type: 'status', link: 'down', counters: { lost_samples: 5 } });
   assert.equal(m.link_up, false);
   assert.equal(m.lost_samples, 5);

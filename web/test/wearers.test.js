@@ -15,15 +15,15 @@ test('today is compared with the same hours of the valid days of the last week',
 });
 
 test('link down and walking fallen below half are flagged', () => {
-  assert.deepEqual(flags({ link_state: 'up' }), []);
-  assert.deepEqual(flags({ link_state: 'down' }), ['link down']);
-  assert.deepEqual(flags({ link_state: 'up', walking: { today_min: 4, expected_min: 20, ratio: 0.2 } }), ['walking fell']);
-  assert.deepEqual(flags({ link_state: 'up', walking: { today_min: 1, expected_min: 5, ratio: 0.2 } }), []);
+  assert.deepEqual(flags({ link: 'up' }), []);
+  assert.deepEqual(flags({ link: 'down' }), ['link down']);
+  assert.deepEqual(flags({ link: 'up', walking: { today_min: 4, expected_min: 20, ratio: 0.2 } }), ['walking fell']);
+  assert.deepEqual(flags({ link: 'up', walking: { today_min: 1, expected_min: 5, ratio: 0.2 } }), []);
 });
 
 test('sorting and filtering', () => {
-  const list = [{ name: 'b', id: '2', last_sample_t_s: 10, link_state: 'up' }, { name: 'A', id: '1', last_sample_t_s: 20, link_state: 'down' },
-    { name: 'c', id: '3', group: 'patient', link_state: 'up' }];
+  const list = [{ name: 'b', id: '2', last_sample_t_s: 10, link: 'up' }, { name: 'A', id: '1', last_sample_t_s: 20, link: 'down' },
+    { name: 'c', id: '3', group: 'patient', link: 'up' }];
   assert.deepEqual(sortWearers(list, 'name').map((w) => w.id), ['1', '2', '3']);
   assert.deepEqual(sortWearers(list, 'last_sample', 'desc').map((w) => w.id), ['1', '2', '3']);
   assert.deepEqual(sortWearers(list, 'last_sample', 'asc').map((w) => w.id), ['3', '2', '1']);

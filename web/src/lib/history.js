@@ -38,12 +38,12 @@ export const BANDS = [
   { key: 'bouts_ge60s', label: '≥ 60 s' },
 ];
 
-// Series for the charts: x in t_s (noon UTC of each date, for uPlot's time axis), walking minutes
+// Series for the charts: x in seconds (UTC midnight of each date: one day = 86400), walking minutes
 // split into counting days and the others (drawn differently), steps and cadence (null when none).
 export function chartSeries(rows) {
   const x = [], walkValid = [], walkOther = [], steps = [], cadence = [], coverage_h = [];
   for (const r of rows) {
-    x.push(Date.parse(`${r.date}T12:00:00Z`) / 1000);
+    x.push(Date.parse(`${r.date}T00:00:00Z`) / 1000);
     const wm = r.missing ? null : (r.walking_s ?? 0) / 60;
     walkValid.push(countsInAverages(r) ? wm : null);
     walkOther.push(countsInAverages(r) ? null : wm);

@@ -11,26 +11,45 @@ import { localDate, addDays } from '../lib/time.js';
 import * as fmt from '../lib/format.js';
 
 const RANGES = [7, 30, 90];
+const DAY_S = 86400;
+// x of the chart: the date's UTC midnight in seconds; written back as "12-16".
+const dateLabel = (x_s) => new Date(Math.round(x_s) * 1000).toISOString().slice(5, 10);
 
-function Chart({ rows }) {
+// One uPlot chart of the rows: kind 'walking' (bars, valid days green, the others grey) or 'steps'
+// (steps as bars, cadence as a line on its own axis).
+function Chart({ rows, kind }) {
   const ref = useRef(null);
   useEffect(() => {
     const s = chartSeries(rows);
     const el = ref.current;
     const bars = uPlot.paths.bars({ size: [0.7, 40] });
-    const u = new uPlot({
-      title: 'Walking minutes per day (min)', width: el.clientWidth || 700, height: 220,
-      scales: { x: { time: true }, y: { range: (_, a, b) => [0, Math.max(10, b * 1.1)] } },
-      axes: [{}, { label: 'walking (min)' }],
+    const x = { time: false, range: (_, a, b) => [a - 0.6 * DAY_S, b + 0.6 * DAY_S] };
+    const xAxis = { label: 'local date', incrs: [DAY_S, 2 * DAY_S, 7 * DAY_S, 14 * DAY_S], values: (_, v) => v.map(dateLabel) };
+    const opts = kind === 'walking' ? {
+      title: 'Walking minutes per day (min)',
+      scales: { x, y: { range: (_, a, b) => [0, Math.max(10, b * 1.1)] } },
+      axes: [xAxis, { label: 'walking (min)', values: (_, v) => v.map((y) => `${y} min`), size: 64 }],
       series: [{},
         { label: 'valid day (min)', stroke: '#166534', fill: '#16a34a', paths: bars, points: { show: false } },
         { label: 'not valid / partial (min)', stroke: '#6b7280', fill: '#d1d5db', paths: bars, points: { show: false } }],
-    }, [s.x, s.walkValid, s.walkOther], el);
+      data: [s.x, s.walkValid, s.walkOther],
+    } : {
+      title: 'Steps per day (steps) and cadence (steps/min)',
+      scales: { x, y: { range: (_, a, b) => [0, Math.max(100, b * 1.1)] }, spm: { range: [0, 140] } },
+      axes: [xAxis, { label: 'steps', values: (_, v) => v.map((y) => `${y}`), size: 64 },
+        { scale: 'spm', side: 1, label: 'cadence (steps/min)', grid: { show: false }, size: 56 }],
+      series: [{},
+        { label: 'steps', stroke: '#1e3a8a', fill: '#93c5fd', paths: bars, points: { show: false } },
+        { label: 'cadence (steps/min)', scale: 'spm', stroke: '#b45309', width: 2, points: { show: true, size: 6 } }],
+      data: [s.x, s.steps, s.cadence],
+    };
+    const u = new uPlot({ width: el.clientWidth || 700, height: 220, legend: { show: false }, ...opts }, opts.data, el);
     const onResize = () => u.setSize({ width: el.clientWidth, height: 220 });
     addEventListener('resize', onResize);
     return () => { u.destroy(); removeEventListener('resize', onResize); };
-  }, [rows]);
-  return html`<div ref=${ref} class="chart" id="history-chart" role="img" aria-label="Bar chart of walking minutes per day; the table below holds the same numbers"></div>`;
+  }, [rows, kind]);
+  return html`<div ref=${ref} class="chart" id=${`history-${kind}`} role="img"
+    aria-label=${kind === 'walking' ? 'Bar chart of walking minutes per day; the table below holds the same numbers' : 'Bar chart of steps per day with cadence as a line; the table below holds the same numbers'}></div>`;
 }
 
 export function HistoryView({ wearer }) {
@@ -61,7 +80,8 @@ export function HistoryView({ wearer }) {
         <div class="figure"><dt>Cadence</dt><dd>${fmt.cadence(avg.cadence_spm ?? NaN)}</dd></div>
       </dl>
       <p class="small muted">Averages use valid, complete days only (at least 10 h of wear); the others are grey in the chart and marked in the table.</p>
-      <${Chart} rows=${rows} />
+      <${Chart} rows=${rows} kind="walking" />
+      <${Chart} rows=${rows} kind="steps" />
       <div class="table-wrap"><table class="history" id="history-table">
         <caption>One row per day (${tz} local dates)</caption>
         <thead><tr><th scope="col">Date</th><th scope="col">Counts?</th><th scope="col">Coverage (h)</th><th scope="col">Walking (min)</th>

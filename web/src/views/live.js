@@ -29,7 +29,8 @@ function stripChart(el, title, colour) {
   const opts = {
     title, width: el.clientWidth || 480, height: 150,
     scales: { x: { time: false }, y: { range: (u, min, max) => [0, Math.max(50, max * 1.1)] } },
-    axes: [{ label: 'time (s, 0 = newest sample)', values: (u, v) => v.map((x) => x.toFixed(0)) }, { label: 'GRF (N)' }],
+    axes: [{ label: 'time (s, 0 = newest sample)', incrs: [1, 2, 5], values: (u, v) => v.map((x) => `${Math.round(x)} s`) },
+      { label: 'GRF (N)', values: (u, v) => v.map((x) => `${x} N`), size: 56 }],
     series: [{ label: 't (s)' }, { label: 'GRF (N)', stroke: colour, width: 2, value: (u, v) => (v == null ? '–' : `${v.toFixed(1)} N`) }],
     legend: { show: false },
   };
@@ -97,7 +98,7 @@ export function LiveView({ wearer }) {
       }
     };
     raf = requestAnimationFrame(frame);
-    const onResize = () => { painter.resize(); for (const [c, el] of [[charts[0], leftRef.current], [charts[1], rightRef.current]]) c.setSize({ width: el.clientWidth, height: 150 }); };
+    const onResize = () => { painter.resize(); drawn = -1; for (const [c, el] of [[charts[0], leftRef.current], [charts[1], rightRef.current]]) c.setSize({ width: el.clientWidth, height: 150 }); };
     addEventListener('resize', onResize);
     return () => { cancelAnimationFrame(raf); stream.stop(); charts.forEach((c) => c.destroy()); removeEventListener('resize', onResize); };
   }, [id, height_m]);

@@ -50,7 +50,7 @@ function Timeline({ segments, start, end, tz, onPick }) {
         aria-label=${describe(s, tz)} onMouseEnter=${() => onPick(i)} onFocus=${() => onPick(i)}><title>${describe(s, tz)}</title></rect>`)}
     ${hours.map((h) => { const t = start + (h / 24) * (end - start); return html`<g>
       <line x1=${x(t)} x2=${x(t)} y1=${H} y2=${H + 6} class="tick" />
-      <text x=${Math.min(W - 20, Math.max(0, x(t) - 12))} y=${H + 19} class="tick-label">${h === 24 ? '24:00' : localTime(t, tz)}</text></g>`; })}
+      <text x=${Math.min(W - 40, Math.max(0, x(t) - 18))} y=${H + 19} class="tick-label">${h === 24 ? '24:00' : localTime(t, tz)}</text></g>`; })}
   </svg>`;
 }
 

@@ -37,9 +37,9 @@ function Users({ onChange }) {
     <${ErrorNote} error=${users.error || error} />
     ${done && html`<p role="status" class="notice">${done}</p>`}
     ${users.loading && html`<${Loading} what="users" />`}
-    ${users.data && html`<table id="users-table"><thead><tr><th scope="col">Name</th><th scope="col">Role</th><th scope="col">Created (${browserZone})</th><th scope="col">Actions</th></tr></thead>
+    ${users.data && html`<div class="table-wrap"><table id="users-table"><thead><tr><th scope="col">Name</th><th scope="col">Role</th><th scope="col">Created (${browserZone})</th><th scope="col">Actions</th></tr></thead>
       <tbody>${users.data.map((u) => html`<tr><th scope="row">${u.name}</th><td>${u.role}</td><td>${when(u.created_t_s)}</td>
-        <td><button type="button" onClick=${() => reset(u.name)}>Reset password</button> <button type="button" class="danger" onClick=${() => remove(u.name)}>Remove</button></td></tr>`)}</tbody></table>`}
+        <td><button type="button" onClick=${() => reset(u.name)}>Reset password</button> <button type="button" class="danger" onClick=${() => remove(u.name)}>Remove</button></td></tr>`)}</tbody></table></div>`}
     <form onSubmit=${add} class="inline-form" id="user-add">
       <label for="new-name">Name</label><input id="new-name" name="name" required pattern="[A-Za-z0-9_.\\-]{1,64}" />
       <label for="new-role">Role</label><select id="new-role" name="role"><option value="clinician">clinician</option><option value="admin">admin</option></select>
@@ -58,9 +58,9 @@ function Tokens() {
   return html`<section class="panel" aria-labelledby="tokens-h"><h2 id="tokens-h">API tokens</h2>
     <p class="small">New tokens are made on the <a href="#/export">export</a> page.</p>
     <${ErrorNote} error=${tokens.error || error} />
-    ${tokens.data && html`<table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Last used</th><th scope="col">Actions</th></tr></thead>
+    ${tokens.data && html`<div class="table-wrap"><table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Last used</th><th scope="col">Actions</th></tr></thead>
       <tbody>${tokens.data.map((t) => html`<tr><th scope="row">${t.id}</th><td>${t.user}</td><td>${when(t.created_t_s)}</td><td>${t.expires_t_s ? when(t.expires_t_s) : 'never'}</td><td>${when(t.last_used_t_s)}</td>
-        <td>${t.revoked ? 'revoked' : html`<button type="button" class="danger" onClick=${() => revoke(t.id)}>Revoke</button>`}</td></tr>`)}</tbody></table>`}
+        <td>${t.revoked ? 'revoked' : html`<button type="button" class="danger" onClick=${() => revoke(t.id)}>Revoke</button>`}</td></tr>`)}</tbody></table></div>`}
   </section>`;
 }
 
@@ -78,5 +78,5 @@ export function AdminView({ session }) {
   if (session.role !== 'admin') {
     return html`<h1 tabindex="-1">Admin</h1><p class="error" role="alert" id="admin-refused">Admins only: you are logged in as ${session.user} (${session.role}).</p>`;
   }
-  return html`<h1 tabindex="-1">Admin</h1><div class="live-grid"><${Users} /><${Tokens} /><${Audit} /></div>`;
+  return html`<h1 tabindex="-1">Admin</h1><${Users} /><${Tokens} /><${Audit} />`;
 }

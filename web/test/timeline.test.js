@@ -22,9 +22,12 @@ test('a link gap is drawn as a gap, even inside an episode, and not counted as a
 });
 
 test('the episode in progress grows to now, and nothing is drawn after now', () => {
-  const e = ep('walking', 500, 520, { in_progress: true });
+  const e = ep('walking', 500, 595, { in_progress: true });
   assert.deepEqual(daySegments([e], [], 0, 1000, 600).map((s) => [s.start, s.end]), [[500, 600]]);
-  assert.deepEqual(daySegments([e], [], 0, 1000, 5000).map((s) => [s.start, s.end]), [[500, 1000]]);
+  const late = ep('walking', 500, 995, { in_progress: true });
+  assert.deepEqual(daySegments([late], [], 0, 1000, 1005).map((s) => [s.start, s.end]), [[500, 1000]]);
+  // A silent link: the episode in progress stops at its last sample, not at now.
+  assert.deepEqual(daySegments([e], [], 0, 1000, 900).map((s) => [s.start, s.end]), [[500, 595]]);
   const closed = ep('standing', 0, 900);
   assert.deepEqual(daySegments([closed], [], 0, 1000, 300).map((s) => [s.start, s.end]), [[0, 300]]);
 });

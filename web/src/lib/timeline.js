@@ -33,10 +33,14 @@ function subtract(start, end, holes) {
   return out;
 }
 
-// The end the page draws for an episode: the episode in progress grows to `now_s` (its API end
-// is the last sample seen), a closed one ends where the API says.
+// How far past its last sample (the API's end) the episode in progress is drawn growing: the page
+// reloads every 5 s; a longer silence is a link problem, and is not drawn as activity.
+export const GROW_MAX_S = 15;
+
+// The end the page draws for an episode: the episode in progress grows to `now_s` while its last
+// sample is recent, a closed one (or a silent one) ends where the API says.
 export function drawnEnd(ep, now_s) {
-  return ep.in_progress ? Math.max(ep.end_t_s, Math.min(now_s, ep.end_t_s + 3600)) : ep.end_t_s;
+  return ep.in_progress && now_s - ep.end_t_s <= GROW_MAX_S ? Math.max(ep.end_t_s, now_s) : ep.end_t_s;
 }
 
 // Segments of the day [day_start_t_s, day_end_t_s) up to now_s:

@@ -34,16 +34,28 @@ function describe(seg, tz) {
 
 const W = 1000, H = 64;
 
-function Timeline({ segments, start, end, tz, onPick }) {
+// One tab stop for the whole timeline (roving tabindex): arrow keys, Home and End move between
+// the marks, each shows its details as it gets focus.
+function onTimelineKey(ev) {
+  const marks = [...ev.currentTarget.querySelectorAll('rect.seg')];
+  const i = marks.indexOf(document.activeElement);
+  const next = { ArrowRight: i + 1, ArrowDown: i + 1, ArrowLeft: i - 1, ArrowUp: i - 1, Home: 0, End: marks.length - 1 }[ev.key];
+  if (next === undefined || i < 0 || !marks.length) return;
+  ev.preventDefault();
+  marks[Math.max(0, Math.min(marks.length - 1, next))].focus();
+}
+
+function Timeline({ segments, start, end, tz, picked, onPick }) {
   const hours = [];
+  const current = picked !== null && picked < segments.length ? picked : segments.length - 1;
   for (let h = 0; h <= 24; h += 3) hours.push(h);
   const x = (t) => dayFraction(t, start, end) * W;
   return html`<svg class="timeline" id="timeline" viewBox=${`0 0 ${W} ${H + 22}`} preserveAspectRatio="none" role="group"
-      aria-label="Timeline of the day: one mark per episode or gap, use Tab to step through them">
+      aria-label="Timeline of the day: one mark per episode or gap; arrow keys step through them" onKeyDown=${onTimelineKey}>
     <defs><pattern id="gap-hatch" width="6" height="6" patternUnits="userSpaceOnUse" patternTransform="rotate(45)">
       <rect width="6" height="6" fill="#fff" /><line x1="0" y1="0" x2="0" y2="6" stroke="#b91c1c" stroke-width="3" /></pattern></defs>
     <rect x="0" y="0" width=${W} height=${H} class="tl-bg" />
-    ${segments.map((s, i) => html`<rect class=${`seg seg-${s.kind}`} tabindex="0" focusable="true"
+    ${segments.map((s, i) => html`<rect class=${`seg seg-${s.kind}`} tabindex=${i === current ? '0' : '-1'} role="img"
         x=${x(s.start)} y="0" width=${Math.max(0.5, x(s.end) - x(s.start))} height=${H}
         data-kind=${s.kind} data-start=${s.start} data-end=${s.end}
         data-episode-start=${s.episode ? s.episode.start_t_s : ''} data-in-progress=${s.episode?.in_progress ? 'true' : ''}
@@ -90,7 +102,7 @@ export function TodayView({ wearer }) {
     <section class="panel wide" aria-labelledby="tl-h">
       <h2 id="tl-h">Timeline ${localTime(start, tz)}–24:00</h2>
       <ul class="key small">${[...STATES, 'gap'].map((s) => html`<li><span class=${`swatch seg-${s}`}></span>${fmt.stateLabel(s)}</li>`)}<li><span class="swatch blank"></span>Nothing recorded</li></ul>
-      <${Timeline} segments=${segments} start=${start} end=${end} tz=${tz} onPick=${setPicked} />
-      <p id="segment-detail" class="detail" aria-live="polite">${pickedSeg ? describe(pickedSeg, tz) : 'Point at or tab to a mark for its details.'}</p>
+      <${Timeline} segments=${segments} start=${start} end=${end} tz=${tz} picked=${picked} onPick=${setPicked} />
+      <p id="segment-detail" class="detail" aria-live="polite">${pickedSeg ? describe(pickedSeg, tz) : 'Point at a mark, or Tab to the timeline and use the arrow keys, for its details.'}</p>
     </section>`;
 }

@@ -10,6 +10,11 @@ endif()
 add_test(NAME web_unit COMMAND ${INSOLED_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/)
 set_tests_properties(web_unit PROPERTIES TIMEOUT 120)
 
+# The browser tests need the daemon's HTTP server (server/http/, issue 12).
+if(NOT EXISTS ${PROJECT_SOURCE_DIR}/server/http/request_handler.hpp)
+  message(STATUS "server/http/ missing: the dashboard's browser tests are not registered")
+  return()
+endif()
 add_test(NAME web_browser
          COMMAND ${INSOLED_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.e2e.test.mjs)
 set_tests_properties(web_browser PROPERTIES

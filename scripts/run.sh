@@ -5,4 +5,5 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
-exec "$root/build/server/insoled" run "$@"
+# The dashboard is served from its build output (scripts/web-build.sh, run by build.sh).
+exec "$root/build/server/insoled" run --set "http.web_root=$root/web/dist" "$@"

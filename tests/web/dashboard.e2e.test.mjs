@@ -17,6 +17,8 @@ const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
 const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
 const OUT = join(SOURCE_DIR, 'tests/web/output');
 const measured = {};
+const STRICT_CSP = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'self'";
+const served = {};
 
 let d, browser, page, recordings;
 const csp = [];  // Content-Security-Policy violations and page errors seen
@@ -83,6 +85,16 @@ before(async () => {
   await d.start();
   browser = await launch();
   page = browser.context.pages()[0] ?? await browser.context.newPage();
+  // The page must run under a strict Content-Security-Policy (no inline script or style
+  // attribute): the server's own when it sends one, else this one added to its answers.
+  await page.route(`${d.url}/**`, async (route) => {
+    if (route.request().resourceType() !== 'document') return route.continue();
+    const res = await route.fetch();
+    const headers = res.headers();
+    if (!headers['content-security-policy']) headers['content-security-policy'] = STRICT_CSP;
+    served.csp = headers['content-security-policy'];
+    return route.fulfill({ response: res, headers });
+  });
   page.on('console', (m) => { if (/Content Security Policy|Refused to/i.test(m.text())) csp.push(m.text()); });
   page.on('pageerror', (e) => csp.push(`page error: ${e.message}`));
 });
@@ -258,5 +270,6 @@ test('an admin reaches the admin view and makes an API token on the export view'
 });
 
 test('no Content-Security-Policy violation nor page error in any view', () => {
+  assert.ok(served.csp && !/unsafe-inline|unsafe-eval/.test(served.csp.split(';').find((x) => x.includes('script-src')) ?? ''), served.csp);
   assert.deepEqual(csp, []);
 });

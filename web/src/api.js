@@ -102,6 +102,6 @@ export function explain(e) {
   if (e.status === 401) return 'Your session has ended: please log in again.';
   if (e.status === 403) return 'You are not allowed to see this (admins only).';
   if (e.status === 429) return `Too many requests: try again in ${e.retry_after_s ?? 'a few'} s.`;
-  if (e.status === 503) return 'The data store cannot be read right now: try again in a moment.';
+  if (e.status === 503) return `Not available right now (${e.detail || 'the data store cannot be read'}): try again in a moment.`;
   return e.detail ? `${e.error}: ${e.detail}` : `${e.error} (HTTP ${e.status})`;
 }

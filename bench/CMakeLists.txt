@@ -25,6 +25,11 @@ insoled_add_benchmark(bench_db
     raw_samples_bench.cpp
   LIBS insoled_db)
 target_include_directories(bench_db PRIVATE ${PROJECT_SOURCE_DIR})
+insoled_add_benchmark(bench_auth
+  SOURCES
+    auth_bench.cpp
+    bench_main.cpp
+  LIBS insoled_auth)
 
 # The daemon's latency through a pty, and CPU and memory of a running `insoled run` (a plain
 # program printing percentiles; see its header).
@@ -38,3 +43,12 @@ add_dependencies(bench_daemon insoled)
 add_executable(cop_w_ceiling cop_w_ceiling.cpp)
 target_link_libraries(cop_w_ceiling PRIVATE insoled_config insoled_core insoled_warnings)
 target_include_directories(cop_w_ceiling PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The clinicians' server alone with 30 days of summaries, a token and a 100 Hz feeder, for wrk,
+# and a WebSocket load client of our own (BENCHMARKS.md, "HTTP server").
+add_executable(bench_http_server http_bench_server.cpp)
+target_link_libraries(bench_http_server PRIVATE insoled_http insoled_warnings)
+add_executable(bench_ws_load ws_load.cpp)
+target_link_libraries(bench_ws_load PRIVATE insoled_server Boost::headers nlohmann_json::nlohmann_json insoled_warnings)
+target_compile_definitions(bench_http_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+target_compile_definitions(bench_ws_load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

@@ -17,6 +17,8 @@
 #include "db/reader_pool.hpp"
 #include "db/schema.hpp"
 #include "db/time_zone_file.hpp"
+#include "server/auth/auth_service.hpp"
+#include "server/http/auth_gate.hpp"
 #include "server/classifier_setup.hpp"
 #include "server/http/http_server.hpp"
 #include "server/host_clock.hpp"
@@ -60,6 +62,12 @@ std::string wearer_id_of(const config::daemon_config& c) {
   return id.str();
 }
 
+// "http://127.0.0.1:8080/" ("http://[::1]:8080/" for an IPv6 address).
+std::string dashboard_url(const config::http_config& h, std::uint16_t port) {
+  const bool v6 = h.bind.find(':') != std::string::npos;
+  return "http://" + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(port) + "/";
+}
+
 }  // namespace
 
 int run_daemon(const config::daemon_config& c) {
@@ -90,6 +98,9 @@ int run_daemon(const config::daemon_config& c) {
     if (c.storage.raw_samples)
       log(log_level::info, "insoled: keeping raw samples for ", c.storage.raw_retention_days, " days");
   }
+  // The clinicians' logins; on the first start (no user) `admin` gets a random password, shown once.
+  auth::auth_service logins(c.storage.database.empty() ? ":memory:" : c.storage.database, c.http.auth);
+  http::auth_gate gate(logins);
   sample_sink* sink = storage.get();
 
   std::unique_ptr<db::reader_pool> readers;
@@ -99,12 +110,15 @@ int run_daemon(const config::daemon_config& c) {
     http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
                         static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
                         &status, readers.get()};
-    server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, nullptr, INSOLED_VERSION,
+    server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, &gate, INSOLED_VERSION,
                                                  1 / sample_rate_hz);
     server->attach({&status});
     server->start();
-    log(log_level::info, "insoled: wearer ", server->wearers().front().id, " (", c.wearer.name,
-        "); dashboard at http://", c.http.bind, ":", server->port(), "/");
+    log(log_level::info, "insoled: wearer ", server->wearers().front().id, " (", c.wearer.name, "); dashboard at ",
+        dashboard_url(c.http, server->port()));
+    if (const auto password = logins.ensure_admin(host_now_s()))
+      log(log_level::warning, "dashboard: ", dashboard_url(c.http, server->port()),
+          " — log in as admin with password ", *password);
     if (c.http.bind != "127.0.0.1" && c.http.bind != "::1" && c.http.bind != "localhost")
       log(log_level::warning, "insoled: serving plain HTTP on ", c.http.bind,
           " (http.allow_plain_remote): logins and patient data cross the network unencrypted");

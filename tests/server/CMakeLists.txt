@@ -32,3 +32,6 @@ insoled_add_test(daemon_tests
     run_command_test.cpp
   LIBS insoled_server util)
 add_dependencies(daemon_tests insoled)
+add_subdirectory(http)
+
+add_subdirectory(auth)

@@ -180,6 +180,9 @@ test('the timeline shows exactly the episodes the API returns for today', async 
   // Details on keyboard focus.
   await page.focus('#timeline rect.seg');
   assert.match(await page.textContent('#segment-detail'), /(Walking|Standing|Off feet|No data).*\d\d:\d\d:\d\d/);
+  // The last 10 minutes, where the test's few minutes of episodes are wide enough to see.
+  await page.check('input[name=window][value=ten]');
+  await page.waitForFunction(() => /Timeline \d\d:\d\d–\d\d:\d\d/.test(document.querySelector('#tl-h').textContent));
   await shot('today');
   await axe('the today view');
 });

@@ -45,10 +45,19 @@ function onTimelineKey(ev) {
   marks[Math.max(0, Math.min(marks.length - 1, next))].focus();
 }
 
-function Timeline({ segments, start, end, tz, picked, onPick }) {
-  const hours = [];
+// What the timeline shows: the whole day, or the last hour or ten minutes before now (short
+// episodes are a pixel wide on a whole day). tick_s: the axis labels' spacing.
+export const WINDOWS = { day: { label: 'whole day', tick_s: 3 * 3600 }, hour: { label: 'last hour', span_s: 3600, tick_s: 600 },
+  ten: { label: 'last 10 min', span_s: 600, tick_s: 120 } };
+
+// The segments cut to [from, to), for drawing (totals use the whole day's).
+const within = (segments, from, to) => segments.filter((s) => s.end > from && s.start < to)
+  .map((s) => ({ ...s, start: Math.max(s.start, from), end: Math.min(s.end, to) }));
+
+function Timeline({ segments, start, end, dayStart, dayEnd, tick_s, tz, picked, onPick }) {
+  const ticks = [];
+  for (let t = dayStart + Math.ceil((start - dayStart) / tick_s) * tick_s; t <= end; t += tick_s) ticks.push(t);
   const current = picked !== null && picked < segments.length ? picked : segments.length - 1;
-  for (let h = 0; h <= 24; h += 3) hours.push(h);
   const x = (t) => dayFraction(t, start, end) * W;
   return html`<svg class="timeline" id="timeline" viewBox=${`0 0 ${W} ${H + 22}`} preserveAspectRatio="none" role="group"
       aria-label="Timeline of the day: one mark per episode or gap; arrow keys step through them" onKeyDown=${onTimelineKey}>
@@ -60,9 +69,9 @@ function Timeline({ segments, start, end, tz, picked, onPick }) {
         data-kind=${s.kind} data-start=${s.start} data-end=${s.end}
         data-episode-start=${s.episode ? s.episode.start_t_s : ''} data-in-progress=${s.episode?.in_progress ? 'true' : ''}
         aria-label=${describe(s, tz)} onMouseEnter=${() => onPick(i)} onFocus=${() => onPick(i)}><title>${describe(s, tz)}</title></rect>`)}
-    ${hours.map((h) => { const t = start + (h / 24) * (end - start); return html`<g>
+    ${ticks.map((t) => html`<g>
       <line x1=${x(t)} x2=${x(t)} y1=${H} y2=${H + 6} class="tick" />
-      <text x=${Math.min(W - 40, Math.max(0, x(t) - 18))} y=${H + 19} class="tick-label">${h === 24 ? '24:00' : localTime(t, tz)}</text></g>`; })}
+      <text x=${Math.min(W - 40, Math.max(0, x(t) - 18))} y=${H + 19} class="tick-label">${t >= dayEnd ? '24:00' : localTime(t, tz)}</text></g>`)}
   </svg>`;
 }
 
@@ -76,11 +85,16 @@ export function TodayView({ wearer }) {
   const isToday = day === today;
   const { data, error, loading } = usePoll(() => loadDay(id, day), [id, day], isToday ? 5000 : null);
   const [picked, setPicked] = useState(null);
+  const [win, setWin] = useState('day');
   if (!id) return html`<h1 tabindex="-1">Today</h1><p>Choose a wearer on the <a href="#/wearers">wearers</a> page.</p>`;
   const [start, end] = dayBounds(day, tz);
   const segments = data ? daySegments(data.episodes, data.gaps, start, end, isToday ? now : end) : [];
   const totals = dayTotals(segments, start, end);
-  const pickedSeg = picked !== null ? segments[picked] : null;
+  const w = WINDOWS[win];
+  const viewEnd = w.span_s ? Math.min(end, isToday ? now : end) : end;
+  const viewStart = w.span_s ? Math.max(start, viewEnd - w.span_s) : start;
+  const shown = within(segments, viewStart, viewEnd);
+  const pickedSeg = picked !== null ? shown[picked] : null;
   return html`<h1 tabindex="-1">${isToday ? 'Today' : day}: ${wearer.name ?? id}</h1>
     <${ZoneNote} tz=${tz} now=${start + 1} />
     <div class="toolbar">
@@ -100,9 +114,12 @@ export function TodayView({ wearer }) {
       <div class="figure"><dt>Steps</dt><dd id="total-steps">${fmt.steps(totals.steps)}</dd></div>
     </dl>
     <section class="panel wide" aria-labelledby="tl-h">
-      <h2 id="tl-h">Timeline ${localTime(start, tz)}–24:00</h2>
+      <h2 id="tl-h">Timeline ${localTime(viewStart, tz)}–${viewEnd >= end ? '24:00' : localTime(viewEnd, tz)}</h2>
+      <fieldset class="toolbar"><legend>Show</legend>
+        ${Object.entries(WINDOWS).map(([k, v]) => html`<label class="check"><input type="radio" name="window" value=${k} checked=${win === k}
+          onChange=${() => { setWin(k); setPicked(null); }} /> ${v.label}</label>`)}</fieldset>
       <ul class="key small">${[...STATES, 'gap'].map((s) => html`<li><span class=${`swatch seg-${s}`}></span>${fmt.stateLabel(s)}</li>`)}<li><span class="swatch blank"></span>Nothing recorded</li></ul>
-      <${Timeline} segments=${segments} start=${start} end=${end} tz=${tz} picked=${picked} onPick=${setPicked} />
+      <${Timeline} segments=${shown} start=${viewStart} end=${viewEnd} dayStart=${start} dayEnd=${end} tick_s=${w.tick_s} tz=${tz} picked=${picked} onPick=${setPicked} />
       <p id="segment-detail" class="detail" aria-live="polite">${pickedSeg ? describe(pickedSeg, tz) : 'Point at a mark, or Tab to the timeline and use the arrow keys, for its details.'}</p>
     </section>`;
 }

@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { daySegments, dayTotals } from '../src/lib/timeline.js';
+import { daySegments, dayTotals, clipSegments } from '../src/lib/timeline.js';
 
 const ep = (state, a, b, extra = {}) => ({ state, start_t_s: a, end_t_s: b, steps: 0, gap_s: 0, ...extra });
 
@@ -44,4 +44,13 @@ test('an episode crossing midnight counts its steps in proportion and its bout o
 test('overlapping episodes from the API never overlap on the page', () => {
   const segs = daySegments([ep('standing', 0, 100), ep('walking', 80, 150)], [], 0, 1000, 2000);
   assert.deepEqual(segs.map((s) => [s.kind, s.start, s.end]), [['standing', 0, 100], ['walking', 100, 150]]);
+});
+
+test('a part of the day shows the segments cut to it, keeping their episodes', () => {
+  const e = ep('walking', 100, 400);
+  const segs = daySegments([ep('standing', 0, 100), e], [], 0, 1000, 2000);
+  const part = clipSegments(segs, 50, 200);
+  assert.deepEqual(part.map((s) => [s.kind, s.start, s.end]), [['standing', 50, 100], ['walking', 100, 200]]);
+  assert.equal(part[1].episode, e);
+  assert.deepEqual(clipSegments(segs, 500, 600), []);
 });

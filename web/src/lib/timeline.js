@@ -89,3 +89,10 @@ export function dayTotals(segments, day_start_t_s, day_end_t_s) {
 export function dayFraction(t_s, day_start_t_s, day_end_t_s) {
   return (t_s - day_start_t_s) / (day_end_t_s - day_start_t_s);
 }
+
+// The segments that overlap [from_t_s, to_t_s), cut to it (for drawing a part of the day; the
+// day's totals come from the uncut segments).
+export function clipSegments(segments, from_t_s, to_t_s) {
+  return segments.filter((s) => s.end > from_t_s && s.start < to_t_s)
+    .map((s) => ({ ...s, start: Math.max(s.start, from_t_s), end: Math.min(s.end, to_t_s) }));
+}

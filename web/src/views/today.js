@@ -5,7 +5,7 @@ import { html } from '../ui/html.js';
 import { get, getAll } from '../api.js';
 import { usePoll, useNow } from '../ui/hooks.js';
 import { ErrorNote, Loading, ZoneNote } from '../ui/common.js';
-import { daySegments, dayTotals, dayFraction, STATES } from '../lib/timeline.js';
+import { daySegments, dayTotals, dayFraction, clipSegments, STATES } from '../lib/timeline.js';
 import { dayBounds, localDate, localTime, addDays } from '../lib/time.js';
 import * as fmt from '../lib/format.js';
 
@@ -50,10 +50,6 @@ function onTimelineKey(ev) {
 export const WINDOWS = { day: { label: 'whole day', tick_s: 3 * 3600 }, hour: { label: 'last hour', span_s: 3600, tick_s: 600 },
   ten: { label: 'last 10 min', span_s: 600, tick_s: 120 } };
 
-// The segments cut to [from, to), for drawing (totals use the whole day's).
-const within = (segments, from, to) => segments.filter((s) => s.end > from && s.start < to)
-  .map((s) => ({ ...s, start: Math.max(s.start, from), end: Math.min(s.end, to) }));
-
 function Timeline({ segments, start, end, dayStart, dayEnd, tick_s, tz, picked, onPick }) {
   const ticks = [];
   for (let t = dayStart + Math.ceil((start - dayStart) / tick_s) * tick_s; t <= end; t += tick_s) ticks.push(t);
@@ -93,7 +89,7 @@ export function TodayView({ wearer }) {
   const w = WINDOWS[win];
   const viewEnd = w.span_s ? Math.min(end, isToday ? now : end) : end;
   const viewStart = w.span_s ? Math.max(start, viewEnd - w.span_s) : start;
-  const shown = within(segments, viewStart, viewEnd);
+  const shown = clipSegments(segments, viewStart, viewEnd);
   const pickedSeg = picked !== null ? shown[picked] : null;
   return html`<h1 tabindex="-1">${isToday ? 'Today' : day}: ${wearer.name ?? id}</h1>
     <${ZoneNote} tz=${tz} now=${start + 1} />

@@ -28,7 +28,7 @@ function Users({ onChange }) {
   };
   const reset = (name) => {
     const password = prompt(`New password for ${name} (at least 8 characters):`);
-    if (password) act(`Password of ${name} reset.`, () => request('PUT', `/users/${encodeURIComponent(name)}/password`, { body: { password } }));
+    if (password) act(`Password of ${name} reset.`, () => request('POST', `/users/${encodeURIComponent(name)}/password`, { body: { password } }));
   };
   const remove = (name) => {
     if (confirm(`Remove user ${name}? Their sessions and tokens end.`)) act(`User ${name} removed.`, () => request('DELETE', `/users/${encodeURIComponent(name)}`));
@@ -58,9 +58,9 @@ function Tokens() {
   return html`<section class="panel" aria-labelledby="tokens-h"><h2 id="tokens-h">API tokens</h2>
     <p class="small">New tokens are made on the <a href="#/export">export</a> page.</p>
     <${ErrorNote} error=${tokens.error || error} />
-    ${tokens.data && html`<div class="table-wrap"><table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Last used</th><th scope="col">Actions</th></tr></thead>
-      <tbody>${tokens.data.map((t) => html`<tr><th scope="row">${t.id}</th><td>${t.user}</td><td>${when(t.created_t_s)}</td><td>${t.expires_t_s ? when(t.expires_t_s) : 'never'}</td><td>${when(t.last_used_t_s)}</td>
-        <td>${t.revoked ? 'revoked' : html`<button type="button" class="danger" onClick=${() => revoke(t.id)}>Revoke</button>`}</td></tr>`)}</tbody></table></div>`}
+    ${tokens.data && html`<div class="table-wrap"><table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Actions</th></tr></thead>
+      <tbody>${tokens.data.map((t) => html`<tr><th scope="row">${t.id}</th><td>${t.user}</td><td>${when(t.created_t_s)}</td><td>${t.expires_t_s ? when(t.expires_t_s) : 'never'}</td>
+        <td>${t.revoked_t_s ? `revoked ${when(t.revoked_t_s)}` : html`<button type="button" class="danger" onClick=${() => revoke(t.id)}>Revoke</button>`}</td></tr>`)}</tbody></table></div>`}
   </section>`;
 }
 
@@ -69,7 +69,7 @@ function Audit() {
   return html`<section class="panel wide" aria-labelledby="audit-h"><h2 id="audit-h">Access log (newest first, times ${browserZone})</h2>
     <${ErrorNote} error=${log.error} />
     ${log.data && html`<div class="table-wrap"><table id="audit-table"><thead><tr><th scope="col">When</th><th scope="col">Who</th><th scope="col">From</th><th scope="col">What</th><th scope="col">Wearer</th></tr></thead>
-      <tbody>${log.data.map((a) => html`<tr><td>${when(a.t_s)}</td><td>${a.user ?? a.token_id ?? '–'}</td><td>${a.address ?? a.remote ?? '–'}</td><td>${a.action ?? a.what ?? `${a.method ?? ''} ${a.path ?? ''}`}</td><td>${a.wearer_id ?? '–'}</td></tr>`)}</tbody></table></div>`}
+      <tbody>${log.data.map((a) => html`<tr><td>${when(a.t_s)}</td><td>${a.user || '–'}${a.token_id !== null && a.token_id !== undefined ? ` (token ${a.token_id})` : ''}</td><td>${a.remote_addr || '–'}</td><td>${a.action}${a.count > 1 ? ` ×${a.count}` : ''}</td><td>${a.wearer_id || '–'}</td></tr>`)}</tbody></table></div>`}
   </section>`;
 }
 

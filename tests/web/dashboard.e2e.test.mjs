@@ -259,9 +259,17 @@ test('an admin reaches the admin view and makes an API token on the export view'
     return;
   }
   await page.goto(`${d.url}/#/admin`);
-  await page.waitForSelector('#users-h');
-  await page.waitForSelector('#users-table, .error');
+  await page.waitForSelector('#users-table');
+  assert.match(await page.textContent('#users-table'), /clara[\s\S]*clinician/);
+  // Add a user through the form; the server then knows it.
+  await page.fill('#new-name', 'nurse.b');
+  await page.fill('#new-password', 'nurse-password-1');
+  await page.click('#user-add button[type=submit]');
+  await page.waitForFunction(() => document.querySelector('#users-table')?.textContent.includes('nurse.b'));
+  assert.ok(JSON.parse((await pageFetch('/api/v1/users')).text).users.some((u) => u.name === 'nurse.b'));
+  await page.waitForSelector('#audit-table tbody tr');
   await shot('admin');
+  await axe('the admin view');
   await page.goto(`${d.url}/#/export`);
   await page.click('#token-create');
   const token = (await page.waitForSelector('#new-token', { timeout: 10000 }).then((h) => h.textContent())).trim();

@@ -58,7 +58,8 @@ function Tokens() {
   return html`<section class="panel" aria-labelledby="tokens-h"><h2 id="tokens-h">API tokens</h2>
     <p class="small">New tokens are made on the <a href="#/export">export</a> page.</p>
     <${ErrorNote} error=${tokens.error || error} />
-    ${tokens.data && html`<div class="table-wrap"><table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Actions</th></tr></thead>
+    ${tokens.data && tokens.data.length === 0 && html`<p class="muted">No API tokens yet.</p>`}
+    ${tokens.data && tokens.data.length > 0 && html`<div class="table-wrap"><table id="tokens-table"><thead><tr><th scope="col">Id</th><th scope="col">User</th><th scope="col">Created (${browserZone})</th><th scope="col">Expires</th><th scope="col">Actions</th></tr></thead>
       <tbody>${tokens.data.map((t) => html`<tr><th scope="row">${t.id}</th><td>${t.user}</td><td>${when(t.created_t_s)}</td><td>${t.expires_t_s ? when(t.expires_t_s) : 'never'}</td>
         <td>${t.revoked_t_s ? `revoked ${when(t.revoked_t_s)}` : html`<button type="button" class="danger" onClick=${() => revoke(t.id)}>Revoke</button>`}</td></tr>`)}</tbody></table></div>`}
   </section>`;

@@ -71,7 +71,7 @@ core::pipeline_sample synthetic(double t_s, long i) {
   s.sample.st = (i / 1000) % 2 ? core::state::walking : core::state::standing;
   s.sample.confidence = 0.93;
   s.walking_probability = 0.4;
-  for (std::size_t k = 0; k < s.force_n.size(); ++k) s.force_n[k] = 50 + 40 * std::sin(0.06 * static_cast<double>(i) + k);
+  for (std::size_t k = 0; k < s.force_n.size(); ++k) s.force_n[k] = 50 + 40 * std::sin(0.06 * static_cast<double>(i) + static_cast<double>(k));
   s.factors.grf_n = 500 + 100 * std::sin(0.06 * static_cast<double>(i));
   s.factors.grf_l_n = s.factors.grf_n / 2;
   s.factors.grf_r_n = s.factors.grf_n / 2;

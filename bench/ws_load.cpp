@@ -1,6 +1,6 @@
 // A WebSocket load client for the live stream (BENCHMARKS.md): N clients on one thread read
 // /api/v1/wearers/{id}/stream for a while; prints the latency from each sample's time (t_s, the
-// end of its averaging interval) to its arrival, the messages per client and second, and the
+// end of its averaging interval; the history sent first is left out) to its arrival, the messages per client and second, and the
 // server's resident memory and CPU from /proc.
 //
 //   bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER]
@@ -9,6 +9,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 #include <cstdio>
@@ -47,6 +48,7 @@ class client : public std::enable_shared_from_this<client> {
       }));
       self->ws_.async_handshake("127.0.0.1:" + std::to_string(ep.port()), self->target_, [self](beast::error_code e) {
         if (e) return self->fail();
+        self->joined_t_s_ = insoled::server::host_now_s();
         self->read();
       });
     });
@@ -68,8 +70,11 @@ class client : public std::enable_shared_from_this<client> {
       if (self->stats_.measuring) {
         if (text.find("\"type\":\"sample\"") != std::string::npos) {
           const auto at = text.find("\"t_s\":");
-          if (at != std::string::npos) self->stats_.latency_ms.push_back((now - std::stod(text.substr(at + 6))) * 1000);
-          ++self->stats_.samples;
+          const double t = at == std::string::npos ? 0 : std::stod(text.substr(at + 6));
+          if (t > self->joined_t_s_ + 0.1) {  // live, not the history sent first
+            self->stats_.latency_ms.push_back((now - t) * 1000);
+            ++self->stats_.samples;
+          }
         } else {
           ++self->stats_.other;
         }
@@ -81,6 +86,7 @@ class client : public std::enable_shared_from_this<client> {
   beast::flat_buffer buf_;
   stats& stats_;
   std::string token_, target_;
+  double joined_t_s_ = 1e300;
 };
 
 long proc_field_kb(int pid, const std::string& name) {
@@ -126,14 +132,14 @@ int main(int argc, char** argv) {
     clients.push_back(std::make_shared<client>(io, s));
     clients.back()->start(ep, token, "/api/v1/wearers/" + wearer + "/stream");
   }
-  // 3 s to connect and take the history, then measure.
-  asio::steady_timer warm(io, std::chrono::seconds(3));
+  // 15 s to connect and take the history, then measure.
+  asio::steady_timer warm(io, std::chrono::seconds(15));
   double cpu0 = 0;
   warm.async_wait([&](beast::error_code) {
     s.measuring = true;
     cpu0 = cpu_s(pid);
   });
-  asio::steady_timer end(io, std::chrono::milliseconds(static_cast<long>((3 + seconds) * 1000)));
+  asio::steady_timer end(io, std::chrono::milliseconds(static_cast<long>((15 + seconds) * 1000)));
   double cpu1 = 0;
   long rss_kb = 0;
   end.async_wait([&](beast::error_code) {

@@ -278,7 +278,22 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
     res.set(beast_http::field::cache_control, "no-store");
     return res;
   }
-  return json_response(req, summaries_json(ew, days, today_text));
+  auto csv = summaries_csv(ew, days, today_text);
+  {
+    std::lock_guard lock(rendered_mutex_);
+    const auto it = rendered_.find(w.id);
+    if (it != rendered_.end() && it->second.csv == csv) {
+      auto res = make_response(req, status::ok, it->second.json, "application/json");
+      res.set(beast_http::field::cache_control, "no-store");
+      return res;
+    }
+  }
+  auto text = json_text(summaries_json(ew, days, today_text));
+  auto res = make_response(req, status::ok, text, "application/json");
+  res.set(beast_http::field::cache_control, "no-store");
+  std::lock_guard lock(rendered_mutex_);
+  rendered_[w.id] = {std::move(csv), std::move(text)};
+  return res;
 }
 
 }  // namespace insoled::server::http

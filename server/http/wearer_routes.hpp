@@ -5,7 +5,9 @@
 // Threading: handle() from any I/O thread at once; SQLite through the wearer's reader_pool.
 // Errors: api_error (400 naming the parameter, 404, 405, 406, 503 when the store cannot be read).
 
+#include <mutex>
 #include <string>
+#include <unordered_map>
 #include <string_view>
 #include <vector>
 
@@ -34,6 +36,13 @@ class wearer_routes {
   const wearer_list& wearers_;
   access_gate& gate_;
   std::string version_;
+  // The last JSON of each wearer's summaries, keyed by their CSV (cheap to make): the same rows
+  // give the same text without building it again.
+  struct rendered {
+    std::string csv, json;
+  };
+  std::mutex rendered_mutex_;
+  std::unordered_map<std::string, rendered> rendered_;
 };
 
 }  // namespace insoled::server::http

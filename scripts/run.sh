@@ -8,7 +8,8 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
 log="$(mktemp)"
-"$root/build/server/insoled" run --set http.web_root="$root/web" "$@" 2> >(tee "$log" >&2) &
+# The dashboard is served from its build output (scripts/web-build.sh, run by build.sh).
+"$root/build/server/insoled" run --set http.web_root="$root/web/dist" "$@" 2> >(tee "$log" >&2) &
 pid=$!
 trap 'kill -INT "$pid" 2>/dev/null || true' INT TERM
 for _ in $(seq 300); do

@@ -6,6 +6,9 @@
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/websocket.hpp>
 #include <nlohmann/json.hpp>
+#include <sys/socket.h>
+#include <sys/time.h>
+
 #include <thread>
 
 #include "server/host_clock.hpp"
@@ -48,6 +51,9 @@ struct ws_client {
     auto& tcp = beast::get_lowest_layer(ws);
     tcp.socket().open(asio::ip::tcp::v4());
     if (rcvbuf) tcp.socket().set_option(asio::socket_base::receive_buffer_size(rcvbuf));
+    // Blocking reads give up after 10 s (the stream's expiry bounds asynchronous ones only).
+    const timeval limit{10, 0};
+    ::setsockopt(tcp.socket().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &limit, sizeof limit);
     tcp.expires_after(std::chrono::seconds(10));
     tcp.connect(asio::ip::tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
     ws.set_option(websocket::stream_base::decorator([token](websocket::request_type& req) {
@@ -165,7 +171,7 @@ TEST(stream, a_client_too_slow_is_bounded_then_closed) {
   slow.next_of("sample");  // joined; then it reads nothing
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (server.server().stream_clients() > 1 && std::chrono::steady_clock::now() < deadline) {
-    t = publish(server.status(), t, 2);
+    t = publish(server.status(), t, 0.2);  // 5 messages: the other client's queue of 16 never fills
     for (json m; !(m["type"] == "sample" && m["t_s"].get<double>() >= t - 0.05);) m = fine.next();  // keeps up
   }
   EXPECT_EQ(server.server().stream_clients(), 1u);  // the slow one is gone, the other stays

@@ -161,7 +161,7 @@ TEST(stream, status_once_a_second) {
 
 TEST(stream, a_client_too_slow_is_bounded_then_closed) {
   auto cfg = test::http_fixture::default_config();
-  cfg.stream_queue_messages = 16;
+  cfg.stream_queue_messages = 64;
   cfg.stream_slow_close_s = 0.3;
   test::http_fixture server(cfg, 0, false);
   ws_client slow(server.port(), test::clinician_token, 4096);
@@ -171,7 +171,7 @@ TEST(stream, a_client_too_slow_is_bounded_then_closed) {
   slow.next_of("sample");  // joined; then it reads nothing
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (server.server().stream_clients() > 1 && std::chrono::steady_clock::now() < deadline) {
-    t = publish(server.status(), t, 0.2);  // 5 messages: the other client's queue of 16 never fills
+    t = publish(server.status(), t, 2);  // 50 messages: the other client's queue of 64 never fills
     for (json m; !(m["type"] == "sample" && m["t_s"].get<double>() >= t - 0.05);) m = fine.next();  // keeps up
   }
   EXPECT_EQ(server.server().stream_clients(), 1u);  // the slow one is gone, the other stays

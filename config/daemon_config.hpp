@@ -6,8 +6,8 @@
 #include <string>
 
 #include "config/auth_limits.hpp"
-#include "core/daily_summary.hpp"
-#include "core/episode_rules.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode_rules.hpp"
 
 namespace insoled::config {
 

@@ -3,11 +3,11 @@
 # BLAKE2b hashes and constant-time comparisons.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
-add_library(insoled_auth STATIC
-  auth_service.cpp
-  login_limiter.cpp
-  password_hash.cpp
-  secret.cpp
-)
-target_include_directories(insoled_auth PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(insoled_auth PUBLIC insoled_config insoled_db PRIVATE PkgConfig::SODIUM insoled_warnings)
+insoled_library(insoled_auth server/auth
+  SOURCES
+    auth_service.cpp
+    login_limiter.cpp
+    password_hash.cpp
+    secret.cpp
+  DEPS insoled_config insoled_db
+  PRIVATE_DEPS PkgConfig::SODIUM)

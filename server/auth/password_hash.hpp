@@ -3,7 +3,7 @@
 // algorithm, cost and salt.
 //
 // Cost: interactive (crypto_pwhash_OPSLIMIT_INTERACTIVE = 2 passes, MEMLIMIT_INTERACTIVE =
-// 64 MiB): libsodium's level for logins a person waits for; about 0.1 s on one core of this
+// 64 MiB): libsodium's level for logins a person waits for; about 0.2 s of CPU on this (shared)
 // machine. The moderate level (256 MiB, ~0.7 s) would let a few concurrent logins take most of a
 // home computer's memory. `minimal` (1 pass, 8 KiB) exists for tests only.
 //

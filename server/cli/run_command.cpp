@@ -5,7 +5,7 @@
 #include "config/config_error.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/config_flags.hpp"
-#include "server/daemon.hpp"
+#include "server/daemon/daemon.hpp"
 
 namespace insoled::server::cli {
 

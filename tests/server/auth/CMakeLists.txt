@@ -10,7 +10,7 @@ insoled_add_test(auth_tests
 insoled_add_test(auth_cli_tests
   SOURCES
     auth_commands_test.cpp
-    ../child_process.cpp
-    ../process.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
   LIBS insoled_auth)
 add_dependencies(auth_cli_tests insoled)

@@ -8,8 +8,8 @@
 #include <regex>
 
 #include "server/auth/auth_service.hpp"
-#include "tests/server/child_process.hpp"
-#include "tests/server/process.hpp"
+#include "tests/support/child_process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;

@@ -1,0 +1,76 @@
+#pragma once
+// The per-sample path of the daemon: raw counts -> newtons (PROTOCOL.md section 4) -> factors
+// (METHOD.md section 1) -> the configured classifier, off feet included (METHOD.md sections 3, 5)
+// -> the episode builder's input. The same steps as classify_recording() over a recording, one
+// sample at a time: after any gap (lost samples or a link gap) the factors restart and the
+// classifier is reset.
+//
+// Pure: time comes with the sample. Not thread-safe; one instance per stream.
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/insole/calibration.hpp"
+#include "core/classify/classified_sample.hpp"
+#include "core/classify/classifier.hpp"
+#include "core/signal/factors.hpp"
+#include "core/wire/raw_frame.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/tam.hpp"
+
+namespace insoled::core {
+
+struct pipeline_sample {
+  classified_sample sample;          // what the episode builder takes: t_s, state, confidence, ...
+  double walking_probability = 0;    // the classifier's, in [0, 1]
+  force_array force_n{};             // calibrated forces, sensor order
+  factor_values factors;             // of this sample
+};
+
+class sample_pipeline {
+ public:
+  // `steps`: the GRF_TH per foot (eq. 14) that step detection uses downstream (the model's TAM
+  // thresholds; zeros switch step detection off). `bridge`: the post-filter's bridge over short
+  // runs (core/classify/run_bridge.hpp, bridge_of(post-filter); default none), which holds every sample
+  // back bridge.lag_samples(). REQUIRES: `decide` is not null; fs_hz > 0.
+  sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
+                  const factor_params& factors, std::unique_ptr<classifier> decide,
+                  const tam_params& steps = {}, run_bridge bridge = run_bridge());
+
+  // Processes the next sample. `t_s`: its host time (clock_mapper), s since the Unix epoch.
+  // `link_gap` says the link was down before it (a reconnect); a seq gap (f.lost_before > 0)
+  // counts as a gap too. Returns the samples whose decision is now final, oldest first: without
+  // a bridge this one; with one, the sample lag_samples() before it (none while the first
+  // ones come in), and after a gap first all those held back from before it. The span is valid
+  // until the next call.
+  std::span<const pipeline_sample> push(const raw_frame& f, double t_s, bool link_gap = false);
+
+  // The same for a sample already in newtons (a recording: `insoled summarize`); `gap` says
+  // samples were lost just before it.
+  std::span<const pipeline_sample> push_forces(const force_array& force_n, double t_s, bool gap);
+
+  // The stream has ended or the link went down: releases every sample held back (their open run
+  // kept). The next sample starts afresh, as after a gap.
+  std::span<const pipeline_sample> finish();
+
+  std::string_view method() const { return classifier_->name(); }
+  std::size_t lag_samples() const { return bridge_.lag_samples(); }
+
+ private:
+  void release();
+
+  calibration calibration_;
+  factor_stream factors_;
+  std::unique_ptr<classifier> classifier_;
+  tam_params steps_;
+  run_bridge bridge_;
+  bool first_ = true;
+  bool restart_ = false;                 // finish() was called: the next sample follows a gap
+  std::deque<pipeline_sample> pending_;  // decided, held back by the bridge
+  std::vector<pipeline_sample> released_;
+};
+
+}  // namespace insoled::core

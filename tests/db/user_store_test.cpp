@@ -33,6 +33,17 @@ std::int64_t count(db::connection& c, const std::string& table) {
   return st.step() ? st.column_int64(0) : -1;
 }
 
+// A migrated database on a fresh file with every login store on it.
+struct login_db {
+  test::temp_dir dir;
+  db::connection c{dir.file("db")};
+  bool migrated = (db::migrate(c), true);  // before the stores prepare their statements
+  db::user_store users{c};
+  db::session_store sessions{c};
+  db::token_store tokens{c};
+  db::access_log_store log{c};
+};
+
 }  // namespace
 
 TEST(user_store, version_5_adds_the_login_tables_to_a_version_3_file_and_keeps_its_data) {
@@ -69,10 +80,8 @@ TEST(user_store, connections_migrating_one_new_file_at_once_each_run_a_step_at_m
 }
 
 TEST(user_store, users_round_trip_and_names_are_unique) {
-  test::temp_dir dir;
-  db::connection c(dir.file("db"));
-  db::migrate(c);
-  db::user_store users(c);
+  login_db d;
+  auto& users = d.users;
   const auto a = users.insert("carla", "clinician", "$argon2id$x", 10);
   ASSERT_TRUE(a);
   EXPECT_FALSE(users.insert("carla", "admin", "$argon2id$y", 11));
@@ -96,12 +105,10 @@ TEST(user_store, users_round_trip_and_names_are_unique) {
 }
 
 TEST(user_store, removing_a_user_removes_its_sessions_and_tokens_only) {
-  test::temp_dir dir;
-  db::connection c(dir.file("db"));
-  db::migrate(c);
-  db::user_store users(c);
-  db::session_store sessions(c);
-  db::token_store tokens(c);
+  login_db d;
+  auto& users = d.users;
+  auto& sessions = d.sessions;
+  auto& tokens = d.tokens;
   const auto carla = *users.insert("carla", "clinician", "h", 0);
   const auto root = *users.insert("root", "admin", "h", 0);
   sessions.insert(hash_of(1), carla, "csrf-1", 100);
@@ -118,11 +125,9 @@ TEST(user_store, removing_a_user_removes_its_sessions_and_tokens_only) {
 }
 
 TEST(session_store, sessions_round_trip_touch_and_expire) {
-  test::temp_dir dir;
-  db::connection c(dir.file("db"));
-  db::migrate(c);
-  db::user_store users(c);
-  db::session_store sessions(c);
+  login_db d;
+  auto& users = d.users;
+  auto& sessions = d.sessions;
   const auto carla = *users.insert("carla", "clinician", "h", 0);
   sessions.insert(hash_of(1), carla, "csrf-1", 100);
   sessions.insert(hash_of(2), carla, "csrf-2", 50);
@@ -142,11 +147,9 @@ TEST(session_store, sessions_round_trip_touch_and_expire) {
 }
 
 TEST(token_store, revoking_keeps_the_first_time_and_unknown_ids_say_so) {
-  test::temp_dir dir;
-  db::connection c(dir.file("db"));
-  db::migrate(c);
-  db::user_store users(c);
-  db::token_store tokens(c);
+  login_db d;
+  auto& users = d.users;
+  auto& tokens = d.tokens;
   const auto id = tokens.insert(hash_of(1), *users.insert("carla", "clinician", "h", 0), 10, std::nullopt);
   EXPECT_FALSE(tokens.find(hash_of(1))->revoked_t_s);
   EXPECT_TRUE(tokens.revoke(id, 20));
@@ -157,10 +160,8 @@ TEST(token_store, revoking_keeps_the_first_time_and_unknown_ids_say_so) {
 }
 
 TEST(access_log_store, rows_come_back_newest_first_within_the_range_and_limit) {
-  test::temp_dir dir;
-  db::connection c(dir.file("db"));
-  db::migrate(c);
-  db::access_log_store log(c);
+  login_db d;
+  auto& log = d.log;
   std::vector<db::access_row> rows(3);
   for (int i = 0; i < 3; ++i) {
     rows[i].t_s = 100 + i;

@@ -55,6 +55,18 @@ login_result login_ok(auth_service& a, const std::string& user, const std::strin
   return r;
 }
 
+// The kind of the auth_error `call` throws (a test failure when it throws none).
+template <class F>
+auth_error::kind kind_of(F&& call) {
+  try {
+    call();
+  } catch (const auth_error& e) {
+    return e.code();
+  }
+  ADD_FAILURE() << "no auth_error";
+  return auth_error::kind::invalid_value;
+}
+
 }  // namespace
 
 TEST(auth_service, login_opens_a_session_that_names_the_user_and_role) {
@@ -250,15 +262,6 @@ TEST(auth_service, forged_tokens_are_refused) {
 
 TEST(auth_service, tokens_need_a_user_and_a_sane_expiry) {
   fixture f;
-  auto kind_of = [&](auto&& call) {
-    try {
-      call();
-    } catch (const auth_error& e) {
-      return e.code();
-    }
-    ADD_FAILURE();
-    return auth_error::kind::invalid_value;
-  };
   EXPECT_EQ(kind_of([&] { f.auth.create_token("nobody", 1, t0); }), auth_error::kind::not_found);
   EXPECT_EQ(kind_of([&] { f.auth.create_token("carla", 0, t0); }), auth_error::kind::invalid_value);
   EXPECT_EQ(kind_of([&] { f.auth.create_token("carla", 3651, t0); }), auth_error::kind::invalid_value);
@@ -301,15 +304,6 @@ TEST(auth_service, a_new_password_ends_the_users_sessions_and_replaces_the_old_o
 
 TEST(auth_service, admin_operations_refuse_bad_input_with_its_kind) {
   fixture f;
-  auto kind_of = [&](auto&& call) {
-    try {
-      call();
-    } catch (const auth_error& e) {
-      return e.code();
-    }
-    ADD_FAILURE();
-    return auth_error::kind::invalid_value;
-  };
   using k = auth_error::kind;
   EXPECT_EQ(kind_of([&] { f.auth.add_user("Carla", role::clinician, "long enough", t0); }), k::invalid_name);
   EXPECT_EQ(kind_of([&] { f.auth.add_user("", role::clinician, "long enough", t0); }), k::invalid_name);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config/auth_limits.hpp"
+#include "core/classify/method.hpp"
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode_rules.hpp"
 
@@ -37,7 +38,7 @@ struct wearer_config {
 };
 
 struct classifier_config {
-  std::string method = "ann";       // "ann", "tam" or "cop_w"
+  core::classifier_method method = core::classifier_method::ann;
   std::string model;                // model file; empty: the default model of the wearer's group
 };
 

@@ -6,5 +6,8 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/web-build.sh"          # the dashboard into web/dist/
 build="${INSOLED_BUILD_DIR:-$root/build}"
+# ccache keys on paths relative to the clone, so that another clone of the same sources (CI) reuses
+# what this machine compiled before.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 cmake -S "$root" -B "$build" -G Ninja -DINSOLED_WERROR=ON "$@" >/dev/null
 cmake --build "$build" -j"$(nproc)"

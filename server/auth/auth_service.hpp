@@ -7,7 +7,8 @@
 // base64url without padding (43 characters; API tokens carry the prefix "insoled_"). Only their
 // BLAKE2b-256 hashes are stored and they are found by hash, so the database never holds a usable
 // secret and no comparison runs over secret bytes. Passwords are stored as crypto_pwhash_str
-// (Argon2id, OPSLIMIT/MEMLIMIT_INTERACTIVE: about 64 MiB and 0.1 s per hash or check).
+// (Argon2id, OPSLIMIT/MEMLIMIT_INTERACTIVE: 64 MiB and about 0.2 s of CPU per hash or check on
+// this machine, BENCHMARKS.md).
 //
 // Time: every `now_s` is seconds since the Unix epoch (UTC), passed in by the caller (tests
 // inject it; the server passes the wall clock). Nothing here sleeps or reads a clock.
@@ -17,9 +18,9 @@
 // an HTTP layer answers 503.
 //
 // Threading: every member function is thread-safe. login() and the password operations block for
-// one Argon2id computation (about 0.1 s) and at most one runs at a time (64 MiB bound): call them
-// off the I/O threads. session(), bearer() and record_access() are short (one indexed SQLite
-// query; record_access usually only appends to a memory buffer).
+// one Argon2id computation (about 0.2 s) and at most one runs at a time in the process (64 MiB
+// bound): call them off the I/O threads. session() and bearer() are short (one indexed SQLite
+// query under one lock, about 6 us), record_access() usually only appends to a memory buffer.
 
 #include <cstdint>
 #include <memory>

@@ -10,6 +10,7 @@
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
 #include "core/sim_link_faults.hpp"
+#include "core/wall_time.hpp"
 
 namespace insoled::config {
 
@@ -97,6 +98,12 @@ void check_combinations(const daemon_config& c) {
   if ((s.kind == source_kind::serial || s.kind == source_kind::replay) && s.path.empty())
     throw config_error(std::string("source.path must be set when source.kind is ") +
                        (s.kind == source_kind::serial ? "serial" : "replay"));
+  if (!s.replay_start.empty()) {
+    const auto w = core::parse_wall_time(s.replay_start);
+    if (!w || !w->utc_offset_s)
+      throw config_error("source.replay_start must be an ISO-8601 time with Z or an offset such as "
+                         "2026-12-16T08:00:00Z, got " + json(s.replay_start).dump());
+  }
   if (s.kind == source_kind::tcp && s.host.empty())
     throw config_error("source.host must be set when source.kind is tcp");
   if (s.backoff_initial_s > s.backoff_max_s)

@@ -117,6 +117,8 @@ const std::vector<option>& options() {
                                                      {"text", frame_format::text}},
              INSOLED_MEMBER(source.format)),
       real("source.replay_speed", 0.01, 1000, INSOLED_MEMBER(source.replay_speed)),
+      text("source.replay_start", INSOLED_MEMBER(source.replay_start)),
+      flag("source.replay_loop", INSOLED_MEMBER(source.replay_loop)),
       integer("source.seed", 0, 4294967295.0, INSOLED_MEMBER(source.seed)),
       text("source.faults", INSOLED_MEMBER(source.faults)),
       real("source.silence_timeout_s", 0.1, 600, INSOLED_MEMBER(source.silence_timeout_s)),

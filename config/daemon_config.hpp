@@ -22,6 +22,10 @@ struct source_config {
   std::uint32_t baud = 115200;      // serial
   frame_format format = frame_format::binary;
   double replay_speed = 1;          // replay: 1 = real time, N = N times faster
+  // replay: when the recording began (ISO-8601 with Z or an offset) if its `# start:` header does
+  // not say; empty: the moment the replay began. Samples are stored at start + t_s.
+  std::string replay_start;
+  bool replay_loop = false;         // replay: start again at the end, continuing the timeline
   std::uint64_t seed = 1;           // simulator: the seed of the simulated day
   std::string faults = "none";      // simulator: link faults, as `insoled simulate stream --faults`
   double silence_timeout_s = 2;     // no good frame for this long: the link is down

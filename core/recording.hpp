@@ -29,6 +29,9 @@ struct recording_header {
   std::string group;                    // "healthy", "patient" or empty when absent
   std::optional<double> height_m;       // absent is an error only for what needs the geometry
   double fs_hz = 100;                   // `# fs_hz:`, 100 when absent
+  // `# start:` (ISO-8601 with Z or an offset): the instant of t_s = 0, seconds since the Unix
+  // epoch (UTC); absent when the recording does not say when it was made.
+  std::optional<double> start_t_s;
   bool has_state_column = true;         // whether the header row ends in `state`
   std::map<std::string, std::string> extra;  // every other `# key: value`, kept in order of key
 };

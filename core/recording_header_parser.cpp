@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/wall_time.hpp"
+
 namespace insoled::core {
 namespace {
 
@@ -68,6 +70,11 @@ std::optional<line_problem> recording_header_parser::known_key(std::string_view 
     header_.height_m = h;
   } else if (key == "fs_hz") {
     if (!parse_positive(value, header_.fs_hz)) return problem("a positive number for fs_hz");
+  } else if (key == "start") {
+    const auto w = parse_wall_time(value);
+    if (!w || !w->utc_offset_s)
+      return problem("an ISO-8601 time with Z or an offset for start, such as 2026-12-16T08:00:00Z");
+    header_.start_t_s = to_utc_s(*w, time_zone::utc());
   } else {
     header_.extra.emplace(std::string(key), std::string(value));
   }

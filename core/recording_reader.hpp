@@ -4,7 +4,8 @@
 //
 // The rules, beyond PROTOCOL.md: every "#" line is "# key: value" and comes before the header row;
 // known keys are checked (insole-recording must be 1, group healthy or patient, height_m and fs_hz
-// positive numbers), a key given twice is an error, other keys go to header().extra. A missing
+// positive numbers, start an ISO-8601 time with Z or an offset), a key given twice is an error,
+// other keys go to header().extra. A missing
 // "# insole-recording" line reads as version 1. The header row is exactly t_s and the ten sensor
 // names, optionally followed by state. Every row has exactly that many fields; t_s is >= 0 and
 // strictly increasing; forces are finite and >= 0 N (a negative force is an error, not clamped);

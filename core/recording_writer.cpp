@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/wall_time.hpp"
+
 namespace insoled::core {
 
 recording_writer::recording_writer(std::ostream& out) : out_(out) {}
@@ -18,6 +20,7 @@ void recording_writer::write_header(const recording_header& h) {
   if (!h.group.empty()) out_.put("# group: " + h.group + "\n");
   if (h.height_m) out_.put("# height_m: " + shortest_decimal(*h.height_m) + "\n");
   out_.put("# fs_hz: " + shortest_decimal(h.fs_hz) + "\n");
+  if (h.start_t_s) out_.put("# start: " + format_wall_time(*h.start_t_s, time_zone::utc(), 3, true) + "\n");
   for (const auto& [key, value] : h.extra) out_.put("# " + key + ": " + value + "\n");
   out_.put("t_s");
   for (const auto name : sensor_names) {

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace insoled::core {
 
@@ -77,6 +79,27 @@ double to_utc_s(const wall_time& w, const time_zone& tz) {
   }
   if (first) return *first;
   return local_s - tz.utc_offset_s(local_s - 86400.0);  // skipped: the old offset still holds
+}
+
+std::string format_wall_time(double t_s, const time_zone& tz, int decimals, bool z_for_utc) {
+  const int offset_s = tz.utc_offset_s(t_s);
+  const double scale = std::pow(10.0, decimals);
+  // Rounded once, to the digits shown, so that 59.999 s never prints as "60".
+  const double local = std::round((t_s + offset_s) * scale) / scale;
+  const long days = static_cast<long>(std::floor(local / 86400.0));
+  const double sod = local - static_cast<double>(days) * 86400.0;
+  const int whole = static_cast<int>(std::floor(sod));
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "T%02d:%02d:%02d", whole / 3600, whole / 60 % 60, whole % 60);
+  std::string out = to_string(civil_from_days(days)) + buf;
+  if (decimals > 0) {
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, sod - whole);
+    out += buf + 1;  // ".25" from "0.25"
+  }
+  if (offset_s == 0 && z_for_utc) return out + "Z";
+  const int a = std::abs(offset_s) / 60;
+  std::snprintf(buf, sizeof buf, "%c%02d:%02d", offset_s < 0 ? '-' : '+', a / 60, a % 60);
+  return out + buf;
 }
 
 }  // namespace insoled::core

@@ -28,4 +28,9 @@ std::optional<wall_time> parse_wall_time(std::string_view text);
 // twice (fall back) maps to the first of the two.
 double to_utc_s(const wall_time& w, const time_zone& tz);
 
+// The instant t_s as "YYYY-MM-DDTHH:MM:SS" local time in `tz` with `decimals` digits of the
+// seconds (0..6) and the offset in force ("+01:00"; "Z" instead of "+00:00" when z_for_utc), so
+// that a repeated local hour reads unambiguously. parse_wall_time() reads it back.
+std::string format_wall_time(double t_s, const time_zone& tz, int decimals = 0, bool z_for_utc = false);
+
 }  // namespace insoled::core

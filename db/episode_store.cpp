@@ -41,6 +41,15 @@ core::episode read_episode(const statement& st) {
 
 std::string sql(const char* head, const char* tail) { return std::string(head) + episode_columns + tail; }
 
+// Whether a row of `table` overlaps [?1, ?2) by more than a microsecond. Stored rows do not
+// overlap one another, so only those starting inside and the last one starting before can; both
+// are found through the index on start_t_s.
+std::string overlap_sql(const std::string& table) {
+  return "SELECT 1 FROM " + table + " WHERE start_t_s >= ?1 AND start_t_s < ?2 - 1e-6 UNION ALL "
+         "SELECT 1 FROM (SELECT end_t_s FROM " + table + " WHERE start_t_s < ?1 ORDER BY start_t_s DESC LIMIT 1) "
+         "WHERE end_t_s > ?1 + 1e-6 LIMIT 1";
+}
+
 }  // namespace
 
 struct episode_store::statements {
@@ -49,13 +58,18 @@ struct episode_store::statements {
         clear_checkpoint(db, "DELETE FROM in_progress WHERE start_t_s <= ?1"),
         put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ", ") "
                                "SELECT 1,?1,?2,?3,?4,?5,?6,?7 WHERE NOT EXISTS "
-                               "(SELECT 1 FROM episodes WHERE start_t_s >= ?2)")),
+                               "(SELECT 1 FROM episodes WHERE start_t_s >= ?2) AND NOT EXISTS "
+                               "(SELECT 1 FROM (SELECT end_t_s FROM episodes WHERE start_t_s < ?2 "
+                               "ORDER BY start_t_s DESC LIMIT 1) WHERE end_t_s > ?2 + 1e-6)")),
+        episode_overlap(db, overlap_sql("episodes")),
+        gap_overlap(db, overlap_sql("gaps")),
         insert_gap(db, "INSERT OR REPLACE INTO gaps (start_t_s, end_t_s) VALUES (?1, ?2)"),
         insert_raw(db, "INSERT OR REPLACE INTO raw_minutes (minute_t_s, first_t_s, samples, data) "
                        "VALUES (?1, ?2, ?3, ?4)"),
         prune_raw(db, "DELETE FROM raw_minutes WHERE rowid IN (SELECT rowid FROM raw_minutes "
                       "WHERE minute_t_s < ?1 ORDER BY minute_t_s LIMIT ?2)") {}
-  statement insert_episode, clear_checkpoint, put_checkpoint, insert_gap, insert_raw, prune_raw;
+  statement insert_episode, clear_checkpoint, put_checkpoint, episode_overlap, gap_overlap, insert_gap, insert_raw,
+      prune_raw;
 };
 
 episode_store::episode_store(const std::string& path, store_options options)
@@ -102,7 +116,17 @@ std::int64_t episode_store::prune_raw_minutes(double newest_t_s) {
   return db_.changes();
 }
 
-void episode_store::write(std::span<const store_item> items) {
+bool episode_store::covered(statement& overlap, double t0_s, double t1_s) {
+  overlap.bind(1, t0_s).bind(2, std::max(t1_s, t0_s + 2e-6));
+  const bool found = overlap.step();
+  overlap.reset();
+  return found;
+}
+
+bool episode_store::covered(double t0_s, double t1_s) { return covered(st_->episode_overlap, t0_s, t1_s); }
+
+write_outcome episode_store::write(std::span<const store_item> items) {
+  write_outcome out;
   if (!st_) throw sqlite_error(SQLITE_READONLY, "episode store " + db_.path() + " is read-only");
   std::optional<double> newest_t_s;
   auto saw = [&](double t_s) { newest_t_s = std::max(newest_t_s.value_or(t_s), t_s); };
@@ -117,12 +141,20 @@ void episode_store::write(std::span<const store_item> items) {
         },
         item);
     if (const auto* e = std::get_if<core::episode>(&item)) {
+      if (covered(st_->episode_overlap, e->start_t_s, e->end_t_s)) {
+        if (out.refused_episodes++ == 0) out.first_refused = *e;
+        continue;
+      }
       bind_episode(st_->insert_episode, *e);
       st_->insert_episode.bind(8, e->cut_short ? 1 : 0);
       st_->insert_episode.run();
       st_->clear_checkpoint.bind(1, e->start_t_s + 1e-6);
       st_->clear_checkpoint.run();
     } else if (const auto* g = std::get_if<core::gap>(&item)) {
+      if (covered(st_->gap_overlap, g->start_t_s, g->end_t_s)) {
+        ++out.refused_gaps;
+        continue;
+      }
       st_->insert_gap.bind(1, g->start_t_s).bind(2, g->end_t_s);
       st_->insert_gap.run();
     } else if (const auto* c = std::get_if<checkpoint>(&item)) {
@@ -139,6 +171,7 @@ void episode_store::write(std::span<const store_item> items) {
   tx.commit();
   if (prune)
     next_prune_t_s_ = pruned >= options_.raw_prune_rows ? -1e300 : *newest_t_s + options_.raw_prune_interval_s;
+  return out;
 }
 
 std::vector<core::episode> episode_store::episodes_between(double t0, double t1) {

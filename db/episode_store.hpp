@@ -38,6 +38,18 @@ struct store_options {
   double raw_prune_interval_s = 60;
 };
 
+// What write() left out. Time already stored is never stored again: an episode that overlaps a
+// stored episode (a second replay or import of the same day, a clock that went back) is refused,
+// and so is a gap that overlaps a stored gap; the stored record stays as it was
+// (docs/episodes.md, "Storing the same time twice").
+struct write_outcome {
+  std::size_t refused_episodes = 0;
+  std::size_t refused_gaps = 0;
+  std::optional<core::episode> first_refused;
+};
+
+class statement;
+
 class episode_store {
  public:
   // Opens or creates the file, migrates it and recovers an interrupted episode. Throws
@@ -48,8 +60,11 @@ class episode_store {
   // The episode that the open closed from a crash checkpoint, if any.
   const std::optional<core::episode>& recovered() const { return recovered_; }
 
-  // Writes the items, in order, in one transaction: all or nothing.
-  void write(std::span<const store_item> items);
+  // Writes the items, in order, in one transaction: all or nothing, except what covers time
+  // already stored, which is left out and counted (write_outcome).
+  write_outcome write(std::span<const store_item> items);
+  // Whether a stored episode overlaps [t0_s, t1_s) by more than a microsecond. REQUIRES: writable.
+  bool covered(double t0_s, double t1_s);
 
   // Episodes overlapping [t0_s, t1_s), plus the one before t0_s if any, sorted by start.
   std::vector<core::episode> episodes_between(double t0_s, double t1_s);
@@ -75,6 +90,7 @@ class episode_store {
  private:
   struct statements;
   void recover();
+  bool covered(statement& overlap, double t0_s, double t1_s);
   // One bounded pass of raw retention; returns the rows deleted. Inside write()'s transaction.
   std::int64_t prune_raw_minutes(double newest_t_s);
 

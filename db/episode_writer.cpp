@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/wall_time.hpp"
 #include "db/sqlite_error.hpp"
 
 namespace insoled::db {
@@ -112,7 +113,22 @@ bool episode_writer::write_batch(std::vector<queued>& batch) {
       last_t = std::max(last_t.value_or(e->end_t_s), e->end_t_s);
     }
   }
-  store_->write(items);
+  const auto outcome = store_->write(items);
+  std::uint64_t refused_before = 0;
+  {
+    std::lock_guard lock(mutex_);
+    refused_before = stats_.refused_covered;
+    stats_.refused_covered += outcome.refused_episodes + outcome.refused_gaps;
+  }
+  if (outcome.first_refused && refused_before == 0) {
+    const auto& e = *outcome.first_refused;
+    const auto utc = core::time_zone::utc();
+    log(log_level::warning, "storage: not storing the episode " + core::format_wall_time(e.start_t_s, utc, 2, true) +
+                                " to " + core::format_wall_time(e.end_t_s, utc, 2, true) +
+                                " and any other over time already in " + path_ +
+                                " (a second replay or import of it, or a clock that went back): the stored record "
+                                "is kept; see docs/episodes.md");
+  }
   if (options_.tz && first_t) {
     if (const auto& r = store_->recovered()) first_t = std::min(*first_t, r->start_t_s);
     store_->recompute_summaries(*options_.tz, options_.tz->local_date(*first_t),

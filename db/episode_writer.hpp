@@ -50,6 +50,8 @@ struct writer_stats {
   std::uint64_t rejected = 0;   // refused because the queue (or the raw minutes' bound) was full
   std::uint64_t raw_pending = 0;  // raw minutes accepted and not yet committed
   std::uint64_t failures = 0;   // failed write attempts
+  // Committed but left out: episodes and gaps over time already stored (write_outcome).
+  std::uint64_t refused_covered = 0;
   bool failing = false;         // the last attempt failed
 };
 

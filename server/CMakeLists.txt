@@ -34,9 +34,11 @@ add_library(insoled_cli STATIC
   cli/evaluate_command.cpp
   cli/classify_command.cpp
   cli/factors_command.cpp
+  cli/import_command.cpp
   cli/importance_command.cpp
   cli/model_summary.cpp
   cli/recording_inputs.cpp
+  cli/recording_pipeline.cpp
   cli/recording_stream.cpp
   cli/report_table.cpp
   cli/run_command.cpp

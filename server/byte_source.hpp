@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -35,6 +36,13 @@ class byte_source {
 
   // For logs and the status: "serial /dev/rfcomm0 at 115200 baud".
   virtual std::string description() const = 0;
+
+  // A replay's own timeline (chunk_feed::timeline_start_s): the wall-clock time of the first
+  // frame after an open, s since the Unix epoch; nullopt for a live source (stamped on arrival).
+  virtual std::optional<double> timeline_start_s() const { return std::nullopt; }
+  // After a failed open or a read that ended with eof: why the source has no more data, for
+  // good (chunk_feed::finished); nullopt when reopening may bring more (a live link).
+  virtual std::optional<std::string> finished() const { return std::nullopt; }
 };
 
 }  // namespace insoled::server

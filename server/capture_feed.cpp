@@ -4,15 +4,18 @@
 
 #include "core/binary_frame.hpp"
 #include "core/text_line.hpp"
+#include "server/host_clock.hpp"
 
 namespace insoled::server {
 
-capture_feed::capture_feed(std::string path, config::frame_format format)
-    : path_(std::move(path)), format_(format) {}
+capture_feed::capture_feed(std::string path, config::frame_format format, std::optional<double> start_t_s)
+    : path_(std::move(path)), format_(format), configured_start_t_s_(start_t_s) {}
 
 boost::system::error_code capture_feed::open() {
+  finished_.reset();
   in_ = std::ifstream(path_, std::ios::binary);
   if (!in_) return {errno ? errno : ENOENT, boost::system::system_category()};
+  timeline_start_s_ = configured_start_t_s_ ? *configured_start_t_s_ : host_now_s();
   return {};
 }
 
@@ -26,7 +29,9 @@ bool capture_feed::next(std::vector<std::uint8_t>& out) {
     out.push_back(static_cast<std::uint8_t>(c));
     if (format_ == config::frame_format::text && c == '\n') break;
   }
-  return out.size() > before;
+  if (out.size() > before) return true;
+  finished_ = "end of the capture";
+  return false;
 }
 
 std::string capture_feed::description() const { return "replay of capture " + path_; }

@@ -4,6 +4,7 @@
 
 #include <boost/system/error_code.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ class chunk_feed {
   // Appends the bytes of the next sample to `out`; false at the end of the stream.
   virtual bool next(std::vector<std::uint8_t>& out) = 0;
   virtual std::string description() const = 0;
+
+  // For a feed of stored data (a replay): the wall-clock time (s since the Unix epoch) of its
+  // first sample, valid after a successful open(). The link stamps each later sample with this
+  // plus its device clock's time since the first one (t_ms, PROTOCOL.md section 2), so that the
+  // speed at which it is read changes no time stamp. nullopt: stamp samples as they arrive.
+  virtual std::optional<double> timeline_start_s() const { return std::nullopt; }
+  // After open() failed or next() returned false: why the data has ended for good (the end of
+  // the file, or what is wrong with it), so that the link reports the source finished instead of
+  // opening it again. nullopt: the end or the failure may pass (a file not there yet).
+  virtual std::optional<std::string> finished() const { return std::nullopt; }
 };
 
 }  // namespace insoled::server

@@ -13,6 +13,7 @@ enum class link_state {
   up,          // good frames arriving
   down,        // failed or silent; waiting to retry (backoff)
   stopped,     // the daemon is stopping
+  finished,    // a replay has no more data (its end, or a malformed file): the daemon keeps serving
 };
 
 std::string_view to_string(link_state s);

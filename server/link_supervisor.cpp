@@ -51,8 +51,9 @@ void link_supervisor::stop() {
     self->backoff_timer_.cancel();
     self->source_->close();
     // Whatever is held back downstream belongs to the last stretch of data.
-    if (self->have_sample_ && !self->gap_open_ && self->handlers_.on_link_down) self->handlers_.on_link_down();
-    self->status_.set_link(link_state::stopped);
+    if (self->have_sample_ && !self->gap_open_ && !self->finished_ && self->handlers_.on_link_down)
+      self->handlers_.on_link_down();
+    if (!self->finished_) self->status_.set_link(link_state::stopped);
   });
 }
 
@@ -73,9 +74,13 @@ void link_supervisor::on_open(std::uint64_t generation, const boost::system::err
   if (generation != generation_ || stopping_) return;
   if (ec) {
     ++counters_.open_failures;
+    if (const auto why = source_->finished()) return finish(*why);
     return link_down("cannot open " + source_->description() + ": " + ec.message());
   }
   ++counters_.connects;
+  timeline_start_s_ = source_->timeline_start_s();
+  timeline_clock_ = core::device_time();
+  status_.set_replay(timeline_start_s_.has_value());
   publish_counters();
   log(log_level::info, "link: opened ", source_->description());
   do_read(generation);
@@ -91,6 +96,8 @@ void link_supervisor::do_read(std::uint64_t generation) {
 void link_supervisor::fail(const boost::system::error_code& ec, const char* what) {
   if (ec == boost::asio::error::operation_aborted) return;
   if (!got_frame_) ++counters_.open_failures;
+  if (ec == boost::asio::error::eof)
+    if (const auto done = source_->finished()) return finish(*done);
   const std::string why = ec == boost::asio::error::eof ? "end of stream" : ec.message();
   link_down(std::string(what) + " " + source_->description() + ": " + why);
 }
@@ -109,7 +116,9 @@ void link_supervisor::on_read(std::uint64_t generation, const boost::system::err
 }
 
 void link_supervisor::on_frame(const core::raw_frame& f, double arrival_s) {
-  const double t_s = clock_.map(f.t_ms, arrival_s);
+  const double t_s = timeline_start_s_
+                         ? *timeline_start_s_ + static_cast<double>(timeline_clock_.elapsed_ms(f.t_ms)) / 1000
+                         : clock_.map(f.t_ms, arrival_s);
   bool link_gap = false;
   if (!got_frame_) {
     got_frame_ = true;
@@ -170,6 +179,20 @@ void link_supervisor::link_down(const std::string& why) {
     if (ec || generation != self->generation_ || self->stopping_) return;
     self->do_open();
   });
+}
+
+void link_supervisor::finish(const std::string& why) {
+  ++generation_;
+  finished_ = true;
+  watchdog_.cancel();
+  backoff_timer_.cancel();
+  source_->close();
+  if (have_sample_ && !gap_open_ && handlers_.on_link_down) handlers_.on_link_down();
+  if (handlers_.on_finished) handlers_.on_finished();
+  publish_counters();
+  status_.set_link(link_state::finished, why);
+  log(log_level::info, "link: finished (", why, "); nothing more from ", source_->description(),
+      ", the daemon keeps serving");
 }
 
 void link_supervisor::publish_counters() {

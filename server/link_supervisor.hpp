@@ -15,6 +15,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "config/daemon_config.hpp"
 #include "core/binary_frame_parser.hpp"
 #include "core/clock_mapper.hpp"
+#include "core/device_time.hpp"
 #include "core/text_frame_parser.hpp"
 #include "server/byte_source.hpp"
 #include "server/status_board.hpp"
@@ -44,6 +46,8 @@ struct link_handlers {
   // The link went down after delivering samples (before the reconnect attempts), or is being
   // stopped: whatever is held back downstream can be released now rather than after the gap.
   std::function<void()> on_link_down;
+  // The source has finished (a replay at its end): called once, after on_link_down.
+  std::function<void()> on_finished;
 };
 
 class link_supervisor : public std::enable_shared_from_this<link_supervisor> {
@@ -67,6 +71,8 @@ class link_supervisor : public std::enable_shared_from_this<link_supervisor> {
   void on_watchdog(std::uint64_t generation, const boost::system::error_code& ec);
   // The link is down for `why`: close, record the gap, wait the backoff, reopen.
   void link_down(const std::string& why);
+  // The source has no more data, for `why`: close, release, report; no reopen.
+  void finish(const std::string& why);
   // Ignores operation_aborted (a close we made); anything else takes the link down.
   void fail(const boost::system::error_code& ec, const char* what);
   void publish_counters();
@@ -79,10 +85,13 @@ class link_supervisor : public std::enable_shared_from_this<link_supervisor> {
   boost::asio::steady_timer watchdog_, backoff_timer_;
   std::variant<core::binary_frame_parser, core::text_frame_parser> parser_;
   core::clock_mapper clock_;
+  std::optional<double> timeline_start_s_;  // a replay's, from the open
+  core::device_time timeline_clock_;        // its device clock since the first frame
   std::array<std::uint8_t, 4096> buffer_{};
   std::vector<core::raw_frame> frames_;
   std::uint64_t generation_ = 0;  // bumped at each open and close: stale handlers see a mismatch
   bool stopping_ = false;
+  bool finished_ = false;
   bool got_frame_ = false;  // this connection delivered a good frame
   time_point opened_at_{}, last_good_{};
   double backoff_s_;

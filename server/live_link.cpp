@@ -20,6 +20,9 @@ std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor exe
     deliver(shared->push(f, t_s, link_gap));
   };
   handlers.on_link_down = [shared, deliver] { deliver(shared->finish()); };
+  handlers.on_finished = [sink] {
+    if (sink) sink->on_stream_end();
+  };
   handlers.on_gap = [sink](double start_s, double end_s) {
     if (sink) sink->on_gap(start_s, end_s);
   };

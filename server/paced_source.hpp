@@ -2,7 +2,8 @@
 // A byte_source that hands out a chunk_feed's samples on a fixed schedule: sample k becomes
 // readable at open time + k * period_s (absolute, so the rate does not drift). If it falls more
 // than a second behind (the host was suspended) it starts the schedule again from now instead of
-// bursting. At the end of the feed, reads fail with boost::asio::error::eof.
+// bursting. At the end of the feed, reads fail with boost::asio::error::eof (and finished() says
+// whether that end is for good).
 
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/steady_timer.hpp>
@@ -25,6 +26,8 @@ class paced_source final : public byte_source {
   void async_read_some(std::span<std::uint8_t> buffer, read_handler h) override;
   void close() override;
   std::string description() const override;
+  std::optional<double> timeline_start_s() const override { return feed_->timeline_start_s(); }
+  std::optional<std::string> finished() const override { return feed_->finished(); }
 
  private:
   // Copies pending bytes into `buffer` and completes `h` (posted, never inline).

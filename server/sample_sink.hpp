@@ -19,6 +19,9 @@ class sample_sink {
   virtual void on_sample(const core::pipeline_sample& s) = 0;
   // A link gap from the last sample before it to the first after it (host seconds).
   virtual void on_gap(double start_s, double end_s) = 0;
+  // The source has finished (a replay at its end): close the episode in progress and store it;
+  // the daemon goes on serving. After on_link_down's samples.
+  virtual void on_stream_end() = 0;
   // The daemon is stopping: store everything pending. May block; called once, after the link
   // has stopped.
   virtual void flush() = 0;

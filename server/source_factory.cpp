@@ -1,5 +1,6 @@
 #include "server/source_factory.hpp"
 
+#include "core/wall_time.hpp"
 #include "server/capture_feed.hpp"
 #include "server/paced_source.hpp"
 #include "server/recording_feed.hpp"
@@ -28,9 +29,13 @@ std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor execu
     case config::source_kind::tcp:
       return std::make_unique<tcp_source>(executor, s.host, s.port);
     case config::source_kind::replay: {
+      std::optional<double> start_t_s;  // checked by the configuration's loader
+      if (const auto w = core::parse_wall_time(s.replay_start)) start_t_s = core::to_utc_s(*w, core::time_zone::utc());
       std::unique_ptr<chunk_feed> feed;
-      if (is_recording(s.path)) feed = std::make_unique<recording_feed>(s.path, s.format);
-      else feed = std::make_unique<capture_feed>(s.path, s.format);
+      if (is_recording(s.path))
+        feed = std::make_unique<recording_feed>(s.path, s.format, core::calibration{}, start_t_s, s.replay_loop);
+      else
+        feed = std::make_unique<capture_feed>(s.path, s.format, start_t_s);
       return std::make_unique<paced_source>(executor, std::move(feed),
                                             1.0 / (nominal_rate_hz * s.replay_speed));
     }

@@ -10,6 +10,7 @@ std::string_view to_string(link_state s) {
     case link_state::up: return "up";
     case link_state::down: return "down";
     case link_state::stopped: return "stopped";
+    case link_state::finished: return "finished";
   }
   return "?";
 }
@@ -18,6 +19,14 @@ status_board::status_board(double start_s, std::string source, std::string metho
     : start_s_(start_s) {
   status_.source = std::move(source);
   status_.method = std::move(method);
+}
+
+void status_board::set_replay(bool replay) {
+  {
+    std::lock_guard lock(mutex_);
+    status_.replay = replay;
+  }
+  changed_.notify_all();
 }
 
 void status_board::set_link(link_state s, std::string_view error) {

@@ -19,7 +19,10 @@ namespace insoled::server {
 struct status_snapshot {
   link_state link = link_state::connecting;
   std::string source;      // "serial /dev/rfcomm0 at 115200 baud"
-  std::string last_error;  // why the link last went down ("" when it never did)
+  std::string last_error;  // why the link last went down ("" when it never did), or finished
+  // The source replays stored data on its own timeline (a recording or a capture): `current` and
+  // every time stamp are the recording's time, not the host's.
+  bool replay = false;
   // Published once per read, after the samples of its frames (and their listeners): a snapshot
   // taken meanwhile has `samples` ahead of counters.frames.frames by up to one read's frames.
   // counters.frames.frames == N therefore implies that N samples were published and listened to.
@@ -38,6 +41,7 @@ class status_board {
   // Called on the link's strand only.
   void set_link(link_state s, std::string_view error = {});
   void set_counters(const link_counters& c);
+  void set_replay(bool replay);
   // Stores `s` as the current sample, then calls every listener with it (outside the lock).
   void publish(const core::pipeline_sample& s);
 

@@ -29,6 +29,11 @@ storage_sink::storage_sink(const config::daemon_config& c, const std::string& cl
   if (c.storage.raw_samples) raw_.emplace(writer_);
 }
 
+void storage_sink::on_stream_end() {
+  recorder_.finish();
+  if (raw_) raw_->finish();
+}
+
 void storage_sink::flush() {
   recorder_.finish();
   if (raw_) {
@@ -42,7 +47,7 @@ void storage_sink::flush() {
     log(log_level::error, "storage: not everything could be written within ", flush_timeout_s, " s");
   const auto s = writer_.stats();
   log(log_level::info, "storage: ", s.committed, " of ", s.accepted, " items committed, ", s.rejected,
-      " rejected, ", s.failures, " failed attempts");
+      " rejected, ", s.failures, " failed attempts, ", s.refused_covered, " left out over time already stored");
 }
 
 }  // namespace insoled::server

@@ -30,6 +30,8 @@ class storage_sink final : public sample_sink {
   void on_sample(const core::pipeline_sample& s) override { recorder_.push(s.sample); }
   // Holes reach the episode builder through the samples' gap_before; nothing more to do here.
   void on_gap(double, double) override {}
+  // Closes the episode in progress (cut short) and the raw minute in progress.
+  void on_stream_end() override;
   // Closes the episode in progress (cut short) and waits, bounded, until everything is committed.
   void flush() override;
 

@@ -20,6 +20,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_apen_command(app, out);
   add_simulate_command(app, out);
   add_summarize_command(app, out);
+  add_import_command(app, out);
 }
 
 }  // namespace

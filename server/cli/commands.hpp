@@ -16,7 +16,8 @@ void add_classify_command(CLI::App& app, command_registry& out);    // classify_
 void add_importance_command(CLI::App& app, command_registry& out);  // importance_command.cpp
 void add_apen_command(CLI::App& app, command_registry& out);        // apen_command.cpp
 void add_simulate_command(CLI::App& app, command_registry& out);
-void add_summarize_command(CLI::App& app, command_registry& out);  // summarize_command.cpp    // simulate_command.cpp
+void add_summarize_command(CLI::App& app, command_registry& out);  // summarize_command.cpp
+void add_import_command(CLI::App& app, command_registry& out);     // import_command.cpp
 void add_run_command(CLI::App& app, command_registry& out);         // run_command.cpp
 
 }  // namespace insoled::server::cli

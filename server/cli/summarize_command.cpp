@@ -23,6 +23,7 @@
 #include "server/activity_json.hpp"
 #include "server/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/recording_pipeline.hpp"
 #include "server/cli/recording_stream.hpp"
 
 namespace insoled::server::cli {
@@ -32,14 +33,9 @@ namespace {
 struct summarize_options {
   std::string path;
   std::string tz;     // empty: the system's zone
-  std::string start;  // empty: local midnight of today in tz
+  std::string start;  // empty: the header's `# start:`, else local midnight of today in tz
   bool json = false;
-  std::string method = "ann";
-  std::string model;  // empty: the default model of the group
-  std::string group;  // empty: the recording's group, else the configuration's
-  std::string config_file;        // empty: the defaults
-  std::vector<std::string> sets;  // "key=value", as `insoled run --set`
-  const CLI::Option* method_flag = nullptr;  // given on the line: overrides classifier.method
+  pipeline_options pipeline;
 };
 
 // The machine's zone: $TZ, else the zoneinfo file /etc/localtime links to, else UTC.
@@ -52,27 +48,14 @@ std::string system_zone_name() {
   return "UTC";
 }
 
-// The daemon's configuration as the options give it; flags given on the line win. Throws
-// config::config_error (one line) for a bad file or value.
-config::daemon_config configuration_of(const summarize_options& o, const core::recording_header& h,
-                                       double height_m) {
-  config::daemon_config c = config::load_config(
-      o.config_file.empty() ? std::nullopt : std::optional(o.config_file), o.sets);
-  c.wearer.height_m = height_m;
-  if (!o.group.empty()) c.wearer.group = o.group;
-  else if (!h.group.empty()) c.wearer.group = h.group;
-  if (o.method_flag->count() > 0) c.classifier.method = o.method;
-  if (!o.model.empty()) c.classifier.model = o.model;
-  return c;
-}
-
 // --tz, else the configuration's wearer.time_zone when a file or a --set names the configuration
 // (the daemon's zone, UTC unless set), else the system's.
 std::string zone_name_of(const summarize_options& o, const config::daemon_config& c) {
   if (!o.tz.empty()) return o.tz;
-  const bool zone_set = std::any_of(o.sets.begin(), o.sets.end(),
+  const auto& sets = o.pipeline.sets;
+  const bool zone_set = std::any_of(sets.begin(), sets.end(),
                                     [](const std::string& s) { return s.starts_with("wearer.time_zone="); });
-  return !o.config_file.empty() || zone_set ? c.wearer.time_zone : system_zone_name();
+  return !o.pipeline.config_file.empty() || zone_set ? c.wearer.time_zone : system_zone_name();
 }
 
 std::string local_time_text(double t_s, const core::time_zone& tz) {
@@ -105,31 +88,16 @@ void print_text(const core::activity_record& r, const core::time_zone& tz) {
 int run_summarize(const summarize_options& o) {
   recording_stream rec(o.path, "the pipeline needs");
   const auto& h = rec.header();
-  const config::daemon_config c = configuration_of(o, h, rec.height_m());
+  const config::daemon_config c = configuration_of(o.pipeline, h, rec.height_m());
   const core::time_zone tz = db::load_time_zone(zone_name_of(o, c));
-  double start_t_s;
-  if (o.start.empty()) {
+  double start_t_s = 0;
+  if (const auto given = start_of(o.start, h, tz)) {
+    start_t_s = *given;
+  } else {
     const double now_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     start_t_s = tz.day_start_t_s(tz.local_date(now_s));
-  } else {
-    const auto w = core::parse_wall_time(o.start);
-    if (!w) throw std::runtime_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or 2026-03-29T08:00:00+02:00, got \"" + o.start + "\"");
-    start_t_s = core::to_utc_s(*w, tz);
   }
-
-  auto cls = make_configured_classifier(c);
-  core::sample_pipeline pipeline(core::calibration{}, core::make_sensor_geometry(rec.height_m()), h.fs_hz,
-                                 cls.factors, std::move(cls.classifier), cls.steps, cls.bridge);
-  core::record_builder builder(c.episodes, std::string(pipeline.method()));
-
-  core::recorded_sample s;
-  bool gap = false;
-  const auto build = [&builder](std::span<const core::pipeline_sample> released) {
-    for (const auto& p : released) builder.push(p.sample);
-  };
-  while (rec.next(s, gap)) build(pipeline.push_forces(s.force_n, start_t_s + s.t_s, gap));
-  build(pipeline.finish());
-  const core::activity_record record = builder.finish(tz, c.summaries);
+  const core::activity_record record = record_of(rec, c, start_t_s, tz);
   if (o.json) std::cout << activity_json(record).dump() << "\n";
   else print_text(record, tz);
   return std::cout ? exit_ok : exit_failure;
@@ -142,19 +110,11 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   auto* sub = app.add_subcommand("summarize", "Episodes and daily summaries of a recording, by the daemon's pipeline");
   sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
-  sub->add_option("--start", o->start, "Wall-clock time of the first sample, ISO-8601 (default: midnight of today in the zone)");
+  sub->add_option("--start", o->start,
+                  "Wall-clock time of t_s = 0, ISO-8601 (default: the recording's '# start:', else midnight of today "
+                  "in the zone, so that the dates then change from day to day)");
   sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
-  o->method_flag = sub->add_option("--method", o->method, "Classifier (default: classifier.method, ann)")
-                       ->check(CLI::IsMember({"ann", "tam", "cop_w"}));
-  sub->add_option("--model", o->model, "Model file (default: models/<group>.json)")->check(CLI::ExistingFile);
-  sub->add_option("--group", o->group, "Wearer group for the default model (default: the recording's)")
-      ->check(CLI::IsMember({"healthy", "patient"}));
-  sub->add_option("--config", o->config_file,
-                  "Daemon configuration (config/insoled.example.json): episodes.*, summaries.*, classifier.*, "
-                  "wearer.group and wearer.time_zone are used")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--set", o->sets, "Override one configuration key, e.g. --set episodes.merge_gap_s=5 (repeatable)")
-      ->type_name("KEY=VALUE");
+  add_pipeline_options(*sub, o->pipeline);
   out.push_back({sub, [o] { return run_summarize(*o); }});
 }
 

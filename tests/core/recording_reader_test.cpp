@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/recording_writer.hpp"
 #include "tests/core/recording_test_text.hpp"
 
 using namespace insoled::core;
@@ -241,4 +242,16 @@ TEST(recording_reader, mutated_files_read_or_fail_with_a_position_inside_the_tex
     ASSERT_GE(e.column, 1u) << e.what();
     ASSERT_FALSE(e.message.empty());
   }
+}
+
+TEST(recording_reader, reads_the_start_header_as_the_instant_of_t_zero_and_writes_it_back) {
+  const auto rec = read_text("# start: 2026-12-16T09:00:00.5+01:00\n" + std::string(header_row_with_state));
+  ASSERT_TRUE(rec.header.start_t_s);
+  EXPECT_DOUBLE_EQ(*rec.header.start_t_s, 1797408000.5);  // 2026-12-16T08:00:00.5Z
+  EXPECT_FALSE(read_text(std::string(header_row_with_state)).header.start_t_s);
+  std::ostringstream out;
+  recording_writer w(out);
+  w.write_header(rec.header);
+  w.flush();
+  EXPECT_NE(out.str().find("# start: 2026-12-16T08:00:00.500Z\n"), std::string::npos) << out.str();
 }

@@ -325,3 +325,29 @@ TEST(time_zone_file, offsets_agree_with_the_c_library_from_1970_to_2100) {
   ::unsetenv("TZ");
   ::tzset();
 }
+
+TEST(episode_store, an_episode_over_stored_time_is_left_out_and_counted_not_stored_twice) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("e.db"));
+  const std::vector<db::store_item> day = {ep(state::standing, t0, t0 + 60), ep(state::walking, t0 + 60, t0 + 120, 90),
+                                           core::gap{t0 + 120, t0 + 130}, ep(state::standing, t0 + 130, t0 + 200)};
+  EXPECT_EQ(store.write(day).refused_episodes, 0u);
+  // The same day again, and an episode that only overlaps (a clock that went back 10 s).
+  const auto again = store.write(day);
+  EXPECT_EQ(again.refused_episodes, 3u);
+  EXPECT_EQ(again.refused_gaps, 1u);
+  ASSERT_TRUE(again.first_refused);
+  EXPECT_EQ(again.first_refused->start_t_s, t0);
+  const std::vector<db::store_item> back = {ep(state::off_feet, t0 + 190, t0 + 260), ep(state::walking, t0 + 260, t0 + 300)};
+  EXPECT_EQ(store.write(back).refused_episodes, 1u);
+  const auto eps = store.episodes_between(0, 1e12);
+  ASSERT_EQ(eps.size(), 4u);  // the day's three, and the walk after it
+  EXPECT_EQ(eps[2].st, state::standing);
+  EXPECT_EQ(eps[3].start_t_s, t0 + 260);
+  EXPECT_EQ(store.gaps_between(0, 1e12).size(), 1u);
+  EXPECT_TRUE(store.covered(t0 + 10, t0 + 11));
+  EXPECT_FALSE(store.covered(t0 + 200, t0 + 260));  // back to back with stored time is not over it
+  // A checkpoint over stored time is not kept either (recovery would store it as an episode).
+  store.write(std::vector<db::store_item>{db::checkpoint{ep(state::walking, t0 + 100, t0 + 110)}});
+  EXPECT_FALSE(store.in_progress());
+}

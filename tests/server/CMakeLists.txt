@@ -27,8 +27,10 @@ insoled_add_test(daemon_tests
     daemon_kill_test.cpp
     daemon_storage_test.cpp
     frame_script.cpp
+    import_command_test.cpp
     link_harness.cpp
     process.cpp
+    replay_timeline_test.cpp
     run_command_test.cpp
   LIBS insoled_server util)
 add_dependencies(daemon_tests insoled)

@@ -26,13 +26,12 @@ std::filesystem::path temp_path(const std::string& name) {
 // Replays `make_feed()` at 1000x until the end of the stream; the states published.
 std::vector<core::state> replay_once(const std::function<std::unique_ptr<server::chunk_feed>()>& make_feed) {
   server::link_params params;
-  params.backoff_initial_s = 10;  // stay down after the end: one pass only
   test::link_harness h(
       [&](boost::asio::any_io_executor ex) {
         return std::make_unique<server::paced_source>(ex, make_feed(), 1.0 / (100 * 1000.0));
       },
       params);
-  EXPECT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  EXPECT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::finished; }));
   std::vector<core::state> out;
   for (const auto& p : h.samples()) out.push_back(p.state);
   return out;
@@ -104,7 +103,7 @@ TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
         return std::make_unique<server::paced_source>(ex, feed(), 1.0 / (100 * 1000.0));
       },
       params);
-  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::finished; }));
   const auto st = h.status().snapshot(0);
   std::filesystem::remove(path);
   EXPECT_EQ(st.counters.frames.bad_lines, 12u);
@@ -126,7 +125,7 @@ TEST(paced_source, hands_out_samples_at_their_period_not_as_fast_as_it_can) {
             ex, std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary), 0.01);
       },
       params);
-  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::down; }));
+  ASSERT_TRUE(h.wait([](const auto& s) { return s.link == server::link_state::finished; }));
   const auto elapsed = std::chrono::steady_clock::now() - start;
   std::filesystem::remove(path);
   EXPECT_EQ(h.samples().size(), 50u);

@@ -31,15 +31,28 @@ std::string describe(const std::exception& e) {
 }  // namespace
 
 episode_writer::episode_writer(std::string path, writer_options options)
-    : path_(std::move(path)), options_(std::move(options)), thread_([this] { run(); }) {}
+    : path_(std::move(path)), options_(std::move(options)) {
+  if (options_.open_at_start) open_store();
+  thread_ = std::thread([this] { run(); });
+}
 
-episode_writer::~episode_writer() {
+episode_writer::~episode_writer() { close(); }
+
+void episode_writer::close() {
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
-  thread_.join();
+  if (thread_.joinable()) thread_.join();
+}
+
+void episode_writer::open_store() {
+  store_.emplace(path_, options_.store);
+  if (const auto& r = store_->recovered())
+    log(log_level::warning, "recovered an episode cut short by a crash (state " +
+                                std::to_string(static_cast<int>(r->st)) + ", " +
+                                std::to_string(std::lround(r->duration_s())) + " s)");
 }
 
 void episode_writer::log(log_level level, const std::string& line) const {
@@ -62,7 +75,7 @@ bool episode_writer::submit(store_item item) {
     const bool coalesces = !queue_.empty() && std::holds_alternative<db::checkpoint>(queue_.back().item) &&
                            std::holds_alternative<db::checkpoint>(item);
     const bool raw = std::holds_alternative<raw_minute>(item);
-    if ((!coalesces && queue_.size() >= options_.queue_capacity) ||
+    if (stop_ || (!coalesces && queue_.size() >= options_.queue_capacity) ||
         (raw && stats_.raw_pending >= options_.max_pending_raw_minutes)) {
       ++stats_.rejected;
       return false;
@@ -96,13 +109,7 @@ writer_stats episode_writer::stats() const {
 }
 
 bool episode_writer::write_batch(std::vector<queued>& batch) {
-  if (!store_) {
-    store_.emplace(path_, options_.store);
-    if (const auto& r = store_->recovered())
-      log(log_level::warning, "storage: recovered an episode cut short by a crash (state " +
-                                  std::to_string(static_cast<int>(r->st)) + ", " +
-                                  std::to_string(std::lround(r->duration_s())) + " s)");
-  }
+  if (!store_) open_store();
   std::vector<store_item> items;
   items.reserve(batch.size());
   std::optional<double> first_t, last_t;
@@ -123,7 +130,7 @@ bool episode_writer::write_batch(std::vector<queued>& batch) {
   if (outcome.first_refused && refused_before == 0) {
     const auto& e = *outcome.first_refused;
     const auto utc = core::time_zone::utc();
-    log(log_level::warning, "storage: not storing the episode " + core::format_wall_time(e.start_t_s, utc, 2, true) +
+    log(log_level::warning, "not storing the episode " + core::format_wall_time(e.start_t_s, utc, 2, true) +
                                 " to " + core::format_wall_time(e.end_t_s, utc, 2, true) +
                                 " and any other over time already in " + path_ +
                                 " (a second replay or import of it, or a clock that went back): the stored record "
@@ -188,13 +195,13 @@ void episode_writer::run() {
     }
     // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
     if (rejected > rejected_reported) {
-      log(log_level::warning, "storage: queue full (or too many raw minutes waiting), " + std::to_string(rejected) +
+      log(log_level::warning, "queue full (or too many raw minutes waiting), " + std::to_string(rejected) +
                                   " items refused so far");
       rejected_reported = rejected;
     }
     if (error.empty()) {
       if (recovered)
-        log(log_level::info, "storage: writing to " + path_ + " again after " + std::to_string(failures) +
+        log(log_level::info, "writing to " + path_ + " again after " + std::to_string(failures) +
                                  " failed attempts");
       batch.clear();
       backoff_s = options_.retry_initial_s;
@@ -202,11 +209,11 @@ void episode_writer::run() {
       continue;
     }
     if (give_up) {
-      log(log_level::error, "storage: giving up at shutdown, " + std::to_string(batch.size()) +
+      log(log_level::error, "giving up at shutdown, " + std::to_string(batch.size()) +
                                 " items not stored: " + error);
       return;
     }
-    log(log_level::warning, "storage: cannot write " + std::to_string(batch.size()) + " items: " + error +
+    log(log_level::warning, "cannot write " + std::to_string(batch.size()) + " items: " + error +
                                 "; keeping them, retrying in " + std::to_string(backoff_s).substr(0, 4) + " s");
     std::unique_lock lock(mutex_);
     auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(backoff_s));

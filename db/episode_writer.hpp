@@ -34,7 +34,11 @@ struct writer_options {
   double max_batch_delay_s = 0.2;       // how long an item may wait for company before a commit
   double retry_initial_s = 0.5;         // first retry after a failure; doubles up to retry_max_s
   double retry_max_s = 30;
-  double shutdown_timeout_s = 5;        // how long the destructor keeps retrying a failing write
+  double shutdown_timeout_s = 5;        // how long close() keeps retrying a failing write
+  // Open (create, migrate, recover) the store in the constructor, on the calling thread, so that
+  // a database that cannot be opened is a start-up error (it throws); otherwise the writer's
+  // thread opens it and retries a failing open like a failed write.
+  bool open_at_start = false;
   // Raw minutes waiting or being retried (about 33 KB each); more are refused, so that a long
   // storage failure cannot grow memory with optional data. Episodes, gaps and checkpoints are
   // bounded by queue_capacity only.
@@ -58,10 +62,15 @@ struct writer_stats {
 class episode_writer {
  public:
   // Starts the thread, which opens (creating, migrating, recovering) the store at `path`; an open
-  // that fails is retried like a failed write.
+  // that fails is retried like a failed write. With options.open_at_start the store is opened
+  // first, here, and a failure throws sqlite_error or std::runtime_error.
   episode_writer(std::string path, writer_options options);
-  // Writes what is queued (retrying for at most shutdown_timeout_s), then joins.
+  // close().
   ~episode_writer();
+  // Stops taking items, writes what is queued (retrying a failing write for at most
+  // shutdown_timeout_s, then giving up with one log line), and joins the thread. Idempotent; later
+  // submissions are refused. stats() then tells whether everything accepted was committed.
+  void close();
   episode_writer(const episode_writer&) = delete;
   episode_writer& operator=(const episode_writer&) = delete;
 
@@ -85,6 +94,7 @@ class episode_writer {
   void run();
   bool write_batch(std::vector<queued>& batch);
   void log(log_level level, const std::string& line) const;
+  void open_store();  // on the writer thread, or in the constructor before it starts
 
   const std::string path_;
   writer_options options_;

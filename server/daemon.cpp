@@ -38,6 +38,10 @@ int run_daemon(const config::daemon_config& c) {
   auto chosen = make_configured_classifier(c);
   const std::string method(chosen.classifier->name());
 
+  // Before the first log line: a database that cannot be opened is the start-up error's one line.
+  std::unique_ptr<storage_sink> storage;
+  if (!c.storage.database.empty()) storage = std::make_unique<storage_sink>(c, method);
+
   boost::asio::io_context io(1);
   auto strand = boost::asio::make_strand(io);
   auto source = make_byte_source(strand, c);
@@ -47,9 +51,7 @@ int run_daemon(const config::daemon_config& c) {
       chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
-  std::unique_ptr<storage_sink> storage;
-  if (!c.storage.database.empty()) {
-    storage = std::make_unique<storage_sink>(c, method);
+  if (storage) {
     const auto& r = c.episodes;
     log(log_level::info, "insoled: storing episodes in ", c.storage.database, " (minimum standing ",
         r.min_duration_s[0], " s, walking ", r.min_duration_s[1], " s, off feet ", r.min_duration_s[2],
@@ -70,9 +72,10 @@ int run_daemon(const config::daemon_config& c) {
   });
   link->start();
   io.run();  // returns once the link has stopped and its last handler has run
-  if (sink) sink->flush();
+  const bool stored = !sink || sink->flush();
   log_summary(status.snapshot(host_now_s()));
-  return 0;
+  if (!stored) log(log_level::error, "insoled: data was lost at the stop (see the storage line above)");
+  return stored ? 0 : 1;
 }
 
 }  // namespace insoled::server

@@ -7,7 +7,9 @@
 namespace insoled::server {
 
 // Runs on the calling thread until SIGINT or SIGTERM, then stops the link, flushes the sink and
-// returns 0. Start-up problems (model file, storage) throw std::runtime_error with one line.
+// returns 0, or 1 when storage lost data at the stop. Start-up problems (model file, a database
+// that cannot be opened or created, a time zone) throw std::runtime_error with one line, before
+// anything is logged.
 int run_daemon(const config::daemon_config& c);
 
 }  // namespace insoled::server

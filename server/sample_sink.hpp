@@ -22,9 +22,9 @@ class sample_sink {
   // The source has finished (a replay at its end): close the episode in progress and store it;
   // the daemon goes on serving. After on_link_down's samples.
   virtual void on_stream_end() = 0;
-  // The daemon is stopping: store everything pending. May block; called once, after the link
-  // has stopped.
-  virtual void flush() = 0;
+  // The daemon is stopping: store everything pending. May block, bounded; called once, after the
+  // link has stopped. False when something was lost (the daemon then exits non-zero).
+  virtual bool flush() = 0;
 };
 
 }  // namespace insoled::server

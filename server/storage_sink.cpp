@@ -1,5 +1,8 @@
 #include "server/storage_sink.hpp"
 
+#include <stdexcept>
+
+#include "db/sqlite_error.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/log.hpp"
 
@@ -12,6 +15,8 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
   o.tz = db::load_time_zone(c.wearer.time_zone);
   o.summary_rules = c.summaries;
   o.store.raw_retention_s = c.storage.raw_retention_days * 86400;
+  o.open_at_start = true;     // a database that cannot be opened stops the start
+  o.shutdown_timeout_s = 2;   // a stop is prompt even while writes fail
   o.log = [](db::log_level level, const std::string& line) {
     log_line(level == db::log_level::info      ? log_level::info
              : level == db::log_level::warning ? log_level::warning
@@ -23,10 +28,12 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
 
 }  // namespace
 
-storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier)
+storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier) try
     : writer_(c.storage.database, writer_options_of(c)),
       recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s) {
   if (c.storage.raw_samples) raw_.emplace(writer_);
+} catch (const db::sqlite_error& e) {
+  throw std::runtime_error("cannot open or create storage.database: " + std::string(e.what()));
 }
 
 void storage_sink::on_stream_end() {
@@ -34,7 +41,7 @@ void storage_sink::on_stream_end() {
   if (raw_) raw_->finish();
 }
 
-void storage_sink::flush() {
+bool storage_sink::flush() {
   recorder_.finish();
   if (raw_) {
     raw_->finish();
@@ -42,12 +49,13 @@ void storage_sink::flush() {
       log(log_level::warning, "storage: raw samples: ", raw_->refused_rows(), " minutes refused (storage behind), ",
           raw_->dropped_samples(), " samples out of time order dropped");
   }
-  constexpr double flush_timeout_s = 10;
-  if (!writer_.flush(flush_timeout_s))
-    log(log_level::error, "storage: not everything could be written within ", flush_timeout_s, " s");
+  writer_.close();
   const auto s = writer_.stats();
-  log(log_level::info, "storage: ", s.committed, " of ", s.accepted, " items committed, ", s.rejected,
-      " rejected, ", s.failures, " failed attempts, ", s.refused_covered, " left out over time already stored");
+  const bool all = s.committed == s.accepted && s.rejected == 0;
+  log(all ? log_level::info : log_level::error, "storage: ", s.committed, " of ", s.accepted, " items committed, ",
+      s.rejected, " rejected, ", s.failures, " failed attempts, ", s.refused_covered,
+      " left out over time already stored");
+  return all;
 }
 
 }  // namespace insoled::server

@@ -19,9 +19,10 @@ namespace insoled::server {
 
 class storage_sink final : public sample_sink {
  public:
-  // Starts the storage thread on c.storage.database (opened, migrated and recovered there; a
-  // failing open is retried and logged, never fatal). Throws std::runtime_error (one line) for a
-  // time zone that cannot be loaded. `classifier` names the method in the stored episodes.
+  // Opens c.storage.database (creating, migrating, recovering it) and starts the storage thread.
+  // Throws std::runtime_error (one line) for a database that cannot be opened or created, or a
+  // time zone that cannot be loaded. Later failures are retried and logged, never fatal.
+  // `classifier` names the method in the stored episodes.
   storage_sink(const config::daemon_config& c, const std::string& classifier);
 
   void on_frame(const core::raw_frame& frame, double t_s) override {
@@ -32,8 +33,9 @@ class storage_sink final : public sample_sink {
   void on_gap(double, double) override {}
   // Closes the episode in progress (cut short) and the raw minute in progress.
   void on_stream_end() override;
-  // Closes the episode in progress (cut short) and waits, bounded, until everything is committed.
-  void flush() override;
+  // Closes the episode in progress (cut short), writes what is queued (a failing write is retried
+  // for at most 2 s) and stops the storage thread; false when anything accepted was not stored.
+  bool flush() override;
 
  private:
   db::episode_writer writer_;

@@ -16,6 +16,7 @@
 
 #include "core/episode_builder.hpp"
 #include "db/episode_recorder.hpp"
+#include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
 #include "tests/db/writer_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -216,4 +217,26 @@ TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
     worst_loss_s = std::max(worst_loss_s, killed_t - eps.back().end_t_s);
   }
   RecordProperty("worst_loss_s", std::to_string(worst_loss_s));
+}
+
+TEST(episode_writer, close_gives_up_within_the_shutdown_timeout_and_counts_what_was_lost) {
+  log_lines log;
+  auto o = fast_options(log);
+  o.shutdown_timeout_s = 0.3;
+  db::episode_writer w("/nonexistent/dir/a.db", o);  // every open fails
+  ASSERT_TRUE(w.submit(db::store_item{ep(state::standing, t0, t0 + 10)}));
+  const auto start = std::chrono::steady_clock::now();
+  w.close();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
+  EXPECT_EQ(w.stats().committed, 0u);
+  EXPECT_EQ(w.stats().accepted, 1u);
+  EXPECT_TRUE(log.contains("giving up at shutdown, 1 items not stored"));
+  EXPECT_FALSE(w.submit(db::store_item{ep(state::walking, t0 + 10, t0 + 20)}));  // closed
+}
+
+TEST(episode_writer, open_at_start_throws_for_a_database_that_cannot_be_opened) {
+  log_lines log;
+  auto o = fast_options(log);
+  o.open_at_start = true;
+  EXPECT_THROW(db::episode_writer("/nonexistent/dir/a.db", o), db::sqlite_error);
 }

@@ -186,7 +186,9 @@ TEST(replay_timeline, a_second_replay_of_the_same_day_stores_nothing_twice_and_s
   replay_to_end(rec, db_path, 1000);
   const auto first = read_store(db_path);
   const auto log = replay_to_end(rec, db_path, 1000);
-  EXPECT_NE(log.find("storage: not storing the episode 2026-12-06T08:00:00.00Z"), std::string::npos) << log;
+  // The whole line's head: one "storage:" prefix, not two.
+  EXPECT_NE(log.find(" warning: storage: not storing the episode 2026-12-06T08:00:00.00Z to "), std::string::npos)
+      << log;
   EXPECT_NE(log.find("over time already in " + db_path), std::string::npos) << log;
   expect_same_record(read_store(db_path), first);
 }

@@ -51,7 +51,16 @@ TEST(run_command, a_bad_file_stops_the_start_with_one_exact_line) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err,
             "config: unknown key source.speed (allowed in source: kind, path, host, port, baud, "
-            "format, replay_speed, seed, faults, silence_timeout_s, backoff_initial_s, backoff_max_s)\n");
+            "format, replay_speed, replay_start, replay_loop, seed, faults, silence_timeout_s, backoff_initial_s, "
+            "backoff_max_s)\n");
+}
+
+TEST(run_command, a_database_that_cannot_be_opened_stops_the_start_with_one_exact_line) {
+  const auto r = test::run_insoled({"run", "--set", "storage.database=/nonexistent/dir/c.db"}, {}, 30s);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "insoled run: cannot open or create storage.database: open /nonexistent/dir/c.db: unable to open "
+            "database file\n");
 }
 
 TEST(run_command, a_missing_model_file_stops_the_start_with_one_line) {

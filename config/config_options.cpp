@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "config/config_error.hpp"
+#include "core/sensor_layout.hpp"
 
 namespace insoled::config::detail {
 
@@ -124,7 +125,7 @@ const std::vector<option>& options() {
       real("source.silence_timeout_s", 0.1, 600, INSOLED_MEMBER(source.silence_timeout_s)),
       real("source.backoff_initial_s", 0.01, 60, INSOLED_MEMBER(source.backoff_initial_s)),
       real("source.backoff_max_s", 0.1, 3600, INSOLED_MEMBER(source.backoff_max_s)),
-      real("wearer.height_m", 0.5, 2.5, INSOLED_MEMBER(wearer.height_m)),
+      real("wearer.height_m", core::min_height_m, core::max_height_m, INSOLED_MEMBER(wearer.height_m)),
       one_of("wearer.group", same<S>({"healthy", "patient"}), INSOLED_MEMBER(wearer.group)),
       text("wearer.time_zone", INSOLED_MEMBER(wearer.time_zone)),
       one_of("classifier.method", same<S>({"ann", "tam", "cop_w"}),

@@ -15,7 +15,11 @@ namespace insoled::core {
 // State codes of PROTOCOL.md section 6.
 enum class state : std::int8_t { standing = 0, walking = 1, off_feet = 2 };
 
-inline constexpr std::int8_t no_state = -1;  // an empty `state` field: no reference label
+inline constexpr std::int8_t no_state = -1;
+
+// The largest force an insole can report (PROTOCOL.md section 4: F0 * 4094 / (4095 - 4094) with
+// the default F0 = 25 N); a recorded force above it is an error.
+inline constexpr double max_force_n = 25.0 * 4094;  // an empty `state` field: no reference label
 
 struct recorded_sample {
   double t_s = 0;            // seconds from the start of the recording

@@ -66,7 +66,8 @@ std::optional<line_problem> recording_header_parser::known_key(std::string_view 
     header_.group = value;
   } else if (key == "height_m") {
     double h = 0;
-    if (!parse_positive(value, h)) return problem("a positive number for height_m");
+    if (!parse_positive(value, h) || h < min_height_m || h > max_height_m)
+      return problem("a height_m between 0.5 and 2.5 (metres)");
     header_.height_m = h;
   } else if (key == "fs_hz") {
     if (!parse_positive(value, header_.fs_hz)) return problem("a positive number for fs_hz");

@@ -2,6 +2,9 @@
 
 #include <cerrno>
 #include <charconv>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +23,13 @@ std::string shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+// Six significant digits, for steps computed from two times (0.019999999999999997 reads 0.02).
+std::string rounded(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 recording_reader::recording_reader(std::istream& in, std::string name)
@@ -29,6 +39,13 @@ bool recording_reader::fail(std::uint64_t line, line_problem problem) {
   error_ = recording_error{name_, line, problem.column, std::move(problem.message)};
   phase_ = phase::done;
   return false;
+}
+
+bool recording_reader::fail_rate() {
+  return fail(lines_.line(), {1, "expected rows 1/fs_hz = " + shortest(1 / header().fs_hz) + " s apart (fs_hz " +
+                                     shortest(header().fs_hz) + "), got no step shorter than " +
+                                     rounded(min_step_s_) + " s in the first " + std::to_string(steps_) +
+                                     ": does fs_hz match the rows?"});
 }
 
 bool recording_reader::read_header() {
@@ -59,6 +76,8 @@ bool recording_reader::next(recorded_sample& out) {
     const auto text = lines_.next();
     if (!text) {
       if (lines_.problem()) return fail(lines_.line(), *lines_.problem());
+      if (steps_ >= min_steps_to_judge_rate && steps_ < steps_to_see_one_period && !saw_one_period_)
+        return fail_rate();
       phase_ = phase::done;  // blank lines at the end are fine
       return false;
     }
@@ -76,6 +95,20 @@ bool recording_reader::next(recorded_sample& out) {
     if (last_t_s_ && !(out.t_s > *last_t_s_))
       return fail(lines_.line(), {1, "expected t_s > " + shortest(*last_t_s_) + " (the row before), got " +
                                          detail::quoted(text->substr(0, text->find(',')))});
+    // The rows must come at fs_hz: no step shorter than a period, and (holes aside) steps of one
+    // period: a header that disagrees with its rows would misplace every window.
+    if (last_t_s_) {
+      const double period_s = 1 / header().fs_hz, step_s = out.t_s - *last_t_s_;
+      if (step_s < 0.9 * period_s)
+        return fail(lines_.line(), {1, "expected t_s >= " + shortest(*last_t_s_ + period_s) +
+                                           " (the row before + 1/fs_hz, fs_hz " + shortest(header().fs_hz) +
+                                           "; does fs_hz match the rows?), got " +
+                                           detail::quoted(text->substr(0, text->find(',')))});
+      if (std::abs(step_s - period_s) <= 0.1 * period_s) saw_one_period_ = true;
+      min_step_s_ = std::min(min_step_s_, step_s);
+      if (++steps_ == steps_to_see_one_period && !saw_one_period_) return fail_rate();
+    }
+    ++rows_;
     last_t_s_ = out.t_s;
     return true;
   }

@@ -9,7 +9,10 @@
 // "# insole-recording" line reads as version 1. The header row is exactly t_s and the ten sensor
 // names, optionally followed by state. Every row has exactly that many fields; t_s is >= 0 and
 // strictly increasing; forces are finite and >= 0 N (a negative force is an error, not clamped);
-// state is empty, 0, 1 or 2. Lines end in "\n" or "\r\n"; the last newline may be missing; blank
+// state is empty, 0, 1 or 2. The rows come at fs_hz: no step between rows is shorter than
+// 0.9/fs_hz, and among the first 20 steps (or all, for a file of 5 to 20) one is 1/fs_hz within
+// 10 % (longer steps are holes, but a file of nothing else has a wrong fs_hz). Forces are at
+// most max_force_n, height_m is within the sensor geometry's min_height_m..max_height_m. Lines end in "\n" or "\r\n"; the last newline may be missing; blank
 // lines are allowed only at the end. A header row with no samples after it is a valid, empty
 // recording. Nothing is skipped: anything else is an error.
 
@@ -50,6 +53,7 @@ class recording_reader {
   enum class phase { header, samples, done };
 
   bool fail(std::uint64_t line, line_problem problem);
+  bool fail_rate();  // the rows are not at fs_hz
 
   line_reader lines_;
   std::string name_;
@@ -58,6 +62,13 @@ class recording_reader {
   bool header_ok_ = false;
   std::optional<recording_error> error_;
   std::optional<double> last_t_s_;
+  std::uint64_t rows_ = 0;  // sample rows read
+  // The rate check: within the first steps_to_see_one_period steps between rows (or all of them,
+  // when a file has at least min_steps_to_judge_rate but fewer) one must be a period (10 %).
+  static constexpr std::uint64_t steps_to_see_one_period = 20, min_steps_to_judge_rate = 5;
+  std::uint64_t steps_ = 0;
+  bool saw_one_period_ = false;
+  double min_step_s_ = 1e300;
   std::uint64_t pending_blank_line_ = 0;  // first of a run of blank lines, 0 when none
 };
 

@@ -38,6 +38,9 @@ line_problem number_problem(std::string_view line, const char* p, std::size_t i)
     message = "expected a finite number for " + field_name(i) + got;
   else if (i == 0)
     message = "expected t_s >= 0" + got;
+  else if (v > max_force_n)
+    message = "expected a force of at most 102350 N (what the insole can report, PROTOCOL.md section 4) for " +
+              field_name(i) + got;
   else
     message = "expected a force >= 0 for " + field_name(i) + got;
   return line_problem{column_of(line, p), std::move(message)};
@@ -59,7 +62,7 @@ std::optional<line_problem> parse_sample_row(std::string_view line, bool has_sta
   for (std::size_t i = 0; i < number_fields; ++i) {
     double v = 0;
     const auto [q, ec] = std::from_chars(p, end, v);
-    if (ec != std::errc{} || (q != end && *q != ',') || !std::isfinite(v) || v < 0)
+    if (ec != std::errc{} || (q != end && *q != ',') || !std::isfinite(v) || v < 0 || (i > 0 && v > max_force_n))
       return number_problem(line, p, i);
     if (i == 0)
       out.t_s = v;

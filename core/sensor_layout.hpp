@@ -10,6 +10,11 @@ namespace insoled::core {
 inline constexpr std::size_t sensor_count = 10;
 inline constexpr std::size_t sensors_per_foot = 5;
 
+// The wearer heights the sensor geometry is made for, metres: the configuration's
+// wearer.height_m, a recording's `# height_m:` and `insoled decode --height` all take this range.
+inline constexpr double min_height_m = 0.5;
+inline constexpr double max_height_m = 2.5;
+
 // Indices into every sensor array; the order is fixed by the wire format.
 enum sensor_index : std::size_t {
   l_toe = 0, l_met1, l_met5, l_mid, l_heel,

@@ -75,6 +75,11 @@ std::size_t binary_frame_parser::scan(std::span<const std::uint8_t> bytes,
   return n;
 }
 
+void binary_frame_parser::finish(std::vector<raw_frame>&) {
+  counters_.bytes_skipped += pending_size_;
+  pending_size_ = 0;
+}
+
 void binary_frame_parser::reset() {
   counters_.bytes_skipped += pending_size_;
   pending_size_ = 0;

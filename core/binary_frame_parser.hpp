@@ -35,6 +35,10 @@ class binary_frame_parser {
 
   const frame_counters& counters() const { return counters_; }
 
+  // The stream has ended (end of a file): the bytes still pending (a truncated last frame) count
+  // in bytes_skipped. `out` is for symmetry with text_frame_parser::finish; nothing is delivered.
+  void finish(std::vector<raw_frame>& out);
+
   // Bytes held for the next feed() (<= max_pending_bytes).
   std::size_t pending_bytes() const { return pending_size_; }
 

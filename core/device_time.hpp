@@ -18,6 +18,13 @@ class device_time {
 
   // Milliseconds since the first frame for a frame stamped t_ms; frames come in arrival order.
   std::int64_t elapsed_ms(std::uint32_t t_ms);
+  // The same, with the frame's seq (PROTOCOL.md section 2): when it follows the previous frame's
+  // directly (seq + 1, no sample lost), the clock cannot have moved more than two periods, so a
+  // larger step, or one back, is a glitch of the stamp: the sample goes one period after the
+  // previous one, counted in clock_resets(), and the clock keeps its old base, so that the next
+  // good stamp carries on as if the glitch had not been. Two glitches in a row re-base the clock
+  // (the device clock did restart).
+  std::int64_t elapsed_ms(std::uint32_t t_ms, std::uint16_t seq);
 
   std::uint64_t clock_resets() const { return clock_resets_; }
 
@@ -27,6 +34,9 @@ class device_time {
   std::uint32_t last_raw_ms_ = 0;
   std::int64_t elapsed_ms_ = 0;
   std::uint64_t clock_resets_ = 0;
+  bool have_seq_ = false;
+  std::uint16_t last_seq_ = 0;
+  bool glitched_ = false;  // the previous frame was a glitch
 };
 
 }  // namespace insoled::core

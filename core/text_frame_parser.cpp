@@ -75,6 +75,15 @@ void text_frame_parser::hold(std::string_view part) {
   line_size_ = size;
 }
 
+void text_frame_parser::finish(std::vector<raw_frame>& out) {
+  if (line_size_ == 0) return;
+  const std::string_view line(line_.data(), line_size_);
+  line_size_ = 0;
+  const auto skipped_before = counters_.bytes_skipped;
+  on_line(line, out);
+  if (counters_.bytes_skipped > skipped_before) --counters_.bytes_skipped;  // it has no `\n` to count
+}
+
 void text_frame_parser::reset() {
   counters_.bytes_skipped += line_size_;
   line_size_ = 0;

@@ -10,7 +10,7 @@
 // skipped up to and including the next `\n`. So the first (partial) line after a connect is
 // dropped as a bad line, and a stream without any `\n` costs bounded memory. Every byte fed ends up
 // in a good line or in bytes_skipped, except the bytes of the last, unterminated line (at most
-// 257). Decisions depend only on the byte sequence, never on how it was split between feed() calls.
+// 257) until finish(). Decisions depend only on the byte sequence, never on how it was split between feed() calls.
 
 #include <array>
 #include <cstddef>
@@ -35,6 +35,10 @@ class text_frame_parser {
   void feed(std::span<const std::uint8_t> bytes, std::vector<raw_frame>& out);
 
   const frame_counters& counters() const { return counters_; }
+
+  // The stream has ended (end of a file): the unterminated last line, if any, is taken as a line
+  // (delivered, or counted in bad_lines and bytes_skipped), so that no byte goes uncounted.
+  void finish(std::vector<raw_frame>& out);
 
   // Bytes of the unterminated last line held for the next feed() (<= max_pending_bytes).
   std::size_t pending_bytes() const { return line_size_; }

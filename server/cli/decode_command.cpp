@@ -15,6 +15,7 @@
 
 #include "core/binary_frame_parser.hpp"
 #include "core/calibration.hpp"
+#include "core/sensor_layout.hpp"
 #include "core/device_time.hpp"
 #include "core/recording_writer.hpp"
 #include "core/text_frame_parser.hpp"
@@ -44,6 +45,9 @@ void decode_stream(std::FILE* in, const std::string& name, Parser& parser, OnFra
     }
     if (n < block.size()) {
       if (std::ferror(in)) throw std::runtime_error(name + ": read failed: " + std::strerror(errno));
+      frames.clear();
+      parser.finish(frames);  // a last line without a newline, a truncated last frame
+      for (const auto& f : frames) on_frame(f);
       return;
     }
   }
@@ -90,7 +94,7 @@ int decode_with(Parser& parser, const decode_options& o) {
     last_seq = f.seq;
     last_t_ms = f.t_ms;
     core::recorded_sample s;
-    s.t_s = static_cast<double>(clock.elapsed_ms(f.t_ms)) / 1000.0;
+    s.t_s = static_cast<double>(clock.elapsed_ms(f.t_ms, f.seq)) / 1000.0;
     s.force_n = cal.to_newtons(f.adc);
     writer.write(s);
   });
@@ -116,7 +120,7 @@ void add_decode_command(CLI::App& app, command_registry& out) {
   sub->add_option("input", o->path, "Frame stream file, or - for stdin")->required();
   sub->add_flag("--text", o->text, "Input is the text line format (PROTOCOL.md section 3)");
   sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m")
-      ->check(CLI::Range(0.5, 2.5));
+      ->check(CLI::Range(core::min_height_m, core::max_height_m));
   out.push_back({sub, [o] { return run_decode(*o); }});
 }
 

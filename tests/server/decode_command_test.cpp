@@ -98,3 +98,35 @@ TEST(decode_command, random_bytes_never_crash) {
     EXPECT_NE(r.err.find("\"frames\":0"), std::string::npos) << r.err;
   }
 }
+
+TEST(decode_command, a_last_text_line_without_a_newline_is_decoded) {
+  std::string last = core::encode_text_line(frame(9, 1020));
+  last.pop_back();  // no "\n"
+  const auto r = run_insoled({"decode", "--text", "-"},
+                             core::encode_text_line(frame(7, 1000)) + core::encode_text_line(frame(8, 1010)) + last);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "{\"frames\":3,\"crc_errors\":0,\"bad_version\":0,\"out_of_range\":0,\"bytes_skipped\":0,"
+            "\"lost_samples\":0,\"bad_lines\":0,\"duplicates\":0,\"clock_resets\":0}\n");
+  EXPECT_EQ(parse(r.out).samples.size(), 3u);
+}
+
+TEST(decode_command, a_truncated_last_frame_counts_in_bytes_skipped) {
+  const auto r = run_insoled({"decode", "-"}, binary(frame(7, 1000)) + binary(frame(8, 1010)).substr(0, 20));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "{\"frames\":1,\"crc_errors\":0,\"bad_version\":0,\"out_of_range\":0,\"bytes_skipped\":20,"
+            "\"lost_samples\":0,\"bad_lines\":0,\"duplicates\":0,\"clock_resets\":0}\n");
+}
+
+TEST(decode_command, a_glitched_text_stamp_with_consecutive_seq_makes_no_gap) {
+  const auto r = run_insoled({"decode", "--text", "-"}, core::encode_text_line(frame(298, 2980)) +
+                                                            core::encode_text_line(frame(299, 2990)) +
+                                                            core::encode_text_line(frame(300, 5)) +
+                                                            core::encode_text_line(frame(301, 3010)));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rec = parse(r.out);
+  ASSERT_EQ(rec.samples.size(), 4u);
+  EXPECT_DOUBLE_EQ(rec.samples[3].t_s, 0.03);
+  EXPECT_NE(r.err.find("\"clock_resets\":1"), std::string::npos) << r.err;
+}

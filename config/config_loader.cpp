@@ -52,6 +52,14 @@ std::string keys_below(std::string_view prefix) {
 [[noreturn]] void unknown_key(const std::string& key) {
   const auto dot = key.rfind('.');
   const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+  // A key below a value ("wearer.height_m.x"): the value has no members.
+  for (auto at = key.find('.'); at != std::string::npos; at = key.find('.', at + 1))
+    if (find_option(key.substr(0, at)))
+      throw config_error("unknown key " + key + ": " + key.substr(0, at) + " is a value, not an object");
+  if (is_section(key))
+    throw config_error(key + " is an object: set its members one by one, e.g. --set " + key + "." +
+                       keys_below(key).substr(0, keys_below(key).find(',')) + "=... (members: " + keys_below(key) +
+                       ")");
   if (!parent.empty() && !is_section(parent)) unknown_key(parent);
   throw config_error("unknown key " + key + " (allowed" + (parent.empty() ? "" : " in " + parent) +
                      ": " + keys_below(parent) + ")");

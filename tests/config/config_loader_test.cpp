@@ -126,7 +126,18 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone)"},
       {"unknown nested key", R"({"source": {"tcp": {"host": "x"}}})", {},
        "config: unknown key source.tcp (allowed in source: kind, path, host, port, baud, format, "
-       "replay_speed, seed, faults, silence_timeout_s, backoff_initial_s, backoff_max_s)"},
+       "replay_speed, replay_start, replay_loop, seed, faults, silence_timeout_s, backoff_initial_s, "
+       "backoff_max_s)"},
+      {"an object set as a value", nullptr, {"episodes.min_duration_s=5"},
+       "config: episodes.min_duration_s is an object: set its members one by one, e.g. --set "
+       "episodes.min_duration_s.standing=... (members: standing, walking, off_feet)"},
+      {"a member of a value", nullptr, {"wearer.height_m.x=1"},
+       "config: unknown key wearer.height_m.x: wearer.height_m is a value, not an object"},
+      {"an integer range printed as integers", nullptr, {"source.seed=-1"},
+       "config: source.seed must be between 0 and 4294967295, got -1"},
+      {"a replay start without an offset", nullptr, {"source.replay_start=2026-12-16T08:00:00"},
+       "config: source.replay_start must be an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, "
+       "got \"2026-12-16T08:00:00\""},
       {"section not an object", R"({"source": "serial"})", {},
        "config: source must be an object, got \"serial\""},
       {"file not an object", R"([1, 2])", {}, "config: the file must be an object, got [1,2]"},

@@ -41,8 +41,17 @@ int run_command_line(int argc, char** argv) {
     return exit_ok;
   } catch (const CLI::ParseError& e) {
     // One clear line; CLI11 names the option or argument at fault.
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();
+      std::cerr << "insoled: unknown command \"" << argv[1] << "\" (commands: " << names << "; see insoled --help)\n";
+      return exit_usage;
+    }
     std::string where = "insoled";
-    for (const auto* sub : app.get_subcommands()) where += " " + sub->get_name();
+    for (const CLI::App* a = &app; !a->get_subcommands().empty();) {
+      a = a->get_subcommands().front();
+      where += " " + a->get_name();
+    }
     std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
     return exit_usage;
   }
@@ -51,6 +60,10 @@ int run_command_line(int argc, char** argv) {
     if (!c.app->parsed()) continue;
     try {
       return c.run();
+    } catch (const usage_error& e) {
+      const std::string where = "insoled " + c.app->get_name();
+      std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+      return exit_usage;
     } catch (const std::exception& e) {
       std::cerr << "insoled " << c.app->get_name() << ": " << e.what() << "\n";
       return exit_failure;

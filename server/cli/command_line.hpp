@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,12 @@ namespace insoled::server::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;  // the command ran and failed (bad file, I/O error)
 inline constexpr int exit_usage = 2;    // unknown option, missing argument, bad value
+
+// Thrown by a command for a value on its line that turns out to be wrong only when it runs (a
+// --start that is not a time, an unknown --tz, a bad --set): one line and exit_usage.
+struct usage_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // A command: its subcommand is added to `app`; the returned function runs it after parsing and
 // returns the process exit code.

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "core/sample_pipeline.hpp"
 #include "core/sensor_layout.hpp"
@@ -25,8 +26,13 @@ void add_pipeline_options(CLI::App& sub, pipeline_options& o) {
 }
 
 config::daemon_config configuration_of(const pipeline_options& o, const core::recording_header& h, double height_m) {
-  config::daemon_config c = config::load_config(
-      o.config_file.empty() ? std::nullopt : std::optional(o.config_file), o.sets);
+  const auto file = o.config_file.empty() ? std::nullopt : std::optional(o.config_file);
+  config::daemon_config c = config::load_config(file);  // a bad file: a failure (exit 1)
+  try {
+    c = config::load_config(file, o.sets);
+  } catch (const config::config_error& e) {
+    throw usage_error(e.what());  // a bad --set: a usage error
+  }
   c.wearer.height_m = height_m;
   if (!o.group.empty()) c.wearer.group = o.group;
   else if (!h.group.empty()) c.wearer.group = h.group;
@@ -40,7 +46,7 @@ std::optional<double> start_of(const std::string& start_text, const core::record
   if (start_text.empty()) return h.start_t_s;
   const auto w = core::parse_wall_time(start_text);
   if (!w)
-    throw std::runtime_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or "
+    throw usage_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or "
                              "2026-03-29T08:00:00+02:00, got \"" + start_text + "\"");
   return core::to_utc_s(*w, tz);
 }

@@ -31,12 +31,12 @@ struct pipeline_options {
 void add_pipeline_options(CLI::App& sub, pipeline_options& o);
 
 // The daemon's configuration as the options give it; flags given on the line win. Throws
-// config::config_error (one line) for a bad file or value.
+// config::config_error (one line) for a bad file, usage_error for a bad --set.
 config::daemon_config configuration_of(const pipeline_options& o, const core::recording_header& h, double height_m);
 
 // The instant of the recording's t_s = 0: `start_text` (ISO-8601; without an offset, local time
-// in `tz`), else the header's `# start:`; nullopt when neither gives one. Throws
-// std::runtime_error (one line) for a `start_text` that is not a time.
+// in `tz`), else the header's `# start:`; nullopt when neither gives one. Throws usage_error
+// (one line) for a `start_text` that is not a time.
 std::optional<double> start_of(const std::string& start_text, const core::recording_header& h,
                                const core::time_zone& tz);
 

@@ -58,24 +58,33 @@ std::string zone_name_of(const summarize_options& o, const config::daemon_config
   return !o.pipeline.config_file.empty() || zone_set ? c.wearer.time_zone : system_zone_name();
 }
 
-std::string local_time_text(double t_s, const core::time_zone& tz) {
-  const double local = tz.local_s(t_s);
-  const long days = static_cast<long>(std::floor(local / 86400.0));
-  const double sod = local - static_cast<double>(days) * 86400.0;
-  char hms[64];
-  const int s = static_cast<int>(sod);
-  std::snprintf(hms, sizeof hms, "%02d:%02d:%05.2f", s / 3600, s / 60 % 60, sod - (s / 60) * 60);
-  return core::to_string(core::civil_from_days(days)) + "T" + hms;
-}
+// The local time with its UTC offset, so that a repeated hour and a --start with an offset read
+// unambiguously ("2026-10-25T02:30:00.00+01:00").
+std::string local_time_text(double t_s, const core::time_zone& tz) { return core::format_wall_time(t_s, tz, 2); }
 
+// Steps and cadence only for walking (a standing episode's heel strikes are weight shifts); the
+// gaps of the record (time without samples) in their own table, those inside an episode in its
+// notes too.
 void print_text(const core::activity_record& r, const core::time_zone& tz) {
   std::printf("episodes (%zu, times in %s)\n", r.episodes.size(), tz.name().c_str());
-  std::printf("%-22s %-9s %10s %6s %8s %6s %s\n", "start", "state", "duration_s", "steps", "cadence", "conf", "notes");
+  std::printf("%-28s %-9s %10s %6s %8s %6s %s\n", "start", "state", "duration_s", "steps", "cadence", "conf", "notes");
   for (const auto& e : r.episodes) {
     std::string notes = e.cut_short ? "cut short" : "";
-    if (e.gap_s > 0) notes += (notes.empty() ? "" : ", ") + std::string("gap ") + std::to_string(e.gap_s) + " s";
-    std::printf("%-22s %-9s %10.2f %6ld %8.1f %6.3f %s\n", local_time_text(e.start_t_s, tz).c_str(),
-                state_name(e.st), e.duration_s(), e.steps, e.cadence_spm(), e.mean_confidence, notes.c_str());
+    char gap[48];
+    std::snprintf(gap, sizeof gap, "gap %.2f s", e.gap_s);
+    if (e.gap_s > 0) notes += (notes.empty() ? "" : ", ") + std::string(gap);
+    char steps[24] = "-", cadence[24] = "-";
+    if (e.st == core::state::walking) {
+      std::snprintf(steps, sizeof steps, "%ld", e.steps);
+      std::snprintf(cadence, sizeof cadence, "%.1f", e.cadence_spm());
+    }
+    std::printf("%-28s %-9s %10.2f %6s %8s %6.3f %s\n", local_time_text(e.start_t_s, tz).c_str(), state_name(e.st),
+                e.duration_s(), steps, cadence, e.mean_confidence, notes.c_str());
+  }
+  if (!r.gaps.empty()) {
+    std::printf("\ngaps (%zu, no samples)\n%-28s %10s\n", r.gaps.size(), "start", "duration_s");
+    for (const auto& g : r.gaps)
+      std::printf("%-28s %10.2f\n", local_time_text(g.start_t_s, tz).c_str(), g.duration_s());
   }
   std::printf("\ndays\n%-10s %10s %5s %9s %10s %10s %6s %6s %10s %8s\n", "date", "coverage_s", "valid", "walking_s",
               "standing_s", "off_feet_s", "bouts", "steps", "cadence", "sit2st");
@@ -89,7 +98,14 @@ int run_summarize(const summarize_options& o) {
   recording_stream rec(o.path, "the pipeline needs");
   const auto& h = rec.header();
   const config::daemon_config c = configuration_of(o.pipeline, h, rec.height_m());
-  const core::time_zone tz = db::load_time_zone(zone_name_of(o, c));
+  const core::time_zone tz = [&] {
+    if (o.tz.empty()) return db::load_time_zone(zone_name_of(o, c));
+    try {
+      return db::load_time_zone(o.tz);
+    } catch (const std::runtime_error& e) {
+      throw usage_error("--tz: " + std::string(e.what()));
+    }
+  }();
   double start_t_s = 0;
   if (const auto given = start_of(o.start, h, tz)) {
     start_t_s = *given;
@@ -111,10 +127,19 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
   sub->add_option("--start", o->start,
-                  "Wall-clock time of t_s = 0, ISO-8601 (default: the recording's '# start:', else midnight of today "
-                  "in the zone, so that the dates then change from day to day)");
+                  "Wall-clock time of t_s = 0, ISO-8601, with Z or an offset, or local time in the zone (default: "
+                  "the recording's '# start:', else midnight of today in the zone, so that the dates then change "
+                  "from day to day). A local time that a change of offset skips is read with the offset before "
+                  "it (02:30 on a spring-forward day in Berlin is 03:30 CEST); one that happens twice is the "
+                  "first (02:30 on a fall-back day is 02:30+02:00)");
   sub->add_flag("--json", o->json, "One JSON object {\"episodes\": [...], \"gaps\": [...], \"days\": [...]}");
   add_pipeline_options(*sub, o->pipeline);
+  sub->footer(
+      "Columns: conf is the episode's mean classifier confidence (0-1); steps and cadence (steps/min) are "
+      "shown for walking only; notes say 'cut short' when the end is not an observed change (a long gap, the "
+      "end of the recording) and the seconds without samples inside. Days: coverage_s is the time with samples, "
+      "valid whether it reaches summaries.valid_min_coverage_h (10 h by default), bouts the walking episodes, "
+      "sit2st the rises from off feet to standing or walking. docs/episodes.md has the rules.");
   out.push_back({sub, [o] { return run_summarize(*o); }});
 }
 

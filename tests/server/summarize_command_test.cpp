@@ -105,20 +105,35 @@ TEST(summarize_command, days_follow_the_wearers_zone_across_a_25_hour_day) {
   EXPECT_NEAR(j["days"][1]["coverage_s"].get<double>(), 7200, 1.0);
 }
 
-TEST(summarize_command, bad_start_zone_or_file_is_one_line) {
+TEST(summarize_command, a_bad_start_zone_or_set_is_a_usage_error_and_a_bad_file_a_failure) {
   insoled::test::temp_dir dir;
   const auto rec = dir.write("r.csv", "# height_m: 1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"summarize", rec, "--tz", "UTC", "--start", "tomorrow"},
-           {"summarize", rec, "--tz", "Mars/Olympus_Mons"},
-           {"summarize", dir.write("bad.csv", "t_s,nope\n"), "--tz", "UTC"}}) {
+  for (const auto& [args, code] : std::vector<std::pair<std::vector<std::string>, int>>{
+           {{"summarize", rec, "--tz", "UTC", "--start", "tomorrow"}, 2},
+           {{"summarize", rec, "--tz", "Mars/Olympus_Mons"}, 2},
+           {{"summarize", rec, "--tz", "UTC", "--set", "garbage"}, 2},
+           {{"summarize", dir.write("bad.csv", "t_s,nope\n"), "--tz", "UTC"}, 1}}) {
     const auto r = run_insoled(args);
-    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(r.exit_code, code) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("insoled summarize: ", 0), 0u) << r.err;
+    if (code == 2) EXPECT_NE(r.err.find("(see insoled summarize --help)"), std::string::npos) << r.err;
   }
   const auto usage = run_insoled({"summarize", rec, "--method", "magic"});
   EXPECT_EQ(usage.exit_code, 2);
+}
+
+TEST(summarize_command, the_table_shows_each_start_with_its_utc_offset) {
+  insoled::test::temp_dir dir;
+  const auto rec = dir.file("day.csv");
+  ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "0.05", "--seed", "3", "--out", rec}).exit_code, 0);
+  // 02:30 happens twice in Berlin on 2026-10-25: at 00:30Z (+02:00) and at 01:30Z (+01:00).
+  const auto summer = run_insoled({"summarize", rec, "--tz", "Europe/Berlin", "--start", "2026-10-25T02:30:00+02:00"});
+  const auto winter = run_insoled({"summarize", rec, "--tz", "Europe/Berlin", "--start", "2026-10-25T02:30:00+01:00"});
+  ASSERT_EQ(summer.exit_code, 0) << summer.err;
+  ASSERT_EQ(winter.exit_code, 0) << winter.err;
+  EXPECT_NE(summer.out.find("\n2026-10-25T02:30:00.00+02:00 "), std::string::npos) << summer.out;
+  EXPECT_NE(winter.out.find("\n2026-10-25T02:30:00.00+01:00 "), std::string::npos) << winter.out;
 }
 
 TEST(summarize_command, takes_rules_validity_and_zone_from_the_daemons_configuration) {
@@ -162,8 +177,10 @@ TEST(summarize_command, a_bad_configuration_value_is_its_exact_line) {
   insoled::test::temp_dir dir;
   const auto rec = dir.write("r.csv", "# height_m: 1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
   const auto r = run_insoled({"summarize", rec, "--tz", "UTC", "--set", "episodes.merge_gap_s=99"});
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "insoled summarize: config: episodes.merge_gap_s must be between 0 and 60, got 99\n");
+  EXPECT_EQ(r.exit_code, 2);  // a bad --set is a usage error
+  EXPECT_EQ(r.err,
+            "insoled summarize: config: episodes.merge_gap_s must be between 0 and 60, got 99 (see insoled "
+            "summarize --help)\n");
   const auto f = run_insoled({"summarize", rec, "--tz", "UTC", "--config",
                               dir.write("c.json", R"({"episodes": {"min_walking_steps": -1}})")});
   EXPECT_EQ(f.exit_code, 1);

@@ -1,6 +1,7 @@
 #include "config/json_fields.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace insoled::config::detail {
 
@@ -40,6 +41,37 @@ std::uint64_t count(const nlohmann::json& j, const std::string& where) {
   if (!j.is_number_unsigned() && !(j.is_number_integer() && j.get<std::int64_t>() >= 0))
     wrong(where, "a whole number >= 0", j);
   return j.get<std::uint64_t>();
+}
+
+namespace {
+
+std::string plain(double v) {
+  char buf[32];
+  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+double number_in(const nlohmann::json& j, const std::string& where, double lo, double hi) {
+  const double v = number(j, where);
+  if (!(v >= lo && v <= hi))
+    throw field_error(where + ": expected a number between " + plain(lo) + " and " +
+                      plain(hi) + ", got " + j.dump());
+  return v;
+}
+
+std::uint64_t count_in(const nlohmann::json& j, const std::string& where, std::uint64_t lo, std::uint64_t hi) {
+  if (j.is_number_float() || (j.is_number_integer() && !j.is_number_unsigned() && j.get<std::int64_t>() < 0) ||
+      (j.is_number() && (j.get<double>() < static_cast<double>(lo) || j.get<double>() > static_cast<double>(hi))))
+    throw field_error(where + ": expected a whole number between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                      ", got " + j.dump());
+  const auto v = count(j, where);
+  if (v < lo || v > hi)
+    throw field_error(where + ": expected a whole number between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                      ", got " + j.dump());
+  return v;
 }
 
 std::string text(const nlohmann::json& j, const std::string& where) {

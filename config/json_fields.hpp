@@ -21,6 +21,9 @@ std::string path_of(const std::string& where, const std::string& key);
 double number(const nlohmann::json& j, const std::string& where);          // finite number
 double number_or_nan(const nlohmann::json& j, const std::string& where);   // number or null
 std::uint64_t count(const nlohmann::json& j, const std::string& where);    // integer >= 0
+// A finite number in [lo, hi], or a whole number in [lo, hi]: "where: expected ... between lo and hi, got x".
+double number_in(const nlohmann::json& j, const std::string& where, double lo, double hi);
+std::uint64_t count_in(const nlohmann::json& j, const std::string& where, std::uint64_t lo, std::uint64_t hi);
 std::string text(const nlohmann::json& j, const std::string& where);
 bool flag(const nlohmann::json& j, const std::string& where);
 // An array of exactly `n` numbers (any length when n == npos).

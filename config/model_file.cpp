@@ -18,6 +18,12 @@ constexpr const char* format_name = "insoled-model";
 // 10 s at 100 Hz: the bridge holds every decision back this long, so a file cannot ask for more.
 constexpr std::size_t max_bridge_samples = 1000;
 constexpr std::size_t max_learn_blocks = 86400;
+// Bounds of the other fields, so that a file cannot ask for a window of 1e12 samples (memory) or
+// a threshold no insole reaches: windows up to 10 s, forces up to what ten saturated sensors give
+// (PROTOCOL.md section 4), COP speeds up to 100000 deg/s.
+constexpr std::size_t max_window_n = 1000;
+constexpr double max_threshold_n = 10 * 102350.0;
+constexpr double max_cop_w_deg_s = 100000;
 
 json factors_json(const core::factor_params& f) {
   json j = {{"window_n", f.window_n}, {"contact_n", f.contact_n}, {"lowpass_hz", f.lowpass_hz}};
@@ -28,9 +34,8 @@ json factors_json(const core::factor_params& f) {
 // `w`: where the object is, for messages ("factors", "cop_w.factors").
 core::factor_params factors_from(const json& f, const std::string& w) {
   core::factor_params p;
-  p.window_n = count(field(f, w, "window_n"), path_of(w, "window_n"));
-  if (p.window_n < 1) throw field_error(path_of(w, "window_n") + ": expected >= 1");
-  p.contact_n = number(field(f, w, "contact_n"), path_of(w, "contact_n"));
+  p.window_n = count_in(field(f, w, "window_n"), path_of(w, "window_n"), 1, max_window_n);
+  p.contact_n = number_in(field(f, w, "contact_n"), path_of(w, "contact_n"), 0, max_threshold_n);
   p.lowpass_hz = number(field(f, w, "lowpass_hz"), path_of(w, "lowpass_hz"));
   if (p.lowpass_hz < 0 || p.lowpass_hz >= 50)
     throw field_error(path_of(w, "lowpass_hz") + ": expected 0 (off) or a cut-off below fs/2 = 50 Hz");
@@ -52,8 +57,8 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   core::post_filter_params p;
   p.hysteresis = number(field(j, w, "hysteresis"), path_of(w, "hysteresis"));
   if (p.hysteresis < 0 || p.hysteresis >= 0.5) throw field_error(path_of(w, "hysteresis") + ": expected a value in [0, 0.5)");
-  p.min_duration_samples = count(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"));
-  if (p.min_duration_samples < 1) throw field_error(path_of(w, "min_duration_samples") + ": expected >= 1");
+  p.min_duration_samples =
+      count_in(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"), 1, max_bridge_samples);
   // Absent in files written before the bridge existed: no bridge.
   const auto bridge_field = [&](const char* key) -> std::size_t {
     if (!j.contains(key)) return 0;
@@ -91,6 +96,12 @@ json ann_json(const core::ann_network& n) {
 core::ann_network ann_from(const json& j, const std::string& w) {
   constexpr auto hidden = core::ann_hidden_count, inputs = core::ann_input_count;
   core::ann_network n;
+  // The inputs by name, in order (ann_json writes them): a model of other inputs is not this one.
+  const auto names = texts(field(j, w, "inputs"), path_of(w, "inputs"));
+  json expected = json::array();
+  for (std::string_view name : core::ann_input_names) expected.push_back(std::string(name));
+  if (json(names) != expected)
+    throw field_error(path_of(w, "inputs") + ": expected " + expected.dump() + ", got " + json(names).dump());
   if (text(field(j, w, "hidden_activation"), path_of(w, "hidden_activation")) != "tanh")
     throw field_error(path_of(w, "hidden_activation") + ": expected \"tanh\"");
   if (text(field(j, w, "output_activation"), path_of(w, "output_activation")) != "logistic")
@@ -173,7 +184,7 @@ core::training_provenance provenance_from(const json& j, const std::string& w) {
   core::training_provenance p;
   p.data = texts(field(j, w, "data"), path_of(w, "data"));
   p.seed = count(field(j, w, "seed"), path_of(w, "seed"));
-  p.test_fraction = number(field(j, w, "test_fraction"), path_of(w, "test_fraction"));
+  p.test_fraction = number_in(field(j, w, "test_fraction"), path_of(w, "test_fraction"), 0, 0.9);
   p.date_utc = text(field(j, w, "date_utc"), path_of(w, "date_utc"));
   p.ann_epochs = count(field(j, w, "ann_epochs"), path_of(w, "ann_epochs"));
   p.ann_best_epoch = count(field(j, w, "ann_best_epoch"), path_of(w, "ann_best_epoch"));
@@ -208,22 +219,25 @@ core::model model_from(const json& j) {
                       std::to_string(core::model_version));
   core::model m;
   m.group = text(field(j, "", "group"), "group");
+  if (m.group != "healthy" && m.group != "patient")
+    throw field_error("group: expected \"healthy\" or \"patient\", got " + json(m.group).dump());
   m.factors = factors_from(field(j, "", "factors"), "factors");
   const json& o = field(j, "", "off_feet");
-  m.off_feet.standing_load_n = number(field(o, "off_feet", "standing_load_n"), "off_feet.standing_load_n");
-  m.off_feet.fraction = number(field(o, "off_feet", "fraction"), "off_feet.fraction");
+  m.off_feet.standing_load_n =
+      number_in(field(o, "off_feet", "standing_load_n"), "off_feet.standing_load_n", 0, max_threshold_n);
+  m.off_feet.fraction = number_in(field(o, "off_feet", "fraction"), "off_feet.fraction", 0, 1);
   // Added within version 1: files written before it decide per sample.
-  m.off_feet.window_n = o.contains("window_n") ? count(o["window_n"], "off_feet.window_n") : 1;
-  if (m.off_feet.window_n < 1) throw field_error("off_feet.window_n: expected >= 1");
+  m.off_feet.window_n = o.contains("window_n") ? count_in(o["window_n"], "off_feet.window_n", 1, max_window_n) : 1;
   // Added within version 1: files written before it keep the cohort's load.
   m.off_feet.learn_blocks = o.contains("learn_blocks") ? count(o["learn_blocks"], "off_feet.learn_blocks") : 0;
   if (m.off_feet.learn_blocks > max_learn_blocks)
     throw field_error("off_feet.learn_blocks: expected at most " + std::to_string(max_learn_blocks) + " (a day of 1 s blocks)");
   const json& t = field(j, "", "tam");
-  m.tam.left_th_n = number(field(t, "tam", "left_th_n"), "tam.left_th_n");
-  m.tam.right_th_n = number(field(t, "tam", "right_th_n"), "tam.right_th_n");
+  m.tam.left_th_n = number_in(field(t, "tam", "left_th_n"), "tam.left_th_n", 0, max_threshold_n);
+  m.tam.right_th_n = number_in(field(t, "tam", "right_th_n"), "tam.right_th_n", 0, max_threshold_n);
   const json& cw = field(j, "", "cop_w");
-  m.cop_w_threshold_deg_s = number(field(cw, "cop_w", "threshold_deg_s"), "cop_w.threshold_deg_s");
+  m.cop_w_threshold_deg_s =
+      number_in(field(cw, "cop_w", "threshold_deg_s"), "cop_w.threshold_deg_s", 0, max_cop_w_deg_s);
   // Added within version 1: files written before it read the model's factors.
   m.cop_w_factors = cw.contains("factors") ? factors_from(cw["factors"], "cop_w.factors") : m.factors;
   m.ann = ann_from(field(j, "", "ann"), "ann");

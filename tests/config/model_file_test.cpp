@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -122,7 +123,8 @@ TEST(model_file, each_problem_has_its_one_line_message) {
   EXPECT_EQ(message_of(replaced(good, "\"b2\": -0.3", "\"b2\": \"x\"")), "m.json: ann.b2: expected a number, got string");
   EXPECT_EQ(message_of(replaced(good, "\"input_scale\": [\n   2.0,", "\"input_scale\": [")),
             "m.json: ann.input_scale: expected 10 numbers, got 9");
-  EXPECT_EQ(message_of(replaced(good, "\"window_n\": 12", "\"window_n\": 0")), "m.json: factors.window_n: expected >= 1");
+  EXPECT_EQ(message_of(replaced(good, "\"window_n\": 12", "\"window_n\": 0")),
+            "m.json: factors.window_n: expected a whole number between 1 and 1000, got 0");
   for (const auto& e : {message_of("{\"format\": "), message_of(replaced(good, "\"version\": 1", "\"version\": 2"))})
     EXPECT_EQ(e.find('\n'), std::string::npos);
 }
@@ -196,4 +198,28 @@ TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
   EXPECT_FALSE(config::parse_model(j.dump(), "m.json").provenance.ann_augmentation.has_value());
   j["provenance"]["ann_augmentation"] = {{"share", 0.5}};
   EXPECT_EQ(message_of(j.dump()), "m.json: provenance.ann_augmentation.grf_gain_spread: missing");
+}
+
+TEST(model_file, every_field_out_of_range_or_of_an_unknown_name_is_refused_with_its_key) {
+  auto j = nlohmann::json::parse(config::model_to_json(sample_model()));
+  const auto with = [&](const std::function<void(nlohmann::json&)>& change) {
+    auto k = j;
+    change(k);
+    return message_of(k.dump());
+  };
+  EXPECT_EQ(with([](auto& k) { k["factors"]["window_n"] = 1e12; }),
+            "m.json: factors.window_n: expected a whole number between 1 and 1000, got 1000000000000.0");
+  EXPECT_EQ(with([](auto& k) { k["factors"]["window_n"] = 100000000; }),
+            "m.json: factors.window_n: expected a whole number between 1 and 1000, got 100000000");
+  EXPECT_EQ(with([](auto& k) { k["off_feet"]["fraction"] = 5; }),
+            "m.json: off_feet.fraction: expected a number between 0 and 1, got 5");
+  EXPECT_EQ(with([](auto& k) { k["tam"]["left_th_n"] = -3; }),
+            "m.json: tam.left_th_n: expected a number between 0 and 1023500, got -3");
+  EXPECT_EQ(with([](auto& k) { k["post_filters"]["ann"]["min_duration_samples"] = 1000000000; }),
+            "m.json: post_filters.ann.min_duration_samples: expected a whole number between 1 and 1000, got 1000000000");
+  EXPECT_EQ(with([](auto& k) { k["ann"]["inputs"] = {"x"}; }).rfind("m.json: ann.inputs: expected [\"", 0), 0u);
+  EXPECT_EQ(with([](auto& k) { k["group"] = "alien"; }),
+            "m.json: group: expected \"healthy\" or \"patient\", got \"alien\"");
+  EXPECT_EQ(with([](auto& k) { k["cop_w"]["threshold_deg_s"] = 1e9; }),
+            "m.json: cop_w.threshold_deg_s: expected a number between 0 and 100000, got 1000000000.0");
 }

@@ -119,7 +119,8 @@ void add_decode_command(CLI::App& app, command_registry& out) {
   auto* sub = app.add_subcommand("decode", "Decode a binary (or text) frame stream into a recording on stdout");
   sub->add_option("input", o->path, "Frame stream file, or - for stdin")->required();
   sub->add_flag("--text", o->text, "Input is the text line format (PROTOCOL.md section 3)");
-  sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m")
+  sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m; without it summarize, factors and import refuse "
+                  "the recording until a '# height_m:' line is added")
       ->check(CLI::Range(core::min_height_m, core::max_height_m));
   out.push_back({sub, [o] { return run_decode(*o); }});
 }

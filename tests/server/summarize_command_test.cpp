@@ -117,7 +117,9 @@ TEST(summarize_command, a_bad_start_zone_or_set_is_a_usage_error_and_a_bad_file_
     EXPECT_EQ(r.exit_code, code) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("insoled summarize: ", 0), 0u) << r.err;
-    if (code == 2) EXPECT_NE(r.err.find("(see insoled summarize --help)"), std::string::npos) << r.err;
+    if (code == 2) {
+      EXPECT_NE(r.err.find("(see insoled summarize --help)"), std::string::npos) << r.err;
+    }
   }
   const auto usage = run_insoled({"summarize", rec, "--method", "magic"});
   EXPECT_EQ(usage.exit_code, 2);

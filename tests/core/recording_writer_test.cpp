@@ -57,7 +57,7 @@ recording random_recording(std::size_t n) {
       switch (kind(rng)) {
         case 0: f = 0; break;
         case 1: f = 4.9e-324 * static_cast<double>(rng() % 1000); break;
-        case 2: f = uniform(rng) * 1e300; break;
+        case 2: f = uniform(rng) * 500; break;  // up to 100000 N: the largest a recording may hold is 102350 N
         case 3: f = uniform(rng) * 1e-300; break;
         case 4: f = static_cast<double>(rng() % 10000) / 100; break;
         default: f = uniform(rng); break;

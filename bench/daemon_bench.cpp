@@ -49,7 +49,7 @@ namespace {
 // A full-size model with random ANN weights: the same arithmetic as a trained one.
 core::model bench_model() {
   core::model m;
-  m.group = "bench";
+  m.group = "healthy";  // a model file names one of the two groups
   m.tam = {8, 8};
   m.off_feet.standing_load_n = 80;
   m.ann_filter = {0.1, 3};

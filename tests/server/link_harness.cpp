@@ -12,7 +12,7 @@ namespace insoled::test {
 
 core::model test_model() {
   core::model m;
-  m.group = "test";
+  m.group = "healthy";  // a model file names one of the two groups
   m.tam = {8.0, 8.0};
   m.off_feet.standing_load_n = 80;  // off feet below 20 N
   m.tam_filter.min_duration_samples = 3;

@@ -9,8 +9,8 @@
 
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
-#include "core/sim_link_faults.hpp"
-#include "core/wall_time.hpp"
+#include "core/sim/sim_link_faults.hpp"
+#include "core/daily/wall_time.hpp"
 
 namespace insoled::config {
 

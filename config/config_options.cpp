@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "config/config_error.hpp"
-#include "core/sensor_layout.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::config::detail {
 
@@ -130,7 +130,10 @@ const std::vector<option>& options() {
       real("wearer.height_m", core::min_height_m, core::max_height_m, INSOLED_MEMBER(wearer.height_m)),
       one_of("wearer.group", same<S>({"healthy", "patient"}), INSOLED_MEMBER(wearer.group)),
       text("wearer.time_zone", INSOLED_MEMBER(wearer.time_zone)),
-      one_of("classifier.method", same<S>({"ann", "tam", "cop_w"}),
+      one_of("classifier.method",
+             std::vector<std::pair<S, core::classifier_method>>{{"ann", core::classifier_method::ann},
+                                                                {"tam", core::classifier_method::tam},
+                                                                {"cop_w", core::classifier_method::cop_w}},
              INSOLED_MEMBER(classifier.method)),
       text("classifier.model", INSOLED_MEMBER(classifier.model)),
       text("storage.database", INSOLED_MEMBER(storage.database)),

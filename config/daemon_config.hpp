@@ -5,8 +5,9 @@
 #include <cstdint>
 #include <string>
 
-#include "core/daily_summary.hpp"
-#include "core/episode_rules.hpp"
+#include "core/classify/method.hpp"
+#include "core/daily/daily_summary.hpp"
+#include "core/daily/episode_rules.hpp"
 
 namespace insoled::config {
 
@@ -40,7 +41,7 @@ struct wearer_config {
 };
 
 struct classifier_config {
-  std::string method = "ann";       // "ann", "tam" or "cop_w"
+  core::classifier_method method = core::classifier_method::ann;
   std::string model;                // model file; empty: the default model of the wearer's group
 };
 

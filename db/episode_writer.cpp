@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "core/wall_time.hpp"
+#include "core/daily/wall_time.hpp"
 #include "db/sqlite_error.hpp"
 
 namespace insoled::db {

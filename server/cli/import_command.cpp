@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/wall_time.hpp"
+#include "core/daily/wall_time.hpp"
 #include "db/episode_store.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/cli/commands.hpp"

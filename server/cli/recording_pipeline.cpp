@@ -1,19 +1,20 @@
 #include "server/cli/recording_pipeline.hpp"
 
+#include "server/cli/method_option.hpp"
+
 #include <stdexcept>
 
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
-#include "core/sample_pipeline.hpp"
-#include "core/sensor_layout.hpp"
-#include "core/wall_time.hpp"
-#include "server/classifier_setup.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "core/daily/wall_time.hpp"
+#include "server/daemon/classifier_setup.hpp"
 
 namespace insoled::server::cli {
 
 void add_pipeline_options(CLI::App& sub, pipeline_options& o) {
-  o.method_flag = sub.add_option("--method", o.method, "Classifier (default: classifier.method, ann)")
-                      ->check(CLI::IsMember({"ann", "tam", "cop_w"}));
+  o.method_flag = add_method_option(sub, o.method, "Classifier (default: classifier.method, ann)");
   sub.add_option("--model", o.model, "Model file (default: models/<group>.json)")->check(CLI::ExistingFile);
   sub.add_option("--group", o.group, "Wearer group for the default model (default: the recording's)")
       ->check(CLI::IsMember({"healthy", "patient"}));
@@ -43,7 +44,14 @@ config::daemon_config configuration_of(const pipeline_options& o, const core::re
 
 std::optional<double> start_of(const std::string& start_text, const core::recording_header& h,
                                const core::time_zone& tz) {
-  if (start_text.empty()) return h.start_t_s;
+  if (start_text.empty()) {
+    if (h.start.empty()) return std::nullopt;
+    const auto t = core::parse_instant(h.start);
+    if (!t)
+      throw std::runtime_error("# start: expected an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, got \"" +
+                               h.start + "\"");
+    return t;
+  }
   const auto w = core::parse_wall_time(start_text);
   if (!w)
     throw usage_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or "

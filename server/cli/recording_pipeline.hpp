@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "config/daemon_config.hpp"
-#include "core/activity_record.hpp"
-#include "core/recording.hpp"
-#include "core/time_zone.hpp"
+#include "core/classify/method.hpp"
+#include "core/daily/activity_record.hpp"
+#include "core/recording/recording.hpp"
+#include "core/daily/time_zone.hpp"
 #include "server/cli/command_line.hpp"
 #include "server/cli/recording_stream.hpp"
 
@@ -19,7 +20,7 @@ namespace insoled::server::cli {
 
 // The options both commands take to choose the configuration and the classifier.
 struct pipeline_options {
-  std::string method = "ann";
+  core::classifier_method method = core::classifier_method::ann;
   std::string model;              // empty: the default model of the group
   std::string group;              // empty: the recording's group, else the configuration's
   std::string config_file;        // empty: the defaults

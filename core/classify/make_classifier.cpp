@@ -1,0 +1,105 @@
+#include "core/classify/make_classifier.hpp"
+
+#include <utility>
+
+#include "core/classify/cop_w_threshold.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/tam.hpp"
+
+namespace insoled::core {
+
+namespace {
+
+// Off feet first, then the method, then the post-filter.
+class model_classifier final : public classifier {
+ public:
+  model_classifier(std::unique_ptr<classifier> inner, const off_feet_params& off, const post_filter_params& pf)
+      : inner_(std::move(inner)), off_(off), filter_(pf) {}
+
+  // The method decides every sample, off feet or not (the bare methods keep no history), so
+  // that the off-feet rule can learn the wearer's load from what the method calls walking.
+  classification classify(const factor_values& f) override {
+    const classification method = inner_->classify(f);
+    if (off_.push(f.grf_n, method.state == state::walking)) {
+      filter_.reset();
+      return {state::off_feet, 0.0};
+    }
+    return filter_.apply(method);
+  }
+  void reset() override {
+    inner_->reset();
+    filter_.reset();
+    off_.reset();
+  }
+  std::string_view name() const override { return inner_->name(); }
+
+ private:
+  std::unique_ptr<classifier> inner_;
+  off_feet_detector off_;
+  post_filter filter_;
+};
+
+}  // namespace
+
+const factor_params& factors_of(const model& m, classifier_method method) {
+  return method == classifier_method::cop_w ? m.cop_w_factors : m.factors;
+}
+
+const post_filter_params& filter_of(const model& m, classifier_method method) {
+  switch (method) {
+    case classifier_method::tam: return m.tam_filter;
+    case classifier_method::cop_w: return m.cop_w_filter;
+    case classifier_method::ann: return m.ann_filter;
+  }
+  return m.ann_filter;
+}
+
+post_filter_params& filter_of(model& m, classifier_method method) {
+  return const_cast<post_filter_params&>(filter_of(std::as_const(m), method));
+}
+
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method, bool filtered) {
+  std::unique_ptr<classifier> inner;
+  switch (method) {
+    case classifier_method::tam: inner = std::make_unique<tam_classifier>(m.tam); break;
+    case classifier_method::cop_w: inner = std::make_unique<cop_w_classifier>(m.cop_w_threshold_deg_s); break;
+    case classifier_method::ann: inner = std::make_unique<ann_classifier>(m.ann); break;
+  }
+  return std::make_unique<model_classifier>(std::move(inner), m.off_feet,
+                                            filtered ? filter_of(m, method) : post_filter_params{});
+}
+
+std::unique_ptr<classifier> make_classifier(const model& m, classifier_method method) {
+  return make_classifier(m, method, true);
+}
+
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
+                                      const recording& rec) {
+  const auto factors = compute_factors(rec, factors_of(m, method));
+  return classify_recording(m, method, filtered, rec, factors);
+}
+
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
+                                      const recording& rec, std::span<const factor_values> factors) {
+  auto c = make_classifier(m, method, filtered);
+  run_bridge bridge = filtered ? bridge_of(filter_of(m, method)) : run_bridge();
+  std::vector<state> out;
+  out.reserve(factors.size());
+  const auto release = [&] {
+    while (bridge.ready()) out.push_back(bridge.pop());
+  };
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    if (i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, rec.header.fs_hz)) {
+      c->reset();
+      bridge.finish();
+      release();
+    }
+    bridge.push(c->classify(factors[i]).state);
+    release();
+  }
+  bridge.finish();
+  release();
+  return out;
+}
+
+}  // namespace insoled::core

@@ -12,6 +12,7 @@
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
 #include "core/sim/sim_link_faults.hpp"
+#include "core/daily/wall_time.hpp"
 
 namespace insoled::config {
 
@@ -53,6 +54,14 @@ std::string keys_below(std::string_view prefix) {
 [[noreturn]] void unknown_key(const std::string& key) {
   const auto dot = key.rfind('.');
   const std::string parent = dot == std::string::npos ? "" : key.substr(0, dot);
+  // A key below a value ("wearer.height_m.x"): the value has no members.
+  for (auto at = key.find('.'); at != std::string::npos; at = key.find('.', at + 1))
+    if (find_option(key.substr(0, at)))
+      throw config_error("unknown key " + key + ": " + key.substr(0, at) + " is a value, not an object");
+  if (is_section(key))
+    throw config_error(key + " is an object: set its members one by one, e.g. --set " + key + "." +
+                       keys_below(key).substr(0, keys_below(key).find(',')) + "=... (members: " + keys_below(key) +
+                       ")");
   if (!parent.empty() && !is_section(parent)) unknown_key(parent);
   throw config_error("unknown key " + key + " (allowed" + (parent.empty() ? "" : " in " + parent) +
                      ": " + keys_below(parent) + ")");
@@ -99,6 +108,12 @@ void check_combinations(const daemon_config& c) {
   if ((s.kind == source_kind::serial || s.kind == source_kind::replay) && s.path.empty())
     throw config_error(std::string("source.path must be set when source.kind is ") +
                        (s.kind == source_kind::serial ? "serial" : "replay"));
+  if (!s.replay_start.empty()) {
+    const auto w = core::parse_wall_time(s.replay_start);
+    if (!w || !w->utc_offset_s)
+      throw config_error("source.replay_start must be an ISO-8601 time with Z or an offset such as "
+                         "2026-12-16T08:00:00Z, got " + json(s.replay_start).dump());
+  }
   if (s.kind == source_kind::tcp && s.host.empty())
     throw config_error("source.host must be set when source.kind is tcp");
   if (s.backoff_initial_s > s.backoff_max_s)

@@ -6,12 +6,15 @@
 #include <utility>
 
 #include "config/config_error.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::config::detail {
 
 std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  // Integers as integers (4294967295, not 4.29497e+09); others with six significant digits.
+  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
+  else std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
@@ -117,12 +120,14 @@ const std::vector<option>& options() {
                                                      {"text", frame_format::text}},
              INSOLED_MEMBER(source.format)),
       real("source.replay_speed", 0.01, 1000, INSOLED_MEMBER(source.replay_speed)),
+      text("source.replay_start", INSOLED_MEMBER(source.replay_start)),
+      flag("source.replay_loop", INSOLED_MEMBER(source.replay_loop)),
       integer("source.seed", 0, 4294967295.0, INSOLED_MEMBER(source.seed)),
       text("source.faults", INSOLED_MEMBER(source.faults)),
       real("source.silence_timeout_s", 0.1, 600, INSOLED_MEMBER(source.silence_timeout_s)),
       real("source.backoff_initial_s", 0.01, 60, INSOLED_MEMBER(source.backoff_initial_s)),
       real("source.backoff_max_s", 0.1, 3600, INSOLED_MEMBER(source.backoff_max_s)),
-      real("wearer.height_m", 0.5, 2.5, INSOLED_MEMBER(wearer.height_m)),
+      real("wearer.height_m", core::min_height_m, core::max_height_m, INSOLED_MEMBER(wearer.height_m)),
       one_of("wearer.group", same<S>({"healthy", "patient"}), INSOLED_MEMBER(wearer.group)),
       text("wearer.time_zone", INSOLED_MEMBER(wearer.time_zone)),
       text("wearer.id", INSOLED_MEMBER(wearer.id)),

@@ -15,7 +15,11 @@ namespace insoled::core {
 // State codes of PROTOCOL.md section 6.
 enum class state : std::int8_t { standing = 0, walking = 1, off_feet = 2 };
 
-inline constexpr std::int8_t no_state = -1;  // an empty `state` field: no reference label
+inline constexpr std::int8_t no_state = -1;
+
+// The largest force an insole can report (PROTOCOL.md section 4: F0 * 4094 / (4095 - 4094) with
+// the default F0 = 25 N); a recorded force above it is an error.
+inline constexpr double max_force_n = 25.0 * 4094;  // an empty `state` field: no reference label
 
 struct recorded_sample {
   double t_s = 0;            // seconds from the start of the recording
@@ -29,6 +33,10 @@ struct recording_header {
   std::string group;                    // "healthy", "patient" or empty when absent
   std::optional<double> height_m;       // absent is an error only for what needs the geometry
   double fs_hz = 100;                   // `# fs_hz:`, 100 when absent
+  // `# start:` as given: the wall-clock time of t_s = 0, ISO-8601 with Z or an offset; empty when
+  // the recording does not say. Read with core::parse_instant (core/daily/wall_time.hpp) by what
+  // stores the recording, which reports a start that is not such a time.
+  std::string start;
   bool has_state_column = true;         // whether the header row ends in `state`
   std::map<std::string, std::string> extra;  // every other `# key: value`, kept in order of key
 };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+
 namespace insoled::core {
 namespace {
 
@@ -64,10 +65,13 @@ std::optional<line_problem> recording_header_parser::known_key(std::string_view 
     header_.group = value;
   } else if (key == "height_m") {
     double h = 0;
-    if (!parse_positive(value, h)) return problem("a positive number for height_m");
+    if (!parse_positive(value, h) || h < min_height_m || h > max_height_m)
+      return problem("a height_m between 0.5 and 2.5 (metres)");
     header_.height_m = h;
   } else if (key == "fs_hz") {
     if (!parse_positive(value, header_.fs_hz)) return problem("a positive number for fs_hz");
+  } else if (key == "start") {
+    header_.start = value;
   } else {
     header_.extra.emplace(std::string(key), std::string(value));
   }

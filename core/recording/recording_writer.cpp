@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+
 namespace insoled::core {
 
 recording_writer::recording_writer(std::ostream& out) : out_(out) {}
@@ -18,6 +19,7 @@ void recording_writer::write_header(const recording_header& h) {
   if (!h.group.empty()) out_.put("# group: " + h.group + "\n");
   if (h.height_m) out_.put("# height_m: " + shortest_decimal(*h.height_m) + "\n");
   out_.put("# fs_hz: " + shortest_decimal(h.fs_hz) + "\n");
+  if (!h.start.empty()) out_.put("# start: " + h.start + "\n");
   for (const auto& [key, value] : h.extra) out_.put("# " + key + ": " + value + "\n");
   out_.put("t_s");
   for (const auto name : sensor_names) {

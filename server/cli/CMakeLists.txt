@@ -11,10 +11,12 @@ insoled_library(insoled_cli server/cli
     evaluate_command.cpp
     export_command.cpp
     factors_command.cpp
+    import_command.cpp
     importance_command.cpp
     model_summary.cpp
     password_prompt.cpp
     recording_inputs.cpp
+    recording_pipeline.cpp
     recording_stream.cpp
     report_table.cpp
     run_command.cpp

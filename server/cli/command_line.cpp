@@ -24,6 +24,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_export_commands(app, out);
   add_user_command(app, out);
   add_token_command(app, out);
+  add_import_command(app, out);
 }
 
 // "user add" for `insoled user add`: the command's names below the application.
@@ -51,10 +52,16 @@ int run_command_line(int argc, char** argv) {
     return exit_ok;
   } catch (const CLI::ParseError& e) {
     // One clear line; CLI11 names the option or argument at fault.
+    if (app.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+      std::string names;
+      for (const auto& c : commands) names += (names.empty() ? "" : ", ") + c.app->get_name();
+      std::cerr << "insoled: unknown command \"" << argv[1] << "\" (commands: " << names << "; see insoled --help)\n";
+      return exit_usage;
+    }
     std::string where = "insoled";
-    for (const CLI::App* sub = &app; !sub->get_subcommands().empty();) {
-      sub = sub->get_subcommands().front();
-      where += " " + sub->get_name();
+    for (const CLI::App* a = &app; !a->get_subcommands().empty();) {
+      a = a->get_subcommands().front();
+      where += " " + a->get_name();
     }
     std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
     return exit_usage;
@@ -64,6 +71,10 @@ int run_command_line(int argc, char** argv) {
     if (!c.app->parsed()) continue;
     try {
       return c.run();
+    } catch (const usage_error& e) {
+      const std::string where = "insoled " + c.app->get_name();
+      std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+      return exit_usage;
     } catch (const std::exception& e) {
       std::cerr << "insoled " << command_path(c.app) << ": " << e.what() << "\n";
       return exit_failure;

@@ -17,6 +17,7 @@ void add_importance_command(CLI::App& app, command_registry& out);
 void add_apen_command(CLI::App& app, command_registry& out);
 void add_simulate_command(CLI::App& app, command_registry& out);
 void add_summarize_command(CLI::App& app, command_registry& out);
+void add_import_command(CLI::App& app, command_registry& out);     // import_command.cpp
 void add_run_command(CLI::App& app, command_registry& out);
 void add_user_command(CLI::App& app, command_registry& out);
 void add_token_command(CLI::App& app, command_registry& out);

@@ -18,6 +18,7 @@
 #include "core/wire/device_time.hpp"
 #include "core/recording/recording_writer.hpp"
 #include "core/wire/text_frame_parser.hpp"
+#include "core/insole/sensor_layout.hpp"
 #include "server/cli/commands.hpp"
 
 namespace insoled::server::cli {
@@ -44,6 +45,9 @@ void decode_stream(std::FILE* in, const std::string& name, Parser& parser, OnFra
     }
     if (n < block.size()) {
       if (std::ferror(in)) throw std::runtime_error(name + ": read failed: " + std::strerror(errno));
+      frames.clear();
+      parser.finish(frames);  // a last line without a newline, a truncated last frame
+      for (const auto& f : frames) on_frame(f);
       return;
     }
   }
@@ -90,7 +94,7 @@ int decode_with(Parser& parser, const decode_options& o) {
     last_seq = f.seq;
     last_t_ms = f.t_ms;
     core::recorded_sample s;
-    s.t_s = static_cast<double>(clock.elapsed_ms(f.t_ms)) / 1000.0;
+    s.t_s = static_cast<double>(clock.elapsed_ms(f.t_ms, f.seq)) / 1000.0;
     s.force_n = cal.to_newtons(f.adc);
     writer.write(s);
   });
@@ -115,8 +119,9 @@ void add_decode_command(CLI::App& app, command_registry& out) {
   auto* sub = app.add_subcommand("decode", "Decode a binary (or text) frame stream into a recording on stdout");
   sub->add_option("input", o->path, "Frame stream file, or - for stdin")->required();
   sub->add_flag("--text", o->text, "Input is the text line format (PROTOCOL.md section 3)");
-  sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m")
-      ->check(CLI::Range(0.5, 2.5));
+  sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m; without it summarize, factors and import refuse "
+                  "the recording until a '# height_m:' line is added")
+      ->check(CLI::Range(core::min_height_m, core::max_height_m));
   out.push_back({sub, [o] { return run_decode(*o); }});
 }
 

@@ -80,16 +80,16 @@ int run_daemon(const config::daemon_config& c) {
   auto strand = boost::asio::make_strand(io);
   auto source = make_byte_source(strand, c);
   status_board status(host_now_s(), source->description(), method);
+  // Before the first log line: a database that cannot be opened is the start-up error's one line.
+  std::unique_ptr<storage_sink> storage;
+  if (!c.storage.database.empty()) storage = std::make_unique<storage_sink>(c, method, &status);
   auto pipeline = std::make_unique<core::sample_pipeline>(
       core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz,
       chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
-  // Before the storage thread opens the file: the migration runs here first.
   const std::string wearer_id = c.http.enabled ? wearer_id_of(c) : std::string();
-  std::unique_ptr<storage_sink> storage;
-  if (!c.storage.database.empty()) {
-    storage = std::make_unique<storage_sink>(c, method, &status);
+  if (storage) {
     const auto& r = c.episodes;
     log(log_level::info, "insoled: storing episodes in ", c.storage.database, " (minimum standing ",
         r.min_duration_s[0], " s, walking ", r.min_duration_s[1], " s, off feet ", r.min_duration_s[2],
@@ -134,10 +134,11 @@ int run_daemon(const config::daemon_config& c) {
   });
   link->start();
   io.run();  // returns once the link has stopped and its last handler has run
-  if (sink) sink->flush();
+  const bool stored = !sink || sink->flush();
   if (server) server->stop();
   log_summary(status.snapshot(host_now_s()));
-  return 0;
+  if (!stored) log(log_level::error, "insoled: data was lost at the stop (see the storage line above)");
+  return stored ? 0 : 1;
 }
 
 }  // namespace insoled::server

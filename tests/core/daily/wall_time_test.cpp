@@ -53,3 +53,10 @@ TEST(wall_time, skipped_and_repeated_local_times) {
   EXPECT_EQ(utc("2026-10-25T02:30", tz), 1792888200);
   EXPECT_EQ(utc("2026-10-25T03:30", tz), 1792895400);  // 02:30Z
 }
+
+TEST(wall_time, an_instant_needs_z_or_an_offset) {
+  EXPECT_EQ(insoled::core::parse_instant("2026-12-16T09:00:00.5+01:00"), 1797408000.5);
+  EXPECT_EQ(insoled::core::parse_instant("2026-12-16T08:00:00Z"), 1797408000.0);
+  EXPECT_FALSE(insoled::core::parse_instant("2026-12-16T08:00:00"));
+  EXPECT_FALSE(insoled::core::parse_instant("yesterday"));
+}

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "core/recording/recording_writer.hpp"
 #include "tests/core/recording/recording_test_text.hpp"
 
 using namespace insoled::core;
@@ -241,4 +242,15 @@ TEST(recording_reader, mutated_files_read_or_fail_with_a_position_inside_the_tex
     ASSERT_GE(e.column, 1u) << e.what();
     ASSERT_FALSE(e.message.empty());
   }
+}
+
+TEST(recording_reader, keeps_the_start_header_and_writes_it_back) {
+  const auto rec = read_text("# start: 2026-12-16T09:00:00.5+01:00\n" + std::string(header_row_with_state));
+  EXPECT_EQ(rec.header.start, "2026-12-16T09:00:00.5+01:00");
+  EXPECT_TRUE(read_text(std::string(header_row_with_state)).header.start.empty());
+  std::ostringstream out;
+  recording_writer w(out);
+  w.write_header(rec.header);
+  w.flush();
+  EXPECT_NE(out.str().find("# start: 2026-12-16T09:00:00.5+01:00\n"), std::string::npos) << out.str();
 }

@@ -3,6 +3,8 @@ insoled_add_test(daemon_tests
   SOURCES
     daemon_kill_test.cpp
     daemon_storage_test.cpp
+    import_command_test.cpp
+    replay_timeline_test.cpp
     run_command_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/server/link/frame_script.cpp
     ${PROJECT_SOURCE_DIR}/tests/server/link/link_harness.cpp

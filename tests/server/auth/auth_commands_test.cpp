@@ -178,7 +178,7 @@ TEST(auth_commands, the_first_run_creates_admin_and_logs_its_password_once) {
   const std::regex line("dashboard: http://127\\.0\\.0\\.1:8080/ — log in as admin with password ([A-Za-z0-9_-]{20})\n");
   std::string password;
   {
-    test::child_process daemon(test::insoled_argv({"run", "--set", "storage.database=" + db}));
+    test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db}));
     ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
     daemon.signal(SIGTERM);
     EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
@@ -191,7 +191,7 @@ TEST(auth_commands, the_first_run_creates_admin_and_logs_its_password_once) {
     auth_service a(db);
     EXPECT_EQ(a.login("admin", password, "127.0.0.1", now_s()).result, outcome::ok);
   }
-  test::child_process again(test::insoled_argv({"run", "--set", "storage.database=" + db}));
+  test::child_process again(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db}));
   ASSERT_TRUE(again.wait_for_stderr("link: up", 30s)) << again.err();
   again.signal(SIGTERM);
   EXPECT_EQ(again.wait(20s), 0) << again.err();

@@ -50,7 +50,7 @@ std::string write_day(const test::temp_dir& dir, const std::string& name, double
 }
 
 std::vector<std::string> replay_args(const std::string& rec, const std::string& db_path, double speed) {
-  return test::insoled_argv({"run", "--set", "source.kind=replay", "--set", "source.path=" + rec, "--set",
+  return test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set", "source.path=" + rec, "--set",
                              "source.replay_speed=" + std::to_string(speed), "--set", "storage.database=" + db_path,
                              "--set", "summaries.valid_min_coverage_h=0"});
 }

@@ -175,7 +175,8 @@ TEST(auth_commands, token_create_prints_a_token_on_its_last_line_that_bearer_acc
 TEST(auth_commands, the_first_run_creates_admin_and_logs_its_password_once) {
   test::temp_dir dir;
   const std::string db = dir.file("insoled.db");
-  const std::regex line("dashboard: http://127\\.0\\.0\\.1:8080/ — log in as admin with password ([A-Za-z0-9_-]{20})\n");
+  // The port is the one the kernel chose (http.port=0), so that parallel tests never collide.
+  const std::regex line("dashboard: http://127\\.0\\.0\\.1:[0-9]+/ — log in as admin with password ([A-Za-z0-9_-]{20})\n");
   std::string password;
   {
     test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db}));

@@ -11,6 +11,7 @@
 
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
+#include "core/base/text_buffer.hpp"
 #include "core/sim/sim_link_faults.hpp"
 #include "core/daily/wall_time.hpp"
 
@@ -118,8 +119,8 @@ void check_combinations(const daemon_config& c) {
     throw config_error("source.host must be set when source.kind is tcp");
   if (s.backoff_initial_s > s.backoff_max_s)
     throw config_error("source.backoff_initial_s must be at most source.backoff_max_s (" +
-                       detail::number_text(s.backoff_max_s) + "), got " +
-                       detail::number_text(s.backoff_initial_s));
+                       core::shortest_decimal(s.backoff_max_s) + "), got " +
+                       core::shortest_decimal(s.backoff_initial_s));
   std::string why;
   if (!core::parse_link_fault_spec(s.faults, &why))
     throw config_error("source.faults must be none, bluetooth, harsh or a fault list, got " +

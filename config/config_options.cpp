@@ -6,17 +6,10 @@
 #include <utility>
 
 #include "config/config_error.hpp"
+#include "core/base/text_buffer.hpp"
 #include "core/insole/sensor_layout.hpp"
 
 namespace insoled::config::detail {
-
-std::string number_text(double v) {
-  char buf[32];
-  // Integers as integers (4294967295, not 4.29497e+09); others with six significant digits.
-  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 namespace {
 
@@ -33,7 +26,7 @@ option real(std::string_view key, double lo, double hi, Member member) {
             if (!v.is_number()) reject(key, "a number", v);
             const double x = v.get<double>();
             if (!(x >= lo && x <= hi))
-              reject(key, "between " + number_text(lo) + " and " + number_text(hi), v);
+              reject(key, "between " + core::shortest_decimal(lo) + " and " + core::shortest_decimal(hi), v);
             member(c) = x;
           }};
 }
@@ -45,7 +38,7 @@ option integer(std::string_view key, double lo, double hi, Member member) {
             const double x = v.get<double>();
             if (x != std::floor(x)) reject(key, "an integer", v);
             if (!(x >= lo && x <= hi))
-              reject(key, "between " + number_text(lo) + " and " + number_text(hi), v);
+              reject(key, "between " + core::shortest_decimal(lo) + " and " + core::shortest_decimal(hi), v);
             using target = std::remove_reference_t<decltype(member(c))>;
             member(c) = static_cast<target>(x);
           }};

@@ -18,9 +18,6 @@ struct option {
   std::function<void(const nlohmann::json& value, daemon_config& out)> apply;
 };
 
-// `v` as a person writes it: 0.5, 17, 65535.
-std::string number_text(double v);
-
 // Every key, grouped by section, in the order of insoled.example.json.
 const std::vector<option>& options();
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "config/auth_limits.hpp"
+#include "core/base/log_level.hpp"
 #include "core/classify/method.hpp"
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode_rules.hpp"
@@ -14,7 +15,7 @@ namespace insoled::config {
 
 enum class source_kind { serial, tcp, replay, simulator };
 enum class frame_format { binary, text };  // PROTOCOL.md sections 2 and 3
-enum class log_level { debug, info, warning, error };
+using core::log_level;
 
 struct source_config {
   source_kind kind = source_kind::simulator;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/base/steady_duration.hpp"
+#include "core/base/text_buffer.hpp"
 #include "core/daily/wall_time.hpp"
 #include "db/sqlite_error.hpp"
 
@@ -12,7 +14,7 @@ namespace insoled::db {
 
 namespace {
 
-std::chrono::duration<double> seconds(double s) { return std::chrono::duration<double>(s); }
+using core::steady_duration;
 
 std::string describe(const std::exception& e) {
   if (const auto* se = dynamic_cast<const sqlite_error*>(&e)) {
@@ -100,7 +102,7 @@ bool episode_writer::submit(const core::builder_step& step) {
 bool episode_writer::flush(double timeout_s) {
   std::unique_lock lock(mutex_);
   const auto target = stats_.accepted;
-  return written_.wait_for(lock, seconds(timeout_s), [&] { return stats_.committed >= target; });
+  return written_.wait_for(lock, steady_duration(timeout_s), [&] { return stats_.committed >= target; });
 }
 
 writer_stats episode_writer::stats() const {
@@ -108,7 +110,7 @@ writer_stats episode_writer::stats() const {
   return stats_;
 }
 
-bool episode_writer::write_batch(std::vector<queued>& batch) {
+void episode_writer::write_batch(const std::vector<queued>& batch) {
   if (!store_) open_store();
   std::vector<store_item> items;
   items.reserve(batch.size());
@@ -141,29 +143,58 @@ bool episode_writer::write_batch(std::vector<queued>& batch) {
     store_->recompute_summaries(*options_.tz, options_.tz->local_date(*first_t),
                                 options_.tz->local_date(*last_t), options_.summary_rules);
   }
+}
+
+bool episode_writer::gather(std::vector<queued>& batch) {
+  std::unique_lock lock(mutex_);
+  wake_.wait(lock, [&] { return stop_ || !queue_.empty() || !batch.empty(); });
+  if (!stop_ && batch.empty())  // let a burst gather into one transaction
+    wake_.wait_for(lock, steady_duration(options_.max_batch_delay_s), [&] { return stop_; });
+  std::size_t moved = 0;
+  for (; moved < queue_.size() && batch.size() < options_.queue_capacity; ++moved)
+    append(batch, std::move(queue_[moved]));
+  queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(moved));
+  if (stop_ && batch.empty()) return false;
+  if (stop_ && !give_up_at_)
+    give_up_at_ = std::chrono::steady_clock::now() + steady_duration(options_.shutdown_timeout_s);
   return true;
+}
+
+episode_writer::attempt episode_writer::account(const std::vector<queued>& batch, bool ok) {
+  std::uint64_t weight = 0, raw_minutes = 0;
+  for (const auto& q : batch) {
+    weight += q.weight;
+    raw_minutes += std::holds_alternative<raw_minute>(q.item) ? 1 : 0;
+  }
+  attempt a;
+  std::lock_guard lock(mutex_);
+  if (ok) {
+    a.recovered = stats_.failing;
+    stats_.committed += weight;
+    stats_.raw_pending -= raw_minutes;
+    stats_.failing = false;
+  } else {
+    ++stats_.failures;
+    stats_.failing = true;
+    a.give_up = give_up_at_ && std::chrono::steady_clock::now() >= *give_up_at_;
+  }
+  a.rejected = stats_.rejected;
+  a.failures = stats_.failures;
+  return a;
+}
+
+void episode_writer::wait_before_retry(double backoff_s) {
+  std::unique_lock lock(mutex_);
+  auto wait = steady_duration(backoff_s);
+  if (give_up_at_) wait = std::min(wait, *give_up_at_ - std::chrono::steady_clock::now());
+  wake_.wait_for(lock, wait, [&] { return stop_ && !give_up_at_; });
 }
 
 void episode_writer::run() {
   std::vector<queued> batch;
   double backoff_s = options_.retry_initial_s;
-  std::optional<std::chrono::steady_clock::time_point> give_up_at;
   std::uint64_t rejected_reported = 0;
-  for (;;) {
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || !queue_.empty() || !batch.empty(); });
-      if (!stop_ && batch.empty())  // let a burst gather into one transaction
-        wake_.wait_for(lock, seconds(options_.max_batch_delay_s), [&] { return stop_; });
-      std::size_t moved = 0;
-      for (; moved < queue_.size() && batch.size() < options_.queue_capacity; ++moved)
-        append(batch, std::move(queue_[moved]));
-      queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(moved));
-      if (stop_ && batch.empty()) return;
-      if (stop_ && !give_up_at)
-        give_up_at = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(options_.shutdown_timeout_s));
-    }
+  while (gather(batch)) {
     std::string error;
     try {
       write_batch(batch);
@@ -171,54 +202,30 @@ void episode_writer::run() {
       error = describe(e);
       store_.reset();  // reopen next time: the file may have been fixed, remounted or replaced
     }
-    std::uint64_t weight = 0, raw_minutes = 0;
-    for (const auto& q : batch) {
-      weight += q.weight;
-      raw_minutes += std::holds_alternative<raw_minute>(q.item) ? 1 : 0;
-    }
-    bool recovered = false, give_up = false;
-    std::uint64_t rejected = 0, failures = 0;
-    {
-      std::lock_guard lock(mutex_);
-      rejected = stats_.rejected;
-      if (error.empty()) {
-        recovered = stats_.failing;
-        stats_.committed += weight;
-        stats_.raw_pending -= raw_minutes;
-        stats_.failing = false;
-      } else {
-        ++stats_.failures;
-        stats_.failing = true;
-        give_up = give_up_at && std::chrono::steady_clock::now() >= *give_up_at;
-      }
-      failures = stats_.failures;
-    }
+    const attempt a = account(batch, error.empty());
     // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
-    if (rejected > rejected_reported) {
-      log(log_level::warning, "queue full (or too many raw minutes waiting), " + std::to_string(rejected) +
+    if (a.rejected > rejected_reported) {
+      log(log_level::warning, "queue full (or too many raw minutes waiting), " + std::to_string(a.rejected) +
                                   " items refused so far");
-      rejected_reported = rejected;
+      rejected_reported = a.rejected;
     }
     if (error.empty()) {
-      if (recovered)
-        log(log_level::info, "writing to " + path_ + " again after " + std::to_string(failures) +
+      if (a.recovered)
+        log(log_level::info, "writing to " + path_ + " again after " + std::to_string(a.failures) +
                                  " failed attempts");
       batch.clear();
       backoff_s = options_.retry_initial_s;
       written_.notify_all();
       continue;
     }
-    if (give_up) {
+    if (a.give_up) {
       log(log_level::error, "giving up at shutdown, " + std::to_string(batch.size()) +
                                 " items not stored: " + error);
       return;
     }
     log(log_level::warning, "cannot write " + std::to_string(batch.size()) + " items: " + error +
-                                "; keeping them, retrying in " + std::to_string(backoff_s).substr(0, 4) + " s");
-    std::unique_lock lock(mutex_);
-    auto wait = std::chrono::duration_cast<std::chrono::steady_clock::duration>(seconds(backoff_s));
-    if (give_up_at) wait = std::min(wait, *give_up_at - std::chrono::steady_clock::now());
-    wake_.wait_for(lock, wait, [&] { return stop_ && !give_up_at; });
+                                "; keeping them, retrying in " + core::rounded_decimal(backoff_s, 2) + " s");
+    wait_before_retry(backoff_s);
     backoff_s = std::min(backoff_s * 2, options_.retry_max_s);
   }
 }

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/base/log_level.hpp"
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode.hpp"
 #include "core/daily/time_zone.hpp"
@@ -24,7 +25,7 @@
 
 namespace insoled::db {
 
-enum class log_level { info, warning, error };
+using core::log_level;
 // Called on the writer thread; must not block for long and must not call back into the writer.
 using log_sink = std::function<void(log_level, const std::string& line)>;
 
@@ -90,9 +91,23 @@ class episode_writer {
     store_item item;
     std::uint64_t weight = 1;  // submissions it stands for (coalesced checkpoints)
   };
+  // What one write attempt changed, read under the lock and logged outside it.
+  struct attempt {
+    bool recovered = false;  // succeeded after failures
+    bool give_up = false;    // failed, and the shutdown's retry time is over
+    std::uint64_t rejected = 0, failures = 0;
+  };
   static void append(std::vector<queued>& to, queued q);
   void run();
-  bool write_batch(std::vector<queued>& batch);
+  // Waits for items and moves them into `batch` (after a short wait for company); false when
+  // stopping with nothing left to write. Starts the shutdown's retry clock once stopping.
+  bool gather(std::vector<queued>& batch);
+  // One transaction; throws what the store throws.
+  void write_batch(const std::vector<queued>& batch);
+  // The batch's fate in the counters: committed when `ok`, else one more failure.
+  attempt account(const std::vector<queued>& batch, bool ok);
+  // Waits backoff_s, or less when the shutdown's retry time ends first.
+  void wait_before_retry(double backoff_s);
   void log(log_level level, const std::string& line) const;
   void open_store();  // on the writer thread, or in the constructor before it starts
 
@@ -105,6 +120,7 @@ class episode_writer {
   writer_stats stats_;
   bool stop_ = false;
   std::optional<episode_store> store_;  // writer thread only
+  std::optional<std::chrono::steady_clock::time_point> give_up_at_;  // writer thread only
   std::thread thread_;
 };
 

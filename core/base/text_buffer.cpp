@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <system_error>
 
 namespace insoled::core {
 
@@ -12,6 +13,19 @@ constexpr std::size_t max_number_chars = 32;  // "-2.2250738585072014e-308" and 
 std::string shortest_decimal(double v) {
   char text[max_number_chars];
   return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
+}
+
+std::string rounded_decimal(double v, int decimals) {
+  char text[max_number_chars];
+  const auto r = std::to_chars(text, text + sizeof text, v, std::chars_format::fixed, decimals);
+  if (r.ec != std::errc{}) return shortest_decimal(v);  // too long for fixed (|v| beyond 1e20 or so)
+  std::string s(text, r.ptr);
+  if (s.find('.') != std::string::npos) {  // "3.10" -> "3.1", "30.00" -> "30"
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
 }
 
 text_buffer::text_buffer(std::ostream& out, std::size_t capacity_bytes)

@@ -12,6 +12,9 @@ namespace insoled::core {
 
 // The shortest decimal form of v that reads back to the same double ("0.01", "50", "1e-05").
 std::string shortest_decimal(double v);
+// v rounded to at most `decimals` places, in the shortest form ("3.21" for 3.2100000000000364 and
+// 2 places, "30" for 30.0): numbers a person reads, in log lines and messages. decimals in 0..9.
+std::string rounded_decimal(double v, int decimals);
 
 class text_buffer {
  public:

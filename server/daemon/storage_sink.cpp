@@ -17,12 +17,7 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
   o.store.raw_retention_s = c.storage.raw_retention_days * 86400;
   o.open_at_start = true;     // a database that cannot be opened stops the start
   o.shutdown_timeout_s = 2;   // a stop is prompt even while writes fail
-  o.log = [](db::log_level level, const std::string& line) {
-    log_line(level == db::log_level::info      ? log_level::info
-             : level == db::log_level::warning ? log_level::warning
-                                               : log_level::error,
-             "storage: " + line);
-  };
+  o.log = [](log_level level, const std::string& line) { log_line(level, "storage: " + line); };
   return o;
 }
 

@@ -1,0 +1,4 @@
+insoled_add_test(core_base_tests
+  SOURCES
+    text_buffer_test.cpp
+  LIBS insoled_base)

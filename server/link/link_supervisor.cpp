@@ -3,8 +3,9 @@
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/error.hpp>
 #include <algorithm>
-#include <cstdio>
 
+#include "core/base/steady_duration.hpp"
+#include "core/base/text_buffer.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/base/log.hpp"
 
@@ -12,16 +13,9 @@ namespace insoled::server {
 
 namespace {
 
-std::chrono::steady_clock::duration seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(s));
-}
+using core::steady_duration;
 
-std::string seconds_text(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", s);
-  return buf;
-}
+std::string seconds_text(double s) { return core::rounded_decimal(s, 2) + " s"; }
 
 }  // namespace
 
@@ -45,33 +39,35 @@ void link_supervisor::start() {
 
 void link_supervisor::stop() {
   boost::asio::dispatch(executor_, [self = shared_from_this()] {
-    self->stopping_ = true;
+    if (self->phase_ == phase::stopped) return;
+    const bool was_finished = self->phase_ == phase::finished;
+    self->phase_ = phase::stopped;
     ++self->generation_;
     self->watchdog_.cancel();
     self->backoff_timer_.cancel();
     self->source_->close();
+    if (was_finished) return;  // finish() released and reported already
     // Whatever is held back downstream belongs to the last stretch of data.
-    if (self->have_sample_ && !self->gap_open_ && !self->finished_ && self->handlers_.on_link_down)
-      self->handlers_.on_link_down();
-    if (!self->finished_) self->status_.set_link(link_state::stopped);
+    if (self->stretch_ == stretch::streaming && self->handlers_.on_link_down) self->handlers_.on_link_down();
+    self->status_.set_link(link_state::stopped);
   });
 }
 
 void link_supervisor::do_open() {
-  if (stopping_) return;
+  if (phase_ == phase::stopped) return;
   const auto generation = ++generation_;
-  got_frame_ = false;
+  phase_ = phase::connecting;
   opened_at_ = std::chrono::steady_clock::now();
   status_.set_link(link_state::connecting);
   log(log_level::debug, "link: opening ", source_->description());
-  arm_watchdog(opened_at_ + seconds(params_.silence_timeout_s));
+  arm_watchdog(opened_at_ + steady_duration(params_.silence_timeout_s));
   source_->async_open([self = shared_from_this(), generation](const boost::system::error_code& ec) {
     self->on_open(generation, ec);
   });
 }
 
 void link_supervisor::on_open(std::uint64_t generation, const boost::system::error_code& ec) {
-  if (generation != generation_ || stopping_) return;
+  if (generation != generation_ || phase_ == phase::stopped) return;
   if (ec) {
     ++counters_.open_failures;
     if (const auto why = source_->finished()) return finish(*why);
@@ -95,7 +91,7 @@ void link_supervisor::do_read(std::uint64_t generation) {
 
 void link_supervisor::fail(const boost::system::error_code& ec, const char* what) {
   if (ec == boost::asio::error::operation_aborted) return;
-  if (!got_frame_) ++counters_.open_failures;
+  if (phase_ != phase::up) ++counters_.open_failures;
   if (ec == boost::asio::error::eof)
     if (const auto done = source_->finished()) return finish(*done);
   const std::string why = ec == boost::asio::error::eof ? "end of stream" : ec.message();
@@ -104,7 +100,7 @@ void link_supervisor::fail(const boost::system::error_code& ec, const char* what
 
 void link_supervisor::on_read(std::uint64_t generation, const boost::system::error_code& ec,
                               std::size_t n) {
-  if (generation != generation_ || stopping_) return;
+  if (generation != generation_ || phase_ == phase::stopped) return;
   if (ec) return fail(ec, "read");
   const double arrival_s = host_now_s();
   frames_.clear();
@@ -120,12 +116,11 @@ void link_supervisor::on_frame(const core::raw_frame& f, double arrival_s) {
                          ? *timeline_start_s_ + static_cast<double>(timeline_clock_.elapsed_ms(f.t_ms)) / 1000
                          : clock_.map(f.t_ms, arrival_s);
   bool link_gap = false;
-  if (!got_frame_) {
-    got_frame_ = true;
+  if (phase_ != phase::up) {
+    phase_ = phase::up;
     backoff_s_ = params_.backoff_initial_s;
     status_.set_link(link_state::up);
-    if (gap_open_) {
-      gap_open_ = false;
+    if (stretch_ == stretch::in_gap) {
       link_gap = true;
       ++counters_.gaps;
       counters_.gap_s += t_s - gap_start_s_;
@@ -136,7 +131,7 @@ void link_supervisor::on_frame(const core::raw_frame& f, double arrival_s) {
     }
   }
   last_good_ = std::chrono::steady_clock::now();
-  have_sample_ = true;
+  stretch_ = stretch::streaming;
   last_sample_t_s_ = t_s;
   if (handlers_.on_sample) handlers_.on_sample(f, t_s, link_gap);
 }
@@ -148,11 +143,11 @@ void link_supervisor::arm_watchdog(time_point deadline) {
 }
 
 void link_supervisor::on_watchdog(std::uint64_t generation, const boost::system::error_code& ec) {
-  if (ec || generation != generation_ || stopping_) return;
-  const auto deadline = (got_frame_ ? last_good_ : opened_at_) + seconds(params_.silence_timeout_s);
+  if (ec || generation != generation_ || phase_ == phase::stopped) return;
+  const auto deadline = (phase_ == phase::up ? last_good_ : opened_at_) + steady_duration(params_.silence_timeout_s);
   if (std::chrono::steady_clock::now() < deadline) return arm_watchdog(deadline);
   ++counters_.silences;
-  if (!got_frame_) ++counters_.open_failures;
+  if (phase_ != phase::up) ++counters_.open_failures;
   link_down("no good frame from " + source_->description() + " for " +
             seconds_text(params_.silence_timeout_s));
 }
@@ -163,31 +158,31 @@ void link_supervisor::link_down(const std::string& why) {
   source_->close();
   std::visit([](auto& p) { p.reset(); }, parser_);
   clock_.link_restarted();
-  if (got_frame_) ++counters_.link_downs;
-  if (have_sample_ && !gap_open_) {
-    gap_open_ = true;
+  if (phase_ == phase::up) ++counters_.link_downs;
+  if (stretch_ == stretch::streaming) {
+    stretch_ = stretch::in_gap;
     gap_start_s_ = last_sample_t_s_;
     if (handlers_.on_link_down) handlers_.on_link_down();
   }
-  got_frame_ = false;
+  phase_ = phase::backing_off;
   publish_counters();
   status_.set_link(link_state::down, why);
   log(log_level::warning, "link: down (", why, "); retrying in ", seconds_text(backoff_s_));
-  backoff_timer_.expires_after(seconds(backoff_s_));
+  backoff_timer_.expires_after(steady_duration(backoff_s_));
   backoff_s_ = std::min(backoff_s_ * 2, params_.backoff_max_s);
   backoff_timer_.async_wait([self = shared_from_this(), generation](const boost::system::error_code& ec) {
-    if (ec || generation != self->generation_ || self->stopping_) return;
+    if (ec || generation != self->generation_ || self->phase_ == phase::stopped) return;
     self->do_open();
   });
 }
 
 void link_supervisor::finish(const std::string& why) {
   ++generation_;
-  finished_ = true;
+  phase_ = phase::finished;
   watchdog_.cancel();
   backoff_timer_.cancel();
   source_->close();
-  if (have_sample_ && !gap_open_ && handlers_.on_link_down) handlers_.on_link_down();
+  if (stretch_ == stretch::streaming && handlers_.on_link_down) handlers_.on_link_down();
   if (handlers_.on_finished) handlers_.on_finished();
   publish_counters();
   status_.set_link(link_state::finished, why);

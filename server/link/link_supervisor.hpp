@@ -90,12 +90,16 @@ class link_supervisor : public std::enable_shared_from_this<link_supervisor> {
   std::array<std::uint8_t, 4096> buffer_{};
   std::vector<core::raw_frame> frames_;
   std::uint64_t generation_ = 0;  // bumped at each open and close: stale handlers see a mismatch
-  bool stopping_ = false;
-  bool finished_ = false;
-  bool got_frame_ = false;  // this connection delivered a good frame
+  // Where the connection is. connecting -> up (a good frame) -> backing_off (down) -> connecting
+  // ...; finished (the source has no more data) and stopped (stop()) are final.
+  enum class phase { connecting, up, backing_off, finished, stopped };
+  phase phase_ = phase::connecting;
+  // Where the data is: nothing yet, a stretch of samples, or a gap after them (from
+  // gap_start_s_, closed by the next good frame).
+  enum class stretch { none, streaming, in_gap };
+  stretch stretch_ = stretch::none;
   time_point opened_at_{}, last_good_{};
   double backoff_s_;
-  bool have_sample_ = false, gap_open_ = false;
   double last_sample_t_s_ = 0, gap_start_s_ = 0;
   link_counters counters_;
 };

@@ -1,6 +1,6 @@
-// One-off measurement for issue 17: the project's TZif code against Howard Hinnant's date/tz on
-// every zone of /usr/share/zoneinfo: agreement of the UTC offset at every hour 1970-2037 plus
-// 2038-2100 every 6 h, load time per zone and lookup time.
+// One-off measurement of why the project keeps its own TZif code (BENCHMARKS.md): that code
+// against Howard Hinnant's date/tz on every zone of /usr/share/zoneinfo: agreement of the UTC
+// offset at every hour 1970-2037 plus 2038-2100 every 6 h, load time per zone and lookup time.
 #include <date/tz.h>
 
 #include <chrono>

@@ -13,8 +13,8 @@ namespace {
 
 constexpr double window_s = 1.0;
 
-bool is_change(std::int8_t a, std::int8_t b, state from, state to) {
-  return a == static_cast<std::int8_t>(from) && b == static_cast<std::int8_t>(to);
+bool is_change(std::optional<state> a, std::optional<state> b, state from, state to) {
+  return a == from && b == to;
 }
 
 // Times of the predicted changes from -> to.
@@ -53,15 +53,16 @@ void evaluation::add(const recording& rec, std::span<const state> predicted) {
   ++recordings_;
   samples_ += predicted.size();
   for (std::size_t i = 0; i < predicted.size(); ++i) {
-    const std::int8_t ref = rec.samples[i].state;
-    if (ref < 0 || ref > 2) continue;
-    ++total_[ref];
-    if (static_cast<std::int8_t>(predicted[i]) == ref) ++correct_[ref];
+    const std::optional<state> ref = rec.samples[i].reference;
+    if (!ref) continue;
+    const auto k = static_cast<std::size_t>(*ref);
+    ++total_[k];
+    if (predicted[i] == *ref) ++correct_[k];
   }
   const auto starts = predicted_changes(rec, predicted, state::standing, state::walking);
   const auto stops = predicted_changes(rec, predicted, state::walking, state::standing);
   for (std::size_t i = 1; i < rec.samples.size(); ++i) {
-    const std::int8_t a = rec.samples[i - 1].state, b = rec.samples[i].state;
+    const std::optional<state> a = rec.samples[i - 1].reference, b = rec.samples[i].reference;
     const double t = rec.samples[i].t_s;
     if (is_change(a, b, state::standing, state::walking)) {
       if (auto c = nearest(starts, t)) start_ms_.push_back((*c - t) * 1000.0);

@@ -1,6 +1,6 @@
 #pragma once
 // How accuracy is judged (METHOD.md section 4): per-state accuracy, off-feet accuracy, delays at
-// the start and stop of walking, missed transitions. Samples without a reference (no_state) are
+// the start and stop of walking, missed transitions. Samples without a reference (an empty reference) are
 // classified by the caller but not scored here.
 
 #include <cstddef>

@@ -34,8 +34,7 @@ struct factored {
 };
 
 // A reference label of standing or walking (PROTOCOL.md section 6), the two states trained on.
-bool labelled(std::int8_t s) { return s == static_cast<std::int8_t>(state::standing) || s == static_cast<std::int8_t>(state::walking); }
-bool is_standing(std::int8_t s) { return s == static_cast<std::int8_t>(state::standing); }
+bool labelled(std::optional<state> s) { return s == state::standing || s == state::walking; }
 
 // Walks the labelled standing/walking samples of `parts` that are on the feet under `off`:
 // fn(recording's factors, sample index, state).
@@ -44,8 +43,8 @@ void for_each_labelled(const std::vector<factored>& all, const std::vector<std::
                        const off_feet_params& off, Fn fn) {
   for (std::size_t r : parts)
     for (std::size_t i = 0; i < all[r].f.size(); ++i) {
-      const std::int8_t s = all[r].rec->samples[i].state;
-      if (labelled(s) && !is_off_feet(off, all[r].f[i].grf_n)) fn(all[r], i, s);
+      const std::optional<state> s = all[r].rec->samples[i].reference;
+      if (labelled(s) && !is_off_feet(off, all[r].f[i].grf_n)) fn(all[r], i, *s);
     }
 }
 
@@ -54,7 +53,7 @@ std::vector<bool> near_transition(const recording& r, double guard_s) {
   std::vector<bool> out(r.samples.size(), false);
   if (guard_s <= 0) return out;
   for (std::size_t i = 1; i < r.samples.size(); ++i) {
-    const std::int8_t a = r.samples[i - 1].state, b = r.samples[i].state;
+    const std::optional<state> a = r.samples[i - 1].reference, b = r.samples[i].reference;
     if (!labelled(a) || !labelled(b) || a == b) continue;
     const double t = r.samples[i].t_s;
     for (std::size_t k = i; k-- > 0 && t - r.samples[k].t_s <= guard_s;) out[k] = true;
@@ -73,7 +72,7 @@ void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>&
   for (std::size_t r : parts) {
     skip.push_back(near_transition(*all[r].rec, guard_s));
     for (std::size_t i = 0; i < all[r].f.size(); ++i)
-      n += labelled(all[r].rec->samples[i].state) && !skip.back()[i] && !is_off_feet(off, all[r].f[i].grf_n);
+      n += labelled(all[r].rec->samples[i].reference) && !skip.back()[i] && !is_off_feet(off, all[r].f[i].grf_n);
   }
   x.resize(static_cast<Eigen::Index>(ann_input_count), static_cast<Eigen::Index>(n));
   y.resize(static_cast<Eigen::Index>(n));
@@ -82,13 +81,13 @@ void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>&
     const double gain = gains.empty() ? 1.0 : gains[k];
     const factored& r = all[parts[k]];
     for (std::size_t i = 0; i < r.f.size(); ++i) {
-      const std::int8_t s = r.rec->samples[i].state;
+      const std::optional<state> s = r.rec->samples[i].reference;
       if (!labelled(s) || skip[k][i] || is_off_feet(off, r.f[i].grf_n)) continue;
       auto in = ann_inputs(r.f[i]);
       static_assert(ann_input_names[0] == std::string_view("GRF"), "the gain applies to GRF");
       in[0] *= gain;
       for (std::size_t j = 0; j < ann_input_count; ++j) x(static_cast<Eigen::Index>(j), c) = static_cast<float>(in[j]);
-      y[c++] = static_cast<float>(s);
+      y[c++] = static_cast<float>(*s);  // the ANN's target: 0 standing, 1 walking
     }
   }
 }
@@ -188,11 +187,11 @@ void fit_thresholds(model& m, const training_options& opt, const std::vector<fac
   std::vector<double> standing_load;
   std::vector<factor_values> calibration;
   std::vector<double> cop_w_standing, cop_w_walking;
-  for_each_labelled(all, train, off_feet_params{}, [&](const factored& r, std::size_t i, std::int8_t s) {
+  for_each_labelled(all, train, off_feet_params{}, [&](const factored& r, std::size_t i, state s) {
     const factor_values& f = r.f[i];
     calibration.push_back(f);
-    (is_standing(s) ? cop_w_standing : cop_w_walking).push_back(r.of(classifier_method::cop_w)[i].cop_w_deg_s);
-    if (is_standing(s)) standing_load.push_back(f.grf_n);
+    (s == state::standing ? cop_w_standing : cop_w_walking).push_back(r.of(classifier_method::cop_w)[i].cop_w_deg_s);
+    if (s == state::standing) standing_load.push_back(f.grf_n);
   });
   assert(!cop_w_standing.empty() && !cop_w_walking.empty());
   auto mid = standing_load.begin() + static_cast<std::ptrdiff_t>(standing_load.size() / 2);

@@ -15,16 +15,16 @@ namespace insoled::core {
 // State codes of PROTOCOL.md section 6.
 enum class state : std::int8_t { standing = 0, walking = 1, off_feet = 2 };
 
-inline constexpr std::int8_t no_state = -1;
-
 // The largest force an insole can report (PROTOCOL.md section 4: F0 * 4094 / (4095 - 4094) with
 // the default F0 = 25 N); a recorded force above it is an error.
-inline constexpr double max_force_n = 25.0 * 4094;  // an empty `state` field: no reference label
+inline constexpr double max_force_n = 25.0 * 4094;
 
 struct recorded_sample {
   double t_s = 0;            // seconds from the start of the recording
   force_array force_n{};     // sensor order
-  std::int8_t state = no_state;  // 0, 1, 2 or no_state
+  // The recording's `state` column: the reference label. Empty (an empty field, or no state
+  // column) where the recording has no label.
+  std::optional<state> reference;
 };
 
 struct recording_header {

@@ -76,13 +76,13 @@ std::optional<line_problem> parse_sample_row(std::string_view line, bool has_sta
     if (last) return too_many_fields(line, q, has_state);
     p = q + 1;
   }
-  out.state = no_state;
+  out.reference.reset();
   if (!has_state) return std::nullopt;
 
   const char* comma = std::find(p, end, ',');
   const std::string_view text(p, static_cast<std::size_t>(comma - p));
   if (text.size() == 1 && text[0] >= '0' && text[0] <= '2')
-    out.state = static_cast<std::int8_t>(text[0] - '0');
+    out.reference = static_cast<state>(text[0] - '0');
   else if (!text.empty())
     return line_problem{column_of(line, p),
                         "expected state 0, 1, 2 or empty, got " + detail::quoted(text)};

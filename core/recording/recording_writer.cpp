@@ -39,9 +39,8 @@ void recording_writer::write(const recorded_sample& s) {
     out_.put_number(f);
   }
   if (has_state_column_) {
-    assert(s.state == no_state || (s.state >= 0 && s.state <= 2));
     out_.put(',');
-    if (s.state != no_state) out_.put(static_cast<char>('0' + s.state));
+    if (s.reference) out_.put(static_cast<char>('0' + static_cast<int>(*s.reference)));
   }
   out_.put('\n');
 }

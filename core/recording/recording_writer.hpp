@@ -25,9 +25,9 @@ class recording_writer {
   // ends with a blank; extra keys are not empty, hold no ':' or line end and are no known key.
   void write_header(const recording_header& h);
 
-  // One row. Without a state column s.state is not written.
+  // One row. Without a state column s.reference is not written.
   // REQUIRES: write_header() was called; t_s finite, >= 0 and greater than in the row before;
-  // forces finite and >= 0 N; state 0, 1, 2 or no_state.
+  // forces finite and >= 0 N; the reference written as its code, or an empty field.
   void write(const recorded_sample& s);
 
   // Hands the buffered bytes to the stream and flushes the stream.

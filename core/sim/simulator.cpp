@@ -54,7 +54,7 @@ recorded_sample to_recorded(const sim_sample& s) {
   recorded_sample r;
   r.t_s = std::round(s.t_s * 1e6) / 1e6;
   for (std::size_t i = 0; i < sensor_count; ++i) r.force_n[i] = std::round(s.force_n[i] * 100) / 100;
-  r.state = s.state;
+  r.reference = static_cast<state>(s.state);  // 0, 1 or 2 (sim_sample.state)
   return r;
 }
 

@@ -36,7 +36,7 @@ int run_classify(const classify_args& a) {
     out.put(',');
     out.put(static_cast<char>('0' + static_cast<int>(states[i])));
     out.put(',');
-    if (rec.samples[i].state != core::no_state) out.put(static_cast<char>('0' + rec.samples[i].state));
+    if (const auto ref = rec.samples[i].reference) out.put(static_cast<char>('0' + static_cast<int>(*ref)));
     out.put('\n');
   }
   out.flush();

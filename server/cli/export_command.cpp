@@ -1,6 +1,6 @@
 // `insoled summaries|episodes [--from X] [--to Y] [--format csv|json] [--config FILE] [--set k=v]`:
 // the REST export's CSV and JSON (server/http/activity_export.hpp) over the database that
-// `insoled run` writes (issue 17), read-only, to stdout.
+// `insoled run` writes, read-only, to stdout: a stored record read without sqlite3.
 #include <iostream>
 #include <memory>
 #include <optional>

@@ -46,7 +46,7 @@ inline core::recording synthetic_gait(const gait_shape& g, const std::string& na
     x.t_s = static_cast<double>(i) / 100.0;
     const double t = x.t_s;
     const bool walking = t >= g.stand_s && t < g.stand_s + g.walk_s;
-    x.state = walking ? 1 : 0;
+    x.reference = walking ? core::state::walking : core::state::standing;
     for (int foot = 0; foot < 2; ++foot) {
       double f[5];
       if (!walking) {

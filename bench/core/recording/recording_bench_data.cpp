@@ -28,7 +28,7 @@ core::recording make_bench_recording(std::size_t rows, bool two_decimals) {
       f = std::max(0.0, f);
       s.force_n[k] = two_decimals ? std::round(f * 100) / 100 : f;
     }
-    s.state = (i / 1000) % 3 == 2 ? core::no_state : static_cast<std::int8_t>((i / 1000) % 2);
+    if ((i / 1000) % 3 != 2) s.reference = static_cast<core::state>((i / 1000) % 2);
     rec.samples.push_back(s);
   }
   return rec;
@@ -53,7 +53,7 @@ std::string to_text_two_decimals(const core::recording& rec) {
       p = std::to_chars(p, p + 32, f, std::chars_format::fixed, 2).ptr;
     }
     *p++ = ',';
-    if (s.state != core::no_state) *p++ = static_cast<char>('0' + s.state);
+    if (s.reference) *p++ = static_cast<char>('0' + static_cast<int>(*s.reference));
     *p++ = '\n';
     text.append(row, p);
   }

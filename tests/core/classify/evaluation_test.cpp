@@ -15,7 +15,7 @@ recording reference() {
   for (int i = 0; i < 400; ++i) {
     recorded_sample s;
     s.t_s = i / 100.0;
-    s.state = (i >= 100 && i < 300) ? 1 : 0;
+    s.reference = (i >= 100 && i < 300) ? state::walking : state::standing;
     r.samples.push_back(s);
   }
   return r;
@@ -70,8 +70,8 @@ TEST(evaluation, nearest_predicted_change_counts_and_sd_is_over_recordings) {
 
 TEST(evaluation, unlabelled_samples_are_not_scored_and_off_feet_is_scored_apart) {
   auto r = reference();
-  for (int i = 0; i < 50; ++i) r.samples[static_cast<std::size_t>(i)].state = no_state;
-  for (int i = 300; i < 400; ++i) r.samples[static_cast<std::size_t>(i)].state = 2;
+  for (int i = 0; i < 50; ++i) r.samples[static_cast<std::size_t>(i)].reference.reset();
+  for (int i = 300; i < 400; ++i) r.samples[static_cast<std::size_t>(i)].reference = state::off_feet;
   auto p = predicted(100, 300);
   for (int i = 0; i < 50; ++i) p[static_cast<std::size_t>(i)] = state::walking;  // wrong, but unlabelled
   for (int i = 300; i < 350; ++i) p[static_cast<std::size_t>(i)] = state::off_feet;

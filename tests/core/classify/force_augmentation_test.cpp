@@ -25,7 +25,7 @@ TEST(force_augmentation, off_keeps_forces_times_labels_and_header) {
   for (std::size_t i = 0; i < rec.samples.size(); ++i) {
     EXPECT_EQ(out.samples[i].force_n, rec.samples[i].force_n) << i;
     EXPECT_EQ(out.samples[i].t_s, rec.samples[i].t_s);
-    EXPECT_EQ(out.samples[i].state, rec.samples[i].state);
+    EXPECT_EQ(out.samples[i].reference, rec.samples[i].reference);
   }
 }
 

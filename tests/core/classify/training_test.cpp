@@ -198,7 +198,7 @@ TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_lear
     const auto states = classify_recording(mm, classifier_method::ann, true, light);
     std::size_t walking = 0, off = 0;
     for (std::size_t i = 0; i < states.size(); ++i) {
-      if (light.samples[i].state != 1 || light.samples[i].t_s < from_s) continue;
+      if (light.samples[i].reference != state::walking || light.samples[i].t_s < from_s) continue;
       ++walking;
       off += states[i] == state::off_feet;
     }
@@ -285,7 +285,7 @@ TEST(training, with_the_swing_zero_a_preload_leaves_the_anns_walking_as_it_was) 
       const recording r = with_preload(clean_rec, offset_n);
       const auto states = classify_recording(m, classifier_method::ann, false, r);
       for (std::size_t i = 0; i < states.size(); ++i) {
-        if (r.samples[i].state != 1 || r.samples[i].t_s < learnt_from_s) continue;
+        if (r.samples[i].reference != state::walking || r.samples[i].t_s < learnt_from_s) continue;
         ++walking;
         right += states[i] == state::walking;
       }

@@ -38,28 +38,28 @@ TEST(recording_reader, reads_the_protocol_example) {
   EXPECT_EQ(rec.samples[0].force_n, (force_array{6.12, 9.80, 4.33, 3.10, 22.40, 5.95, 10.20, 4.01, 2.88, 21.70}));
   EXPECT_EQ(rec.samples[1].t_s, 0.01);
   EXPECT_EQ(rec.samples[1].force_n[r_heel], 21.74);
-  EXPECT_EQ(rec.samples[1].state, 0);
+  EXPECT_EQ(rec.samples[1].reference, state::standing);
 }
 
-TEST(recording_reader, reads_rows_without_a_state_column_as_no_state) {
+TEST(recording_reader, reads_rows_without_a_state_column_as_no_reference) {
   const auto rec = read_text(header_row_without_state + "0,1,2,3,4,5,6,7,8,9,10\n");
   EXPECT_FALSE(rec.header.has_state_column);
   ASSERT_EQ(rec.samples.size(), 1u);
   EXPECT_EQ(rec.samples[0].force_n[r_heel], 10.0);
-  EXPECT_EQ(rec.samples[0].state, no_state);
+  EXPECT_FALSE(rec.samples[0].reference);
 }
 
-TEST(recording_reader, reads_empty_state_fields_as_no_state) {
+TEST(recording_reader, reads_empty_state_fields_as_no_reference) {
   const auto rec = read_text(header_row_with_state +
                              "0,1,2,3,4,5,6,7,8,9,10,\n"
                              "0.01,1,2,3,4,5,6,7,8,9,10,1\n"
                              "0.02,1,2,3,4,5,6,7,8,9,10,2\n"
                              "0.03,1,2,3,4,5,6,7,8,9,10,\n");
   ASSERT_EQ(rec.samples.size(), 4u);
-  EXPECT_EQ(rec.samples[0].state, no_state);
-  EXPECT_EQ(rec.samples[1].state, 1);
-  EXPECT_EQ(rec.samples[2].state, 2);
-  EXPECT_EQ(rec.samples[3].state, no_state);
+  EXPECT_FALSE(rec.samples[0].reference);
+  EXPECT_EQ(rec.samples[1].reference, state::walking);
+  EXPECT_EQ(rec.samples[2].reference, state::off_feet);
+  EXPECT_FALSE(rec.samples[3].reference);
 }
 
 TEST(recording_reader, accepts_crlf_line_ends) {
@@ -71,8 +71,8 @@ TEST(recording_reader, accepts_crlf_line_ends) {
   EXPECT_EQ(rec.header.subject, "S1");
   EXPECT_TRUE(rec.header.has_state_column);
   ASSERT_EQ(rec.samples.size(), 2u);
-  EXPECT_EQ(rec.samples[0].state, no_state);
-  EXPECT_EQ(rec.samples[1].state, 1);
+  EXPECT_FALSE(rec.samples[0].reference);
+  EXPECT_EQ(rec.samples[1].reference, state::walking);
 }
 
 TEST(recording_reader, keeps_unknown_keys_in_extra) {
@@ -85,7 +85,7 @@ TEST(recording_reader, keeps_unknown_keys_in_extra) {
 TEST(recording_reader, accepts_a_missing_final_newline) {
   const auto rec = read_text(header_row_with_state + "0,1,2,3,4,5,6,7,8,9,10,1");
   ASSERT_EQ(rec.samples.size(), 1u);
-  EXPECT_EQ(rec.samples[0].state, 1);
+  EXPECT_EQ(rec.samples[0].reference, state::walking);
 }
 
 TEST(recording_reader, accepts_blank_lines_at_the_end) {

@@ -37,7 +37,7 @@ void expect_bit_identical(const recording& a, const recording& b) {
     for (std::size_t k = 0; k < sensor_count; ++k)
       ASSERT_EQ(std::bit_cast<std::uint64_t>(a.samples[i].force_n[k]),
                 std::bit_cast<std::uint64_t>(b.samples[i].force_n[k])) << i << " " << k;
-    ASSERT_EQ(a.samples[i].state, b.samples[i].state) << i;
+    ASSERT_EQ(a.samples[i].reference, b.samples[i].reference) << i;
   }
 }
 
@@ -63,7 +63,7 @@ recording random_recording(std::size_t n) {
         default: f = uniform(rng); break;
       }
     }
-    s.state = static_cast<std::int8_t>(static_cast<int>(rng() % 4) - 1);
+    if (const auto code = rng() % 4; code < 3) s.reference = static_cast<state>(code);  // 3: no reference
     rec.samples.push_back(s);
   }
   return rec;
@@ -78,8 +78,8 @@ TEST(recording_writer, writes_header_lines_in_protocol_order) {
   rec.header.height_m = 1.67;
   rec.header.fs_hz = 100;
   rec.header.extra = {{"source", "rig 3"}, {"b_note", "x"}};
-  rec.samples.push_back({0.0, {6.12, 9.8, 4.33, 3.1, 22.4, 5.95, 10.2, 4.01, 2.88, 21.7}, 0});
-  rec.samples.push_back({0.01, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5}, no_state});
+  rec.samples.push_back({0.0, {6.12, 9.8, 4.33, 3.1, 22.4, 5.95, 10.2, 4.01, 2.88, 21.7}, state::standing});
+  rec.samples.push_back({0.01, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0.5}, std::nullopt});
   EXPECT_EQ(written(rec),
             "# insole-recording: 1\n# subject: S07\n# group: patient\n# height_m: 1.67\n# fs_hz: 100\n"
             "# b_note: x\n# source: rig 3\n" +
@@ -92,7 +92,7 @@ TEST(recording_writer, leaves_out_what_is_not_set) {
   recording rec;
   rec.header.has_state_column = false;
   rec.header.fs_hz = 50;
-  rec.samples.push_back({0.02, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 1});
+  rec.samples.push_back({0.02, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, state::walking});
   EXPECT_EQ(written(rec), "# insole-recording: 1\n# fs_hz: 50\n" + header_row_without_state +
                               "0.02,1,2,3,4,5,6,7,8,9,10\n");
 }
@@ -100,7 +100,7 @@ TEST(recording_writer, leaves_out_what_is_not_set) {
 TEST(recording_writer, writes_the_shortest_text_that_reads_back) {
   recording rec;
   rec.header.has_state_column = false;
-  rec.samples.push_back({1.0 / 3, {0.1, 1e-7, 123456789012.0, 2.5e300, 0, 0, 0, 0, 0, 0}, no_state});
+  rec.samples.push_back({1.0 / 3, {0.1, 1e-7, 123456789012.0, 2.5e300, 0, 0, 0, 0, 0, 0}, std::nullopt});
   EXPECT_EQ(written(rec), "# insole-recording: 1\n# fs_hz: 100\n" + header_row_without_state +
                               "0.3333333333333333,0.1,1e-07,123456789012,2.5e+300,0,0,0,0,0,0\n");
 }
@@ -124,7 +124,7 @@ TEST(recording_writer, round_trip_without_state_column_drops_states) {
   auto rec = random_recording(100);
   rec.header.has_state_column = false;
   const auto back = read_back(written(rec));
-  for (auto& s : rec.samples) s.state = no_state;
+  for (auto& s : rec.samples) s.reference.reset();
   expect_bit_identical(rec, back);
 }
 

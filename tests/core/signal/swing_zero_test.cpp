@@ -29,7 +29,7 @@ TEST(swing_zero, learns_a_preload_in_the_first_swings_and_takes_it_off) {
     const auto out = z.push(pre.samples[i].force_n);
     // Once the walk is two strides old, the corrected readings are the clean ones (which carry
     // up to 0.1 N of noise in the swing, the smallest of which is the zero: 1.5 - ~0.1).
-    if (rec.samples[i].state != 1 || rec.samples[i].t_s < gait_shape{}.stand_s + 2.5) continue;
+    if (rec.samples[i].reference != state::walking || rec.samples[i].t_s < gait_shape{}.stand_s + 2.5) continue;
     for (std::size_t k = 0; k < sensor_count; ++k) {
       ++walking;
       close += std::abs(out[k] - rec.samples[i].force_n[k]) < 0.15;
@@ -92,7 +92,7 @@ TEST(factors, with_the_swing_zero_a_preloaded_walk_has_the_clean_walks_factors) 
   double err_zeroed = 0, err_raw = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < rec.samples.size(); ++i) {
-    if (rec.samples[i].state != 1 || rec.samples[i].t_s < gait_shape{}.stand_s + 2.5) continue;
+    if (rec.samples[i].reference != state::walking || rec.samples[i].t_s < gait_shape{}.stand_s + 2.5) continue;
     ++n;
     err_zeroed += std::abs(pre[i].cop_ly_m - clean[i].cop_ly_m) + std::abs(pre[i].grf_n - clean[i].grf_n) / 100;
     err_raw += std::abs(raw[i].cop_ly_m - clean[i].cop_ly_m) + std::abs(raw[i].grf_n - clean[i].grf_n) / 100;

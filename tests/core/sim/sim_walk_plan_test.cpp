@@ -16,7 +16,7 @@ double longest_double_support_in_walking(const core::recording& rec) {
   for (const auto& s : rec.samples) {
     double l = 0, r = 0;
     for (std::size_t k = 0; k < 5; ++k) l += s.force_n[k], r += s.force_n[5 + k];
-    run = (s.state == 1 && l > 10 && r > 10) ? run + 1 : 0;
+    run = (s.reference == core::state::walking && l > 10 && r > 10) ? run + 1 : 0;
     best = std::max(best, run);
   }
   return best / 100.0;
@@ -61,7 +61,7 @@ TEST(sim_walk_plan, turns_are_walking_with_long_double_support) {
   for (const auto& w : core::make_cohort(core::sim_group::healthy, 6, 11)) {
     const auto rec = core::simulate_trial(w, 1, 11, core::clean_insole(), tp);
     int changes = 0;
-    for (std::size_t i = 1; i < rec.samples.size(); ++i) changes += rec.samples[i].state != rec.samples[i - 1].state;
+    for (std::size_t i = 1; i < rec.samples.size(); ++i) changes += rec.samples[i].reference != rec.samples[i - 1].reference;
     EXPECT_EQ(changes, 2) << w.subject;  // stand, walk (turns included), stand
     long_ones += longest_double_support_in_walking(rec) >= 0.4;
   }

@@ -58,7 +58,7 @@ TEST(decode_command, binary_stream_with_garbage_loss_and_wraps_becomes_a_recordi
   const std::uint16_t seqs[] = {65534, 65535, 1, 5};
   for (std::size_t k = 0; k < 4; ++k) {
     EXPECT_DOUBLE_EQ(rec.samples[k].t_s, t[k]);
-    EXPECT_EQ(rec.samples[k].state, core::no_state);
+    EXPECT_FALSE(rec.samples[k].reference);
     EXPECT_EQ(rec.samples[k].force_n, cal.to_newtons(frame(seqs[k], 0).adc));
   }
 }

@@ -28,9 +28,9 @@ TEST(simulate_command, trials_writes_one_labelled_recording_per_trial) {
     EXPECT_EQ(rec.header.group, "patient");
     ASSERT_TRUE(rec.header.height_m);
     ASSERT_GT(rec.samples.size(), 1000u);
-    EXPECT_EQ(rec.samples.front().state, 0);
+    EXPECT_EQ(rec.samples.front().reference, core::state::standing);
     bool walked = false;
-    for (const auto& s : rec.samples) walked |= s.state == 1;
+    for (const auto& s : rec.samples) walked |= s.reference == core::state::walking;
     EXPECT_TRUE(walked) << name;
   }
 }

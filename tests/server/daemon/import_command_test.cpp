@@ -1,4 +1,4 @@
-// `insoled import` (issue 18): a recording through the daemon's pipeline into the database, equal
+// `insoled import`: a recording through the daemon's pipeline into the database, equal
 // to what `insoled summarize` prints of it, and never stored twice.
 #include <gtest/gtest.h>
 

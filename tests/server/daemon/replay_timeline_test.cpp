@@ -1,4 +1,4 @@
-// `insoled run` replaying a recording (issue 18): the record keeps the recording's own time at any
+// `insoled run` replaying a recording: the record keeps the recording's own time at any
 // speed, the end of the file finishes the replay, a loop continues the timeline, and time already
 // stored is never stored twice.
 #include <signal.h>
@@ -31,7 +31,7 @@ std::string write_day(const test::temp_dir& dir, const std::string& name, double
   rec.header.has_state_column = false;
   rec.header.start = "2026-12-06T08:00:00Z";  // start_t_s
   for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(seconds * 100); ++k)
-    rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(test::scripted_frame(k).adc), core::no_state});
+    rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(test::scripted_frame(k).adc), std::nullopt});
   const auto path = dir.file(name);
   core::write_recording(path, rec);
   if (bad_row_at > 0) {  // the row of sample bad_row_at gets a letter for its first force

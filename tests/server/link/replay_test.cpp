@@ -48,7 +48,7 @@ TEST(replay, a_recording_replays_to_the_same_states_every_time) {
     rec.header.has_state_column = false;
     for (std::uint64_t k = 0; k < 2500; ++k) {
       const auto f = test::scripted_frame(k);
-      rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(f.adc), core::no_state});
+      rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(f.adc), std::nullopt});
     }
     core::write_recording(path.string(), rec);
   }

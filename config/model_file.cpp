@@ -1,6 +1,8 @@
 #include "config/model_file.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -294,8 +296,20 @@ core::model load_model(const std::string& path) {
   return parse_model(text.str(), path);
 }
 
+namespace {
+std::string temporary_of(const std::string& path) { return path + ".tmp"; }
+}  // namespace
+
+void check_model_writable(const std::string& path) {
+  const std::string tmp = temporary_of(path);
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw model_file_error(path + ": cannot write the model file (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::remove(tmp.c_str());
+}
+
 void save_model(const core::model& m, const std::string& path) {
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = temporary_of(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw model_file_error(path + ": cannot write the model file");

@@ -30,5 +30,9 @@ std::string model_to_json(const core::model& m);
 // Writes the file (through a temporary beside it, renamed into place). Throws model_file_error
 // when it cannot be written.
 void save_model(const core::model& m, const std::string& path);
+// Whether save_model could write `path` now: creates and removes its temporary. Throws
+// model_file_error naming the reason (a missing folder, no permission) when it could not. For a
+// command that works for minutes before it saves.
+void check_model_writable(const std::string& path);
 
 }  // namespace insoled::config

@@ -1,6 +1,6 @@
-// `insoled train --out MODEL.json [--seed S] [--test-fraction F] RECORDINGS...`: fits TAM, the
-// COP_W threshold and the ANN on labelled recordings split by recording, saves the model, prints
-// the test report.
+// `insoled train --out MODEL.json [OPTIONS] RECORDINGS...` (options: `insoled train --help`): fits
+// TAM, the COP_W threshold and the ANN on labelled recordings split by recording, saves the model,
+// prints the test report.
 #include <iostream>
 #include <optional>
 
@@ -8,6 +8,7 @@
 #include "core/classify/training.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_summary.hpp"
+#include "server/cli/option_help.hpp"
 #include "server/cli/recording_inputs.hpp"
 #include "server/cli/report_table.hpp"
 #include "server/cli/utc_text.hpp"
@@ -21,15 +22,18 @@ struct train_args {
   std::vector<std::string> inputs;
   core::training_options opt;
   std::optional<double> cop_w_lowpass_hz;  // unset: the COP_W threshold reads opt.factors
+  bool no_class_balance = false;           // --no-class-balance: opt.ann.balance_classes off
 };
 
 int run_train(train_args& a) {
+  config::check_model_writable(a.out);  // before minutes of training, not after
+  if (a.no_class_balance) a.opt.ann.balance_classes = false;
   const auto recs = read_recording_inputs(a.inputs);
   std::size_t standing = 0, walking = 0;
   for (const auto& r : recs)
     for (const auto& s : r.samples) {
-      standing += s.state == static_cast<std::int8_t>(core::state::standing);
-      walking += s.state == static_cast<std::int8_t>(core::state::walking);
+      standing += s.reference == core::state::standing;
+      walking += s.reference == core::state::walking;
     }
   if (standing == 0 || walking == 0)
     throw std::runtime_error("the recordings need samples labelled standing (0) and walking (1)");
@@ -63,62 +67,58 @@ int run_train(train_args& a) {
 void add_train_command(CLI::App& app, command_registry& out) {
   auto args = std::make_shared<train_args>();
   auto* sub = app.add_subcommand("train", "Fit TAM, the COP_W threshold and the ANN on labelled recordings");
-  sub->add_option("--out", args->out, "Model file to write (JSON)")->required();
-  sub->add_option("--seed", args->opt.seed, "Seed of the split and of the ANN (default 1)");
-  sub->add_option("--test-fraction", args->opt.test_fraction, "Share of recordings held out for the test (default 80/280)")
-      ->check(CLI::Range(0.0, 0.9));
-  sub->add_option("--window", args->opt.factors.window_n, "COP_W window N in samples (default 10)")->check(CLI::Range(1, 1000));
-  sub->add_option("--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N (default 2)")
-      ->check(CLI::Range(0.0, 1000.0));
-  sub->add_option("--swing-zero-ratio", args->opt.factors.swing_zero_ratio,
-                  "Learn each sensor's preload from the swings of walking (a foot below this share of the other's "
-                  "load) and take it off its readings, 0 = off (default 0)")
-      ->check(CLI::Range(0.0, 0.9));
-  sub->add_option("--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass, 0 = off (default 0)")
-      ->check(CLI::Range(0.0, 49.0));
+  sub->add_option("--out", args->out, "Model file to write (JSON); checked before training")->required();
+  sub->add_option("--seed", args->opt.seed, "Seed of the split and of the ANN (default " +
+                                                std::to_string(args->opt.seed) + ")");
+  add_ranged(sub, "--test-fraction", args->opt.test_fraction, "Share of recordings held out for the test", 0.0, 0.9);
+  add_ranged(sub, "--window", args->opt.factors.window_n, "COP_W window N in samples", 1, 1000);
+  add_ranged(sub, "--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N", 0.0, 1000.0);
+  add_ranged(sub, "--swing-zero-ratio", args->opt.factors.swing_zero_ratio,
+             "Learn each sensor's preload from the swings of walking (a foot below this share of the other's load) "
+             "and take it off its readings; 0 = off",
+             0.0, 0.9);
+  add_ranged(sub, "--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass; 0 = off", 0.0, 49.0);
   sub->add_option("--cop-w-lowpass-hz", args->cop_w_lowpass_hz,
-                  "The COP_W threshold's own COP low-pass cut-off, 0 = off (default: --lowpass-hz)")
-      ->check(CLI::Range(0.0, 49.0));
-  sub->add_option("--off-feet-fraction", args->opt.off_feet_fraction,
-                  "Off feet when the mean load over 1 s is below this share of the standing load (default 0.5)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--off-feet-learn-blocks", args->opt.off_feet_learn_blocks,
-                  "Off feet judged against the wearer's load, learnt from the last N on-feet seconds (default 600, 0 = the "
-                  "training cohort's load)")
-      ->check(CLI::Range(0, 86400));
-  sub->add_option("--grf-gain-spread", args->opt.grf_gain_spread,
-                  "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")
-      ->check(CLI::Range(0.0, 4.0));
+                  "The COP_W threshold's own COP low-pass cut-off; 0 = off (0..49, default: --lowpass-hz)")
+      ->check(CLI::Range(0.0, 49.0).description(""));
+  add_ranged(sub, "--off-feet-fraction", args->opt.off_feet_fraction,
+             "Off feet when the mean load over 1 s is below this share of the standing load", 0.0, 1.0);
+  add_ranged(sub, "--off-feet-learn-blocks", args->opt.off_feet_learn_blocks,
+             "Off feet judged against the wearer's load, learnt from the last N on-feet seconds; 0 = the training "
+             "cohort's load",
+             0, 86400);
+  add_ranged(sub, "--grf-gain-spread", args->opt.grf_gain_spread,
+             "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s]; 0 = off", 0.0, 4.0);
   auto& aug = args->opt.ann_force_augmentation;
-  sub->add_option("--aug-share", args->opt.ann_force_augmentation_share,
-                  "ANN augmentation at the force level: share of training recordings replaced by a copy as another "
-                  "insole would measure it, with the --aug-* perturbations below (default 0.5)")
-      ->check(CLI::Range(0.0, 1.0));
+  add_ranged(sub, "--aug-share", args->opt.ann_force_augmentation_share,
+             "ANN augmentation at the force level: share of training recordings replaced by a copy as another "
+             "insole would measure it, with the --aug-* perturbations below",
+             0.0, 1.0);
   sub->add_flag("--aug-add", args->opt.ann_force_augmentation_adds,
                 "... the copies are added beside the recordings they come from rather than replacing them");
-  sub->add_option("--aug-sensor-gain-spread", aug.sensor_gain_spread,
-                  "... each sensor's force times a gain in [1/(1+s), 1+s] (default 0 = off)")
-      ->check(CLI::Range(0.0, 4.0));
-  sub->add_option("--aug-offset-n", aug.offset_max_n,
-                  "... each sensor's force plus a preload in [0, F] N (default 0 = off)")
-      ->check(CLI::Range(0.0, 100.0));
-  sub->add_option("--aug-dead-sensor-chance", aug.dead_sensor_chance,
-                  "... per foot, the chance that one sensor reads 0 (default 0 = off)")
-      ->check(CLI::Range(0.0, 1.0));
-  sub->add_option("--aug-noise-n", aug.noise_sd_n, "... Gaussian noise of this SD in N on loaded sensors (default 0 = off)")
-      ->check(CLI::Range(0.0, 100.0));
-  sub->add_option("--transition-guard-s", args->opt.transition_guard_s,
-                  "ANN training leaves out samples this close to a reference transition (default 0 = off)")
-      ->check(CLI::Range(0.0, 5.0));
-  sub->add_option("--bridge-s", args->opt.bridge_s,
-                  "Post-filter bridge of every method: shorter runs between two of the other state take their state (default 0.6, 0 = off)")
-      ->check(CLI::Range(0.0, 10.0));
-  sub->add_option("--bridge-confirm-s", args->opt.bridge_confirm_s,
-                  "... where the state around then holds this long (default 0.1)")
-      ->check(CLI::Range(0.0, 10.0));
-  sub->add_flag("!--no-class-balance", args->opt.ann.balance_classes,
-                "ANN: weight the two classes alike in the loss rather than by N / (2 N_c)");
-  sub->add_option("--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs (default 25)")->check(CLI::Range(1, 10000));
+  add_ranged(sub, "--aug-sensor-gain-spread", aug.sensor_gain_spread,
+             "... each sensor's force times a gain in [1/(1+s), 1+s]; 0 = off", 0.0, 4.0);
+  add_ranged(sub, "--aug-offset-n", aug.offset_max_n, "... each sensor's force plus a preload in [0, F] N; 0 = off", 0.0,
+             100.0);
+  add_ranged(sub, "--aug-dead-sensor-chance", aug.dead_sensor_chance,
+             "... per foot, the chance that one sensor reads 0; 0 = off", 0.0, 1.0);
+  add_ranged(sub, "--aug-noise-n", aug.noise_sd_n, "... Gaussian noise of this SD in N on loaded sensors; 0 = off", 0.0,
+             100.0);
+  add_ranged(sub, "--transition-guard-s", args->opt.transition_guard_s,
+             "ANN training leaves out samples this close to a reference transition; 0 = off", 0.0, 5.0);
+  add_ranged(sub, "--bridge-s", args->opt.bridge_s,
+             "Post-filter bridge of every method: shorter runs between two of the other state take their state; "
+             "0 = off",
+             0.0, 10.0);
+  add_ranged(sub, "--bridge-confirm-s", args->opt.bridge_confirm_s,
+             "... where the state around then holds this long", 0.0, 10.0);
+  sub->add_flag("--no-class-balance", args->no_class_balance,
+                "ANN: weight each sample alike in the loss (by default each class weighs alike: N / (2 N_c) per "
+                "sample of class c)");
+  add_ranged(sub, "--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs", 1, 10000);
+  sub->footer(
+      "The model's group is the recordings' `# group:` line (healthy or patient), \"mixed\" when they differ; "
+      "the daemon picks its default model by the wearer's group. The split: docs/classifiers.md.");
   sub->add_option("recordings", args->inputs, "Labelled recordings: files or folders of .csv")->required();
   out.push_back({sub, [args] { return run_train(*args); }});
 }

@@ -139,3 +139,29 @@ TEST_F(classifier_commands, bad_files_are_one_clear_line_and_exit_1) {
     EXPECT_NE(r.err.find(e.message), std::string::npos) << r.err;
   }
 }
+
+namespace {
+
+TEST(train_command, an_unwritable_model_file_is_refused_before_the_recordings_are_read) {
+  // The recordings do not exist either: the error is about --out, so it came first.
+  const auto r = run_insoled({"train", "--out", "/nonexistent-dir/model.json", "/nonexistent-recordings"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent-dir/model.json: cannot write the model file (No such file or directory)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("nonexistent-recordings"), std::string::npos) << r.err;
+}
+
+TEST(train_command, help_shows_ranges_and_defaults_as_numbers_without_cli11_type_text) {
+  const auto r = run_insoled({"train", "--help"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* artefact : {"FLOAT:FLOAT", "INT in [", "{false}", "80/280"})
+    EXPECT_EQ(r.out.find(artefact), std::string::npos) << artefact << " in\n" << r.out;
+  // The defaults are read from the training options, not copied by hand.
+  EXPECT_NE(r.out.find("(0..0.9, default 0.2857)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(1..1000, default 10)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--no-class-balance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"mixed\" when they differ"), std::string::npos) << r.out;
+}
+
+}  // namespace

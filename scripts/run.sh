@@ -8,10 +8,18 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
 log="$(mktemp)"
+# A first start with no arguments: fill the new database with four weeks of simulated days in the
+# background (scripts/demo-history.sh, through the real pipeline), so that the dashboard's history
+# has something to show while today's record grows live.
+history_pid=""
+if [ $# -eq 0 ] && [ ! -e insoled.db ]; then
+  setsid nice -n 10 "$root/scripts/demo-history.sh" 28 > insoled-demo-history.log 2>&1 &
+  history_pid=$!
+fi
 # The dashboard is served from its build output (scripts/web-build.sh, run by build.sh).
 "$root/build/server/insoled" run --set http.web_root="$root/web/dist" "$@" 2> >(tee "$log" >&2) &
 pid=$!
-trap 'kill -INT "$pid" 2>/dev/null || true' INT TERM
+trap 'kill -INT "$pid" 2>/dev/null || true; [ -z "$history_pid" ] || kill -- "-$history_pid" 2>/dev/null || true' INT TERM
 for _ in $(seq 300); do
   grep -q "link: up" "$log" && break
   kill -0 "$pid" 2>/dev/null || break
@@ -26,8 +34,12 @@ if [ -n "$url" ]; then
   else
     echo "insoled: log in with your user (insoled user add NAME --role admin makes one)" >&2
   fi
+  if [ -n "$history_pid" ]; then
+    echo "insoled: the last 28 days of a simulated wearer are being imported in the background (a few minutes; insoled-demo-history.log)" >&2
+  fi
 fi
 status=0
 wait "$pid" || status=$?
+[ -z "$history_pid" ] || kill -- "-$history_pid" 2>/dev/null || true
 rm -f "$log"
 exit "$status"

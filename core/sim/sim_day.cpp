@@ -9,7 +9,8 @@ namespace {
 
 class day_source final : public activity_source {
  public:
-  day_source(const wearer& w, const day_params& p) : w_(w), p_(p) {}
+  day_source(const wearer& w, const day_params& p)
+      : w_(w), p_(p), phase_(p.begins_on_feet ? phase::standing_up : phase::off_feet) {}
 
   std::optional<activity> next(seeded_rng& rng, double t_s) override {
     const bool patient = w_.group == sim_group::patient;
@@ -66,7 +67,7 @@ class day_source final : public activity_source {
                      sitting_down };
   wearer w_;  // a copy: the source may outlive the caller's wearer
   day_params p_;
-  phase phase_ = phase::off_feet;
+  phase phase_;
   int bouts_left_ = 0;
 };
 

@@ -16,6 +16,9 @@ struct day_params {
   double stand_median_s = 8;        // standing spell between bouts, log-normal
   double bout_steps_median = 12;    // walking bout length, log-normal (log-sd 1.1)
   double bouts_per_on_feet = 3;     // mean bouts before sitting down again
+  // The day starts as the wearer stands up (insoles just put on) rather than in an off-feet
+  // spell: for a live demo, where someone walks within seconds.
+  bool begins_on_feet = false;
 };
 
 // Never ends: cap it with the simulator's sample limit.

@@ -30,7 +30,9 @@ class simulator_feed final : public chunk_feed {
     core::seeded_rng rng(seed_);
     auto w = core::make_wearer(group_, group_ == core::sim_group::patient ? "P01" : "H01", rng);
     w.height_m = height_m_;  // the daemon's geometry is the configured wearer's
-    auto plan = core::make_day_source(w);
+    core::day_params day;
+    day.begins_on_feet = true;  // the wearer gets up as the daemon starts: the dashboard moves at once
+    auto plan = core::make_day_source(w, day);
     sim_ = std::make_unique<core::simulator>(w, std::move(plan), core::clean_insole(), seed_);
     link_ = std::make_unique<core::simulated_link>(*sim_, core::wire_format::binary, faults_, seed_ + 7);
     return {};

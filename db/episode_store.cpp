@@ -75,7 +75,7 @@ episode_store::episode_store(const std::string& path, store_options options)
   }
   migrate(db_);
   st_ = std::make_unique<statements>(db_);
-  recover();
+  if (options_.recover_in_progress) recover();
 }
 
 episode_store::~episode_store() = default;

@@ -36,6 +36,10 @@ struct store_options {
   double raw_retention_s = 7 * 86400.0;
   std::int64_t raw_prune_rows = 60;
   double raw_prune_interval_s = 60;
+  // Store the episode a crash left in progress as cut short (recovered()). Only the daemon's own
+  // store may: another writer on the same file (insoled import) leaves the in-progress row alone,
+  // for it may belong to a daemon that is running now.
+  bool recover_in_progress = true;
 };
 
 // What write() left out. Time already stored is never stored again: an episode that overlaps a

@@ -40,7 +40,9 @@ int run_import(const import_options& o) {
   const core::activity_record record = record_of(rec, c, *start_t_s, tz);
   if (record.episodes.empty()) throw std::runtime_error(o.path + ": no samples, nothing to import");
 
-  db::episode_store store(c.storage.database);
+  db::store_options store_opts;
+  store_opts.recover_in_progress = false;  // the daemon may be running: its open episode is its own
+  db::episode_store store(c.storage.database, store_opts);
   const double first_s = record.episodes.front().start_t_s, last_s = record.episodes.back().end_t_s;
   const auto first_text = core::format_wall_time(first_s, tz, 2), last_text = core::format_wall_time(last_s, tz, 2);
   const auto span = first_text + " to " + last_text;

@@ -107,3 +107,26 @@ TEST(import_command, a_recording_without_a_start_needs_one_and_one_with_a_start_
   ASSERT_FALSE(eps.empty());
   EXPECT_DOUBLE_EQ(eps.front().start_t_s, start_t_s);
 }
+
+TEST(import_command, an_import_beside_a_running_daemon_leaves_its_episode_in_progress_alone) {
+  test::temp_dir dir;
+  const auto rec = simulated_hour(dir);
+  const auto db_path = dir.file("insoled.db");
+  // What a running daemon keeps in the file: the checkpoint of the episode it is in (a day later).
+  core::episode open{.st = core::state::walking, .start_t_s = start_t_s + 86400, .end_t_s = start_t_s + 86430,
+                     .steps = 30, .classifier = "ann", .mean_confidence = 0.9};
+  {
+    db::episode_store daemon_store(db_path);
+    const db::store_item item{db::checkpoint{open}};
+    daemon_store.write(std::span(&item, 1));
+  }
+  ASSERT_EQ(test::run_insoled({"import", rec, "--start", start, "--set", "storage.database=" + db_path}).exit_code, 0);
+  db::store_options look;
+  look.recover_in_progress = false;  // read it as the daemon would find it, without recovering it here
+  db::episode_store after(db_path, look);
+  const auto still = after.in_progress();
+  ASSERT_TRUE(still) << "the import recovered the daemon's open episode as if it had crashed";
+  EXPECT_EQ(still->start_t_s, open.start_t_s);
+  for (const auto& e : after.episodes_between(start_t_s + 86400, start_t_s + 86500))
+    EXPECT_LT(e.end_t_s, open.start_t_s) << "stored as a closed episode: " << e.start_t_s;
+}

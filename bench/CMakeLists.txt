@@ -48,6 +48,7 @@ target_link_libraries(cop_w_ceiling PRIVATE insoled_config insoled_classify inso
 # and a WebSocket load client of our own (BENCHMARKS.md, "HTTP server").
 add_executable(bench_http_server server/http_bench_server.cpp)
 target_link_libraries(bench_http_server PRIVATE insoled_http insoled_warnings)
+target_include_directories(bench_http_server PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/summary_days.hpp
 add_executable(bench_ws_load server/ws_load.cpp)
 target_link_libraries(bench_ws_load PRIVATE insoled_link nlohmann_json::nlohmann_json insoled_warnings)
 target_compile_definitions(bench_http_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

@@ -135,12 +135,9 @@ void check_combinations(const daemon_config& c) {
   const auto& h = c.http;
   if (h.tls_cert.empty() != h.tls_key.empty())
     throw config_error("http.tls.cert and http.tls.key must be set together");
-  if (!h.tls_cert.empty())
-    throw config_error("http.tls.cert is set, but this build serves plain HTTP only (loopback); "
-                       "put a TLS proxy in front for remote access");
   const bool loopback = h.bind == "127.0.0.1" || h.bind == "::1" || h.bind == "localhost" ||
                         h.bind.starts_with("127.");
-  if (h.enabled && !loopback && !h.allow_plain_remote)
+  if (h.enabled && !loopback && h.tls_cert.empty() && !h.allow_plain_remote)
     throw config_error("http.bind " + json(h.bind).dump() + " is not a loopback address: without "
                        "TLS that needs http.allow_plain_remote=true");
   const auto& tz = c.wearer.time_zone;

@@ -68,6 +68,8 @@ struct http_config {
   std::string tls_key;
   bool allow_plain_remote = false;  // bind a non-loopback address without TLS (warned at start)
   std::uint32_t threads = 1;        // I/O threads of the server
+  std::uint32_t password_threads = 1;  // threads for logins and password changes (Argon2id)
+  std::uint32_t password_queue = 8;    // of those waiting for one; more: 503 with Retry-After
   std::uint32_t max_header_bytes = 8192;      // request line + headers; more: 431
   std::uint32_t max_body_bytes = 65536;       // request body; more: 413
   std::uint32_t max_target_bytes = 2048;      // request target; more: 414
@@ -76,11 +78,15 @@ struct http_config {
   std::uint32_t max_connections = 1024;             // open TCP connections in all
   std::uint32_t max_connections_per_address = 600;  // from one remote address
   std::uint32_t max_stream_clients = 600;           // WebSocket clients in all
+  double summaries_cache_s = 1;     // a daily summaries answer is reused this long (0: never)
   double requests_per_s_per_token = 50;  // sustained API requests per token or session (burst: 4 s of it)
   double stream_rate_hz = 25;       // samples per second on the live stream (averaged)
   double stream_history_s = 10;     // samples a new stream client gets first
   std::uint32_t stream_queue_messages = 256;  // per client; samples dropped oldest first beyond
-  double stream_slow_close_s = 5;   // a client whose queue stays full this long is closed
+  double stream_slow_close_s = 5;   // a client whose queue stays full (or whose socket takes
+                                    // nothing) this long is closed ("too slow")
+  std::uint32_t stream_send_buffer_bytes = 65536;  // per client's socket (SO_SNDBUF): what the
+                                    // kernel holds for a client that reads nothing
   double stream_idle_timeout_s = 30;  // no pong (or message) from the client for this long
   std::uint32_t stream_max_message_bytes = 4096;  // inbound WebSocket message limit
   auth_limits auth;  // http.session_*, http.login_*

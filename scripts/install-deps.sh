@@ -20,6 +20,9 @@ packages=(
   chromium                              # the dashboard's browser tests (playwright-core drives it)
   zlib1g-dev                            # gzip of the dashboard's files (server/http/static_files)
   wrk                                   # the HTTP server's load benchmark (BENCHMARKS.md)
+  libssl-dev openssl                    # HTTPS and WSS (server/http/tls_context); the tests make
+                                        # their own certificate with the openssl command
+  clang libclang-rt-14-dev              # libFuzzer targets (tests/fuzz, scripts/fuzz.sh)
 )
 
 missing=()

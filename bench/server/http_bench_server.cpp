@@ -2,7 +2,7 @@
 // of summaries, a user and an API token (the real auth_service), the live stream fed by a thread
 // publishing synthetic samples at 100 Hz in real time, as the link's strand would.
 //
-//   bench_http_server [--port N] [--threads N] [--rate-per-token R] [--dir DIR]
+//   bench_http_server [--port N] [--threads N] [--rate-per-token R] [--dir DIR] [--summaries-cache-s S]
 //
 // Prints "port N", "token T" and "pid P" on stdout, then serves until SIGINT/SIGTERM.
 #include <signal.h>
@@ -19,12 +19,11 @@
 #include "core/daily/time_zone.hpp"
 #include "db/episode_store.hpp"
 #include "db/reader_pool.hpp"
-#include "db/summary_table.hpp"
-#include "db/transaction.hpp"
 #include "server/auth/auth_service.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/http/auth_gate.hpp"
 #include "server/http/http_server.hpp"
+#include "tests/support/summary_days.hpp"
 
 using namespace insoled;
 
@@ -35,34 +34,7 @@ void on_signal(int) { stop_requested = true; }
 
 void store_days(const std::string& path, double now_s) {
   db::episode_store store(path);
-  std::vector<core::daily_summary> days;
-  const auto today = core::time_zone::utc().local_date(now_s);
-  for (int i = 0; i < 30; ++i) {
-    core::daily_summary d;
-    d.date = core::to_string(core::civil_from_days(core::days_from_civil(today) - 29 + i));
-    d.tz = "UTC";
-    d.coverage_s = 50000.5 + i;
-    d.valid = true;
-    d.walking_s = 3600.25 + 61.5 * i;
-    d.standing_s = 7200.75;
-    d.off_feet_s = 30000.125;
-    d.walking_bouts = 40 + i;
-    d.bouts_lt10s = 10;
-    d.bouts_10_30s = 15;
-    d.bouts_30_60s = 10;
-    d.bouts_ge60s = 5 + i;
-    d.bout_median_s = 21.5;
-    d.bout_p90_s = 75.25;
-    d.bout_longest_s = 600.5;
-    d.steps = 6000 + 13 * i;
-    d.cadence_spm = 98.75;
-    d.sit_to_stand = 12;
-    for (int h = 7; h < 22; ++h) d.walking_min_by_hour[static_cast<std::size_t>(h)] = 3.5 + h * 0.25;
-    days.push_back(d);
-  }
-  db::transaction tx(store.db());
-  db::put_summaries(store.db(), days);
-  tx.commit();
+  test::store_thirty_summary_days(store.db(), now_s);
 }
 
 core::pipeline_sample synthetic(double t_s, long i) {
@@ -97,6 +69,7 @@ int main(int argc, char** argv) {
     else if (k == "--threads") cfg.threads = static_cast<std::uint32_t>(std::stoi(v));
     else if (k == "--rate-per-token") cfg.requests_per_s_per_token = std::stod(v);
     else if (k == "--dir") dir = v;
+    else if (k == "--summaries-cache-s") cfg.summaries_cache_s = std::stod(v);
   }
   std::filesystem::create_directories(dir);
   const std::string db_path = dir + "/bench.db";

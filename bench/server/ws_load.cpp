@@ -3,7 +3,9 @@
 // end of its averaging interval; the history sent first is left out) to its arrival, the messages per client and second, and the
 // server's resident memory and CPU from /proc.
 //
-//   bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER]
+//   bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER [WARMUP_S]]
+//
+// WARMUP_S (default 15): to connect and take the history before the measurement starts.
 #include <algorithm>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
@@ -115,7 +117,7 @@ double cpu_s(int pid) {
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER]\n");
+    std::fprintf(stderr, "usage: bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER [WARMUP_S]]\n");
     return 2;
   }
   const auto port = static_cast<unsigned short>(std::stoi(argv[1]));
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
   const double seconds = std::stod(argv[4]);
   const int pid = std::stoi(argv[5]);
   const std::string wearer = argc > 6 ? argv[6] : "bench";
+  const double warmup_s = argc > 7 ? std::stod(argv[7]) : 15;
   asio::io_context io(1);
   stats s;
   std::vector<std::shared_ptr<client>> clients;
@@ -133,13 +136,13 @@ int main(int argc, char** argv) {
     clients.back()->start(ep, token, "/api/v1/wearers/" + wearer + "/stream");
   }
   // 15 s to connect and take the history, then measure.
-  asio::steady_timer warm(io, std::chrono::seconds(15));
+  asio::steady_timer warm(io, std::chrono::milliseconds(static_cast<long>(warmup_s * 1000)));
   double cpu0 = 0;
   warm.async_wait([&](beast::error_code) {
     s.measuring = true;
     cpu0 = cpu_s(pid);
   });
-  asio::steady_timer end(io, std::chrono::milliseconds(static_cast<long>((15 + seconds) * 1000)));
+  asio::steady_timer end(io, std::chrono::milliseconds(static_cast<long>((warmup_s + seconds) * 1000)));
   double cpu1 = 0;
   long rss_kb = 0;
   end.async_wait([&](beast::error_code) {

@@ -65,7 +65,7 @@ std::string wearer_id_of(const config::daemon_config& c) {
 // "http://127.0.0.1:8080/" ("http://[::1]:8080/" for an IPv6 address).
 std::string dashboard_url(const config::http_config& h, std::uint16_t port) {
   const bool v6 = h.bind.find(':') != std::string::npos;
-  return "http://" + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(port) + "/";
+  return (h.tls_cert.empty() ? "http://" : "https://") + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(port) + "/";
 }
 
 }  // namespace
@@ -119,9 +119,6 @@ int run_daemon(const config::daemon_config& c) {
     if (const auto password = logins.ensure_admin(host_now_s()))
       log(log_level::warning, "dashboard: ", dashboard_url(c.http, server->port()),
           " — log in as admin with password ", *password);
-    if (c.http.bind != "127.0.0.1" && c.http.bind != "::1" && c.http.bind != "localhost")
-      log(log_level::warning, "insoled: serving plain HTTP on ", c.http.bind,
-          " (http.allow_plain_remote): logins and patient data cross the network unencrypted");
   }
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);

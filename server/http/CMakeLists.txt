@@ -1,9 +1,11 @@
 # server/http: the clinicians' server: REST API v1, the live stream, the dashboard's files, and
 # the JSON of activity records shared with the command line.
 find_package(ZLIB REQUIRED)
+find_package(OpenSSL REQUIRED)  # HTTPS and WSS (tls_context.hpp)
 insoled_library(insoled_http server/http
   SOURCES
     activity_export.cpp
+    answer_cache.cpp
     activity_json.cpp
     admin_routes.cpp
     auth_gate.cpp
@@ -12,18 +14,22 @@ insoled_library(insoled_http server/http
     http_server.cpp
     http_session.cpp
     http_types.cpp
+    json_writer.cpp
     query_params.cpp
     rate_limiter.cpp
     request_handler.cpp
     sample_decimator.cpp
+    slow_worker.cpp
     static_files.cpp
     stream_hub.cpp
     stream_messages.cpp
     stream_session.cpp
     time_text.cpp
+    tls_context.cpp
     wearer_routes.cpp
   DEPS insoled_link insoled_auth insoled_server_base insoled_db insoled_config insoled_daily insoled_classify
        insoled_recording insoled_insole Boost::headers nlohmann_json::nlohmann_json Threads::Threads
+       OpenSSL::SSL OpenSSL::Crypto
   PRIVATE_DEPS ZLIB::ZLIB)
 # Beast's string_view is std::string_view: for every target whose sources include Beast (this
 # one, the daemon, the tests, the benchmarks), not for the rest (the command line's files).

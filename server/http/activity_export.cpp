@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "server/http/activity_json.hpp"
+#include "server/http/json_writer.hpp"
 #include "server/http/time_text.hpp"
 
 namespace insoled::server::http {
@@ -29,10 +30,9 @@ json quantity(double value, const char* unit, const char* code) {
 }  // namespace
 
 std::string number_text(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return {buf, r.ptr};
+  std::string out;
+  append_number(out, v);
+  return out;
 }
 
 std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today) {
@@ -56,14 +56,25 @@ std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_
   return out;
 }
 
-json summaries_json(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today) {
-  json list = json::array();
+std::string summaries_json_text(const export_wearer& w, const std::vector<core::daily_summary>& days,
+                                const std::string& today) {
+  std::string out;
+  out.reserve(128 + 480 * days.size());
+  json_writer j(out);
+  j.begin_object().key("days").begin_array();
   for (const auto& d : days) {
-    auto j = day_json(d);
-    j["partial"] = d.date == today;
-    list.push_back(std::move(j));
+    const bool partial = d.date == today;
+    write_day(j, d, &partial);
   }
-  return {{"wearer_id", w.id}, {"tz", w.tz->name()}, {"days", std::move(list)}};
+  j.end_array();
+  j.key("tz").value(w.tz->name());
+  j.key("wearer_id").value(w.id);
+  j.end_object();
+  return out;
+}
+
+json summaries_json(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today) {
+  return json::parse(summaries_json_text(w, days, today));
 }
 
 json summaries_fhir(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today,

@@ -1,5 +1,7 @@
 #include "server/http/activity_json.hpp"
 
+#include "server/http/json_writer.hpp"
+
 namespace insoled::server {
 
 const char* state_name(core::state s) {
@@ -23,26 +25,38 @@ nlohmann::json gap_json(const core::gap& g) {
   return {{"start_t_s", g.start_t_s}, {"end_t_s", g.end_t_s}, {"duration_s", g.duration_s()}};
 }
 
+void write_day(http::json_writer& out, const core::daily_summary& d, const bool* partial) {
+  out.begin_object();
+  out.key("bout_longest_s").value(d.bout_longest_s);
+  out.key("bout_median_s").value(d.bout_median_s);
+  out.key("bout_p90_s").value(d.bout_p90_s);
+  out.key("bouts_10_30s").value(d.bouts_10_30s);
+  out.key("bouts_30_60s").value(d.bouts_30_60s);
+  out.key("bouts_ge60s").value(d.bouts_ge60s);
+  out.key("bouts_lt10s").value(d.bouts_lt10s);
+  out.key("cadence_spm").value(d.cadence_spm);
+  out.key("coverage_s").value(d.coverage_s);
+  out.key("date").value(d.date);
+  out.key("off_feet_s").value(d.off_feet_s);
+  if (partial) out.key("partial").value(*partial);
+  out.key("sit_to_stand").value(d.sit_to_stand);
+  out.key("standing_s").value(d.standing_s);
+  out.key("steps").value(d.steps);
+  out.key("tz").value(d.tz);
+  out.key("valid").value(d.valid);
+  out.key("walking_bouts").value(d.walking_bouts);
+  out.key("walking_min_by_hour").begin_array();
+  for (double m : d.walking_min_by_hour) out.value(m);
+  out.end_array();
+  out.key("walking_s").value(d.walking_s);
+  out.end_object();
+}
+
 nlohmann::json day_json(const core::daily_summary& d) {
-  return {{"date", d.date},
-          {"tz", d.tz},
-          {"coverage_s", d.coverage_s},
-          {"valid", d.valid},
-          {"walking_s", d.walking_s},
-          {"standing_s", d.standing_s},
-          {"off_feet_s", d.off_feet_s},
-          {"walking_bouts", d.walking_bouts},
-          {"bouts_lt10s", d.bouts_lt10s},
-          {"bouts_10_30s", d.bouts_10_30s},
-          {"bouts_30_60s", d.bouts_30_60s},
-          {"bouts_ge60s", d.bouts_ge60s},
-          {"bout_median_s", d.bout_median_s},
-          {"bout_p90_s", d.bout_p90_s},
-          {"bout_longest_s", d.bout_longest_s},
-          {"steps", d.steps},
-          {"cadence_spm", d.cadence_spm},
-          {"sit_to_stand", d.sit_to_stand},
-          {"walking_min_by_hour", d.walking_min_by_hour}};
+  std::string text;
+  http::json_writer w(text);
+  write_day(w, d);
+  return nlohmann::json::parse(text);
 }
 
 nlohmann::json activity_json(const core::activity_record& r) {

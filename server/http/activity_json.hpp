@@ -6,6 +6,10 @@
 
 #include "core/daily/activity_record.hpp"
 
+namespace insoled::server::http {
+class json_writer;
+}
+
 namespace insoled::server {
 
 // "standing", "walking" or "off_feet" (PROTOCOL.md section 6).
@@ -13,6 +17,9 @@ const char* state_name(core::state s);
 
 nlohmann::json episode_json(const core::episode& e);
 nlohmann::json gap_json(const core::gap& g);
+// A day's object, keys sorted (as nlohmann-json writes them); with `partial` when given. The
+// one description of a day's fields: day_json is its text read back.
+void write_day(http::json_writer& out, const core::daily_summary& d, const bool* partial = nullptr);
 nlohmann::json day_json(const core::daily_summary& d);
 // {"episodes": [...], "gaps": [...], "days": [...]}
 nlohmann::json activity_json(const core::activity_record& r);

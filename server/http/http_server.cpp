@@ -21,10 +21,22 @@ http_server::http_server(const config::http_config& cfg, wearer_list wearers, ac
       acceptor_(asio::make_strand(io_)),
       limits_(std::make_shared<connection_limits>(cfg.max_connections, cfg.max_connections_per_address)),
       handler_(cfg_, wearers_, gate, version, [] { return host_now_s(); }),
-      ctx_{cfg_, handler_, {}} {
+      worker_(cfg.password_threads, cfg.password_queue),
+      ctx_{cfg_, handler_, {}, &worker_} {
+  if (cfg.tls_cert.empty() != cfg.tls_key.empty())
+    throw std::runtime_error("http.tls.cert and http.tls.key must be set together");
+  if (!cfg.tls_cert.empty()) tls_ = make_server_tls_context(cfg.tls_cert, cfg.tls_key);
   boost::system::error_code ec;
   const auto address = asio::ip::make_address(cfg.bind == "localhost" ? "127.0.0.1" : cfg.bind, ec);
   if (ec) throw std::runtime_error("http.bind " + cfg.bind + " is not an IP address: " + ec.message());
+  if (!tls_ && !address.is_loopback()) {
+    if (!cfg.allow_plain_remote)
+      throw std::runtime_error("http.bind " + cfg.bind + " is not a loopback address: without TLS (http.tls.cert, "
+                               "http.tls.key) that needs http.allow_plain_remote=true");
+    log(log_level::warning, "http: serving plain HTTP on ", cfg.bind,
+        " (http.allow_plain_remote): logins, cookies and patient data cross the network unencrypted; "
+        "set http.tls.cert and http.tls.key");
+  }
   const tcp::endpoint ep(address, cfg.port);
   acceptor_.open(ep.protocol(), ec);
   if (!ec) acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
@@ -56,7 +68,11 @@ void http_server::do_accept() {
       const auto remote = socket.remote_endpoint(ep_ec);
       if (!ep_ec) {
         auto ticket = limits_->admit(remote.address().to_string());
-        if (ticket) std::make_shared<http_session>(std::move(socket), ctx_, std::move(*ticket))->run();
+        if (ticket && tls_)
+          std::make_shared<http_session<tls_stream>>(tls_stream(std::move(socket), *tls_), ctx_, std::move(*ticket))
+              ->run();
+        else if (ticket)
+          std::make_shared<http_session<plain_stream>>(plain_stream(std::move(socket)), ctx_, std::move(*ticket))->run();
         // else: over a limit; the socket closes as it goes out of scope
       }
     } else {
@@ -80,6 +96,7 @@ void http_server::stop() {
     acceptor_.close(ec);
   });
   for (auto& h : ctx_.hubs) h->stop();
+  worker_.stop();  // the running login ends (< 1 s); those waiting are dropped with their sessions
   io_.stop();
   for (auto& t : threads_) t.join();
   threads_.clear();

@@ -19,13 +19,17 @@
 #include "server/http/connection_limits.hpp"
 #include "server/http/http_session.hpp"
 #include "server/http/request_handler.hpp"
+#include "server/http/tls_context.hpp"
 #include "server/http/wearer_view.hpp"
 
 namespace insoled::server::http {
 
 class http_server {
  public:
-  // Binds at once. Throws std::runtime_error (one line) when the address cannot be bound.
+  // Binds at once; with http.tls.cert and http.tls.key set serves HTTPS and WSS (tls_context.hpp),
+  // else plain HTTP, warning at every start when that is on a non-loopback address
+  // (http.allow_plain_remote). Throws std::runtime_error (one line; tls_error for the TLS files)
+  // when the address cannot be bound or the certificate and key cannot be used.
   // `sample_period_s`: of the samples the status boards publish (0.01 at 100 Hz).
   http_server(const config::http_config& cfg, wearer_list wearers, access_gate* gate, std::string version,
               double sample_period_s);
@@ -38,8 +42,11 @@ class http_server {
   void stop();
 
   std::uint16_t port() const { return port_; }
+  bool tls() const { return tls_ != nullptr; }
   // Stream clients registered with the hubs now (any thread).
   std::size_t stream_clients() const;
+  // Logins and password changes waiting or running (any thread).
+  std::size_t slow_requests() const { return worker_.load(); }
   const wearer_list& wearers() const { return wearers_; }
 
  private:
@@ -51,10 +58,12 @@ class http_server {
   boost::asio::ip::tcp::acceptor acceptor_;
   std::shared_ptr<connection_limits> limits_;
   request_handler handler_;
+  slow_worker worker_;  // logins and password changes
   session_context ctx_;
   std::uint16_t port_ = 0;
   std::vector<std::thread> threads_;
   bool stopped_ = false;
+  std::shared_ptr<boost::asio::ssl::context> tls_;  // null: plain HTTP
 };
 
 }  // namespace insoled::server::http

@@ -71,7 +71,7 @@ request_handler::request_handler(const config::http_config& cfg, const wearer_li
       files_(cfg.web_root),
       per_token_(cfg.requests_per_s_per_token, std::max(1.0, 4 * cfg.requests_per_s_per_token)),
       failed_auth_(1, 20) {
-  if (gate_) routes_ = std::make_unique<wearer_routes>(wearers_, *gate_, version_);
+  if (gate_) routes_ = std::make_unique<wearer_routes>(wearers_, *gate_, version_, cfg.summaries_cache_s);
 }
 
 bool request_handler::is_stream_target(std::string_view target) {
@@ -79,6 +79,12 @@ bool request_handler::is_stream_target(std::string_view target) {
   const auto seg = split_path(path);
   return seg.size() == 6 && seg[0].empty() && seg[1] == "api" && seg[2] == "v1" && seg[3] == "wearers" &&
          seg[5] == "stream";
+}
+
+bool request_handler::is_slow(const request& req) {
+  if (req.method() != verb::post) return false;
+  const auto path = req.target().substr(0, req.target().find('?'));
+  return path == "/api/v1/session" || path == "/api/v1/users" || path.starts_with("/api/v1/users/");
 }
 
 response request_handler::handle(const request& req, std::string_view remote_address) {

@@ -48,6 +48,9 @@ class request_handler {
 
   // Whether `target` is a stream path (/api/v1/wearers/{id}/stream).
   static bool is_stream_target(std::string_view target);
+  // The requests that hash a password (Argon2id, ~0.2 s of CPU): a login, an admin adding a user
+  // or setting a password. The session runs them on the slow_worker, off its I/O thread.
+  static bool is_slow(const request& req);
 
  private:
   response dispatch(const request& req, std::string_view remote_address, double now_s);

@@ -67,6 +67,17 @@ void stream_hub::join(const std::shared_ptr<stream_client>& client) {
   });
 }
 
+void stream_hub::leave(const std::weak_ptr<stream_client>& client) {
+  boost::asio::post(strand_, [self = shared_from_this(), client] {
+    auto& c = self->clients_;
+    std::erase_if(c, [&](const std::weak_ptr<stream_client>& w) {
+      return w.expired() || (!w.owner_before(client) && !client.owner_before(w));
+    });
+    std::lock_guard lock(self->count_mutex_);
+    self->count_ = c.size();
+  });
+}
+
 std::size_t stream_hub::clients() const {
   std::lock_guard lock(count_mutex_);
   return count_;

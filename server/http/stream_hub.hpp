@@ -47,6 +47,9 @@ class stream_hub : public std::enable_shared_from_this<stream_hub> {
 
   // Registers a client (held weakly) and sends it the history first. Any thread.
   void join(const std::shared_ptr<stream_client>& client);
+  // Unregisters a client (a slow one being closed): no message is delivered to it afterwards
+  // and it no longer counts. Any thread.
+  void leave(const std::weak_ptr<stream_client>& client);
   // Clients currently registered (any thread; for limits and tests).
   std::size_t clients() const;
 

@@ -6,6 +6,7 @@
 #include "server/http/activity_json.hpp"
 #include "server/http/activity_export.hpp"
 #include "server/http/http_types.hpp"
+#include "server/http/json_writer.hpp"
 
 namespace insoled::server::http {
 
@@ -21,21 +22,32 @@ shared_text text_of(const json& j) { return std::make_shared<const std::string>(
 }  // namespace
 
 shared_text sample_message(const stream_sample& s) {
-  json forces = json::array();
-  for (double f : s.force_n) forces.push_back(r4(f));
-  return text_of({{"type", "sample"},
-                  {"t_s", std::round(s.t_s * 1000) / 1000},
-                  {"force_n", std::move(forces)},
-                  {"grf_n", r4(s.grf_n)},
-                  {"grf_l_n", r4(s.grf_l_n)},
-                  {"grf_r_n", r4(s.grf_r_n)},
-                  {"cop_m", {{"x", r4(s.cop_x_m)}, {"y", r4(s.cop_y_m)}}},
-                  {"cop_l_m", {{"x", r4(s.cop_lx_m)}, {"y", r4(s.cop_ly_m)}}},
-                  {"cop_r_m", {{"x", r4(s.cop_rx_m)}, {"y", r4(s.cop_ry_m)}}},
-                  {"state", state_name(s.st)},
-                  {"probability", r4(s.probability)},
-                  {"walking_probability", r4(s.walking_probability)},
-                  {"samples", s.samples}});
+  // Written as text (25 times a second per wearer, the daemon's idle cost); keys sorted, as
+  // nlohmann-json writes them.
+  std::string out;
+  out.reserve(420);
+  json_writer j(out);
+  auto xy = [&](const char* k, double x, double y) {
+    j.key(k).begin_object().key("x").value(r4(x)).key("y").value(r4(y)).end_object();
+  };
+  j.begin_object();
+  xy("cop_l_m", s.cop_lx_m, s.cop_ly_m);
+  xy("cop_m", s.cop_x_m, s.cop_y_m);
+  xy("cop_r_m", s.cop_rx_m, s.cop_ry_m);
+  j.key("force_n").begin_array();
+  for (double f : s.force_n) j.value(r4(f));
+  j.end_array();
+  j.key("grf_l_n").value(r4(s.grf_l_n));
+  j.key("grf_n").value(r4(s.grf_n));
+  j.key("grf_r_n").value(r4(s.grf_r_n));
+  j.key("probability").value(r4(s.probability));
+  j.key("samples").value(static_cast<long long>(s.samples));
+  j.key("state").value(state_name(s.st));
+  j.key("t_s").value(std::round(s.t_s * 1000) / 1000);
+  j.key("type").value("sample");
+  j.key("walking_probability").value(r4(s.walking_probability));
+  j.end_object();
+  return std::make_shared<const std::string>(std::move(out));
 }
 
 shared_text episode_message(const episode_event& e, const std::string& wearer_id, const core::time_zone& tz) {
@@ -48,24 +60,30 @@ shared_text episode_message(const episode_event& e, const std::string& wearer_id
 
 shared_text status_message(const status_snapshot& s, double now_s, double lag_s) {
   const auto& f = s.counters.frames;
-  json j = {{"type", "status"},
-            {"t_s", std::round(now_s * 1000) / 1000},
-            {"link", to_string(s.link)},
-            {"counters",
-             {{"frames", f.frames},
-              {"crc_errors", f.crc_errors},
-              {"lost_samples", f.lost_samples},
-              {"link_downs", s.counters.link_downs},
-              {"gaps", s.counters.gaps}}},
-            {"samples", s.samples},
-            {"state", nullptr},
-            {"last_sample_t_s", nullptr},
-            {"lag_s", lag_s}};
-  if (s.current) {
-    j["state"] = state_name(s.current->sample.st);
-    j["last_sample_t_s"] = s.current->sample.t_s;
-  }
-  return text_of(j);
+  std::string out;
+  out.reserve(300);
+  json_writer j(out);
+  j.begin_object();
+  j.key("counters").begin_object();
+  j.key("crc_errors").value(static_cast<long long>(f.crc_errors));
+  j.key("frames").value(static_cast<long long>(f.frames));
+  j.key("gaps").value(static_cast<long long>(s.counters.gaps));
+  j.key("link_downs").value(static_cast<long long>(s.counters.link_downs));
+  j.key("lost_samples").value(static_cast<long long>(f.lost_samples));
+  j.end_object();
+  j.key("lag_s").value(lag_s);
+  j.key("last_sample_t_s");
+  if (s.current) j.value(s.current->sample.t_s);
+  else j.null();
+  j.key("link").value(to_string(s.link));
+  j.key("samples").value(static_cast<long long>(s.samples));
+  j.key("state");
+  if (s.current) j.value(state_name(s.current->sample.st));
+  else j.null();
+  j.key("t_s").value(std::round(now_s * 1000) / 1000);
+  j.key("type").value("status");
+  j.end_object();
+  return std::make_shared<const std::string>(std::move(out));
 }
 
 }  // namespace insoled::server::http

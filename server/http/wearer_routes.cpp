@@ -126,8 +126,9 @@ json link_json(const status_snapshot& s) {
 
 }  // namespace
 
-wearer_routes::wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version)
-    : wearers_(wearers), gate_(gate), version_(std::move(version)) {}
+wearer_routes::wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version,
+                             double summaries_cache_s)
+    : wearers_(wearers), gate_(gate), version_(std::move(version)), summaries_cache_(summaries_cache_s, 64) {}
 
 response wearer_routes::handle(const request& req, const std::vector<std::string_view>& seg, std::string_view query,
                                const caller& who, std::string_view remote_address, double now_s) {
@@ -262,9 +263,17 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
   if (core::days_from_civil(last) - core::days_from_civil(first) >= max_summary_days)
     throw bad_parameter("from", "at most " + std::to_string(max_summary_days) + " days at once");
   const auto format = format_of(req, q, true);
+  const auto today_text = core::to_string(today);
+  const std::string cache_key = w.id + ' ' + core::to_string(first) + ' ' + core::to_string(last) + ' ' + today_text;
+  auto json_answer = [&](std::string body) {
+    auto res = make_response(req, status::ok, std::move(body), "application/json");
+    res.set(beast_http::field::cache_control, "no-store");
+    return res;
+  };
+  if (format == export_format::as_json)
+    if (const auto cached = summaries_cache_.find(cache_key, now_s)) return json_answer(*cached);
   const auto days = read_store(w, [&](db::store_reader& r) { return r.summaries(first, last); });
   const auto ew = export_of(w);
-  const auto today_text = core::to_string(today);
   if (format == export_format::csv) {
     auto res = make_response(req, status::ok, summaries_csv(ew, days, today_text), "text/csv; charset=utf-8");
     res.set(beast_http::field::cache_control, "no-store");
@@ -278,22 +287,9 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
     res.set(beast_http::field::cache_control, "no-store");
     return res;
   }
-  auto csv = summaries_csv(ew, days, today_text);
-  {
-    std::lock_guard lock(rendered_mutex_);
-    const auto it = rendered_.find(w.id);
-    if (it != rendered_.end() && it->second.csv == csv) {
-      auto res = make_response(req, status::ok, it->second.json, "application/json");
-      res.set(beast_http::field::cache_control, "no-store");
-      return res;
-    }
-  }
-  auto text = json_text(summaries_json(ew, days, today_text));
-  auto res = make_response(req, status::ok, text, "application/json");
-  res.set(beast_http::field::cache_control, "no-store");
-  std::lock_guard lock(rendered_mutex_);
-  rendered_[w.id] = {std::move(csv), std::move(text)};
-  return res;
+  auto text = std::make_shared<const std::string>(summaries_json_text(ew, days, today_text));
+  summaries_cache_.put(cache_key, text, now_s);
+  return json_answer(*text);
 }
 
 }  // namespace insoled::server::http

@@ -5,13 +5,12 @@
 // Threading: handle() from any I/O thread at once; SQLite through the wearer's reader_pool.
 // Errors: api_error (400 naming the parameter, 404, 405, 406, 503 when the store cannot be read).
 
-#include <mutex>
 #include <string>
-#include <unordered_map>
 #include <string_view>
 #include <vector>
 
 #include "server/http/access_gate.hpp"
+#include "server/http/answer_cache.hpp"
 #include "server/http/http_types.hpp"
 #include "server/http/wearer_view.hpp"
 
@@ -20,7 +19,8 @@ namespace insoled::server::http {
 class wearer_routes {
  public:
   // Lifetime: `wearers` and `gate` must outlive this.
-  wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version);
+  // `summaries_cache_s`: how long a JSON answer of /summaries/daily is reused (answer_cache.hpp).
+  wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version, double summaries_cache_s = 0);
 
   // `segments`: the path after /api/v1/, split at '/' ("wearers", "{id}", ...).
   response handle(const request& req, const std::vector<std::string_view>& segments, std::string_view query,
@@ -36,13 +36,7 @@ class wearer_routes {
   const wearer_list& wearers_;
   access_gate& gate_;
   std::string version_;
-  // The last JSON of each wearer's summaries, keyed by their CSV (cheap to make): the same rows
-  // give the same text without building it again.
-  struct rendered {
-    std::string csv, json;
-  };
-  std::mutex rendered_mutex_;
-  std::unordered_map<std::string, rendered> rendered_;
+  answer_cache summaries_cache_;
 };
 
 }  // namespace insoled::server::http

@@ -139,10 +139,10 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: unknown key sources (allowed: source, wearer, classifier, storage, episodes, summaries, http, "
        "logging)"},
       {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
-       "config: unknown key http.prt (allowed in http: enabled, bind, port, web_root, tls, allow_plain_remote, threads, "
+       "config: unknown key http.prt (allowed in http: enabled, bind, port, web_root, tls, allow_plain_remote, threads, password_threads, password_queue, "
        "max_header_bytes, max_body_bytes, max_target_bytes, read_timeout_s, idle_timeout_s, max_connections, "
-       "max_connections_per_address, max_stream_clients, requests_per_s_per_token, stream_rate_hz, stream_history_s, "
-       "stream_queue_messages, stream_slow_close_s, stream_idle_timeout_s, stream_max_message_bytes, session_idle_min, session_max_h, "
+       "max_connections_per_address, max_stream_clients, summaries_cache_s, requests_per_s_per_token, stream_rate_hz, stream_history_s, "
+       "stream_queue_messages, stream_slow_close_s, stream_send_buffer_bytes, stream_idle_timeout_s, stream_max_message_bytes, session_idle_min, session_max_h, "
        "login_max_failures, login_window_s, login_lockout_s, login_tracked_max)"},
       {"unknown --set key", nullptr, {"wearer.weight_kg=70"},
        "config: unknown key wearer.weight_kg (allowed in wearer: height_m, group, time_zone, id, name)"},

@@ -8,8 +8,10 @@ insoled_add_test(http_tests
     daemon_http_test.cpp
     http_test_support.cpp
     parsing_test.cpp
+    slow_request_test.cpp
     static_files_test.cpp
     stream_test.cpp
+    tls_test.cpp
   LIBS insoled_http)
 add_dependencies(http_tests insoled)
 target_compile_definitions(http_tests PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

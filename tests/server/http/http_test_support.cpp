@@ -6,10 +6,9 @@
 #include <cmath>
 
 #include "core/daily/time_zone.hpp"
-#include "db/summary_table.hpp"
-#include "db/transaction.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/http/auth_gate.hpp"
+#include "tests/support/summary_days.hpp"
 
 namespace insoled::test {
 
@@ -21,6 +20,7 @@ using server::http::caller_role;
 using server::http::login_answer;
 
 login_answer fake_gate::login(std::string_view user, std::string_view password, std::string_view, double) {
+  if (on_login) on_login();
   std::lock_guard lock(mutex_);
   login_answer a;
   if (failed_logins >= 5) {
@@ -170,26 +170,7 @@ http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_stor
     items.emplace_back(db::checkpoint{open});
     store.write(items);
     data_.episodes = episodes;
-    std::vector<core::daily_summary> days;
-    const auto today = core::time_zone::utc().local_date(now);
-    for (int i = 0; i < 30; ++i) {
-      core::daily_summary d;
-      d.date = core::to_string(core::civil_from_days(core::days_from_civil(today) - 29 + i));
-      d.tz = "UTC";
-      d.coverage_s = 40000 + i;
-      d.valid = true;
-      d.walking_s = 3600 + 60.0 * i;
-      d.standing_s = 7200;
-      d.off_feet_s = 40000 + i - d.walking_s - d.standing_s;
-      d.walking_bouts = 20 + i;
-      d.steps = 5000 + 10 * i;
-      d.walking_min_by_hour[8] = 30 + i * 0.5;
-      d.walking_min_by_hour[17] = 12.25;
-      days.push_back(d);
-    }
-    db::transaction tx(store.db());
-    db::put_summaries(store.db(), days);
-    tx.commit();
+    store_thirty_summary_days(store.db(), now);
     readers_ = std::make_unique<db::reader_pool>(db_path_);
   }
   server::http::wearer_view w{wearer_id, "Test Wearer", "patient", core::time_zone::utc(), 0.69, "test source",

@@ -8,6 +8,7 @@
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -37,6 +38,8 @@ class fake_gate : public server::http::access_gate {
 
   std::vector<std::string> accesses() const;  // "user action wearer"
   int failed_logins = 0;
+  // Called at the start of every login, on the thread that runs it (set before the requests).
+  std::function<void()> on_login;
 
  private:
   mutable std::mutex mutex_;

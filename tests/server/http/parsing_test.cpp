@@ -1,7 +1,14 @@
-// The server's pure parsers: query strings, instants, the stream's averaging.
+// The server's pure parts: query strings, instants, the stream's averaging, the JSON writer,
+// the answer cache.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "server/http/answer_cache.hpp"
 #include "server/http/api_error.hpp"
+#include "server/http/json_writer.hpp"
 #include "server/http/query_params.hpp"
 #include "server/http/sample_decimator.hpp"
 #include "server/http/time_text.hpp"
@@ -85,4 +92,44 @@ TEST(sample_decimator, a_hole_closes_the_interval_with_what_it_had) {
   ASSERT_TRUE(s);
   EXPECT_EQ(s->samples, 1u);
   EXPECT_DOUBLE_EQ(s->force_n[0], 2);
+}
+
+TEST(json_writer, writes_what_nlohmann_reads_back) {
+  std::string out;
+  json_writer j(out);
+  j.begin_object();
+  j.key("a").begin_array().value(1.5).value(30.0).value(-0.0).value(1e20).value(0.1).value(std::nan("")).end_array();
+  j.key("s").value(std::string_view("q\"b\\n\n\x01\xff\xc3\xa9"));
+  j.key("t").value(true).key("n").null().key("i").value(-42L);
+  j.key("o").begin_object().end_object();
+  j.end_object();
+  EXPECT_EQ(out, "{\"a\":[1.5,30,-0,1e+20,0.1,null],\"s\":\"q\\\"b\\\\n\\n\\u0001\xef\xbf\xbd\xc3\xa9\",\"t\":true,\"n\":null,"
+                 "\"i\":-42,\"o\":{}}");
+  const auto back = nlohmann::json::parse(out);
+  EXPECT_EQ(back["a"][1].get<double>(), 30.0);
+  EXPECT_EQ(back["a"][3].get<double>(), 1e20);
+  EXPECT_EQ(back["s"].get<std::string>(), "q\"b\\n\n\x01\xef\xbf\xbd\xc3\xa9");
+  std::string n;
+  append_number(n, 123456789012345.0);
+  EXPECT_EQ(n, "123456789012345");
+  n.clear();
+  append_number(n, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(n, "");  // the CSV's empty cell
+}
+
+TEST(answer_cache, reuses_an_answer_for_ttl_then_makes_it_again) {
+  answer_cache c(1.0, 2);
+  auto body = std::make_shared<const std::string>("x");
+  c.put("k", body, 100.0);
+  EXPECT_EQ(c.find("k", 100.5), body);
+  EXPECT_EQ(c.find("k", 101.0), nullptr);  // as old as ttl: made again
+  EXPECT_EQ(c.find("k", 99.0), nullptr);   // the clock went back
+  EXPECT_EQ(c.find("other", 100.5), nullptr);
+  c.put("a", body, 100.1);
+  c.put("b", body, 100.2);  // over 2 entries: the oldest ("k") goes
+  EXPECT_EQ(c.find("k", 100.5), nullptr);
+  EXPECT_EQ(c.find("b", 100.5), body);
+  answer_cache off(0, 2);
+  off.put("k", body, 100.0);
+  EXPECT_EQ(off.find("k", 100.0), nullptr);
 }

@@ -159,33 +159,45 @@ TEST(stream, status_once_a_second) {
   EXPECT_NEAR(b["t_s"].get<double>() - a["t_s"].get<double>(), 1.0, 0.3);
 }
 
-// DISABLED: hangs under load (ctest -j2 on a busy machine): the server does not always close the
-// slow client in time. Issue 12 stays open for it.
-TEST(stream, DISABLED_a_client_too_slow_is_bounded_then_closed) {
+// A client that reads nothing: the server's kernel buffer for it is small (4 KB asked), so the
+// message in flight stalls and its queue of 64 fills; within 0.3 s of that the server drops it
+// from the stream (the other client stays), and when the slow client reads again what is
+// buffered, the close frame (1008 "too slow") follows. Every wait is on an event with a deadline;
+// each blocking read gives up after 10 s (SO_RCVTIMEO).
+TEST(stream, a_client_too_slow_is_bounded_then_closed) {
   auto cfg = test::http_fixture::default_config();
   cfg.stream_queue_messages = 64;
   cfg.stream_slow_close_s = 0.3;
+  cfg.stream_send_buffer_bytes = 4096;
   test::http_fixture server(cfg, 0, false);
   ws_client slow(server.port(), test::clinician_token, 4096);
   ws_client fine(server.port());
   double t = std::floor(server::host_now_s());
   t = publish(server.status(), t, 0.1);
-  slow.next_of("sample");  // joined; then it reads nothing
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  slow.next_of("sample");  // joined; from here it reads nothing
+  fine.next_of("sample");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int rounds = 0;
   while (server.server().stream_clients() > 1 && std::chrono::steady_clock::now() < deadline) {
-    t = publish(server.status(), t, 2);  // 50 messages: the other client's queue of 64 never fills
+    t = publish(server.status(), t, 0.4);  // 10 messages: the other client's queue of 64 never fills
     for (json m; !(m["type"] == "sample" && m["t_s"].get<double>() >= t - 0.05);) m = fine.next();  // keeps up
+    ++rounds;
   }
-  EXPECT_EQ(server.server().stream_clients(), 1u);  // the slow one is gone, the other stays
+  ASSERT_EQ(server.server().stream_clients(), 1u) << "the slow client was not dropped in 60 s, " << rounds << " rounds";
+  // The other client still gets the stream.
+  t = publish(server.status(), t, 0.4);
+  for (json m; !(m["type"] == "sample" && m["t_s"].get<double>() >= t - 0.05);) m = fine.next();
+  // The slow one reads what was buffered for it, then the close frame.
   beast::flat_buffer b;
   beast::error_code ec;
-  for (int i = 0; i < 100000 && !ec; ++i) {
-    beast::get_lowest_layer(slow.ws).expires_after(std::chrono::seconds(10));
+  const auto read_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!ec && std::chrono::steady_clock::now() < read_deadline) {
     slow.ws.read(b, ec);
     b.consume(b.size());
   }
-  EXPECT_TRUE(ec);  // closed (a close frame or a reset), not a timeout
-  EXPECT_NE(ec, beast::error::timeout);
+  ASSERT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(slow.ws.reason().code, websocket::close_code::policy_error);
+  EXPECT_EQ(std::string(slow.ws.reason().reason.c_str()), "too slow");
 }
 
 TEST(stream, an_inbound_message_over_the_limit_closes_the_client) {

@@ -24,3 +24,4 @@ insoled_library(insoled_db db
     transaction.cpp
     user_store.cpp
   DEPS insoled_daily insoled_classify insoled_insole SQLite::SQLite3 Threads::Threads)
+add_subdirectory(postgres)

@@ -20,6 +20,8 @@ packages=(
   chromium                              # the dashboard's browser tests (playwright-core drives it)
   zlib1g-dev                            # gzip of the dashboard's files (server/http/static_files)
   wrk                                   # the HTTP server's load benchmark (BENCHMARKS.md)
+  postgresql libpq-dev                  # the clinic hub's database (docs/hub.md): libpq to build,
+                                        # the server for the tests, which start their own
 )
 
 missing=()

@@ -6,3 +6,4 @@ insoled_add_test(db_tests
     raw_minute_recorder_test.cpp
     user_store_test.cpp
   LIBS insoled_db)
+add_subdirectory(postgres)

@@ -143,6 +143,20 @@ void check_combinations(const daemon_config& c) {
   if (h.enabled && !loopback && !h.allow_plain_remote)
     throw config_error("http.bind " + json(h.bind).dump() + " is not a loopback address: without "
                        "TLS that needs http.allow_plain_remote=true");
+  const auto& u = c.uplink;
+  if (u.url.empty() != u.token.empty())
+    throw config_error("uplink.url and uplink.token must be set together (the token is the home's device token, "
+                       "made at the hub)");
+  if (!u.url.empty() && !u.url.starts_with("http://") && !u.url.starts_with("https://"))
+    throw config_error("uplink.url must start with http:// or https://, got " + json(u.url).dump());
+  if (u.url.starts_with("https://"))
+    throw config_error("uplink.url is https://, but this build's uplink speaks plain HTTP only; send it to a "
+                       "TLS-terminating proxy on this computer (http://127.0.0.1:PORT) until it does");
+  if (!u.url.empty() && c.storage.database.empty())
+    throw config_error("uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there");
+  if (u.retry_initial_s > u.retry_max_s)
+    throw config_error("uplink.retry_initial_s must be at most uplink.retry_max_s (" +
+                       detail::number_text(u.retry_max_s) + "), got " + detail::number_text(u.retry_initial_s));
   const auto& tz = c.wearer.time_zone;
   const std::filesystem::path zoneinfo = "/usr/share/zoneinfo";
   std::error_code ec;

@@ -86,6 +86,28 @@ struct http_config {
   auth_limits auth;  // http.session_*, http.login_*
 };
 
+// The home's uplink to a clinic hub (server/uplink/, docs/hub.md): with url and token set, every
+// episode, gap and daily summary stored also goes to the hub, through an outbox in the SQLite
+// file, at least once.
+struct uplink_config {
+  std::string url;               // "http://host:port" or "https://host:port"; empty: no uplink
+  std::string token;             // the home's device token, made at the hub
+  std::string ca_file;           // https: PEM of the CAs to trust; empty: the system's store
+  std::uint32_t max_batch_items = 500;     // rows per POST
+  std::uint32_t max_batch_bytes = 60000;   // JSON bytes per POST (the hub's http.max_body_bytes bounds it)
+  double retry_initial_s = 1;    // first retry after a failed POST, doubled per failure ...
+  double retry_max_s = 60;       // ... up to this
+  double status_interval_s = 1;  // the live status, sent this often while the hub answers
+  double timeout_s = 10;         // one POST: connect, send and answer
+};
+
+// `insoled hub` (server/hub/): the clinic's server over PostgreSQL. Its HTTP server is http.*.
+struct hub_config {
+  std::string database_url;          // libpq connection string or URI; required by `insoled hub`
+  std::uint32_t pool_size = 8;       // connections to PostgreSQL
+  std::uint32_t max_batch_items = 5000;  // rows in one ingest request; more: 413
+};
+
 struct logging_config {
   log_level level = log_level::info;  // to stderr; journald adds its own time stamps
 };
@@ -101,6 +123,8 @@ struct daemon_config {
   core::episode_rules episodes;
   core::summary_rules summaries;
   http_config http;
+  uplink_config uplink;
+  hub_config hub;
   logging_config logging;
 };
 

@@ -11,6 +11,7 @@ insoled_library(insoled_db db
     episode_store.cpp
     episode_writer.cpp
     meta.cpp
+    outbox.cpp
     raw_minute_codec.cpp
     raw_minute_recorder.cpp
     reader_pool.cpp

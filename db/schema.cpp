@@ -137,6 +137,38 @@ CREATE TABLE access_log (
 );
 CREATE INDEX access_log_time ON access_log (t_s);
 )sql",
+    // 6: the uplink's outbox (db/outbox.hpp, docs/hub.md): while meta 'uplink' is 'on', every
+    // episode, gap and daily summary written (inserted or replaced) is noted here by its key in
+    // the same transaction, by trigger. One row per record: a record written again while its row
+    // waits bumps the row's version, so that the sender, which deletes a row only at the version
+    // it sent, never drops a newer write.
+    R"sql(
+CREATE TABLE outbox (
+  id INTEGER PRIMARY KEY,
+  kind INTEGER NOT NULL CHECK (kind IN (0, 1, 2)),
+  item_key NOT NULL,
+  version INTEGER NOT NULL DEFAULT 0,
+  UNIQUE (kind, item_key)
+);
+CREATE TRIGGER outbox_episodes AFTER INSERT ON episodes
+  WHEN EXISTS (SELECT 1 FROM meta WHERE key = 'uplink' AND value = 'on')
+BEGIN
+  INSERT INTO outbox (kind, item_key) VALUES (0, NEW.start_t_s)
+    ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1;
+END;
+CREATE TRIGGER outbox_gaps AFTER INSERT ON gaps
+  WHEN EXISTS (SELECT 1 FROM meta WHERE key = 'uplink' AND value = 'on')
+BEGIN
+  INSERT INTO outbox (kind, item_key) VALUES (1, NEW.start_t_s)
+    ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1;
+END;
+CREATE TRIGGER outbox_daily_summaries AFTER INSERT ON daily_summaries
+  WHEN EXISTS (SELECT 1 FROM meta WHERE key = 'uplink' AND value = 'on')
+BEGIN
+  INSERT INTO outbox (kind, item_key) VALUES (2, NEW.date)
+    ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1;
+END;
+)sql",
 };
 
 }  // namespace

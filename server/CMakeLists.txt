@@ -6,6 +6,8 @@ add_subdirectory(base)
 add_subdirectory(link)
 add_subdirectory(auth)
 add_subdirectory(http)
+add_subdirectory(hub)
+add_subdirectory(uplink)
 add_subdirectory(daemon)
 add_subdirectory(cli)
 

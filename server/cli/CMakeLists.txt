@@ -11,6 +11,7 @@ insoled_library(insoled_cli server/cli
     evaluate_command.cpp
     export_command.cpp
     factors_command.cpp
+    hub_command.cpp
     import_command.cpp
     importance_command.cpp
     model_summary.cpp
@@ -29,6 +30,6 @@ insoled_library(insoled_cli server/cli
     train_command.cpp
     user_command.cpp
     utc_text.cpp
-  DEPS insoled_daemon insoled_http insoled_auth insoled_db insoled_config insoled_sim insoled_daily insoled_classify
+  DEPS insoled_daemon insoled_hub insoled_http insoled_auth insoled_db insoled_config insoled_sim insoled_daily insoled_classify
        insoled_signal insoled_recording insoled_wire insoled_insole insoled_base CLI11::CLI11
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

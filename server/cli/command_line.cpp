@@ -24,6 +24,7 @@ void register_all(CLI::App& app, command_registry& out) {
   add_export_commands(app, out);
   add_user_command(app, out);
   add_token_command(app, out);
+  add_hub_command(app, out);
   add_import_command(app, out);
 }
 

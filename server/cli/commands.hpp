@@ -21,5 +21,6 @@ void add_import_command(CLI::App& app, command_registry& out);     // import_com
 void add_run_command(CLI::App& app, command_registry& out);
 void add_user_command(CLI::App& app, command_registry& out);
 void add_token_command(CLI::App& app, command_registry& out);
+void add_hub_command(CLI::App& app, command_registry& out);      // hub_command.cpp
 
 }  // namespace insoled::server::cli

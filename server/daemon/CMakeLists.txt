@@ -5,6 +5,6 @@ insoled_library(insoled_daemon server/daemon
     classifier_setup.cpp
     daemon.cpp
     storage_sink.cpp
-  DEPS insoled_http insoled_auth insoled_link insoled_server_base insoled_db insoled_config insoled_classify
+  DEPS insoled_uplink insoled_http insoled_auth insoled_link insoled_server_base insoled_db insoled_config insoled_classify
        insoled_signal insoled_insole)
 target_compile_definitions(insoled_daemon PRIVATE INSOLED_VERSION="${PROJECT_VERSION}" BOOST_BEAST_USE_STD_STRING_VIEW)

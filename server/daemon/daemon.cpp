@@ -27,6 +27,7 @@
 #include "server/link/source_factory.hpp"
 #include "server/link/status_board.hpp"
 #include "server/daemon/storage_sink.hpp"
+#include "server/uplink/uplink_sender.hpp"
 
 namespace insoled::server {
 
@@ -88,7 +89,7 @@ int run_daemon(const config::daemon_config& c) {
       chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
       " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
-  const std::string wearer_id = c.http.enabled ? wearer_id_of(c) : std::string();
+  const std::string wearer_id = c.http.enabled || !c.uplink.url.empty() ? wearer_id_of(c) : std::string();
   if (storage) {
     const auto& r = c.episodes;
     log(log_level::info, "insoled: storing episodes in ", c.storage.database, " (minimum standing ",
@@ -109,7 +110,7 @@ int run_daemon(const config::daemon_config& c) {
     if (!c.storage.database.empty()) readers = std::make_unique<db::reader_pool>(c.storage.database);
     http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
                         static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
-                        &status, readers.get()};
+                        &status, readers.get(), c.wearer.height_m};
     server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, &gate, INSOLED_VERSION,
                                                  1 / sample_rate_hz);
     server->attach({&status});
@@ -123,6 +124,15 @@ int run_daemon(const config::daemon_config& c) {
       log(log_level::warning, "insoled: serving plain HTTP on ", c.http.bind,
           " (http.allow_plain_remote): logins and patient data cross the network unencrypted");
   }
+  // The uplink to the clinic hub, on its own thread (the outbox fills in the storage's transactions).
+  std::unique_ptr<uplink::uplink_sender> uplink;
+  if (!c.uplink.url.empty()) {
+    http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
+                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
+                        &status, nullptr, c.wearer.height_m};
+    uplink = std::make_unique<uplink::uplink_sender>(c.uplink, c.storage.database, &status, std::move(w), INSOLED_VERSION);
+    log(log_level::info, "insoled: uplink to the hub at ", c.uplink.url);
+  }
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);
 
@@ -135,6 +145,12 @@ int run_daemon(const config::daemon_config& c) {
   link->start();
   io.run();  // returns once the link has stopped and its last handler has run
   const bool stored = !sink || sink->flush();
+  if (uplink) {
+    uplink->finish();
+    const auto u = uplink->counters();
+    log(log_level::info, "uplink: ", u.items_stored, " records stored at the hub, ", u.items_rejected, " refused, ",
+        u.posts_failed, " failed posts; ", u.outbox_rows, " waiting in the outbox");
+  }
   if (server) server->stop();
   log_summary(status.snapshot(host_now_s()));
   if (!stored) log(log_level::error, "insoled: data was lost at the stop (see the storage line above)");

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "db/connection.hpp"
+#include "db/outbox.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/base/log.hpp"
@@ -34,6 +36,10 @@ storage_sink::storage_sink(const config::daemon_config& c, const std::string& cl
       recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s),
       status_(status) {
   if (c.storage.raw_samples) raw_.emplace(writer_);
+  // The outbox's triggers on or off, in the file the writer has migrated (server/uplink).
+  db::connection conn(c.storage.database);
+  if (const auto queued = db::set_uplink(conn, !c.uplink.url.empty()); queued > 0)
+    log(log_level::info, "uplink: ", queued, " stored records queued for the hub");
 } catch (const db::sqlite_error& e) {
   throw std::runtime_error("cannot open or create storage.database: " + std::string(e.what()));
 }

@@ -4,7 +4,9 @@
 // `episodes.*`) and from there to the storage thread (db::episode_writer), with a checkpoint of
 // the episode in progress every storage.checkpoint_interval_s. With storage.raw_samples the
 // frame's ADC counts also go into rows of a minute (db::raw_minute_recorder), through the same
-// thread. The writer logs through the daemon's log.
+// thread. The writer logs through the daemon's log. With uplink.url set, the file's outbox triggers
+// are turned on (db/outbox.hpp: every record stored is queued for the hub in its transaction),
+// else off.
 
 #include <optional>
 #include <string>

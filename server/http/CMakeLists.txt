@@ -15,12 +15,15 @@ insoled_library(insoled_http server/http
     query_params.cpp
     rate_limiter.cpp
     request_handler.cpp
+    sqlite_wearer_store.cpp
     sample_decimator.cpp
     static_files.cpp
+    status_json.cpp
     stream_hub.cpp
     stream_messages.cpp
     stream_session.cpp
     time_text.cpp
+    wearer_overview.cpp
     wearer_routes.cpp
   DEPS insoled_link insoled_auth insoled_server_base insoled_db insoled_config insoled_daily insoled_classify
        insoled_recording insoled_insole Boost::headers nlohmann_json::nlohmann_json Threads::Threads

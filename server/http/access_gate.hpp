@@ -24,6 +24,9 @@ struct caller {
   caller_role role = caller_role::clinician;
   std::optional<std::int64_t> token_id;  // set for an API token
   std::string csrf_token;                // the session's; empty for a token
+  // Set for a home's device token (the clinic hub): it may write this wearer's record through
+  // POST /api/v1/ingest and do nothing else; user and user_id are then empty and 0.
+  std::string device_wearer_id;
 };
 
 struct login_answer {
@@ -42,6 +45,7 @@ class access_gate {
   // A live session (its idle expiry refreshed), or nothing.
   virtual std::optional<caller> session(std::string_view session_id, double now_s) = 0;
   virtual void logout(std::string_view session_id) = 0;
+  // An API token's caller, or (at the hub) a device token's, or nothing.
   virtual std::optional<caller> bearer(std::string_view token, double now_s) = 0;
   // The access log: `who` read or exported `action` ("summaries", "episodes", ...) of a wearer.
   virtual void record_access(const caller& who, std::string_view action, std::string_view wearer_id,

@@ -6,7 +6,7 @@ namespace {
 
 caller caller_of(const auth::principal& p) {
   return {p.user_id, p.user, p.r == auth::role::admin ? caller_role::admin : caller_role::clinician, p.token_id,
-          p.csrf_token};
+          p.csrf_token, {}};
 }
 
 auth::principal principal_of(const caller& c) {

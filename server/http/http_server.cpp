@@ -14,13 +14,13 @@ namespace asio = boost::asio;
 using tcp = asio::ip::tcp;
 
 http_server::http_server(const config::http_config& cfg, wearer_list wearers, access_gate* gate, std::string version,
-                         double sample_period_s)
+                         double sample_period_s, hub_parts hub)
     : cfg_(cfg),
       wearers_(std::move(wearers)),
       io_(static_cast<int>(cfg.threads)),
       acceptor_(asio::make_strand(io_)),
       limits_(std::make_shared<connection_limits>(cfg.max_connections, cfg.max_connections_per_address)),
-      handler_(cfg_, wearers_, gate, version, [] { return host_now_s(); }),
+      handler_(cfg_, wearers_, gate, version, [] { return host_now_s(); }, hub),
       ctx_{cfg_, handler_, {}} {
   boost::system::error_code ec;
   const auto address = asio::ip::make_address(cfg.bind == "localhost" ? "127.0.0.1" : cfg.bind, ec);

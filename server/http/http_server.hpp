@@ -27,8 +27,9 @@ class http_server {
  public:
   // Binds at once. Throws std::runtime_error (one line) when the address cannot be bound.
   // `sample_period_s`: of the samples the status boards publish (0.01 at 100 Hz).
+  // `hub`: the clinic hub's store and ingest (request_handler.hpp); empty at home.
   http_server(const config::http_config& cfg, wearer_list wearers, access_gate* gate, std::string version,
-              double sample_period_s);
+              double sample_period_s, hub_parts hub = {});
   ~http_server();  // stops
 
   // Subscribes each wearer's stream to its status board. REQUIRES: before the link starts;

@@ -6,6 +6,7 @@
 
 #include "server/http/admin_routes.hpp"
 #include "server/http/api_error.hpp"
+#include "server/http/sqlite_wearer_store.hpp"
 
 namespace insoled::server::http {
 
@@ -62,7 +63,7 @@ bool state_changing(verb v) { return v != verb::get && v != verb::head && v != v
 }  // namespace
 
 request_handler::request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate,
-                                 std::string version, std::function<double()> now_s)
+                                 std::string version, std::function<double()> now_s, hub_parts hub)
     : cfg_(cfg),
       wearers_(wearers),
       gate_(gate),
@@ -71,7 +72,10 @@ request_handler::request_handler(const config::http_config& cfg, const wearer_li
       files_(cfg.web_root),
       per_token_(cfg.requests_per_s_per_token, std::max(1.0, 4 * cfg.requests_per_s_per_token)),
       failed_auth_(1, 20) {
-  if (gate_) routes_ = std::make_unique<wearer_routes>(wearers_, *gate_, version_);
+  if (!hub.store) home_store_ = std::make_unique<sqlite_wearer_store>(wearers_, version_);
+  store_ = hub.store ? hub.store : home_store_.get();
+  ingest_ = hub.ingest;
+  if (gate_) routes_ = std::make_unique<wearer_routes>(*store_, *gate_);
 }
 
 bool request_handler::is_stream_target(std::string_view target) {
@@ -104,7 +108,8 @@ void request_handler::check_origin(const request& req) const {
                     "Origin must be this server (" + expected + "), got \"" + std::string(origin) + "\"");
 }
 
-caller request_handler::authenticate(const request& req, std::string_view remote_address, double now_s) {
+caller request_handler::authenticate(const request& req, std::string_view remote_address, double now_s,
+                                     bool device_ok) {
   std::optional<caller> who;
   bool by_cookie = false;
   const auto auth = req[field::authorization];
@@ -124,7 +129,11 @@ caller request_handler::authenticate(const request& req, std::string_view remote
                     gate_ ? "log in (POST /api/v1/session) or send Authorization: Bearer TOKEN"
                           : "authentication is not available on this server");
   }
-  const std::string key = who->token_id ? "t" + std::to_string(*who->token_id) : "u" + std::to_string(who->user_id);
+  if (!who->device_wearer_id.empty() && !device_ok)
+    throw api_error(status::forbidden, "forbidden", "a device token may only send its wearer's record (POST /api/v1/ingest)");
+  const std::string key = !who->device_wearer_id.empty() ? "d" + who->device_wearer_id
+                          : who->token_id                ? "t" + std::to_string(*who->token_id)
+                                                         : "u" + std::to_string(who->user_id);
   if (const auto wait = per_token_.take(key, now_s)) {
     api_error e(status::too_many_requests, "rate_limited",
                 "more than " + std::to_string(cfg_.requests_per_s_per_token) + " requests per second");
@@ -163,6 +172,17 @@ response request_handler::dispatch(const request& req, std::string_view remote_a
     return json_ok(req, {{"status", "ok"}, {"version", version_}});
   }
   if (seg[0] == "session" && seg.size() == 1) return session_route(req, remote_address, now_s);
+  if (seg[0] == "ingest" && seg.size() == 1 && ingest_) {
+    if (req.method() != verb::post) {
+      api_error e(status::method_not_allowed, "method_not_allowed", "only POST is allowed here");
+      e.allow = "POST";
+      throw e;
+    }
+    const caller who = authenticate(req, remote_address, now_s, true);
+    if (who.device_wearer_id.empty())
+      throw api_error(status::forbidden, "forbidden", "only a home's device token may send a record");
+    return ingest_->handle(req, who, remote_address, now_s);
+  }
   const caller who = authenticate(req, remote_address, now_s);
   if (seg[0] == "wearers") {
     if (seg.size() == 3 && seg[2] == "stream")
@@ -254,8 +274,10 @@ std::variant<response, stream_grant> request_handler::authorize_stream(const req
     if (req[field::authorization].empty()) check_origin(req);  // a browser's cookie: cross-site WebSocket hijacking
     const caller who = authenticate(req, remote_address, now_s);
     const auto seg = split_path(req.target().substr(0, req.target().find('?')));
+    // The live stream is the home's (its status board); the hub has none and answers 404.
     const auto* w = find_wearer(wearers_, seg[4]);
-    if (!w) throw api_error(status::not_found, "not_found", "no wearer with id \"" + std::string(seg[4]) + "\"");
+    if (!w || !store_->find(w->id, who))
+      throw api_error(status::not_found, "not_found", "no wearer with id \"" + std::string(seg[4]) + "\"");
     gate_->record_access(who, "stream", w->id, remote_address, now_s);
     return stream_grant{who, w};
   } catch (const api_error& e) {

@@ -18,9 +18,11 @@
 #include "config/daemon_config.hpp"
 #include "server/http/access_gate.hpp"
 #include "server/http/http_types.hpp"
+#include "server/http/ingest_route.hpp"
 #include "server/http/rate_limiter.hpp"
 #include "server/http/static_files.hpp"
 #include "server/http/wearer_routes.hpp"
+#include "server/http/wearer_store.hpp"
 #include "server/http/wearer_view.hpp"
 
 namespace insoled::server::http {
@@ -32,12 +34,20 @@ struct stream_grant {
   const wearer_view* wearer = nullptr;
 };
 
+// What the clinic hub (server/hub) puts in place of the home's parts: its wearer_store over
+// PostgreSQL (instead of the wearers' SQLite files) and POST /ingest. Both must outlive the server.
+struct hub_parts {
+  wearer_store* store = nullptr;
+  ingest_route* ingest = nullptr;
+};
+
 class request_handler {
  public:
   // `gate` null: no authentication available, every route but /health answers 401.
-  // `now_s`: the host clock (host_now_s), replaceable in tests.
+  // `now_s`: the host clock (host_now_s), replaceable in tests. `hub`: empty at home, where the
+  // routes read `wearers`' stores.
   request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate,
-                  std::string version, std::function<double()> now_s);
+                  std::string version, std::function<double()> now_s, hub_parts hub = {});
 
   response handle(const request& req, std::string_view remote_address);
 
@@ -53,8 +63,9 @@ class request_handler {
   response dispatch(const request& req, std::string_view remote_address, double now_s);
   response session_route(const request& req, std::string_view remote_address, double now_s);
   response static_route(const request& req, std::string_view path);
-  // The caller of an API request, or throws api_error 401 / 429.
-  caller authenticate(const request& req, std::string_view remote_address, double now_s);
+  // The caller of an API request, or throws api_error 401 / 429; 403 for a device token unless
+  // `device_ok` (POST /ingest).
+  caller authenticate(const request& req, std::string_view remote_address, double now_s, bool device_ok = false);
   // 403 unless Origin is this server (state-changing requests and stream handshakes).
   void check_origin(const request& req) const;
 
@@ -63,6 +74,9 @@ class request_handler {
   access_gate* gate_;
   std::string version_;
   std::function<double()> now_s_;
+  std::unique_ptr<wearer_store> home_store_;  // at home: over `wearers`
+  wearer_store* store_;
+  ingest_route* ingest_;
   std::unique_ptr<wearer_routes> routes_;
   static_files files_;
   rate_limiter per_token_;

@@ -30,12 +30,13 @@ response json_response(const request& req, const json& body) {
 
 export_wearer export_of(const wearer_view& w) { return {w.id, w.name, &w.tz}; }
 
-// Runs f(reader) on the wearer's store; 503 when there is none or it cannot be read.
+// Runs f() against the store; 503 when it cannot be read (api_error passes as it is).
 template <class F>
-auto read_store(const wearer_view& w, F&& f) {
-  if (!w.store) throw api_error(status::service_unavailable, "store_unavailable", "this daemon stores nothing (storage.database is empty)");
+auto read_store(F&& f) {
   try {
-    return w.store->with_reader(std::forward<F>(f));
+    return f();
+  } catch (const api_error&) {
+    throw;
   } catch (const std::exception& e) {
     api_error err(status::service_unavailable, "store_unavailable", std::string("the store cannot be read: ") + e.what());
     err.retry_after_s = 5;
@@ -103,31 +104,93 @@ export_format format_of(const request& req, const query_params& q, bool fhir_all
   return export_format::as_json;
 }
 
-json link_json(const status_snapshot& s) {
-  const auto& f = s.counters.frames;
-  return {{"state", to_string(s.link)},
-          {"source", s.source},
-          {"last_error", s.last_error},
-          {"counters",
-           {{"frames", f.frames},
-            {"crc_errors", f.crc_errors},
-            {"bad_version", f.bad_version},
-            {"out_of_range", f.out_of_range},
-            {"bad_lines", f.bad_lines},
-            {"bytes_skipped", f.bytes_skipped},
-            {"lost_samples", f.lost_samples},
-            {"connects", s.counters.connects},
-            {"open_failures", s.counters.open_failures},
-            {"link_downs", s.counters.link_downs},
-            {"silences", s.counters.silences},
-            {"gaps", s.counters.gaps},
-            {"gap_s", s.counters.gap_s}}}};
+std::size_t limit_param(const query_params& q, std::size_t fallback) {
+  const auto l = q.get("limit");
+  if (!l) return fallback;
+  char* end = nullptr;
+  const long v = std::strtol(l->c_str(), &end, 10);
+  if (l->empty() || *end != '\0' || v < 1 || v > static_cast<long>(max_episode_limit))
+    throw bad_parameter("limit", "expected an integer from 1 to 1000, got \"" + *l + "\"");
+  return static_cast<std::size_t>(v);
+}
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+// One row of GET /wearers (docs/api.md): who, the state of the moment, the week's walking.
+json wearer_row_json(const wearer_row& r) {
+  const auto& w = r.wearer;
+  const auto& o = r.walking;
+  json j = {{"id", w.id},
+            {"name", w.name},
+            {"group", w.group},
+            {"tz", w.tz.name()},
+            {"height_m", w.height_m > 0 ? json(w.height_m) : json(nullptr)},
+            {"link", r.live.link},
+            {"state", r.live.state ? json(*r.live.state) : json(nullptr)},
+            {"last_sample_t_s", optional_number(r.live.last_sample_t_s)},
+            {"last_sample", r.live.last_sample_t_s ? json(iso_local(*r.live.last_sample_t_s, w.tz)) : json(nullptr)},
+            {"status_age_s", optional_number(r.live.status_age_s)},
+            {"today", o.today},
+            {"walking_today_s", o.today_walking_s.value_or(0)},
+            {"week_walking_s", optional_number(o.week_walking_s)},
+            {"baseline_walking_s", optional_number(o.baseline_walking_s)},
+            {"today_vs_baseline", optional_number(today_vs_baseline(o))},
+            {"week_vs_baseline", optional_number(week_vs_baseline(o))},
+            {"invalid_days_7d", o.invalid_days_7d}};
+  json days = json::array();
+  const auto today = core::parse_civil_date(o.today);
+  for (std::size_t i = 0; i < 7; ++i) {
+    const auto date = today ? core::to_string(core::civil_from_days(core::days_from_civil(*today) - 6 + static_cast<long>(i)))
+                            : std::string();
+    days.push_back({{"date", date},
+                    {"walking_s", optional_number(o.last_7d_walking_s[i])},
+                    {"valid", o.last_7d_valid[i]}});
+  }
+  j["last_7d"] = std::move(days);
+  return j;
+}
+
+wearer_sort sort_param(const query_params& q, bool& descending) {
+  descending = false;
+  auto text = q.get("sort");
+  if (!text) return wearer_sort::name;
+  std::string key = *text;
+  if (!key.empty() && key.front() == '-') {
+    descending = true;
+    key.erase(0, 1);
+  }
+  static const std::pair<const char*, wearer_sort> keys[] = {
+      {"name", wearer_sort::name},
+      {"id", wearer_sort::id},
+      {"walking_today", wearer_sort::walking_today},
+      {"today_vs_baseline", wearer_sort::today_vs_baseline},
+      {"week_vs_baseline", wearer_sort::week_vs_baseline},
+      {"invalid_days", wearer_sort::invalid_days},
+      {"last_sample", wearer_sort::last_sample}};
+  for (const auto& [name, s] : keys)
+    if (key == name) return s;
+  throw bad_parameter("sort", "expected name, id, walking_today, today_vs_baseline, week_vs_baseline, invalid_days or "
+                              "last_sample (a leading - for descending), got \"" + *text + "\"");
+}
+
+std::string list_cursor_text(std::size_t offset) { return "o" + std::to_string(offset); }
+
+std::size_t list_cursor_param(const query_params& q) {
+  const auto c = q.get("cursor");
+  if (!c) return 0;
+  if (c->size() < 2 || c->size() > 10 || c->front() != 'o') throw bad_parameter("cursor", "not a cursor this server gave out");
+  std::size_t v = 0;
+  for (std::size_t i = 1; i < c->size(); ++i) {
+    const char ch = (*c)[i];
+    if (ch < '0' || ch > '9') throw bad_parameter("cursor", "not a cursor this server gave out");
+    v = v * 10 + static_cast<std::size_t>(ch - '0');
+  }
+  return v;
 }
 
 }  // namespace
 
-wearer_routes::wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version)
-    : wearers_(wearers), gate_(gate), version_(std::move(version)) {}
+wearer_routes::wearer_routes(wearer_store& store, access_gate& gate) : store_(store), gate_(gate) {}
 
 response wearer_routes::handle(const request& req, const std::vector<std::string_view>& seg, std::string_view query,
                                const caller& who, std::string_view remote_address, double now_s) {
@@ -136,8 +199,8 @@ response wearer_routes::handle(const request& req, const std::vector<std::string
     e.allow = "GET";
     throw e;
   }
-  if (seg.size() == 1) return wearers(req, query, now_s);
-  const auto* w = find_wearer(wearers_, seg[1]);
+  if (seg.size() == 1) return wearers(req, query, who, now_s);
+  const auto w = read_store([&] { return store_.find(seg[1], who); });
   if (!w) throw api_error(status::not_found, "not_found", "no wearer with id \"" + std::string(seg[1]) + "\"");
   const auto what = seg.size() == 3 ? std::string(seg[2])
                     : seg.size() == 4 ? std::string(seg[2]) + "/" + std::string(seg[3])
@@ -152,53 +215,24 @@ response wearer_routes::handle(const request& req, const std::vector<std::string
   return res;
 }
 
-response wearer_routes::wearers(const request& req, std::string_view query, double now_s) {
-  query_params(query).allow_only({});
+response wearer_routes::wearers(const request& req, std::string_view query, const caller& who, double now_s) {
+  const query_params q(query);
+  q.allow_only({"limit", "cursor", "sort"});
+  wearer_list_query lq;
+  lq.limit = limit_param(q, 100);
+  lq.offset = list_cursor_param(q);
+  lq.sort = sort_param(q, lq.descending);
+  const auto page = read_store([&] { return store_.list(lq, who, now_s); });
   json list = json::array();
-  for (const auto& w : wearers_) {
-    const auto s = w.status->snapshot(now_s);
-    json j = {{"id", w.id},   {"name", w.name}, {"group", w.group}, {"tz", w.tz.name()},
-              {"link", to_string(s.link)}, {"state", nullptr}, {"last_sample_t_s", nullptr}, {"last_sample", nullptr}};
-    if (s.current) {
-      j["state"] = state_name(s.current->sample.st);
-      j["last_sample_t_s"] = s.current->sample.t_s;
-      j["last_sample"] = iso_local(s.current->sample.t_s, w.tz);
-    }
-    list.push_back(std::move(j));
-  }
-  return json_response(req, {{"wearers", std::move(list)}});
+  for (const auto& r : page.rows) list.push_back(wearer_row_json(r));
+  json body = {{"wearers", std::move(list)}, {"total", page.total}, {"next_cursor", nullptr}};
+  if (lq.offset + page.rows.size() < page.total) body["next_cursor"] = list_cursor_text(lq.offset + page.rows.size());
+  return json_response(req, body);
 }
 
 response wearer_routes::status(const request& req, const wearer_view& w, std::string_view query, double now_s) {
   query_params(query).allow_only({});
-  const auto s = w.status->snapshot(now_s);
-  json current = nullptr;
-  if (s.current) {
-    const auto& c = *s.current;
-    current = {{"state", state_name(c.sample.st)},
-               {"probability", c.sample.confidence},
-               {"walking_probability", c.walking_probability},
-               {"t_s", c.sample.t_s},
-               {"time", iso_local(c.sample.t_s, w.tz)},
-               {"age_s", now_s - c.sample.t_s}};
-  }
-  json open = nullptr;
-  if (s.open_episode) {
-    const auto& e = *s.open_episode;
-    open = {{"state", state_name(e.st)},
-            {"start_t_s", e.start_t_s},
-            {"start", iso_local(e.start_t_s, w.tz)},
-            {"duration_s", std::max(0.0, (s.current ? s.current->sample.t_s : now_s) - e.start_t_s)}};
-  }
-  return json_response(req, {{"wearer_id", w.id},
-                             {"link", link_json(s)},
-                             {"method", s.method},
-                             {"lag_s", w.lag_s},
-                             {"samples", s.samples},
-                             {"current", std::move(current)},
-                             {"episode_in_progress", std::move(open)},
-                             {"uptime_s", s.uptime_s},
-                             {"version", version_}});
+  return json_response(req, read_store([&] { return store_.status(w, now_s); }));
 }
 
 response wearer_routes::episodes(const request& req, const wearer_view& w, std::string_view query, double now_s) {
@@ -209,20 +243,16 @@ response wearer_routes::episodes(const request& req, const wearer_view& w, std::
   page.from_t_s = instant_param(q, "from", w.tz, page.to_t_s - 86400, false);
   if (page.from_t_s >= page.to_t_s) throw bad_parameter("from", "must be before to");
   page.state = state_param(q);
-  std::size_t limit = 100;
-  if (const auto l = q.get("limit")) {
-    char* end = nullptr;
-    const long v = std::strtol(l->c_str(), &end, 10);
-    if (l->empty() || *end != '\0' || v < 1 || v > static_cast<long>(max_episode_limit))
-      throw bad_parameter("limit", "expected an integer from 1 to 1000, got \"" + *l + "\"");
-    limit = static_cast<std::size_t>(v);
-  }
+  const std::size_t limit = limit_param(q, 100);
   if (const auto c = q.get("cursor")) {
     page.before_start_t_s = parse_cursor(*c);
     if (!page.before_start_t_s) throw bad_parameter("cursor", "not a cursor this server gave out");
   }
   const auto format = format_of(req, q, false);
-  const auto result = read_store(w, [&](db::store_reader& r) { return list_episodes(r, page, limit); });
+  const auto result = read_store([&] {
+    return list_episodes([&] { return store_.in_progress(w); },
+                         [&](const db::episode_page_query& p) { return store_.episodes(w, p); }, page, limit);
+  });
   const auto& out = result.episodes;
   const bool more = result.more;
   const auto ew = export_of(w);
@@ -245,7 +275,7 @@ response wearer_routes::gaps(const request& req, const wearer_view& w, std::stri
   const double to = instant_param(q, "to", w.tz, now_s + 1, true);
   const double from = instant_param(q, "from", w.tz, to - 86400, false);
   if (from >= to) throw bad_parameter("from", "must be before to");
-  const auto gaps = read_store(w, [&](db::store_reader& r) { return r.gaps(from, to); });
+  const auto gaps = read_store([&] { return store_.gaps(w, from, to); });
   json list = json::array();
   const auto ew = export_of(w);
   for (const auto& g : gaps) list.push_back(gap_entry_json(ew, g));
@@ -262,7 +292,7 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
   if (core::days_from_civil(last) - core::days_from_civil(first) >= max_summary_days)
     throw bad_parameter("from", "at most " + std::to_string(max_summary_days) + " days at once");
   const auto format = format_of(req, q, true);
-  const auto days = read_store(w, [&](db::store_reader& r) { return r.summaries(first, last); });
+  const auto days = read_store([&] { return store_.summaries(w, first, last); });
   const auto ew = export_of(w);
   const auto today_text = core::to_string(today);
   if (format == export_format::csv) {

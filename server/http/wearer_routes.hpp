@@ -1,8 +1,10 @@
 #pragma once
 // The wearer routes of REST API v1 (docs/api.md): /wearers, /wearers/{id}/status, /episodes,
-// /gaps, /summaries/daily. Every read of a wearer's data is written to the access log.
+// /gaps, /summaries/daily, over a wearer_store (the home's SQLite or the hub's PostgreSQL). Every
+// read of a wearer's data is written to the access log. A wearer the caller may not see is a
+// 404, as an unknown one.
 //
-// Threading: handle() from any I/O thread at once; SQLite through the wearer's reader_pool.
+// Threading: handle() from any I/O thread at once.
 // Errors: api_error (400 naming the parameter, 404, 405, 406, 503 when the store cannot be read).
 
 #include <mutex>
@@ -13,29 +15,28 @@
 
 #include "server/http/access_gate.hpp"
 #include "server/http/http_types.hpp"
-#include "server/http/wearer_view.hpp"
+#include "server/http/wearer_store.hpp"
 
 namespace insoled::server::http {
 
 class wearer_routes {
  public:
-  // Lifetime: `wearers` and `gate` must outlive this.
-  wearer_routes(const wearer_list& wearers, access_gate& gate, std::string version);
+  // Lifetime: `store` and `gate` must outlive this.
+  wearer_routes(wearer_store& store, access_gate& gate);
 
   // `segments`: the path after /api/v1/, split at '/' ("wearers", "{id}", ...).
   response handle(const request& req, const std::vector<std::string_view>& segments, std::string_view query,
                   const caller& who, std::string_view remote_address, double now_s);
 
  private:
-  response wearers(const request& req, std::string_view query, double now_s);
+  response wearers(const request& req, std::string_view query, const caller& who, double now_s);
   response status(const request& req, const wearer_view& w, std::string_view query, double now_s);
   response episodes(const request& req, const wearer_view& w, std::string_view query, double now_s);
   response gaps(const request& req, const wearer_view& w, std::string_view query, double now_s);
   response summaries(const request& req, const wearer_view& w, std::string_view query, double now_s);
 
-  const wearer_list& wearers_;
+  wearer_store& store_;
   access_gate& gate_;
-  std::string version_;
   // The last JSON of each wearer's summaries, keyed by their CSV (cheap to make): the same rows
   // give the same text without building it again.
   struct rendered {

@@ -1,6 +1,7 @@
 #pragma once
 // What the server knows of one wearer: identity, zone, live status and store. The home daemon
-// serves one; the clinic hub will serve many through the same routes.
+// serves one (its list, with the status board and the SQLite readers); the clinic hub makes one
+// per request from PostgreSQL (server/hub), without board or readers.
 
 #include <optional>
 #include <string>
@@ -19,9 +20,11 @@ struct wearer_view {
   core::time_zone tz = core::time_zone::utc();
   double lag_s = 0;        // how far the live state lags the insole (the post-filter's hold-back)
   std::string source;      // the link's source description
-  // Lifetime: both must outlive the server. status is never null; store is null without storage.
+  // Lifetime: both must outlive the server. At home status is never null and store is null
+  // without storage (sqlite_wearer_store reads through them); at the hub both are null.
   const status_board* status = nullptr;
   db::reader_pool* store = nullptr;
+  double height_m = 0;     // 0: not known
 };
 
 using wearer_list = std::vector<wearer_view>;

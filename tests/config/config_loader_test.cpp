@@ -137,7 +137,7 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        "config: wearer.height_m must be a number, got \"tall\""},
       {"unknown top-level key", R"({"sources": {}})", {},
        "config: unknown key sources (allowed: source, wearer, classifier, storage, episodes, summaries, http, "
-       "logging)"},
+       "uplink, hub, logging)"},
       {"unknown key in a section", R"({"http": {"bind": "::1", "prt": 80}})", {},
        "config: unknown key http.prt (allowed in http: enabled, bind, port, web_root, tls, allow_plain_remote, threads, "
        "max_header_bytes, max_body_bytes, max_target_bytes, read_timeout_s, idle_timeout_s, max_connections, "
@@ -177,6 +177,18 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
       {"plain HTTP on a public address", nullptr, {"http.bind=0.0.0.0"},
        "config: http.bind \"0.0.0.0\" is not a loopback address: without TLS that needs http.allow_plain_remote=true"},
       {"TLS half set", nullptr, {"http.tls.cert=/x.pem"}, "config: http.tls.cert and http.tls.key must be set together"},
+      {"uplink without a token", nullptr, {"uplink.url=http://127.0.0.1:8090"},
+       "config: uplink.url and uplink.token must be set together (the token is the home's device token, made at the hub)"},
+      {"uplink not http", nullptr, {"uplink.url=ftp://hub", "uplink.token=t"},
+       "config: uplink.url must start with http:// or https://, got \"ftp://hub\""},
+      {"uplink over https", nullptr, {"uplink.url=https://hub", "uplink.token=t"},
+       "config: uplink.url is https://, but this build's uplink speaks plain HTTP only; send it to a TLS-terminating "
+       "proxy on this computer (http://127.0.0.1:PORT) until it does"},
+      {"uplink without storage", nullptr, {"uplink.url=http://hub", "uplink.token=t", "storage.database="},
+       "config: uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there"},
+      {"uplink backoff reversed", nullptr, {"uplink.retry_initial_s=100", "uplink.retry_max_s=10"},
+       "config: uplink.retry_initial_s must be at most uplink.retry_max_s (10), got 100"},
+      {"hub pool empty", nullptr, {"hub.pool_size=0"}, "config: hub.pool_size must be between 1 and 256, got 0"},
       {"no failed login allowed", nullptr, {"http.login_max_failures=0"},
        "config: http.login_max_failures must be between 1 and 1000, got 0"},
       {"port as a string", R"({"source": {"port": "7000"}})", {},

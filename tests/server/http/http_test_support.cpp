@@ -38,7 +38,7 @@ login_answer fake_gate::login(std::string_view user, std::string_view password, 
   a.session_id = "session-" + std::to_string(++next_session_);
   a.csrf_token = "csrf-" + std::to_string(next_session_);
   a.who = {admin ? 2 : 1, std::string(user), admin ? caller_role::admin : caller_role::clinician, std::nullopt,
-           a.csrf_token};
+           a.csrf_token, {}};
   sessions_[a.session_id] = a.who;
   return a;
 }
@@ -56,8 +56,8 @@ void fake_gate::logout(std::string_view id) {
 }
 
 std::optional<caller> fake_gate::bearer(std::string_view token, double) {
-  if (token == clinician_token) return caller{1, "ann", caller_role::clinician, 11, ""};
-  if (token == admin_token) return caller{2, "root", caller_role::admin, 12, ""};
+  if (token == clinician_token) return caller{1, "ann", caller_role::clinician, 11, "", {}};
+  if (token == admin_token) return caller{2, "root", caller_role::admin, 12, "", {}};
   return std::nullopt;
 }
 

@@ -1,0 +1,67 @@
+#include "server/http/status_json.hpp"
+
+#include <algorithm>
+
+#include "server/http/activity_json.hpp"
+#include "server/http/time_text.hpp"
+
+namespace insoled::server::http {
+
+namespace {
+
+using nlohmann::json;
+
+json link_json(const status_snapshot& s) {
+  const auto& f = s.counters.frames;
+  return {{"state", to_string(s.link)},
+          {"source", s.source},
+          {"last_error", s.last_error},
+          {"counters",
+           {{"frames", f.frames},
+            {"crc_errors", f.crc_errors},
+            {"bad_version", f.bad_version},
+            {"out_of_range", f.out_of_range},
+            {"bad_lines", f.bad_lines},
+            {"bytes_skipped", f.bytes_skipped},
+            {"lost_samples", f.lost_samples},
+            {"connects", s.counters.connects},
+            {"open_failures", s.counters.open_failures},
+            {"link_downs", s.counters.link_downs},
+            {"silences", s.counters.silences},
+            {"gaps", s.counters.gaps},
+            {"gap_s", s.counters.gap_s}}}};
+}
+
+}  // namespace
+
+json status_document(const wearer_view& w, const status_snapshot& s, const std::string& version, double now_s) {
+  json current = nullptr;
+  if (s.current) {
+    const auto& c = *s.current;
+    current = {{"state", state_name(c.sample.st)},
+               {"probability", c.sample.confidence},
+               {"walking_probability", c.walking_probability},
+               {"t_s", c.sample.t_s},
+               {"time", iso_local(c.sample.t_s, w.tz)},
+               {"age_s", now_s - c.sample.t_s}};
+  }
+  json open = nullptr;
+  if (s.open_episode) {
+    const auto& e = *s.open_episode;
+    open = {{"state", state_name(e.st)},
+            {"start_t_s", e.start_t_s},
+            {"start", iso_local(e.start_t_s, w.tz)},
+            {"duration_s", std::max(0.0, (s.current ? s.current->sample.t_s : now_s) - e.start_t_s)}};
+  }
+  return {{"wearer_id", w.id},
+          {"link", link_json(s)},
+          {"method", s.method},
+          {"lag_s", w.lag_s},
+          {"samples", s.samples},
+          {"current", std::move(current)},
+          {"episode_in_progress", std::move(open)},
+          {"uptime_s", s.uptime_s},
+          {"version", version}};
+}
+
+}  // namespace insoled::server::http

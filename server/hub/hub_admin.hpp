@@ -1,0 +1,41 @@
+#pragma once
+// The hub's administration, for `insoled hub wearer|device-token|user|token|assign` (server/cli):
+// wearers, the homes' device tokens, users, API tokens, and which clinician follows whom, each
+// checked here (names, groups, zones, heights, passwords) before it reaches PostgreSQL.
+//
+// Threading: one thread. Errors: std::invalid_argument (one line) for a bad value,
+// std::runtime_error for a missing user or wearer, db::pg::pg_error from the database.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "db/postgres/hub_accounts.hpp"
+#include "db/postgres/hub_records.hpp"
+#include "db/postgres/pg_connection.hpp"
+
+namespace insoled::server::hub {
+
+// Adds the wearer or updates it (same id). Checks id ([A-Za-z0-9._-], 1-64), name (1-200), group
+// (healthy, patient), tz (a zone the system knows), height (0.5-2.5 m).
+void put_wearer_checked(db::pg::connection& c, const db::pg::wearer_row& w);
+
+// A new device token for the wearer (the previous one, if any, revoked): shown once, stored as
+// its hash. Throws std::runtime_error for an unknown wearer.
+std::string create_device_token(db::pg::connection& c, const std::string& wearer_id, double now_s);
+
+// Users: names 1-64 of [a-z0-9._-] starting with a letter or digit, role clinician or admin,
+// passwords 8-1024 bytes, hashed with Argon2id (`minimal_cost` only in tests).
+std::int64_t add_user_checked(db::pg::connection& c, const std::string& name, const std::string& role,
+                              const std::string& password, double now_s, bool minimal_cost = false);
+// A new API token of the user ("insoled_..."), shown once.
+std::string create_api_token(db::pg::connection& c, const std::string& user, std::optional<int> expires_days,
+                             double now_s);
+// Clinician `user` follows `wearer_id`. Throws std::runtime_error for an unknown user or wearer.
+void assign_checked(db::pg::connection& c, const std::string& user, const std::string& wearer_id);
+void unassign_checked(db::pg::connection& c, const std::string& user, const std::string& wearer_id);
+
+// On a first start (no user at all): `admin` with a random password, returned once.
+std::optional<std::string> ensure_hub_admin(db::pg::connection& c, double now_s);
+
+}  // namespace insoled::server::hub

@@ -1,0 +1,143 @@
+#include "server/uplink/uplink_sender.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "db/connection.hpp"
+#include "db/outbox.hpp"
+#include "db/schema.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/base/log.hpp"
+#include "server/http/status_json.hpp"
+#include "server/uplink/http_post.hpp"
+#include "server/uplink/uplink_batch.hpp"
+
+namespace insoled::server::uplink {
+
+namespace {
+
+hub_url checked_url(const std::string& text) {
+  const auto u = parse_hub_url(text);
+  if (!u) throw std::runtime_error("uplink.url is not http://host[:port][/path]: " + text);
+  if (u->tls) throw std::runtime_error("uplink.url is https://, which this build's uplink cannot speak yet");
+  return *u;
+}
+
+}  // namespace
+
+uplink_sender::uplink_sender(const config::uplink_config& cfg, std::string database_path, const status_board* board,
+                             http::wearer_view wearer, std::string version)
+    : cfg_(cfg),
+      url_(checked_url(cfg.url)),
+      path_(std::move(database_path)),
+      board_(board),
+      wearer_(std::move(wearer)),
+      version_(std::move(version)) {
+  thread_ = std::thread([this] { run(); });
+}
+
+uplink_sender::~uplink_sender() { stop(); }
+
+void uplink_sender::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+void uplink_sender::finish() {
+  {
+    std::lock_guard lock(mutex_);
+    finish_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+uplink_counters uplink_sender::counters() const {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+bool uplink_sender::wait_for(double seconds) {
+  std::unique_lock lock(mutex_);
+  wake_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return stop_ || finish_; });
+  return !stop_;
+}
+
+bool uplink_sender::send_once() {
+  // A connection per attempt: cheap next to a POST, and a replaced or repaired file is picked up.
+  db::connection conn(path_, db::connection::open_mode::read_write_create, 2000);
+  const auto entries = db::read_outbox(conn, cfg_.max_batch_items);
+  const auto open = db::stored_in_progress(conn);
+  const double now_s = host_now_s();
+  std::optional<nlohmann::json> status;
+  if (board_) status = http::status_document(wearer_, board_->snapshot(now_s), version_, now_s);
+  const auto batch = build_batch(entries, open, status ? &*status : nullptr, now_s, cfg_.max_batch_bytes);
+  if (!batch.vanished.empty()) db::remove_outbox(conn, batch.vanished);
+  const auto answer = post_json(url_, "/api/v1/ingest", cfg_.token, batch.body, cfg_.timeout_s);
+  if (answer.status != 200)
+    throw std::runtime_error("the hub answered " + std::to_string(answer.status) + ": " + answer.body.substr(0, 200));
+  const auto a = read_answer(answer.body, batch.sent);
+  auto done = a.stored;
+  done.insert(done.end(), a.rejected.begin(), a.rejected.end());
+  db::remove_outbox(conn, done);
+  for (std::size_t i = 0; i < a.rejected.size() && i < 3; ++i)
+    log(log_level::warning, "uplink: the hub refused outbox row ", a.rejected[i].first, ": ", a.reasons[i],
+        " (dropped; it would never be stored)");
+  const auto left = db::outbox_size(conn);
+  std::lock_guard lock(mutex_);
+  ++counters_.posts_ok;
+  counters_.items_stored += a.stored.size();
+  counters_.items_rejected += a.rejected.size();
+  counters_.items_vanished += batch.vanished.size();
+  counters_.outbox_rows = left;
+  return batch.full || entries.size() == cfg_.max_batch_items;
+}
+
+void uplink_sender::run() {
+  double backoff_s = cfg_.retry_initial_s;
+  for (;;) {
+    bool finishing = false;  // as it was before this read of the outbox
+    {
+      std::lock_guard lock(mutex_);
+      if (stop_) return;
+      finishing = finish_;
+    }
+    bool more = false;
+    std::string error;
+    try {
+      more = send_once();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    bool was_failing = false;
+    {
+      std::lock_guard lock(mutex_);
+      was_failing = counters_.failing;
+      counters_.failing = !error.empty();
+      if (!error.empty()) {
+        ++counters_.posts_failed;
+        counters_.last_error = error;
+      }
+    }
+    if (error.empty()) {
+      if (was_failing) log(log_level::info, "uplink: the hub at ", cfg_.url, " takes the record again");
+      backoff_s = cfg_.retry_initial_s;
+      if (!more && finishing) return;
+      if (!more && !wait_for(cfg_.status_interval_s)) return;
+      continue;
+    }
+    if (finishing) return;
+    if (!was_failing)
+      log(log_level::warning, "uplink: ", error, "; the outbox keeps the record, retrying (backoff up to ",
+          cfg_.retry_max_s, " s)");
+    if (!wait_for(backoff_s)) return;
+    backoff_s = std::min(backoff_s * 2, cfg_.retry_max_s);
+  }
+}
+
+}  // namespace insoled::server::uplink

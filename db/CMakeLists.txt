@@ -11,6 +11,7 @@ insoled_library(insoled_db db
     episode_store.cpp
     episode_writer.cpp
     meta.cpp
+    outbox.cpp
     raw_minute_codec.cpp
     raw_minute_recorder.cpp
     reader_pool.cpp
@@ -24,3 +25,4 @@ insoled_library(insoled_db db
     transaction.cpp
     user_store.cpp
   DEPS insoled_daily insoled_classify insoled_insole SQLite::SQLite3 Threads::Threads)
+add_subdirectory(postgres)

@@ -23,6 +23,8 @@ packages=(
   libssl-dev openssl                    # HTTPS and WSS (server/http/tls_context); the tests make
                                         # their own certificate with the openssl command
   clang libclang-rt-14-dev              # libFuzzer targets (tests/fuzz, scripts/fuzz.sh)
+  postgresql libpq-dev                  # the clinic hub's database (docs/hub.md): libpq to build,
+                                        # the server for the tests, which start their own
 )
 
 missing=()

@@ -31,8 +31,9 @@ class http_server {
   // (http.allow_plain_remote). Throws std::runtime_error (one line; tls_error for the TLS files)
   // when the address cannot be bound or the certificate and key cannot be used.
   // `sample_period_s`: of the samples the status boards publish (0.01 at 100 Hz).
+  // `hub`: the clinic hub's store and ingest (request_handler.hpp); empty at home.
   http_server(const config::http_config& cfg, wearer_list wearers, access_gate* gate, std::string version,
-              double sample_period_s);
+              double sample_period_s, hub_parts hub = {});
   ~http_server();  // stops
 
   // Subscribes each wearer's stream to its status board. REQUIRES: before the link starts;

@@ -52,3 +52,8 @@ add_executable(bench_ws_load server/ws_load.cpp)
 target_link_libraries(bench_ws_load PRIVATE insoled_link nlohmann_json::nlohmann_json insoled_warnings)
 target_compile_definitions(bench_http_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
 target_compile_definitions(bench_ws_load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+
+# The off-feet targets (issue 13) on simulated cohorts and days and on recordings (a plain
+# analysis program; see its header).
+add_executable(off_feet_targets core/classify/off_feet_targets.cpp)
+target_link_libraries(off_feet_targets PRIVATE insoled_config insoled_sim insoled_classify insoled_warnings)

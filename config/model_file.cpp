@@ -22,6 +22,7 @@ constexpr std::size_t max_learn_blocks = 86400;
 // a threshold no insole reaches: windows up to 10 s, forces up to what ten saturated sensors give
 // (PROTOCOL.md section 4), COP speeds up to 100000 deg/s.
 constexpr std::size_t max_window_n = 1000;
+constexpr std::size_t max_stepping_hold_n = 6000;  // 1 minute
 constexpr double max_threshold_n = 10 * 102350.0;
 constexpr double max_cop_w_deg_s = 100000;
 
@@ -232,6 +233,9 @@ core::model model_from(const json& j) {
   m.off_feet.learn_blocks = o.contains("learn_blocks") ? count(o["learn_blocks"], "off_feet.learn_blocks") : 0;
   if (m.off_feet.learn_blocks > max_learn_blocks)
     throw field_error("off_feet.learn_blocks: expected at most " + std::to_string(max_learn_blocks) + " (a day of 1 s blocks)");
+  // Added within version 1: files written before it decide from the mean load alone.
+  m.off_feet.stepping_hold_n =
+      o.contains("stepping_hold_n") ? count_in(o["stepping_hold_n"], "off_feet.stepping_hold_n", 0, max_stepping_hold_n) : 0;
   const json& t = field(j, "", "tam");
   m.tam.left_th_n = number_in(field(t, "tam", "left_th_n"), "tam.left_th_n", 0, max_threshold_n);
   m.tam.right_th_n = number_in(field(t, "tam", "right_th_n"), "tam.right_th_n", 0, max_threshold_n);
@@ -257,7 +261,8 @@ std::string model_to_json(const core::model& m) {
                   {"group", m.group},
                   {"factors", factors_json(m.factors)},
                   {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction},
-                                {"window_n", m.off_feet.window_n}, {"learn_blocks", m.off_feet.learn_blocks}}},
+                                {"window_n", m.off_feet.window_n}, {"learn_blocks", m.off_feet.learn_blocks},
+                                {"stepping_hold_n", m.off_feet.stepping_hold_n}}},
                   {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
                   {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}, {"factors", factors_json(m.cop_w_factors)}}},
                   {"ann", ann_json(m.ann)},

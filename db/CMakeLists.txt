@@ -10,6 +10,7 @@ insoled_library(insoled_db db
     episode_row.cpp
     episode_store.cpp
     episode_writer.cpp
+    learnt_state_store.cpp
     meta.cpp
     raw_minute_codec.cpp
     raw_minute_recorder.cpp

@@ -137,6 +137,19 @@ CREATE TABLE access_log (
 );
 CREATE INDEX access_log_time ON access_log (t_s);
 )sql",
+    // 6 (MERGE NOTE: this is the learnt-state migration of branch cls; the hub branch's outbox
+    // table takes number 6 on main, so at the merge this entry becomes the 7th, after it):
+    // what the daemon's pipeline learnt about the wearer and the insole (db/learnt_state_store.hpp),
+    // one row, tagged with the configuration's identity.
+    R"sql(
+CREATE TABLE learnt_state (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  identity TEXT NOT NULL,
+  saved_t_s REAL NOT NULL,
+  standing_block_means BLOB NOT NULL,
+  swing_zero_n BLOB
+);
+)sql",
 };
 
 }  // namespace

@@ -7,12 +7,14 @@
 //   3: raw_minutes keyed by (minute_t_s, first_t_s), data as db/raw_minute_codec.hpp
 //   4: meta (key/value facts about the file: the wearer's id, db/meta.hpp)
 //   5: users, api_tokens, sessions, access_log (the clinicians' logins, server/auth/)
+//   6: learnt_state (what the pipeline learnt about the wearer and insole, db/learnt_state_store.hpp;
+//      branch cls: becomes 7 when merged after the outbox table)
 
 namespace insoled::db {
 
 class connection;
 
-inline constexpr int schema_version = 5;
+inline constexpr int schema_version = 6;
 
 // Brings the file to `target` (default: the latest), each step in its own transaction, which
 // reads the version again under the write lock (so connections that migrate the same file at

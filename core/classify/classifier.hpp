@@ -5,6 +5,7 @@
 #include <memory>
 #include <string_view>
 
+#include "core/classify/off_feet.hpp"
 #include "core/signal/factors.hpp"
 #include "core/recording/recording.hpp"
 
@@ -28,6 +29,10 @@ class classifier {
   virtual void reset() = 0;
   // "tam", "cop_w" or "ann".
   virtual std::string_view name() const = 0;
+  // What it has learnt about the wearer (the off-feet rule's standing load), to be kept across
+  // a restart; restore() puts it back. The bare methods learn nothing.
+  virtual off_feet_learnt learnt() const { return {}; }
+  virtual void restore(const off_feet_learnt&) {}
 };
 
 }  // namespace insoled::core

@@ -20,7 +20,7 @@ class model_classifier final : public classifier {
   // that the off-feet rule can learn the wearer's load from what the method calls walking.
   classification classify(const factor_values& f) override {
     const classification method = inner_->classify(f);
-    if (off_.push(f.grf_n, method.state == state::walking)) {
+    if (off_.push(f.grf_l_n, f.grf_r_n, method.state == state::walking)) {
       filter_.reset();
       return {state::off_feet, 0.0};
     }
@@ -32,6 +32,8 @@ class model_classifier final : public classifier {
     off_.reset();
   }
   std::string_view name() const override { return inner_->name(); }
+  off_feet_learnt learnt() const override { return off_.learnt(); }
+  void restore(const off_feet_learnt& l) override { off_.restore(l); }
 
  private:
   std::unique_ptr<classifier> inner_;

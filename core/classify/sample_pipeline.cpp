@@ -60,6 +60,15 @@ std::span<const pipeline_sample> sample_pipeline::finish() {
   return released_;
 }
 
+wearer_learnt sample_pipeline::learnt() const {
+  return {classifier_->learnt(), factors_.swing_zeros_n()};
+}
+
+void sample_pipeline::restore(const wearer_learnt& l) {
+  classifier_->restore(l.off_feet);
+  if (l.swing_zero_n) factors_.restore_swing_zeros(*l.swing_zero_n);
+}
+
 void sample_pipeline::release() {
   while (bridge_.ready()) {
     pipeline_sample p = std::move(pending_.front());

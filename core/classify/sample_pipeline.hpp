@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,15 @@ struct pipeline_sample {
   double walking_probability = 0;    // the classifier's, in [0, 1]
   force_array force_n{};             // calibrated forces, sensor order
   factor_values factors;             // of this sample
+};
+
+// What the pipeline has learnt about the wearer and their insole, as opposed to the stream: kept
+// in the daemon's database across a restart (db/learnt_state_store.hpp).
+struct wearer_learnt {
+  off_feet_learnt off_feet;                  // the standing load (core/classify/off_feet.hpp)
+  std::optional<force_array> swing_zero_n;   // the sensors' zeros (core/signal/swing_zero.hpp)
+
+  bool operator==(const wearer_learnt&) const = default;
 };
 
 class sample_pipeline {
@@ -57,6 +67,11 @@ class sample_pipeline {
   std::span<const pipeline_sample> finish();
 
   std::string_view method() const { return classifier_->name(); }
+
+  wearer_learnt learnt() const;
+  // Puts back what an earlier run learnt (before the first sample; what the model does not use is
+  // ignored).
+  void restore(const wearer_learnt& l);
   std::size_t lag_samples() const { return bridge_.lag_samples(); }
 
  private:

@@ -200,6 +200,7 @@ void fit_thresholds(model& m, const training_options& opt, const std::vector<fac
   m.off_feet.standing_load_n = *mid;
   m.off_feet.fraction = opt.off_feet_fraction;
   m.off_feet.learn_blocks = opt.off_feet_learn_blocks;
+  m.off_feet.stepping_hold_n = opt.off_feet_stepping_hold_n;
   m.tam = fit_tam(calibration);                                                  // eq. 14
   m.cop_w_threshold_deg_s = fit_cop_w_threshold(cop_w_standing, cop_w_walking);  // eq. 15
 }

@@ -28,6 +28,9 @@ struct training_options {
   // off_feet_params::learn_blocks of the model: the off-feet rule learns the wearer's own load
   // from the last this many on-feet blocks of 1 s (600 = 10 minutes). 0 = the cohort's load.
   std::size_t off_feet_learn_blocks = 600;
+  // off_feet_params::stepping_hold_n: off feet only after this many samples without a step
+  // (300 = 3 s; 0 = the mean-load rule alone).
+  std::size_t off_feet_stepping_hold_n = 300;
   ann_training_options ann;               // its seed is replaced by `seed`
   // Augmentation of the ANN's training recordings (not the validation or test ones): each one's
   // GRF input is multiplied by a gain drawn log-uniformly from [1 / (1 + s), 1 + s], seeded, so the

@@ -60,6 +60,15 @@ void factor_stream::reset() {
   current_ = factor_values{};
 }
 
+std::optional<force_array> factor_stream::swing_zeros_n() const {
+  if (!zero_) return std::nullopt;
+  return zero_->zeros_n();
+}
+
+void factor_stream::restore_swing_zeros(const force_array& zeros_n) {
+  if (zero_) zero_->restore(zeros_n);
+}
+
 void factor_stream::restart_window() {
   window_fill_ = 0;
   window_next_ = 0;

@@ -68,6 +68,11 @@ class factor_stream {
 
   const factor_params& params() const { return params_; }
 
+  // The learnt swing zeros (core/signal/swing_zero.hpp), nullopt when swing_zero_ratio is 0;
+  // restore_swing_zeros sets them (ignored when it is 0). reset() forgets them.
+  std::optional<force_array> swing_zeros_n() const;
+  void restore_swing_zeros(const force_array& zeros_n);
+
  private:
   void restart_window();
 

@@ -14,6 +14,12 @@ swing_zero::swing_zero(double ratio, double fs_hz)
   assert(fs_hz > 0);
 }
 
+void swing_zero::restore(const force_array& zeros_n) {
+  for (std::size_t k = 0; k < sensor_count; ++k)
+    zero_n_[k] = std::isfinite(zeros_n[k]) ? std::clamp(zeros_n[k], 0.0, max_zero_n) : 0.0;
+  run_ = {0, 0};
+}
+
 force_array swing_zero::push(const force_array& raw_n) {
   force_array out;
   for (std::size_t k = 0; k < sensor_count; ++k) out[k] = std::max(0.0, raw_n[k] - zero_n_[k]);

@@ -37,6 +37,10 @@ class swing_zero {
 
   // Sensor k's zero in N (0 until a swing of its foot has ended).
   double zero_n(std::size_t k) const { return zero_n_[k]; }
+  const force_array& zeros_n() const { return zero_n_; }
+  // Sets every zero (a restart: what was learnt before it), each clamped to [0, max_zero_n];
+  // a swing in progress is forgotten.
+  void restore(const force_array& zeros_n);
 
  private:
   double ratio_;

@@ -11,6 +11,7 @@ insoled_library(insoled_sim core/sim
     sim_measurement.cpp
     sim_off_feet.cpp
     sim_rollover.cpp
+    sim_sensor_fault.cpp
     sim_source.cpp
     sim_standing.cpp
     sim_trial.cpp

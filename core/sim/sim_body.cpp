@@ -111,6 +111,7 @@ body_sample body_model::step() {
       out.heel_strikes = gait_->take_heel_strikes();
       out.swing = {gait_->in_swing(foot_side::left), gait_->in_swing(foot_side::right)};
       out.state = (pt >= plan.label_start_s && pt < plan.label_end_s) ? 1 : 0;
+      out.walk_s = pt - plan.first_foot_off_s;
       if (!settled_ && pt >= plan.last_heel_strike_s) {
         // Settling after the stop: more sway for a second or two (paper section 4).
         standing_.excite(w_->group == sim_group::patient ? 2.0 : 1.0, 0.8);

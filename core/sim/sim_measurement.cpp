@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/sim/sim_smooth.hpp"
+
 namespace insoled::core {
 
 measurement_params clean_insole() { return {}; }
@@ -22,7 +24,20 @@ measurement_params noisy_insole() {
 measurement::measurement(const wearer& w, measurement_params p, seeded_rng rng, double fs_hz)
     : gain_(w.sensor_gain), p_(std::move(p)), rng_(rng), dt_s_(1.0 / fs_hz) {}
 
-void measurement::measure(const force_array& true_n, adc_array& adc, force_array& read_n) {
+double measurement::initiation_gain(std::optional<double> walk_s) const {
+  if (p_.initiation_dip_share <= 0 || !walk_s || *walk_s < 0) return 1;
+  // Averaged over a second a walk carries about 0.78 of the quiet-standing load (one foot at a
+  // time, the mid-stance valley; docs/simulator.md), so reading g of it gives 0.78 g.
+  constexpr double walking_share = 0.78;
+  const double g_min = std::min(1.0, p_.initiation_dip_share / walking_share);
+  const double t = *walk_s;
+  const double depth = t < 0.4 ? smoothstep(t / 0.4) : t < 2.0 ? 1.0 : 1 - smoothstep((t - 2.0) / 1.5);
+  return 1 - (1 - g_min) * depth;
+}
+
+void measurement::measure(const force_array& true_n, adc_array& adc, force_array& read_n,
+                          std::optional<double> walk_s) {
+  const double reads = initiation_gain(walk_s);
   for (std::size_t f = 0; f < 2; ++f) {
     if (hold_left_[f] > 0) {
       --hold_left_[f];
@@ -35,7 +50,7 @@ void measurement::measure(const force_array& true_n, adc_array& adc, force_array
     if (hold_left_[foot] > 0) {
       adc[i] = last_adc_[i];
     } else {
-      double f = true_n[i] * gain_[i];
+      double f = true_n[i] * gain_[i] * reads;
       const double white = p_.noise_knee_n > 0 ? p_.noise_sd_n * std::min(1.0, f / p_.noise_knee_n) : p_.noise_sd_n;
       f += rng_.normal() * (white + p_.noise_rel * f);
       f = std::max(0.0, f);

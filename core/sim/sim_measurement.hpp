@@ -4,6 +4,8 @@
 // ADC with the divider curve of PROTOCOL.md section 4 (forces go to counts and back through
 // calibration::to_adc / to_newtons, so quantisation and saturation are those of the real chain).
 
+#include <optional>
+
 #include "core/insole/calibration.hpp"
 #include "core/base/seeded_rng.hpp"
 #include "core/sim/sim_wearer.hpp"
@@ -20,6 +22,11 @@ struct measurement_params {
   double hold_per_s = 0;           // rate of per-foot dropouts that repeat the last reading
   double hold_mean_s = 0.05;       // mean length of such a dropout
   double saturation_n = 120;       // FSR full scale: force soft-limited to this (N)
+  // > 0: an insole that reads low during the first strides of every walk (in early strides the
+  // load sits under the midfoot and between the five sensors): from the first foot-off the
+  // sensors read less, most from 0.4 s to 2 s, back to normal by 3.5 s, so deep that the force sum
+  // averaged over 1 s dips to about this share of quiet standing (0.4: 40 %). 0 = off.
+  double initiation_dip_share = 0;
   calibration cal;                 // counts <-> newtons
 };
 
@@ -37,7 +44,13 @@ class measurement {
   measurement(const wearer& w, measurement_params p, seeded_rng rng, double fs_hz = 100);
 
   // True site loads (N) in; ADC counts and the calibrated forces they read back as out.
-  void measure(const force_array& true_n, adc_array& adc, force_array& read_n);
+  // `walk_s`: seconds since the first foot-off of the walk in progress (negative before it;
+  // nullopt when not walking), for initiation_dip_share.
+  void measure(const force_array& true_n, adc_array& adc, force_array& read_n,
+               std::optional<double> walk_s = std::nullopt);
+
+  // The share the sensors read at `walk_s` (initiation_dip_share; 1 when off).
+  double initiation_gain(std::optional<double> walk_s) const;
 
   const measurement_params& params() const { return p_; }
 

@@ -30,8 +30,9 @@ std::unique_ptr<simulator> make_simulator(const sim_source_params& p) {
   wearer w = make_wearer(p.group, p.group == sim_group::patient ? "P01" : "H01", rng);
   auto plan = p.scenario == sim_scenario::trials ? make_endless_trials_source() : make_day_source(w);
   const auto limit = static_cast<std::uint64_t>(std::llround(p.hours * 3600 * 100));
-  return std::make_unique<simulator>(std::move(w), std::move(plan), p.noisy_insole ? noisy_insole() : clean_insole(),
-                                     p.seed, 100, limit);
+  auto m = p.noisy_insole ? noisy_insole() : clean_insole();
+  m.initiation_dip_share = p.initiation_dip_share;
+  return std::make_unique<simulator>(std::move(w), std::move(plan), std::move(m), p.seed, 100, limit);
 }
 
 }  // namespace

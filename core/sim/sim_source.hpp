@@ -17,6 +17,7 @@ struct sim_source_params {
   sim_group group = sim_group::healthy;
   std::uint64_t seed = 1;
   bool noisy_insole = false;       // noisy_insole() instead of clean_insole()
+  double initiation_dip_share = 0; // measurement_params::initiation_dip_share (0 = off)
   sim_scenario scenario = sim_scenario::day;
   wire_format format = wire_format::binary;
   link_fault_spec faults{};        // parse_link_fault_spec("bluetooth", ...) for a realistic link

@@ -44,7 +44,7 @@ const sim_sample& simulator::next() {
   sample_.state = b.state;
   sample_.heel_strikes = b.heel_strikes;
   sample_.swing = b.swing;
-  measurement_.measure(b.force_n, sample_.adc, sample_.force_n);
+  measurement_.measure(b.force_n, sample_.adc, sample_.force_n, b.walk_s);
   sample_.activity = body_.current_activity();
   if (!done_) advance_activity();
   return sample_;

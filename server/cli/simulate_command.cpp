@@ -23,6 +23,11 @@ void add_simulate_common_options(CLI::App& app, simulate_common& c) {
                  "Measurement model: clean (the paper's rig) or noisy (a consumer pressure insole)")
       ->check(CLI::IsMember({"clean", "noisy"}))
       ->capture_default_str();
+  app.add_option("--initiation-dip", c.initiation_dip,
+                 "An insole that reads low in the first strides of every walk: the 1 s mean force sum "
+                 "dips to about this share of quiet standing (e.g. 0.4; 0 = off)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
 }
 
 void add_simulate_command(CLI::App& app, command_registry& out) {

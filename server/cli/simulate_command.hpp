@@ -17,6 +17,7 @@ struct simulate_common {
   std::uint64_t seed = 1;
   std::string insole = "clean";   // clean | noisy
   std::string patient_type = "hemiparetic";  // hemiparetic | parkinsonian | mixed (patients only)
+  double initiation_dip = 0;  // measurement_params::initiation_dip_share (0 = off)
   core::patient_type sim_patient_type() const {
     return patient_type == "parkinsonian" ? core::patient_type::parkinsonian
            : patient_type == "mixed"      ? core::patient_type::mixed
@@ -26,7 +27,9 @@ struct simulate_common {
     return group == "patient" ? core::sim_group::patient : core::sim_group::healthy;
   }
   core::measurement_params measurement() const {
-    return insole == "noisy" ? core::noisy_insole() : core::clean_insole();
+    auto m = insole == "noisy" ? core::noisy_insole() : core::clean_insole();
+    m.initiation_dip_share = initiation_dip;
+    return m;
   }
 };
 

@@ -42,6 +42,7 @@ int run_stream(const stream_options& o) {
   p.group = o.common.sim_group();
   p.seed = o.common.seed;
   p.noisy_insole = o.common.insole == "noisy";
+  p.initiation_dip_share = o.common.initiation_dip;
   p.scenario = o.scenario == "trials" ? core::sim_scenario::trials : core::sim_scenario::day;
   p.format = o.format == "text" ? core::wire_format::text : core::wire_format::binary;
   p.faults = *faults;

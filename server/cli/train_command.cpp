@@ -86,6 +86,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
                   "Off feet judged against the wearer's load, learnt from the last N on-feet seconds (default 600, 0 = the "
                   "training cohort's load)")
       ->check(CLI::Range(0, 86400));
+  sub->add_option("--off-feet-stepping-hold-n", args->opt.off_feet_stepping_hold_n,
+                  "Off feet only after this many samples without a step, a foot loading up after it was unloaded "
+                  "(default 300 = 3 s; 0 = the mean load alone)")
+      ->check(CLI::Range(0, 6000));
   sub->add_option("--grf-gain-spread", args->opt.grf_gain_spread,
                   "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s] (default 0.4, 0 = off)")
       ->check(CLI::Range(0.0, 4.0));

@@ -20,6 +20,7 @@
 #include "server/auth/auth_service.hpp"
 #include "server/http/auth_gate.hpp"
 #include "server/daemon/classifier_setup.hpp"
+#include "server/daemon/learnt_state_keeper.hpp"
 #include "server/http/http_server.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/link/live_link.hpp"
@@ -123,6 +124,9 @@ int run_daemon(const config::daemon_config& c) {
       log(log_level::warning, "insoled: serving plain HTTP on ", c.http.bind,
           " (http.allow_plain_remote): logins and patient data cross the network unencrypted");
   }
+  // What the pipeline learnt about the wearer before a restart; kept while it runs.
+  std::unique_ptr<learnt_state_keeper> learnt;
+  if (!c.storage.database.empty()) learnt = std::make_unique<learnt_state_keeper>(c, *pipeline, status);
   auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
                              status, sink);
 
@@ -134,6 +138,7 @@ int run_daemon(const config::daemon_config& c) {
   });
   link->start();
   io.run();  // returns once the link has stopped and its last handler has run
+  if (learnt) learnt->save();  // the pipeline lives on in `link` until the end of this scope
   const bool stored = !sink || sink->flush();
   if (server) server->stop();
   log_summary(status.snapshot(host_now_s()));

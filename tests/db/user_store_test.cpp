@@ -51,7 +51,7 @@ TEST(user_store, version_5_adds_the_login_tables_to_a_version_3_file_and_keeps_i
   db::connection c(dir.file("db"));
   db::migrate(c, 3);
   c.exec("INSERT INTO gaps (start_t_s, end_t_s) VALUES (1, 2)");
-  db::migrate(c);
+  db::migrate(c, 5);
   EXPECT_EQ(c.user_version(), 5);
   EXPECT_EQ(count(c, "gaps"), 1);
   for (const char* t : {"users", "api_tokens", "sessions", "access_log"}) EXPECT_EQ(count(c, t), 0) << t;

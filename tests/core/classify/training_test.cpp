@@ -176,9 +176,11 @@ TEST(make_classifier, off_feet_comes_first_and_unknown_methods_give_null) {
   auto c = make_classifier(m, classifier_method::cop_w);
   factor_values f;
   f.grf_n = 19.9;
+  f.grf_l_n = f.grf_r_n = 19.9 / 2;
   f.cop_w_deg_s = 500;
   EXPECT_EQ(c->classify(f).state, state::off_feet);
   f.grf_n = 20;
+  f.grf_l_n = f.grf_r_n = 10;
   EXPECT_EQ(c->classify(f).state, state::walking);
 }
 
@@ -206,7 +208,13 @@ TEST(make_classifier, a_light_wearers_walk_is_not_off_feet_once_the_load_is_lear
   };
   EXPECT_EQ(off_feet_share_of_walking(m, learnt_from_s), 0.0);
   EXPECT_LE(off_feet_share_of_walking(m, 0), 2.0 / 6.0 + 0.01);
+  // Without the learning, the stepping rule alone (the training default: 3 s without a step)
+  // keeps the walk on the feet from its first step; the mean-load rule alone calls
+  // nearly all of it off feet.
   m.off_feet.learn_blocks = 0;
+  ASSERT_EQ(m.off_feet.stepping_hold_n, 300u);
+  EXPECT_LE(off_feet_share_of_walking(m, 0), 0.1);
+  m.off_feet.stepping_hold_n = 0;
   EXPECT_GT(off_feet_share_of_walking(m, 0), 0.9);
 }
 

@@ -1,5 +1,7 @@
 insoled_add_test(core_sim_tests
   SOURCES
+    sensor_faults_test.cpp
+    sim_initiation_dip_test.cpp
     sim_link_faults_test.cpp
     sim_parkinsonian_test.cpp
     sim_walk_plan_test.cpp

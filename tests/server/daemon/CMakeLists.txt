@@ -4,11 +4,12 @@ insoled_add_test(daemon_tests
     daemon_kill_test.cpp
     daemon_storage_test.cpp
     import_command_test.cpp
+    learnt_state_test.cpp
     replay_timeline_test.cpp
     run_command_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/server/link/frame_script.cpp
     ${PROJECT_SOURCE_DIR}/tests/server/link/link_harness.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
-  LIBS insoled_link insoled_db util)
+  LIBS insoled_link insoled_db insoled_sim util)
 add_dependencies(daemon_tests insoled)

@@ -1,0 +1,265 @@
+// The off-feet targets of issue 13 (docs/classifiers.md, "Off feet") measured on simulated
+// cohorts and days (made in memory) and on recordings, with a model as the daemon runs it
+// (off feet, the method, the post-filter, the bridge: classify_recording). An analysis program,
+// not part of the daemon; one line per data set:
+//   walking samples called off feet (and how many in the first 4 s of a walk, in how many runs),
+//   off-feet samples detected (all, and those 1 s or more after the start of their run),
+//   standing and walking accuracy.
+//   usage: off_feet_targets --model M.json [--hold-n N] [--method ann|tam|cop_w] [--unfiltered]
+//                           [--dip SHARE] [--scale GAIN] DATA...
+//   DATA:  trials:GROUP:SUBJECTS:TRIALS:SEED:INSOLE[:DISTANCE_M:TURN_EVERY_M]   (GROUP healthy|patient|pd)
+//          day:GROUP:HOURS:SEED:INSOLE
+//          faultweek:GROUP:HOURS:SEED:INSOLE   the sensor-fault detector (core/signal/sensor_faults.hpp)
+//                 over simulated days, streamed: its alarms (false ones without --fault) and, with
+//                 --fault, the walking seconds until the injected sensor shows a fault
+//          a recording or a folder of them; every data set's forces times --scale
+//   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy, sensor 0-9) in
+//          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "config/model_file.hpp"
+#include "core/classify/make_classifier.hpp"
+#include "core/recording/recording_reader.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/signal/sensor_faults.hpp"
+#include "core/sim/sim_day.hpp"
+#include "core/sim/sim_sensor_fault.hpp"
+#include "core/sim/sim_trial.hpp"
+
+using namespace insoled;
+
+namespace {
+
+bool print_misses = false;
+double dump_from_s = -1, dump_to_s = -1;  // --dump FROM:TO: the per-foot sums, label and decision  // --misses: each run of missed off-feet samples (after their first second)
+
+struct tally {
+  std::size_t walk = 0, walk_off = 0, walk_off_early = 0, walk_off_runs = 0;
+  std::size_t off = 0, off_hit = 0, late = 0, late_hit = 0;
+  std::size_t stand = 0, stand_ok = 0, walk_ok = 0;
+  std::size_t recordings = 0;
+
+  void add(const core::recording& rec, const std::vector<core::state>& pred) {
+    ++recordings;
+    std::int8_t prev = -2;
+    double run_start = 0;
+    bool in_run = false;
+    for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+      const auto& s = rec.samples[i];
+      if (s.state != prev) {
+        prev = s.state;
+        run_start = s.t_s;
+        in_run = false;
+      }
+      const int p = static_cast<int>(pred[i]);
+      if (s.t_s >= dump_from_s && s.t_s <= dump_to_s) {
+        double l = 0, r = 0;
+        for (std::size_t k = 0; k < 5; ++k) {
+          l += s.force_n[k];
+          r += s.force_n[5 + k];
+        }
+        std::printf("    %.2f L %.1f R %.1f ref %d pred %d\n", s.t_s, l, r, s.state, p);
+      }
+      if (s.state == 1) {
+        ++walk;
+        walk_ok += p == 1;
+        if (p == 2) {
+          ++walk_off;
+          walk_off_early += s.t_s - run_start < 4.0;
+          walk_off_runs += !in_run;
+          if (print_misses && !in_run) std::printf("  walking called off feet at %.2f s (%.2f s into the walk)\n", s.t_s, s.t_s - run_start);
+          in_run = true;
+        } else {
+          in_run = false;
+        }
+      } else if (s.state == 0) {
+        ++stand;
+        stand_ok += p == 0;
+      } else if (s.state == 2) {
+        ++off;
+        off_hit += p == 2;
+        if (s.t_s - run_start >= 1.0) {
+          ++late;
+          late_hit += p == 2;
+          if (print_misses && p != 2 && (i == 0 || static_cast<int>(pred[i - 1]) == 2 || rec.samples[i - 1].state != 2)) {
+            std::size_t j = i;
+            double grf = 0;
+            while (j < rec.samples.size() && rec.samples[j].state == 2 && static_cast<int>(pred[j]) != 2) {
+              for (double f : rec.samples[j].force_n) grf += f;
+              ++j;
+            }
+            std::printf("  missed off feet at %.2f s (%.2f s into the run): %zu samples, mean GRF %.1f N, called %d\n",
+                        s.t_s, s.t_s - run_start, j - i, grf / static_cast<double>(j - i), p);
+          }
+        }
+      }
+    }
+  }
+};
+
+double pct(std::size_t a, std::size_t n) { return n ? 100.0 * static_cast<double>(a) / static_cast<double>(n) : 0.0; }
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string x; std::getline(in, x, ':');) out.push_back(x);
+  return out;
+}
+
+core::measurement_params insole(const std::string& name, double dip) {
+  auto m = name == "noisy" ? core::noisy_insole() : core::clean_insole();
+  m.initiation_dip_share = dip;
+  return m;
+}
+
+core::sim_group group_of(const std::string& g) { return g == "healthy" ? core::sim_group::healthy : core::sim_group::patient; }
+core::patient_type kind_of(const std::string& g) {
+  return g == "pd" ? core::patient_type::parkinsonian : core::patient_type::hemiparetic;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string model_path, method_name = "ann";
+  long hold_n = -1;
+  double fraction = -1;
+  bool filtered = true;
+  double dip = 0, scale = 1;
+  std::vector<std::string> data;
+  core::sensor_fault_injection fault;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&] {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return std::string(argv[++i]);
+    };
+    if (a == "--model") model_path = value();
+    else if (a == "--hold-n") hold_n = std::stol(value());
+    else if (a == "--fraction") fraction = std::stod(value());
+    else if (a == "--method") method_name = value();
+    else if (a == "--unfiltered") filtered = false;
+    else if (a == "--misses") print_misses = true;
+    else if (a == "--fault") {
+      const auto f = split(value());
+      fault.kind = *core::parse_injected_fault(f.at(0));
+      fault.sensor = std::stoul(f.at(1));
+      if (f.size() > 2) fault.stuck_n = std::stod(f[2]);
+    }
+    else if (a == "--dump") {
+      const auto v = value();
+      dump_from_s = std::stod(v.substr(0, v.find(':')));
+      dump_to_s = std::stod(v.substr(v.find(':') + 1));
+    }
+    else if (a == "--dip") dip = std::stod(value());
+    else if (a == "--scale") scale = std::stod(value());
+    else data.push_back(a);
+  }
+  if (model_path.empty() || data.empty()) {
+    std::fprintf(stderr, "usage: off_feet_targets --model M.json [--hold-n N] [--method M] [--unfiltered] [--dip S] [--scale G] DATA...\n");
+    return 2;
+  }
+  core::model m = config::load_model(model_path);
+  if (hold_n >= 0) m.off_feet.stepping_hold_n = static_cast<std::size_t>(hold_n);
+  if (fraction >= 0) m.off_feet.fraction = fraction;
+  const auto method = *core::parse_method(method_name);
+  filtered = filtered && core::filter_of(m, method).enabled();
+  for (const auto& d : data) {
+    tally t;
+    const auto parts = split(d);
+    const auto run = [&](core::recording rec) {
+      core::sensor_fault_injector inject(fault, 11);
+      for (auto& s : rec.samples) {
+        for (auto& x : s.force_n) x *= scale;
+        inject.apply(s.t_s, s.force_n);
+      }
+      t.add(rec, core::classify_recording(m, method, filtered, rec));
+    };
+    if (parts[0] == "trials" && parts.size() >= 6) {
+      core::trial_params p;
+      if (parts.size() >= 8) {
+        p.distance_m = std::stod(parts[6]);
+        p.turn_every_m = std::stod(parts[7]);
+      }
+      const auto seed = std::stoull(parts[4]);
+      for (const auto& w : core::make_cohort(group_of(parts[1]), std::stoi(parts[2]), seed, kind_of(parts[1])))
+        for (int k = 1; k <= std::stoi(parts[3]); ++k) run(core::simulate_trial(w, k, seed, insole(parts[5], dip), p));
+    } else if (parts[0] == "faultweek" && parts.size() == 5) {
+      const auto seed = std::stoull(parts[3]);
+      core::seeded_rng rng(seed);
+      auto w = core::make_wearer(group_of(parts[1]), parts[1] == "healthy" ? "H01" : "P01", rng, kind_of(parts[1]));
+      const auto limit = static_cast<std::uint64_t>(std::stod(parts[2]) * 3600 * 100);
+      core::simulator sim(w, core::make_day_source(w), insole(parts[4], dip), seed, 100, limit);
+      const core::calibration cal;
+      core::force_array full_scale;
+      for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
+      core::sensor_fault_detector detector(full_scale, 100);
+      core::sensor_fault_injector inject(fault, 11);
+      std::size_t alarms = 0, alarm_samples = 0, walking_samples = 0;
+      double detect_walking_s = -1;
+      while (!sim.done()) {
+        const auto& s = sim.next();
+        auto forces = s.force_n;
+        for (auto& x : forces) x *= scale;
+        inject.apply(s.t_s, forces);
+        walking_samples += s.state == 1;
+        if (detector.push(forces)) {
+          for (std::size_t k = 0; k < core::sensor_count; ++k)
+            if (detector.faults()[k] != core::sensor_fault::none && (fault.kind == core::injected_fault::none || k != fault.sensor)) {
+              ++alarms;
+              std::printf("  alarm at %.1f s: sensor %s %s\n", s.t_s, std::string(core::sensor_names[k]).c_str(),
+                          std::string(core::fault_name(detector.faults()[k])).c_str());
+            }
+        }
+        for (std::size_t k = 0; k < core::sensor_count; ++k)
+          if (detector.faults()[k] != core::sensor_fault::none && (fault.kind == core::injected_fault::none || k != fault.sensor)) ++alarm_samples;
+        if (fault.kind != core::injected_fault::none && detect_walking_s < 0 &&
+            detector.faults()[fault.sensor] != core::sensor_fault::none)
+          detect_walking_s = static_cast<double>(walking_samples) / 100;
+      }
+      std::printf("%s: %.1f h, walking %.1f min; false alarms %zu (%.1f sensor-s); injected sensor faulty after %.1f s of walking (%s)\n",
+                  d.c_str(), std::stod(parts[2]), static_cast<double>(walking_samples) / 6000, alarms,
+                  static_cast<double>(alarm_samples) / 100, detect_walking_s,
+                  std::string(core::fault_name(detector.faults()[fault.sensor])).c_str());
+      std::fflush(stdout);
+      continue;
+    } else if (parts[0] == "day" && parts.size() == 5) {
+      const auto seed = std::stoull(parts[3]);
+      core::seeded_rng rng(seed);
+      auto w = core::make_wearer(group_of(parts[1]), parts[1] == "healthy" ? "H01" : "P01", rng, kind_of(parts[1]));
+      const auto limit = static_cast<std::uint64_t>(std::stod(parts[2]) * 3600 * 100);
+      core::simulator sim(w, core::make_day_source(w), insole(parts[4], dip), seed, 100, limit);
+      core::recording rec;
+      rec.header = sim.header();
+      rec.samples.reserve(limit);
+      while (!sim.done()) rec.samples.push_back(core::to_recorded(sim.next()));
+      run(rec);
+    } else {
+      std::vector<std::string> files;
+      if (std::filesystem::is_directory(d)) {
+        for (const auto& e : std::filesystem::directory_iterator(d))
+          if (e.path().extension() == ".csv") files.push_back(e.path().string());
+      } else {
+        files.push_back(d);
+      }
+      for (const auto& f : files) {
+        run(core::read_recording(f));
+      }
+    }
+    std::printf("%s: %zu recordings; walking %zu, off feet %zu (%.3f %%; %zu in the first 4 s, %zu runs); "
+                "off-feet %zu detected %.2f %%, after 1 s %zu detected %.2f %%; standing %.2f %%, walking %.2f %%\n",
+                d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs,
+                t.off, pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand),
+                pct(t.walk_ok, t.walk));
+    std::fflush(stdout);
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "off_feet_targets: %s\n", e.what());
+  return 1;
+}

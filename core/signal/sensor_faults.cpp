@@ -1,0 +1,121 @@
+#include "core/signal/sensor_faults.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace insoled::core {
+
+std::string_view fault_name(sensor_fault f) {
+  switch (f) {
+    case sensor_fault::none: return "none";
+    case sensor_fault::dead: return "dead";
+    case sensor_fault::stuck: return "stuck";
+    case sensor_fault::saturated: return "saturated";
+    case sensor_fault::erratic: return "erratic";
+  }
+  return "none";
+}
+
+sensor_fault_detector::sensor_fault_detector(const force_array& full_scale_n, double fs_hz)
+    : full_scale_n_(full_scale_n), fs_hz_(fs_hz) {
+  assert(fs_hz > 0);
+  peak_ema_n_.fill(initial_peak_n);
+}
+
+void sensor_fault_detector::reset() {
+  for (auto& c : cycle_) c = cycle{};
+  have_prev_ = false;
+}
+
+sensor_fault sensor_fault_detector::verdict(const cycle& c) const {
+  const double n = static_cast<double>(c.samples);
+  if (static_cast<double>(c.at_full_scale) >= 0.5 * n) return sensor_fault::saturated;
+  if (c.max_n < dead_share * c.rest_peak_n) return sensor_fault::dead;
+  if (c.max_n - c.min_n <= stuck_range_n) return sensor_fault::stuck;
+  double others[4];
+  for (int j = 0; j < 4; ++j) others[j] = c.rest_change_n[j] / n;
+  std::nth_element(others, others + 2, others + 4);
+  const double median = 0.5 * (others[1] + others[2]);  // of four: the mean of the middle two
+  const double own = c.change_n / n;
+  if (own > erratic_min_n && own > erratic_ratio * std::max(median, 0.02)) return sensor_fault::erratic;
+  return sensor_fault::none;
+}
+
+bool sensor_fault_detector::record(std::size_t k, sensor_fault v) {
+  auto& r = recent_[k];
+  r[static_cast<std::size_t>(recent_next_[k])] = v;
+  recent_next_[k] = (recent_next_[k] + 1) % window;
+  recent_n_[k] = std::min(recent_n_[k] + 1, window);
+  int faulty = 0;
+  std::array<int, 5> by_kind{};
+  for (int i = 0; i < recent_n_[k]; ++i) {
+    const auto f = r[static_cast<std::size_t>(i)];
+    faulty += f != sensor_fault::none;
+    ++by_kind[static_cast<std::size_t>(f)];
+  }
+  sensor_fault now = faults_[k];
+  for (std::size_t f = 1; f < by_kind.size(); ++f)
+    if (by_kind[f] >= declare_of) now = static_cast<sensor_fault>(f);
+  if (faulty <= clear_of) now = sensor_fault::none;
+  const bool changed = now != faults_[k];
+  faults_[k] = now;
+  return changed;
+}
+
+bool sensor_fault_detector::push(const force_array& force_n) {
+  bool changed = false;
+  for (std::size_t k = 0; k < sensor_count; ++k) {
+    const std::size_t first = k / sensors_per_foot * sensors_per_foot;
+    // The rest of the foot, each reading capped so that one pinned sensor cannot hold it up.
+    double rest = 0;
+    for (std::size_t j = first; j < first + sensors_per_foot; ++j)
+      if (j != k) rest += std::min(force_n[j], 200.0);
+    auto& c = cycle_[k];
+    const double x = force_n[k];
+    const double peak = std::max(peak_ema_n_[k], min_peak_n);
+    const bool swing = rest < swing_share * peak;
+    const bool stance = rest > stance_share * peak;
+    if (swing && c.in_stance) {
+      // A cycle has ended: judge it if its swing and stance were of a stride's length.
+      const double sw = static_cast<double>(c.swing_n) / fs_hz_, st = static_cast<double>(c.stance_n) / fs_hz_;
+      if (c.seen_swing && sw >= min_swing_s && sw <= max_swing_s && st >= min_stance_s && st <= max_stance_s) {
+        peak_ema_n_[k] = 0.8 * peak_ema_n_[k] + 0.2 * c.rest_peak_n;
+        changed = record(k, verdict(c)) || changed;
+      }
+      c = cycle{};
+    }
+    if (swing) {
+      if (!c.seen_swing || c.stance_n == 0) {
+        c.seen_swing = true;
+        ++c.swing_n;
+      }
+    } else if (stance && c.seen_swing) {
+      c.in_stance = true;
+    }
+    if (c.in_stance) ++c.stance_n;
+    if (c.seen_swing) {
+      if (c.samples == 0) {
+        c.max_n = c.min_n = x;
+      } else {
+        c.max_n = std::max(c.max_n, x);
+        c.min_n = std::min(c.min_n, x);
+        if (have_prev_) {
+          c.change_n += std::abs(x - prev_[k]);
+          int j = 0;
+          for (std::size_t o = first; o < first + sensors_per_foot; ++o)
+            if (o != k) c.rest_change_n[j++] += std::abs(force_n[o] - prev_[o]);
+        }
+      }
+      ++c.samples;
+      c.at_full_scale += x >= 0.98 * full_scale_n_[k];
+      if (c.in_stance) c.rest_peak_n = std::max(c.rest_peak_n, rest);
+      if (c.samples > static_cast<std::size_t>((max_swing_s + max_stance_s) * fs_hz_)) c = cycle{};  // not a stride
+    }
+  }
+  prev_ = force_n;
+  have_prev_ = true;
+  return changed;
+}
+
+}  // namespace insoled::core

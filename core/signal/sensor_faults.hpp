@@ -1,0 +1,77 @@
+#pragma once
+// Per-sensor faults found from walking (issue 13 part 4): a sensor that reads nothing while the
+// rest of its foot is loaded (dead), one that does not change (stuck), one pinned at full scale
+// (saturated) and one whose reading jumps far more than its neighbours' (erratic).
+//
+// Evidence comes only from strides: for each sensor, the rest of its foot (the other four) is cut
+// into swing (below swing_share of its recent stance peak) and stance (above stance_share); each
+// swing-to-swing cycle of plausible timing gives a verdict for the sensor, and a sensor is
+// declared faulty when at least declare_of of its last window cycles give the same fault, and
+// clear again when at most clear_of of them give any. A healthy stride takes about 1.1 s, a slow
+// patient's up to 2.5 s, so the 8 cycles of the window take 9-20 s of walking: within 30 s.
+// Standing, sitting and shuffling without swings give no evidence and change nothing.
+//
+// Not thread-safe; one per stream. O(1) per sample.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "core/insole/sensor_layout.hpp"
+
+namespace insoled::core {
+
+enum class sensor_fault : std::uint8_t { none, dead, stuck, saturated, erratic };
+std::string_view fault_name(sensor_fault f);  // "none", "dead", "stuck", "saturated", "erratic"
+
+using sensor_fault_array = std::array<sensor_fault, sensor_count>;
+
+class sensor_fault_detector {
+ public:
+  static constexpr double stance_share = 0.4;
+  static constexpr double swing_share = 0.25;
+  static constexpr double min_peak_n = 8;        // the rest of a foot in stance carries more
+  static constexpr double initial_peak_n = 20;
+  static constexpr double min_swing_s = 0.15, max_swing_s = 2.0;
+  static constexpr double min_stance_s = 0.2, max_stance_s = 3.0;
+  static constexpr double dead_share = 0.02;      // peak below this share of the rest's: dead
+  static constexpr double stuck_range_n = 0.005;  // no change at all over a cycle (and not zero)
+  static constexpr double erratic_ratio = 2;      // mean |change| over the neighbours' median
+  static constexpr double erratic_min_n = 1.0;    // ... and at least this per sample
+  static constexpr int window = 6, declare_of = 5, clear_of = 1;
+
+  // `full_scale_n`: per sensor, the force its ADC's full scale reads as (calibration::to_newtons
+  // of 4094); a reading at 0.98 of it or above is saturated. REQUIRES: fs_hz > 0.
+  sensor_fault_detector(const force_array& full_scale_n, double fs_hz);
+
+  // The next sample's calibrated forces (N, before any zero is taken off). Returns true when a
+  // sensor's fault state changed with it.
+  bool push(const force_array& force_n);
+  // A gap: the cycles in progress are dropped; the verdicts so far are kept.
+  void reset();
+
+  const sensor_fault_array& faults() const { return faults_; }
+
+ private:
+  struct cycle {  // one sensor's view of one swing-to-swing cycle of the rest of its foot
+    bool in_stance = false, seen_swing = false;
+    std::size_t swing_n = 0, stance_n = 0;
+    double rest_peak_n = 0, max_n = 0, min_n = 0, change_n = 0, prev_n = 0;
+    double rest_change_n[4] = {0, 0, 0, 0};
+    std::size_t samples = 0, at_full_scale = 0;
+  };
+  sensor_fault verdict(const cycle& c) const;
+  bool record(std::size_t k, sensor_fault v);
+
+  force_array full_scale_n_;
+  double fs_hz_;
+  std::array<cycle, sensor_count> cycle_{};
+  std::array<double, sensor_count> peak_ema_n_{};  // recent stance peak of the rest of the foot
+  std::array<std::array<sensor_fault, window>, sensor_count> recent_{};
+  std::array<int, sensor_count> recent_n_{}, recent_next_{};
+  sensor_fault_array faults_{};
+  force_array prev_{};
+  bool have_prev_ = false;
+};
+
+}  // namespace insoled::core

@@ -1,0 +1,66 @@
+#include "server/daemon/learnt_state_keeper.hpp"
+
+#include <sstream>
+
+#include "db/connection.hpp"
+#include "db/learnt_state_store.hpp"
+#include "db/schema.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/base/log.hpp"
+
+namespace insoled::server {
+
+std::string identity_of(const config::daemon_config& c) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "wearer id=" << c.wearer.id << " name=" << c.wearer.name << " height_m=" << c.wearer.height_m
+      << " group=" << c.wearer.group << "; insole ";
+  const auto& s = c.source;
+  switch (s.kind) {
+    case config::source_kind::serial: out << "serial " << s.path; break;
+    case config::source_kind::tcp: out << "tcp " << s.host << ":" << s.port; break;
+    case config::source_kind::replay: out << "replay " << s.path; break;
+    case config::source_kind::simulator: out << "simulator seed=" << s.seed; break;
+  }
+  return out.str();
+}
+
+learnt_state_keeper::learnt_state_keeper(const config::daemon_config& c, core::sample_pipeline& pipeline,
+                                         status_board& status)
+    : identity_(identity_of(c)), pipeline_(&pipeline) {
+  try {
+    db_ = std::make_unique<db::connection>(c.storage.database);
+    db::migrate(*db_);
+    if (const auto l = db::load_learnt_state(*db_, identity_)) {
+      pipeline.restore(*l);
+      const auto now = pipeline.learnt();
+      log(log_level::info, "insoled: learnt state restored from ", c.storage.database, " (",
+          now.off_feet.block_means_n.size(), " s on the feet", now.swing_zero_n ? ", swing zeros" : "", ")");
+    } else {
+      log(log_level::info, "insoled: no learnt state for this wearer and insole in ", c.storage.database,
+          "; learning afresh");
+    }
+  } catch (const std::exception& e) {
+    db_.reset();
+    log(log_level::warning, "insoled: cannot keep the learnt state in ", c.storage.database, " (", e.what(),
+        "); it is learnt afresh at every start");
+    return;
+  }
+  status.add_listener([this](const core::pipeline_sample&) {
+    if (++since_save_ >= save_interval_samples) save();
+  });
+}
+
+learnt_state_keeper::~learnt_state_keeper() = default;
+
+void learnt_state_keeper::save() {
+  since_save_ = 0;
+  if (!db_) return;
+  try {
+    db::save_learnt_state(*db_, identity_, pipeline_->learnt(), host_now_s());
+  } catch (const std::exception& e) {
+    log(log_level::warning, "insoled: cannot save the learnt state (", e.what(), ")");
+  }
+}
+
+}  // namespace insoled::server

@@ -1,0 +1,36 @@
+#include "db/learnt_state_store.hpp"
+
+#include <gtest/gtest.h>
+
+#include "db/connection.hpp"
+#include "db/schema.hpp"
+#include "tests/support/temp_dir.hpp"
+
+using namespace insoled;
+
+TEST(learnt_state_store, keeps_one_state_per_file_under_its_identity) {
+  test::temp_dir dir;
+  db::connection c(dir.file("db"));
+  db::migrate(c);
+  EXPECT_FALSE(db::load_learnt_state(c, "wearer a"));
+  core::wearer_learnt l;
+  l.off_feet.block_means_n = {70.5, 68.25, 71};
+  l.swing_zero_n = core::force_array{0, 0.5, 1, 1.5, 2, 0, 0, 0, 0, 3};
+  db::save_learnt_state(c, "wearer a", l, 100);
+  EXPECT_EQ(db::load_learnt_state(c, "wearer a"), l);
+  EXPECT_FALSE(db::load_learnt_state(c, "wearer b"));  // another wearer or insole: afresh
+  core::wearer_learnt none;
+  db::save_learnt_state(c, "wearer b", none, 200);     // replaces the row
+  EXPECT_FALSE(db::load_learnt_state(c, "wearer a"));
+  EXPECT_EQ(db::load_learnt_state(c, "wearer b"), none);
+}
+
+TEST(learnt_state_store, a_damaged_row_is_not_restored) {
+  test::temp_dir dir;
+  db::connection c(dir.file("db"));
+  db::migrate(c);
+  c.exec("INSERT INTO learnt_state VALUES (1, 'w', 0, x'0102030405', NULL)");  // 5 bytes: no doubles
+  EXPECT_FALSE(db::load_learnt_state(c, "w"));
+  c.exec("UPDATE learnt_state SET standing_block_means = x'', swing_zero_n = x'00000000000000000000000000000000'");
+  EXPECT_FALSE(db::load_learnt_state(c, "w"));  // 2 zeros, not 10
+}

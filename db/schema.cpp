@@ -169,6 +169,17 @@ BEGIN
     ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1;
 END;
 )sql",
+    // 7: what the daemon's pipeline learnt about the wearer and the insole (db/learnt_state_store.hpp),
+    // one row, tagged with the configuration's identity.
+    R"sql(
+CREATE TABLE learnt_state (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  identity TEXT NOT NULL,
+  saved_t_s REAL NOT NULL,
+  standing_block_means BLOB NOT NULL,
+  swing_zero_n BLOB
+);
+)sql",
 };
 
 }  // namespace

@@ -87,6 +87,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
              "Off feet judged against the wearer's load, learnt from the last N on-feet seconds; 0 = the training "
              "cohort's load",
              0, 86400);
+  add_ranged(sub, "--off-feet-stepping-hold-n", args->opt.off_feet_stepping_hold_n,
+             "Off feet only after this many samples without a step, a foot loading up after it was unloaded "
+             "(300 = 3 s); 0 = the mean load alone",
+             0, 6000);
   add_ranged(sub, "--grf-gain-spread", args->opt.grf_gain_spread,
              "ANN augmentation: GRF gain per training recording in [1/(1+s), 1+s]; 0 = off", 0.0, 4.0);
   auto& aug = args->opt.ann_force_augmentation;

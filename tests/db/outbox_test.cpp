@@ -88,7 +88,7 @@ TEST(outbox, version_6_adds_the_outbox_to_a_version_5_file) {
   db::connection c(dir.file("db"));
   db::migrate(c, 5);
   c.exec("INSERT INTO gaps (start_t_s, end_t_s) VALUES (1, 2)");
-  db::migrate(c);
+  db::migrate(c, 6);
   EXPECT_EQ(c.user_version(), 6);
   EXPECT_EQ(db::set_uplink(c, true), 1);
 }

@@ -154,7 +154,7 @@ void check_combinations(const daemon_config& c) {
     throw config_error("uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there");
   if (u.retry_initial_s > u.retry_max_s)
     throw config_error("uplink.retry_initial_s must be at most uplink.retry_max_s (" +
-                       detail::number_text(u.retry_max_s) + "), got " + detail::number_text(u.retry_initial_s));
+                       core::shortest_decimal(u.retry_max_s) + "), got " + core::shortest_decimal(u.retry_initial_s));
   const auto& tz = c.wearer.time_zone;
   const std::filesystem::path zoneinfo = "/usr/share/zoneinfo";
   std::error_code ec;

@@ -12,6 +12,7 @@ endif()
 option(INSOLED_WERROR "Treat warnings in our own code as errors" OFF)
 option(INSOLED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(INSOLED_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(INSOLED_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; a build of its own: scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -28,6 +29,16 @@ if(INSOLED_SANITIZE)
   target_compile_options(insoled_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   target_link_options(insoled_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(INSOLED_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "INSOLED_FUZZ needs clang (CXX=clang++): libFuzzer is clang's")
+  endif()
+  # Every library instrumented for libFuzzer's coverage and the sanitizers; the targets add the
+  # fuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # insoled_library(NAME DIR SOURCES ... [DEPS ...] [PRIVATE_DEPS ...]): the library of one folder.
@@ -61,6 +72,9 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(INSOLED_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(INSOLED_BENCHMARKS)
   find_package(benchmark REQUIRED)

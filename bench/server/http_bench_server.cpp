@@ -3,6 +3,7 @@
 // publishing synthetic samples at 100 Hz in real time, as the link's strand would.
 //
 //   bench_http_server [--port N] [--threads N] [--rate-per-token R] [--dir DIR] [--summaries-cache-s S]
+//                     [--history-s S]
 //
 // Prints "port N", "token T" and "pid P" on stdout, then serves until SIGINT/SIGTERM.
 #include <signal.h>
@@ -70,6 +71,7 @@ int main(int argc, char** argv) {
     else if (k == "--rate-per-token") cfg.requests_per_s_per_token = std::stod(v);
     else if (k == "--dir") dir = v;
     else if (k == "--summaries-cache-s") cfg.summaries_cache_s = std::stod(v);
+    else if (k == "--history-s") cfg.stream_history_s = std::stod(v);
   }
   std::filesystem::create_directories(dir);
   const std::string db_path = dir + "/bench.db";

@@ -52,3 +52,9 @@ add_executable(bench_ws_load server/ws_load.cpp)
 target_link_libraries(bench_ws_load PRIVATE insoled_link nlohmann_json::nlohmann_json insoled_warnings)
 target_compile_definitions(bench_http_server PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
 target_compile_definitions(bench_ws_load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+# The clinic hub's ingest and wearers view at 10,000 homes, over a private PostgreSQL.
+add_executable(bench_hub server/hub_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/process.cpp)
+target_link_libraries(bench_hub PRIVATE insoled_hub insoled_http insoled_warnings)
+target_include_directories(bench_hub PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_hub PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW INSOLED_BINARY="$<TARGET_FILE:insoled>")

@@ -89,23 +89,28 @@ std::optional<http::wearer_view> pg_wearer_store::find(std::string_view id, cons
 http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, const http::caller& who, double now_s) {
   http::wearer_list_page page;
   if (!who.device_wearer_id.empty()) return page;
+  // The order and the page from numeric aggregates over one join of the wearers' last 14 days
+  // (a hash join, not a subquery per wearer); the week's text only for the page's rows.
+  const std::string order = order_by(q);
   const std::string sql =
       "WITH v AS (SELECT w.id, w.name, w.group_name, w.tz, w.height_m, "
       "(to_timestamp($1::float8) AT TIME ZONE w.tz)::date AS today FROM wearers w "
       "WHERE $2 OR EXISTS (SELECT 1 FROM assignments a WHERE a.user_id = $3 AND a.wearer_id = w.id)), "
+      "d AS (SELECT ds.wearer_id, max(ds.walking_s) FILTER (WHERE ds.date = v.today) AS today_s, "
+      "avg(ds.walking_s) FILTER (WHERE ds.date > v.today - 7 AND ds.valid) AS week_s, "
+      "avg(ds.walking_s) FILTER (WHERE ds.date <= v.today - 7 AND ds.valid) AS base_s, "
+      "7 - count(*) FILTER (WHERE ds.date >= v.today - 7 AND ds.date < v.today AND ds.valid) AS invalid_n "
+      "FROM v JOIN daily_summaries ds ON ds.wearer_id = v.id AND ds.date > v.today - 14 AND ds.date <= v.today "
+      "GROUP BY ds.wearer_id), "
       "r AS (SELECT v.*, s.link, s.state, s.last_sample_t_s, s.received_t_s, d.today_s, d.week_s, d.base_s, "
-      "d.invalid_n, d.last7, count(*) OVER () AS total FROM v "
-      "LEFT JOIN wearer_status s ON s.wearer_id = v.id "
-      "LEFT JOIN LATERAL (SELECT max(walking_s) FILTER (WHERE date = v.today) AS today_s, "
-      "avg(walking_s) FILTER (WHERE date > v.today - 7 AND valid) AS week_s, "
-      "avg(walking_s) FILTER (WHERE date <= v.today - 7 AND valid) AS base_s, "
-      "7 - count(*) FILTER (WHERE date >= v.today - 7 AND date < v.today AND valid) AS invalid_n, "
-      "string_agg(to_char(date, 'YYYY-MM-DD') || ' ' || walking_s::text || ' ' || valid::text, ',' ORDER BY date) "
-      "FILTER (WHERE date > v.today - 7) AS last7 "
-      "FROM daily_summaries ds WHERE ds.wearer_id = v.id AND ds.date > v.today - 14 AND ds.date <= v.today) d ON true) "
+      "coalesce(d.invalid_n, 7) AS invalid_n, count(*) OVER () AS total FROM v "
+      "LEFT JOIN wearer_status s ON s.wearer_id = v.id LEFT JOIN d ON d.wearer_id = v.id), "
+      "p AS (SELECT * FROM r ORDER BY " + order + " LIMIT $4 OFFSET $5) "
       "SELECT id, name, group_name, tz, height_m, to_char(today, 'YYYY-MM-DD'), link, state, last_sample_t_s, "
-      "received_t_s, today_s, week_s, base_s, invalid_n, last7, total FROM r ORDER BY " +
-      order_by(q) + " LIMIT $4 OFFSET $5";
+      "received_t_s, today_s, week_s, base_s, invalid_n, "
+      "(SELECT string_agg(to_char(x.date, 'YYYY-MM-DD') || ' ' || x.walking_s::text || ' ' || x.valid::text, ',' "
+      "ORDER BY x.date) FROM daily_summaries x WHERE x.wearer_id = p.id AND x.date > p.today - 7 AND x.date <= p.today), "
+      "total FROM p ORDER BY " + order;
   const auto r = pool_.with([&](db::pg::connection& c) {
     return c.run(sql, now_s, is_admin(who), who.user_id, static_cast<std::int64_t>(q.limit),
                  static_cast<std::int64_t>(q.offset));
@@ -127,7 +132,7 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
     row.walking.today_walking_s = r.real_or_null(i, 10);
     row.walking.week_walking_s = r.real_or_null(i, 11);
     row.walking.baseline_walking_s = r.real_or_null(i, 12);
-    row.walking.invalid_days_7d = r.is_null(i, 13) ? 7 : static_cast<int>(r.integer(i, 13));
+    row.walking.invalid_days_7d = static_cast<int>(r.integer(i, 13));
     if (!r.is_null(i, 14)) read_last7(r.text(i, 14), today, row.walking);
     page.total = static_cast<std::size_t>(r.integer(i, 15));
     page.rows.push_back(std::move(row));

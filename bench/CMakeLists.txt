@@ -58,3 +58,10 @@ target_compile_definitions(bench_ws_load PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW
 # analysis program; see its header).
 add_executable(off_feet_targets core/classify/off_feet_targets.cpp)
 target_link_libraries(off_feet_targets PRIVATE insoled_config insoled_sim insoled_classify insoled_warnings)
+
+# The clinic hub's ingest and wearers view at 10,000 homes, over a private PostgreSQL.
+add_executable(bench_hub server/hub_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/process.cpp)
+target_link_libraries(bench_hub PRIVATE insoled_hub insoled_http insoled_warnings)
+target_include_directories(bench_hub PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_hub PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW INSOLED_BINARY="$<TARGET_FILE:insoled>")

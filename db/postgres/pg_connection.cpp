@@ -18,11 +18,12 @@ std::string trim(std::string s) {
 }
 
 [[noreturn]] void throw_result_error(PGresult* r, PGconn* c) {
-  const char* state = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+  const char* field = r ? PQresultErrorField(r, PG_DIAG_SQLSTATE) : nullptr;
+  std::string state = field ? field : "";  // copied: the field lives in r
   std::string what = r ? PQresultErrorMessage(r) : "";
   if (what.empty() && c) what = PQerrorMessage(c);
   if (r) PQclear(r);
-  throw pg_error("postgres: " + trim(what), state ? state : "");
+  throw pg_error("postgres: " + trim(what), state);
 }
 
 }  // namespace

@@ -115,7 +115,7 @@ TEST_F(HubRecords, AnUnknownWearerIsAForeignKeyViolation) {
     upsert_episodes(c, "nobody", {ep(core::state::walking, 1, 2)});
     FAIL();
   } catch (const pg_error& e) {
-    EXPECT_EQ(e.sqlstate(), "23503");
+    EXPECT_EQ(e.sqlstate(), "23503") << e.what();
   }
 }
 

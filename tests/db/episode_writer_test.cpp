@@ -100,7 +100,7 @@ TEST(episode_writer, full_disk_is_reported_and_stored_data_stays_intact) {
   const auto path = dir.file("a.db");
   log_lines log;
   auto o = fast_options(log);
-  o.store.max_size_bytes = 96 * 1024;
+  o.store.max_size_bytes = 160 * 1024;  // the schema (about 25 pages of 4 KiB) and the episodes fit; 320 KB of raw minutes do not
   {
     db::episode_writer w(path, o);
     for (int i = 0; i < 20; ++i) w.submit(db::store_item{ep(state::standing, t0 + i, t0 + i + 1)});

@@ -15,6 +15,7 @@
 //          a recording or a folder of them; every data set's forces times --scale
 //   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy, sensor 0-9) in
 //          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -39,6 +40,9 @@ namespace {
 bool print_misses = false;
 double dump_from_s = -1, dump_to_s = -1;  // --dump FROM:TO: the per-foot sums, label and decision  // --misses: each run of missed off-feet samples (after their first second)
 
+// A reference label as its PROTOCOL.md code, -1 for none.
+int code_of(std::optional<core::state> s) { return s ? static_cast<int>(*s) : -1; }
+
 struct tally {
   std::size_t walk = 0, walk_off = 0, walk_off_early = 0, walk_off_runs = 0;
   std::size_t off = 0, off_hit = 0, late = 0, late_hit = 0;
@@ -47,13 +51,14 @@ struct tally {
 
   void add(const core::recording& rec, const std::vector<core::state>& pred) {
     ++recordings;
-    std::int8_t prev = -2;
+    int prev = -2;
     double run_start = 0;
     bool in_run = false;
     for (std::size_t i = 0; i < rec.samples.size(); ++i) {
       const auto& s = rec.samples[i];
-      if (s.state != prev) {
-        prev = s.state;
+      const int ref = code_of(s.reference);
+      if (ref != prev) {
+        prev = ref;
         run_start = s.t_s;
         in_run = false;
       }
@@ -64,9 +69,9 @@ struct tally {
           l += s.force_n[k];
           r += s.force_n[5 + k];
         }
-        std::printf("    %.2f L %.1f R %.1f ref %d pred %d\n", s.t_s, l, r, s.state, p);
+        std::printf("    %.2f L %.1f R %.1f ref %d pred %d\n", s.t_s, l, r, ref, p);
       }
-      if (s.state == 1) {
+      if (ref == 1) {
         ++walk;
         walk_ok += p == 1;
         if (p == 2) {
@@ -78,19 +83,19 @@ struct tally {
         } else {
           in_run = false;
         }
-      } else if (s.state == 0) {
+      } else if (ref == 0) {
         ++stand;
         stand_ok += p == 0;
-      } else if (s.state == 2) {
+      } else if (ref == 2) {
         ++off;
         off_hit += p == 2;
         if (s.t_s - run_start >= 1.0) {
           ++late;
           late_hit += p == 2;
-          if (print_misses && p != 2 && (i == 0 || static_cast<int>(pred[i - 1]) == 2 || rec.samples[i - 1].state != 2)) {
+          if (print_misses && p != 2 && (i == 0 || static_cast<int>(pred[i - 1]) == 2 || code_of(rec.samples[i - 1].reference) != 2)) {
             std::size_t j = i;
             double grf = 0;
-            while (j < rec.samples.size() && rec.samples[j].state == 2 && static_cast<int>(pred[j]) != 2) {
+            while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 2 && static_cast<int>(pred[j]) != 2) {
               for (double f : rec.samples[j].force_n) grf += f;
               ++j;
             }

@@ -42,7 +42,6 @@ void write_resting(const std::string& path) {
     core::recorded_sample s;
     s.t_s = k * 0.01;
     s.force_n.fill(1.0);
-    s.state = core::no_state;
     rec.samples.push_back(s);
   }
   core::write_recording(path, rec);

@@ -23,34 +23,14 @@
 #include "tests/support/process.hpp"
 #include "tests/support/shared_postgres.hpp"
 #include "tests/support/tcp_cutter.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/loopback_port.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace insoled::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::uint16_t free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-template <class F>
-bool eventually(F done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(50ms);
-  }
-  return true;
-}
 
 std::string last_line(const std::string& text) {
   auto t = text;
@@ -92,7 +72,7 @@ TEST(hub_faults, every_homes_record_arrives_whole_through_hub_kills_link_cuts_an
     tokens.push_back(last_line(r.out));
     ASSERT_TRUE(tokens.back().starts_with("insoled_dev_")) << r.out;
   }
-  const auto hub_port = free_port();
+  const auto hub_port = free_loopback_port();
   auto hub = start_hub(db_url, hub_port);
   tcp_cutter link(hub_port);  // home 0 reaches the hub through this
 

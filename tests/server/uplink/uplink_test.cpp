@@ -20,6 +20,8 @@
 #include "server/uplink/uplink_sender.hpp"
 #include "tests/server/hub/hub_fixture.hpp"
 #include "tests/server/hub/record_compare.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/loopback_port.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace insoled::test {
@@ -27,29 +29,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using server::uplink::parse_hub_url;
-
-std::uint16_t free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-// Polls `done` every 20 ms until it holds or `timeout` passes.
-template <class F>
-bool eventually(F done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
-}
 
 core::episode ep(core::state s, double start, double end, long steps) {
   core::episode e;
@@ -177,7 +156,7 @@ TEST(uplink, the_outbox_drains_into_the_hub_and_the_copies_are_equal) {
 }
 
 TEST(uplink, an_outage_is_retried_with_backoff_and_keeps_everything_queued) {
-  const auto port = free_port();  // nothing listens there
+  const auto port = free_loopback_port();  // nothing listens there
   temp_dir dir;
   const auto path = dir.file("home.db");
   store_day(path, 300, 1.71e9);
@@ -197,7 +176,7 @@ TEST(uplink, an_outage_is_retried_with_backoff_and_keeps_everything_queued) {
 }
 
 TEST(uplink, a_hub_that_comes_back_gets_everything_once) {
-  const auto port = free_port();
+  const auto port = free_loopback_port();
   auto cfg = hub_fixture::default_config();
   cfg.port = port;
   temp_dir dir;

@@ -9,6 +9,7 @@
 #include <boost/beast/http/write.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
 
+#include "core/base/steady_duration.hpp"
 #include "server/base/log.hpp"
 #include "server/http/stream_session.hpp"
 
@@ -18,9 +19,7 @@ namespace beast = boost::beast;
 
 namespace {
 
-std::chrono::steady_clock::duration seconds(double s) {
-  return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
-}
+using core::steady_duration;
 
 // A minimal request to answer a request that could not be parsed.
 request bare_request() {
@@ -49,7 +48,7 @@ void http_session<Stream>::run() {
   auto self = this->shared_from_this();
   if constexpr (tls) {
     boost::asio::dispatch(stream_.get_executor(), [self] {
-      beast::get_lowest_layer(self->stream_).expires_after(seconds(self->ctx_.cfg.read_timeout_s));
+      beast::get_lowest_layer(self->stream_).expires_after(steady_duration(self->ctx_.cfg.read_timeout_s));
       self->stream_.async_handshake(boost::asio::ssl::stream_base::server,
                                     beast::bind_front_handler(&http_session::on_handshake, self));
     });
@@ -69,7 +68,7 @@ void http_session<Stream>::do_read() {
   parser_.emplace();
   parser_->header_limit(ctx_.cfg.max_header_bytes);
   parser_->body_limit(ctx_.cfg.max_body_bytes);
-  beast::get_lowest_layer(stream_).expires_after(seconds(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
+  beast::get_lowest_layer(stream_).expires_after(steady_duration(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
   first_ = false;
   beast_http::async_read(stream_, buffer_, *parser_,
                          beast::bind_front_handler(&http_session::on_read, this->shared_from_this()));
@@ -117,7 +116,7 @@ template <class Stream>
 void http_session<Stream>::send(response res) {
   const bool close = res.need_eof();
   pending_ = std::make_shared<response>(std::move(res));
-  beast::get_lowest_layer(stream_).expires_after(seconds(ctx_.cfg.read_timeout_s));
+  beast::get_lowest_layer(stream_).expires_after(steady_duration(ctx_.cfg.read_timeout_s));
   beast_http::async_write(stream_, *pending_,
                           beast::bind_front_handler(&http_session::on_write, this->shared_from_this(), close));
 }
@@ -158,7 +157,7 @@ void http_session<Stream>::upgrade(request req) {
 template <class Stream>
 void http_session<Stream>::do_close() {
   if constexpr (tls) {
-    beast::get_lowest_layer(stream_).expires_after(seconds(ctx_.cfg.read_timeout_s));
+    beast::get_lowest_layer(stream_).expires_after(steady_duration(ctx_.cfg.read_timeout_s));
     stream_.async_shutdown([self = this->shared_from_this()](beast::error_code ec) {
       if (ec) self->fail(ec, "TLS shutdown");
       beast::error_code ignored;

@@ -6,14 +6,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "config/config_error.hpp"
 #include "config/config_options.hpp"
 #include "core/base/text_buffer.hpp"
-#include "core/sim/sim_link_faults.hpp"
 #include "core/daily/wall_time.hpp"
+#include "core/sim/sim_link_faults.hpp"
 
 namespace insoled::config {
 
@@ -29,8 +30,7 @@ const detail::option* find_option(std::string_view key) {
 
 bool is_section(std::string_view prefix) {
   for (const auto& o : detail::options())
-    if (o.key.size() > prefix.size() && o.key.starts_with(prefix) && o.key[prefix.size()] == '.')
-      return true;
+    if (o.key.size() > prefix.size() && o.key.starts_with(prefix) && o.key[prefix.size()] == '.') return true;
   return false;
 }
 
@@ -64,18 +64,16 @@ std::string keys_below(std::string_view prefix) {
                        keys_below(key).substr(0, keys_below(key).find(',')) + "=... (members: " + keys_below(key) +
                        ")");
   if (!parent.empty() && !is_section(parent)) unknown_key(parent);
-  throw config_error("unknown key " + key + " (allowed" + (parent.empty() ? "" : " in " + parent) +
-                     ": " + keys_below(parent) + ")");
+  throw config_error("unknown key " + key + " (allowed" + (parent.empty() ? "" : " in " + parent) + ": " +
+                     keys_below(parent) + ")");
 }
 
 void apply(const std::string& key, const json& value, daemon_config& c) {
   if (const auto* o = find_option(key)) return o->apply(value, c);
   if (!is_section(key) && !key.empty()) unknown_key(key);
   if (!value.is_object())
-    throw config_error((key.empty() ? std::string("the file") : key) + " must be an object, got " +
-                       value.dump());
-  for (const auto& [name, member] : value.items())
-    apply(key.empty() ? name : key + "." + name, member, c);
+    throw config_error((key.empty() ? std::string("the file") : key) + " must be an object, got " + value.dump());
+  for (const auto& [name, member] : value.items()) apply(key.empty() ? name : key + "." + name, member, c);
 }
 
 json read_file(const std::string& path) {
@@ -95,8 +93,7 @@ json read_file(const std::string& path) {
 
 void apply_override(const std::string& assignment, daemon_config& c) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw config_error("--set expects key=value, got \"" + assignment + "\"");
+  if (eq == std::string::npos || eq == 0) throw config_error("--set expects key=value, got \"" + assignment + "\"");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   if (!find_option(key)) unknown_key(key);
   json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
@@ -112,8 +109,10 @@ void check_combinations(const daemon_config& c) {
   if (!s.replay_start.empty()) {
     const auto w = core::parse_wall_time(s.replay_start);
     if (!w || !w->utc_offset_s)
-      throw config_error("source.replay_start must be an ISO-8601 time with Z or an offset such as "
-                         "2026-12-16T08:00:00Z, got " + json(s.replay_start).dump());
+      throw config_error(
+          "source.replay_start must be an ISO-8601 time with Z or an offset such as "
+          "2026-12-16T08:00:00Z, got " +
+          json(s.replay_start).dump());
   }
   if (s.kind == source_kind::tcp && s.host.empty())
     throw config_error("source.host must be set when source.kind is tcp");
@@ -123,35 +122,40 @@ void check_combinations(const daemon_config& c) {
                        core::shortest_decimal(s.backoff_initial_s));
   std::string why;
   if (!core::parse_link_fault_spec(s.faults, &why))
-    throw config_error("source.faults must be none, bluetooth, harsh or a fault list, got " +
-                       json(s.faults).dump() + ": " + why);
+    throw config_error("source.faults must be none, bluetooth, harsh or a fault list, got " + json(s.faults).dump() +
+                       ": " + why);
   const auto& id = c.wearer.id;
   if (id.size() > 64 || !std::all_of(id.begin(), id.end(), [](char ch) {
         return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_';
       }))
-    throw config_error("wearer.id must be 1 to 64 letters, digits, - or _ (or empty: a random id "
-                       "kept in the database), got " + json(id).dump());
+    throw config_error(
+        "wearer.id must be 1 to 64 letters, digits, - or _ (or empty: a random id "
+        "kept in the database), got " +
+        json(id).dump());
   if (c.wearer.name.empty() || c.wearer.name.size() > 200)
     throw config_error("wearer.name must be 1 to 200 characters, got " + json(c.wearer.name).dump());
   const auto& h = c.http;
   if (h.tls_cert.empty() != h.tls_key.empty())
     throw config_error("http.tls.cert and http.tls.key must be set together");
-  const bool loopback = h.bind == "127.0.0.1" || h.bind == "::1" || h.bind == "localhost" ||
-                        h.bind.starts_with("127.");
+  const bool loopback = h.bind == "127.0.0.1" || h.bind == "::1" || h.bind == "localhost" || h.bind.starts_with("127.");
   if (h.enabled && !loopback && h.tls_cert.empty() && !h.allow_plain_remote)
-    throw config_error("http.bind " + json(h.bind).dump() + " is not a loopback address: without "
+    throw config_error("http.bind " + json(h.bind).dump() +
+                       " is not a loopback address: without "
                        "TLS that needs http.allow_plain_remote=true");
   const auto& u = c.uplink;
   if (u.url.empty() != u.token.empty())
-    throw config_error("uplink.url and uplink.token must be set together (the token is the home's device token, "
-                       "made at the hub)");
+    throw config_error(
+        "uplink.url and uplink.token must be set together (the token is the home's device token, "
+        "made at the hub)");
   if (!u.url.empty() && !u.url.starts_with("http://") && !u.url.starts_with("https://"))
     throw config_error("uplink.url must start with http:// or https://, got " + json(u.url).dump());
   if (u.url.starts_with("https://"))
-    throw config_error("uplink.url is https://, but this build's uplink speaks plain HTTP only; send it to a "
-                       "TLS-terminating proxy on this computer (http://127.0.0.1:PORT) until it does");
+    throw config_error(
+        "uplink.url is https://, but this build's uplink speaks plain HTTP only; send it to a "
+        "TLS-terminating proxy on this computer (http://127.0.0.1:PORT) until it does");
   if (!u.url.empty() && c.storage.database.empty())
-    throw config_error("uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there");
+    throw config_error(
+        "uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there");
   if (u.retry_initial_s > u.retry_max_s)
     throw config_error("uplink.retry_initial_s must be at most uplink.retry_max_s (" +
                        core::shortest_decimal(u.retry_max_s) + "), got " + core::shortest_decimal(u.retry_initial_s));
@@ -161,14 +165,12 @@ void check_combinations(const daemon_config& c) {
   if (tz != "UTC" && std::filesystem::is_directory(zoneinfo, ec) &&
       (tz.empty() || tz.find("..") != std::string::npos || tz.front() == '/' ||
        !std::filesystem::is_regular_file(zoneinfo / tz, ec)))
-    throw config_error("wearer.time_zone must be an IANA time zone name such as Europe/Berlin, got " +
-                       json(tz).dump());
+    throw config_error("wearer.time_zone must be an IANA time zone name such as Europe/Berlin, got " + json(tz).dump());
 }
 
 }  // namespace
 
-daemon_config load_config(const std::optional<std::string>& path,
-                          const std::vector<std::string>& overrides) {
+daemon_config load_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   daemon_config c;
   if (path) apply("", read_file(*path), c);
   for (const auto& o : overrides) apply_override(o, c);

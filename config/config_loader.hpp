@@ -13,7 +13,6 @@ namespace insoled::config {
 
 // `overrides` are "key=value" with a dotted key ("wearer.height_m=1.8"); the value is read as
 // JSON when it parses as JSON, otherwise as a string ("source.kind=tcp"). Throws config_error.
-daemon_config load_config(const std::optional<std::string>& path,
-                          const std::vector<std::string>& overrides = {});
+daemon_config load_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace insoled::config

@@ -65,8 +65,7 @@ template <class Member, class T>
 option one_of(std::string_view key, std::vector<std::pair<std::string, T>> choices, Member member) {
   return {key, [key, choices = std::move(choices), member](const json& v, daemon_config& c) {
             std::string allowed = "one of ";
-            for (std::size_t i = 0; i < choices.size(); ++i)
-              allowed += (i ? ", " : "") + choices[i].first;
+            for (std::size_t i = 0; i < choices.size(); ++i) allowed += (i ? ", " : "") + choices[i].first;
             if (!v.is_string() && !v.is_number_integer()) reject(key, allowed, v);
             for (const auto& [name, value] : choices) {
               if ((v.is_string() && v.get<std::string>() == name) ||
@@ -83,13 +82,16 @@ template <class T>
 std::vector<std::pair<std::string, T>> same(std::initializer_list<T> values) {
   std::vector<std::pair<std::string, T>> out;
   for (const auto& v : values) {
-    if constexpr (std::is_same_v<T, std::string>) out.emplace_back(v, v);
-    else out.emplace_back(std::to_string(v), v);
+    if constexpr (std::is_same_v<T, std::string>)
+      out.emplace_back(v, v);
+    else
+      out.emplace_back(std::to_string(v), v);
   }
   return out;
 }
 
-#define INSOLED_MEMBER(path) [](daemon_config& c) -> auto& { return c.path; }
+#define INSOLED_MEMBER(path) \
+  [](daemon_config & c) -> auto& { return c.path; }
 
 }  // namespace
 
@@ -105,12 +107,10 @@ const std::vector<option>& options() {
       text("source.path", INSOLED_MEMBER(source.path)),
       text("source.host", INSOLED_MEMBER(source.host)),
       integer("source.port", 1, 65535, INSOLED_MEMBER(source.port)),
-      one_of("source.baud",
-             same<std::uint32_t>({9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600}),
+      one_of("source.baud", same<std::uint32_t>({9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600}),
              INSOLED_MEMBER(source.baud)),
       one_of("source.format",
-             std::vector<std::pair<S, frame_format>>{{"binary", frame_format::binary},
-                                                     {"text", frame_format::text}},
+             std::vector<std::pair<S, frame_format>>{{"binary", frame_format::binary}, {"text", frame_format::text}},
              INSOLED_MEMBER(source.format)),
       real("source.replay_speed", 0.01, 1000, INSOLED_MEMBER(source.replay_speed)),
       text("source.replay_start", INSOLED_MEMBER(source.replay_start)),
@@ -159,8 +159,7 @@ const std::vector<option>& options() {
       real("http.read_timeout_s", 0.1, 3600, INSOLED_MEMBER(http.read_timeout_s)),
       real("http.idle_timeout_s", 0.1, 86400, INSOLED_MEMBER(http.idle_timeout_s)),
       integer("http.max_connections", 1, 100000, INSOLED_MEMBER(http.max_connections)),
-      integer("http.max_connections_per_address", 1, 100000,
-              INSOLED_MEMBER(http.max_connections_per_address)),
+      integer("http.max_connections_per_address", 1, 100000, INSOLED_MEMBER(http.max_connections_per_address)),
       integer("http.max_stream_clients", 0, 100000, INSOLED_MEMBER(http.max_stream_clients)),
       real("http.summaries_cache_s", 0, 60, INSOLED_MEMBER(http.summaries_cache_s)),
       real("http.requests_per_s_per_token", 0.1, 1e7, INSOLED_MEMBER(http.requests_per_s_per_token)),
@@ -170,8 +169,7 @@ const std::vector<option>& options() {
       real("http.stream_slow_close_s", 0.1, 600, INSOLED_MEMBER(http.stream_slow_close_s)),
       integer("http.stream_send_buffer_bytes", 4096, 16777216, INSOLED_MEMBER(http.stream_send_buffer_bytes)),
       real("http.stream_idle_timeout_s", 1, 3600, INSOLED_MEMBER(http.stream_idle_timeout_s)),
-      integer("http.stream_max_message_bytes", 256, 1048576,
-              INSOLED_MEMBER(http.stream_max_message_bytes)),
+      integer("http.stream_max_message_bytes", 256, 1048576, INSOLED_MEMBER(http.stream_max_message_bytes)),
       real("http.session_idle_min", 1, 10080, INSOLED_MEMBER(http.auth.session_idle_min)),
       real("http.session_max_h", 0.1, 720, INSOLED_MEMBER(http.auth.session_max_h)),
       integer("http.login_max_failures", 1, 1000, INSOLED_MEMBER(http.auth.login_max_failures)),

@@ -3,10 +3,11 @@
 // config/ (it exposes nlohmann-json).
 
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "config/daemon_config.hpp"
 

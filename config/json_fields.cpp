@@ -47,8 +47,10 @@ namespace {
 
 std::string plain(double v) {
   char buf[32];
-  if (v == std::floor(v) && std::abs(v) < 1e15) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else std::snprintf(buf, sizeof buf, "%g", v);
+  if (v == std::floor(v) && std::abs(v) < 1e15)
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
@@ -57,8 +59,7 @@ std::string plain(double v) {
 double number_in(const nlohmann::json& j, const std::string& where, double lo, double hi) {
   const double v = number(j, where);
   if (!(v >= lo && v <= hi))
-    throw field_error(where + ": expected a number between " + plain(lo) + " and " +
-                      plain(hi) + ", got " + j.dump());
+    throw field_error(where + ": expected a number between " + plain(lo) + " and " + plain(hi) + ", got " + j.dump());
   return v;
 }
 
@@ -85,7 +86,8 @@ bool flag(const nlohmann::json& j, const std::string& where) {
 }
 
 std::vector<double> numbers(const nlohmann::json& j, const std::string& where, std::size_t n) {
-  if (!j.is_array()) wrong(where, n == std::string::npos ? "an array of numbers" : "an array of " + std::to_string(n) + " numbers", j);
+  if (!j.is_array())
+    wrong(where, n == std::string::npos ? "an array of numbers" : "an array of " + std::to_string(n) + " numbers", j);
   if (n != std::string::npos && j.size() != n)
     throw field_error(where + ": expected " + std::to_string(n) + " numbers, got " + std::to_string(j.size()));
   std::vector<double> out;

@@ -2,9 +2,10 @@
 // Typed access to JSON fields with one-line errors that name the field by its path
 // ("ann.w1[3]: expected 10 numbers, got 9"). Internal to config/.
 
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace insoled::config::detail {
 
@@ -18,9 +19,9 @@ class field_error : public std::runtime_error {
 const nlohmann::json& field(const nlohmann::json& j, const std::string& where, const std::string& key);
 std::string path_of(const std::string& where, const std::string& key);
 
-double number(const nlohmann::json& j, const std::string& where);          // finite number
-double number_or_nan(const nlohmann::json& j, const std::string& where);   // number or null
-std::uint64_t count(const nlohmann::json& j, const std::string& where);    // integer >= 0
+double number(const nlohmann::json& j, const std::string& where);         // finite number
+double number_or_nan(const nlohmann::json& j, const std::string& where);  // number or null
+std::uint64_t count(const nlohmann::json& j, const std::string& where);   // integer >= 0
 // A finite number in [lo, hi], or a whole number in [lo, hi]: "where: expected ... between lo and hi, got x".
 double number_in(const nlohmann::json& j, const std::string& where, double lo, double hi);
 std::uint64_t count_in(const nlohmann::json& j, const std::string& where, std::uint64_t lo, std::uint64_t hi);

@@ -51,15 +51,18 @@ core::factor_params factors_from(const json& f, const std::string& w) {
 }
 
 json filter_json(const core::post_filter_params& p) {
-  return {{"hysteresis", p.hysteresis}, {"min_duration_samples", p.min_duration_samples},
-          {"bridge_samples", p.bridge_samples}, {"bridge_confirm_samples", p.bridge_confirm_samples},
+  return {{"hysteresis", p.hysteresis},
+          {"min_duration_samples", p.min_duration_samples},
+          {"bridge_samples", p.bridge_samples},
+          {"bridge_confirm_samples", p.bridge_confirm_samples},
           {"stop_advance_samples", p.stop_advance_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
   core::post_filter_params p;
   p.hysteresis = number(field(j, w, "hysteresis"), path_of(w, "hysteresis"));
-  if (p.hysteresis < 0 || p.hysteresis >= 0.5) throw field_error(path_of(w, "hysteresis") + ": expected a value in [0, 0.5)");
+  if (p.hysteresis < 0 || p.hysteresis >= 0.5)
+    throw field_error(path_of(w, "hysteresis") + ": expected a value in [0, 0.5)");
   p.min_duration_samples =
       count_in(field(j, w, "min_duration_samples"), path_of(w, "min_duration_samples"), 1, max_bridge_samples);
   // Absent in files written before the bridge existed: no bridge.
@@ -117,7 +120,8 @@ core::ann_network ann_from(const json& j, const std::string& w) {
   const json& w1 = field(j, w, "w1");
   if (!w1.is_array() || w1.size() != hidden)
     throw field_error(path_of(w, "w1") + ": expected " + std::to_string(hidden) + " rows (hidden nodes) of " +
-                      std::to_string(inputs) + " numbers, got " + (w1.is_array() ? std::to_string(w1.size()) + " rows" : w1.type_name()));
+                      std::to_string(inputs) + " numbers, got " +
+                      (w1.is_array() ? std::to_string(w1.size()) + " rows" : w1.type_name()));
   n.w1.resize(hidden, inputs);
   for (std::size_t r = 0; r < hidden; ++r) {
     const auto row = numbers(w1[r], path_of(w, "w1") + "[" + std::to_string(r) + "]", inputs);
@@ -157,7 +161,8 @@ std::optional<core::ann_augmentation_record> augmentation_from(const json& j, co
   r.share = number(field(a, aw, "share"), path_of(aw, "share"));
   if (a.contains("adds")) {  // absent: the copies replaced their recordings
     const json& adds = a["adds"];
-    if (!adds.is_boolean()) throw field_error(path_of(aw, "adds") + ": expected true or false, got " + adds.type_name());
+    if (!adds.is_boolean())
+      throw field_error(path_of(aw, "adds") + ": expected true or false, got " + adds.type_name());
     r.adds = adds.get<bool>();
   }
   return r;
@@ -172,15 +177,16 @@ json provenance_json(const core::training_provenance& p) {
     s["filtered"] = r.filtered;
     reports.push_back(s);
   }
-  return {{"data", p.data},
-          {"seed", p.seed},
-          {"test_fraction", p.test_fraction},
-          {"date_utc", p.date_utc},
-          {"ann_epochs", p.ann_epochs},
-          {"ann_best_epoch", p.ann_best_epoch},
-          {"ann_augmentation", augmentation_json(p.ann_augmentation)},
-          {"split", {{"train", p.train_recordings}, {"validation", p.validation_recordings}, {"test", p.test_recordings}}},
-          {"reports", reports}};
+  return {
+      {"data", p.data},
+      {"seed", p.seed},
+      {"test_fraction", p.test_fraction},
+      {"date_utc", p.date_utc},
+      {"ann_epochs", p.ann_epochs},
+      {"ann_best_epoch", p.ann_best_epoch},
+      {"ann_augmentation", augmentation_json(p.ann_augmentation)},
+      {"split", {{"train", p.train_recordings}, {"validation", p.validation_recordings}, {"test", p.test_recordings}}},
+      {"reports", reports}};
 }
 
 core::training_provenance provenance_from(const json& j, const std::string& w) {
@@ -218,8 +224,8 @@ core::model model_from(const json& j) {
     throw field_error("format: expected \"insoled-model\", this is not a model file");
   const auto version = count(field(j, "", "version"), "version");
   if (version != static_cast<std::uint64_t>(core::model_version))
-    throw field_error("version: this is a version " + std::to_string(version) + " model file; this build reads version " +
-                      std::to_string(core::model_version));
+    throw field_error("version: this is a version " + std::to_string(version) +
+                      " model file; this build reads version " + std::to_string(core::model_version));
   core::model m;
   m.group = text(field(j, "", "group"), "group");
   if (m.group != "healthy" && m.group != "patient")
@@ -234,10 +240,12 @@ core::model model_from(const json& j) {
   // Added within version 1: files written before it keep the cohort's load.
   m.off_feet.learn_blocks = o.contains("learn_blocks") ? count(o["learn_blocks"], "off_feet.learn_blocks") : 0;
   if (m.off_feet.learn_blocks > max_learn_blocks)
-    throw field_error("off_feet.learn_blocks: expected at most " + std::to_string(max_learn_blocks) + " (a day of 1 s blocks)");
+    throw field_error("off_feet.learn_blocks: expected at most " + std::to_string(max_learn_blocks) +
+                      " (a day of 1 s blocks)");
   // Added within version 1: files written before it decide from the mean load alone.
-  m.off_feet.stepping_hold_n =
-      o.contains("stepping_hold_n") ? count_in(o["stepping_hold_n"], "off_feet.stepping_hold_n", 0, max_stepping_hold_n) : 0;
+  m.off_feet.stepping_hold_n = o.contains("stepping_hold_n")
+                                   ? count_in(o["stepping_hold_n"], "off_feet.stepping_hold_n", 0, max_stepping_hold_n)
+                                   : 0;
   const json& t = field(j, "", "tam");
   m.tam.left_th_n = number_in(field(t, "tam", "left_th_n"), "tam.left_th_n", 0, max_threshold_n);
   m.tam.right_th_n = number_in(field(t, "tam", "right_th_n"), "tam.right_th_n", 0, max_threshold_n);
@@ -262,13 +270,19 @@ std::string model_to_json(const core::model& m) {
                   {"version", core::model_version},
                   {"group", m.group},
                   {"factors", factors_json(m.factors)},
-                  {"off_feet", {{"standing_load_n", m.off_feet.standing_load_n}, {"fraction", m.off_feet.fraction},
-                                {"window_n", m.off_feet.window_n}, {"learn_blocks", m.off_feet.learn_blocks},
-                                {"stepping_hold_n", m.off_feet.stepping_hold_n}}},
+                  {"off_feet",
+                   {{"standing_load_n", m.off_feet.standing_load_n},
+                    {"fraction", m.off_feet.fraction},
+                    {"window_n", m.off_feet.window_n},
+                    {"learn_blocks", m.off_feet.learn_blocks},
+                    {"stepping_hold_n", m.off_feet.stepping_hold_n}}},
                   {"tam", {{"left_th_n", m.tam.left_th_n}, {"right_th_n", m.tam.right_th_n}}},
                   {"cop_w", {{"threshold_deg_s", m.cop_w_threshold_deg_s}, {"factors", factors_json(m.cop_w_factors)}}},
                   {"ann", ann_json(m.ann)},
-                  {"post_filters", {{"tam", filter_json(m.tam_filter)}, {"cop_w", filter_json(m.cop_w_filter)}, {"ann", filter_json(m.ann_filter)}}},
+                  {"post_filters",
+                   {{"tam", filter_json(m.tam_filter)},
+                    {"cop_w", filter_json(m.cop_w_filter)},
+                    {"ann", filter_json(m.ann_filter)}}},
                   {"provenance", provenance_json(m.provenance)}};
   return j.dump(1) + "\n";
 }

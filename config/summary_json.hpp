@@ -1,8 +1,9 @@
 #pragma once
 // evaluation_summary <-> JSON, shared by the model file and the evaluate report. Internal.
 
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/classify/evaluation.hpp"
 

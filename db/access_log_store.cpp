@@ -15,8 +15,10 @@ access_log_store::access_log_store(connection& db)
 void access_log_store::append(std::span<const access_row> rows) {
   for (const auto& r : rows) {
     insert_.bind(1, r.t_s).bind(2, r.count).bind(3, r.user_id).bind(4, r.user);
-    if (r.token_id) insert_.bind(5, *r.token_id);
-    else insert_.bind_null(5);
+    if (r.token_id)
+      insert_.bind(5, *r.token_id);
+    else
+      insert_.bind_null(5);
     insert_.bind(6, r.action).bind(7, r.wearer_id).bind(8, r.remote_addr);
     insert_.run();
   }

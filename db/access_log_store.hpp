@@ -23,8 +23,8 @@ struct access_row {
   std::int64_t user_id = 0;
   std::string user;
   std::optional<std::int64_t> token_id;  // empty: by a browser session
-  std::string action;      // what was done ("episodes", "export.csv", ...)
-  std::string wearer_id;   // empty when not about one wearer
+  std::string action;                    // what was done ("episodes", "export.csv", ...)
+  std::string wearer_id;                 // empty when not about one wearer
   std::string remote_addr;
 };
 

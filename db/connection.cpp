@@ -1,8 +1,8 @@
 #include "db/connection.hpp"
 
-#include <sqlite3.h>
-
 #include <utility>
+
+#include <sqlite3.h>
 
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
@@ -10,8 +10,7 @@
 namespace insoled::db {
 
 connection::connection(const std::string& path, open_mode mode, int busy_timeout_ms) : path_(path) {
-  const int flags = (mode == open_mode::read_only ? SQLITE_OPEN_READONLY
-                                                  : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+  const int flags = (mode == open_mode::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
                     SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_URI;
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {

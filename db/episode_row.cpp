@@ -8,9 +8,13 @@
 namespace insoled::db::detail {
 
 void bind_episode(statement& st, const core::episode& e) {
-  st.bind(1, static_cast<int>(e.st)).bind(2, e.start_t_s).bind(3, e.end_t_s)
-      .bind(4, std::int64_t{e.steps}).bind(5, std::string_view(e.classifier))
-      .bind(6, e.mean_confidence).bind(7, e.gap_s);
+  st.bind(1, static_cast<int>(e.st))
+      .bind(2, e.start_t_s)
+      .bind(3, e.end_t_s)
+      .bind(4, std::int64_t{e.steps})
+      .bind(5, std::string_view(e.classifier))
+      .bind(6, e.mean_confidence)
+      .bind(7, e.gap_s);
 }
 
 core::episode read_episode(const statement& st) {

@@ -12,8 +12,7 @@ namespace insoled::db::detail {
 
 // The columns bind_episode binds (?1..?7) and read_episode reads (0..6), in order; cut_short is
 // not among them (the in_progress table has none).
-inline constexpr const char* episode_columns =
-    "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s";
+inline constexpr const char* episode_columns = "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s";
 
 void bind_episode(statement& st, const core::episode& e);
 // cut_short is left false.

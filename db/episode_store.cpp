@@ -1,11 +1,11 @@
 #include "db/episode_store.hpp"
 
-#include <sqlite3.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
+
+#include <sqlite3.h>
 
 #include "core/daily/day_summarizer.hpp"
 #include "db/episode_row.hpp"
@@ -29,8 +29,11 @@ std::string sql(const char* head, const char* tail) { return std::string(head) +
 // overlap one another, so only those starting inside and the last one starting before can; both
 // are found through the index on start_t_s.
 std::string overlap_sql(const std::string& table) {
-  return "SELECT 1 FROM " + table + " WHERE start_t_s >= ?1 AND start_t_s < ?2 - 1e-6 UNION ALL "
-         "SELECT 1 FROM (SELECT end_t_s FROM " + table + " WHERE start_t_s < ?1 ORDER BY start_t_s DESC LIMIT 1) "
+  return "SELECT 1 FROM " + table +
+         " WHERE start_t_s >= ?1 AND start_t_s < ?2 - 1e-6 UNION ALL "
+         "SELECT 1 FROM (SELECT end_t_s FROM " +
+         table +
+         " WHERE start_t_s < ?1 ORDER BY start_t_s DESC LIMIT 1) "
          "WHERE end_t_s > ?1 + 1e-6 LIMIT 1";
 }
 
@@ -40,7 +43,8 @@ struct episode_store::statements {
   explicit statements(connection& db)
       : insert_episode(db, sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8)")),
         clear_checkpoint(db, "DELETE FROM in_progress WHERE start_t_s <= ?1"),
-        put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ", ") "
+        put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ",
+                               ") "
                                "SELECT 1,?1,?2,?3,?4,?5,?6,?7 WHERE NOT EXISTS "
                                "(SELECT 1 FROM episodes WHERE start_t_s >= ?2) AND NOT EXISTS "
                                "(SELECT 1 FROM (SELECT end_t_s FROM episodes WHERE start_t_s < ?2 "
@@ -48,10 +52,12 @@ struct episode_store::statements {
         episode_overlap(db, overlap_sql("episodes")),
         gap_overlap(db, overlap_sql("gaps")),
         insert_gap(db, "INSERT OR REPLACE INTO gaps (start_t_s, end_t_s) VALUES (?1, ?2)"),
-        insert_raw(db, "INSERT OR REPLACE INTO raw_minutes (minute_t_s, first_t_s, samples, data) "
-                       "VALUES (?1, ?2, ?3, ?4)"),
-        prune_raw(db, "DELETE FROM raw_minutes WHERE rowid IN (SELECT rowid FROM raw_minutes "
-                      "WHERE minute_t_s < ?1 ORDER BY minute_t_s LIMIT ?2)") {}
+        insert_raw(db,
+                   "INSERT OR REPLACE INTO raw_minutes (minute_t_s, first_t_s, samples, data) "
+                   "VALUES (?1, ?2, ?3, ?4)"),
+        prune_raw(db,
+                  "DELETE FROM raw_minutes WHERE rowid IN (SELECT rowid FROM raw_minutes "
+                  "WHERE minute_t_s < ?1 ORDER BY minute_t_s LIMIT ?2)") {}
   statement insert_episode, clear_checkpoint, put_checkpoint, episode_overlap, gap_overlap, insert_gap, insert_raw,
       prune_raw;
 };
@@ -119,9 +125,12 @@ write_outcome episode_store::write(std::span<const store_item> items) {
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, checkpoint>) saw(x.open.end_t_s);
-          else if constexpr (std::is_same_v<T, raw_minute>) saw(x.first_t_s);
-          else saw(x.end_t_s);
+          if constexpr (std::is_same_v<T, checkpoint>)
+            saw(x.open.end_t_s);
+          else if constexpr (std::is_same_v<T, raw_minute>)
+            saw(x.first_t_s);
+          else
+            saw(x.end_t_s);
         },
         item);
     if (const auto* e = std::get_if<core::episode>(&item)) {
@@ -145,7 +154,9 @@ write_outcome episode_store::write(std::span<const store_item> items) {
       bind_episode(st_->put_checkpoint, c->open);
       st_->put_checkpoint.run();
     } else if (const auto* r = std::get_if<raw_minute>(&item)) {
-      st_->insert_raw.bind(1, r->minute_t_s).bind(2, r->first_t_s).bind(3, r->samples)
+      st_->insert_raw.bind(1, r->minute_t_s)
+          .bind(2, r->first_t_s)
+          .bind(3, r->samples)
           .bind(4, std::span<const std::byte>(r->data));
       st_->insert_raw.run();
     }
@@ -153,15 +164,15 @@ write_outcome episode_store::write(std::span<const store_item> items) {
   const bool prune = newest_t_s && *newest_t_s >= next_prune_t_s_;
   const std::int64_t pruned = prune ? prune_raw_minutes(*newest_t_s) : 0;
   tx.commit();
-  if (prune)
-    next_prune_t_s_ = pruned >= options_.raw_prune_rows ? -1e300 : *newest_t_s + options_.raw_prune_interval_s;
+  if (prune) next_prune_t_s_ = pruned >= options_.raw_prune_rows ? -1e300 : *newest_t_s + options_.raw_prune_interval_s;
   return out;
 }
 
 std::vector<core::episode> episode_store::episodes_between(double t0, double t1) {
-  statement st(db_, sql("SELECT ", ", cut_short FROM episodes WHERE start_t_s < ?2 AND start_t_s >= "
-                                   "coalesce((SELECT max(start_t_s) FROM episodes WHERE start_t_s <= ?1), ?1) "
-                                   "ORDER BY start_t_s"));
+  statement st(db_, sql("SELECT ",
+                        ", cut_short FROM episodes WHERE start_t_s < ?2 AND start_t_s >= "
+                        "coalesce((SELECT max(start_t_s) FROM episodes WHERE start_t_s <= ?1), ?1) "
+                        "ORDER BY start_t_s"));
   st.bind(1, t0).bind(2, t1);
   std::vector<core::episode> out;
   while (st.step()) {
@@ -172,8 +183,9 @@ std::vector<core::episode> episode_store::episodes_between(double t0, double t1)
 }
 
 std::vector<core::gap> episode_store::gaps_between(double t0, double t1) {
-  statement st(db_, "SELECT start_t_s, end_t_s FROM gaps WHERE start_t_s < ?2 AND start_t_s >= "
-                    "coalesce((SELECT max(start_t_s) FROM gaps WHERE start_t_s <= ?1), ?1) ORDER BY start_t_s");
+  statement st(db_,
+               "SELECT start_t_s, end_t_s FROM gaps WHERE start_t_s < ?2 AND start_t_s >= "
+               "coalesce((SELECT max(start_t_s) FROM gaps WHERE start_t_s <= ?1), ?1) ORDER BY start_t_s");
   st.bind(1, t0).bind(2, t1);
   std::vector<core::gap> out;
   while (st.step()) out.push_back({st.column_double(0), st.column_double(1)});
@@ -189,13 +201,14 @@ std::optional<core::episode> episode_store::in_progress() {
 }
 
 std::vector<raw_minute> episode_store::raw_minutes_between(std::int64_t t0, std::int64_t t1) {
-  statement st(db_, "SELECT minute_t_s, first_t_s, samples, data FROM raw_minutes WHERE minute_t_s >= ?1 AND "
-                    "minute_t_s < ?2 ORDER BY minute_t_s, first_t_s");
+  statement st(db_,
+               "SELECT minute_t_s, first_t_s, samples, data FROM raw_minutes WHERE minute_t_s >= ?1 AND "
+               "minute_t_s < ?2 ORDER BY minute_t_s, first_t_s");
   st.bind(1, t0).bind(2, t1);
   std::vector<raw_minute> out;
   while (st.step())
-    out.push_back({st.column_int64(0), st.column_double(1), static_cast<std::int32_t>(st.column_int64(2)),
-                   st.column_blob(3)});
+    out.push_back(
+        {st.column_int64(0), st.column_double(1), static_cast<std::int32_t>(st.column_int64(2)), st.column_blob(3)});
   return out;
 }
 

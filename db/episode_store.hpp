@@ -24,11 +24,11 @@
 namespace insoled::db {
 
 struct store_options {
-  bool read_only = false;            // a viewer: no migration, no recovery, no writes
-  int busy_timeout_ms = 1000;        // how long a write waits for another process's lock
-  bool synchronous_full = true;      // fsync at each commit (FULL); NORMAL survives process kills
-                                     // but may lose the last commits on power loss
-  std::int64_t max_size_bytes = 0;   // 0: unlimited; beyond it writes fail as on a full disk
+  bool read_only = false;           // a viewer: no migration, no recovery, no writes
+  int busy_timeout_ms = 1000;       // how long a write waits for another process's lock
+  bool synchronous_full = true;     // fsync at each commit (FULL); NORMAL survives process kills
+                                    // but may lose the last commits on power loss
+  std::int64_t max_size_bytes = 0;  // 0: unlimited; beyond it writes fail as on a full disk
   // Retention of raw minutes: rows of minutes older than raw_retention_s behind the newest time
   // written (of any item: with raw samples off the old rows still go) are deleted, at most
   // raw_prune_rows per pass, one pass per raw_prune_interval_s of written time, or at the next
@@ -84,8 +84,7 @@ class episode_store {
   // Recomputes the summaries of local days first..last from the stored episodes and gaps, stores
   // them (replacing older ones) and returns them.
   std::vector<core::daily_summary> recompute_summaries(const core::time_zone& tz, core::civil_date first,
-                                                       core::civil_date last,
-                                                       const core::summary_rules& rules = {});
+                                                       core::civil_date last, const core::summary_rules& rules = {});
   // Stored summaries of days first..last, by date.
   std::vector<core::daily_summary> summaries_between(core::civil_date first, core::civil_date last);
 

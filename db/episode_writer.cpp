@@ -132,16 +132,16 @@ void episode_writer::write_batch(const std::vector<queued>& batch) {
   if (outcome.first_refused && refused_before == 0) {
     const auto& e = *outcome.first_refused;
     const auto utc = core::time_zone::utc();
-    log(log_level::warning, "not storing the episode " + core::format_wall_time(e.start_t_s, utc, 2, true) +
-                                " to " + core::format_wall_time(e.end_t_s, utc, 2, true) +
+    log(log_level::warning, "not storing the episode " + core::format_wall_time(e.start_t_s, utc, 2, true) + " to " +
+                                core::format_wall_time(e.end_t_s, utc, 2, true) +
                                 " and any other over time already in " + path_ +
                                 " (a second replay or import of it, or a clock that went back): the stored record "
                                 "is kept; see docs/episodes.md");
   }
   if (options_.tz && first_t) {
     if (const auto& r = store_->recovered()) first_t = std::min(*first_t, r->start_t_s);
-    store_->recompute_summaries(*options_.tz, options_.tz->local_date(*first_t),
-                                options_.tz->local_date(*last_t), options_.summary_rules);
+    store_->recompute_summaries(*options_.tz, options_.tz->local_date(*first_t), options_.tz->local_date(*last_t),
+                                options_.summary_rules);
   }
 }
 
@@ -205,22 +205,20 @@ void episode_writer::run() {
     const attempt a = account(batch, error.empty());
     // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
     if (a.rejected > rejected_reported) {
-      log(log_level::warning, "queue full (or too many raw minutes waiting), " + std::to_string(a.rejected) +
-                                  " items refused so far");
+      log(log_level::warning,
+          "queue full (or too many raw minutes waiting), " + std::to_string(a.rejected) + " items refused so far");
       rejected_reported = a.rejected;
     }
     if (error.empty()) {
       if (a.recovered)
-        log(log_level::info, "writing to " + path_ + " again after " + std::to_string(a.failures) +
-                                 " failed attempts");
+        log(log_level::info, "writing to " + path_ + " again after " + std::to_string(a.failures) + " failed attempts");
       batch.clear();
       backoff_s = options_.retry_initial_s;
       written_.notify_all();
       continue;
     }
     if (a.give_up) {
-      log(log_level::error, "giving up at shutdown, " + std::to_string(batch.size()) +
-                                " items not stored: " + error);
+      log(log_level::error, "giving up at shutdown, " + std::to_string(batch.size()) + " items not stored: " + error);
       return;
     }
     log(log_level::warning, "cannot write " + std::to_string(batch.size()) + " items: " + error +

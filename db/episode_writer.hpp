@@ -35,7 +35,7 @@ struct writer_options {
   double max_batch_delay_s = 0.2;       // how long an item may wait for company before a commit
   double retry_initial_s = 0.5;         // first retry after a failure; doubles up to retry_max_s
   double retry_max_s = 30;
-  double shutdown_timeout_s = 5;        // how long close() keeps retrying a failing write
+  double shutdown_timeout_s = 5;  // how long close() keeps retrying a failing write
   // Open (create, migrate, recover) the store in the constructor, on the calling thread, so that
   // a database that cannot be opened is a start-up error (it throws); otherwise the writer's
   // thread opens it and retries a failing open like a failed write.
@@ -44,20 +44,20 @@ struct writer_options {
   // storage failure cannot grow memory with optional data. Episodes, gaps and checkpoints are
   // bounded by queue_capacity only.
   std::size_t max_pending_raw_minutes = 120;
-  std::optional<core::time_zone> tz;    // when set, summaries of the days touched are kept current
+  std::optional<core::time_zone> tz;  // when set, summaries of the days touched are kept current
   core::summary_rules summary_rules;
-  log_sink log;                         // none: silent
+  log_sink log;  // none: silent
 };
 
 struct writer_stats {
-  std::uint64_t accepted = 0;   // items submitted and queued
-  std::uint64_t committed = 0;  // of them, in the database (coalesced checkpoints included)
-  std::uint64_t rejected = 0;   // refused because the queue (or the raw minutes' bound) was full
+  std::uint64_t accepted = 0;     // items submitted and queued
+  std::uint64_t committed = 0;    // of them, in the database (coalesced checkpoints included)
+  std::uint64_t rejected = 0;     // refused because the queue (or the raw minutes' bound) was full
   std::uint64_t raw_pending = 0;  // raw minutes accepted and not yet committed
-  std::uint64_t failures = 0;   // failed write attempts
+  std::uint64_t failures = 0;     // failed write attempts
   // Committed but left out: episodes and gaps over time already stored (write_outcome).
   std::uint64_t refused_covered = 0;
-  bool failing = false;         // the last attempt failed
+  bool failing = false;  // the last attempt failed
 };
 
 class episode_writer {
@@ -119,7 +119,7 @@ class episode_writer {
   std::vector<queued> queue_;
   writer_stats stats_;
   bool stop_ = false;
-  std::optional<episode_store> store_;  // writer thread only
+  std::optional<episode_store> store_;                               // writer thread only
   std::optional<std::chrono::steady_clock::time_point> give_up_at_;  // writer thread only
   std::thread thread_;
 };

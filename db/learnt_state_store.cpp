@@ -51,8 +51,10 @@ void save_learnt_state(connection& db, std::string_view identity, const core::we
   st.bind(1, identity).bind(2, t_s);
   const auto& means = l.off_feet.block_means_n;
   st.bind(3, std::span<const std::byte>(to_blob(means.data(), means.size())));
-  if (l.swing_zero_n) st.bind(4, std::span<const std::byte>(to_blob(l.swing_zero_n->data(), core::sensor_count)));
-  else st.bind_null(4);
+  if (l.swing_zero_n)
+    st.bind(4, std::span<const std::byte>(to_blob(l.swing_zero_n->data(), core::sensor_count)));
+  else
+    st.bind_null(4);
   st.run();
 }
 

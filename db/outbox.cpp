@@ -15,14 +15,17 @@ std::int64_t set_uplink(connection& db, bool on) {
   const bool was_on = get.step() && get.column_text(0) == "on";
   std::int64_t queued = 0;
   if (on && !was_on) {
-    db.exec("INSERT INTO outbox (kind, item_key) SELECT 0, start_t_s FROM episodes WHERE true "
-            "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
+    db.exec(
+        "INSERT INTO outbox (kind, item_key) SELECT 0, start_t_s FROM episodes WHERE true "
+        "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
     queued += db.changes();
-    db.exec("INSERT INTO outbox (kind, item_key) SELECT 1, start_t_s FROM gaps WHERE true "
-            "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
+    db.exec(
+        "INSERT INTO outbox (kind, item_key) SELECT 1, start_t_s FROM gaps WHERE true "
+        "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
     queued += db.changes();
-    db.exec("INSERT INTO outbox (kind, item_key) SELECT 2, date FROM daily_summaries WHERE true "
-            "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
+    db.exec(
+        "INSERT INTO outbox (kind, item_key) SELECT 2, date FROM daily_summaries WHERE true "
+        "ON CONFLICT (kind, item_key) DO UPDATE SET version = version + 1");
     queued += db.changes();
   }
   if (!on) db.exec("DELETE FROM outbox");
@@ -34,7 +37,8 @@ std::int64_t set_uplink(connection& db, bool on) {
 
 std::vector<outbox_entry> read_outbox(connection& db, std::size_t limit) {
   statement rows(db, "SELECT id, version, kind, item_key FROM outbox ORDER BY id LIMIT ?1");
-  statement episode(db, std::string("SELECT ") + detail::episode_columns + ", cut_short FROM episodes WHERE start_t_s = ?1");
+  statement episode(
+      db, std::string("SELECT ") + detail::episode_columns + ", cut_short FROM episodes WHERE start_t_s = ?1");
   statement gap(db, "SELECT start_t_s, end_t_s FROM gaps WHERE start_t_s = ?1");
   rows.bind(1, static_cast<std::int64_t>(limit));
   std::vector<outbox_entry> out;

@@ -41,8 +41,8 @@ inline constexpr std::int64_t max_time_error_us = 500;
 inline constexpr std::size_t raw_block_samples = 16;
 
 struct raw_sample {
-  double t_s = 0;          // host time, s since the Unix epoch
-  core::adc_array adc{};   // 0..4095, sensor order
+  double t_s = 0;         // host time, s since the Unix epoch
+  core::adc_array adc{};  // 0..4095, sensor order
 
   bool operator==(const raw_sample&) const = default;
 };

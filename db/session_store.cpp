@@ -18,8 +18,8 @@ session_store::session_store(connection& db)
       remove_user_(db, "DELETE FROM sessions WHERE user_id = ?1"),
       remove_expired_(db, "DELETE FROM sessions WHERE last_seen_t_s < ?1 OR created_t_s < ?2") {}
 
-void session_store::insert(std::span<const std::byte> session_hash, std::int64_t user_id,
-                           std::string_view csrf_token, double now_s) {
+void session_store::insert(std::span<const std::byte> session_hash, std::int64_t user_id, std::string_view csrf_token,
+                           double now_s) {
   insert_.bind(1, session_hash).bind(2, user_id).bind(3, csrf_token).bind(4, now_s);
   insert_.run();
 }
@@ -28,7 +28,7 @@ std::optional<session_row> session_store::find(std::span<const std::byte> sessio
   reset_on_exit r(find_);
   find_.bind(1, session_hash);
   if (!find_.step()) return std::nullopt;
-  return session_row{find_.column_int64(0), find_.column_int64(1), find_.column_text(2),  find_.column_text(3),
+  return session_row{find_.column_int64(0), find_.column_int64(1),  find_.column_text(2),  find_.column_text(3),
                      find_.column_text(4),  find_.column_double(5), find_.column_double(6)};
 }
 

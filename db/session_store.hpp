@@ -32,8 +32,7 @@ class session_store {
   // REQUIRES: `db` is migrated to schema version 5 or later.
   explicit session_store(connection& db);
 
-  void insert(std::span<const std::byte> session_hash, std::int64_t user_id, std::string_view csrf_token,
-              double now_s);
+  void insert(std::span<const std::byte> session_hash, std::int64_t user_id, std::string_view csrf_token, double now_s);
   // The session with this hash whose user still exists.
   std::optional<session_row> find(std::span<const std::byte> session_hash);
   void touch(std::int64_t id, double now_s);

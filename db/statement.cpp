@@ -7,8 +7,7 @@
 namespace insoled::db {
 
 statement::statement(connection& db, std::string_view sql) : db_(db) {
-  db_.check(sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &st_, nullptr),
-            "prepare");
+  db_.check(sqlite3_prepare_v2(db.handle(), sql.data(), static_cast<int>(sql.size()), &st_, nullptr), "prepare");
 }
 
 statement::~statement() { sqlite3_finalize(st_); }

@@ -26,7 +26,7 @@ class statement {
   statement& bind(int index, double v);
   statement& bind(int index, std::int64_t v);
   statement& bind(int index, int v) { return bind(index, static_cast<std::int64_t>(v)); }
-  statement& bind(int index, std::string_view v);   // copied
+  statement& bind(int index, std::string_view v);            // copied
   statement& bind(int index, std::span<const std::byte> v);  // copied, as a BLOB
   statement& bind_null(int index);
 

@@ -25,8 +25,11 @@ std::vector<core::episode> store_reader::episodes(const episode_page_query& q) {
   statement st(db_, std::string("SELECT ") + detail::episode_columns +
                         ", cut_short FROM episodes WHERE start_t_s < ?2 AND end_t_s > ?1 "
                         "AND (?3 < 0 OR state = ?3) AND start_t_s < ?4 ORDER BY start_t_s DESC LIMIT ?5");
-  st.bind(1, q.from_t_s).bind(2, q.to_t_s).bind(3, q.state ? static_cast<int>(*q.state) : -1)
-      .bind(4, q.before_start_t_s.value_or(1e300)).bind(5, static_cast<std::int64_t>(q.limit));
+  st.bind(1, q.from_t_s)
+      .bind(2, q.to_t_s)
+      .bind(3, q.state ? static_cast<int>(*q.state) : -1)
+      .bind(4, q.before_start_t_s.value_or(1e300))
+      .bind(5, static_cast<std::int64_t>(q.limit));
   std::vector<core::episode> out;
   while (st.step()) {
     out.push_back(detail::read_episode(st));
@@ -55,8 +58,9 @@ std::optional<std::string> store_reader::wearer_id() {
 }
 
 std::optional<double> store_reader::last_stored_t_s() {
-  statement st(db_, "SELECT max(coalesce((SELECT max(end_t_s) FROM episodes), -1e300), "
-                    "coalesce((SELECT max(end_t_s) FROM in_progress), -1e300))");
+  statement st(db_,
+               "SELECT max(coalesce((SELECT max(end_t_s) FROM episodes), -1e300), "
+               "coalesce((SELECT max(end_t_s) FROM in_progress), -1e300))");
   if (!st.step() || st.column_double(0) < -1e299) return std::nullopt;
   return st.column_double(0);
 }

@@ -19,11 +19,11 @@
 namespace insoled::db {
 
 struct episode_page_query {
-  double from_t_s = 0;                  // episodes overlapping [from_t_s, to_t_s)
+  double from_t_s = 0;  // episodes overlapping [from_t_s, to_t_s)
   double to_t_s = 0;
-  std::optional<core::state> state;     // only this state
+  std::optional<core::state> state;        // only this state
   std::optional<double> before_start_t_s;  // the cursor: only episodes starting before this
-  std::size_t limit = 100;              // at most this many
+  std::size_t limit = 100;                 // at most this many
 };
 
 class store_reader {

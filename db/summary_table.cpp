@@ -41,20 +41,32 @@ void put_summaries(connection& db, const std::vector<core::daily_summary>& days)
                        ") VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9,?10,?11,?12,?13,?14,?15,?16,?17,?18,?19)");
   for (const auto& d : days) {
     const auto hours = encode_hours(d.walking_min_by_hour);
-    st.bind(1, std::string_view(d.date)).bind(2, std::string_view(d.tz)).bind(3, d.coverage_s)
-        .bind(4, d.valid ? 1 : 0).bind(5, d.walking_s).bind(6, d.standing_s).bind(7, d.off_feet_s)
-        .bind(8, std::int64_t{d.walking_bouts}).bind(9, std::int64_t{d.bouts_lt10s})
-        .bind(10, std::int64_t{d.bouts_10_30s}).bind(11, std::int64_t{d.bouts_30_60s})
-        .bind(12, std::int64_t{d.bouts_ge60s}).bind(13, d.bout_median_s).bind(14, d.bout_p90_s)
-        .bind(15, d.bout_longest_s).bind(16, std::int64_t{d.steps}).bind(17, d.cadence_spm)
-        .bind(18, std::int64_t{d.sit_to_stand}).bind(19, std::span<const std::byte>(hours));
+    st.bind(1, std::string_view(d.date))
+        .bind(2, std::string_view(d.tz))
+        .bind(3, d.coverage_s)
+        .bind(4, d.valid ? 1 : 0)
+        .bind(5, d.walking_s)
+        .bind(6, d.standing_s)
+        .bind(7, d.off_feet_s)
+        .bind(8, std::int64_t{d.walking_bouts})
+        .bind(9, std::int64_t{d.bouts_lt10s})
+        .bind(10, std::int64_t{d.bouts_10_30s})
+        .bind(11, std::int64_t{d.bouts_30_60s})
+        .bind(12, std::int64_t{d.bouts_ge60s})
+        .bind(13, d.bout_median_s)
+        .bind(14, d.bout_p90_s)
+        .bind(15, d.bout_longest_s)
+        .bind(16, std::int64_t{d.steps})
+        .bind(17, d.cadence_spm)
+        .bind(18, std::int64_t{d.sit_to_stand})
+        .bind(19, std::span<const std::byte>(hours));
     st.run();
   }
 }
 
 std::vector<core::daily_summary> get_summaries(connection& db, core::civil_date first, core::civil_date last) {
-  statement st(db, std::string("SELECT ") + columns +
-                       " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date");
+  statement st(
+      db, std::string("SELECT ") + columns + " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date");
   const auto a = core::to_string(first), b = core::to_string(last);
   st.bind(1, std::string_view(a)).bind(2, std::string_view(b));
   std::vector<core::daily_summary> out;

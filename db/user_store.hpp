@@ -36,8 +36,8 @@ class user_store {
   std::int64_t count_with_role(std::string_view role);
 
   // The new row's id, or nullopt when the name is taken.
-  std::optional<std::int64_t> insert(std::string_view name, std::string_view role,
-                                     std::string_view password_hash, double created_t_s);
+  std::optional<std::int64_t> insert(std::string_view name, std::string_view role, std::string_view password_hash,
+                                     double created_t_s);
   // False when there is no such user.
   bool set_password_hash(std::int64_t id, std::string_view password_hash);
   // Deletes the user with its sessions and API tokens (call inside a transaction to make it one

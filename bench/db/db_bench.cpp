@@ -1,9 +1,9 @@
 // Issue 6's storage numbers: a day of samples into episodes and summaries, a year of summaries
 // read back, and what a day of episodes costs on disk. Results in BENCHMARKS.md.
-#include <benchmark/benchmark.h>
-
 #include <filesystem>
 #include <unistd.h>
+
+#include <benchmark/benchmark.h>
 
 #include "bench/core/sim/simulated_day.hpp"
 #include "core/daily/activity_record.hpp"
@@ -26,7 +26,8 @@ core::activity_record ingest_day(const core::time_zone& tz) {
 }
 
 std::string temp_file(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string(name) + "-" + std::to_string(::getpid()) + ".db")).string();
+  return (std::filesystem::temp_directory_path() / (std::string(name) + "-" + std::to_string(::getpid()) + ".db"))
+      .string();
 }
 
 void remove_db(const std::string& path) {

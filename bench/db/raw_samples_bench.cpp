@@ -2,11 +2,11 @@
 // (db/raw_minute_codec.hpp, db/raw_minute_recorder.hpp) and what a day of them costs in the
 // database. The counts are the built-in simulator's (a day at home, the daemon's clean insole).
 // Results in BENCHMARKS.md.
-#include <benchmark/benchmark.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
+#include <unistd.h>
+
+#include <benchmark/benchmark.h>
 
 #include "core/sim/sim_day.hpp"
 #include "core/sim/simulator.hpp"
@@ -32,7 +32,8 @@ std::vector<core::adc_array> simulated_counts(long samples, std::uint64_t seed =
 }
 
 std::string temp_db(const char* name) {
-  return (std::filesystem::temp_directory_path() / (std::string(name) + "-" + std::to_string(::getpid()) + ".db")).string();
+  return (std::filesystem::temp_directory_path() / (std::string(name) + "-" + std::to_string(::getpid()) + ".db"))
+      .string();
 }
 
 void remove_db(const std::string& path) {

@@ -2,10 +2,10 @@
 // authenticated (bearer(), session()), and a failed login for a known user with a wrong password
 // against one for an unknown user (both check one interactive Argon2id hash, so they should take
 // the same time). Results in BENCHMARKS.md.
-#include <benchmark/benchmark.h>
-
 #include <filesystem>
 #include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "server/auth/auth_service.hpp"
 

@@ -10,34 +10,34 @@
 // Usage: bench_daemon [SECONDS_PER_RUN]   (default 60; the latency run takes a third of it)
 //        bench_daemon --latency-only SECONDS [--fifo]   (--fifo: the daemon thread SCHED_FIFO 20)
 //        bench_daemon --save-model PATH     (writes the full-size bench model, for manual runs)
-#include <pthread.h>
-#include <pty.h>
-#include <sched.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/strand.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <pthread.h>
+#include <pty.h>
 #include <random>
+#include <sched.h>
+#include <signal.h>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
+
 #include "config/model_file.hpp"
-#include "core/wire/frame_encoder.hpp"
 #include "core/classify/make_classifier.hpp"
 #include "core/classify/sample_pipeline.hpp"
+#include "core/wire/frame_encoder.hpp"
 #include "server/base/host_clock.hpp"
-#include "server/link/live_link.hpp"
 #include "server/base/log.hpp"
+#include "server/link/live_link.hpp"
 #include "server/link/serial_source.hpp"
 #include "server/link/status_board.hpp"
 
@@ -100,8 +100,9 @@ void latency_through_pty(int seconds, bool fifo = false) {
     n_published.store(i + 1, std::memory_order_release);
   });
   const auto m = bench_model();
-  auto pipeline = std::make_unique<core::sample_pipeline>(core::calibration{}, core::make_sensor_geometry(1.7),
-                                                          100, m.factors, core::make_classifier(m, core::classifier_method::ann));
+  auto pipeline =
+      std::make_unique<core::sample_pipeline>(core::calibration{}, core::make_sensor_geometry(1.7), 100, m.factors,
+                                              core::make_classifier(m, core::classifier_method::ann));
   auto link = server::make_live_link(strand, std::make_unique<server::serial_source>(strand, path, 115200),
                                      server::link_params{}, std::move(pipeline), status, nullptr);
   link->start();
@@ -127,8 +128,7 @@ void latency_through_pty(int seconds, bool fifo = false) {
     if (::write(master, bytes.data() + bytes.size() - 1, 1) != 1) break;
     last_written[k] = clock_type::now();
   }
-  status.wait_until([&](const auto& s) { return s.samples >= count; },
-                    clock_type::now() + std::chrono::seconds(10));
+  status.wait_until([&](const auto& s) { return s.samples >= count; }, clock_type::now() + std::chrono::seconds(10));
   link->stop();
   io_thread.join();
   ::close(master);
@@ -142,10 +142,10 @@ void latency_through_pty(int seconds, bool fifo = false) {
     ms.push_back(std::chrono::duration<double, std::milli>(published[k] - last_byte[k]).count());
     write_ms.push_back(std::chrono::duration<double, std::milli>(last_written[k] - last_byte[k]).count());
   }
-  std::printf("latency, last byte through a pty to the published state (ANN), %zu frames at 100 Hz%s:\n",
-              got, fifo ? ", daemon thread SCHED_FIFO 20" : "");
-  std::printf("  p50 %.3f ms  p90 %.3f ms  p99 %.3f ms  max %.3f ms\n", percentile(ms, 0.5),
-              percentile(ms, 0.9), percentile(ms, 0.99), percentile(ms, 1.0));
+  std::printf("latency, last byte through a pty to the published state (ANN), %zu frames at 100 Hz%s:\n", got,
+              fifo ? ", daemon thread SCHED_FIFO 20" : "");
+  std::printf("  p50 %.3f ms  p90 %.3f ms  p99 %.3f ms  max %.3f ms\n", percentile(ms, 0.5), percentile(ms, 0.9),
+              percentile(ms, 0.99), percentile(ms, 1.0));
   std::printf("  (the write(2) of that byte itself: p50 %.3f ms  p99 %.3f ms  max %.3f ms)\n",
               percentile(write_ms, 0.5), percentile(write_ms, 0.99), percentile(write_ms, 1.0));
   std::fflush(stdout);
@@ -218,8 +218,8 @@ void resources_of_insoled_run(const std::string& insoled, bool on_pty, int secon
   const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
   (void)rss0;
   std::printf("insoled run, %s, %d s at 100 Hz: CPU %.3f %% of one core, peak RSS %.1f MiB\n",
-              on_pty ? "serial pty fed by 'insoled simulate stream'" : "built-in simulator (default)",
-              seconds, 100 * (cpu1 - cpu0) / wall, rss1);
+              on_pty ? "serial pty fed by 'insoled simulate stream'" : "built-in simulator (default)", seconds,
+              100 * (cpu1 - cpu0) / wall, rss1);
   if (insole > 0) stop(insole);
   stop(daemon);
   if (on_pty) {

@@ -6,16 +6,15 @@
 //                     [--history-s S]
 //
 // Prints "port N", "token T" and "pid P" on stdout, then serves until SIGINT/SIGTERM.
-#include <signal.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <signal.h>
 #include <string>
 #include <thread>
+#include <unistd.h>
 
 #include "core/daily/time_zone.hpp"
 #include "db/episode_store.hpp"
@@ -44,7 +43,8 @@ core::pipeline_sample synthetic(double t_s, long i) {
   s.sample.st = (i / 1000) % 2 ? core::state::walking : core::state::standing;
   s.sample.confidence = 0.93;
   s.walking_probability = 0.4;
-  for (std::size_t k = 0; k < s.force_n.size(); ++k) s.force_n[k] = 50 + 40 * std::sin(0.06 * static_cast<double>(i) + static_cast<double>(k));
+  for (std::size_t k = 0; k < s.force_n.size(); ++k)
+    s.force_n[k] = 50 + 40 * std::sin(0.06 * static_cast<double>(i) + static_cast<double>(k));
   s.factors.grf_n = 500 + 100 * std::sin(0.06 * static_cast<double>(i));
   s.factors.grf_l_n = s.factors.grf_n / 2;
   s.factors.grf_r_n = s.factors.grf_n / 2;
@@ -66,12 +66,18 @@ int main(int argc, char** argv) {
   std::string dir = std::filesystem::temp_directory_path() / ("insoled-bench-" + std::to_string(::getpid()));
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--port") cfg.port = static_cast<std::uint16_t>(std::stoi(v));
-    else if (k == "--threads") cfg.threads = static_cast<std::uint32_t>(std::stoi(v));
-    else if (k == "--rate-per-token") cfg.requests_per_s_per_token = std::stod(v);
-    else if (k == "--dir") dir = v;
-    else if (k == "--summaries-cache-s") cfg.summaries_cache_s = std::stod(v);
-    else if (k == "--history-s") cfg.stream_history_s = std::stod(v);
+    if (k == "--port")
+      cfg.port = static_cast<std::uint16_t>(std::stoi(v));
+    else if (k == "--threads")
+      cfg.threads = static_cast<std::uint32_t>(std::stoi(v));
+    else if (k == "--rate-per-token")
+      cfg.requests_per_s_per_token = std::stod(v);
+    else if (k == "--dir")
+      dir = v;
+    else if (k == "--summaries-cache-s")
+      cfg.summaries_cache_s = std::stod(v);
+    else if (k == "--history-s")
+      cfg.stream_history_s = std::stod(v);
   }
   std::filesystem::create_directories(dir);
   const std::string db_path = dir + "/bench.db";
@@ -84,7 +90,8 @@ int main(int argc, char** argv) {
   server::http::auth_gate gate(auth);
   db::reader_pool readers(db_path, 8);
   server::status_board board(now_s, "synthetic 100 Hz", "ann");
-  server::http::wearer_view w{"bench", "Bench Wearer", "healthy", core::time_zone::utc(), 0.69, "synthetic", &board, &readers};
+  server::http::wearer_view w{"bench", "Bench Wearer", "healthy", core::time_zone::utc(),
+                              0.69,    "synthetic",    &board,    &readers};
   server::http::http_server srv(cfg, {w}, &gate, "bench", 0.01);
   srv.attach({&board});
   srv.start();

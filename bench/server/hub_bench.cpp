@@ -8,21 +8,21 @@
 //   bench_hub [--homes 10000] [--clients 4] [--episodes 185]
 //
 // Prints the ingest's wall time, rows per second, and the views' median and p90 of 20 requests.
-#include <boost/asio/connect.hpp>
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/http.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <boost/asio/connect.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <nlohmann/json.hpp>
 
 #include "db/postgres/hub_schema.hpp"
 #include "db/postgres/pg_pool.hpp"
@@ -111,9 +111,12 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const int v = std::atoi(argv[i + 1]);
-    if (k == "--homes") homes = v;
-    else if (k == "--clients") clients = v;
-    else if (k == "--episodes") episodes = v;
+    if (k == "--homes")
+      homes = v;
+    else if (k == "--clients")
+      clients = v;
+    else if (k == "--episodes")
+      episodes = v;
   }
   test::postgres_server pg;
   pg.create_database("bench");
@@ -194,7 +197,8 @@ int main(int argc, char** argv) {
       senders.emplace_back([&, k] {
         client c2(hub.port());
         for (int h = k; !stop; h = (h + clients) % homes) {
-          if (c2.send(bhttp::verb::post, "/api/v1/ingest", tokens[static_cast<std::size_t>(h)], status_body).result_int() != 200)
+          if (c2.send(bhttp::verb::post, "/api/v1/ingest", tokens[static_cast<std::size_t>(h)], status_body)
+                  .result_int() != 200)
             ++failures;
           ++posts;
         }
@@ -203,7 +207,8 @@ int main(int argc, char** argv) {
     stop = true;
     for (auto& t : senders) t.join();
     const double st = std::chrono::duration<double>(clock_type::now() - s0).count();
-    std::printf("status only: %ld posts in %.1f s: %.0f per second\n", posts.load(), st, static_cast<double>(posts) / st);
+    std::printf("status only: %ld posts in %.1f s: %.0f per second\n", posts.load(), st,
+                static_cast<double>(posts) / st);
   }
 
   client cl(hub.port());

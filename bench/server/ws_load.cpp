@@ -1,12 +1,20 @@
 // A WebSocket load client for the live stream (BENCHMARKS.md): N clients on one thread read
 // /api/v1/wearers/{id}/stream for a while; prints the latency from each sample's time (t_s, the
-// end of its averaging interval; the history sent first is left out) to its arrival, the messages per client and second, and the
-// server's resident memory and CPU from /proc.
+// end of its averaging interval; the history sent first is left out) to its arrival, the messages per client and
+// second, and the server's resident memory and CPU from /proc.
 //
 //   bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER [WARMUP_S]]
 //
 // WARMUP_S (default 15): to connect and take the history before the measurement starts.
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -14,14 +22,7 @@
 #include <boost/asio/strand.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
-#include <cstdio>
-#include <fstream>
-#include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <string>
-#include <unistd.h>
-#include <vector>
 
 #include "server/base/host_clock.hpp"
 
@@ -45,9 +46,8 @@ class client : public std::enable_shared_from_this<client> {
     target_ = std::move(target);
     beast::get_lowest_layer(ws_).async_connect(ep, [self = shared_from_this(), ep](beast::error_code ec) {
       if (ec) return self->fail();
-      self->ws_.set_option(websocket::stream_base::decorator([t = self->token_](websocket::request_type& r) {
-        r.set(beast::http::field::authorization, "Bearer " + t);
-      }));
+      self->ws_.set_option(websocket::stream_base::decorator(
+          [t = self->token_](websocket::request_type& r) { r.set(beast::http::field::authorization, "Bearer " + t); }));
       self->ws_.async_handshake("127.0.0.1:" + std::to_string(ep.port()), self->target_, [self](beast::error_code e) {
         if (e) return self->fail();
         self->joined_t_s_ = insoled::server::host_now_s();
@@ -154,7 +154,9 @@ int main(int argc, char** argv) {
   io.run();
   auto& l = s.latency_ms;
   std::sort(l.begin(), l.end());
-  auto pct = [&](double p) { return l.empty() ? 0.0 : l[std::min(l.size() - 1, static_cast<std::size_t>(p * static_cast<double>(l.size())))]; };
+  auto pct = [&](double p) {
+    return l.empty() ? 0.0 : l[std::min(l.size() - 1, static_cast<std::size_t>(p * static_cast<double>(l.size())))];
+  };
   std::printf("clients %d (failed %ld), %.0f s: %.1f samples/s per client, %ld other messages\n", n, s.failed, seconds,
               static_cast<double>(s.samples) / seconds / n, s.other);
   std::printf("latency ms: p50 %.2f  p99 %.2f  max %.2f\n", pct(0.5), pct(0.99), l.empty() ? 0.0 : l.back());

@@ -1,10 +1,9 @@
 // One-off measurement of why the project keeps its own TZif code (BENCHMARKS.md): that code
 // against Howard Hinnant's date/tz on every zone of /usr/share/zoneinfo: agreement of the UTC
 // offset at every hour 1970-2037 plus 2038-2100 every 6 h, load time per zone and lookup time.
-#include <date/tz.h>
-
 #include <chrono>
 #include <cstdio>
+#include <date/tz.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -25,14 +24,25 @@ int main() {
   }
   using clk = std::chrono::steady_clock;
   double ours_load_s = 0, date_load_s = 0, ours_lookup_s = 0, date_lookup_s = 0;
-  long before_2038 = 0; long checks = 0, disagree = 0, zones = 0, skipped = 0;
+  long before_2038 = 0;
+  long checks = 0, disagree = 0, zones = 0, skipped = 0;
   for (const auto& n : names) {
     auto t0 = clk::now();
     std::optional<insoled::core::time_zone> ours;
-    try { ours = insoled::db::load_time_zone(n); } catch (...) { ++skipped; continue; }
+    try {
+      ours = insoled::db::load_time_zone(n);
+    } catch (...) {
+      ++skipped;
+      continue;
+    }
     auto t1 = clk::now();
     const date::time_zone* theirs = nullptr;
-    try { theirs = date::locate_zone(n); } catch (...) { ++skipped; continue; }
+    try {
+      theirs = date::locate_zone(n);
+    } catch (...) {
+      ++skipped;
+      continue;
+    }
     auto t2 = clk::now();
     ours_load_s += std::chrono::duration<double>(t1 - t0).count();
     date_load_s += std::chrono::duration<double>(t2 - t1).count();
@@ -50,11 +60,15 @@ int main() {
     ours_lookup_s += std::chrono::duration<double>(t4 - t3).count();
     date_lookup_s += std::chrono::duration<double>(t5 - t4).count();
     long bad = 0;
-    for (std::size_t i = 0; i < instants.size(); ++i) { bad += a[i] != b[i]; if (a[i] != b[i] && instants[i] < 2145916800) ++before_2038; }
+    for (std::size_t i = 0; i < instants.size(); ++i) {
+      bad += a[i] != b[i];
+      if (a[i] != b[i] && instants[i] < 2145916800) ++before_2038;
+    }
     checks += static_cast<long>(instants.size());
     if (bad) ++disagree;
   }
-  std::printf("before 2038: %ld; zones %ld (skipped %ld), instants %ld, zones disagreeing %ld\n", before_2038, zones, skipped, checks, disagree);
+  std::printf("before 2038: %ld; zones %ld (skipped %ld), instants %ld, zones disagreeing %ld\n", before_2038, zones,
+              skipped, checks, disagree);
   std::printf("load per zone: ours %.1f us, date %.1f us (first locate_zone parses the whole database)\n",
               1e6 * ours_load_s / zones, 1e6 * date_load_s / zones);
   std::printf("lookup: ours %.1f ns, date %.1f ns\n", 1e9 * ours_lookup_s / checks, 1e9 * date_lookup_s / checks);

@@ -8,8 +8,8 @@ namespace insoled::core {
 bool ann_network::well_formed() const {
   for (double s : input_scale)
     if (!(s > 0) || !std::isfinite(s)) return false;
-  return w1.rows() == ann_hidden_count && w1.cols() == ann_input_count &&
-         b1.size() == ann_hidden_count && w2.size() == ann_hidden_count;
+  return w1.rows() == ann_hidden_count && w1.cols() == ann_input_count && b1.size() == ann_hidden_count &&
+         w2.size() == ann_hidden_count;
 }
 
 double ann_network::probability(const factor_values& f) const {
@@ -22,8 +22,7 @@ double ann_network::probability(const factor_values& f) const {
 
 ann_classifier::ann_classifier(const ann_network& net) {
   assert(net.well_formed());
-  for (std::size_t i = 0; i < ann_input_count; ++i)
-    w1_.col(i) = (net.w1.col(i) / net.input_scale[i]).cast<float>();
+  for (std::size_t i = 0; i < ann_input_count; ++i) w1_.col(i) = (net.w1.col(i) / net.input_scale[i]).cast<float>();
   b1_ = net.b1.cast<float>();
   w2_ = net.w2.cast<float>();
   b2_ = static_cast<float>(net.b2);

@@ -6,9 +6,10 @@
 // Hidden activation: tanh (the paper does not say; tanh is zero-centred, which suits the signed
 // normalised inputs, and is a rescaled logistic, so nothing is lost against a sigmoid layer).
 
-#include <Eigen/Core>
 #include <array>
 #include <string_view>
+
+#include <Eigen/Core>
 
 #include "core/classify/classifier.hpp"
 

@@ -61,8 +61,8 @@ void adam_step(M& param, M& m, M& v, const M& g, float lr, float b1t, float b2t)
 
 }  // namespace
 
-ann_training_result train_ann(const matrix& train_x, const vector& train_y, const matrix& val_x,
-                              const vector& val_y, const ann_training_options& opt) {
+ann_training_result train_ann(const matrix& train_x, const vector& train_y, const matrix& val_x, const vector& val_y,
+                              const ann_training_options& opt) {
   assert(train_x.rows() == static_cast<Eigen::Index>(ann_input_count));
   assert(train_x.cols() == train_y.size() && train_x.cols() > 0);
   assert(val_x.cols() == 0 || val_x.rows() == train_x.rows());

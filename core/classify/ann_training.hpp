@@ -3,29 +3,30 @@
 // mini-batches, early stopping on a validation set that the caller splits off by recording.
 // Deterministic: the same data, options and seed give the same network bit for bit.
 
-#include <Eigen/Core>
 #include <cstdint>
+
+#include <Eigen/Core>
 
 #include "core/classify/ann.hpp"
 
 namespace insoled::core {
 
 struct ann_training_options {
-  std::uint64_t seed = 1;          // weight initialisation and batch order
-  std::size_t max_epochs = 25;     // passes over the training set
-  std::size_t patience = 4;        // stop after this many epochs without a better validation loss
+  std::uint64_t seed = 1;       // weight initialisation and batch order
+  std::size_t max_epochs = 25;  // passes over the training set
+  std::size_t patience = 4;     // stop after this many epochs without a better validation loss
   std::size_t batch_size = 512;
-  double learning_rate = 0.01;     // Adam step size; halved after each epoch without improvement
-  bool balance_classes = true;     // weight each class by N / (2 N_c): the score is the mean of
-                                   // the two per-state accuracies, not the overall share
+  double learning_rate = 0.01;  // Adam step size; halved after each epoch without improvement
+  bool balance_classes = true;  // weight each class by N / (2 N_c): the score is the mean of
+                                // the two per-state accuracies, not the overall share
 };
 
 struct ann_training_result {
-  ann_network net;                 // the network of the best validation epoch
+  ann_network net;  // the network of the best validation epoch
   std::size_t epochs_run = 0;
-  std::size_t best_epoch = 0;      // 1-based; 0 when there was no validation set
-  double train_loss = 0;           // weighted cross-entropy of the last epoch
-  double validation_loss = 0;      // weighted cross-entropy at best_epoch (0 without validation)
+  std::size_t best_epoch = 0;  // 1-based; 0 when there was no validation set
+  double train_loss = 0;       // weighted cross-entropy of the last epoch
+  double validation_loss = 0;  // weighted cross-entropy at best_epoch (0 without validation)
 };
 
 // `x`: one column of raw (unnormalised) ann_inputs per sample; `y`: 1 walking, 0 standing.

@@ -1,14 +1,14 @@
 #include "core/classify/apen.hpp"
 
-#include "core/base/population_stats.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <utility>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
+
+#include "core/base/population_stats.hpp"
 
 namespace insoled::core {
 
@@ -73,8 +73,8 @@ std::optional<double> approximate_entropy(std::span<const double> x, std::size_t
     for (std::int64_t d0 = -1; d0 <= 1; ++d0)
       for (std::int64_t d1 = -reach1; d1 <= reach1; ++d1) {
         const cell want{b.c.first + d0, b.c.second + d1};
-        const auto it = std::lower_bound(blocks.begin(), blocks.end(), want,
-                                         [](const block& a, const cell& c) { return a.c < c; });
+        const auto it =
+            std::lower_bound(blocks.begin(), blocks.end(), want, [](const block& a, const cell& c) { return a.c < c; });
         if (it == blocks.end() || it->c != want) continue;
         for (std::size_t p = b.begin; p < b.end; ++p) {
           const double* a = &v[p * w];

@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "core/classify/off_feet.hpp"
-#include "core/signal/factors.hpp"
 #include "core/recording/recording.hpp"
+#include "core/signal/factors.hpp"
 
 namespace insoled::core {
 

@@ -11,7 +11,8 @@ namespace {
 evaluation_summary score(const model& m, std::span<const recording> recs,
                          const std::vector<std::vector<factor_values>>& f) {
   evaluation e;
-  for (std::size_t k = 0; k < recs.size(); ++k) e.add(recs[k], classify_recording(m, classifier_method::cop_w, true, recs[k], f[k]));
+  for (std::size_t k = 0; k < recs.size(); ++k)
+    e.add(recs[k], classify_recording(m, classifier_method::cop_w, true, recs[k], f[k]));
   return e.summary();
 }
 

@@ -9,18 +9,18 @@
 #include <vector>
 
 #include "core/classify/evaluation.hpp"
-#include "core/signal/factors.hpp"
 #include "core/classify/model.hpp"
 #include "core/classify/post_filter.hpp"
 #include "core/recording/recording.hpp"
+#include "core/signal/factors.hpp"
 
 namespace insoled::core {
 
 struct cop_w_ceiling_point {
-  factor_params factors;          // the COP_W threshold's factors (model::cop_w_factors)
-  double threshold_deg_s = 0;     // COP_W.TH
-  post_filter_params filter;      // the post-filter, bridge included
-  evaluation_summary result;      // its figures on the recordings (mean = mean accuracy)
+  factor_params factors;       // the COP_W threshold's factors (model::cop_w_factors)
+  double threshold_deg_s = 0;  // COP_W.TH
+  post_filter_params filter;   // the post-filter, bridge included
+  evaluation_summary result;   // its figures on the recordings (mean = mean accuracy)
 };
 
 struct cop_w_ceiling_options {

@@ -14,8 +14,7 @@ namespace insoled::core {
 // mode where the walking share overtakes the standing share, interpolated between bin centres
 // (the middle of the run when the two are equal over several bins, e.g. both empty).
 // REQUIRES: neither span is empty.
-double fit_cop_w_threshold(std::span<const double> standing_cop_w_deg_s,
-                           std::span<const double> walking_cop_w_deg_s);
+double fit_cop_w_threshold(std::span<const double> standing_cop_w_deg_s, std::span<const double> walking_cop_w_deg_s);
 
 class cop_w_classifier final : public classifier {
  public:

@@ -1,11 +1,11 @@
 #include "core/classify/evaluation.hpp"
 
-#include "core/base/population_stats.hpp"
-
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
+
+#include "core/base/population_stats.hpp"
 
 namespace insoled::core {
 
@@ -13,9 +13,7 @@ namespace {
 
 constexpr double window_s = 1.0;
 
-bool is_change(std::optional<state> a, std::optional<state> b, state from, state to) {
-  return a == from && b == to;
-}
+bool is_change(std::optional<state> a, std::optional<state> b, state from, state to) { return a == from && b == to; }
 
 // Times of the predicted changes from -> to.
 std::vector<double> predicted_changes(const recording& rec, std::span<const state> p, state from, state to) {
@@ -42,8 +40,7 @@ delay_summary summarise(const std::vector<double>& d) {
 }
 
 double share(std::size_t correct, std::size_t total) {
-  return total ? static_cast<double>(correct) / static_cast<double>(total)
-               : std::numeric_limits<double>::quiet_NaN();
+  return total ? static_cast<double>(correct) / static_cast<double>(total) : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -65,11 +62,15 @@ void evaluation::add(const recording& rec, std::span<const state> predicted) {
     const std::optional<state> a = rec.samples[i - 1].reference, b = rec.samples[i].reference;
     const double t = rec.samples[i].t_s;
     if (is_change(a, b, state::standing, state::walking)) {
-      if (auto c = nearest(starts, t)) start_ms_.push_back((*c - t) * 1000.0);
-      else ++missed_start_;
+      if (auto c = nearest(starts, t))
+        start_ms_.push_back((*c - t) * 1000.0);
+      else
+        ++missed_start_;
     } else if (is_change(a, b, state::walking, state::standing)) {
-      if (auto c = nearest(stops, t)) stop_ms_.push_back((*c - t) * 1000.0);
-      else ++missed_stop_;
+      if (auto c = nearest(stops, t))
+        stop_ms_.push_back((*c - t) * 1000.0);
+      else
+        ++missed_stop_;
     }
   }
 }
@@ -79,8 +80,10 @@ evaluation_summary evaluation::summary() const {
   s.standing = share(correct_[0], total_[0]);
   s.walking = share(correct_[1], total_[1]);
   s.off_feet = share(correct_[2], total_[2]);
-  if (total_[0] && total_[1]) s.mean = 0.5 * (s.standing + s.walking);
-  else s.mean = total_[0] ? s.standing : s.walking;
+  if (total_[0] && total_[1])
+    s.mean = 0.5 * (s.standing + s.walking);
+  else
+    s.mean = total_[0] ? s.standing : s.walking;
   s.standing_samples = total_[0];
   s.walking_samples = total_[1];
   s.off_feet_samples = total_[2];

@@ -24,10 +24,10 @@ struct evaluation_summary {
   double mean = 0;      // mean of the two (the one present, when only one is)
   double off_feet = 0;  // share of reference-off-feet samples classified off feet
   std::size_t standing_samples = 0, walking_samples = 0, off_feet_samples = 0;
-  delay_summary delay_start_ms;  // standing -> walking
-  delay_summary delay_stop_ms;   // walking -> standing
+  delay_summary delay_start_ms;                   // standing -> walking
+  delay_summary delay_stop_ms;                    // walking -> standing
   std::size_t missed_start = 0, missed_stop = 0;  // reference changes with no predicted one in 1 s
-  std::size_t samples = 0;      // every sample classified, scored or not
+  std::size_t samples = 0;                        // every sample classified, scored or not
   std::size_t recordings = 0;
 
   std::size_t missed() const { return missed_start + missed_stop; }

@@ -24,7 +24,9 @@ struct force_augmentation {
   // Gaussian noise of this SD in N on every reading above 0, the result clipped at 0. 0 = off.
   double noise_sd_n = 0;
 
-  bool enabled() const { return sensor_gain_spread > 0 || offset_max_n > 0 || dead_sensor_chance > 0 || noise_sd_n > 0; }
+  bool enabled() const {
+    return sensor_gain_spread > 0 || offset_max_n > 0 || dead_sensor_chance > 0 || noise_sd_n > 0;
+  }
   bool operator==(const force_augmentation&) const = default;
 };
 

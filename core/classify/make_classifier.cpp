@@ -75,14 +75,13 @@ std::unique_ptr<classifier> make_classifier(const model& m, classifier_method me
   return make_classifier(m, method, true);
 }
 
-std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
-                                      const recording& rec) {
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec) {
   const auto factors = compute_factors(rec, factors_of(m, method));
   return classify_recording(m, method, filtered, rec, factors);
 }
 
-std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
-                                      const recording& rec, std::span<const factor_values> factors) {
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec,
+                                      std::span<const factor_values> factors) {
   auto c = make_classifier(m, method, filtered);
   run_bridge bridge = filtered ? bridge_of(filter_of(m, method)) : run_bridge();
   std::vector<state> out;

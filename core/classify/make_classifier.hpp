@@ -31,11 +31,10 @@ post_filter_params& filter_of(model& m, classifier_method method);
 // code as the daemon over the batch factors (compute_factors with factors_of), the post-filter's
 // bridge (core/classify/run_bridge.hpp) included when `filtered`; the classifier is reset, and the bridge
 // finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
-std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
-                                      const recording& rec);
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec);
 // The same over factors already computed with factors_of(m, method). REQUIRES: factors.size() ==
 // samples.
-std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered,
-                                      const recording& rec, std::span<const factor_values> factors);
+std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec,
+                                      std::span<const factor_values> factors);
 
 }  // namespace insoled::core

@@ -11,8 +11,8 @@ namespace insoled::core {
 
 enum class classifier_method { tam, cop_w, ann };
 
-inline constexpr std::array<classifier_method, 3> all_methods = {
-    classifier_method::tam, classifier_method::cop_w, classifier_method::ann};
+inline constexpr std::array<classifier_method, 3> all_methods = {classifier_method::tam, classifier_method::cop_w,
+                                                                 classifier_method::ann};
 
 // "tam", "cop_w" or "ann".
 constexpr std::string_view method_name(classifier_method m) {

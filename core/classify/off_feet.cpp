@@ -41,16 +41,17 @@ void off_feet_detector::end_block() {
   // method called most of it walking (not merely a load above the off-feet threshold, nor a step
   // alone: either let heavy sitting pull the reference down to itself, after which its noise made
   // more steps); without it, as before.
-  const bool on_feet = p_.stepping_hold_n > 0
-                           ? (block_stepped_ && 2 * block_walking_n_ > block_n_) ||
-                                 mean_n >= off_feet_params::learn_standing_share * reference_n_
-                           : mean_n >= p_.fraction * reference_n_ || 2 * block_walking_n_ > block_n_;
+  const bool on_feet = p_.stepping_hold_n > 0 ? (block_stepped_ && 2 * block_walking_n_ > block_n_) ||
+                                                    mean_n >= off_feet_params::learn_standing_share * reference_n_
+                                              : mean_n >= p_.fraction * reference_n_ || 2 * block_walking_n_ > block_n_;
   block_n_ = block_walking_n_ = 0;
   block_stepped_ = false;
   block_sum_ = 0;
   if (!on_feet) return;
-  if (learnt_.size() < p_.learn_blocks) learnt_.push_back(mean_n);
-  else learnt_[learnt_next_] = mean_n;
+  if (learnt_.size() < p_.learn_blocks)
+    learnt_.push_back(mean_n);
+  else
+    learnt_[learnt_next_] = mean_n;
   learnt_next_ = (learnt_next_ + 1) % p_.learn_blocks;
   update_reference();
 }
@@ -80,8 +81,10 @@ void off_feet_detector::restore(const off_feet_learnt& l) {
 bool off_feet_detector::push(double left_n, double right_n, bool method_walking) {
   if (p_.standing_load_n <= 0) return false;
   const double grf_n = left_n + right_n;
-  if (fill_ == ring_.size()) sum_ -= ring_[next_];
-  else ++fill_;
+  if (fill_ == ring_.size())
+    sum_ -= ring_[next_];
+  else
+    ++fill_;
   ring_[next_] = grf_n;
   sum_ += grf_n;
   next_ = (next_ + 1) % ring_.size();

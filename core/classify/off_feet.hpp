@@ -33,8 +33,8 @@ struct off_feet_params {
   // between the five sensors) takes a walk's 1 s mean down to 40 % of standing, but its stance
   // foot still carries a third of it. 0: the mean-load rule alone (model files without the key).
   std::size_t stepping_hold_n = 0;
-  static constexpr double step_low_share = 0.08;   // foot unloaded: swing or lifted
-  static constexpr double step_high_share = 0.15;  // foot weight-bearing (standing: about 0.5 each)
+  static constexpr double step_low_share = 0.08;      // foot unloaded: swing or lifted
+  static constexpr double step_high_share = 0.15;     // foot weight-bearing (standing: about 0.5 each)
   static constexpr double step_support_share = 0.25;  // the other foot, carrying the wearer
   static constexpr std::size_t step_min_hold_n = 10;  // a swing or stance lasts at least 0.1 s
 
@@ -51,7 +51,7 @@ struct off_feet_params {
   std::size_t learn_blocks = 0;
 
   static constexpr double learn_standing_share = 0.6;  // with stepping_hold_n: a standing block
-  static constexpr double learn_quantile = 0.8;  // high: the top of the on-feet loads is standing
+  static constexpr double learn_quantile = 0.8;        // high: the top of the on-feet loads is standing
   static constexpr double learn_min_share = 0.5;
   static constexpr double learn_max_share = 2.0;
   static constexpr std::size_t learn_min_blocks = 2;

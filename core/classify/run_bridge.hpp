@@ -41,8 +41,7 @@ class run_bridge {
  public:
   // bridge_samples 0 or 1: no bridge (confirm_samples unused); advance_samples 0: no stop advance;
   // both: every decision is released at once, unchanged.
-  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0,
-                      std::size_t advance_samples = 0)
+  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0, std::size_t advance_samples = 0)
       : bridge_(bridge_samples), confirm_(bridge_samples > 1 ? confirm_samples : 0), advance_(advance_samples) {}
 
   // Takes the decision of the next sample.
@@ -52,9 +51,7 @@ class run_bridge {
   }
   // Whether the oldest pending decision is final: lag_samples() more have come in after it, or
   // finish() was called and any are pending.
-  bool ready() const {
-    return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty()));
-  }
+  bool ready() const { return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty())); }
   // Releases the oldest pending decision, bridged. REQUIRES: ready().
   state pop();
   // No more input in this stream (a gap, the end): every pending decision becomes final (the open

@@ -5,10 +5,9 @@
 
 namespace insoled::core {
 
-sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry,
-                                 double fs_hz, const factor_params& factors,
-                                 std::unique_ptr<classifier> decide, const tam_params& steps,
-                                 run_bridge bridge)
+sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
+                                 const factor_params& factors, std::unique_ptr<classifier> decide,
+                                 const tam_params& steps, run_bridge bridge)
     : calibration_(cal),
       factors_(geometry, fs_hz, factors),
       classifier_(std::move(decide)),
@@ -21,8 +20,7 @@ std::span<const pipeline_sample> sample_pipeline::push(const raw_frame& f, doubl
   return push_forces(calibration_.to_newtons(f.adc), t_s, link_gap || f.lost_before > 0);
 }
 
-std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array& force_n, double t_s,
-                                                              bool any_gap) {
+std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array& force_n, double t_s, bool any_gap) {
   const bool gap = !first_ && (any_gap || restart_);
   first_ = false;
   restart_ = false;
@@ -60,9 +58,7 @@ std::span<const pipeline_sample> sample_pipeline::finish() {
   return released_;
 }
 
-wearer_learnt sample_pipeline::learnt() const {
-  return {classifier_->learnt(), factors_.swing_zeros_n()};
-}
+wearer_learnt sample_pipeline::learnt() const { return {classifier_->learnt(), factors_.swing_zeros_n()}; }
 
 void sample_pipeline::restore(const wearer_learnt& l) {
   classifier_->restore(l.off_feet);

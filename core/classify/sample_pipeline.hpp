@@ -14,28 +14,28 @@
 #include <span>
 #include <vector>
 
-#include "core/insole/calibration.hpp"
 #include "core/classify/classified_sample.hpp"
 #include "core/classify/classifier.hpp"
-#include "core/signal/factors.hpp"
-#include "core/wire/raw_frame.hpp"
 #include "core/classify/run_bridge.hpp"
 #include "core/classify/tam.hpp"
+#include "core/insole/calibration.hpp"
+#include "core/signal/factors.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 
 struct pipeline_sample {
-  classified_sample sample;          // what the episode builder takes: t_s, state, confidence, ...
-  double walking_probability = 0;    // the classifier's, in [0, 1]
-  force_array force_n{};             // calibrated forces, sensor order
-  factor_values factors;             // of this sample
+  classified_sample sample;        // what the episode builder takes: t_s, state, confidence, ...
+  double walking_probability = 0;  // the classifier's, in [0, 1]
+  force_array force_n{};           // calibrated forces, sensor order
+  factor_values factors;           // of this sample
 };
 
 // What the pipeline has learnt about the wearer and their insole, as opposed to the stream: kept
 // in the daemon's database across a restart (db/learnt_state_store.hpp).
 struct wearer_learnt {
-  off_feet_learnt off_feet;                  // the standing load (core/classify/off_feet.hpp)
-  std::optional<force_array> swing_zero_n;   // the sensors' zeros (core/signal/swing_zero.hpp)
+  off_feet_learnt off_feet;                 // the standing load (core/classify/off_feet.hpp)
+  std::optional<force_array> swing_zero_n;  // the sensors' zeros (core/signal/swing_zero.hpp)
 
   bool operator==(const wearer_learnt&) const = default;
 };
@@ -46,9 +46,8 @@ class sample_pipeline {
   // thresholds; zeros switch step detection off). `bridge`: the post-filter's bridge over short
   // runs (core/classify/run_bridge.hpp, bridge_of(post-filter); default none), which holds every sample
   // back bridge.lag_samples(). REQUIRES: `decide` is not null; fs_hz > 0.
-  sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
-                  const factor_params& factors, std::unique_ptr<classifier> decide,
-                  const tam_params& steps = {}, run_bridge bridge = run_bridge());
+  sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz, const factor_params& factors,
+                  std::unique_ptr<classifier> decide, const tam_params& steps = {}, run_bridge bridge = run_bridge());
 
   // Processes the next sample. `t_s`: its host time (clock_mapper), s since the Unix epoch.
   // `link_gap` says the link was down before it (a reconnect); a seq gap (f.lost_before > 0)

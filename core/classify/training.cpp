@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/base/seeded_rng.hpp"
 #include "core/classify/ann_training.hpp"
 #include "core/classify/cop_w_threshold.hpp"
 #include "core/classify/make_classifier.hpp"
-#include "core/base/seeded_rng.hpp"
 #include "core/classify/tam.hpp"
 
 namespace insoled::core {
@@ -64,9 +64,8 @@ std::vector<bool> near_transition(const recording& r, double guard_s) {
 
 // The ANN's samples of `parts`: labelled, on the feet, not near a transition. `gains[k]`
 // multiplies the GRF input of parts[k] (empty: no gain).
-void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts,
-               const off_feet_params& off, double guard_s, const std::vector<double>& gains,
-               Eigen::MatrixXf& x, Eigen::VectorXf& y) {
+void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>& parts, const off_feet_params& off,
+               double guard_s, const std::vector<double>& gains, Eigen::MatrixXf& x, Eigen::VectorXf& y) {
   std::vector<std::vector<bool>> skip;
   std::size_t n = 0;
   for (std::size_t r : parts) {
@@ -92,8 +91,8 @@ void to_matrix(const std::vector<factored>& all, const std::vector<std::size_t>&
   }
 }
 
-evaluation_summary score(const model& m, classifier_method method, bool filtered,
-                         const std::vector<factored>& all, const std::vector<std::size_t>& parts) {
+evaluation_summary score(const model& m, classifier_method method, bool filtered, const std::vector<factored>& all,
+                         const std::vector<std::size_t>& parts) {
   evaluation e;
   for (std::size_t r : parts)
     e.add(*all[r].rec, classify_recording(m, method, filtered, *all[r].rec, all[r].of(method)));
@@ -104,9 +103,8 @@ evaluation_summary score(const model& m, classifier_method method, bool filtered
 // unfiltered method unless a filter is strictly better; with one, the bridge alone unless adding
 // a causal filter of the grid is strictly better.
 // Sets filter_of(m, method) to the choice.
-void choose_filter(model& m, classifier_method method, std::vector<post_filter_params> grid,
-                   std::size_t bridge_samples, std::size_t confirm_samples, const std::vector<factored>& all,
-                   const std::vector<std::size_t>& val) {
+void choose_filter(model& m, classifier_method method, std::vector<post_filter_params> grid, std::size_t bridge_samples,
+                   std::size_t confirm_samples, const std::vector<factored>& all, const std::vector<std::size_t>& val) {
   post_filter_params& slot = filter_of(m, method);
   // With a fixed bridge: the bridge alone, or with the grid's best causal part.
   post_filter_params base{};
@@ -158,7 +156,7 @@ namespace {
 // own constant, so that the draws are independent of each other and a change to one (say, more
 // augmented copies) leaves the others, and so the split and the ANN's initial weights, as they were.
 constexpr std::uint64_t augmentation_seed_salt = 0x2545f4914f6cdd1dULL;  // which recordings are copied
-constexpr std::uint64_t grf_gain_seed_salt = 0x5bd1e995ULL;             // each recording's GRF gain
+constexpr std::uint64_t grf_gain_seed_salt = 0x5bd1e995ULL;              // each recording's GRF gain
 
 // The factors of every recording, once with the model's factors and once with COP_W's.
 std::vector<factored> factor_all(std::span<const recording> recordings, const factor_params& factors,
@@ -166,9 +164,10 @@ std::vector<factored> factor_all(std::span<const recording> recordings, const fa
   std::vector<factored> all;
   all.reserve(recordings.size());
   for (const auto& r : recordings)
-    all.push_back({.rec = &r,
-                   .f = compute_factors(r, factors),
-                   .cop_w = cop_w_factors == factors ? std::vector<factor_values>{} : compute_factors(r, cop_w_factors)});
+    all.push_back(
+        {.rec = &r,
+         .f = compute_factors(r, factors),
+         .cop_w = cop_w_factors == factors ? std::vector<factor_values>{} : compute_factors(r, cop_w_factors)});
   return all;
 }
 
@@ -279,11 +278,10 @@ void record_provenance(model& m, const training_options& opt, std::span<const re
   p.ann_epochs = trained.epochs_run;
   p.ann_best_epoch = trained.best_epoch;
   const bool augment = opt.ann_force_augmentation.enabled() && opt.ann_force_augmentation_share > 0;
-  p.ann_augmentation = ann_augmentation_record{
-      .grf_gain_spread = opt.grf_gain_spread,
-      .forces = opt.ann_force_augmentation,
-      .share = augment ? opt.ann_force_augmentation_share : 0.0,
-      .adds = augment && opt.ann_force_augmentation_adds};
+  p.ann_augmentation = ann_augmentation_record{.grf_gain_spread = opt.grf_gain_spread,
+                                               .forces = opt.ann_force_augmentation,
+                                               .share = augment ? opt.ann_force_augmentation_share : 0.0,
+                                               .adds = augment && opt.ann_force_augmentation_adds};
   for (std::size_t r : split.train) p.train_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.validation) p.validation_recordings.push_back(recordings[r].name);
   for (std::size_t r : split.test) p.test_recordings.push_back(recordings[r].name);
@@ -291,11 +289,11 @@ void record_provenance(model& m, const training_options& opt, std::span<const re
   const std::string data = "test: " + std::to_string(split.test.size()) + " held-out recordings";
   for (classifier_method method : all_methods) {
     const std::string name(method_name(method));
-    p.reports.push_back({.data = data, .method = name, .filtered = false,
-                         .result = score(m, method, false, all, split.test)});
+    p.reports.push_back(
+        {.data = data, .method = name, .filtered = false, .result = score(m, method, false, all, split.test)});
     if (filter_of(m, method).enabled())
-      p.reports.push_back({.data = data, .method = name, .filtered = true,
-                           .result = score(m, method, true, all, split.test)});
+      p.reports.push_back(
+          {.data = data, .method = name, .filtered = true, .result = score(m, method, true, all, split.test)});
   }
 }
 

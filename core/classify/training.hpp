@@ -18,10 +18,10 @@
 namespace insoled::core {
 
 struct training_options {
-  std::uint64_t seed = 1;                 // the split, the ANN's initialisation and batch order
-  double test_fraction = 80.0 / 280.0;    // the paper's 80 of 280 trials
-  double validation_fraction = 0.15;      // of the rest: early stopping and the post-filter choice
-  factor_params factors;                  // window, contact threshold, COP low-pass
+  std::uint64_t seed = 1;               // the split, the ANN's initialisation and batch order
+  double test_fraction = 80.0 / 280.0;  // the paper's 80 of 280 trials
+  double validation_fraction = 0.15;    // of the rest: early stopping and the post-filter choice
+  factor_params factors;                // window, contact threshold, COP low-pass
   // The COP_W threshold's own factors (model::cop_w_factors); unset: `factors`.
   std::optional<factor_params> cop_w_factors;
   double off_feet_fraction = off_feet_params{}.fraction;
@@ -31,7 +31,7 @@ struct training_options {
   // off_feet_params::stepping_hold_n: off feet only after this many samples without a step
   // (300 = 3 s; 0 = the mean-load rule alone).
   std::size_t off_feet_stepping_hold_n = 300;
-  ann_training_options ann;               // its seed is replaced by `seed`
+  ann_training_options ann;  // its seed is replaced by `seed`
   // Augmentation of the ANN's training recordings (not the validation or test ones): each one's
   // GRF input is multiplied by a gain drawn log-uniformly from [1 / (1 + s), 1 + s], seeded, so the
   // network cannot lean on the absolute load, which varies with the wearer's weight and the insole.
@@ -66,8 +66,8 @@ struct training_options {
   double bridge_s = 0.6;
   // ... where the state around the short run then holds for at least this long (run_bridge.hpp).
   double bridge_confirm_s = 0.1;
-  std::string date_utc;                   // stored in the provenance
-  std::vector<std::string> data;          // what the recordings came from, for the provenance
+  std::string date_utc;           // stored in the provenance
+  std::vector<std::string> data;  // what the recordings came from, for the provenance
 };
 
 // The recordings of each part, as indices into the input.

@@ -14,8 +14,8 @@
 namespace insoled::core {
 
 struct activity_record {
-  std::vector<episode> episodes;  // sorted, back to back or separated by gaps
-  std::vector<gap> gaps;          // sorted; those inside an episode are its holes
+  std::vector<episode> episodes;    // sorted, back to back or separated by gaps
+  std::vector<gap> gaps;            // sorted; those inside an episode are its holes
   std::vector<daily_summary> days;  // every local day from the first episode's to the last's
 };
 

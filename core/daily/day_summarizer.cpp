@@ -17,13 +17,16 @@ void add_by_hour(const time_zone& tz, double a, double b, double sign, std::arra
     double next = a + (3600.0 - in_hour);
     if (const auto tr = tz.next_transition_after(a); tr && *tr < next) next = *tr;
     next = std::min(next, b);
-    const auto hour = static_cast<std::size_t>(std::floor((local - 86400.0 * std::floor(local / 86400.0)) / 3600.0)) % 24;
+    const auto hour =
+        static_cast<std::size_t>(std::floor((local - 86400.0 * std::floor(local / 86400.0)) / 3600.0)) % 24;
     hours[hour] += sign * (next - a) / 60.0;
     a = next;
   }
 }
 
-double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+double overlap(double a0, double a1, double b0, double b1) {
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
 
 // Percentile p (0..1) of sorted values, linear interpolation between closest ranks.
 double percentile(const std::vector<double>& v, double p) {
@@ -62,8 +65,8 @@ daily_summary summarize_day(const time_zone& tz, civil_date day, std::span<const
     std::array<double, 24> hours{};
     const bool walking = e.st == state::walking;
     if (walking) add_by_hour(tz, a, b, 1.0, hours);
-    auto g = std::lower_bound(gaps.begin(), gaps.end(), e.start_t_s,
-                              [](const gap& x, double t) { return x.start_t_s < t; });
+    auto g =
+        std::lower_bound(gaps.begin(), gaps.end(), e.start_t_s, [](const gap& x, double t) { return x.start_t_s < t; });
     for (; g != gaps.end() && g->start_t_s < e.end_t_s; ++g) {
       if (g->end_t_s > e.end_t_s + adjacent_s) continue;  // not one of its holes
       const double ga = std::max(g->start_t_s, a), gb = std::min(g->end_t_s, b);
@@ -88,10 +91,14 @@ daily_summary summarize_day(const time_zone& tz, civil_date day, std::span<const
   std::sort(bouts.begin(), bouts.end());
   s.walking_bouts = static_cast<long>(bouts.size());
   for (const double d : bouts) {
-    if (d < 10) ++s.bouts_lt10s;
-    else if (d < 30) ++s.bouts_10_30s;
-    else if (d < 60) ++s.bouts_30_60s;
-    else ++s.bouts_ge60s;
+    if (d < 10)
+      ++s.bouts_lt10s;
+    else if (d < 30)
+      ++s.bouts_10_30s;
+    else if (d < 60)
+      ++s.bouts_30_60s;
+    else
+      ++s.bouts_ge60s;
   }
   s.bout_median_s = percentile(bouts, 0.5);
   s.bout_p90_s = percentile(bouts, 0.9);

@@ -14,12 +14,12 @@ struct episode {
   state st = state::standing;
   double start_t_s = 0;
   double end_t_s = 0;
-  long steps = 0;                 // heel strikes of both feet inside the episode
-  std::string classifier;         // name of the classifier that decided ("ann", "tam", ...)
-  double mean_confidence = 0;     // mean of the samples' confidence, 0..1
-  double gap_s = 0;               // seconds without samples inside [start_t_s, end_t_s)
-  bool cut_short = false;         // its end is not an observed change of state: a long data gap,
-                                  // the end of the stream, a stop or a crash ended it
+  long steps = 0;              // heel strikes of both feet inside the episode
+  std::string classifier;      // name of the classifier that decided ("ann", "tam", ...)
+  double mean_confidence = 0;  // mean of the samples' confidence, 0..1
+  double gap_s = 0;            // seconds without samples inside [start_t_s, end_t_s)
+  bool cut_short = false;      // its end is not an observed change of state: a long data gap,
+                               // the end of the stream, a stop or a crash ended it
 
   double duration_s() const { return end_t_s - start_t_s; }
   double covered_s() const { return duration_s() - gap_s; }  // seconds with samples

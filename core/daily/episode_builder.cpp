@@ -38,13 +38,9 @@ state episode_builder::accumulator::dominant(std::optional<state> except) const 
 }
 
 episode_builder::episode_builder(episode_rules rules, std::string classifier)
-    : rules_(rules),
-      classifier_(std::move(classifier)),
-      left_(rules.min_swing_s),
-      right_(rules.min_swing_s) {}
+    : rules_(rules), classifier_(std::move(classifier)), left_(rules.min_swing_s), right_(rules.min_swing_s) {}
 
-episode episode_builder::make_episode(state st, const accumulator& a, double end_t_s,
-                                      bool cut_short) const {
+episode episode_builder::make_episode(state st, const accumulator& a, double end_t_s, bool cut_short) const {
   episode e;
   e.st = st;
   e.start_t_s = a.start_t_s;
@@ -170,8 +166,7 @@ std::optional<episode> episode_builder::in_progress() const {
     a.absorb(back_);
     return make_episode(*open_state_, a, a.last_t_s + rules_.sample_period_s, true);
   }
-  if (!tail_.empty())
-    return make_episode(tail_.dominant(), tail_, tail_.last_t_s + rules_.sample_period_s, true);
+  if (!tail_.empty()) return make_episode(tail_.dominant(), tail_, tail_.last_t_s + rules_.sample_period_s, true);
   return std::nullopt;
 }
 

@@ -11,16 +11,16 @@ namespace {
 constexpr double day_s = 86400;
 }
 
-time_zone::time_zone(std::string name, std::int32_t initial_offset_s,
-                     std::vector<zone_transition> transitions)
+time_zone::time_zone(std::string name, std::int32_t initial_offset_s, std::vector<zone_transition> transitions)
     : name_(std::move(name)), initial_offset_s_(initial_offset_s), transitions_(std::move(transitions)) {
   assert(std::is_sorted(transitions_.begin(), transitions_.end(),
                         [](const auto& a, const auto& b) { return a.utc_t_s < b.utc_t_s; }));
 }
 
 std::int32_t time_zone::utc_offset_s(double t_s) const {
-  const auto it = std::upper_bound(transitions_.begin(), transitions_.end(), t_s,
-                                   [](double t, const zone_transition& z) { return t < static_cast<double>(z.utc_t_s); });
+  const auto it =
+      std::upper_bound(transitions_.begin(), transitions_.end(), t_s,
+                       [](double t, const zone_transition& z) { return t < static_cast<double>(z.utc_t_s); });
   return it == transitions_.begin() ? initial_offset_s_ : std::prev(it)->offset_s;
 }
 
@@ -29,8 +29,9 @@ civil_date time_zone::local_date(double t_s) const {
 }
 
 std::optional<double> time_zone::next_transition_after(double t_s) const {
-  const auto it = std::upper_bound(transitions_.begin(), transitions_.end(), t_s,
-                                   [](double t, const zone_transition& z) { return t < static_cast<double>(z.utc_t_s); });
+  const auto it =
+      std::upper_bound(transitions_.begin(), transitions_.end(), t_s,
+                       [](double t, const zone_transition& z) { return t < static_cast<double>(z.utc_t_s); });
   if (it == transitions_.end()) return std::nullopt;
   return static_cast<double>(it->utc_t_s);
 }

@@ -51,8 +51,8 @@ std::optional<header> read_header(reader& r) {
 }
 
 std::size_t block_size(const header& h, std::size_t time_size) {
-  return h.timecnt * time_size + h.timecnt + h.typecnt * 6 + h.charcnt +
-         h.leapcnt * (time_size + 4) + h.isstdcnt + h.isutcnt;
+  return h.timecnt * time_size + h.timecnt + h.typecnt * 6 + h.charcnt + h.leapcnt * (time_size + 4) + h.isstdcnt +
+         h.isutcnt;
 }
 
 // --- POSIX TZ rules (POSIX.1 section 8.3, with RFC 8536's extensions of hours to +-167) ---
@@ -90,8 +90,10 @@ class tz_lexer {
   // [+-]hh[:mm[:ss]] in seconds
   bool clock(std::int32_t& out) {
     int sign = 1;
-    if (eat('-')) sign = -1;
-    else eat('+');
+    if (eat('-'))
+      sign = -1;
+    else
+      eat('+');
     int h = 0, m = 0, sec = 0;
     if (!number(h)) return false;
     if (eat(':') && !number(m)) return false;

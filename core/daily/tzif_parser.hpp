@@ -14,8 +14,7 @@
 namespace insoled::core {
 
 // Nothing when the bytes are not a well-formed TZif v2+ file.
-std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte> bytes,
-                                    int last_year = 2100);
+std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte> bytes, int last_year = 2100);
 
 // The transitions a POSIX TZ rule gives for the years first_year..last_year, sorted, plus the
 // standard offset (its value before the first transition). Nothing when the rule is malformed.

@@ -15,8 +15,8 @@ namespace insoled::core {
 // wall-clock time in the wearer's zone.
 struct wall_time {
   civil_date date;
-  double seconds_of_day = 0;          // 0 <= s < 86400 (a leap second is refused)
-  std::optional<int> utc_offset_s;    // set when the text gave "Z" or an offset
+  double seconds_of_day = 0;        // 0 <= s < 86400 (a leap second is refused)
+  std::optional<int> utc_offset_s;  // set when the text gave "Z" or an offset
 };
 
 // nullopt when `text` is not one of the forms above or names an impossible date or time.

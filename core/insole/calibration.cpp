@@ -15,8 +15,7 @@ double divider_force_n(double f0_n, double adc) { return f0_n * adc / (adc_max -
 double interpolate(const std::vector<calibration_point>& t, double adc) {
   if (adc <= t.front().adc) return t.front().force_n;
   if (adc >= t.back().adc) return t.back().force_n;
-  auto hi = std::upper_bound(t.begin(), t.end(), adc,
-                             [](double a, const calibration_point& p) { return a < p.adc; });
+  auto hi = std::upper_bound(t.begin(), t.end(), adc, [](double a, const calibration_point& p) { return a < p.adc; });
   auto lo = hi - 1;
   const double f = (adc - lo->adc) / (hi->adc - lo->adc);
   return lo->force_n + f * (hi->force_n - lo->force_n);
@@ -24,12 +23,10 @@ double interpolate(const std::vector<calibration_point>& t, double adc) {
 
 }  // namespace
 
-calibration::calibration(std::array<sensor_calibration, sensor_count> sensors)
-    : sensors_(std::move(sensors)) {
+calibration::calibration(std::array<sensor_calibration, sensor_count> sensors) : sensors_(std::move(sensors)) {
   for ([[maybe_unused]] const auto& s : sensors_) {
     assert(s.table.empty() || s.table.size() >= 2);
-    assert(std::is_sorted(s.table.begin(), s.table.end(),
-                          [](const auto& a, const auto& b) { return a.adc < b.adc; }));
+    assert(std::is_sorted(s.table.begin(), s.table.end(), [](const auto& a, const auto& b) { return a.adc < b.adc; }));
   }
 }
 
@@ -57,12 +54,14 @@ std::uint16_t calibration::to_adc(std::size_t i, double force_n) const {
     std::uint16_t lo = 0, hi = static_cast<std::uint16_t>(saturated_adc);
     while (lo < hi) {
       const auto mid = static_cast<std::uint16_t>((lo + hi) / 2);
-      if (to_newtons(i, mid) < force_n) lo = static_cast<std::uint16_t>(mid + 1);
-      else hi = mid;
+      if (to_newtons(i, mid) < force_n)
+        lo = static_cast<std::uint16_t>(mid + 1);
+      else
+        hi = mid;
     }
     a = lo;
-    if (lo > 0 && std::abs(to_newtons(i, static_cast<std::uint16_t>(lo - 1)) - force_n) <
-                      std::abs(to_newtons(i, lo) - force_n))
+    if (lo > 0 &&
+        std::abs(to_newtons(i, static_cast<std::uint16_t>(lo - 1)) - force_n) < std::abs(to_newtons(i, lo) - force_n))
       a = lo - 1;
   }
   return static_cast<std::uint16_t>(std::clamp(std::lround(a), 0L, static_cast<long>(saturated_adc)));

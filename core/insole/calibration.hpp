@@ -10,8 +10,8 @@
 
 namespace insoled::core {
 
-inline constexpr std::uint16_t adc_max = 4095;          // largest valid count
-inline constexpr double default_f0_n = 25.0;            // divider constant F0 of the default model
+inline constexpr std::uint16_t adc_max = 4095;  // largest valid count
+inline constexpr double default_f0_n = 25.0;    // divider constant F0 of the default model
 
 using adc_array = std::array<std::uint16_t, sensor_count>;
 

@@ -16,8 +16,7 @@ sensor_geometry make_sensor_geometry(double height_m) {
   // Left foot: toe and 1st metatarsal lie medial (towards +x), 5th metatarsal and cuboid lateral.
   g.x_m = {-half_l + quarter_w, -half_l + quarter_w, -half_l - quarter_w, -half_l - quarter_w, -half_l,
            half_l - quarter_w,  half_l - quarter_w,  half_l + quarter_w,  half_l + quarter_w,  half_l};
-  g.y_m = {l * 0.85, l * 0.73, l * 0.64, l * 0.50, l * 0.15,
-           l * 0.85, l * 0.73, l * 0.64, l * 0.50, l * 0.15};
+  g.y_m = {l * 0.85, l * 0.73, l * 0.64, l * 0.50, l * 0.15, l * 0.85, l * 0.73, l * 0.64, l * 0.50, l * 0.15};
   return g;
 }
 

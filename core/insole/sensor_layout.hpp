@@ -17,13 +17,20 @@ inline constexpr double max_height_m = 2.5;
 
 // Indices into every sensor array; the order is fixed by the wire format.
 enum sensor_index : std::size_t {
-  l_toe = 0, l_met1, l_met5, l_mid, l_heel,
-  r_toe, r_met1, r_met5, r_mid, r_heel,
+  l_toe = 0,
+  l_met1,
+  l_met5,
+  l_mid,
+  l_heel,
+  r_toe,
+  r_met1,
+  r_met5,
+  r_mid,
+  r_heel,
 };
 
 inline constexpr std::array<std::string_view, sensor_count> sensor_names = {
-    "l_toe", "l_met1", "l_met5", "l_mid", "l_heel",
-    "r_toe", "r_met1", "r_met5", "r_mid", "r_heel"};
+    "l_toe", "l_met1", "l_met5", "l_mid", "l_heel", "r_toe", "r_met1", "r_met5", "r_mid", "r_heel"};
 
 // One value per sensor, in sensor order (newtons when it holds forces).
 using force_array = std::array<double, sensor_count>;

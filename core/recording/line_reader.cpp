@@ -12,8 +12,7 @@ constexpr std::size_t block_bytes = std::size_t{1} << 16;
 }
 
 line_reader::line_reader(std::istream& in, std::size_t max_line_bytes)
-    : in_(in), max_line_bytes_(max_line_bytes),
-      buf_(std::min(block_bytes, max_line_bytes + 2)) {}
+    : in_(in), max_line_bytes_(max_line_bytes), buf_(std::min(block_bytes, max_line_bytes + 2)) {}
 
 std::optional<std::string_view> line_reader::next() {
   if (problem_) return std::nullopt;

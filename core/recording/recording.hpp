@@ -20,24 +20,24 @@ enum class state : std::int8_t { standing = 0, walking = 1, off_feet = 2 };
 inline constexpr double max_force_n = 25.0 * 4094;
 
 struct recorded_sample {
-  double t_s = 0;            // seconds from the start of the recording
-  force_array force_n{};     // sensor order
+  double t_s = 0;         // seconds from the start of the recording
+  force_array force_n{};  // sensor order
   // The recording's `state` column: the reference label. Empty (an empty field, or no state
   // column) where the recording has no label.
   std::optional<state> reference;
 };
 
 struct recording_header {
-  int version = 1;                      // `# insole-recording: N`
-  std::string subject;                  // empty when absent
-  std::string group;                    // "healthy", "patient" or empty when absent
-  std::optional<double> height_m;       // absent is an error only for what needs the geometry
-  double fs_hz = 100;                   // `# fs_hz:`, 100 when absent
+  int version = 1;                 // `# insole-recording: N`
+  std::string subject;             // empty when absent
+  std::string group;               // "healthy", "patient" or empty when absent
+  std::optional<double> height_m;  // absent is an error only for what needs the geometry
+  double fs_hz = 100;              // `# fs_hz:`, 100 when absent
   // `# start:` as given: the wall-clock time of t_s = 0, ISO-8601 with Z or an offset; empty when
   // the recording does not say. Read with core::parse_instant (core/daily/wall_time.hpp) by what
   // stores the recording, which reports a start that is not such a time.
   std::string start;
-  bool has_state_column = true;         // whether the header row ends in `state`
+  bool has_state_column = true;              // whether the header row ends in `state`
   std::map<std::string, std::string> extra;  // every other `# key: value`, kept in order of key
 };
 

@@ -12,10 +12,10 @@ namespace insoled::core {
 // from the start of the line (not UTF-8 characters). line == 0 means the problem is not inside the
 // text (the file could not be opened).
 struct recording_error {
-  std::string file;          // the name the reader was given, usually the path
+  std::string file;  // the name the reader was given, usually the path
   std::uint64_t line = 0;
   std::uint64_t column = 0;
-  std::string message;       // "expected ..., got ..."
+  std::string message;  // "expected ..., got ..."
 
   // "FILE:LINE:COLUMN: message", or "FILE: message" when line == 0.
   std::string what() const;

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <vector>
 
-
 namespace insoled::core {
 namespace {
 
@@ -29,31 +28,28 @@ std::string_view header_field(std::size_t i) { return i == 0 ? "t_s" : sensor_na
 
 }  // namespace
 
-std::optional<line_problem> recording_header_parser::comment_line(std::string_view line,
-                                                                  std::uint64_t line_no) {
+std::optional<line_problem> recording_header_parser::comment_line(std::string_view line, std::uint64_t line_no) {
   const auto colon = line.find(':');
   const auto key = trim(line.substr(1, colon == std::string_view::npos ? 0 : colon - 1));
   if (colon == std::string_view::npos || key.empty())
     return line_problem{1, "expected \"# key: value\", got " + detail::quoted(line)};
   const auto key_column = static_cast<std::uint64_t>(key.data() - line.data()) + 1;
   if (const auto it = key_lines_.find(key); it != key_lines_.end())
-    return line_problem{key_column, "expected each key once, got " + detail::quoted(key) +
-                                        " again (first on line " + std::to_string(it->second) + ")"};
+    return line_problem{key_column, "expected each key once, got " + detail::quoted(key) + " again (first on line " +
+                                        std::to_string(it->second) + ")"};
   key_lines_.emplace(std::string(key), line_no);
 
   const auto rest = line.substr(colon + 1);
   const auto value = trim(rest);
-  const auto value_column = static_cast<std::uint64_t>(
-      (value.empty() ? rest.data() + rest.size() : value.data()) - line.data() + 1);
+  const auto value_column =
+      static_cast<std::uint64_t>((value.empty() ? rest.data() + rest.size() : value.data()) - line.data() + 1);
   return known_key(key, value, value_column);
 }
 
-std::optional<line_problem> recording_header_parser::known_key(std::string_view key,
-                                                               std::string_view value,
+std::optional<line_problem> recording_header_parser::known_key(std::string_view key, std::string_view value,
                                                                std::uint64_t value_column) {
   const auto problem = [&](std::string_view expected) {
-    return line_problem{value_column, "expected " + std::string(expected) + ", got " +
-                                          detail::quoted(value)};
+    return line_problem{value_column, "expected " + std::string(expected) + ", got " + detail::quoted(value)};
   };
   if (key == "insole-recording") {
     if (value != "1") return problem("insole-recording version 1");
@@ -86,23 +82,19 @@ std::optional<line_problem> recording_header_parser::header_row(std::string_view
     if (comma == line.size()) break;
     pos = comma + 1;
   }
-  const auto column_of = [&](std::string_view f) {
-    return static_cast<std::uint64_t>(f.data() - line.data()) + 1;
-  };
+  const auto column_of = [&](std::string_view f) { return static_cast<std::uint64_t>(f.data() - line.data()) + 1; };
   const auto as_field = [](std::string_view name, std::size_t i) {
     return "expected \"" + std::string(name) + "\" as header field " + std::to_string(i + 1) + ", got ";
   };
   for (std::size_t i = 0; i < header_fields; ++i) {
-    if (i == fields.size())
-      return line_problem{line.size() + 1, as_field(header_field(i), i) + "end of line"};
+    if (i == fields.size()) return line_problem{line.size() + 1, as_field(header_field(i), i) + "end of line"};
     if (fields[i] != header_field(i))
       return line_problem{column_of(fields[i]), as_field(header_field(i), i) + detail::quoted(fields[i])};
   }
   header_.has_state_column = fields.size() > header_fields;
   if (header_.has_state_column && fields[header_fields] != "state")
-    return line_problem{column_of(fields[header_fields]),
-                        "expected \"state\" or end of line as header field 12, got " +
-                            detail::quoted(fields[header_fields])};
+    return line_problem{column_of(fields[header_fields]), "expected \"state\" or end of line as header field 12, got " +
+                                                              detail::quoted(fields[header_fields])};
   if (fields.size() > header_fields + 1) {
     const auto extra = line.substr(column_of(fields[header_fields + 1]) - 2);
     return line_problem{column_of(extra), "expected end of line after \"state\", got " + detail::quoted(extra)};

@@ -26,8 +26,7 @@ class recording_header_parser {
   const recording_header& header() const { return header_; }
 
  private:
-  std::optional<line_problem> known_key(std::string_view key, std::string_view value,
-                                        std::uint64_t value_column);
+  std::optional<line_problem> known_key(std::string_view key, std::string_view value, std::uint64_t value_column);
 
   recording_header header_;
   std::map<std::string, std::uint64_t, std::less<>> key_lines_;  // key -> line it was given on

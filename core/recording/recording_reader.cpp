@@ -1,8 +1,8 @@
 #include "core/recording/recording_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -32,8 +32,7 @@ std::string rounded(double v) {
 
 }  // namespace
 
-recording_reader::recording_reader(std::istream& in, std::string name)
-    : lines_(in), name_(std::move(name)) {}
+recording_reader::recording_reader(std::istream& in, std::string name) : lines_(in), name_(std::move(name)) {}
 
 bool recording_reader::fail(std::uint64_t line, line_problem problem) {
   error_ = recording_error{name_, line, problem.column, std::move(problem.message)};
@@ -43,9 +42,8 @@ bool recording_reader::fail(std::uint64_t line, line_problem problem) {
 
 bool recording_reader::fail_rate() {
   return fail(lines_.line(), {1, "expected rows 1/fs_hz = " + shortest(1 / header().fs_hz) + " s apart (fs_hz " +
-                                     shortest(header().fs_hz) + "), got no step shorter than " +
-                                     rounded(min_step_s_) + " s in the first " + std::to_string(steps_) +
-                                     ": does fs_hz match the rows?"});
+                                     shortest(header().fs_hz) + "), got no step shorter than " + rounded(min_step_s_) +
+                                     " s in the first " + std::to_string(steps_) + ": does fs_hz match the rows?"});
 }
 
 bool recording_reader::read_header() {
@@ -76,8 +74,7 @@ bool recording_reader::next(recorded_sample& out) {
     const auto text = lines_.next();
     if (!text) {
       if (lines_.problem()) return fail(lines_.line(), *lines_.problem());
-      if (steps_ >= min_steps_to_judge_rate && steps_ < steps_to_see_one_period && !saw_one_period_)
-        return fail_rate();
+      if (steps_ >= min_steps_to_judge_rate && steps_ < steps_to_see_one_period && !saw_one_period_) return fail_rate();
       phase_ = phase::done;  // blank lines at the end are fine
       return false;
     }
@@ -85,13 +82,12 @@ bool recording_reader::next(recorded_sample& out) {
       if (pending_blank_line_ == 0) pending_blank_line_ = lines_.line();
       continue;
     }
-    if (pending_blank_line_ != 0)
-      return fail(pending_blank_line_, {1, "expected a sample row, got an empty line"});
+    if (pending_blank_line_ != 0) return fail(pending_blank_line_, {1, "expected a sample row, got an empty line"});
     if (text->front() == '#')
-      return fail(lines_.line(), {1, "expected a sample row, got a \"#\" line (comments come "
-                                     "before the header row)"});
-    if (auto p = parse_sample_row(*text, header().has_state_column, out))
-      return fail(lines_.line(), *p);
+      return fail(lines_.line(), {1,
+                                  "expected a sample row, got a \"#\" line (comments come "
+                                  "before the header row)"});
+    if (auto p = parse_sample_row(*text, header().has_state_column, out)) return fail(lines_.line(), *p);
     if (last_t_s_ && !(out.t_s > *last_t_s_))
       return fail(lines_.line(), {1, "expected t_s > " + shortest(*last_t_s_) + " (the row before), got " +
                                          detail::quoted(text->substr(0, text->find(',')))});
@@ -100,10 +96,10 @@ bool recording_reader::next(recorded_sample& out) {
     if (last_t_s_) {
       const double period_s = 1 / header().fs_hz, step_s = out.t_s - *last_t_s_;
       if (step_s < 0.9 * period_s)
-        return fail(lines_.line(), {1, "expected t_s >= " + shortest(*last_t_s_ + period_s) +
-                                           " (the row before + 1/fs_hz, fs_hz " + shortest(header().fs_hz) +
-                                           "; does fs_hz match the rows?), got " +
-                                           detail::quoted(text->substr(0, text->find(',')))});
+        return fail(lines_.line(),
+                    {1, "expected t_s >= " + shortest(*last_t_s_ + period_s) + " (the row before + 1/fs_hz, fs_hz " +
+                            shortest(header().fs_hz) + "; does fs_hz match the rows?), got " +
+                            detail::quoted(text->substr(0, text->find(',')))});
       if (std::abs(step_s - period_s) <= 0.1 * period_s) saw_one_period_ = true;
       min_step_s_ = std::min(min_step_s_, step_s);
       if (++steps_ == steps_to_see_one_period && !saw_one_period_) return fail_rate();
@@ -129,8 +125,8 @@ recording read_recording(std::istream& in, const std::string& name) {
 recording read_recording(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw recording_format_error({path, 0, 0, std::string("expected a readable file, got \"") +
-                                                  std::strerror(errno) + "\""});
+    throw recording_format_error(
+        {path, 0, 0, std::string("expected a readable file, got \"") + std::strerror(errno) + "\""});
   if (std::filesystem::is_directory(path))  // opens, but every read fails
     throw recording_format_error({path, 0, 0, "expected a readable file, got a directory"});
   return read_recording(in, path);

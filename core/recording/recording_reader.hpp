@@ -12,9 +12,9 @@
 // state is empty, 0, 1 or 2. The rows come at fs_hz: no step between rows is shorter than
 // 0.9/fs_hz, and among the first 20 steps (or all, for a file of 5 to 20) one is 1/fs_hz within
 // 10 % (longer steps are holes, but a file of nothing else has a wrong fs_hz). Forces are at
-// most max_force_n, height_m is within the sensor geometry's min_height_m..max_height_m. Lines end in "\n" or "\r\n"; the last newline may be missing; blank
-// lines are allowed only at the end. A header row with no samples after it is a valid, empty
-// recording. Nothing is skipped: anything else is an error.
+// most max_force_n, height_m is within the sensor geometry's min_height_m..max_height_m. Lines end in "\n" or "\r\n";
+// the last newline may be missing; blank lines are allowed only at the end. A header row with no samples after it is a
+// valid, empty recording. Nothing is skipped: anything else is an error.
 
 #include <cstdint>
 #include <istream>

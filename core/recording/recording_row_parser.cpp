@@ -10,9 +10,7 @@ namespace {
 
 constexpr std::size_t number_fields = 1 + sensor_count;
 
-std::string field_name(std::size_t i) {
-  return std::string(i == 0 ? std::string_view("t_s") : sensor_names[i - 1]);
-}
+std::string field_name(std::size_t i) { return std::string(i == 0 ? std::string_view("t_s") : sensor_names[i - 1]); }
 
 std::uint64_t column_of(std::string_view line, const char* p) {
   return static_cast<std::uint64_t>(p - line.data()) + 1;
@@ -49,14 +47,12 @@ line_problem number_problem(std::string_view line, const char* p, std::size_t i)
 line_problem too_many_fields(std::string_view line, const char* comma, bool has_state) {
   const auto more = std::count(comma, line.data() + line.size(), ',');
   return line_problem{column_of(line, comma),
-                      fields_expected(has_state) +
-                          std::to_string(number_fields + (has_state ? 1 : 0) + more)};
+                      fields_expected(has_state) + std::to_string(number_fields + (has_state ? 1 : 0) + more)};
 }
 
 }  // namespace
 
-std::optional<line_problem> parse_sample_row(std::string_view line, bool has_state,
-                                             recorded_sample& out) {
+std::optional<line_problem> parse_sample_row(std::string_view line, bool has_state, recorded_sample& out) {
   const char* p = line.data();
   const char* const end = p + line.size();
   for (std::size_t i = 0; i < number_fields; ++i) {
@@ -84,8 +80,7 @@ std::optional<line_problem> parse_sample_row(std::string_view line, bool has_sta
   if (text.size() == 1 && text[0] >= '0' && text[0] <= '2')
     out.reference = static_cast<state>(text[0] - '0');
   else if (!text.empty())
-    return line_problem{column_of(line, p),
-                        "expected state 0, 1, 2 or empty, got " + detail::quoted(text)};
+    return line_problem{column_of(line, p), "expected state 0, 1, 2 or empty, got " + detail::quoted(text)};
   if (comma != end) return too_many_fields(line, comma, has_state);
   return std::nullopt;
 }

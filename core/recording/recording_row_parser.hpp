@@ -14,7 +14,6 @@ namespace insoled::core {
 // empty (no reference), 0, 1 or 2. Numbers are read with std::from_chars: no locale, no spaces, no '+'.
 // Without a state column, out.reference is empty. REQUIRES: `line` has no line end.
 // On a problem `out` is partly written and the problem names the first bad field from the left.
-std::optional<line_problem> parse_sample_row(std::string_view line, bool has_state,
-                                             recorded_sample& out);
+std::optional<line_problem> parse_sample_row(std::string_view line, bool has_state, recorded_sample& out);
 
 }  // namespace insoled::core

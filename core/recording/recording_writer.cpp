@@ -7,7 +7,6 @@
 #include <fstream>
 #include <stdexcept>
 
-
 namespace insoled::core {
 
 recording_writer::recording_writer(std::ostream& out) : out_(out) {}

@@ -6,8 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "core/recording/recording.hpp"
 #include "core/base/text_buffer.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::core {
 

@@ -24,9 +24,7 @@ std::array<double, ann_input_count> ann_inputs(const factor_values& f) {
           f.cop_ly_m, f.cop_ry_m, f.cop_gradient_deg, f.cop_dot_deg_s, f.cop_w_deg_s};
 }
 
-bool is_sample_gap(double previous_t_s, double t_s, double fs_hz) {
-  return t_s - previous_t_s > 1.5 / fs_hz;
-}
+bool is_sample_gap(double previous_t_s, double t_s, double fs_hz) { return t_s - previous_t_s > 1.5 / fs_hz; }
 
 factor_stream::factor_stream(const sensor_geometry& geometry, double fs_hz, const factor_params& params)
     : geometry_(geometry), fs_hz_(fs_hz), params_(params), window_(params.window_n, 0.0) {
@@ -145,8 +143,10 @@ const factor_values& factor_stream::push(const force_array& raw_force_n, bool ga
   if (restart) restart_window();
   const std::size_t n = window_.size();
   const double a = std::abs(v.cop_dot_deg_s);
-  if (window_fill_ == n) window_sum_ -= window_[window_next_];
-  else ++window_fill_;
+  if (window_fill_ == n)
+    window_sum_ -= window_[window_next_];
+  else
+    ++window_fill_;
   window_[window_next_] = a;
   window_sum_ += a;
   window_next_ = (window_next_ + 1) % n;

@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/recording/recording.hpp"
 #include "core/insole/sensor_layout.hpp"
+#include "core/recording/recording.hpp"
 #include "core/signal/swing_zero.hpp"
 
 namespace insoled::core {
@@ -91,7 +91,7 @@ class factor_stream {
   bool have_previous_theta_ = false;
   double previous_theta_deg_ = 0;
   std::optional<swing_zero> zero_;  // set when params.swing_zero_ratio > 0
-  std::vector<double> window_;  // ring of the last N |COP_dot|
+  std::vector<double> window_;      // ring of the last N |COP_dot|
   std::size_t window_fill_ = 0, window_next_ = 0;
   double window_sum_ = 0;
   factor_values current_{};

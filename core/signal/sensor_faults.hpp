@@ -30,7 +30,7 @@ class sensor_fault_detector {
  public:
   static constexpr double stance_share = 0.4;
   static constexpr double swing_share = 0.25;
-  static constexpr double min_peak_n = 8;        // the rest of a foot in stance carries more
+  static constexpr double min_peak_n = 8;  // the rest of a foot in stance carries more
   static constexpr double initial_peak_n = 20;
   static constexpr double min_swing_s = 0.15, max_swing_s = 2.0;
   static constexpr double min_stance_s = 0.2, max_stance_s = 3.0;

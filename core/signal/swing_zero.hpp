@@ -25,8 +25,8 @@ class swing_zero {
   static constexpr double min_support_n = 20;  // the other foot carries the wearer
   static constexpr double min_swing_s = 0.15;
   static constexpr double max_swing_s = 1.5;
-  static constexpr double max_zero_n = 3;      // a preload, not a load
-  static constexpr double min_zero_n = 0.25;   // below: noise
+  static constexpr double max_zero_n = 3;     // a preload, not a load
+  static constexpr double min_zero_n = 0.25;  // below: noise
 
   // REQUIRES: 0 < ratio < 1, fs_hz > 0.
   swing_zero(double ratio, double fs_hz);

@@ -50,8 +50,7 @@ void body_model::start(const activity& a) {
       transition_from_ = off_feet_.sitting_loads();
       duration_s_ = a.duration_s;
       break;
-    default:
-      duration_s_ = a.duration_s;
+    default: duration_s_ = a.duration_s;
   }
 }
 
@@ -99,8 +98,8 @@ body_sample body_model::step() {
         const double front = loads[site_toe] + loads[site_met1] + loads[site_met5];
         // Only while stepping: not in the APA before the first foot-off, faded out while the weight
         // settles after the last heel strike (standing COP_W stays that of standing).
-        const double stepping = smoothstep((pt - plan.apa_end_s) / 0.2) *
-                                (1 - smoothstep((pt - plan.last_heel_strike_s) / 0.3));
+        const double stepping =
+            smoothstep((pt - plan.apa_end_s) / 0.2) * (1 - smoothstep((pt - plan.last_heel_strike_s) / 0.3));
         const double moved = std::clamp(rock, -0.9, 0.9) * stepping * std::min(front, rear);
         if (front > 0 && rear > 0) {
           for (std::size_t k = 0; k < sensors_per_foot; ++k)

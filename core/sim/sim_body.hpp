@@ -13,9 +13,9 @@
 namespace insoled::core {
 
 struct body_sample {
-  force_array force_n{};        // true site loads, before the sensors (N)
-  std::int8_t state = 0;        // 0 standing, 1 walking, 2 off feet (PROTOCOL.md section 6)
-  int heel_strikes = 0;         // heel strikes in this sample (steps)
+  force_array force_n{};                    // true site loads, before the sensors (N)
+  std::int8_t state = 0;                    // 0 standing, 1 walking, 2 off feet (PROTOCOL.md section 6)
+  int heel_strikes = 0;                     // heel strikes in this sample (steps)
   std::array<bool, 2> swing{false, false};  // [left, right] foot in swing (walking only)
   // Walking only: plan seconds since the bout's first foot-off (negative in the APA before it).
   std::optional<double> walk_s;

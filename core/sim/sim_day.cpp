@@ -49,22 +49,26 @@ class day_source final : public activity_source {
                         std::clamp(rng.lognormal(p_.stand_median_s * (patient ? 1.5 : 1.0), 0.9), 1.5, 900.0), 0, 1, 0};
       case phase::on_feet_walk: {
         phase_ = phase::on_feet_stand;
-        const double steps = std::clamp(2 + rng.lognormal(p_.bout_steps_median, 1.1), 3.0,
-                                        patient ? 400.0 : 2500.0);
+        const double steps = std::clamp(2 + rng.lognormal(p_.bout_steps_median, 1.1), 3.0, patient ? 400.0 : 2500.0);
         // Indoors a walk turns often: every few metres (rooms, corridors).
         return activity{activity_kind::walk, 0, steps * w_.step_length_m, rng.lognormal(1.0, 0.08),
                         rng.lognormal(5.0, 0.5)};
       }
-      case phase::sitting_down:
-        phase_ = phase::night_start;
-        return activity{activity_kind::sit_down, up_s, 0, 1, 0};
+      case phase::sitting_down: phase_ = phase::night_start; return activity{activity_kind::sit_down, up_s, 0, 1, 0};
     }
     return std::nullopt;
   }
 
  private:
-  enum class phase { night_start, seated_after_night, off_feet, standing_up, on_feet_stand, on_feet_walk,
-                     sitting_down };
+  enum class phase {
+    night_start,
+    seated_after_night,
+    off_feet,
+    standing_up,
+    on_feet_stand,
+    on_feet_walk,
+    sitting_down
+  };
   wearer w_;  // a copy: the source may outlive the caller's wearer
   day_params p_;
   phase phase_;

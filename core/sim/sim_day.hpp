@@ -11,11 +11,11 @@
 namespace insoled::core {
 
 struct day_params {
-  double awake_h = 16;          // then 8 h not worn, then the next day
-  double off_feet_median_s = 360;   // sitting/lying spell, log-normal
-  double stand_median_s = 8;        // standing spell between bouts, log-normal
-  double bout_steps_median = 12;    // walking bout length, log-normal (log-sd 1.1)
-  double bouts_per_on_feet = 3;     // mean bouts before sitting down again
+  double awake_h = 16;             // then 8 h not worn, then the next day
+  double off_feet_median_s = 360;  // sitting/lying spell, log-normal
+  double stand_median_s = 8;       // standing spell between bouts, log-normal
+  double bout_steps_median = 12;   // walking bout length, log-normal (log-sd 1.1)
+  double bouts_per_on_feet = 3;    // mean bouts before sitting down again
   // The day starts as the wearer stands up (insoles just put on) rather than in an off-feet
   // spell: for a live demo, where someone walks within seconds.
   bool begins_on_feet = false;

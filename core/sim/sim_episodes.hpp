@@ -10,11 +10,11 @@
 namespace insoled::core {
 
 struct sim_episode {
-  double start_s = 0;   // first sample's time
-  double end_s = 0;     // time just after the last sample (start of the next episode)
+  double start_s = 0;  // first sample's time
+  double end_s = 0;    // time just after the last sample (start of the next episode)
   std::int8_t state = 0;
   activity_kind activity = activity_kind::stand;  // of the first sample
-  int steps = 0;        // heel strikes inside the episode
+  int steps = 0;                                  // heel strikes inside the episode
 };
 
 std::string_view to_string(activity_kind k);  // "stand", "walk", "sit", ...

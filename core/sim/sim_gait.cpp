@@ -75,8 +75,7 @@ standing_pose gait_model::apa_pose(standing_pose q, double t) const {
 
 int gait_model::take_heel_strikes() { return std::exchange(heel_strikes_, 0); }
 
-site_array gait_model::foot_loads(foot_side f, double t_real, const site_array& standing_n,
-                                  const site_array& texture) {
+site_array gait_model::foot_loads(foot_side f, double t_real, const site_array& standing_n, const site_array& texture) {
   const time_warp* warp = nullptr;
   const double t = locate(t_real, warp);
   auto out = plan_loads(f, t, standing_n, texture);
@@ -116,8 +115,7 @@ double gait_model::locate(double t, const time_warp*& inside) {
   return t - ((w.real_s - w.plan_s) + w.duration_s * (1 - w.rate));
 }
 
-site_array gait_model::plan_loads(foot_side f, double t, const site_array& standing_n,
-                                  const site_array& texture) {
+site_array gait_model::plan_loads(foot_side f, double t, const site_array& standing_n, const site_array& texture) {
   const auto fi = static_cast<std::size_t>(f);
   const auto& list = plan_.stances[fi];
   auto& i = cursor_[fi];
@@ -146,10 +144,9 @@ site_array gait_model::plan_loads(foot_side f, double t, const site_array& stand
   if (i == 0) {
     // The stance the bout starts in: quiet standing blends into this foot's push-off.
     const bool swings_first = f == plan_.first_swing;
-    const double ramp_s = swings_first ? (plan_.first_foot_off_s - plan_.apa_end_s)
-                                       : plan_.stances[1 - fi].size() > 1
-                                             ? plan_.stances[1 - fi][1].heel_strike_s - plan_.apa_end_s
-                                             : 0.3;
+    const double ramp_s = swings_first                       ? (plan_.first_foot_off_s - plan_.apa_end_s)
+                          : plan_.stances[1 - fi].size() > 1 ? plan_.stances[1 - fi][1].heel_strike_s - plan_.apa_end_s
+                                                             : 0.3;
     const double alpha = smoothstep((t - plan_.apa_end_s) / ramp_s);
     phase = std::clamp(phase, 0.0, 1.0);
     return blend(standing_n, template_loads(prof, phase, load_n, texture, s.site_scale), alpha);

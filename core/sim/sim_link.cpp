@@ -4,8 +4,7 @@
 
 namespace insoled::core {
 
-simulated_link::simulated_link(simulator& sim, wire_format format, const link_fault_spec& faults,
-                               std::uint64_t seed)
+simulated_link::simulated_link(simulator& sim, wire_format format, const link_fault_spec& faults, std::uint64_t seed)
     : sim_(&sim), format_(format), faults_(faults, seed) {
   frame_.flags = flag_left_link_up;
 }

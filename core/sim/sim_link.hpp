@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "core/wire/raw_frame.hpp"
 #include "core/sim/sim_link_faults.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
 
@@ -17,8 +17,7 @@ enum class wire_format { binary, text };
 // Not thread-safe. `sim` must outlive the link.
 class simulated_link {
  public:
-  simulated_link(simulator& sim, wire_format format, const link_fault_spec& faults = {},
-                 std::uint64_t seed = 1);
+  simulated_link(simulator& sim, wire_format format, const link_fault_spec& faults = {}, std::uint64_t seed = 1);
 
   bool done() const { return sim_->done(); }
 

@@ -54,8 +54,10 @@ bool parse_item(std::string_view key, std::string_view value, link_fault_spec& f
 std::optional<link_fault_spec> parse_link_fault_spec(std::string_view spec, std::string* error) {
   std::string why;
   if (spec == "none" || spec.empty()) return link_fault_spec{};
-  if (spec == "bluetooth") return parse_link_fault_spec("drop=0.002,garble=0.0005,burst=0.0005:16,silence=600:3,drift=40", error);
-  if (spec == "harsh") return parse_link_fault_spec("drop=0.02,garble=0.005,burst=0.005:32,silence=60:2,drift=-150", error);
+  if (spec == "bluetooth")
+    return parse_link_fault_spec("drop=0.002,garble=0.0005,burst=0.0005:16,silence=600:3,drift=40", error);
+  if (spec == "harsh")
+    return parse_link_fault_spec("drop=0.02,garble=0.005,burst=0.005:32,silence=60:2,drift=-150", error);
   link_fault_spec f;
   while (!spec.empty()) {
     const auto comma = spec.find(',');

@@ -30,9 +30,7 @@ struct link_fault_spec {
   double silence_every_s = 0;  // 0 = never
   double silence_s = 0;
   double drift_ppm = 0;
-  bool any() const {
-    return drop_p > 0 || garble_p > 0 || burst_p > 0 || silence_every_s > 0 || drift_ppm != 0;
-  }
+  bool any() const { return drop_p > 0 || garble_p > 0 || burst_p > 0 || silence_every_s > 0 || drift_ppm != 0; }
 };
 
 // Parses SPEC; on failure returns std::nullopt and says why in *error (one line).

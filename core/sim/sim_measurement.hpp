@@ -6,28 +6,28 @@
 
 #include <optional>
 
-#include "core/insole/calibration.hpp"
 #include "core/base/seeded_rng.hpp"
+#include "core/insole/calibration.hpp"
 #include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
 
 struct measurement_params {
-  double noise_sd_n = 0.015;       // white noise per sensor (N)
-  double noise_rel = 0.002;        // load-proportional noise, sd as a fraction of the load
-  double noise_knee_n = 0;         // below this load the white noise fades out (an unloaded
-                                   // pressure cell reads 0); 0 = white noise at every load
-  double quantum_n = 0;            // the insole's own force resolution (N); 0 = none
-  double dead_band_n = 0;          // readings below this read 0 (N)
-  double hold_per_s = 0;           // rate of per-foot dropouts that repeat the last reading
-  double hold_mean_s = 0.05;       // mean length of such a dropout
-  double saturation_n = 120;       // FSR full scale: force soft-limited to this (N)
+  double noise_sd_n = 0.015;  // white noise per sensor (N)
+  double noise_rel = 0.002;   // load-proportional noise, sd as a fraction of the load
+  double noise_knee_n = 0;    // below this load the white noise fades out (an unloaded
+                              // pressure cell reads 0); 0 = white noise at every load
+  double quantum_n = 0;       // the insole's own force resolution (N); 0 = none
+  double dead_band_n = 0;     // readings below this read 0 (N)
+  double hold_per_s = 0;      // rate of per-foot dropouts that repeat the last reading
+  double hold_mean_s = 0.05;  // mean length of such a dropout
+  double saturation_n = 120;  // FSR full scale: force soft-limited to this (N)
   // > 0: an insole that reads low during the first strides of every walk (in early strides the
   // load sits under the midfoot and between the five sensors): from the first foot-off the
   // sensors read less, most from 0.4 s to 2 s, back to normal by 3.5 s, so deep that the force sum
   // averaged over 1 s dips to about this share of quiet standing (0.4: 40 %). 0 = off.
   double initiation_dip_share = 0;
-  calibration cal;                 // counts <-> newtons
+  calibration cal;  // counts <-> newtons
 };
 
 // The paper's rig as seen in the real gaitpdb recordings: quiet-standing COP_W mode of some tens

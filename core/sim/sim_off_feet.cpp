@@ -12,9 +12,7 @@ constexpr site_array sitting_sites{0.12, 0.13, 0.12, 0.13, 0.50};
 
 }  // namespace
 
-off_feet_model::off_feet_model(const wearer& w, seeded_rng rng) : w_(&w), rng_(rng) {
-  start(activity_kind::sit);
-}
+off_feet_model::off_feet_model(const wearer& w, seeded_rng rng) : w_(&w), rng_(rng) { start(activity_kind::sit); }
 
 void off_feet_model::start(activity_kind kind) {
   kind_ = kind;
@@ -46,8 +44,9 @@ force_array off_feet_model::step(double dt_s) {
 
 force_array off_feet_model::sitting_loads() const {
   force_array out{};
-  const auto each = kind_ == activity_kind::sit ? foot_n_ : std::array<double, 2>{0.06 * w_->standing_load_n,
-                                                                                 0.06 * w_->standing_load_n};
+  const auto each = kind_ == activity_kind::sit
+                        ? foot_n_
+                        : std::array<double, 2>{0.06 * w_->standing_load_n, 0.06 * w_->standing_load_n};
   for (std::size_t f = 0; f < 2; ++f)
     for (std::size_t k = 0; k < sensors_per_foot; ++k) out[5 * f + k] = sitting_sites[k] * each[f];
   return out;

@@ -2,8 +2,8 @@
 // Off feet (PROTOCOL.md section 6, state 2): sitting with the feet resting on the floor (a small
 // residual load, mostly on the heels, fidgeting), lying or insoles not worn (next to nothing).
 
-#include "core/sim/sim_activity.hpp"
 #include "core/base/seeded_rng.hpp"
+#include "core/sim/sim_activity.hpp"
 #include "core/sim/sim_wearer.hpp"
 
 namespace insoled::core {
@@ -27,9 +27,9 @@ class off_feet_model {
   const wearer* w_;
   seeded_rng rng_;
   activity_kind kind_ = activity_kind::sit;
-  std::array<double, 2> foot_n_{};   // mean per-foot load of the spell
-  std::array<double, 2> drift_{};    // slow multiplicative fluctuation per foot
-  force_array offset_n_{};           // lying / not worn: tiny static loads (insole bent in the shoe)
+  std::array<double, 2> foot_n_{};  // mean per-foot load of the spell
+  std::array<double, 2> drift_{};   // slow multiplicative fluctuation per foot
+  force_array offset_n_{};          // lying / not worn: tiny static loads (insole bent in the shoe)
 };
 
 }  // namespace insoled::core

@@ -13,8 +13,7 @@ std::optional<injected_fault> parse_injected_fault(std::string_view name) {
   return std::nullopt;
 }
 
-sensor_fault_injector::sensor_fault_injector(const sensor_fault_injection& f, std::uint64_t seed)
-    : f_(f), rng_(seed) {}
+sensor_fault_injector::sensor_fault_injector(const sensor_fault_injection& f, std::uint64_t seed) : f_(f), rng_(seed) {}
 
 void sensor_fault_injector::apply(double t_s, force_array& force_n) {
   if (f_.kind == injected_fault::none || t_s < f_.start_s || f_.sensor >= sensor_count) return;

@@ -18,10 +18,10 @@ std::optional<injected_fault> parse_injected_fault(std::string_view name);  // "
 
 struct sensor_fault_injection {
   injected_fault kind = injected_fault::none;
-  std::size_t sensor = 0;     // sensor order of PROTOCOL.md section 1
-  double start_s = 0;         // from this sample time on
-  double stuck_n = 0;         // stuck: the value held (0: the reading at start_s)
-  double noise_sd_n = 2.0;    // noisy: sd of the added noise (N), readings kept >= 0
+  std::size_t sensor = 0;        // sensor order of PROTOCOL.md section 1
+  double start_s = 0;            // from this sample time on
+  double stuck_n = 0;            // stuck: the value held (0: the reading at start_s)
+  double noise_sd_n = 2.0;       // noisy: sd of the added noise (N), readings kept >= 0
   double full_scale_n = 102350;  // saturated: the default calibration's reading of ADC 4094
 };
 

@@ -16,12 +16,12 @@ enum class sim_scenario : std::uint8_t { day, trials };  // a day at home for ev
 struct sim_source_params {
   sim_group group = sim_group::healthy;
   std::uint64_t seed = 1;
-  bool noisy_insole = false;       // noisy_insole() instead of clean_insole()
-  double initiation_dip_share = 0; // measurement_params::initiation_dip_share (0 = off)
+  bool noisy_insole = false;        // noisy_insole() instead of clean_insole()
+  double initiation_dip_share = 0;  // measurement_params::initiation_dip_share (0 = off)
   sim_scenario scenario = sim_scenario::day;
   wire_format format = wire_format::binary;
-  link_fault_spec faults{};        // parse_link_fault_spec("bluetooth", ...) for a realistic link
-  double hours = 0;                // stop after this much simulated time; 0 = never
+  link_fault_spec faults{};  // parse_link_fault_spec("bluetooth", ...) for a realistic link
+  double hours = 0;          // stop after this much simulated time; 0 = never
 };
 
 // Trials (stand, walk 5 m, stand) back to back, for ever.

@@ -32,8 +32,7 @@ standing_pose standing_model::step(double dt_s) {
   extra_ *= std::exp(-dt_s / extra_tau_s_);
   // Spontaneous weight shifts: a new target share now and then, approached in about 0.6 s.
   if (rng_.chance(w_->weight_shifts_per_s * dt_s)) {
-    shift_target_ = rng_.chance(0.15) ? (rng_.chance(0.5) ? 1 : -1) * rng_.uniform(0.12, 0.22)
-                                      : rng_.normal(0, 0.05);
+    shift_target_ = rng_.chance(0.15) ? (rng_.chance(0.5) ? 1 : -1) * rng_.uniform(0.12, 0.22) : rng_.normal(0, 0.05);
   }
   shift_ += (shift_target_ - shift_) * (1 - std::exp(-dt_s / 0.6));
   // Fidgets: a quick differential roll of one foot, held, then released.
@@ -54,12 +53,10 @@ standing_pose standing_model::step(double dt_s) {
   return p;
 }
 
-site_array standing_site_loads(const wearer& w, const site_array& y, double foot_load_n,
-                               double tilt_m) {
+site_array standing_site_loads(const wearer& w, const site_array& y, double foot_load_n, double tilt_m) {
   double mean = 0, var = 0;
   for (std::size_t k = 0; k < sensors_per_foot; ++k) mean += w.standing_sites[k] * y[k];
-  for (std::size_t k = 0; k < sensors_per_foot; ++k)
-    var += w.standing_sites[k] * (y[k] - mean) * (y[k] - mean);
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) var += w.standing_sites[k] * (y[k] - mean) * (y[k] - mean);
   // Exponential tilt: to first order the COP moves by beta * var = tilt_m.
   const double beta = tilt_m / var;
   site_array out;

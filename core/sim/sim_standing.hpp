@@ -41,7 +41,6 @@ class standing_model {
 // Per-site loads (N) of one foot carrying foot_load_n, its COP moved by tilt_m along the foot:
 // the wearer's standing shares tilted exponentially towards the toe (tilt > 0) or heel (< 0).
 // site_y_m: the five sites' y (sensor order toe..heel).
-site_array standing_site_loads(const wearer& w, const site_array& site_y_m, double foot_load_n,
-                               double tilt_m);
+site_array standing_site_loads(const wearer& w, const site_array& site_y_m, double foot_load_n, double tilt_m);
 
 }  // namespace insoled::core

@@ -33,18 +33,20 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
 
 }  // namespace
 
-std::unique_ptr<activity_source> make_trial_source(const trial_params& p) {
-  return std::make_unique<trial_source>(p);
-}
+std::unique_ptr<activity_source> make_trial_source(const trial_params& p) { return std::make_unique<trial_source>(p); }
 
 std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t seed, patient_type kind) {
   std::vector<wearer> out;
   const bool healthy = group == sim_group::healthy;
   if (healthy) kind = patient_type::hemiparetic;  // not used
-  const std::uint64_t stream = healthy ? 1 : kind == patient_type::hemiparetic ? 2 : kind == patient_type::parkinsonian ? 3 : 4;
+  const std::uint64_t stream = healthy                              ? 1
+                               : kind == patient_type::hemiparetic  ? 2
+                               : kind == patient_type::parkinsonian ? 3
+                                                                    : 4;
   seeded_rng rng(mix(seed, stream, 0));
   for (int i = 1; i <= subjects; ++i) {
-    const patient_type k = kind == patient_type::mixed ? (i % 2 == 1 ? patient_type::hemiparetic : patient_type::parkinsonian) : kind;
+    const patient_type k =
+        kind == patient_type::mixed ? (i % 2 == 1 ? patient_type::hemiparetic : patient_type::parkinsonian) : kind;
     char name[16];
     std::snprintf(name, sizeof name, "%c%02d", healthy ? 'H' : k == patient_type::parkinsonian ? 'D' : 'P', i);
     out.push_back(make_wearer(group, name, rng, k));
@@ -52,8 +54,8 @@ std::vector<wearer> make_cohort(sim_group group, int subjects, std::uint64_t see
   return out;
 }
 
-simulator make_trial_simulator(const wearer& w, int trial, std::uint64_t seed,
-                               const measurement_params& m, const trial_params& p) {
+simulator make_trial_simulator(const wearer& w, int trial, std::uint64_t seed, const measurement_params& m,
+                               const trial_params& p) {
   std::uint64_t h = 0;
   for (char c : w.subject) h = h * 131 + static_cast<unsigned char>(c);
   return simulator(w, make_trial_source(p), m, mix(seed, h, static_cast<std::uint64_t>(trial)));

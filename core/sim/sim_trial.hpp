@@ -33,7 +33,7 @@ simulator make_trial_simulator(const wearer& w, int trial, std::uint64_t seed,
                                const measurement_params& m = clean_insole(), const trial_params& p = {});
 
 // The whole trial as a recording (header with `# trial: k`). A trial is some 10-30 s.
-recording simulate_trial(const wearer& w, int trial, std::uint64_t seed,
-                         const measurement_params& m = clean_insole(), const trial_params& p = {});
+recording simulate_trial(const wearer& w, int trial, std::uint64_t seed, const measurement_params& m = clean_insole(),
+                         const trial_params& p = {});
 
 }  // namespace insoled::core

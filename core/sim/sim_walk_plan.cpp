@@ -22,8 +22,8 @@ void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s
 // Which steps of the bout belong to a turn. A turn (real gaitpdb-ga laps, one about every 25 s:
 // GaCo01 at 26.6-29.1 s) takes 3-5 short pivot steps; they cover about a third of a step length
 // each, so a bout with turns has more steps than its straight distance needs.
-std::vector<bool> turning_steps(int straight_steps, double step_m, double distance_m, double turn_every_m,
-                                int& turns, seeded_rng& rng) {
+std::vector<bool> turning_steps(int straight_steps, double step_m, double distance_m, double turn_every_m, int& turns,
+                                seeded_rng& rng) {
   std::vector<bool> out(static_cast<std::size_t>(straight_steps), false);
   turns = 0;
   if (turn_every_m <= 0) return out;
@@ -60,8 +60,7 @@ double plan_time(const walk_plan& p, double t, const time_warp** inside) {
   return t - extra;
 }
 
-walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, seeded_rng& rng,
-                         double turn_every_m) {
+walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale, seeded_rng& rng, double turn_every_m) {
   walk_plan p;
   const bool patient = w.group == sim_group::patient;
   const bool pd = patient && w.kind == patient_type::parkinsonian;
@@ -136,7 +135,8 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     s.heel_strike_s = hs[k];
     s.stance_s = sf * T;
     s.load_scale = w.peak_scale[fi] * rng.lognormal(1.0, 0.06);
-    for (std::size_t i = 0; i < sensors_per_foot; ++i) s.site_scale[i] = w.stance_site_scale[i] * rng.lognormal(1.0, 0.12);
+    for (std::size_t i = 0; i < sensors_per_foot; ++i)
+      s.site_scale[i] = w.stance_site_scale[i] * rng.lognormal(1.0, 0.12);
     s.turning = turning[k];
     if (s.turning) {
       // A pivot step: the foot turns on its heel or forefoot, so the load sits on the heel more
@@ -183,7 +183,8 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     });
     if (it == trail.end()) continue;
     const double ds = it->foot_off_s - hs[k];
-    const double last_end = p.warps.empty() ? -inf : p.warps.back().plan_s + p.warps.back().duration_s * p.warps.back().rate;
+    const double last_end =
+        p.warps.empty() ? -inf : p.warps.back().plan_s + p.warps.back().duration_s * p.warps.back().rate;
     if (hs[k] <= last_end) continue;
     time_warp wp;
     if (patient && rng.chance(w.hesitations_per_step)) {

@@ -21,8 +21,8 @@ namespace insoled::core {
 struct stance_interval {
   double heel_strike_s = 0;
   double foot_off_s = 0;
-  double stance_s = 0;          // nominal stance duration, for the roll-over phase
-  double load_scale = 1;        // stride-to-stride load variation of the whole foot
+  double stance_s = 0;                   // nominal stance duration, for the roll-over phase
+  double load_scale = 1;                 // stride-to-stride load variation of the whole foot
   site_array site_scale{1, 1, 1, 1, 1};  // ... and of each site (how the foot lands differs)
   // The swing that follows this stance: dragged (part of the sole keeps contact) and with what
   // load (N); where the contact is: the forefoot (shuffling, the contact rolling from the
@@ -30,34 +30,34 @@ struct stance_interval {
   bool dragged_after = false;
   double drag_load_n = 0;
   bool pivot_on_heel = false;
-  bool turning = false;         // a step of a turn (shorter, pivoting, COP rotated)
+  bool turning = false;  // a step of a turn (shorter, pivoting, COP rotated)
 };
 
 // A stretch of real time in which the plan runs at `rate` (< 1): a slowed weight transfer in a
 // turn, or (hesitation) a near stop with the weight shifting between the feet while the trunk
 // keeps moving (walking by the motion-capture rule).
 struct time_warp {
-  double plan_s = 0;            // plan time where the stretch begins
-  double real_s = 0;            // real time where it begins
-  double duration_s = 0;        // real length
-  double rate = 1;              // plan seconds per real second inside
+  double plan_s = 0;      // plan time where the stretch begins
+  double real_s = 0;      // real time where it begins
+  double duration_s = 0;  // real length
+  double rate = 1;        // plan seconds per real second inside
   bool hesitation = false;
-  double sway_period_s = 0.5;   // hesitation: period of the weight shifting between the feet
-  double sway_share = 0;        // ... and its amplitude, as a fraction of each foot's load
+  double sway_period_s = 0.5;  // hesitation: period of the weight shifting between the feet
+  double sway_share = 0;       // ... and its amplitude, as a fraction of each foot's load
 };
 
 struct walk_plan {
   foot_side first_swing = foot_side::left;
-  double apa_end_s = 0;        // APA runs from 0 to here; the first foot-off follows
+  double apa_end_s = 0;  // APA runs from 0 to here; the first foot-off follows
   double first_foot_off_s = 0;
   double last_heel_strike_s = 0;
-  double label_start_s = 0;    // trunk starts to move: walking from here ...
-  double label_end_s = 0;      // ... until the trunk is at rest
-  double end_s = 0;            // the bout is over, the wearer stands quietly (plan time)
-  double settle_s = 0.4;       // time to blend from the last stance into quiet standing
+  double label_start_s = 0;  // trunk starts to move: walking from here ...
+  double label_end_s = 0;    // ... until the trunk is at rest
+  double end_s = 0;          // the bout is over, the wearer stands quietly (plan time)
+  double settle_s = 0.4;     // time to blend from the last stance into quiet standing
   double speed_mps = 0;
   double cycle_s = 0;
-  int steps = 0;               // heel strikes in the bout
+  int steps = 0;  // heel strikes in the bout
   int turns = 0;
   int hesitations = 0;
   std::array<std::vector<stance_interval>, 2> stances;  // [left, right], in time order

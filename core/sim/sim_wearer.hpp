@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "core/insole/sensor_layout.hpp"
 #include "core/base/seeded_rng.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::core {
 
@@ -30,9 +30,7 @@ using site_array = std::array<double, sensors_per_foot>;
 
 enum class foot_side : std::uint8_t { left = 0, right = 1 };
 inline constexpr std::size_t foot_offset(foot_side f) { return f == foot_side::left ? 0 : 5; }
-inline constexpr foot_side other(foot_side f) {
-  return f == foot_side::left ? foot_side::right : foot_side::left;
-}
+inline constexpr foot_side other(foot_side f) { return f == foot_side::left ? foot_side::right : foot_side::left; }
 
 struct wearer {
   std::string subject;
@@ -60,13 +58,13 @@ struct wearer {
   double fidgets_per_s = 0.05;
 
   // Walking.
-  double speed_mps = 0.83;       // this wearer's habitual speed for the 5 m walk
-  double step_length_m = 0.5;    // heel strike to opposite heel strike
-  double stride_cv = 0.018;      // step-to-step variation of the step time, on top of the slow
-                                 // drift of the pace within a bout (walk plan)
+  double speed_mps = 0.83;                            // this wearer's habitual speed for the 5 m walk
+  double step_length_m = 0.5;                         // heel strike to opposite heel strike
+  double stride_cv = 0.018;                           // step-to-step variation of the step time, on top of the slow
+                                                      // drift of the pace within a bout (walk plan)
   std::array<double, 2> stance_fraction{0.61, 0.61};  // of the gait cycle, [left, right]
   std::array<double, 2> peak_scale{1.0, 1.0};         // stance loads relative to a healthy foot
-  double apa_s = 0.45;           // anticipatory postural adjustment before the first foot-off
+  double apa_s = 0.45;                                // anticipatory postural adjustment before the first foot-off
   // Irregularity of the loading within a step (sd of a fast multiplicative fluctuation per site,
   // correlation time about 60 ms): small for healthy gait, large for the jerky, hesitant loading
   // of hemiparetic gait; it moves each foot's COP and so COP_W in walking (paper Table 2).
@@ -80,10 +78,10 @@ struct wearer {
   // in swing. For healthy wearers the same model gives rare, light scuffs.
   bool has_affected_side = false;
   foot_side affected = foot_side::left;
-  double drag_probability = 0.02;   // per stride of the affected (or any, when healthy) foot
-  double drag_load_fraction = 0.03; // mean forefoot load in a dragged swing, of standing_load_n
-  double flat_foot = 0;             // 0 heel strike .. 1 flat-foot contact of the affected foot
-  double flat_foot_unaffected = 0;  // the same for the other foot (Parkinsonian: both flatter)
+  double drag_probability = 0.02;    // per stride of the affected (or any, when healthy) foot
+  double drag_load_fraction = 0.03;  // mean forefoot load in a dragged swing, of standing_load_n
+  double flat_foot = 0;              // 0 heel strike .. 1 flat-foot contact of the affected foot
+  double flat_foot_unaffected = 0;   // the same for the other foot (Parkinsonian: both flatter)
   // Drags of the unaffected foot (per stride) and its mean drag load (of standing_load_n).
   double unaffected_drag_probability = 0.08;
   double unaffected_drag_load_fraction = 0.04;

@@ -9,8 +9,8 @@ namespace {
 seeded_rng seeded(std::uint64_t seed, std::uint64_t salt) { return seeded_rng(seed ^ (salt * 0x9e3779b97f4a7c15ULL)); }
 }  // namespace
 
-simulator::simulator(wearer w, std::unique_ptr<activity_source> plan, measurement_params m,
-                     std::uint64_t seed, double fs_hz, std::uint64_t limit_samples)
+simulator::simulator(wearer w, std::unique_ptr<activity_source> plan, measurement_params m, std::uint64_t seed,
+                     double fs_hz, std::uint64_t limit_samples)
     : wearer_(std::make_unique<wearer>(std::move(w))),
       plan_(std::move(plan)),
       rng_(seeded(seed, 1)),
@@ -65,8 +65,7 @@ recording_header simulator::header() const {
   h.height_m = wearer_->height_m;
   h.fs_hz = fs_hz_;
   h.extra["source"] = "insoled simulate";
-  if (wearer_->has_affected_side)
-    h.extra["affected_side"] = wearer_->affected == foot_side::left ? "left" : "right";
+  if (wearer_->has_affected_side) h.extra["affected_side"] = wearer_->affected == foot_side::left ? "left" : "right";
   if (wearer_->group == sim_group::patient && wearer_->kind == patient_type::parkinsonian)
     h.extra["patient_type"] = "parkinsonian";
   return h;

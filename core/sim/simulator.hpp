@@ -16,14 +16,14 @@
 namespace insoled::core {
 
 struct sim_sample {
-  std::uint64_t index = 0;      // 0, 1, 2, ... (sample number since the start)
-  double t_s = 0;               // index / fs_hz
-  adc_array adc{};              // what the insole sends
-  force_array force_n{};        // adc read back through the calibration (what a recording holds)
-  force_array true_force_n{};   // the load on the sites before the sensors
-  std::int8_t state = 0;        // reference label: 0 standing, 1 walking, 2 off feet
-  int heel_strikes = 0;         // steps in this sample
-  std::array<bool, 2> swing{false, false};  // [left, right] foot in swing, by the gait model
+  std::uint64_t index = 0;                        // 0, 1, 2, ... (sample number since the start)
+  double t_s = 0;                                 // index / fs_hz
+  adc_array adc{};                                // what the insole sends
+  force_array force_n{};                          // adc read back through the calibration (what a recording holds)
+  force_array true_force_n{};                     // the load on the sites before the sensors
+  std::int8_t state = 0;                          // reference label: 0 standing, 1 walking, 2 off feet
+  int heel_strikes = 0;                           // steps in this sample
+  std::array<bool, 2> swing{false, false};        // [left, right] foot in swing, by the gait model
   activity_kind activity = activity_kind::stand;  // what the wearer is doing
 };
 

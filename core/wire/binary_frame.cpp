@@ -6,9 +6,7 @@ namespace insoled::core {
 
 namespace {
 
-std::uint16_t load_u16(const std::uint8_t* p) {
-  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-}
+std::uint16_t load_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
 
 std::uint32_t load_u32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
@@ -17,8 +15,7 @@ std::uint32_t load_u32(const std::uint8_t* p) {
 
 }  // namespace
 
-frame_check decode_binary_frame(std::span<const std::uint8_t, binary_frame_size> bytes,
-                                raw_frame& out) {
+frame_check decode_binary_frame(std::span<const std::uint8_t, binary_frame_size> bytes, raw_frame& out) {
   const std::uint8_t* p = bytes.data();
   if (p[2] != binary_frame_version) return frame_check::bad_version;
   const auto body = bytes.subspan(crc_begin, crc_offset - crc_begin);

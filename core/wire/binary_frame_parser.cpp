@@ -39,8 +39,7 @@ void binary_frame_parser::feed(std::span<const std::uint8_t> bytes, std::vector<
   std::copy(bytes.begin() + used, bytes.end(), stage_.begin());
 }
 
-std::size_t binary_frame_parser::scan(std::span<const std::uint8_t> bytes,
-                                      std::vector<raw_frame>& out) {
+std::size_t binary_frame_parser::scan(std::span<const std::uint8_t> bytes, std::vector<raw_frame>& out) {
   const std::uint8_t* data = bytes.data();
   const std::size_t n = bytes.size();
   std::size_t p = 0;

@@ -24,10 +24,10 @@
 namespace insoled::core {
 
 struct clock_mapper_params {
-  double window_s = 10;         // length of one minimum window, in device seconds; > 0
-  std::size_t windows = 30;     // minima kept for the fit; >= 2
-  double resync_s = 1.0;        // how far ahead of the mapping the device clock may jump, s
-  double min_step_s = 1e-6;     // smallest step between consecutive outputs (strict monotonicity)
+  double window_s = 10;      // length of one minimum window, in device seconds; > 0
+  std::size_t windows = 30;  // minima kept for the fit; >= 2
+  double resync_s = 1.0;     // how far ahead of the mapping the device clock may jump, s
+  double min_step_s = 1e-6;  // smallest step between consecutive outputs (strict monotonicity)
 };
 
 class clock_mapper {

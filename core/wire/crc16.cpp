@@ -18,8 +18,7 @@ constexpr crc_table make_table() {
   crc_table t{};
   for (unsigned x = 0; x < 256; ++x) {
     auto c = static_cast<std::uint16_t>(x << 8);
-    for (int bit = 0; bit < 8; ++bit)
-      c = static_cast<std::uint16_t>((c & 0x8000) ? (c << 1) ^ poly : c << 1);
+    for (int bit = 0; bit < 8; ++bit) c = static_cast<std::uint16_t>((c & 0x8000) ? (c << 1) ^ poly : c << 1);
     t[0][x] = c;
   }
   for (std::size_t k = 1; k < slices; ++k)
@@ -39,12 +38,11 @@ std::uint16_t crc16_ccitt_false(std::span<const std::uint8_t> bytes) {
   const std::uint8_t* p = bytes.data();
   std::size_t n = bytes.size();
   for (; n >= slices; n -= slices, p += slices) {
-    crc = static_cast<std::uint16_t>(
-        table[7][p[0] ^ (crc >> 8)] ^ table[6][p[1] ^ (crc & 0xFF)] ^ table[5][p[2]] ^
-        table[4][p[3]] ^ table[3][p[4]] ^ table[2][p[5]] ^ table[1][p[6]] ^ table[0][p[7]]);
+    crc =
+        static_cast<std::uint16_t>(table[7][p[0] ^ (crc >> 8)] ^ table[6][p[1] ^ (crc & 0xFF)] ^ table[5][p[2]] ^
+                                   table[4][p[3]] ^ table[3][p[4]] ^ table[2][p[5]] ^ table[1][p[6]] ^ table[0][p[7]]);
   }
-  for (; n > 0; --n, ++p)
-    crc = static_cast<std::uint16_t>((crc << 8) ^ table[0][(crc >> 8) ^ *p]);
+  for (; n > 0; --n, ++p) crc = static_cast<std::uint16_t>((crc << 8) ^ table[0][(crc >> 8) ^ *p]);
   return crc;
 }
 

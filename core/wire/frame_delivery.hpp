@@ -11,8 +11,7 @@
 namespace insoled::core::detail {
 
 // Appends a good frame to `out`: sets lost_before from `seq` and counts it in `c`.
-inline void deliver_frame(raw_frame f, seq_tracker& seq, frame_counters& c,
-                          std::vector<raw_frame>& out) {
+inline void deliver_frame(raw_frame f, seq_tracker& seq, frame_counters& c, std::vector<raw_frame>& out) {
   f.lost_before = seq.on_frame(f.seq, f.t_ms);
   c.lost_samples += f.lost_before;
   ++c.frames;

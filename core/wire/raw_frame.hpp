@@ -24,13 +24,13 @@ inline constexpr std::uint8_t flag_battery_low = 0x02;
 // What a frame parser has seen so far. Every byte fed is either part of a good frame or counted
 // in bytes_skipped.
 struct frame_counters {
-  std::uint64_t frames = 0;        // good frames delivered
-  std::uint64_t crc_errors = 0;    // candidate frames whose CRC did not match
-  std::uint64_t bad_version = 0;   // candidate frames with a version other than 1
-  std::uint64_t out_of_range = 0;  // frames or lines with an ADC count > 4095 (or a field too big)
-  std::uint64_t bad_lines = 0;     // text format only: lines that are not 12 unsigned integers
-  std::uint64_t bytes_skipped = 0; // bytes not part of any good frame
-  std::uint64_t lost_samples = 0;  // sum of the gaps in seq (see core/wire/seq_tracker.hpp)
+  std::uint64_t frames = 0;         // good frames delivered
+  std::uint64_t crc_errors = 0;     // candidate frames whose CRC did not match
+  std::uint64_t bad_version = 0;    // candidate frames with a version other than 1
+  std::uint64_t out_of_range = 0;   // frames or lines with an ADC count > 4095 (or a field too big)
+  std::uint64_t bad_lines = 0;      // text format only: lines that are not 12 unsigned integers
+  std::uint64_t bytes_skipped = 0;  // bytes not part of any good frame
+  std::uint64_t lost_samples = 0;   // sum of the gaps in seq (see core/wire/seq_tracker.hpp)
 
   bool operator==(const frame_counters&) const = default;
 };

@@ -23,8 +23,10 @@ void text_frame_parser::feed(std::span<const std::uint8_t> bytes, std::vector<ra
   while (!rest.empty()) {
     const auto nl = rest.find('\n');
     if (nl == std::string_view::npos) {
-      if (discarding_) counters_.bytes_skipped += rest.size();
-      else hold(rest);
+      if (discarding_)
+        counters_.bytes_skipped += rest.size();
+      else
+        hold(rest);
       return;
     }
     const std::string_view part = rest.substr(0, nl);
@@ -62,8 +64,7 @@ void text_frame_parser::on_line(std::string_view line, std::vector<raw_frame>& o
 void text_frame_parser::hold(std::string_view part) {
   const std::size_t size = line_size_ + part.size();
   // 256 content bytes plus a `\r` that may turn out to be the start of `\r\n` still fit.
-  const bool too_long = size > max_pending_bytes ||
-                        (size == max_pending_bytes && part.back() != '\r');
+  const bool too_long = size > max_pending_bytes || (size == max_pending_bytes && part.back() != '\r');
   if (too_long) {
     ++counters_.bad_lines;
     counters_.bytes_skipped += size;

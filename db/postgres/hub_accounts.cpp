@@ -61,9 +61,10 @@ std::int64_t count_users(connection& c) { return c.run("SELECT count(*) FROM use
 
 void add_session(connection& c, std::int64_t user_id, const hash32& session_hash, const std::string& csrf_token,
                  double now_s) {
-  c.run("INSERT INTO sessions (user_id, session_hash, csrf_token, created_t_s, last_seen_t_s) VALUES "
-        "($1, $2::bytea, $3, $4, $4)",
-        user_id, bytea(session_hash), csrf_token, now_s);
+  c.run(
+      "INSERT INTO sessions (user_id, session_hash, csrf_token, created_t_s, last_seen_t_s) VALUES "
+      "($1, $2::bytea, $3, $4, $4)",
+      user_id, bytea(session_hash), csrf_token, now_s);
 }
 
 std::optional<session_row> find_session(connection& c, const hash32& session_hash) {
@@ -84,9 +85,11 @@ bool delete_session(connection& c, const hash32& session_hash) {
 
 std::int64_t add_api_token(connection& c, std::int64_t user_id, const hash32& token_hash, double now_s,
                            std::optional<double> expires_t_s) {
-  return c.run("INSERT INTO api_tokens (user_id, token_hash, created_t_s, expires_t_s) VALUES ($1,$2::bytea,$3,$4) "
-               "RETURNING id",
-               user_id, bytea(token_hash), now_s, expires_t_s)
+  return c
+      .run(
+          "INSERT INTO api_tokens (user_id, token_hash, created_t_s, expires_t_s) VALUES ($1,$2::bytea,$3,$4) "
+          "RETURNING id",
+          user_id, bytea(token_hash), now_s, expires_t_s)
       .integer(0, 0);
 }
 
@@ -101,9 +104,10 @@ std::optional<api_token_row> find_api_token(connection& c, const hash32& token_h
 std::int64_t replace_device_token(connection& c, const std::string& wearer_id, const hash32& token_hash, double now_s) {
   transaction tx(c);
   c.run("UPDATE device_tokens SET revoked_t_s = $2 WHERE wearer_id = $1 AND revoked_t_s IS NULL", wearer_id, now_s);
-  const auto id = c.run("INSERT INTO device_tokens (wearer_id, token_hash, created_t_s) VALUES ($1,$2::bytea,$3) "
-                        "RETURNING id",
-                        wearer_id, bytea(token_hash), now_s)
+  const auto id = c.run(
+                       "INSERT INTO device_tokens (wearer_id, token_hash, created_t_s) VALUES ($1,$2::bytea,$3) "
+                       "RETURNING id",
+                       wearer_id, bytea(token_hash), now_s)
                       .integer(0, 0);
   tx.commit();
   return id;
@@ -163,17 +167,19 @@ void append_access(connection& c, const std::vector<access_row>& rows) {
     wearer.push_back(a.wearer_id);
     addr.push_back(a.remote_addr);
   }
-  c.run("INSERT INTO access_log (t_s, count, user_id, user_name, token_id, action, wearer_id, remote_addr) "
-        "SELECT t, n, u, un, nullif(tk, '')::bigint, a, w, r FROM unnest($1::float8[], $2::int[], $3::bigint[], "
-        "$4::text[], $5::text[], $6::text[], $7::text[], $8::text[]) AS x(t, n, u, un, tk, a, w, r)",
-        array_literal(t), array_literal(count), array_literal(user_id), array_literal(user), array_literal(token),
-        array_literal(action), array_literal(wearer), array_literal(addr));
+  c.run(
+      "INSERT INTO access_log (t_s, count, user_id, user_name, token_id, action, wearer_id, remote_addr) "
+      "SELECT t, n, u, un, nullif(tk, '')::bigint, a, w, r FROM unnest($1::float8[], $2::int[], $3::bigint[], "
+      "$4::text[], $5::text[], $6::text[], $7::text[], $8::text[]) AS x(t, n, u, un, tk, a, w, r)",
+      array_literal(t), array_literal(count), array_literal(user_id), array_literal(user), array_literal(token),
+      array_literal(action), array_literal(wearer), array_literal(addr));
 }
 
 std::vector<access_row> access_log(connection& c, double from_s, double to_s, int limit) {
-  const auto r = c.run("SELECT t_s, count, user_id, user_name, token_id, action, wearer_id, remote_addr FROM access_log "
-                       "WHERE t_s >= $1 AND t_s < $2 ORDER BY t_s DESC, id DESC LIMIT $3",
-                       from_s, to_s, limit);
+  const auto r = c.run(
+      "SELECT t_s, count, user_id, user_name, token_id, action, wearer_id, remote_addr FROM access_log "
+      "WHERE t_s >= $1 AND t_s < $2 ORDER BY t_s DESC, id DESC LIMIT $3",
+      from_s, to_s, limit);
   std::vector<access_row> out;
   for (int i = 0; i < r.rows(); ++i) {
     access_row a;

@@ -51,16 +51,22 @@ constexpr const char* summary_columns =
 }  // namespace
 
 void put_wearer(connection& c, const wearer_row& w) {
-  c.run("INSERT INTO wearers (id, name, group_name, tz, height_m, device, created_t_s) VALUES ($1,$2,$3,$4,$5,$6,$7) "
-        "ON CONFLICT (id) DO UPDATE SET name = EXCLUDED.name, group_name = EXCLUDED.group_name, tz = EXCLUDED.tz, "
-        "height_m = EXCLUDED.height_m, device = EXCLUDED.device",
-        w.id, w.name, w.group, w.tz, w.height_m, w.device, w.created_t_s);
+  c.run(
+      "INSERT INTO wearers (id, name, group_name, tz, height_m, device, created_t_s) VALUES ($1,$2,$3,$4,$5,$6,$7) "
+      "ON CONFLICT (id) DO UPDATE SET name = EXCLUDED.name, group_name = EXCLUDED.group_name, tz = EXCLUDED.tz, "
+      "height_m = EXCLUDED.height_m, device = EXCLUDED.device",
+      w.id, w.name, w.group, w.tz, w.height_m, w.device, w.created_t_s);
 }
 
 namespace {
 wearer_row wearer_at(const result& r, int i) {
-  return {std::string(r.text(i, 0)), std::string(r.text(i, 1)), std::string(r.text(i, 2)), std::string(r.text(i, 3)),
-          r.real(i, 4),              std::string(r.text(i, 5)), r.real(i, 6)};
+  return {std::string(r.text(i, 0)),
+          std::string(r.text(i, 1)),
+          std::string(r.text(i, 2)),
+          std::string(r.text(i, 3)),
+          r.real(i, 4),
+          std::string(r.text(i, 5)),
+          r.real(i, 6)};
 }
 }  // namespace
 
@@ -95,14 +101,16 @@ void upsert_episodes(connection& c, const std::string& wearer_id, const std::vec
     gap.push_back(e->gap_s);
     cut.push_back(e->cut_short);
   }
-  c.run("INSERT INTO episodes (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
-        "SELECT $1, * FROM unnest($2::smallint[], $3::float8[], $4::float8[], $5::bigint[], $6::text[], $7::float8[], "
-        "$8::float8[], $9::boolean[]) "
-        "ON CONFLICT (wearer_id, start_t_s) DO UPDATE SET state = EXCLUDED.state, end_t_s = EXCLUDED.end_t_s, "
-        "steps = EXCLUDED.steps, classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, "
-        "gap_s = EXCLUDED.gap_s, cut_short = EXCLUDED.cut_short",
-        wearer_id, array_literal(state), array_literal(start), array_literal(end), array_literal(steps),
-        array_literal(classifier), array_literal(conf), array_literal(gap), array_literal(cut));
+  c.run(
+      "INSERT INTO episodes (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, "
+      "cut_short) "
+      "SELECT $1, * FROM unnest($2::smallint[], $3::float8[], $4::float8[], $5::bigint[], $6::text[], $7::float8[], "
+      "$8::float8[], $9::boolean[]) "
+      "ON CONFLICT (wearer_id, start_t_s) DO UPDATE SET state = EXCLUDED.state, end_t_s = EXCLUDED.end_t_s, "
+      "steps = EXCLUDED.steps, classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, "
+      "gap_s = EXCLUDED.gap_s, cut_short = EXCLUDED.cut_short",
+      wearer_id, array_literal(state), array_literal(start), array_literal(end), array_literal(steps),
+      array_literal(classifier), array_literal(conf), array_literal(gap), array_literal(cut));
   // An episode in progress that has closed since is listed closed only.
   c.run("DELETE FROM in_progress WHERE wearer_id = $1 AND start_t_s = ANY($2::float8[])", wearer_id,
         array_literal(start));
@@ -117,9 +125,10 @@ void upsert_gaps(connection& c, const std::string& wearer_id, const std::vector<
     start.push_back(s);
     end.push_back(e);
   }
-  c.run("INSERT INTO gaps (wearer_id, start_t_s, end_t_s) SELECT $1, * FROM unnest($2::float8[], $3::float8[]) "
-        "ON CONFLICT (wearer_id, start_t_s) DO UPDATE SET end_t_s = EXCLUDED.end_t_s",
-        wearer_id, array_literal(start), array_literal(end));
+  c.run(
+      "INSERT INTO gaps (wearer_id, start_t_s, end_t_s) SELECT $1, * FROM unnest($2::float8[], $3::float8[]) "
+      "ON CONFLICT (wearer_id, start_t_s) DO UPDATE SET end_t_s = EXCLUDED.end_t_s",
+      wearer_id, array_literal(start), array_literal(end));
 }
 
 void upsert_summaries(connection& c, const std::string& wearer_id, const std::vector<core::daily_summary>& days) {
@@ -152,27 +161,28 @@ void upsert_summaries(connection& c, const std::string& wearer_id, const std::ve
     hours.push_back(array_literal(std::vector<double>(d->walking_min_by_hour.begin(), d->walking_min_by_hour.end())));
   }
   // The hours travel as text[] of float8[] literals (unnest cannot take a 2-D array row-wise).
-  c.run("INSERT INTO daily_summaries (wearer_id, date, tz, coverage_s, valid, walking_s, standing_s, off_feet_s, "
-        "walking_bouts, bouts_lt10s, bouts_10_30s, bouts_30_60s, bouts_ge60s, bout_median_s, bout_p90_s, "
-        "bout_longest_s, steps, cadence_spm, sit_to_stand, walking_min_by_hour) "
-        "SELECT $1, d::date, tz, cov, v, w, s, o, b, b1, b2, b3, b4, med, p90, lng, st, cad, sts, h::float8[] FROM "
-        "unnest($2::text[], $3::text[], $4::float8[], $5::boolean[], $6::float8[], $7::float8[], $8::float8[], "
-        "$9::bigint[], $10::bigint[], $11::bigint[], $12::bigint[], $13::bigint[], $14::float8[], $15::float8[], "
-        "$16::float8[], $17::bigint[], $18::float8[], $19::bigint[], $20::text[]) "
-        "AS u(d, tz, cov, v, w, s, o, b, b1, b2, b3, b4, med, p90, lng, st, cad, sts, h) "
-        "ON CONFLICT (wearer_id, date) DO UPDATE SET tz = EXCLUDED.tz, coverage_s = EXCLUDED.coverage_s, "
-        "valid = EXCLUDED.valid, walking_s = EXCLUDED.walking_s, standing_s = EXCLUDED.standing_s, "
-        "off_feet_s = EXCLUDED.off_feet_s, walking_bouts = EXCLUDED.walking_bouts, "
-        "bouts_lt10s = EXCLUDED.bouts_lt10s, bouts_10_30s = EXCLUDED.bouts_10_30s, "
-        "bouts_30_60s = EXCLUDED.bouts_30_60s, bouts_ge60s = EXCLUDED.bouts_ge60s, "
-        "bout_median_s = EXCLUDED.bout_median_s, bout_p90_s = EXCLUDED.bout_p90_s, "
-        "bout_longest_s = EXCLUDED.bout_longest_s, steps = EXCLUDED.steps, cadence_spm = EXCLUDED.cadence_spm, "
-        "sit_to_stand = EXCLUDED.sit_to_stand, walking_min_by_hour = EXCLUDED.walking_min_by_hour",
-        wearer_id, array_literal(date), array_literal(tz), array_literal(coverage), array_literal(valid),
-        array_literal(walking), array_literal(standing), array_literal(off_feet), array_literal(bouts),
-        array_literal(lt10), array_literal(b10_30), array_literal(b30_60), array_literal(ge60), array_literal(median),
-        array_literal(p90), array_literal(longest), array_literal(steps), array_literal(cadence), array_literal(sts),
-        array_literal(hours));
+  c.run(
+      "INSERT INTO daily_summaries (wearer_id, date, tz, coverage_s, valid, walking_s, standing_s, off_feet_s, "
+      "walking_bouts, bouts_lt10s, bouts_10_30s, bouts_30_60s, bouts_ge60s, bout_median_s, bout_p90_s, "
+      "bout_longest_s, steps, cadence_spm, sit_to_stand, walking_min_by_hour) "
+      "SELECT $1, d::date, tz, cov, v, w, s, o, b, b1, b2, b3, b4, med, p90, lng, st, cad, sts, h::float8[] FROM "
+      "unnest($2::text[], $3::text[], $4::float8[], $5::boolean[], $6::float8[], $7::float8[], $8::float8[], "
+      "$9::bigint[], $10::bigint[], $11::bigint[], $12::bigint[], $13::bigint[], $14::float8[], $15::float8[], "
+      "$16::float8[], $17::bigint[], $18::float8[], $19::bigint[], $20::text[]) "
+      "AS u(d, tz, cov, v, w, s, o, b, b1, b2, b3, b4, med, p90, lng, st, cad, sts, h) "
+      "ON CONFLICT (wearer_id, date) DO UPDATE SET tz = EXCLUDED.tz, coverage_s = EXCLUDED.coverage_s, "
+      "valid = EXCLUDED.valid, walking_s = EXCLUDED.walking_s, standing_s = EXCLUDED.standing_s, "
+      "off_feet_s = EXCLUDED.off_feet_s, walking_bouts = EXCLUDED.walking_bouts, "
+      "bouts_lt10s = EXCLUDED.bouts_lt10s, bouts_10_30s = EXCLUDED.bouts_10_30s, "
+      "bouts_30_60s = EXCLUDED.bouts_30_60s, bouts_ge60s = EXCLUDED.bouts_ge60s, "
+      "bout_median_s = EXCLUDED.bout_median_s, bout_p90_s = EXCLUDED.bout_p90_s, "
+      "bout_longest_s = EXCLUDED.bout_longest_s, steps = EXCLUDED.steps, cadence_spm = EXCLUDED.cadence_spm, "
+      "sit_to_stand = EXCLUDED.sit_to_stand, walking_min_by_hour = EXCLUDED.walking_min_by_hour",
+      wearer_id, array_literal(date), array_literal(tz), array_literal(coverage), array_literal(valid),
+      array_literal(walking), array_literal(standing), array_literal(off_feet), array_literal(bouts),
+      array_literal(lt10), array_literal(b10_30), array_literal(b30_60), array_literal(ge60), array_literal(median),
+      array_literal(p90), array_literal(longest), array_literal(steps), array_literal(cadence), array_literal(sts),
+      array_literal(hours));
 }
 
 void put_in_progress(connection& c, const std::string& wearer_id, const std::optional<core::episode>& open) {
@@ -182,32 +192,37 @@ void put_in_progress(connection& c, const std::string& wearer_id, const std::opt
   }
   const auto& e = *open;
   // Not when that episode is already stored closed (a late status after its end).
-  c.run("INSERT INTO in_progress (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s) "
-        "SELECT $1::text, $2::smallint, $3::float8, $4::float8, $5::bigint, $6::text, $7::float8, $8::float8 WHERE NOT EXISTS (SELECT 1 FROM episodes WHERE wearer_id = $1 AND "
-        "start_t_s = $3::float8) ON CONFLICT (wearer_id) DO UPDATE SET state = EXCLUDED.state, "
-        "start_t_s = EXCLUDED.start_t_s, end_t_s = EXCLUDED.end_t_s, steps = EXCLUDED.steps, "
-        "classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, gap_s = EXCLUDED.gap_s",
-        wearer_id, code_of(e.st), e.start_t_s, e.end_t_s, static_cast<std::int64_t>(e.steps), e.classifier,
-        e.mean_confidence, e.gap_s);
+  c.run(
+      "INSERT INTO in_progress (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s) "
+      "SELECT $1::text, $2::smallint, $3::float8, $4::float8, $5::bigint, $6::text, $7::float8, $8::float8 WHERE NOT "
+      "EXISTS (SELECT 1 FROM episodes WHERE wearer_id = $1 AND "
+      "start_t_s = $3::float8) ON CONFLICT (wearer_id) DO UPDATE SET state = EXCLUDED.state, "
+      "start_t_s = EXCLUDED.start_t_s, end_t_s = EXCLUDED.end_t_s, steps = EXCLUDED.steps, "
+      "classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, gap_s = EXCLUDED.gap_s",
+      wearer_id, code_of(e.st), e.start_t_s, e.end_t_s, static_cast<std::int64_t>(e.steps), e.classifier,
+      e.mean_confidence, e.gap_s);
 }
 
 void put_status(connection& c, const status_row& s) {
   // A status older than the one stored (a retried batch) does not replace it.
-  c.run("INSERT INTO wearer_status (wearer_id, received_t_s, sent_t_s, link, state, last_sample_t_s, status) "
-        "VALUES ($1,$2,$3,$4,$5,$6,$7::jsonb) ON CONFLICT (wearer_id) DO UPDATE SET received_t_s = EXCLUDED.received_t_s, "
-        "sent_t_s = EXCLUDED.sent_t_s, link = EXCLUDED.link, state = EXCLUDED.state, "
-        "last_sample_t_s = EXCLUDED.last_sample_t_s, status = EXCLUDED.status "
-        "WHERE wearer_status.sent_t_s <= EXCLUDED.sent_t_s",
-        s.wearer_id, s.received_t_s, s.sent_t_s, s.link, s.state, s.last_sample_t_s, s.status_json);
+  c.run(
+      "INSERT INTO wearer_status (wearer_id, received_t_s, sent_t_s, link, state, last_sample_t_s, status) "
+      "VALUES ($1,$2,$3,$4,$5,$6,$7::jsonb) ON CONFLICT (wearer_id) DO UPDATE SET received_t_s = "
+      "EXCLUDED.received_t_s, "
+      "sent_t_s = EXCLUDED.sent_t_s, link = EXCLUDED.link, state = EXCLUDED.state, "
+      "last_sample_t_s = EXCLUDED.last_sample_t_s, status = EXCLUDED.status "
+      "WHERE wearer_status.sent_t_s <= EXCLUDED.sent_t_s",
+      s.wearer_id, s.received_t_s, s.sent_t_s, s.link, s.state, s.last_sample_t_s, s.status_json);
 }
 
 std::vector<core::episode> get_episodes(connection& c, const std::string& wearer_id, const episode_range& q) {
-  const auto r = c.run(std::string("SELECT ") + episode_columns + ", cut_short FROM episodes WHERE wearer_id = $1 AND "
-                       "start_t_s < $2 AND end_t_s > $3 AND ($4::smallint IS NULL OR state = $4) AND "
-                       "($5::float8 IS NULL OR start_t_s < $5) ORDER BY start_t_s DESC LIMIT $6",
-                       wearer_id, q.to_t_s, q.from_t_s,
-                       q.state ? std::optional<std::int64_t>(code_of(*q.state)) : std::nullopt, q.before_start_t_s,
-                       static_cast<std::int64_t>(q.limit));
+  const auto r =
+      c.run(std::string("SELECT ") + episode_columns +
+                ", cut_short FROM episodes WHERE wearer_id = $1 AND "
+                "start_t_s < $2 AND end_t_s > $3 AND ($4::smallint IS NULL OR state = $4) AND "
+                "($5::float8 IS NULL OR start_t_s < $5) ORDER BY start_t_s DESC LIMIT $6",
+            wearer_id, q.to_t_s, q.from_t_s, q.state ? std::optional<std::int64_t>(code_of(*q.state)) : std::nullopt,
+            q.before_start_t_s, static_cast<std::int64_t>(q.limit));
   std::vector<core::episode> out;
   out.reserve(static_cast<std::size_t>(r.rows()));
   for (int i = 0; i < r.rows(); ++i) {
@@ -218,9 +233,10 @@ std::vector<core::episode> get_episodes(connection& c, const std::string& wearer
 }
 
 std::vector<core::gap> get_gaps(connection& c, const std::string& wearer_id, double from_t_s, double to_t_s) {
-  const auto r = c.run("SELECT start_t_s, end_t_s FROM gaps WHERE wearer_id = $1 AND start_t_s < $2 AND end_t_s > $3 "
-                       "ORDER BY start_t_s",
-                       wearer_id, to_t_s, from_t_s);
+  const auto r = c.run(
+      "SELECT start_t_s, end_t_s FROM gaps WHERE wearer_id = $1 AND start_t_s < $2 AND end_t_s > $3 "
+      "ORDER BY start_t_s",
+      wearer_id, to_t_s, from_t_s);
   std::vector<core::gap> out;
   for (int i = 0; i < r.rows(); ++i) out.push_back({r.real(i, 0), r.real(i, 1)});
   return out;
@@ -266,9 +282,10 @@ std::optional<core::episode> get_in_progress(connection& c, const std::string& w
 }
 
 std::optional<status_row> get_status(connection& c, const std::string& wearer_id) {
-  const auto r = c.run("SELECT received_t_s, sent_t_s, link, state, last_sample_t_s, status::text FROM wearer_status "
-                       "WHERE wearer_id = $1",
-                       wearer_id);
+  const auto r = c.run(
+      "SELECT received_t_s, sent_t_s, link, state, last_sample_t_s, status::text FROM wearer_status "
+      "WHERE wearer_id = $1",
+      wearer_id);
   if (r.rows() == 0) return std::nullopt;
   status_row s;
   s.wearer_id = wearer_id;
@@ -282,10 +299,11 @@ std::optional<status_row> get_status(connection& c, const std::string& wearer_id
 }
 
 record_counts count_record(connection& c, const std::string& wearer_id) {
-  const auto r = c.run("SELECT (SELECT count(*) FROM episodes WHERE wearer_id = $1), "
-                       "(SELECT count(*) FROM gaps WHERE wearer_id = $1), "
-                       "(SELECT count(*) FROM daily_summaries WHERE wearer_id = $1)",
-                       wearer_id);
+  const auto r = c.run(
+      "SELECT (SELECT count(*) FROM episodes WHERE wearer_id = $1), "
+      "(SELECT count(*) FROM gaps WHERE wearer_id = $1), "
+      "(SELECT count(*) FROM daily_summaries WHERE wearer_id = $1)",
+      wearer_id);
   return {r.integer(0, 0), r.integer(0, 1), r.integer(0, 2)};
 }
 

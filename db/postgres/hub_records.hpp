@@ -22,19 +22,19 @@ namespace insoled::db::pg {
 struct wearer_row {
   std::string id;
   std::string name;
-  std::string group;      // "healthy" or "patient"
-  std::string tz;         // IANA zone
+  std::string group;  // "healthy" or "patient"
+  std::string tz;     // IANA zone
   double height_m = 1.75;
-  std::string device;     // the insole's description (free text)
+  std::string device;  // the insole's description (free text)
   double created_t_s = 0;
 };
 
 // The once-a-second status of a home as it last arrived.
 struct status_row {
   std::string wearer_id;
-  double received_t_s = 0;  // hub clock
-  double sent_t_s = 0;      // home clock
-  std::string link;         // "up", "down", ...
+  double received_t_s = 0;           // hub clock
+  double sent_t_s = 0;               // home clock
+  std::string link;                  // "up", "down", ...
   std::optional<std::string> state;  // the current state's name
   std::optional<double> last_sample_t_s;
   std::string status_json;  // the home's GET /status document

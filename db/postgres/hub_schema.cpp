@@ -148,7 +148,9 @@ constexpr std::int64_t migration_lock = 0x696e736f6c6564;  // "insoled"
 }  // namespace
 
 int hub_version(connection& c) {
-  c.exec("CREATE TABLE IF NOT EXISTS schema_migrations (version integer PRIMARY KEY, applied_at timestamptz NOT NULL DEFAULT now())");
+  c.exec(
+      "CREATE TABLE IF NOT EXISTS schema_migrations (version integer PRIMARY KEY, applied_at timestamptz NOT NULL "
+      "DEFAULT now())");
   const auto r = c.query("SELECT coalesce(max(version), 0) FROM schema_migrations");
   return static_cast<int>(r.integer(0, 0));
 }

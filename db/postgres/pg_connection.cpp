@@ -1,10 +1,9 @@
 #include "db/postgres/pg_connection.hpp"
 
-#include <libpq-fe.h>
-
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <libpq-fe.h>
 
 #include "db/postgres/pg_error.hpp"
 
@@ -133,7 +132,8 @@ connection::connection(const std::string& url) : c_(PQconnectdb(url.c_str())) {
     c_ = nullptr;
     throw pg_error("postgres: cannot connect: " + what, "08001");
   }
-  PQsetNoticeProcessor(c_, [](void*, const char*) {}, nullptr);  // NOTICEs (IF NOT EXISTS) are noise
+  PQsetNoticeProcessor(
+      c_, [](void*, const char*) {}, nullptr);  // NOTICEs (IF NOT EXISTS) are noise
 }
 
 connection::~connection() {
@@ -152,8 +152,8 @@ void connection::exec(const std::string& sql) {
 result connection::query(const std::string& sql, const std::vector<param>& params) {
   std::vector<const char*> values(params.size());
   for (std::size_t i = 0; i < params.size(); ++i) values[i] = params[i] ? params[i]->c_str() : nullptr;
-  PGresult* r = PQexecParams(c_, sql.c_str(), static_cast<int>(params.size()), nullptr, values.data(), nullptr,
-                             nullptr, 0);
+  PGresult* r =
+      PQexecParams(c_, sql.c_str(), static_cast<int>(params.size()), nullptr, values.data(), nullptr, nullptr, 0);
   const auto s = r ? PQresultStatus(r) : PGRES_FATAL_ERROR;
   if (s != PGRES_COMMAND_OK && s != PGRES_TUPLES_OK) throw_result_error(r, c_);
   return result(r);

@@ -51,9 +51,9 @@ class result {
   int rows() const;
   bool is_null(int row, int col) const;
   std::string_view text(int row, int col) const;
-  double real(int row, int col) const;       // throws pg_error on a malformed number
+  double real(int row, int col) const;  // throws pg_error on a malformed number
   std::int64_t integer(int row, int col) const;
-  bool boolean(int row, int col) const;      // 't' / 'f'
+  bool boolean(int row, int col) const;  // 't' / 'f'
   std::optional<double> real_or_null(int row, int col) const;
   // Rows an INSERT/UPDATE/DELETE touched.
   std::int64_t affected() const;

@@ -18,9 +18,9 @@ namespace insoled::server::auth {
 
 namespace {
 
-constexpr double session_touch_s = 60;      // the idle expiry is written at most this often
+constexpr double session_touch_s = 60;         // the idle expiry is written at most this often
 constexpr std::size_t max_secret_chars = 128;  // longer cookies / tokens are not ours: no hashing
-constexpr std::size_t max_log_field = 256;  // access log texts are cut to this
+constexpr std::size_t max_log_field = 256;     // access log texts are cut to this
 constexpr std::size_t log_batch_rows = 256;
 constexpr double log_batch_s = 1;
 constexpr std::string_view token_prefix = "insoled_";
@@ -43,8 +43,8 @@ void check_name(std::string_view name) {
 
 void check_password(std::string_view password) {
   if (password.size() < 8 || password.size() > 1024)
-    throw auth_error(auth_error::kind::weak_password, "a password has 8 to 1024 characters, this one has " +
-                                                          std::to_string(password.size()));
+    throw auth_error(auth_error::kind::weak_password,
+                     "a password has 8 to 1024 characters, this one has " + std::to_string(password.size()));
 }
 
 [[noreturn]] void no_user(std::string_view name) {
@@ -70,8 +70,16 @@ bool csrf_ok(const principal& p, std::string_view presented) {
 
 struct auth_service::impl {
   impl(const std::string& path, const config::auth_limits& l, password_cost c)
-      : limits(l), cost(c), db(open(path)), users(db), sessions(db), tokens(db), log(db),
-        dummy_hash(hash_password(random_secret(), c)), by_user(l), by_addr(l) {}
+      : limits(l),
+        cost(c),
+        db(open(path)),
+        users(db),
+        sessions(db),
+        tokens(db),
+        log(db),
+        dummy_hash(hash_password(random_secret(), c)),
+        by_user(l),
+        by_addr(l) {}
 
   static db::connection open(const std::string& path) {
     init_sodium();
@@ -120,8 +128,7 @@ struct auth_service::impl {
   std::unordered_map<std::string, std::size_t> pending_index;  // the fields' key -> row in pending
 };
 
-auth_service::auth_service(const std::string& database_path, const config::auth_limits& limits,
-                           password_cost cost)
+auth_service::auth_service(const std::string& database_path, const config::auth_limits& limits, password_cost cost)
     : impl_(std::make_unique<impl>(database_path, limits, cost)) {}
 
 auth_service::~auth_service() {
@@ -279,8 +286,7 @@ std::vector<token_info> auth_service::tokens() {
 
 void auth_service::revoke_token(std::int64_t id, double now_s) {
   std::lock_guard lock(impl_->db_mutex);
-  if (!impl_->tokens.revoke(id, now_s))
-    throw auth_error(auth_error::kind::not_found, "no token " + std::to_string(id));
+  if (!impl_->tokens.revoke(id, now_s)) throw auth_error(auth_error::kind::not_found, "no token " + std::to_string(id));
 }
 
 void auth_service::record_access(const principal& who, std::string_view action, std::string_view wearer_id,
@@ -300,8 +306,10 @@ void auth_service::record_access(const principal& who, std::string_view action, 
     std::lock_guard lock(m.log_mutex);
     if (!m.pending.empty() && now_s - m.pending.front().t_s >= log_batch_s) m.flush_log();
     const auto [it, added] = m.pending_index.try_emplace(std::move(key), m.pending.size());
-    if (added) m.pending.push_back(std::move(row));
-    else ++m.pending[it->second].count;
+    if (added)
+      m.pending.push_back(std::move(row));
+    else
+      ++m.pending[it->second].count;
     if (m.pending.size() >= log_batch_rows) m.flush_log();
   } catch (const std::exception& e) {
     std::cerr << "insoled: access log: " << e.what() << "\n";

@@ -62,10 +62,10 @@ bool csrf_ok(const principal& p, std::string_view presented);
 struct login_result {
   enum class outcome { ok, bad_credentials, rate_limited };
   outcome result = outcome::bad_credentials;
-  std::string session_id;         // ok: the cookie's value (the only copy; stored as a hash)
-  std::string csrf_token;         // ok: to hand to the page (also in principal.csrf_token)
-  std::int64_t retry_after_s = 0; // rate_limited: whole seconds until a new attempt is counted
-  std::optional<principal> who;   // ok only
+  std::string session_id;          // ok: the cookie's value (the only copy; stored as a hash)
+  std::string csrf_token;          // ok: to hand to the page (also in principal.csrf_token)
+  std::int64_t retry_after_s = 0;  // rate_limited: whole seconds until a new attempt is counted
+  std::optional<principal> who;    // ok only
 };
 
 struct user_info {
@@ -133,8 +133,7 @@ class auth_service {
   // or from that address are answered rate_limited for login_lockout_s, without checking the
   // password. `remote_addr` is the peer's address as text (IPv6: whatever prefix the caller
   // chooses to key on). Blocking (one Argon2id check).
-  login_result login(std::string_view user, std::string_view password, std::string_view remote_addr,
-                     double now_s);
+  login_result login(std::string_view user, std::string_view password, std::string_view remote_addr, double now_s);
 
   // The session's principal, or nullopt when unknown, idle longer than session_idle_min or older
   // than session_max_h (then it is deleted). Refreshes the idle expiry (written at most once a

@@ -1,9 +1,9 @@
 #include "server/auth/password_hash.hpp"
 
-#include <sodium.h>
-
 #include <mutex>
 #include <stdexcept>
+
+#include <sodium.h>
 
 #include "server/auth/secret.hpp"
 

@@ -1,9 +1,9 @@
 #include "server/auth/secret.hpp"
 
-#include <sodium.h>
-
 #include <stdexcept>
 #include <vector>
+
+#include <sodium.h>
 
 namespace insoled::server::auth {
 

@@ -9,9 +9,8 @@ namespace insoled::server {
 
 inline double host_now_s() {
   using namespace std::chrono;
-  static const double offset_s =
-      duration<double>(system_clock::now().time_since_epoch()).count() -
-      duration<double>(steady_clock::now().time_since_epoch()).count();
+  static const double offset_s = duration<double>(system_clock::now().time_since_epoch()).count() -
+                                 duration<double>(steady_clock::now().time_since_epoch()).count();
   return duration<double>(steady_clock::now().time_since_epoch()).count() + offset_s;
 }
 

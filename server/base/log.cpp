@@ -1,12 +1,11 @@
 #include "server/base/log.hpp"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
 #include <string>
+#include <unistd.h>
 
 namespace insoled::server {
 

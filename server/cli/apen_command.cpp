@@ -6,10 +6,10 @@
 #include <iostream>
 #include <map>
 
-#include "core/classify/apen.hpp"
-#include "core/signal/factors.hpp"
 #include "core/base/population_stats.hpp"
+#include "core/classify/apen.hpp"
 #include "core/classify/surrogate.hpp"
+#include "core/signal/factors.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_inputs.hpp"
 
@@ -57,7 +57,8 @@ int run_apen(const apen_args& a) {
   char line[256];
   std::printf("ApEn(m = %zu, r = %.2f SD) of each factor, mean +- SD over recordings (eq. 9-12, Fig. 3)\n", a.m, a.r);
   std::printf("%-13s", "factor");
-  for (const auto& [group, _] : by_group) std::printf(" %22s", (group + " (" + std::to_string(_[0].original.size()) + ")").c_str());
+  for (const auto& [group, _] : by_group)
+    std::printf(" %22s", (group + " (" + std::to_string(_[0].original.size()) + ")").c_str());
   std::printf("\n");
   std::size_t least = 0;
   double least_diff = INFINITY;
@@ -65,7 +66,8 @@ int run_apen(const apen_args& a) {
     std::printf("%-13s", std::string(core::ann_input_names[k]).c_str());
     std::vector<double> means;
     for (const auto& [group, s] : by_group) {
-      std::snprintf(line, sizeof line, "%.4f +- %.4f", core::mean_of(s[k].original), core::population_sd(s[k].original));
+      std::snprintf(line, sizeof line, "%.4f +- %.4f", core::mean_of(s[k].original),
+                    core::population_sd(s[k].original));
       std::printf(" %22s", line);
       means.push_back(core::mean_of(s[k].original));
     }
@@ -77,14 +79,16 @@ int run_apen(const apen_args& a) {
   }
   if (by_group.size() >= 2)
     std::printf("least difference between %s and %s: %s (|diff| %.4f)\n", by_group.begin()->first.c_str(),
-                std::next(by_group.begin())->first.c_str(), std::string(core::ann_input_names[least]).c_str(), least_diff);
+                std::next(by_group.begin())->first.c_str(), std::string(core::ann_input_names[least]).c_str(),
+                least_diff);
 
   std::printf("\nphase-randomised Fourier surrogates (Appendix B): mean ApEn, original vs surrogate\n");
   std::printf("%-13s %-10s %10s %10s %10s\n", "factor", "group", "original", "surrogate", "difference");
   for (std::size_t k = 0; k < core::ann_input_count; ++k)
     for (const auto& [group, s] : by_group) {
       const double o = core::mean_of(s[k].original), su = core::mean_of(s[k].surrogate);
-      std::printf("%-13s %-10s %10.4f %10.4f %10.4f\n", std::string(core::ann_input_names[k]).c_str(), group.c_str(), o, su, su - o);
+      std::printf("%-13s %-10s %10.4f %10.4f %10.4f\n", std::string(core::ann_input_names[k]).c_str(), group.c_str(), o,
+                  su, su - o);
     }
   if (refused) std::printf("%zu factor series refused (fewer than 15 samples)\n", refused);
   std::fflush(stdout);

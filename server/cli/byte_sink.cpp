@@ -1,23 +1,20 @@
 #include "server/cli/byte_sink.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fcntl.h>
 #include <netdb.h>
+#include <stdexcept>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
-
 namespace insoled::server::cli {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& what) {
-  throw std::runtime_error(what + ": " + std::strerror(errno));
-}
+[[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what + ": " + std::strerror(errno)); }
 
 int connect_tcp(const std::string& host_port) {
   const auto colon = host_port.rfind(':');

@@ -5,9 +5,9 @@
 #include <iostream>
 
 #include "config/model_file.hpp"
+#include "core/base/text_buffer.hpp"
 #include "core/classify/make_classifier.hpp"
 #include "core/recording/recording_reader.hpp"
-#include "core/base/text_buffer.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/method_option.hpp"
 

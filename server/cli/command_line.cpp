@@ -31,7 +31,8 @@ void register_all(CLI::App& app, command_registry& out) {
 // "user add" for `insoled user add`: the command's names below the application.
 std::string command_path(const CLI::App* a) {
   std::string path = a->get_name();
-  for (const CLI::App* p = a->get_parent(); p && p->get_parent(); p = p->get_parent()) path = p->get_name() + " " + path;
+  for (const CLI::App* p = a->get_parent(); p && p->get_parent(); p = p->get_parent())
+    path = p->get_name() + " " + path;
   return path;
 }
 

@@ -2,11 +2,12 @@
 // The `insoled <command> ...` front end: each command registers itself on the application and
 // runs when its subcommand was parsed.
 
-#include <CLI/CLI.hpp>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace insoled::server::cli {
 

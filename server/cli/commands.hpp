@@ -17,10 +17,10 @@ void add_importance_command(CLI::App& app, command_registry& out);
 void add_apen_command(CLI::App& app, command_registry& out);
 void add_simulate_command(CLI::App& app, command_registry& out);
 void add_summarize_command(CLI::App& app, command_registry& out);
-void add_import_command(CLI::App& app, command_registry& out);     // import_command.cpp
+void add_import_command(CLI::App& app, command_registry& out);  // import_command.cpp
 void add_run_command(CLI::App& app, command_registry& out);
 void add_user_command(CLI::App& app, command_registry& out);
 void add_token_command(CLI::App& app, command_registry& out);
-void add_hub_command(CLI::App& app, command_registry& out);      // hub_command.cpp
+void add_hub_command(CLI::App& app, command_registry& out);  // hub_command.cpp
 
 }  // namespace insoled::server::cli

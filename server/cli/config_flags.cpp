@@ -8,7 +8,8 @@ namespace insoled::server::cli {
 
 void add_config_flags(CLI::App& sub, config_flags& f) {
   sub.add_option("--config", f.file, "Configuration file (see config/insoled.example.json)")->check(CLI::ExistingFile);
-  sub.add_option("--set", f.sets, "Override one key, e.g. --set storage.database=/var/lib/insoled/insoled.db (repeatable)")
+  sub.add_option("--set", f.sets,
+                 "Override one key, e.g. --set storage.database=/var/lib/insoled/insoled.db (repeatable)")
       ->type_name("KEY=VALUE");
 }
 

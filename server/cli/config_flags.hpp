@@ -2,9 +2,10 @@
 // `--config FILE` and `--set key=value ...`: how `insoled run` and the commands that work on the
 // daemon's database (user, token) are told the configuration.
 
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "config/daemon_config.hpp"
 

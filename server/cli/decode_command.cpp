@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "core/wire/binary_frame_parser.hpp"
 #include "core/insole/calibration.hpp"
-#include "core/wire/device_time.hpp"
-#include "core/recording/recording_writer.hpp"
-#include "core/wire/text_frame_parser.hpp"
 #include "core/insole/sensor_layout.hpp"
+#include "core/recording/recording_writer.hpp"
+#include "core/wire/binary_frame_parser.hpp"
+#include "core/wire/device_time.hpp"
+#include "core/wire/text_frame_parser.hpp"
 #include "server/cli/commands.hpp"
 
 namespace insoled::server::cli {
@@ -56,9 +56,9 @@ void decode_stream(std::FILE* in, const std::string& name, Parser& parser, OnFra
 std::string counters_json(const core::frame_counters& c, std::uint64_t duplicates, std::uint64_t clock_resets) {
   return "{\"frames\":" + std::to_string(c.frames) + ",\"crc_errors\":" + std::to_string(c.crc_errors) +
          ",\"bad_version\":" + std::to_string(c.bad_version) + ",\"out_of_range\":" + std::to_string(c.out_of_range) +
-         ",\"bytes_skipped\":" + std::to_string(c.bytes_skipped) + ",\"lost_samples\":" + std::to_string(c.lost_samples) +
-         ",\"bad_lines\":" + std::to_string(c.bad_lines) + ",\"duplicates\":" + std::to_string(duplicates) +
-         ",\"clock_resets\":" + std::to_string(clock_resets) + "}";
+         ",\"bytes_skipped\":" + std::to_string(c.bytes_skipped) +
+         ",\"lost_samples\":" + std::to_string(c.lost_samples) + ",\"bad_lines\":" + std::to_string(c.bad_lines) +
+         ",\"duplicates\":" + std::to_string(duplicates) + ",\"clock_resets\":" + std::to_string(clock_resets) + "}";
 }
 
 template <class Parser>
@@ -119,7 +119,8 @@ void add_decode_command(CLI::App& app, command_registry& out) {
   auto* sub = app.add_subcommand("decode", "Decode a binary (or text) frame stream into a recording on stdout");
   sub->add_option("input", o->path, "Frame stream file, or - for stdin")->required();
   sub->add_flag("--text", o->text, "Input is the text line format (PROTOCOL.md section 3)");
-  sub->add_option("--height", o->height_m, "Wearer's height in metres, written as height_m; without it summarize, factors and import refuse "
+  sub->add_option("--height", o->height_m,
+                  "Wearer's height in metres, written as height_m; without it summarize, factors and import refuse "
                   "the recording until a '# height_m:' line is added")
       ->check(CLI::Range(core::min_height_m, core::max_height_m));
   out.push_back({sub, [o] { return run_decode(*o); }});

@@ -1,6 +1,8 @@
 // `insoled summaries|episodes [--from X] [--to Y] [--format csv|json] [--config FILE] [--set k=v]`:
 // the REST export's CSV and JSON (server/http/activity_export.hpp) over the database that
 // `insoled run` writes, read-only, to stdout: a stored record read without sqlite3.
+#include "server/cli/export_command.hpp"
+
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,9 +11,8 @@
 #include "config/config_loader.hpp"
 #include "db/store_reader.hpp"
 #include "db/time_zone_file.hpp"
-#include "server/cli/commands.hpp"
-#include "server/cli/export_command.hpp"
 #include "server/base/host_clock.hpp"
+#include "server/cli/commands.hpp"
 #include "server/http/activity_export.hpp"
 #include "server/http/episode_listing.hpp"
 #include "server/http/time_text.hpp"
@@ -63,10 +64,13 @@ int run_summaries(const export_options& o) {
     return exit_usage;
   }
   db::store_reader reader(c->storage.database);
-  const http::export_wearer w{c->wearer.id.empty() ? reader.wearer_id().value_or("") : c->wearer.id, c->wearer.name, &tz};
+  const http::export_wearer w{c->wearer.id.empty() ? reader.wearer_id().value_or("") : c->wearer.id, c->wearer.name,
+                              &tz};
   const auto days = reader.summaries(*first, *last);
-  if (o.format == "json") std::cout << http::summaries_json(w, days, core::to_string(today)).dump(2) << "\n";
-  else std::cout << http::summaries_csv(w, days, core::to_string(today));
+  if (o.format == "json")
+    std::cout << http::summaries_json(w, days, core::to_string(today)).dump(2) << "\n";
+  else
+    std::cout << http::summaries_csv(w, days, core::to_string(today));
   return exit_ok;
 }
 
@@ -85,7 +89,8 @@ int run_episodes(const export_options& o) {
   q.from_t_s = *from;
   q.to_t_s = *to;
   db::store_reader reader(c->storage.database);
-  const http::export_wearer w{c->wearer.id.empty() ? reader.wearer_id().value_or("") : c->wearer.id, c->wearer.name, &tz};
+  const http::export_wearer w{c->wearer.id.empty() ? reader.wearer_id().value_or("") : c->wearer.id, c->wearer.name,
+                              &tz};
   std::vector<http::listed_episode> all;
   for (;;) {  // pages of 1000, newest first, as the API gives them
     auto page = http::list_episodes(reader, q, 1000);
@@ -108,11 +113,13 @@ int run_episodes(const export_options& o) {
 void add_export_commands(CLI::App& app, std::vector<command>& out) {
   auto s = std::make_shared<export_options>();
   auto* summaries = app.add_subcommand("summaries", "Export the stored daily summaries (CSV or JSON, as the REST API)");
-  add_common(summaries, s, "First day YYYY-MM-DD (default: 29 days before --to)", "Last day YYYY-MM-DD (default: today)");
+  add_common(summaries, s, "First day YYYY-MM-DD (default: 29 days before --to)",
+             "Last day YYYY-MM-DD (default: today)");
   out.push_back({summaries, [s] { return run_summaries(*s); }});
 
   auto e = std::make_shared<export_options>();
-  auto* episodes = app.add_subcommand("episodes", "Export the stored episodes, newest first (CSV or JSON, as the REST API)");
+  auto* episodes =
+      app.add_subcommand("episodes", "Export the stored episodes, newest first (CSV or JSON, as the REST API)");
   add_common(episodes, e, "From: ISO-8601 with an offset, or a date in the wearer's zone (default: 24 h before --to)",
              "To: the same; a date includes that whole day (default: now)");
   out.push_back({episodes, [e] { return run_episodes(*e); }});

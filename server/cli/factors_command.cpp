@@ -3,8 +3,8 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "core/signal/factors.hpp"
 #include "core/base/text_buffer.hpp"
+#include "core/signal/factors.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_stream.hpp"
 
@@ -18,7 +18,7 @@ struct factors_options {
 };
 
 void write_row(core::text_buffer& out, double t_s, const core::factor_values& v) {
-  const double values[] = {t_s,        v.grf_n,    v.cop_x_m,  v.cop_y_m,          v.cop_lx_m,     v.cop_rx_m,
+  const double values[] = {t_s,        v.grf_n,    v.cop_x_m,          v.cop_y_m,       v.cop_lx_m,   v.cop_rx_m,
                            v.cop_ly_m, v.cop_ry_m, v.cop_gradient_deg, v.cop_dot_deg_s, v.cop_w_deg_s};
   bool first = true;
   for (const double x : values) {
@@ -50,13 +50,17 @@ int run_factors(const factors_options& o) {
 
 void add_factors_command(CLI::App& app, command_registry& out) {
   auto o = std::make_shared<factors_options>();
-  auto* sub = app.add_subcommand("factors", "Print the factors of METHOD.md section 1 for every sample of a recording, as CSV");
+  auto* sub =
+      app.add_subcommand("factors", "Print the factors of METHOD.md section 1 for every sample of a recording, as CSV");
   sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
   sub->add_option("--window", o->params.window_n, "COP_W window in samples")
-      ->capture_default_str()->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
   sub->add_option("--contact-n", o->params.contact_n, "Force sum below which a foot has no COP, N")
-      ->capture_default_str()->check(CLI::Range(0.0, 1e6));
-  sub->add_option("--lowpass", o->params.lowpass_hz, "Causal low-pass of the COPs before COP_gradient, cut-off in Hz (off by default)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e6));
+  sub->add_option("--lowpass", o->params.lowpass_hz,
+                  "Causal low-pass of the COPs before COP_gradient, cut-off in Hz (off by default)")
       ->check(CLI::PositiveNumber);
   out.push_back({sub, [o] { return run_factors(*o); }});
 }

@@ -82,7 +82,8 @@ void add_hub_command(CLI::App& app, command_registry& out) {
     out.push_back({sub, [o] {
                      auto c = open_hub(o->config);
                      for (const auto& w : db::pg::all_wearers(c))
-                       std::cout << w.id << '\t' << w.name << '\t' << w.group << '\t' << w.tz << '\t' << w.height_m << '\n';
+                       std::cout << w.id << '\t' << w.name << '\t' << w.group << '\t' << w.tz << '\t' << w.height_m
+                                 << '\n';
                      return exit_ok;
                    }});
   }
@@ -163,8 +164,10 @@ void add_hub_command(CLI::App& app, command_registry& out) {
     sub->add_option("wearer", o->b, "Wearer id")->required();
     out.push_back({sub, [o, add] {
                      auto c = open_hub(o->config);
-                     if (add) hub::assign_checked(c, o->a, o->b);
-                     else hub::unassign_checked(c, o->a, o->b);
+                     if (add)
+                       hub::assign_checked(c, o->a, o->b);
+                     else
+                       hub::unassign_checked(c, o->a, o->b);
                      std::cout << o->a << (add ? " follows " : " no longer follows ") << o->b << "\n";
                      return exit_ok;
                    }});

@@ -35,7 +35,8 @@ int run_import(const import_options& o) {
   const core::time_zone tz = db::load_time_zone(c.wearer.time_zone);
   const auto start_t_s = start_of(o.start, h, tz);
   if (!start_t_s)
-    throw std::runtime_error(o.path + " has no '# start:' line saying when it was recorded: give --start, "
+    throw std::runtime_error(o.path +
+                             " has no '# start:' line saying when it was recorded: give --start, "
                              "e.g. --start 2026-12-16T08:00:00+01:00");
   const core::activity_record record = record_of(rec, c, *start_t_s, tz);
   if (record.episodes.empty()) throw std::runtime_error(o.path + ": no samples, nothing to import");

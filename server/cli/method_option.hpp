@@ -2,9 +2,10 @@
 // The `--method` option of the commands that run one classifier: the names of core::method_name,
 // parsed once, here, into a core::classifier_method.
 
-#include <CLI/CLI.hpp>
 #include <map>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "core/classify/method.hpp"
 

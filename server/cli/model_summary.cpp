@@ -39,14 +39,14 @@ void print_model_summary(std::ostream& out, const core::model& m) {
                 "group %s; factors: COP_W window %zu samples, contact %.1f N, COP low-pass %s\n"
                 "TAM GRF_TH (eq. 14): left %.2f N, right %.2f N; COP_W.TH (eq. 15): %.1f deg/s\n"
                 "off feet below %.1f N (%.2f x standing load %.1f N, mean over %zu samples; %s)\n",
-                m.group.c_str(), m.factors.window_n, m.factors.contact_n,
-                lowpass_text(m.factors.lowpass_hz).c_str(),
+                m.group.c_str(), m.factors.window_n, m.factors.contact_n, lowpass_text(m.factors.lowpass_hz).c_str(),
                 m.tam.left_th_n, m.tam.right_th_n, m.cop_w_threshold_deg_s, m.off_feet.threshold_n(),
                 m.off_feet.fraction, m.off_feet.standing_load_n, m.off_feet.window_n, learn_text(m.off_feet).c_str());
   out << b;
   if (!(m.cop_w_factors == m.factors)) {
-    std::snprintf(b, sizeof b, "COP_W threshold's own factors: COP_W window %zu samples, contact %.1f N, COP low-pass %s\n",
-                  m.cop_w_factors.window_n, m.cop_w_factors.contact_n, lowpass_text(m.cop_w_factors.lowpass_hz).c_str());
+    std::snprintf(
+        b, sizeof b, "COP_W threshold's own factors: COP_W window %zu samples, contact %.1f N, COP low-pass %s\n",
+        m.cop_w_factors.window_n, m.cop_w_factors.contact_n, lowpass_text(m.cop_w_factors.lowpass_hz).c_str());
     out << b;
   }
   out << "post-filters: tam " << filter_text(m.tam_filter) << "; cop_w " << filter_text(m.cop_w_filter) << "; ann "

@@ -1,10 +1,9 @@
 #include "server/cli/password_prompt.hpp"
 
-#include <termios.h>
-#include <unistd.h>
-
 #include <iostream>
 #include <stdexcept>
+#include <termios.h>
+#include <unistd.h>
 
 namespace insoled::server::cli {
 

@@ -1,14 +1,13 @@
 #include "server/cli/recording_pipeline.hpp"
 
-#include "server/cli/method_option.hpp"
-
 #include <stdexcept>
 
 #include "config/config_error.hpp"
 #include "config/config_loader.hpp"
 #include "core/classify/sample_pipeline.hpp"
-#include "core/insole/sensor_layout.hpp"
 #include "core/daily/wall_time.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "server/cli/method_option.hpp"
 #include "server/daemon/classifier_setup.hpp"
 
 namespace insoled::server::cli {
@@ -35,8 +34,10 @@ config::daemon_config configuration_of(const pipeline_options& o, const core::re
     throw usage_error(e.what());  // a bad --set: a usage error
   }
   c.wearer.height_m = height_m;
-  if (!o.group.empty()) c.wearer.group = o.group;
-  else if (!h.group.empty()) c.wearer.group = h.group;
+  if (!o.group.empty())
+    c.wearer.group = o.group;
+  else if (!h.group.empty())
+    c.wearer.group = h.group;
   if (o.method_flag && o.method_flag->count() > 0) c.classifier.method = o.method;
   if (!o.model.empty()) c.classifier.model = o.model;
   return c;
@@ -48,14 +49,17 @@ std::optional<double> start_of(const std::string& start_text, const core::record
     if (h.start.empty()) return std::nullopt;
     const auto t = core::parse_instant(h.start);
     if (!t)
-      throw std::runtime_error("# start: expected an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, got \"" +
-                               h.start + "\"");
+      throw std::runtime_error(
+          "# start: expected an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, got \"" + h.start +
+          "\"");
     return t;
   }
   const auto w = core::parse_wall_time(start_text);
   if (!w)
-    throw usage_error("--start: expected an ISO-8601 date or time such as 2026-03-29 or "
-                             "2026-03-29T08:00:00+02:00, got \"" + start_text + "\"");
+    throw usage_error(
+        "--start: expected an ISO-8601 date or time such as 2026-03-29 or "
+        "2026-03-29T08:00:00+02:00, got \"" +
+        start_text + "\"");
   return core::to_utc_s(*w, tz);
 }
 

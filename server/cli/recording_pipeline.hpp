@@ -11,8 +11,8 @@
 #include "config/daemon_config.hpp"
 #include "core/classify/method.hpp"
 #include "core/daily/activity_record.hpp"
-#include "core/recording/recording.hpp"
 #include "core/daily/time_zone.hpp"
+#include "core/recording/recording.hpp"
 #include "server/cli/command_line.hpp"
 #include "server/cli/recording_stream.hpp"
 
@@ -21,10 +21,10 @@ namespace insoled::server::cli {
 // The options both commands take to choose the configuration and the classifier.
 struct pipeline_options {
   core::classifier_method method = core::classifier_method::ann;
-  std::string model;              // empty: the default model of the group
-  std::string group;              // empty: the recording's group, else the configuration's
-  std::string config_file;        // empty: the defaults
-  std::vector<std::string> sets;  // "key=value", as `insoled run --set`
+  std::string model;                         // empty: the default model of the group
+  std::string group;                         // empty: the recording's group, else the configuration's
+  std::string config_file;                   // empty: the defaults
+  std::vector<std::string> sets;             // "key=value", as `insoled run --set`
   const CLI::Option* method_flag = nullptr;  // given on the line: overrides classifier.method
 };
 

@@ -11,8 +11,8 @@ namespace insoled::server::cli {
 
 void add_run_command(CLI::App& app, command_registry& out) {
   auto o = std::make_shared<config_flags>();
-  auto* sub = app.add_subcommand(
-      "run", "Run the daemon: read the insoles, classify in real time (default source: simulator)");
+  auto* sub =
+      app.add_subcommand("run", "Run the daemon: read the insoles, classify in real time (default source: simulator)");
   add_config_flags(*sub, *o);
   out.push_back({sub, [o]() -> int {
                    config::daemon_config c;

@@ -1,9 +1,10 @@
 #pragma once
 // `insoled simulate trials|day|stream`: the pieces shared by the three subcommands.
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "core/sim/sim_measurement.hpp"
 #include "core/sim/sim_wearer.hpp"
@@ -15,17 +16,15 @@ namespace insoled::server::cli {
 struct simulate_common {
   std::string group = "healthy";  // healthy | patient
   std::uint64_t seed = 1;
-  std::string insole = "clean";   // clean | noisy
+  std::string insole = "clean";              // clean | noisy
   std::string patient_type = "hemiparetic";  // hemiparetic | parkinsonian | mixed (patients only)
-  double initiation_dip = 0;  // measurement_params::initiation_dip_share (0 = off)
+  double initiation_dip = 0;                 // measurement_params::initiation_dip_share (0 = off)
   core::patient_type sim_patient_type() const {
     return patient_type == "parkinsonian" ? core::patient_type::parkinsonian
            : patient_type == "mixed"      ? core::patient_type::mixed
                                           : core::patient_type::hemiparetic;
   }
-  core::sim_group sim_group() const {
-    return group == "patient" ? core::sim_group::patient : core::sim_group::healthy;
-  }
+  core::sim_group sim_group() const { return group == "patient" ? core::sim_group::patient : core::sim_group::healthy; }
   core::measurement_params measurement() const {
     auto m = insole == "noisy" ? core::noisy_insole() : core::clean_insole();
     m.initiation_dip_share = initiation_dip;

@@ -21,15 +21,16 @@ struct day_options {
 };
 
 void write_episode(std::ostream& out, const core::sim_episode& e) {
-  out << e.start_s << ',' << e.end_s << ',' << static_cast<int>(e.state) << ','
-      << core::to_string(e.activity) << ',' << e.steps << '\n';
+  out << e.start_s << ',' << e.end_s << ',' << static_cast<int>(e.state) << ',' << core::to_string(e.activity) << ','
+      << e.steps << '\n';
 }
 
 int run_day(const day_options& o) {
   core::seeded_rng rng(o.common.seed);
   const auto kind = o.common.sim_patient_type();
   const bool pd = o.common.group == "patient" && kind == core::patient_type::parkinsonian;
-  auto w = core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? (pd ? "D01" : "P01") : "H01", rng, kind);
+  auto w =
+      core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? (pd ? "D01" : "P01") : "H01", rng, kind);
   const auto limit = static_cast<std::uint64_t>(std::llround(o.hours * 3600 * 100));
   core::simulator sim(w, core::make_day_source(w), o.common.measurement(), o.common.seed, 100, limit);
 

@@ -1,12 +1,11 @@
 // `insoled simulate stream`: a simulated insole sending frames in real time (or X times faster)
 // to a file, a serial device or pseudo-terminal, a TCP peer or stdout. The samples and the wire
 // bytes come from core::simulated_link; pacing, signals and I/O live here.
-#include <signal.h>
-
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <iostream>
+#include <signal.h>
 #include <thread>
 
 #include "core/sim/sim_source.hpp"
@@ -77,8 +76,8 @@ int run_stream(const stream_options& o) {
     if (r == byte_sink::result::interrupted) break;
     if (o.speed > 0) {
       const double next_s = (link.sample_t_s() + 1.0 / link.fs_hz()) / o.speed;
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(
-                                                std::chrono::duration<double>(next_s)));
+      std::this_thread::sleep_until(start +
+                                    std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(next_s)));
     }
   }
   std::cerr << "insoled simulate stream: stopped after " << sent << " samples\n";
@@ -89,8 +88,8 @@ int run_stream(const stream_options& o) {
 
 std::function<int()> add_simulate_stream(CLI::App& simulate) {
   auto o = std::make_shared<stream_options>();
-  auto* app = simulate.add_subcommand(
-      "stream", "Stream frames in real time (or faster) to a file, tty, TCP peer or stdout");
+  auto* app =
+      simulate.add_subcommand("stream", "Stream frames in real time (or faster) to a file, tty, TCP peer or stdout");
   add_simulate_common_options(*app, o->common);
   app->add_option("--format", o->format, "Wire format (PROTOCOL.md sections 2, 3)")
       ->check(CLI::IsMember({"binary", "text"}))

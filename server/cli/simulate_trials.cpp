@@ -31,8 +31,8 @@ int run_trials(const trials_options& o) {
       samples += rec.samples.size();
     }
   }
-  std::cout << "wrote " << cohort.size() * static_cast<std::size_t>(o.trials) << " trials ("
-            << samples << " samples) to " << o.out_dir << "\n";
+  std::cout << "wrote " << cohort.size() * static_cast<std::size_t>(o.trials) << " trials (" << samples
+            << " samples) to " << o.out_dir << "\n";
   return exit_ok;
 }
 
@@ -43,7 +43,9 @@ std::function<int()> add_simulate_trials(CLI::App& simulate) {
   auto* app = simulate.add_subcommand(
       "trials", "The paper's trials: stand, walk 5 m, stop, stand; writes DIR/<subject>_T<k>.csv");
   add_simulate_common_options(*app, o->common);
-  app->add_option("--subjects", o->subjects, "Wearers in the cohort")->check(CLI::Range(1, 1000))->capture_default_str();
+  app->add_option("--subjects", o->subjects, "Wearers in the cohort")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   app->add_option("--trials", o->trials, "Trials per wearer")->check(CLI::Range(1, 1000))->capture_default_str();
   app->add_option("--distance-m", o->trial.distance_m, "Length of the walk (the paper's 5 m)")
       ->check(CLI::Range(0.5, 10000.0))

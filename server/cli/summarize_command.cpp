@@ -16,15 +16,15 @@
 
 #include "config/config_loader.hpp"
 #include "config/daemon_config.hpp"
-#include "core/daily/activity_record.hpp"
 #include "core/classify/sample_pipeline.hpp"
+#include "core/daily/activity_record.hpp"
 #include "core/daily/wall_time.hpp"
 #include "db/time_zone_file.hpp"
-#include "server/http/activity_json.hpp"
-#include "server/daemon/classifier_setup.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/recording_pipeline.hpp"
 #include "server/cli/recording_stream.hpp"
+#include "server/daemon/classifier_setup.hpp"
+#include "server/http/activity_json.hpp"
 
 namespace insoled::server::cli {
 
@@ -53,8 +53,8 @@ std::string system_zone_name() {
 std::string zone_name_of(const summarize_options& o, const config::daemon_config& c) {
   if (!o.tz.empty()) return o.tz;
   const auto& sets = o.pipeline.sets;
-  const bool zone_set = std::any_of(sets.begin(), sets.end(),
-                                    [](const std::string& s) { return s.starts_with("wearer.time_zone="); });
+  const bool zone_set =
+      std::any_of(sets.begin(), sets.end(), [](const std::string& s) { return s.starts_with("wearer.time_zone="); });
   return !o.pipeline.config_file.empty() || zone_set ? c.wearer.time_zone : system_zone_name();
 }
 
@@ -114,8 +114,10 @@ int run_summarize(const summarize_options& o) {
     start_t_s = tz.day_start_t_s(tz.local_date(now_s));
   }
   const core::activity_record record = record_of(rec, c, start_t_s, tz);
-  if (o.json) std::cout << activity_json(record).dump() << "\n";
-  else print_text(record, tz);
+  if (o.json)
+    std::cout << activity_json(record).dump() << "\n";
+  else
+    print_text(record, tz);
   return std::cout ? exit_ok : exit_failure;
 }
 
@@ -125,7 +127,8 @@ void add_summarize_command(CLI::App& app, command_registry& out) {
   auto o = std::make_shared<summarize_options>();
   auto* sub = app.add_subcommand("summarize", "Episodes and daily summaries of a recording, by the daemon's pipeline");
   sub->add_option("recording", o->path, "Recording (PROTOCOL.md section 5)")->required()->check(CLI::ExistingFile);
-  sub->add_option("--tz", o->tz, "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
+  sub->add_option("--tz", o->tz,
+                  "IANA time zone of the wearer (default: wearer.time_zone with --config, else the system's)");
   sub->add_option("--start", o->start,
                   "Wall-clock time of t_s = 0, ISO-8601, with Z or an offset, or local time in the zone (default: "
                   "the recording's '# start:', else midnight of today in the zone, so that the dates then change "

@@ -49,8 +49,8 @@ int run_train(train_args& a) {
 
   const auto& p = m.provenance;
   std::cout << "trained on " << recs.size() << " recordings: " << p.train_recordings.size() << " train, "
-            << p.validation_recordings.size() << " validation, " << p.test_recordings.size() << " test (seed "
-            << p.seed << "); ANN " << p.ann_epochs << " epochs, best " << p.ann_best_epoch << "\n";
+            << p.validation_recordings.size() << " validation, " << p.test_recordings.size() << " test (seed " << p.seed
+            << "); ANN " << p.ann_epochs << " epochs, best " << p.ann_best_epoch << "\n";
   print_model_summary(std::cout, m);
   std::vector<config::method_result> rows;
   for (const auto& r : p.reports) rows.push_back({r.method, r.filtered, r.result});
@@ -68,8 +68,8 @@ void add_train_command(CLI::App& app, command_registry& out) {
   auto args = std::make_shared<train_args>();
   auto* sub = app.add_subcommand("train", "Fit TAM, the COP_W threshold and the ANN on labelled recordings");
   sub->add_option("--out", args->out, "Model file to write (JSON); checked before training")->required();
-  sub->add_option("--seed", args->opt.seed, "Seed of the split and of the ANN (default " +
-                                                std::to_string(args->opt.seed) + ")");
+  sub->add_option("--seed", args->opt.seed,
+                  "Seed of the split and of the ANN (default " + std::to_string(args->opt.seed) + ")");
   add_ranged(sub, "--test-fraction", args->opt.test_fraction, "Share of recordings held out for the test", 0.0, 0.9);
   add_ranged(sub, "--window", args->opt.factors.window_n, "COP_W window N in samples", 1, 1000);
   add_ranged(sub, "--contact-n", args->opt.factors.contact_n, "Contact threshold of a foot in N", 0.0, 1000.0);
@@ -77,7 +77,8 @@ void add_train_command(CLI::App& app, command_registry& out) {
              "Learn each sensor's preload from the swings of walking (a foot below this share of the other's load) "
              "and take it off its readings; 0 = off",
              0.0, 0.9);
-  add_ranged(sub, "--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass; 0 = off", 0.0, 49.0);
+  add_ranged(sub, "--lowpass-hz", args->opt.factors.lowpass_hz, "Cut-off of the causal COP low-pass; 0 = off", 0.0,
+             49.0);
   sub->add_option("--cop-w-lowpass-hz", args->cop_w_lowpass_hz,
                   "The COP_W threshold's own COP low-pass cut-off; 0 = off (0..49, default: --lowpass-hz)")
       ->check(CLI::Range(0.0, 49.0).description(""));
@@ -102,8 +103,8 @@ void add_train_command(CLI::App& app, command_registry& out) {
                 "... the copies are added beside the recordings they come from rather than replacing them");
   add_ranged(sub, "--aug-sensor-gain-spread", aug.sensor_gain_spread,
              "... each sensor's force times a gain in [1/(1+s), 1+s]; 0 = off", 0.0, 4.0);
-  add_ranged(sub, "--aug-offset-n", aug.offset_max_n, "... each sensor's force plus a preload in [0, F] N; 0 = off", 0.0,
-             100.0);
+  add_ranged(sub, "--aug-offset-n", aug.offset_max_n, "... each sensor's force plus a preload in [0, F] N; 0 = off",
+             0.0, 100.0);
   add_ranged(sub, "--aug-dead-sensor-chance", aug.dead_sensor_chance,
              "... per foot, the chance that one sensor reads 0; 0 = off", 0.0, 1.0);
   add_ranged(sub, "--aug-noise-n", aug.noise_sd_n, "... Gaussian noise of this SD in N on loaded sensors; 0 = off", 0.0,
@@ -114,8 +115,8 @@ void add_train_command(CLI::App& app, command_registry& out) {
              "Post-filter bridge of every method: shorter runs between two of the other state take their state; "
              "0 = off",
              0.0, 10.0);
-  add_ranged(sub, "--bridge-confirm-s", args->opt.bridge_confirm_s,
-             "... where the state around then holds this long", 0.0, 10.0);
+  add_ranged(sub, "--bridge-confirm-s", args->opt.bridge_confirm_s, "... where the state around then holds this long",
+             0.0, 10.0);
   sub->add_flag("--no-class-balance", args->no_class_balance,
                 "ANN: weight each sample alike in the loss (by default each class weighs alike: N / (2 N_c) per "
                 "sample of class c)");

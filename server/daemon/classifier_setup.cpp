@@ -1,10 +1,9 @@
 #include "server/daemon/classifier_setup.hpp"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+#include <unistd.h>
 #include <vector>
 
 #include "config/model_file.hpp"
@@ -39,8 +38,8 @@ std::string default_model_path(const std::string& group) {
     if (fs::is_regular_file(p, ec)) return p.string();
     looked += (looked.empty() ? "" : ", ") + p.string();
   }
-  throw std::runtime_error("classifier: no default model for group " + group + " (looked for " +
-                           looked + "); set classifier.model");
+  throw std::runtime_error("classifier: no default model for group " + group + " (looked for " + looked +
+                           "); set classifier.model");
 }
 
 }  // namespace
@@ -50,7 +49,8 @@ configured_classifier make_configured_classifier(const config::daemon_config& c)
   out.model_path = c.classifier.model.empty() ? default_model_path(c.wearer.group) : c.classifier.model;
   const core::model m = config::load_model(out.model_path);  // throws one line naming the file
   if (c.classifier.method == core::classifier_method::ann && !m.ann.well_formed())
-    throw std::runtime_error("classifier: " + out.model_path + " has no trained ANN; set "
+    throw std::runtime_error("classifier: " + out.model_path +
+                             " has no trained ANN; set "
                              "classifier.method to tam or cop_w");
   out.classifier = core::make_classifier(m, c.classifier.method);
   out.factors = core::factors_of(m, c.classifier.method);

@@ -8,9 +8,9 @@
 
 #include "config/daemon_config.hpp"
 #include "core/classify/classifier.hpp"
-#include "core/signal/factors.hpp"
 #include "core/classify/run_bridge.hpp"
 #include "core/classify/tam.hpp"
+#include "core/signal/factors.hpp"
 
 namespace insoled::server {
 

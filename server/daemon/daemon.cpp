@@ -1,14 +1,13 @@
 #include "server/daemon/daemon.hpp"
 
+#include <iomanip>
+#include <random>
 #include <signal.h>
+#include <sstream>
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <boost/asio/strand.hpp>
-
-#include <iomanip>
-#include <random>
-#include <sstream>
 
 #include "core/classify/sample_pipeline.hpp"
 #include "core/insole/sensor_layout.hpp"
@@ -18,16 +17,16 @@
 #include "db/schema.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/auth/auth_service.hpp"
-#include "server/http/auth_gate.hpp"
+#include "server/base/host_clock.hpp"
+#include "server/base/log.hpp"
 #include "server/daemon/classifier_setup.hpp"
 #include "server/daemon/learnt_state_keeper.hpp"
+#include "server/daemon/storage_sink.hpp"
+#include "server/http/auth_gate.hpp"
 #include "server/http/http_server.hpp"
-#include "server/base/host_clock.hpp"
 #include "server/link/live_link.hpp"
-#include "server/base/log.hpp"
 #include "server/link/source_factory.hpp"
 #include "server/link/status_board.hpp"
-#include "server/daemon/storage_sink.hpp"
 #include "server/uplink/uplink_sender.hpp"
 
 namespace insoled::server {
@@ -39,9 +38,9 @@ constexpr double sample_rate_hz = 100;  // PROTOCOL.md section 1
 void log_summary(const status_snapshot& s) {
   const auto& f = s.counters.frames;
   log(log_level::info, "stopped after ", static_cast<long long>(s.uptime_s), " s: ", s.samples,
-      " samples classified; frames ", f.frames, ", lost samples ", f.lost_samples, ", CRC errors ",
-      f.crc_errors, ", bad lines ", f.bad_lines, ", skipped bytes ", f.bytes_skipped, "; link downs ",
-      s.counters.link_downs, ", open failures ", s.counters.open_failures, ", gaps ", s.counters.gaps);
+      " samples classified; frames ", f.frames, ", lost samples ", f.lost_samples, ", CRC errors ", f.crc_errors,
+      ", bad lines ", f.bad_lines, ", skipped bytes ", f.bytes_skipped, "; link downs ", s.counters.link_downs,
+      ", open failures ", s.counters.open_failures, ", gaps ", s.counters.gaps);
 }
 
 // wearer.id, or the id kept in the database (made there on first start), or, without a
@@ -67,7 +66,8 @@ std::string wearer_id_of(const config::daemon_config& c) {
 // "http://127.0.0.1:8080/" ("http://[::1]:8080/" for an IPv6 address).
 std::string dashboard_url(const config::http_config& h, std::uint16_t port) {
   const bool v6 = h.bind.find(':') != std::string::npos;
-  return (h.tls_cert.empty() ? "http://" : "https://") + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(port) + "/";
+  return (h.tls_cert.empty() ? "http://" : "https://") + (v6 ? "[" + h.bind + "]" : h.bind) + ":" +
+         std::to_string(port) + "/";
 }
 
 }  // namespace
@@ -86,10 +86,10 @@ int run_daemon(const config::daemon_config& c) {
   std::unique_ptr<storage_sink> storage;
   if (!c.storage.database.empty()) storage = std::make_unique<storage_sink>(c, method, &status);
   auto pipeline = std::make_unique<core::sample_pipeline>(
-      core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz,
-      chosen.factors, std::move(chosen.classifier), chosen.steps, chosen.bridge);
-  log(log_level::info, "insoled: source ", source->description(), ", classifier ", method,
-      " (model ", chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
+      core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz, chosen.factors,
+      std::move(chosen.classifier), chosen.steps, chosen.bridge);
+  log(log_level::info, "insoled: source ", source->description(), ", classifier ", method, " (model ",
+      chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
   const std::string wearer_id = c.http.enabled || !c.uplink.url.empty() ? wearer_id_of(c) : std::string();
   if (storage) {
     const auto& r = c.episodes;
@@ -109,9 +109,15 @@ int run_daemon(const config::daemon_config& c) {
   std::unique_ptr<http::http_server> server;
   if (c.http.enabled) {
     if (!c.storage.database.empty()) readers = std::make_unique<db::reader_pool>(c.storage.database);
-    http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
-                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
-                        &status, readers.get(), c.wearer.height_m};
+    http::wearer_view w{wearer_id,
+                        c.wearer.name,
+                        c.wearer.group,
+                        db::load_time_zone(c.wearer.time_zone),
+                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
+                        status.snapshot(0).source,
+                        &status,
+                        readers.get(),
+                        c.wearer.height_m};
     server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, &gate, INSOLED_VERSION,
                                                  1 / sample_rate_hz);
     server->attach({&status});
@@ -119,23 +125,29 @@ int run_daemon(const config::daemon_config& c) {
     log(log_level::info, "insoled: wearer ", server->wearers().front().id, " (", c.wearer.name, "); dashboard at ",
         dashboard_url(c.http, server->port()));
     if (const auto password = logins.ensure_admin(host_now_s()))
-      log(log_level::warning, "dashboard: ", dashboard_url(c.http, server->port()),
-          " — log in as admin with password ", *password);
+      log(log_level::warning, "dashboard: ", dashboard_url(c.http, server->port()), " — log in as admin with password ",
+          *password);
   }
   // The uplink to the clinic hub, on its own thread (the outbox fills in the storage's transactions).
   std::unique_ptr<uplink::uplink_sender> uplink;
   if (!c.uplink.url.empty()) {
-    http::wearer_view w{wearer_id, c.wearer.name, c.wearer.group, db::load_time_zone(c.wearer.time_zone),
-                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz, status.snapshot(0).source,
-                        &status, nullptr, c.wearer.height_m};
-    uplink = std::make_unique<uplink::uplink_sender>(c.uplink, c.storage.database, &status, std::move(w), INSOLED_VERSION);
+    http::wearer_view w{wearer_id,
+                        c.wearer.name,
+                        c.wearer.group,
+                        db::load_time_zone(c.wearer.time_zone),
+                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
+                        status.snapshot(0).source,
+                        &status,
+                        nullptr,
+                        c.wearer.height_m};
+    uplink =
+        std::make_unique<uplink::uplink_sender>(c.uplink, c.storage.database, &status, std::move(w), INSOLED_VERSION);
     log(log_level::info, "insoled: uplink to the hub at ", c.uplink.url);
   }
   // What the pipeline learnt about the wearer before a restart; kept while it runs.
   std::unique_ptr<learnt_state_keeper> learnt;
   if (!c.storage.database.empty()) learnt = std::make_unique<learnt_state_keeper>(c, *pipeline, status);
-  auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline),
-                             status, sink);
+  auto link = make_live_link(strand, std::move(source), link_params_of(c), std::move(pipeline), status, sink);
 
   boost::asio::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&link](const boost::system::error_code& ec, int signal_number) {
@@ -144,7 +156,7 @@ int run_daemon(const config::daemon_config& c) {
     link->stop();
   });
   link->start();
-  io.run();  // returns once the link has stopped and its last handler has run
+  io.run();                    // returns once the link has stopped and its last handler has run
   if (learnt) learnt->save();  // the pipeline lives on in `link` until the end of this scope
   const bool stored = !sink || sink->flush();
   if (uplink) {

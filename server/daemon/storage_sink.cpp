@@ -17,16 +17,15 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
   o.tz = db::load_time_zone(c.wearer.time_zone);
   o.summary_rules = c.summaries;
   o.store.raw_retention_s = c.storage.raw_retention_days * 86400;
-  o.open_at_start = true;     // a database that cannot be opened stops the start
-  o.shutdown_timeout_s = 2;   // a stop is prompt even while writes fail
+  o.open_at_start = true;    // a database that cannot be opened stops the start
+  o.shutdown_timeout_s = 2;  // a stop is prompt even while writes fail
   o.log = [](log_level level, const std::string& line) { log_line(level, "storage: " + line); };
   return o;
 }
 
 }  // namespace
 
-storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier,
-                           status_board* status) try
+storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier, status_board* status) try
     : writer_(c.storage.database, writer_options_of(c)),
       recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s),
       status_(status) {

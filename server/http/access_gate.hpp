@@ -31,10 +31,10 @@ struct caller {
 
 struct login_answer {
   enum class outcome { ok, bad_credentials, rate_limited } result = outcome::bad_credentials;
-  std::string session_id;   // ok: the cookie's value
-  std::string csrf_token;   // ok: what state-changing requests must echo in X-CSRF-Token
-  double retry_after_s = 0; // rate_limited
-  caller who;               // ok
+  std::string session_id;    // ok: the cookie's value
+  std::string csrf_token;    // ok: what state-changing requests must echo in X-CSRF-Token
+  double retry_after_s = 0;  // rate_limited
+  caller who;                // ok
 };
 
 class access_gate {

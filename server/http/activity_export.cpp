@@ -35,7 +35,8 @@ std::string number_text(double v) {
   return out;
 }
 
-std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today) {
+std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_summary>& days,
+                          const std::string& today) {
   std::string out =
       "wearer_id,date,tz,partial,coverage_s,valid,walking_s,standing_s,off_feet_s,walking_bouts,bouts_lt10s,"
       "bouts_10_30s,bouts_30_60s,bouts_ge60s,bout_median_s,bout_p90_s,bout_longest_s,steps,cadence_spm,sit_to_stand";
@@ -46,10 +47,10 @@ std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_
     out += id + ',' + d.date + ',' + csv_field(d.tz) + ',' + (d.date == today ? "true" : "false") + ',' +
            number_text(d.coverage_s) + ',' + (d.valid ? "true" : "false") + ',' + number_text(d.walking_s) + ',' +
            number_text(d.standing_s) + ',' + number_text(d.off_feet_s) + ',' + integer_text(d.walking_bouts) + ',' +
-           integer_text(d.bouts_lt10s) + ',' + integer_text(d.bouts_10_30s) + ',' + integer_text(d.bouts_30_60s) +
-           ',' + integer_text(d.bouts_ge60s) + ',' + number_text(d.bout_median_s) + ',' + number_text(d.bout_p90_s) +
-           ',' + number_text(d.bout_longest_s) + ',' + integer_text(d.steps) + ',' + number_text(d.cadence_spm) +
-           ',' + integer_text(d.sit_to_stand);
+           integer_text(d.bouts_lt10s) + ',' + integer_text(d.bouts_10_30s) + ',' + integer_text(d.bouts_30_60s) + ',' +
+           integer_text(d.bouts_ge60s) + ',' + number_text(d.bout_median_s) + ',' + number_text(d.bout_p90_s) + ',' +
+           number_text(d.bout_longest_s) + ',' + integer_text(d.steps) + ',' + number_text(d.cadence_spm) + ',' +
+           integer_text(d.sit_to_stand);
     for (double m : d.walking_min_by_hour) out += ',' + number_text(m);
     out += "\r\n";
   }
@@ -82,10 +83,10 @@ json summaries_fhir(const export_wearer& w, const std::vector<core::daily_summar
   const json subject = {{"identifier", {{"system", "urn:insoled:wearer"}, {"value", w.id}}}, {"display", w.name}};
   const json device = {{"identifier", {{"system", "urn:insoled:insole"}, {"value", w.id}}},
                        {"display", "insoled force-sensing insoles"}};
-  const json category = json::array({{{"coding", json::array({{{"system",
-                                                                  "http://terminology.hl7.org/CodeSystem/observation-category"},
-                                                                 {"code", "activity"},
-                                                                 {"display", "Activity"}}})}}});
+  const json category =
+      json::array({{{"coding", json::array({{{"system", "http://terminology.hl7.org/CodeSystem/observation-category"},
+                                             {"code", "activity"},
+                                             {"display", "Activity"}}})}}});
   json entries = json::array();
   for (const auto& d : days) {
     const auto date = core::parse_civil_date(d.date);
@@ -103,7 +104,8 @@ json summaries_fhir(const export_wearer& w, const std::vector<core::daily_summar
                 {"device", device},
                 {"effectivePeriod", period},
                 {"valueQuantity", std::move(value)}};
-      if (!d.valid) o["note"] = json::array({{{"text", "not a valid day: less wear time than the configured minimum"}}});
+      if (!d.valid)
+        o["note"] = json::array({{{"text", "not a valid day: less wear time than the configured minimum"}}});
       entries.push_back({{"fullUrl", "urn:insoled:" + w.id + ":" + d.date + ":" + kind}, {"resource", std::move(o)}});
     };
     auto own = [&](const char* code, const char* display) {

@@ -4,9 +4,10 @@
 // HL7 FHIR R4 Bundle. Field names are those of core/daily_summary.hpp and core/episode.hpp;
 // docs/api.md documents every column and the FHIR code system.
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode.hpp"
@@ -30,12 +31,14 @@ struct listed_episode {
 inline constexpr const char* fhir_code_system = "https://github.com/insoled/insoled/fhir/CodeSystem/activity";
 
 // `today`: the wearer's local date now; that day is marked partial.
-std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today);
+std::string summaries_csv(const export_wearer& w, const std::vector<core::daily_summary>& days,
+                          const std::string& today);
 // {"days": [...], "tz", "wearer_id"}, written as text (the hot path of GET /summaries/daily);
 // summaries_json is the same read back.
 std::string summaries_json_text(const export_wearer& w, const std::vector<core::daily_summary>& days,
                                 const std::string& today);
-nlohmann::json summaries_json(const export_wearer& w, const std::vector<core::daily_summary>& days, const std::string& today);
+nlohmann::json summaries_json(const export_wearer& w, const std::vector<core::daily_summary>& days,
+                              const std::string& today);
 // A Bundle of type collection: per day, Observations of steps (LOINC 41950-7), walking, standing
 // and off-feet minutes and walking bouts (fhir_code_system), effectivePeriod the local day.
 nlohmann::json summaries_fhir(const export_wearer& w, const std::vector<core::daily_summary>& days,

@@ -14,11 +14,11 @@ const char* state_name(core::state s) {
 }
 
 nlohmann::json episode_json(const core::episode& e) {
-  return {{"state", state_name(e.st)},          {"start_t_s", e.start_t_s},
-          {"end_t_s", e.end_t_s},               {"duration_s", e.duration_s()},
-          {"steps", e.steps},                   {"cadence_spm", e.cadence_spm()},
-          {"classifier", e.classifier},         {"mean_confidence", e.mean_confidence},
-          {"gap_s", e.gap_s},                   {"cut_short", e.cut_short}};
+  return {{"state", state_name(e.st)},  {"start_t_s", e.start_t_s},
+          {"end_t_s", e.end_t_s},       {"duration_s", e.duration_s()},
+          {"steps", e.steps},           {"cadence_spm", e.cadence_spm()},
+          {"classifier", e.classifier}, {"mean_confidence", e.mean_confidence},
+          {"gap_s", e.gap_s},           {"cut_short", e.cut_short}};
 }
 
 nlohmann::json gap_json(const core::gap& g) {
@@ -60,8 +60,8 @@ nlohmann::json day_json(const core::daily_summary& d) {
 }
 
 nlohmann::json activity_json(const core::activity_record& r) {
-  nlohmann::json out = {{"episodes", nlohmann::json::array()}, {"gaps", nlohmann::json::array()},
-                        {"days", nlohmann::json::array()}};
+  nlohmann::json out = {
+      {"episodes", nlohmann::json::array()}, {"gaps", nlohmann::json::array()}, {"days", nlohmann::json::array()}};
   for (const auto& e : r.episodes) out["episodes"].push_back(episode_json(e));
   for (const auto& g : r.gaps) out["gaps"].push_back(gap_json(g));
   for (const auto& d : r.days) out["days"].push_back(day_json(d));

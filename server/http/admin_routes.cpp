@@ -1,6 +1,7 @@
 #include "server/http/admin_routes.hpp"
 
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "server/http/api_error.hpp"
@@ -10,9 +11,9 @@ namespace insoled::server::http {
 
 namespace {
 
-using nlohmann::json;
 using beast_http::status;
 using beast_http::verb;
+using nlohmann::json;
 
 [[noreturn]] void not_allowed(const char* allow) {
   api_error e(status::method_not_allowed, "method_not_allowed", std::string("allowed here: ") + allow);
@@ -54,7 +55,8 @@ response users(auth::auth_service& s, const request& req, const std::vector<std:
     if (req.method() == verb::get) {
       json list = json::array();
       for (const auto& u : s.users())
-        list.push_back({{"id", u.id}, {"name", u.name}, {"role", auth::role_name(u.r)}, {"created_t_s", u.created_t_s}});
+        list.push_back(
+            {{"id", u.id}, {"name", u.name}, {"role", auth::role_name(u.r)}, {"created_t_s", u.created_t_s}});
       return answer(req, {{"users", std::move(list)}});
     }
     if (req.method() == verb::post) {
@@ -84,8 +86,11 @@ response tokens(auth::auth_service& s, const request& req, const std::vector<std
     if (req.method() == verb::get) {
       json list = json::array();
       for (const auto& t : s.tokens())
-        list.push_back({{"id", t.id}, {"user", t.user}, {"created_t_s", t.created_t_s},
-                        {"expires_t_s", optional_time(t.expires_t_s)}, {"revoked_t_s", optional_time(t.revoked_t_s)}});
+        list.push_back({{"id", t.id},
+                        {"user", t.user},
+                        {"created_t_s", t.created_t_s},
+                        {"expires_t_s", optional_time(t.expires_t_s)},
+                        {"revoked_t_s", optional_time(t.revoked_t_s)}});
       return answer(req, {{"tokens", std::move(list)}});
     }
     if (req.method() == verb::post) {
@@ -127,12 +132,18 @@ response audit(auth::auth_service& s, const request& req, std::string_view query
   };
   const double to = number("to_t_s", now_s + 1), from = number("from_t_s", to - 7 * 86400);
   const double limit = number("limit", 1000);
-  if (limit < 1 || limit > 10000 || limit != std::floor(limit)) throw bad_parameter("limit", "must be an integer from 1 to 10000");
+  if (limit < 1 || limit > 10000 || limit != std::floor(limit))
+    throw bad_parameter("limit", "must be an integer from 1 to 10000");
   json list = json::array();
   for (const auto& r : s.access_log(from, to, static_cast<int>(limit)))
-    list.push_back({{"t_s", r.t_s}, {"count", r.count}, {"user_id", r.user_id}, {"user", r.user},
-                    {"token_id", r.token_id ? json(*r.token_id) : json(nullptr)}, {"action", r.action},
-                    {"wearer_id", r.wearer_id}, {"remote_addr", r.remote_addr}});
+    list.push_back({{"t_s", r.t_s},
+                    {"count", r.count},
+                    {"user_id", r.user_id},
+                    {"user", r.user},
+                    {"token_id", r.token_id ? json(*r.token_id) : json(nullptr)},
+                    {"action", r.action},
+                    {"wearer_id", r.wearer_id},
+                    {"remote_addr", r.remote_addr}});
   return answer(req, {{"entries", std::move(list)}});
 }
 

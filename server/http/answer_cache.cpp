@@ -17,8 +17,9 @@ void answer_cache::put(const std::string& key, std::shared_ptr<const std::string
   std::lock_guard lock(mutex_);
   entries_[key] = {std::move(body), now_s};
   while (entries_.size() > max_entries_) {
-    const auto oldest = std::min_element(entries_.begin(), entries_.end(),
-                                         [](const auto& a, const auto& b) { return a.second.made_s < b.second.made_s; });
+    const auto oldest = std::min_element(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) {
+      return a.second.made_s < b.second.made_s;
+    });
     entries_.erase(oldest);
   }
 }

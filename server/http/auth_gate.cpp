@@ -5,8 +5,8 @@ namespace insoled::server::http {
 namespace {
 
 caller caller_of(const auth::principal& p) {
-  return {p.user_id, p.user, p.r == auth::role::admin ? caller_role::admin : caller_role::clinician, p.token_id,
-          p.csrf_token, {}};
+  return {p.user_id,  p.user,       p.r == auth::role::admin ? caller_role::admin : caller_role::clinician,
+          p.token_id, p.csrf_token, {}};
 }
 
 auth::principal principal_of(const caller& c) {

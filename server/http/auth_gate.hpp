@@ -3,7 +3,8 @@
 // API tokens, the failed-login limiter, the access log in the SQLite file).
 //
 // Threading: as auth_service, every method from any thread. login() blocks its caller for one
-// Argon2id check (about 0.2 s): the session runs it on the slow_worker, not on an I/O thread. Lifetime: `service` must outlive the gate.
+// Argon2id check (about 0.2 s): the session runs it on the slow_worker, not on an I/O thread. Lifetime: `service` must
+// outlive the gate.
 
 #include "server/auth/auth_service.hpp"
 #include "server/http/access_gate.hpp"

@@ -5,8 +5,8 @@
 
 #include <cstddef>
 #include <memory>
-#include <optional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 

@@ -1,12 +1,13 @@
 #include "server/http/http_server.hpp"
 
-#include <boost/asio/post.hpp>
-#include <boost/asio/strand.hpp>
 #include <stdexcept>
 
+#include <boost/asio/post.hpp>
+#include <boost/asio/strand.hpp>
+
 #include "server/base/host_clock.hpp"
-#include "server/http/stream_session.hpp"
 #include "server/base/log.hpp"
+#include "server/http/stream_session.hpp"
 
 namespace insoled::server::http {
 
@@ -20,7 +21,8 @@ http_server::http_server(const config::http_config& cfg, wearer_list wearers, ac
       io_(static_cast<int>(cfg.threads)),
       acceptor_(asio::make_strand(io_)),
       limits_(std::make_shared<connection_limits>(cfg.max_connections, cfg.max_connections_per_address)),
-      handler_(cfg_, wearers_, gate, version, [] { return host_now_s(); }, hub),
+      handler_(
+          cfg_, wearers_, gate, version, [] { return host_now_s(); }, hub),
       worker_(cfg.password_threads, cfg.password_queue),
       ctx_{cfg_, handler_, {}, &worker_} {
   if (cfg.tls_cert.empty() != cfg.tls_key.empty())
@@ -31,7 +33,8 @@ http_server::http_server(const config::http_config& cfg, wearer_list wearers, ac
   if (ec) throw std::runtime_error("http.bind " + cfg.bind + " is not an IP address: " + ec.message());
   if (!tls_ && !address.is_loopback()) {
     if (!cfg.allow_plain_remote)
-      throw std::runtime_error("http.bind " + cfg.bind + " is not a loopback address: without TLS (http.tls.cert, "
+      throw std::runtime_error("http.bind " + cfg.bind +
+                               " is not a loopback address: without TLS (http.tls.cert, "
                                "http.tls.key) that needs http.allow_plain_remote=true");
     log(log_level::warning, "http: serving plain HTTP on ", cfg.bind,
         " (http.allow_plain_remote): logins, cookies and patient data cross the network unencrypted; "
@@ -45,7 +48,8 @@ http_server::http_server(const config::http_config& cfg, wearer_list wearers, ac
   if (ec)
     throw std::runtime_error("cannot listen on " + cfg.bind + ":" + std::to_string(cfg.port) + ": " + ec.message());
   port_ = acceptor_.local_endpoint().port();
-  for (const auto& w : wearers_) ctx_.hubs.push_back(std::make_shared<stream_hub>(io_.get_executor(), w, cfg_, sample_period_s));
+  for (const auto& w : wearers_)
+    ctx_.hubs.push_back(std::make_shared<stream_hub>(io_.get_executor(), w, cfg_, sample_period_s));
 }
 
 http_server::~http_server() { stop(); }
@@ -72,7 +76,8 @@ void http_server::do_accept() {
           std::make_shared<http_session<tls_stream>>(tls_stream(std::move(socket), *tls_), ctx_, std::move(*ticket))
               ->run();
         else if (ticket)
-          std::make_shared<http_session<plain_stream>>(plain_stream(std::move(socket)), ctx_, std::move(*ticket))->run();
+          std::make_shared<http_session<plain_stream>>(plain_stream(std::move(socket)), ctx_, std::move(*ticket))
+              ->run();
         // else: over a limit; the socket closes as it goes out of scope
       }
     } else {

@@ -7,12 +7,13 @@
 // stop() from that thread, bounded (the I/O threads are stopped and joined). Lifetime: the
 // wearers' status boards and stores and the gate must outlive the server.
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/tcp.hpp>
 #include <memory>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/tcp.hpp>
 
 #include "config/daemon_config.hpp"
 #include "server/http/access_gate.hpp"

@@ -68,7 +68,8 @@ void http_session<Stream>::do_read() {
   parser_.emplace();
   parser_->header_limit(ctx_.cfg.max_header_bytes);
   parser_->body_limit(ctx_.cfg.max_body_bytes);
-  beast::get_lowest_layer(stream_).expires_after(steady_duration(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
+  beast::get_lowest_layer(stream_).expires_after(
+      steady_duration(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
   first_ = false;
   beast_http::async_read(stream_, buffer_, *parser_,
                          beast::bind_front_handler(&http_session::on_read, this->shared_from_this()));
@@ -84,12 +85,14 @@ void http_session<Stream>::on_read(beast::error_code ec, std::size_t) {
     return send(make_error(bare_request(), beast_http::status::payload_too_large, "body_too_large",
                            "the request body exceeds " + std::to_string(ctx_.cfg.max_body_bytes) + " bytes"));
   if (ec && ec.category() == beast_http::make_error_code(beast_http::error::bad_target).category())
-    return send(make_error(bare_request(), beast_http::status::bad_request, "bad_request", "malformed request: " + ec.message()));
+    return send(make_error(bare_request(), beast_http::status::bad_request, "bad_request",
+                           "malformed request: " + ec.message()));
   if (ec) return fail(ec, "read");
   if (beast::websocket::is_upgrade(parser_->get())) {
     if (request_handler::is_stream_target(parser_->get().target())) return upgrade(parser_->release());
     auto req = parser_->release();
-    return send(make_error(req, beast_http::status::not_found, "not_found", "WebSocket only at /api/v1/wearers/{id}/stream"));
+    return send(
+        make_error(req, beast_http::status::not_found, "not_found", "WebSocket only at /api/v1/wearers/{id}/stream"));
   }
   if (ctx_.worker && request_handler::is_slow(parser_->get())) return handle_slow(parser_->release());
   const std::string remote = ticket_.address();

@@ -11,12 +11,13 @@
 //
 // Lifetime: shared_from_this() in every handler (STYLE habit 5). Threading: the socket's strand.
 
+#include <memory>
+#include <optional>
+
 #include <boost/beast/core/flat_buffer.hpp>
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/http/parser.hpp>
 #include <boost/beast/ssl/ssl_stream.hpp>
-#include <memory>
-#include <optional>
 
 #include "server/http/connection_limits.hpp"
 #include "server/http/http_types.hpp"

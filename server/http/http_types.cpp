@@ -4,7 +4,9 @@
 
 namespace insoled::server::http {
 
-std::string json_text(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+std::string json_text(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
 
 response make_response(const request& req, beast_http::status status, std::string body, std::string_view content_type) {
   response res{status, req.version()};
@@ -18,8 +20,7 @@ response make_response(const request& req, beast_http::status status, std::strin
 }
 
 response make_error(const request& req, beast_http::status status, std::string_view error, std::string_view detail) {
-  auto res = make_response(req, status, json_text({{"error", error}, {"detail", detail}}),
-                           "application/json");
+  auto res = make_response(req, status, json_text({{"error", error}, {"detail", detail}}), "application/json");
   res.set(beast_http::field::cache_control, "no-store");
   return res;
 }

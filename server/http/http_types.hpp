@@ -2,11 +2,12 @@
 // The message types of the server and the one way to build a response. Every response gets the
 // security headers (CSP without inline script, frame-ancestors 'none', nosniff, no referrer).
 
+#include <string>
+#include <string_view>
+
 #include <boost/beast/http/message.hpp>
 #include <boost/beast/http/string_body.hpp>
 #include <nlohmann/json_fwd.hpp>
-#include <string>
-#include <string_view>
 
 namespace insoled::server::http {
 

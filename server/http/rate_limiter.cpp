@@ -13,9 +13,8 @@ std::optional<double> rate_limiter::take(const std::string& key, double now_s) {
   if (it == buckets_.end()) {
     if (buckets_.size() >= max_keys_) {
       // Full buckets hold nothing worth keeping; drop them, or everything if none is full.
-      std::erase_if(buckets_, [&](const auto& kv) {
-        return kv.second.tokens + (now_s - kv.second.t_s) * rate_per_s_ >= burst_;
-      });
+      std::erase_if(buckets_,
+                    [&](const auto& kv) { return kv.second.tokens + (now_s - kv.second.t_s) * rate_per_s_ >= burst_; });
       if (buckets_.size() >= max_keys_) buckets_.clear();
     }
     it = buckets_.emplace(key, bucket{burst_, now_s}).first;

@@ -1,8 +1,9 @@
 #include "server/http/request_handler.hpp"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "server/http/admin_routes.hpp"
 #include "server/http/api_error.hpp"
@@ -12,11 +13,11 @@ namespace insoled::server::http {
 
 namespace {
 
-using nlohmann::json;
 using beast_http::field;
 using beast_http::status;
-using beast_http::verb;
 using beast_http::to_string;
+using beast_http::verb;
+using nlohmann::json;
 
 std::vector<std::string_view> split_path(std::string_view path) {
   std::vector<std::string_view> out;
@@ -136,7 +137,8 @@ caller request_handler::authenticate(const request& req, std::string_view remote
                           : "authentication is not available on this server");
   }
   if (!who->device_wearer_id.empty() && !device_ok)
-    throw api_error(status::forbidden, "forbidden", "a device token may only send its wearer's record (POST /api/v1/ingest)");
+    throw api_error(status::forbidden, "forbidden",
+                    "a device token may only send its wearer's record (POST /api/v1/ingest)");
   const std::string key = !who->device_wearer_id.empty() ? "d" + who->device_wearer_id
                           : who->token_id                ? "t" + std::to_string(*who->token_id)
                                                          : "u" + std::to_string(who->user_id);
@@ -199,8 +201,8 @@ response request_handler::dispatch(const request& req, std::string_view remote_a
     if (who.role != caller_role::admin) throw api_error(status::forbidden, "forbidden", "only an admin may do this");
     auto* service = gate_->admin_service();
     if (!service) throw api_error(status::not_implemented, "not_implemented", "no user administration on this server");
-    gate_->record_access(who, std::string("admin ") + std::string(to_string(req.method())) + " " + std::string(seg[0]), "",
-                         remote_address, now_s);
+    gate_->record_access(who, std::string("admin ") + std::string(to_string(req.method())) + " " + std::string(seg[0]),
+                         "", remote_address, now_s);
     return admin_route(*service, req, seg, query, now_s);
   }
   throw api_error(status::not_found, "not_found", "no such API route");
@@ -216,8 +218,10 @@ response request_handler::session_route(const request& req, std::string_view rem
     const auto body = json::parse(req.body(), nullptr, false);
     if (body.is_discarded() || !body.is_object()) throw bad_parameter("body", "must be a JSON object");
     if (!body.contains("user") || !body["user"].is_string()) throw bad_parameter("user", "must be a string");
-    if (!body.contains("password") || !body["password"].is_string()) throw bad_parameter("password", "must be a string");
-    const auto a = gate_->login(body["user"].get<std::string>(), body["password"].get<std::string>(), remote_address, now_s);
+    if (!body.contains("password") || !body["password"].is_string())
+      throw bad_parameter("password", "must be a string");
+    const auto a =
+        gate_->login(body["user"].get<std::string>(), body["password"].get<std::string>(), remote_address, now_s);
     if (a.result == login_answer::outcome::rate_limited) {
       api_error e(status::too_many_requests, "rate_limited", "too many failed logins; wait before trying again");
       e.retry_after_s = std::max(1.0, a.retry_after_s);
@@ -226,19 +230,23 @@ response request_handler::session_route(const request& req, std::string_view rem
     if (a.result != login_answer::outcome::ok)
       throw api_error(status::unauthorized, "bad_credentials", "unknown user or wrong password");
     auto res = json_ok(req, {{"user", a.who.user}, {"role", role_name(a.who.role)}, {"csrf_token", a.csrf_token}});
-    res.set(field::set_cookie, std::string(session_cookie) + "=" + a.session_id + "; Path=/; HttpOnly; SameSite=Strict" + secure);
+    res.set(field::set_cookie,
+            std::string(session_cookie) + "=" + a.session_id + "; Path=/; HttpOnly; SameSite=Strict" + secure);
     return res;
   }
   if (req.method() == verb::get) {
     const caller who = authenticate(req, remote_address, now_s);
-    return json_ok(req, {{"user", who.user}, {"role", role_name(who.role)}, {"csrf_token", who.csrf_token},
+    return json_ok(req, {{"user", who.user},
+                         {"role", role_name(who.role)},
+                         {"csrf_token", who.csrf_token},
                          {"token", who.token_id.has_value()}});
   }
   if (req.method() == verb::delete_) {
     authenticate(req, remote_address, now_s);  // Origin and CSRF for a cookie
     if (const auto c = cookie_value(req[field::cookie], session_cookie)) gate_->logout(*c);
     auto res = json_ok(req, {{"logged_out", true}});
-    res.set(field::set_cookie, std::string(session_cookie) + "=; Path=/; Max-Age=0; HttpOnly; SameSite=Strict" + secure);
+    res.set(field::set_cookie,
+            std::string(session_cookie) + "=; Path=/; Max-Age=0; HttpOnly; SameSite=Strict" + secure);
     return res;
   }
   api_error e(status::method_not_allowed, "method_not_allowed", "the session takes GET, POST and DELETE");
@@ -274,7 +282,8 @@ response request_handler::static_route(const request& req, std::string_view path
   return res;
 }
 
-std::variant<response, stream_grant> request_handler::authorize_stream(const request& req, std::string_view remote_address) {
+std::variant<response, stream_grant> request_handler::authorize_stream(const request& req,
+                                                                       std::string_view remote_address) {
   const double now_s = now_s_();
   try {
     if (req[field::authorization].empty()) check_origin(req);  // a browser's cookie: cross-site WebSocket hijacking

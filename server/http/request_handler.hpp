@@ -46,8 +46,8 @@ class request_handler {
   // `gate` null: no authentication available, every route but /health answers 401.
   // `now_s`: the host clock (host_now_s), replaceable in tests. `hub`: empty at home, where the
   // routes read `wearers`' stores.
-  request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate,
-                  std::string version, std::function<double()> now_s, hub_parts hub = {});
+  request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate, std::string version,
+                  std::function<double()> now_s, hub_parts hub = {});
 
   response handle(const request& req, std::string_view remote_address);
 

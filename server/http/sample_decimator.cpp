@@ -12,8 +12,8 @@ std::optional<stream_sample> sample_decimator::take() {
   stream_sample out = sum_;
   const double n = static_cast<double>(out.samples);
   for (auto& f : out.force_n) f /= n;
-  for (double* v : {&out.grf_n, &out.grf_l_n, &out.grf_r_n, &out.cop_x_m, &out.cop_y_m, &out.cop_lx_m,
-                    &out.cop_ly_m, &out.cop_rx_m, &out.cop_ry_m, &out.walking_probability})
+  for (double* v : {&out.grf_n, &out.grf_l_n, &out.grf_r_n, &out.cop_x_m, &out.cop_y_m, &out.cop_lx_m, &out.cop_ly_m,
+                    &out.cop_rx_m, &out.cop_ry_m, &out.walking_probability})
     *v /= n;
   out.t_s = static_cast<double>(*bucket_ + 1) * period_s_;
   sum_ = {};

@@ -7,21 +7,21 @@
 #include <cstddef>
 #include <optional>
 
-#include "core/recording/recording.hpp"
-#include "core/insole/sensor_layout.hpp"
 #include "core/classify/sample_pipeline.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "core/recording/recording.hpp"
 
 namespace insoled::server::http {
 
 struct stream_sample {
-  double t_s = 0;                  // the end of the interval (host time, s since the epoch)
-  std::size_t samples = 0;         // averaged
-  core::force_array force_n{};     // mean per sensor
+  double t_s = 0;               // the end of the interval (host time, s since the epoch)
+  std::size_t samples = 0;      // averaged
+  core::force_array force_n{};  // mean per sensor
   double grf_n = 0, grf_l_n = 0, grf_r_n = 0;
   double cop_x_m = 0, cop_y_m = 0, cop_lx_m = 0, cop_ly_m = 0, cop_rx_m = 0, cop_ry_m = 0;
   core::state st = core::state::standing;  // of the interval's last sample
-  double probability = 0;          // the last sample's confidence in st
-  double walking_probability = 0;  // mean
+  double probability = 0;                  // the last sample's confidence in st
+  double walking_probability = 0;          // mean
 };
 
 class sample_decimator {

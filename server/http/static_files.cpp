@@ -1,11 +1,10 @@
 #include "server/http/static_files.hpp"
 
-#include <zlib.h>
-
 #include <array>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <zlib.h>
 
 #include "server/http/query_params.hpp"
 

@@ -19,9 +19,9 @@ namespace insoled::server::http {
 
 struct static_file {
   std::string body;
-  std::string gzip_body;     // empty when gzip does not pay
+  std::string gzip_body;  // empty when gzip does not pay
   std::string content_type;
-  std::string etag;          // quoted
+  std::string etag;  // quoted
   std::filesystem::file_time_type mtime;
   std::uintmax_t size = 0;
 };

@@ -3,14 +3,16 @@
 // answers it, and the uplink sends the same document to the hub once a second, which serves it
 // back (with its age) from PostgreSQL.
 
-#include <nlohmann/json.hpp>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "server/http/wearer_view.hpp"
 #include "server/link/status_board.hpp"
 
 namespace insoled::server::http {
 
-nlohmann::json status_document(const wearer_view& w, const status_snapshot& s, const std::string& version, double now_s);
+nlohmann::json status_document(const wearer_view& w, const status_snapshot& s, const std::string& version,
+                               double now_s);
 
 }  // namespace insoled::server::http

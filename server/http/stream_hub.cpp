@@ -24,8 +24,7 @@ void stream_hub::attach(status_board& board) {
   board.add_listener([weak](const core::pipeline_sample& s) {
     auto self = weak.lock();
     if (!self) return;
-    if (auto out = self->decimator_.push(s))
-      boost::asio::post(self->strand_, [self, v = *out] { self->on_sample(v); });
+    if (auto out = self->decimator_.push(s)) boost::asio::post(self->strand_, [self, v = *out] { self->on_sample(v); });
   });
   board.add_episode_listener([weak](const episode_event& e) {
     if (auto self = weak.lock()) boost::asio::post(self->strand_, [self, e] { self->on_episode(e); });

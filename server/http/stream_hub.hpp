@@ -8,13 +8,14 @@
 // post; everything else runs on the hub's own strand. Lifetime: made with make_shared; attach()
 // before the link starts; stop() before the io_context stops.
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/steady_timer.hpp>
-#include <boost/asio/strand.hpp>
 #include <deque>
 #include <memory>
 #include <mutex>
 #include <vector>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <boost/asio/strand.hpp>
 
 #include "config/daemon_config.hpp"
 #include "server/http/sample_decimator.hpp"

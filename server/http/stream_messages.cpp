@@ -1,10 +1,11 @@
 #include "server/http/stream_messages.hpp"
 
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
-#include "server/http/activity_json.hpp"
 #include "server/http/activity_export.hpp"
+#include "server/http/activity_json.hpp"
 #include "server/http/http_types.hpp"
 #include "server/http/json_writer.hpp"
 
@@ -73,13 +74,17 @@ shared_text status_message(const status_snapshot& s, double now_s, double lag_s)
   j.end_object();
   j.key("lag_s").value(lag_s);
   j.key("last_sample_t_s");
-  if (s.current) j.value(s.current->sample.t_s);
-  else j.null();
+  if (s.current)
+    j.value(s.current->sample.t_s);
+  else
+    j.null();
   j.key("link").value(to_string(s.link));
   j.key("samples").value(static_cast<long long>(s.samples));
   j.key("state");
-  if (s.current) j.value(state_name(s.current->sample.st));
-  else j.null();
+  if (s.current)
+    j.value(state_name(s.current->sample.st));
+  else
+    j.null();
   j.key("t_s").value(std::round(now_s * 1000) / 1000);
   j.key("type").value("status");
   j.end_object();

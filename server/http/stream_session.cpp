@@ -18,8 +18,8 @@ constexpr auto close_grace = std::chrono::seconds(10);  // a slow client's close
 }
 
 template <class Stream>
-stream_session<Stream>::stream_session(Stream&& stream, std::shared_ptr<stream_hub> hub,
-                                       const config::http_config& cfg, connection_ticket ticket)
+stream_session<Stream>::stream_session(Stream&& stream, std::shared_ptr<stream_hub> hub, const config::http_config& cfg,
+                                       connection_ticket ticket)
     : ws_(std::move(stream)),
       hub_(std::move(hub)),
       queue_limit_(cfg.stream_queue_messages),
@@ -77,7 +77,7 @@ template <class Stream>
 void stream_session<Stream>::on_read(beast::error_code ec, std::size_t) {
   if (ec) {
     closing_ = true;
-    close_timer_.cancel();  // Beast has ended the connection (a close handshake, a timeout, an error)
+    close_timer_.cancel();    // Beast has ended the connection (a close handshake, a timeout, an error)
     return fail(ec, "read");  // closed, too big a message, timeout: the session ends
   }
   buffer_.consume(buffer_.size());  // the client has nothing to say yet
@@ -101,8 +101,10 @@ void stream_session<Stream>::enqueue(shared_text message, message_kind kind) {
     // Drop the oldest sample not in flight; episode and status messages stay.
     auto it = queue_.begin() + (writing_ ? 1 : 0);
     while (it != queue_.end() && it->second != message_kind::sample) ++it;
-    if (it != queue_.end()) queue_.erase(it);
-    else if (kind == message_kind::sample) return;  // nothing older to drop: this one goes
+    if (it != queue_.end())
+      queue_.erase(it);
+    else if (kind == message_kind::sample)
+      return;  // nothing older to drop: this one goes
     if (now - *full_since_ >= slow_close_) return close_slow();
   } else {
     full_since_.reset();
@@ -138,10 +140,13 @@ template <class Stream>
 void stream_session<Stream>::close_slow() {
   closing_ = true;
   close_frame_ = true;
-  log(log_level::info, "stream: closing a client too slow for ", std::chrono::duration<double>(slow_close_).count(), " s");
+  log(log_level::info, "stream: closing a client too slow for ", std::chrono::duration<double>(slow_close_).count(),
+      " s");
   hub_->leave(this->weak_from_this());
-  if (writing_) queue_.erase(queue_.begin() + 1, queue_.end());  // the one in flight finishes first
-  else queue_.clear();
+  if (writing_)
+    queue_.erase(queue_.begin() + 1, queue_.end());  // the one in flight finishes first
+  else
+    queue_.clear();
   close_timer_.expires_after(close_grace);
   close_timer_.async_wait([self = this->shared_from_this()](beast::error_code ec) {
     if (!ec) self->teardown();

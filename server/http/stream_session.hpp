@@ -15,13 +15,14 @@
 // Lifetime: shared_from_this() in every handler (STYLE habit 5); the hub holds it weakly.
 // Threading: everything on the socket's strand; deliver() may be called from any thread.
 
+#include <chrono>
+#include <deque>
+#include <memory>
+
 #include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core/flat_buffer.hpp>
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/websocket/stream.hpp>
-#include <chrono>
-#include <deque>
-#include <memory>
 
 #include "server/http/connection_limits.hpp"
 #include "server/http/http_session.hpp"

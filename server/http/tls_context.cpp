@@ -1,12 +1,12 @@
 #include "server/http/tls_context.hpp"
 
-#include <openssl/err.h>
-#include <openssl/ssl.h>
-#include <openssl/x509.h>
-
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+
+#include <openssl/err.h>
+#include <openssl/ssl.h>
+#include <openssl/x509.h>
 
 namespace insoled::server::http {
 
@@ -36,8 +36,8 @@ std::shared_ptr<ssl::context> make_server_tls_context(const std::string& cert_pa
   auto ctx = std::make_shared<ssl::context>(ssl::context::tls_server);
   SSL_CTX* native = ctx->native_handle();
   SSL_CTX_set_min_proto_version(native, TLS1_2_VERSION);
-  SSL_CTX_set_options(native, SSL_OP_CIPHER_SERVER_PREFERENCE | SSL_OP_NO_RENEGOTIATION | SSL_OP_NO_COMPRESSION |
-                                  SSL_OP_NO_TICKET);
+  SSL_CTX_set_options(
+      native, SSL_OP_CIPHER_SERVER_PREFERENCE | SSL_OP_NO_RENEGOTIATION | SSL_OP_NO_COMPRESSION | SSL_OP_NO_TICKET);
   // An encrypted key fails here instead of asking for a passphrase on the terminal.
   SSL_CTX_set_default_passwd_cb(native, [](char*, int, int, void*) { return 0; });
   ERR_clear_error();
@@ -49,8 +49,8 @@ std::shared_ptr<ssl::context> make_server_tls_context(const std::string& cert_pa
       ERR_clear_error();
       throw tls_error("http.tls.key " + key_path + " does not belong to the certificate " + cert_path);
     }
-    throw tls_error("http.tls.key " + key_path + ": not a PEM private key (or encrypted): " +
-                    openssl_reason("unreadable"));
+    throw tls_error("http.tls.key " + key_path +
+                    ": not a PEM private key (or encrypted): " + openssl_reason("unreadable"));
   }
   if (SSL_CTX_check_private_key(native) != 1)
     throw tls_error("http.tls.key " + key_path + " does not belong to the certificate " + cert_path + ": " +

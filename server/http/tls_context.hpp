@@ -12,10 +12,11 @@
 // the context is shared by every connection and used read-only after it is made (OpenSSL
 // contexts are thread-safe for that); it must outlive them.
 
-#include <boost/asio/ssl/context.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
+
+#include <boost/asio/ssl/context.hpp>
 
 namespace insoled::server::http {
 

@@ -1,6 +1,6 @@
-#include "server/http/wearer_store.hpp"
-
 #include <tuple>
+
+#include "server/http/wearer_store.hpp"
 
 namespace insoled::server::http {
 
@@ -42,7 +42,9 @@ std::optional<double> ratio(std::optional<double> a, std::optional<double> b) {
 std::optional<double> today_vs_baseline(const walking_overview& o) {
   return ratio(o.today_walking_s.value_or(0), o.baseline_walking_s);
 }
-std::optional<double> week_vs_baseline(const walking_overview& o) { return ratio(o.week_walking_s, o.baseline_walking_s); }
+std::optional<double> week_vs_baseline(const walking_overview& o) {
+  return ratio(o.week_walking_s, o.baseline_walking_s);
+}
 
 bool comes_before(const wearer_row& a, const wearer_row& b, const wearer_list_query& q) {
   auto key = [&](const wearer_row& r) -> std::optional<double> {

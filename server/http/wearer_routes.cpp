@@ -3,10 +3,11 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+
 #include <nlohmann/json.hpp>
 
-#include "server/http/activity_json.hpp"
 #include "server/http/activity_export.hpp"
+#include "server/http/activity_json.hpp"
 #include "server/http/api_error.hpp"
 #include "server/http/episode_listing.hpp"
 #include "server/http/query_params.hpp"
@@ -16,8 +17,8 @@ namespace insoled::server::http {
 
 namespace {
 
-using nlohmann::json;
 using beast_http::status;
+using nlohmann::json;
 
 constexpr std::size_t max_episode_limit = 1000;
 constexpr long max_summary_days = 3700;
@@ -38,7 +39,8 @@ auto read_store(F&& f) {
   } catch (const api_error&) {
     throw;
   } catch (const std::exception& e) {
-    api_error err(status::service_unavailable, "store_unavailable", std::string("the store cannot be read: ") + e.what());
+    api_error err(status::service_unavailable, "store_unavailable",
+                  std::string("the store cannot be read: ") + e.what());
     err.retry_after_s = 5;
     throw err;
   }
@@ -48,8 +50,11 @@ double instant_param(const query_params& q, const char* name, const core::time_z
   const auto text = q.get(name);
   if (!text) return fallback;
   const auto t = parse_instant(*text, tz, end);
-  if (!t) throw bad_parameter(name, "expected an ISO-8601 time with an offset (2026-12-16T08:30:00+01:00) or a date "
-                                    "(2026-12-16) in the wearer's zone " + tz.name() + ", got \"" + *text + "\"");
+  if (!t)
+    throw bad_parameter(name,
+                        "expected an ISO-8601 time with an offset (2026-12-16T08:30:00+01:00) or a date "
+                        "(2026-12-16) in the wearer's zone " +
+                            tz.name() + ", got \"" + *text + "\"");
   return *t;
 }
 
@@ -63,7 +68,8 @@ core::civil_date date_param(const query_params& q, const char* name, core::civil
 
 std::string cursor_text(double before_start_t_s) {
   char buf[24];
-  std::snprintf(buf, sizeof buf, "c1%016llx", static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(before_start_t_s)));
+  std::snprintf(buf, sizeof buf, "c1%016llx",
+                static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(before_start_t_s)));
   return buf;
 }
 
@@ -96,7 +102,8 @@ export_format format_of(const request& req, const query_params& q, bool fhir_all
     if (*f == "json") return export_format::as_json;
     if (*f == "csv") return export_format::csv;
     if (*f == "fhir" && fhir_allowed) return export_format::fhir;
-    throw bad_parameter("format", std::string("expected json, csv") + (fhir_allowed ? " or fhir" : "") + ", got \"" + *f + "\"");
+    throw bad_parameter("format",
+                        std::string("expected json, csv") + (fhir_allowed ? " or fhir" : "") + ", got \"" + *f + "\"");
   }
   const auto accept = req[beast_http::field::accept];
   if (accept.find("text/csv") != std::string_view::npos) return export_format::csv;
@@ -140,11 +147,11 @@ json wearer_row_json(const wearer_row& r) {
   json days = json::array();
   const auto today = core::parse_civil_date(o.today);
   for (std::size_t i = 0; i < 7; ++i) {
-    const auto date = today ? core::to_string(core::civil_from_days(core::days_from_civil(*today) - 6 + static_cast<long>(i)))
-                            : std::string();
-    days.push_back({{"date", date},
-                    {"walking_s", optional_number(o.last_7d_walking_s[i])},
-                    {"valid", o.last_7d_valid[i]}});
+    const auto date =
+        today ? core::to_string(core::civil_from_days(core::days_from_civil(*today) - 6 + static_cast<long>(i)))
+              : std::string();
+    days.push_back(
+        {{"date", date}, {"walking_s", optional_number(o.last_7d_walking_s[i])}, {"valid", o.last_7d_valid[i]}});
   }
   j["last_7d"] = std::move(days);
   return j;
@@ -159,18 +166,19 @@ wearer_sort sort_param(const query_params& q, bool& descending) {
     descending = true;
     key.erase(0, 1);
   }
-  static const std::pair<const char*, wearer_sort> keys[] = {
-      {"name", wearer_sort::name},
-      {"id", wearer_sort::id},
-      {"walking_today", wearer_sort::walking_today},
-      {"today_vs_baseline", wearer_sort::today_vs_baseline},
-      {"week_vs_baseline", wearer_sort::week_vs_baseline},
-      {"invalid_days", wearer_sort::invalid_days},
-      {"last_sample", wearer_sort::last_sample}};
+  static const std::pair<const char*, wearer_sort> keys[] = {{"name", wearer_sort::name},
+                                                             {"id", wearer_sort::id},
+                                                             {"walking_today", wearer_sort::walking_today},
+                                                             {"today_vs_baseline", wearer_sort::today_vs_baseline},
+                                                             {"week_vs_baseline", wearer_sort::week_vs_baseline},
+                                                             {"invalid_days", wearer_sort::invalid_days},
+                                                             {"last_sample", wearer_sort::last_sample}};
   for (const auto& [name, s] : keys)
     if (key == name) return s;
-  throw bad_parameter("sort", "expected name, id, walking_today, today_vs_baseline, week_vs_baseline, invalid_days or "
-                              "last_sample (a leading - for descending), got \"" + *text + "\"");
+  throw bad_parameter("sort",
+                      "expected name, id, walking_today, today_vs_baseline, week_vs_baseline, invalid_days or "
+                      "last_sample (a leading - for descending), got \"" +
+                          *text + "\"");
 }
 
 std::string list_cursor_text(std::size_t offset) { return "o" + std::to_string(offset); }
@@ -178,7 +186,8 @@ std::string list_cursor_text(std::size_t offset) { return "o" + std::to_string(o
 std::size_t list_cursor_param(const query_params& q) {
   const auto c = q.get("cursor");
   if (!c) return 0;
-  if (c->size() < 2 || c->size() > 10 || c->front() != 'o') throw bad_parameter("cursor", "not a cursor this server gave out");
+  if (c->size() < 2 || c->size() > 10 || c->front() != 'o')
+    throw bad_parameter("cursor", "not a cursor this server gave out");
   std::size_t v = 0;
   for (std::size_t i = 1; i < c->size(); ++i) {
     const char ch = (*c)[i];
@@ -203,15 +212,20 @@ response wearer_routes::handle(const request& req, const std::vector<std::string
   if (seg.size() == 1) return wearers(req, query, who, now_s);
   const auto w = read_store([&] { return store_.find(seg[1], who); });
   if (!w) throw api_error(status::not_found, "not_found", "no wearer with id \"" + std::string(seg[1]) + "\"");
-  const auto what = seg.size() == 3 ? std::string(seg[2])
+  const auto what = seg.size() == 3   ? std::string(seg[2])
                     : seg.size() == 4 ? std::string(seg[2]) + "/" + std::string(seg[3])
                                       : std::string();
   response res;
-  if (what == "status") res = status(req, *w, query, now_s);
-  else if (what == "episodes") res = episodes(req, *w, query, now_s);
-  else if (what == "gaps") res = gaps(req, *w, query, now_s);
-  else if (what == "summaries/daily") res = summaries(req, *w, query, now_s);
-  else throw api_error(status::not_found, "not_found", "no such resource of a wearer");
+  if (what == "status")
+    res = status(req, *w, query, now_s);
+  else if (what == "episodes")
+    res = episodes(req, *w, query, now_s);
+  else if (what == "gaps")
+    res = gaps(req, *w, query, now_s);
+  else if (what == "summaries/daily")
+    res = summaries(req, *w, query, now_s);
+  else
+    throw api_error(status::not_found, "not_found", "no such resource of a wearer");
   gate_.record_access(who, what, w->id, remote_address, now_s);
   return res;
 }
@@ -308,12 +322,13 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
     auto res = make_response(req, status::ok, summaries_csv(ew, days, today_text), "text/csv; charset=utf-8");
     res.set(beast_http::field::cache_control, "no-store");
     res.set(beast_http::field::content_disposition, "attachment; filename=\"insoled-" + w.id + "-daily-" +
-                                                        core::to_string(first) + "-" + core::to_string(last) + ".csv\"");
+                                                        core::to_string(first) + "-" + core::to_string(last) +
+                                                        ".csv\"");
     return res;
   }
   if (format == export_format::fhir) {
-    auto res = make_response(req, status::ok, json_text(summaries_fhir(ew, days, today_text, now_s)),
-                             "application/fhir+json");
+    auto res =
+        make_response(req, status::ok, json_text(summaries_fhir(ew, days, today_text, now_s)), "application/fhir+json");
     res.set(beast_http::field::cache_control, "no-store");
     return res;
   }

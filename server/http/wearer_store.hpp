@@ -35,17 +35,17 @@ struct walking_overview {
   std::optional<double> today_walking_s;                   // today's (partial) summary
   std::array<std::optional<double>, 7> last_7d_walking_s;  // today-6 .. today; empty: no summary
   std::array<bool, 7> last_7d_valid{};                     // those days' `valid`
-  std::optional<double> week_walking_s;      // mean walking_s of the week's valid days
-  std::optional<double> baseline_walking_s;  // mean walking_s of the baseline's valid days
-  int invalid_days_7d = 0;                   // of today-7 .. today-1: days missing or not valid
+  std::optional<double> week_walking_s;                    // mean walking_s of the week's valid days
+  std::optional<double> baseline_walking_s;                // mean walking_s of the baseline's valid days
+  int invalid_days_7d = 0;                                 // of today-7 .. today-1: days missing or not valid
 };
 
 // The state of the moment, as the wearers list shows it.
 struct live_summary {
-  std::string link;                       // link_state's name; "unknown" when never heard of
-  std::optional<std::string> state;       // the current state's name
+  std::string link;                  // link_state's name; "unknown" when never heard of
+  std::optional<std::string> state;  // the current state's name
   std::optional<double> last_sample_t_s;
-  std::optional<double> status_age_s;     // hub: seconds since the home's last status; home: none
+  std::optional<double> status_age_s;  // hub: seconds since the home's last status; home: none
 };
 
 struct wearer_row {
@@ -57,10 +57,10 @@ struct wearer_row {
 enum class wearer_sort { name, id, walking_today, today_vs_baseline, week_vs_baseline, invalid_days, last_sample };
 
 struct wearer_list_query {
-  std::size_t limit = 100;   // 1..1000
-  std::size_t offset = 0;    // the cursor
+  std::size_t limit = 100;  // 1..1000
+  std::size_t offset = 0;   // the cursor
   wearer_sort sort = wearer_sort::name;
-  bool descending = false;   // ties and missing values: by id, missing values last either way
+  bool descending = false;  // ties and missing values: by id, missing values last either way
 };
 
 struct wearer_list_page {

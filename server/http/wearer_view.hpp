@@ -14,17 +14,17 @@
 namespace insoled::server::http {
 
 struct wearer_view {
-  std::string id;          // in every path and export row
-  std::string name;        // label
-  std::string group;       // "healthy" or "patient"
+  std::string id;     // in every path and export row
+  std::string name;   // label
+  std::string group;  // "healthy" or "patient"
   core::time_zone tz = core::time_zone::utc();
-  double lag_s = 0;        // how far the live state lags the insole (the post-filter's hold-back)
-  std::string source;      // the link's source description
+  double lag_s = 0;    // how far the live state lags the insole (the post-filter's hold-back)
+  std::string source;  // the link's source description
   // Lifetime: both must outlive the server. At home status is never null and store is null
   // without storage (sqlite_wearer_store reads through them); at the hub both are null.
   const status_board* status = nullptr;
   db::reader_pool* store = nullptr;
-  double height_m = 0;     // 0: not known
+  double height_m = 0;  // 0: not known
 };
 
 using wearer_list = std::vector<wearer_view>;

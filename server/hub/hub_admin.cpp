@@ -27,7 +27,8 @@ void check_user_name(const std::string& name) {
                   std::all_of(name.begin(), name.end(), [](char ch) {
                     return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '.' || ch == '_' || ch == '-';
                   });
-  if (!ok) throw std::invalid_argument("user names are 1-64 of a-z, 0-9, '.', '_', '-', starting with a letter or digit");
+  if (!ok)
+    throw std::invalid_argument("user names are 1-64 of a-z, 0-9, '.', '_', '-', starting with a letter or digit");
 }
 
 std::int64_t user_id_of(db::pg::connection& c, const std::string& user) {

@@ -30,7 +30,8 @@ int run_hub(const config::daemon_config& c) {
   set_log_level(c.logging.level);
   ::signal(SIGPIPE, SIG_IGN);
   if (c.hub.database_url.empty())
-    throw std::runtime_error("hub.database_url must be set (a libpq URI such as postgresql://insoled@127.0.0.1/insoled)");
+    throw std::runtime_error(
+        "hub.database_url must be set (a libpq URI such as postgresql://insoled@127.0.0.1/insoled)");
   db::pg::pool pool(c.hub.database_url, c.hub.pool_size);
   std::optional<std::string> first_password;
   std::int64_t wearers = 0;

@@ -1,7 +1,8 @@
 #include "server/hub/ingest_handler.hpp"
 
-#include <nlohmann/json.hpp>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "db/postgres/hub_records.hpp"
 #include "db/postgres/pg_transaction.hpp"
@@ -12,8 +13,8 @@ namespace insoled::server::hub {
 
 namespace {
 
-using nlohmann::json;
 using http::beast_http::status;
+using nlohmann::json;
 
 struct parsed_batch {
   std::vector<core::episode> episodes;
@@ -47,10 +48,14 @@ parsed_batch parse(const json& body, const std::string& wearer_id, std::size_t m
         throw http::bad_parameter("items", "every item needs an integer id");
       const auto id = item["id"].get<std::int64_t>();
       try {
-        if (item.contains("episode")) b.episodes.push_back(episode_from_json(item["episode"]));
-        else if (item.contains("gap")) b.gaps.push_back(gap_from_json(item["gap"]));
-        else if (item.contains("summary")) b.summaries.push_back(summary_from_json(item["summary"]));
-        else throw record_error("item: expected an episode, a gap or a summary");
+        if (item.contains("episode"))
+          b.episodes.push_back(episode_from_json(item["episode"]));
+        else if (item.contains("gap"))
+          b.gaps.push_back(gap_from_json(item["gap"]));
+        else if (item.contains("summary"))
+          b.summaries.push_back(summary_from_json(item["summary"]));
+        else
+          throw record_error("item: expected an episode, a gap or a summary");
         b.stored.push_back(id);
       } catch (const record_error& e) {
         b.rejected.push_back({{"id", id}, {"error", e.what()}});

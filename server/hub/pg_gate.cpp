@@ -88,7 +88,8 @@ std::optional<http::caller> pg_gate::session(std::string_view session_id, double
   return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {
     const auto s = db::pg::find_session(c, h);
     if (!s) return std::nullopt;
-    if (now_s >= s->last_seen_t_s + limits_.session_idle_min * 60 || now_s >= s->created_t_s + limits_.session_max_h * 3600) {
+    if (now_s >= s->last_seen_t_s + limits_.session_idle_min * 60 ||
+        now_s >= s->created_t_s + limits_.session_max_h * 3600) {
       db::pg::delete_session(c, h);
       return std::nullopt;
     }

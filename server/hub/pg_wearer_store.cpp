@@ -72,9 +72,10 @@ core::time_zone pg_wearer_store::zone(const std::string& name) {
 std::optional<http::wearer_view> pg_wearer_store::find(std::string_view id, const http::caller& who) {
   if (!who.device_wearer_id.empty()) return std::nullopt;
   const auto row = pool_.with([&](db::pg::connection& c) {
-    return c.run("SELECT id, name, group_name, tz, height_m FROM wearers w WHERE id = $1 AND ($2 OR EXISTS "
-                 "(SELECT 1 FROM assignments a WHERE a.user_id = $3 AND a.wearer_id = w.id))",
-                 std::string(id), is_admin(who), who.user_id);
+    return c.run(
+        "SELECT id, name, group_name, tz, height_m FROM wearers w WHERE id = $1 AND ($2 OR EXISTS "
+        "(SELECT 1 FROM assignments a WHERE a.user_id = $3 AND a.wearer_id = w.id))",
+        std::string(id), is_admin(who), who.user_id);
   });
   if (row.rows() == 0) return std::nullopt;
   http::wearer_view w;
@@ -105,12 +106,16 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
       "r AS (SELECT v.*, s.link, s.state, s.last_sample_t_s, s.received_t_s, d.today_s, d.week_s, d.base_s, "
       "coalesce(d.invalid_n, 7) AS invalid_n, count(*) OVER () AS total FROM v "
       "LEFT JOIN wearer_status s ON s.wearer_id = v.id LEFT JOIN d ON d.wearer_id = v.id), "
-      "p AS (SELECT * FROM r ORDER BY " + order + " LIMIT $4 OFFSET $5) "
+      "p AS (SELECT * FROM r ORDER BY " +
+      order +
+      " LIMIT $4 OFFSET $5) "
       "SELECT id, name, group_name, tz, height_m, to_char(today, 'YYYY-MM-DD'), link, state, last_sample_t_s, "
       "received_t_s, today_s, week_s, base_s, invalid_n, "
       "(SELECT string_agg(to_char(x.date, 'YYYY-MM-DD') || ' ' || x.walking_s::text || ' ' || x.valid::text, ',' "
-      "ORDER BY x.date) FROM daily_summaries x WHERE x.wearer_id = p.id AND x.date > p.today - 7 AND x.date <= p.today), "
-      "total FROM p ORDER BY " + order;
+      "ORDER BY x.date) FROM daily_summaries x WHERE x.wearer_id = p.id AND x.date > p.today - 7 AND x.date <= "
+      "p.today), "
+      "total FROM p ORDER BY " +
+      order;
   const auto r = pool_.with([&](db::pg::connection& c) {
     return c.run(sql, now_s, is_admin(who), who.user_id, static_cast<std::int64_t>(q.limit),
                  static_cast<std::int64_t>(q.offset));
@@ -139,9 +144,11 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
   }
   if (r.rows() == 0 && q.offset > 0) {  // past the end: the total still
     const auto n = pool_.with([&](db::pg::connection& c) {
-      return c.run("SELECT count(*) FROM wearers w WHERE $1 OR EXISTS (SELECT 1 FROM assignments a WHERE "
-                   "a.user_id = $2 AND a.wearer_id = w.id)",
-                   is_admin(who), who.user_id)
+      return c
+          .run(
+              "SELECT count(*) FROM wearers w WHERE $1 OR EXISTS (SELECT 1 FROM assignments a WHERE "
+              "a.user_id = $2 AND a.wearer_id = w.id)",
+              is_admin(who), who.user_id)
           .integer(0, 0);
     });
     page.total = static_cast<std::size_t>(n);
@@ -172,8 +179,13 @@ json pg_wearer_store::status(const http::wearer_view& w, double now_s) {
   json doc;
   if (s) doc = json::parse(s->status_json, nullptr, false);
   if (!s || !doc.is_object())
-    doc = {{"link", {{"state", "unknown"}}}, {"method", nullptr},    {"lag_s", nullptr}, {"samples", nullptr},
-           {"current", nullptr},             {"episode_in_progress", nullptr}, {"uptime_s", nullptr},
+    doc = {{"link", {{"state", "unknown"}}},
+           {"method", nullptr},
+           {"lag_s", nullptr},
+           {"samples", nullptr},
+           {"current", nullptr},
+           {"episode_in_progress", nullptr},
+           {"uptime_s", nullptr},
            {"version", nullptr}};
   doc["wearer_id"] = w.id;  // the hub's id (a home may call itself otherwise)
   doc["uplink"] = s ? json{{"received_t_s", s->received_t_s}, {"age_s", now_s - s->received_t_s}}

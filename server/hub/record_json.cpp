@@ -22,8 +22,7 @@ double number(const json& j, const char* where, const char* key, double lo, doub
   const auto& v = member(j, where, key);
   if (!v.is_number()) throw record_error(std::string(where) + "." + key + ": expected a number");
   const double x = v.get<double>();
-  if (!std::isfinite(x) || x < lo || x > hi)
-    throw record_error(std::string(where) + "." + key + ": out of range");
+  if (!std::isfinite(x) || x < lo || x > hi) throw record_error(std::string(where) + "." + key + ": out of range");
   return x;
 }
 
@@ -40,7 +39,8 @@ std::string text(const json& j, const char* where, const char* key, std::size_t 
   const auto& v = member(j, where, key);
   if (!v.is_string()) throw record_error(std::string(where) + "." + key + ": expected a string");
   auto s = v.get<std::string>();
-  if (s.size() > max_chars) throw record_error(std::string(where) + "." + key + ": longer than " + std::to_string(max_chars));
+  if (s.size() > max_chars)
+    throw record_error(std::string(where) + "." + key + ": longer than " + std::to_string(max_chars));
   return s;
 }
 
@@ -50,8 +50,8 @@ bool flag(const json& j, const char* where, const char* key) {
   return v.get<bool>();
 }
 
-constexpr double max_t_s = 1e11;          // year 5138: beyond it a clock is wrong
-constexpr double max_day_s = 25 * 3600.0; // a local day with a DST hour
+constexpr double max_t_s = 1e11;           // year 5138: beyond it a clock is wrong
+constexpr double max_day_s = 25 * 3600.0;  // a local day with a DST hour
 constexpr long max_count = 100000000;
 
 }  // namespace
@@ -60,10 +60,14 @@ core::episode episode_from_json(const json& j) {
   const char* w = "episode";
   core::episode e;
   const auto state = text(j, w, "state", 16);
-  if (state == "standing") e.st = core::state::standing;
-  else if (state == "walking") e.st = core::state::walking;
-  else if (state == "off_feet") e.st = core::state::off_feet;
-  else throw record_error("episode.state: expected standing, walking or off_feet");
+  if (state == "standing")
+    e.st = core::state::standing;
+  else if (state == "walking")
+    e.st = core::state::walking;
+  else if (state == "off_feet")
+    e.st = core::state::off_feet;
+  else
+    throw record_error("episode.state: expected standing, walking or off_feet");
   e.start_t_s = number(j, w, "start_t_s", 0, max_t_s);
   e.end_t_s = number(j, w, "end_t_s", 0, max_t_s);
   if (e.end_t_s < e.start_t_s) throw record_error("episode.end_t_s: before start_t_s");

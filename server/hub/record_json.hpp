@@ -5,8 +5,9 @@
 //
 // Errors: record_error, one line naming the field ("episode.end_t_s: before start_t_s").
 
-#include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode.hpp"

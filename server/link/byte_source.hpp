@@ -7,13 +7,14 @@
 // with. Lifetime: the source must outlive its pending operations; close() makes them complete
 // with operation_aborted.
 
-#include <boost/system/error_code.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
 #include <string>
+
+#include <boost/system/error_code.hpp>
 
 namespace insoled::server {
 

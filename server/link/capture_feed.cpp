@@ -20,8 +20,8 @@ boost::system::error_code capture_feed::open() {
 }
 
 bool capture_feed::next(std::vector<std::uint8_t>& out) {
-  const std::size_t limit = format_ == config::frame_format::binary ? core::binary_frame_size
-                                                                    : core::max_text_line_bytes + 2;
+  const std::size_t limit =
+      format_ == config::frame_format::binary ? core::binary_frame_size : core::max_text_line_bytes + 2;
   const std::size_t before = out.size();
   for (std::size_t i = 0; i < limit; ++i) {
     const int c = in_.get();

@@ -2,11 +2,12 @@
 // The bytes of a stream one sample at a time, for sources that pace them out themselves (replay,
 // simulator). No I/O contract beyond open(): a feed may read a file, or compute its samples.
 
-#include <boost/system/error_code.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <boost/system/error_code.hpp>
 
 namespace insoled::server {
 

@@ -19,13 +19,13 @@ enum class link_state {
 std::string_view to_string(link_state s);
 
 struct link_counters {
-  core::frame_counters frames;     // totals over every connection (lost samples, CRC errors, ...)
-  std::uint64_t connects = 0;      // sources opened
-  std::uint64_t open_failures = 0; // opens that failed, or opened links with no good frame at all
-  std::uint64_t link_downs = 0;    // links that were up and went down: end of file, error, silence
-  std::uint64_t silences = 0;      // times no good frame came for the silence timeout
-  std::uint64_t gaps = 0;          // gaps recorded (a reconnect after samples had arrived)
-  double gap_s = 0;                // their total length, s
+  core::frame_counters frames;      // totals over every connection (lost samples, CRC errors, ...)
+  std::uint64_t connects = 0;       // sources opened
+  std::uint64_t open_failures = 0;  // opens that failed, or opened links with no good frame at all
+  std::uint64_t link_downs = 0;     // links that were up and went down: end of file, error, silence
+  std::uint64_t silences = 0;       // times no good frame came for the silence timeout
+  std::uint64_t gaps = 0;           // gaps recorded (a reconnect after samples had arrived)
+  double gap_s = 0;                 // their total length, s
 };
 
 }  // namespace insoled::server

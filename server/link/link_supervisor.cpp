@@ -1,8 +1,9 @@
 #include "server/link/link_supervisor.hpp"
 
+#include <algorithm>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/error.hpp>
-#include <algorithm>
 
 #include "core/base/steady_duration.hpp"
 #include "core/base/text_buffer.hpp"
@@ -19,9 +20,8 @@ std::string seconds_text(double s) { return core::rounded_decimal(s, 2) + " s"; 
 
 }  // namespace
 
-link_supervisor::link_supervisor(boost::asio::any_io_executor executor,
-                                 std::unique_ptr<byte_source> source, const link_params& params,
-                                 link_handlers handlers, status_board& status)
+link_supervisor::link_supervisor(boost::asio::any_io_executor executor, std::unique_ptr<byte_source> source,
+                                 const link_params& params, link_handlers handlers, status_board& status)
     : executor_(executor),
       source_(std::move(source)),
       params_(params),
@@ -61,9 +61,8 @@ void link_supervisor::do_open() {
   status_.set_link(link_state::connecting);
   log(log_level::debug, "link: opening ", source_->description());
   arm_watchdog(opened_at_ + steady_duration(params_.silence_timeout_s));
-  source_->async_open([self = shared_from_this(), generation](const boost::system::error_code& ec) {
-    self->on_open(generation, ec);
-  });
+  source_->async_open(
+      [self = shared_from_this(), generation](const boost::system::error_code& ec) { self->on_open(generation, ec); });
 }
 
 void link_supervisor::on_open(std::uint64_t generation, const boost::system::error_code& ec) {
@@ -83,10 +82,10 @@ void link_supervisor::on_open(std::uint64_t generation, const boost::system::err
 }
 
 void link_supervisor::do_read(std::uint64_t generation) {
-  source_->async_read_some(buffer_, [self = shared_from_this(), generation](
-                                        const boost::system::error_code& ec, std::size_t n) {
-    self->on_read(generation, ec, n);
-  });
+  source_->async_read_some(buffer_,
+                           [self = shared_from_this(), generation](const boost::system::error_code& ec, std::size_t n) {
+                             self->on_read(generation, ec, n);
+                           });
 }
 
 void link_supervisor::fail(const boost::system::error_code& ec, const char* what) {
@@ -98,8 +97,7 @@ void link_supervisor::fail(const boost::system::error_code& ec, const char* what
   link_down(std::string(what) + " " + source_->description() + ": " + why);
 }
 
-void link_supervisor::on_read(std::uint64_t generation, const boost::system::error_code& ec,
-                              std::size_t n) {
+void link_supervisor::on_read(std::uint64_t generation, const boost::system::error_code& ec, std::size_t n) {
   if (generation != generation_ || phase_ == phase::stopped) return;
   if (ec) return fail(ec, "read");
   const double arrival_s = host_now_s();
@@ -138,8 +136,9 @@ void link_supervisor::on_frame(const core::raw_frame& f, double arrival_s) {
 
 void link_supervisor::arm_watchdog(time_point deadline) {
   watchdog_.expires_at(deadline);
-  watchdog_.async_wait([self = shared_from_this(), generation = generation_](
-                           const boost::system::error_code& ec) { self->on_watchdog(generation, ec); });
+  watchdog_.async_wait([self = shared_from_this(), generation = generation_](const boost::system::error_code& ec) {
+    self->on_watchdog(generation, ec);
+  });
 }
 
 void link_supervisor::on_watchdog(std::uint64_t generation, const boost::system::error_code& ec) {
@@ -148,8 +147,7 @@ void link_supervisor::on_watchdog(std::uint64_t generation, const boost::system:
   if (std::chrono::steady_clock::now() < deadline) return arm_watchdog(deadline);
   ++counters_.silences;
   if (phase_ != phase::up) ++counters_.open_failures;
-  link_down("no good frame from " + source_->description() + " for " +
-            seconds_text(params_.silence_timeout_s));
+  link_down("no good frame from " + source_->description() + " for " + seconds_text(params_.silence_timeout_s));
 }
 
 void link_supervisor::link_down(const std::string& why) {

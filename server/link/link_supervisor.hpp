@@ -9,8 +9,6 @@
 // called from any thread. Lifetime: every handler holds shared_from_this(), so the supervisor
 // lives until its last operation completes after stop().
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/steady_timer.hpp>
 #include <array>
 #include <chrono>
 #include <functional>
@@ -20,13 +18,16 @@
 #include <variant>
 #include <vector>
 
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/steady_timer.hpp>
+
 #include "config/daemon_config.hpp"
 #include "core/wire/binary_frame_parser.hpp"
 #include "core/wire/clock_mapper.hpp"
+#include "core/wire/device_time.hpp"
 #include "core/wire/text_frame_parser.hpp"
 #include "server/link/byte_source.hpp"
 #include "server/link/status_board.hpp"
-#include "core/wire/device_time.hpp"
 
 namespace insoled::server {
 
@@ -53,8 +54,8 @@ struct link_handlers {
 class link_supervisor : public std::enable_shared_from_this<link_supervisor> {
  public:
   // `executor` must be a strand; `source` was made on it. `status` must outlive the supervisor.
-  link_supervisor(boost::asio::any_io_executor executor, std::unique_ptr<byte_source> source,
-                  const link_params& params, link_handlers handlers, status_board& status);
+  link_supervisor(boost::asio::any_io_executor executor, std::unique_ptr<byte_source> source, const link_params& params,
+                  link_handlers handlers, status_board& status);
 
   void start();  // any thread
   void stop();   // any thread; no handler runs after the stop has been processed on the strand

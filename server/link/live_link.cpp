@@ -3,10 +3,9 @@
 namespace insoled::server {
 
 std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor executor,
-                                                std::unique_ptr<byte_source> source,
-                                                const link_params& params,
-                                                std::unique_ptr<core::sample_pipeline> pipeline,
-                                                status_board& status, sample_sink* sink) {
+                                                std::unique_ptr<byte_source> source, const link_params& params,
+                                                std::unique_ptr<core::sample_pipeline> pipeline, status_board& status,
+                                                sample_sink* sink) {
   std::shared_ptr<core::sample_pipeline> shared = std::move(pipeline);
   link_handlers handlers;
   const auto deliver = [&status, sink](std::span<const core::pipeline_sample> released) {
@@ -26,8 +25,7 @@ std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor exe
   handlers.on_gap = [sink](double start_s, double end_s) {
     if (sink) sink->on_gap(start_s, end_s);
   };
-  return std::make_shared<link_supervisor>(executor, std::move(source), params, std::move(handlers),
-                                           status);
+  return std::make_shared<link_supervisor>(executor, std::move(source), params, std::move(handlers), status);
 }
 
 }  // namespace insoled::server

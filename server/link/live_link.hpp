@@ -2,8 +2,9 @@
 // The real-time path, wired: link supervisor -> sample pipeline -> status board -> sink. Each
 // sample is classified and published on the strand as soon as its frame is parsed.
 
-#include <boost/asio/any_io_executor.hpp>
 #include <memory>
+
+#include <boost/asio/any_io_executor.hpp>
 
 #include "core/classify/sample_pipeline.hpp"
 #include "server/link/byte_source.hpp"
@@ -16,9 +17,8 @@ namespace insoled::server {
 // `executor` must be a strand; `source` made on it. `status` and `sink` (may be null) must outlive
 // the returned supervisor's last handler (i.e. until the io_context has stopped running).
 std::shared_ptr<link_supervisor> make_live_link(boost::asio::any_io_executor executor,
-                                                std::unique_ptr<byte_source> source,
-                                                const link_params& params,
-                                                std::unique_ptr<core::sample_pipeline> pipeline,
-                                                status_board& status, sample_sink* sink);
+                                                std::unique_ptr<byte_source> source, const link_params& params,
+                                                std::unique_ptr<core::sample_pipeline> pipeline, status_board& status,
+                                                sample_sink* sink);
 
 }  // namespace insoled::server

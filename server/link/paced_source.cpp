@@ -1,15 +1,15 @@
 #include "server/link/paced_source.hpp"
 
-#include <boost/asio/error.hpp>
-#include <boost/asio/post.hpp>
 #include <algorithm>
 #include <cassert>
 #include <cstring>
 
+#include <boost/asio/error.hpp>
+#include <boost/asio/post.hpp>
+
 namespace insoled::server {
 
-paced_source::paced_source(boost::asio::any_io_executor executor, std::unique_ptr<chunk_feed> feed,
-                           double period_s)
+paced_source::paced_source(boost::asio::any_io_executor executor, std::unique_ptr<chunk_feed> feed, double period_s)
     : executor_(executor),
       timer_(executor),
       feed_(std::move(feed)),

@@ -5,11 +5,12 @@
 // bursting. At the end of the feed, reads fail with boost::asio::error::eof (and finished() says
 // whether that end is for good).
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/steady_timer.hpp>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include "server/link/byte_source.hpp"
 #include "server/link/chunk_feed.hpp"
@@ -19,8 +20,7 @@ namespace insoled::server {
 class paced_source final : public byte_source {
  public:
   // `executor`: the link's strand. REQUIRES: feed not null, period_s > 0.
-  paced_source(boost::asio::any_io_executor executor, std::unique_ptr<chunk_feed> feed,
-               double period_s);
+  paced_source(boost::asio::any_io_executor executor, std::unique_ptr<chunk_feed> feed, double period_s);
 
   void async_open(open_handler h) override;
   void async_read_some(std::span<std::uint8_t> buffer, read_handler h) override;
@@ -38,7 +38,7 @@ class paced_source final : public byte_source {
   std::unique_ptr<chunk_feed> feed_;
   std::chrono::nanoseconds period_;
   std::chrono::steady_clock::time_point start_;
-  std::uint64_t index_ = 0;         // samples taken from the feed since open
+  std::uint64_t index_ = 0;          // samples taken from the feed since open
   std::vector<std::uint8_t> chunk_;  // bytes of the current sample not yet read
   std::size_t chunk_read_ = 0;
   bool open_ = false;

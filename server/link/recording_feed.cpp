@@ -5,8 +5,8 @@
 
 #include "core/daily/wall_time.hpp"
 #include "core/wire/frame_encoder.hpp"
-#include "server/base/log.hpp"
 #include "server/base/host_clock.hpp"
+#include "server/base/log.hpp"
 
 namespace insoled::server {
 
@@ -64,12 +64,15 @@ boost::system::error_code recording_feed::open() {
   if (!h.start.empty()) {
     header_start_s = core::parse_instant(h.start);
     if (!header_start_s) {
-      finished_ = path_ + ": # start: expected an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, got \"" +
+      finished_ = path_ +
+                  ": # start: expected an ISO-8601 time with Z or an offset such as 2026-12-16T08:00:00Z, got \"" +
                   h.start + "\"";
       return {EINVAL, boost::system::system_category()};
     }
   }
-  const double start_s = header_start_s ? *header_start_s : configured_start_t_s_ ? *configured_start_t_s_ : host_now_s();
+  const double start_s = header_start_s          ? *header_start_s
+                         : configured_start_t_s_ ? *configured_start_t_s_
+                                                 : host_now_s();
   timeline_start_s_ = start_s + first_t_s_;
   return {};
 }
@@ -98,8 +101,10 @@ bool recording_feed::next(std::vector<std::uint8_t>& out) {
   if (finished_ || !reader_) return false;
   if (!pending_) {
     core::recorded_sample s;
-    if (reader_->next(s)) pending_ = s;
-    else if (!end_of_pass()) return false;
+    if (reader_->next(s))
+      pending_ = s;
+    else if (!end_of_pass())
+      return false;
   }
   const core::recorded_sample s = *pending_;
   pending_.reset();

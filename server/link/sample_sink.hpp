@@ -2,8 +2,8 @@
 // Where classified samples go after the status board: the episode builder and its store (issue
 // 6) implement this. Calls come on the link's strand, in order.
 
-#include "core/wire/raw_frame.hpp"
 #include "core/classify/sample_pipeline.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::server {
 

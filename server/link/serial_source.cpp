@@ -1,12 +1,12 @@
 #include "server/link/serial_source.hpp"
 
+#include <cerrno>
 #include <fcntl.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <boost/asio/buffer.hpp>
 #include <boost/asio/post.hpp>
-#include <cerrno>
 
 namespace insoled::server {
 
@@ -27,8 +27,7 @@ speed_t speed_of(std::uint32_t baud) {
 
 }  // namespace
 
-serial_source::serial_source(boost::asio::any_io_executor executor, std::string path,
-                             std::uint32_t baud)
+serial_source::serial_source(boost::asio::any_io_executor executor, std::string path, std::uint32_t baud)
     : descriptor_(executor), path_(std::move(path)), baud_(baud) {}
 
 int serial_source::open_raw(boost::system::error_code& ec) const {
@@ -70,8 +69,6 @@ void serial_source::close() {
   descriptor_.close(ignored);
 }
 
-std::string serial_source::description() const {
-  return "serial " + path_ + " at " + std::to_string(baud_) + " baud";
-}
+std::string serial_source::description() const { return "serial " + path_ + " at " + std::to_string(baud_) + " baud"; }
 
 }  // namespace insoled::server

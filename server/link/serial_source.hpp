@@ -3,10 +3,11 @@
 // at a given baud rate, read asynchronously. A hang-up or a vanished device ends the read with an
 // error; the supervisor then closes and later reopens the same path.
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/posix/stream_descriptor.hpp>
 #include <cstdint>
 #include <string>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/posix/stream_descriptor.hpp>
 
 #include "server/link/byte_source.hpp"
 

@@ -2,10 +2,10 @@
 
 #include <memory>
 
+#include "core/base/seeded_rng.hpp"
 #include "core/sim/sim_day.hpp"
 #include "core/sim/sim_link.hpp"
 #include "core/sim/sim_measurement.hpp"
-#include "core/base/seeded_rng.hpp"
 #include "core/sim/simulator.hpp"
 
 namespace insoled::server {
@@ -46,8 +46,8 @@ class simulator_feed final : public chunk_feed {
   }
 
   std::string description() const override {
-    return std::string("simulated day (") + (group_ == core::sim_group::patient ? "patient" : "healthy") +
-           ", seed " + std::to_string(seed_) + ")";
+    return std::string("simulated day (") + (group_ == core::sim_group::patient ? "patient" : "healthy") + ", seed " +
+           std::to_string(seed_) + ")";
   }
 
  private:

@@ -1,12 +1,12 @@
 #include "server/link/source_factory.hpp"
 
+#include "core/daily/wall_time.hpp"
 #include "server/link/capture_feed.hpp"
 #include "server/link/paced_source.hpp"
 #include "server/link/recording_feed.hpp"
 #include "server/link/serial_source.hpp"
 #include "server/link/simulator_feed.hpp"
 #include "server/link/tcp_source.hpp"
-#include "core/daily/wall_time.hpp"
 
 namespace insoled::server {
 
@@ -14,20 +14,15 @@ namespace {
 
 constexpr double nominal_rate_hz = 100;  // PROTOCOL.md section 1
 
-bool is_recording(const std::string& path) {
-  return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
-}
+bool is_recording(const std::string& path) { return path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0; }
 
 }  // namespace
 
-std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor executor,
-                                              const config::daemon_config& c) {
+std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor executor, const config::daemon_config& c) {
   const auto& s = c.source;
   switch (s.kind) {
-    case config::source_kind::serial:
-      return std::make_unique<serial_source>(executor, s.path, s.baud);
-    case config::source_kind::tcp:
-      return std::make_unique<tcp_source>(executor, s.host, s.port);
+    case config::source_kind::serial: return std::make_unique<serial_source>(executor, s.path, s.baud);
+    case config::source_kind::tcp: return std::make_unique<tcp_source>(executor, s.host, s.port);
     case config::source_kind::replay: {
       std::optional<double> start_t_s;  // checked by the configuration's loader
       if (const auto w = core::parse_wall_time(s.replay_start)) start_t_s = core::to_utc_s(*w, core::time_zone::utc());
@@ -36,8 +31,7 @@ std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor execu
         feed = std::make_unique<recording_feed>(s.path, s.format, core::calibration{}, start_t_s, s.replay_loop);
       else
         feed = std::make_unique<capture_feed>(s.path, s.format, start_t_s);
-      return std::make_unique<paced_source>(executor, std::move(feed),
-                                            1.0 / (nominal_rate_hz * s.replay_speed));
+      return std::make_unique<paced_source>(executor, std::move(feed), 1.0 / (nominal_rate_hz * s.replay_speed));
     }
     case config::source_kind::simulator:
       return std::make_unique<paced_source>(executor, make_simulator_feed(c), 1.0 / nominal_rate_hz);
@@ -47,8 +41,7 @@ std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor execu
 
 link_params link_params_of(const config::daemon_config& c) {
   link_params p;
-  p.format = c.source.kind == config::source_kind::simulator ? config::frame_format::binary
-                                                             : c.source.format;
+  p.format = c.source.kind == config::source_kind::simulator ? config::frame_format::binary : c.source.format;
   p.silence_timeout_s = c.source.silence_timeout_s;
   p.backoff_initial_s = c.source.backoff_initial_s;
   p.backoff_max_s = c.source.backoff_max_s;

@@ -1,8 +1,9 @@
 #pragma once
 // The byte_source the configuration asks for: serial, tcp, replay or the built-in simulator.
 
-#include <boost/asio/any_io_executor.hpp>
 #include <memory>
+
+#include <boost/asio/any_io_executor.hpp>
 
 #include "config/daemon_config.hpp"
 #include "server/link/byte_source.hpp"
@@ -11,8 +12,7 @@
 namespace insoled::server {
 
 // `executor`: the link's strand. Throws std::runtime_error for what cannot start at all.
-std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor executor,
-                                              const config::daemon_config& c);
+std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor executor, const config::daemon_config& c);
 
 // The supervision parameters of `c.source`; the simulator always sends binary frames.
 link_params link_params_of(const config::daemon_config& c);

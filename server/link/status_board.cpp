@@ -15,8 +15,7 @@ std::string_view to_string(link_state s) {
   return "?";
 }
 
-status_board::status_board(double start_s, std::string source, std::string method)
-    : start_s_(start_s) {
+status_board::status_board(double start_s, std::string source, std::string method) : start_s_(start_s) {
   status_.source = std::move(source);
   status_.method = std::move(method);
 }
@@ -55,7 +54,8 @@ void status_board::publish(const core::pipeline_sample& s) {
 void status_board::publish_episode(const episode_event& e) {
   {
     std::lock_guard lock(mutex_);
-    if (e.what == episode_event::kind::started) status_.open_episode = e.episode;
+    if (e.what == episode_event::kind::started)
+      status_.open_episode = e.episode;
     else if (status_.open_episode && status_.open_episode->start_t_s <= e.episode.start_t_s)
       status_.open_episode.reset();
   }

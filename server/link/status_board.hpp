@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/daily/episode.hpp"
 #include "core/classify/sample_pipeline.hpp"
+#include "core/daily/episode.hpp"
 #include "server/link/link_status.hpp"
 
 namespace insoled::server {
@@ -34,10 +34,10 @@ struct status_snapshot {
   // taken meanwhile has `samples` ahead of counters.frames.frames by up to one read's frames.
   // counters.frames.frames == N therefore implies that N samples were published and listened to.
   link_counters counters;
-  std::string method;      // classifier: "ann", "tam" or "cop_w"
-  std::uint64_t samples = 0;                   // classified since start
+  std::string method;                            // classifier: "ann", "tam" or "cop_w"
+  std::uint64_t samples = 0;                     // classified since start
   std::optional<core::pipeline_sample> current;  // the latest one (state, probability, forces)
-  std::optional<core::episode> open_episode;  // the episode in progress, as it was when it started
+  std::optional<core::episode> open_episode;     // the episode in progress, as it was when it started
   double uptime_s = 0;
 };
 

@@ -10,18 +10,15 @@ tcp_source::tcp_source(boost::asio::any_io_executor executor, std::string host, 
 
 void tcp_source::async_open(open_handler h) {
   closed_ = false;
-  resolver_.async_resolve(
-      host_, std::to_string(port_),
-      [this, h = std::move(h)](const boost::system::error_code& ec,
-                               const boost::asio::ip::tcp::resolver::results_type& endpoints) {
-        if (ec) return h(ec);
-        if (closed_) return h(boost::asio::error::operation_aborted);
-        boost::asio::async_connect(
-            socket_, endpoints,
-            [h](const boost::system::error_code& connect_ec, const boost::asio::ip::tcp::endpoint&) {
-              h(connect_ec);
-            });
-      });
+  resolver_.async_resolve(host_, std::to_string(port_),
+                          [this, h = std::move(h)](const boost::system::error_code& ec,
+                                                   const boost::asio::ip::tcp::resolver::results_type& endpoints) {
+                            if (ec) return h(ec);
+                            if (closed_) return h(boost::asio::error::operation_aborted);
+                            boost::asio::async_connect(socket_, endpoints,
+                                                       [h](const boost::system::error_code& connect_ec,
+                                                           const boost::asio::ip::tcp::endpoint&) { h(connect_ec); });
+                          });
 }
 
 void tcp_source::async_read_some(std::span<std::uint8_t> buffer, read_handler h) {
@@ -35,8 +32,6 @@ void tcp_source::close() {
   socket_.close(ignored);
 }
 
-std::string tcp_source::description() const {
-  return "tcp " + host_ + ":" + std::to_string(port_);
-}
+std::string tcp_source::description() const { return "tcp " + host_ + ":" + std::to_string(port_); }
 
 }  // namespace insoled::server

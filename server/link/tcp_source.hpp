@@ -2,10 +2,11 @@
 // A TCP client for Bluetooth bridges that expose the insole stream at host:port. The connect is
 // bounded by the supervisor's open timeout (it calls close()).
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/ip/tcp.hpp>
 #include <cstdint>
 #include <string>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/ip/tcp.hpp>
 
 #include "server/link/byte_source.hpp"
 

@@ -1,13 +1,14 @@
 #include "server/uplink/http_post.hpp"
 
+#include <chrono>
+#include <stdexcept>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core/flat_buffer.hpp>
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/http.hpp>
-#include <chrono>
-#include <stdexcept>
 
 namespace insoled::server::uplink {
 
@@ -20,14 +21,16 @@ post_result post_json(const hub_url& url, const std::string& path, const std::st
   if (url.tls) throw std::runtime_error("https is not supported by this build's uplink");
   asio::io_context io;
   beast::tcp_stream stream(io);
-  const auto deadline = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
+  const auto deadline =
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
   beast::error_code ec;
   asio::ip::tcp::resolver resolver(io);
   const auto endpoints = resolver.resolve(url.host, std::to_string(url.port), ec);
   if (ec) throw std::runtime_error("cannot resolve " + url.host + ": " + ec.message());
   stream.expires_after(deadline);
   stream.connect(endpoints, ec);
-  if (ec) throw std::runtime_error("cannot connect to " + url.host + ":" + std::to_string(url.port) + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot connect to " + url.host + ":" + std::to_string(url.port) + ": " + ec.message());
   bhttp::request<bhttp::string_body> req(bhttp::verb::post, url.prefix + path, 11);
   req.set(bhttp::field::host, url.host + ":" + std::to_string(url.port));
   req.set(bhttp::field::authorization, "Bearer " + bearer_token);

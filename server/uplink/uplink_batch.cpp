@@ -19,9 +19,12 @@ built_batch build_batch(const std::vector<db::outbox_entry>& entries, const std:
   json items = json::array();
   for (const auto& e : entries) {
     json item;
-    if (const auto* ep = std::get_if<core::episode>(&e.item)) item = {{"id", e.id}, {"episode", episode_json(*ep)}};
-    else if (const auto* g = std::get_if<core::gap>(&e.item)) item = {{"id", e.id}, {"gap", gap_json(*g)}};
-    else if (const auto* d = std::get_if<core::daily_summary>(&e.item)) item = {{"id", e.id}, {"summary", day_json(*d)}};
+    if (const auto* ep = std::get_if<core::episode>(&e.item))
+      item = {{"id", e.id}, {"episode", episode_json(*ep)}};
+    else if (const auto* g = std::get_if<core::gap>(&e.item))
+      item = {{"id", e.id}, {"gap", gap_json(*g)}};
+    else if (const auto* d = std::get_if<core::daily_summary>(&e.item))
+      item = {{"id", e.id}, {"summary", day_json(*d)}};
     else {
       b.vanished.emplace_back(e.id, e.version);
       continue;

@@ -1,13 +1,12 @@
 #include "config/model_file.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
-#include <functional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/temp_dir.hpp"
@@ -118,11 +117,13 @@ TEST(model_file, each_problem_has_its_one_line_message) {
   EXPECT_EQ(message_of("{\"format\": ").rfind("m.json: not valid JSON: parse error at line 1, column 12: ", 0), 0u)
       << message_of("{\"format\": ");
   EXPECT_EQ(message_of("[1, 2]"), "m.json: top level: expected an object, got array");
-  EXPECT_EQ(message_of("{\"format\": \"other\"}"), "m.json: format: expected \"insoled-model\", this is not a model file");
+  EXPECT_EQ(message_of("{\"format\": \"other\"}"),
+            "m.json: format: expected \"insoled-model\", this is not a model file");
   EXPECT_EQ(message_of(replaced(good, "\"version\": 1", "\"version\": 2")),
             "m.json: version: this is a version 2 model file; this build reads version 1");
   EXPECT_EQ(message_of(replaced(good, "\"group\"", "\"grup\"")), "m.json: group: missing");
-  EXPECT_EQ(message_of(replaced(good, "\"b2\": -0.3", "\"b2\": \"x\"")), "m.json: ann.b2: expected a number, got string");
+  EXPECT_EQ(message_of(replaced(good, "\"b2\": -0.3", "\"b2\": \"x\"")),
+            "m.json: ann.b2: expected a number, got string");
   EXPECT_EQ(message_of(replaced(good, "\"input_scale\": [\n   2.0,", "\"input_scale\": [")),
             "m.json: ann.input_scale: expected 10 numbers, got 9");
   EXPECT_EQ(message_of(replaced(good, "\"window_n\": 12", "\"window_n\": 0")),
@@ -146,7 +147,8 @@ TEST(model_file, files_from_before_the_bridge_and_the_cop_w_factors_still_load) 
   auto j = nlohmann::json::parse(config::model_to_json(sample_model()));
   ASSERT_EQ(j["off_feet"].erase("learn_blocks"), 1u);
   for (const char* method : {"tam", "cop_w", "ann"})
-    for (const char* key : {"bridge_samples", "bridge_confirm_samples"}) ASSERT_EQ(j["post_filters"][method].erase(key), 1u);
+    for (const char* key : {"bridge_samples", "bridge_confirm_samples"})
+      ASSERT_EQ(j["post_filters"][method].erase(key), 1u);
   ASSERT_EQ(j["cop_w"].erase("factors"), 1u);
   const auto m = config::parse_model(j.dump(), "m.json");
   EXPECT_EQ(m.ann_filter.bridge_samples, 0u);
@@ -174,7 +176,8 @@ TEST(model_file, the_stop_advance_round_trips_and_is_none_in_older_files) {
   EXPECT_EQ(back.cop_w_filter.stop_advance_samples, 60u);
   EXPECT_EQ(back.ann_filter.stop_advance_samples, 0u);
   auto j = nlohmann::json::parse(config::model_to_json(m));
-  for (const char* method : {"tam", "cop_w", "ann"}) ASSERT_EQ(j["post_filters"][method].erase("stop_advance_samples"), 1u);
+  for (const char* method : {"tam", "cop_w", "ann"})
+    ASSERT_EQ(j["post_filters"][method].erase("stop_advance_samples"), 1u);
   EXPECT_EQ(config::parse_model(j.dump(), "m.json").cop_w_filter.stop_advance_samples, 0u);
   j["post_filters"]["cop_w"]["stop_advance_samples"] = 1001;
   EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.cop_w.stop_advance_samples: expected at most 1000");
@@ -217,8 +220,9 @@ TEST(model_file, every_field_out_of_range_or_of_an_unknown_name_is_refused_with_
             "m.json: off_feet.fraction: expected a number between 0 and 1, got 5");
   EXPECT_EQ(with([](auto& k) { k["tam"]["left_th_n"] = -3; }),
             "m.json: tam.left_th_n: expected a number between 0 and 1023500, got -3");
-  EXPECT_EQ(with([](auto& k) { k["post_filters"]["ann"]["min_duration_samples"] = 1000000000; }),
-            "m.json: post_filters.ann.min_duration_samples: expected a whole number between 1 and 1000, got 1000000000");
+  EXPECT_EQ(
+      with([](auto& k) { k["post_filters"]["ann"]["min_duration_samples"] = 1000000000; }),
+      "m.json: post_filters.ann.min_duration_samples: expected a whole number between 1 and 1000, got 1000000000");
   EXPECT_EQ(with([](auto& k) { k["ann"]["inputs"] = {"x"}; }).rfind("m.json: ann.inputs: expected [\"", 0), 0u);
   EXPECT_EQ(with([](auto& k) { k["group"] = "alien"; }),
             "m.json: group: expected \"healthy\" or \"patient\", got \"alien\"");

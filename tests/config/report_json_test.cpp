@@ -1,8 +1,8 @@
 #include "config/report_json.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 using namespace insoled;
 

@@ -1,10 +1,10 @@
 // The cleaning rules and the summaries' validity from the configuration: each key, set in a file
 // or by --set, changes what the episode builder and the day summarizer make of the same stream.
-#include <gtest/gtest.h>
-
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "config/config_loader.hpp"
 #include "core/daily/activity_record.hpp"
@@ -35,7 +35,9 @@ struct key_case {
 std::vector<key_case> key_cases() {
   std::vector<key_case> out;
   auto add = [&](std::string key, std::string json, std::string value, episode_stream& s, std::size_t d,
-                 std::size_t c) { out.push_back({std::move(key), std::move(json), std::move(value), s.samples(), d, c}); };
+                 std::size_t c) {
+    out.push_back({std::move(key), std::move(json), std::move(value), s.samples(), d, c});
+  };
   {  // a 3.5 s stop inside a walk: absorbed (needs 4 s), its own episode from 3.2 s
     episode_stream s;
     s.run(state::walking, 20).run(state::standing, 3.5).run(state::walking, 20);
@@ -58,7 +60,10 @@ std::vector<key_case> key_cases() {
   }
   {  // 0.3 s of walking inside a 4.5 s stop: a flicker (settle 0.5 s), the end of the stop at 0.2 s
     episode_stream s;
-    s.run(state::walking, 20).run(state::standing, 2).run(state::walking, 0.3).run(state::standing, 2.5)
+    s.run(state::walking, 20)
+        .run(state::standing, 2)
+        .run(state::walking, 0.3)
+        .run(state::standing, 2.5)
         .run(state::walking, 20);
     add("episodes.settle_s", R"({"episodes": {"settle_s": 0.2}})", "0.2", s, 3, 1);
   }
@@ -94,9 +99,10 @@ TEST(rules_config, valid_min_coverage_h_decides_which_days_are_valid) {
   episode_stream s;
   s.run(state::standing, 3600);  // one hour of data
   const auto defaults = record_of(s.samples(), config::load_config(std::nullopt));
-  const auto half_hour =
-      record_of(s.samples(), config::load_config(dir.write("c.json", R"({"summaries": {"valid_min_coverage_h": 0.5}})")));
-  const auto two_hours = record_of(s.samples(), config::load_config(std::nullopt, {"summaries.valid_min_coverage_h=2"}));
+  const auto half_hour = record_of(
+      s.samples(), config::load_config(dir.write("c.json", R"({"summaries": {"valid_min_coverage_h": 0.5}})")));
+  const auto two_hours =
+      record_of(s.samples(), config::load_config(std::nullopt, {"summaries.valid_min_coverage_h=2"}));
   ASSERT_EQ(defaults.days.size(), 1u);
   EXPECT_FALSE(defaults.days[0].valid);  // 10 h needed
   ASSERT_EQ(half_hour.days.size(), 1u);

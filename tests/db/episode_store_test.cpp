@@ -1,12 +1,12 @@
 #include "db/episode_store.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <random>
 #include <stdexcept>
+
+#include <gtest/gtest.h>
 
 #include "core/daily/time_zone.hpp"
 #include "db/raw_minute_codec.hpp"
@@ -46,8 +46,9 @@ constexpr double t0 = 1'780'000'000.0;
 void make_old_file(const std::string& path, int version, const std::string& more_sql = "") {
   db::connection c(path);
   db::migrate(c, version);
-  c.exec("INSERT INTO episodes (state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
-         "VALUES (1, 100.0, 160.0, 100, 'tam', 0.9, 0, 0)");
+  c.exec(
+      "INSERT INTO episodes (state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, cut_short) "
+      "VALUES (1, 100.0, 160.0, 100, 'tam', 0.9, 0, 0)");
   if (!more_sql.empty()) c.exec(more_sql);
   EXPECT_EQ(c.user_version(), version);
 }
@@ -126,9 +127,8 @@ TEST(episode_store, episodes_and_gaps_round_trip_by_time_range) {
   auto cut = ep(state::off_feet, t0 + 30, t0 + 40);
   cut.cut_short = true;
   cut.gap_s = 2.5;
-  const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10),
-                                          ep(state::walking, t0 + 10, t0 + 30, 40), cut,
-                                          core::gap{t0 + 40, t0 + 100}};
+  const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10), ep(state::walking, t0 + 10, t0 + 30, 40),
+                                          cut, core::gap{t0 + 40, t0 + 100}};
   store.write(items);
   const auto all = store.episodes_between(t0, t0 + 1000);
   ASSERT_EQ(all.size(), 3u);
@@ -338,7 +338,8 @@ TEST(episode_store, an_episode_over_stored_time_is_left_out_and_counted_not_stor
   EXPECT_EQ(again.refused_gaps, 1u);
   ASSERT_TRUE(again.first_refused);
   EXPECT_EQ(again.first_refused->start_t_s, t0);
-  const std::vector<db::store_item> back = {ep(state::off_feet, t0 + 190, t0 + 260), ep(state::walking, t0 + 260, t0 + 300)};
+  const std::vector<db::store_item> back = {ep(state::off_feet, t0 + 190, t0 + 260),
+                                            ep(state::walking, t0 + 260, t0 + 300)};
   EXPECT_EQ(store.write(back).refused_episodes, 1u);
   const auto eps = store.episodes_between(0, 1e12);
   ASSERT_EQ(eps.size(), 4u);  // the day's three, and the walk after it

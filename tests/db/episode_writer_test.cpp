@@ -1,18 +1,17 @@
 #include "db/episode_writer.hpp"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <fcntl.h>
 #include <mutex>
 #include <random>
+#include <signal.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "core/daily/episode_builder.hpp"
 #include "db/episode_recorder.hpp"
@@ -22,10 +21,10 @@
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
+using core::state;
 using test::fast_options;
 using test::log_lines;
 using test::wait_for;
-using core::state;
 
 namespace {
 
@@ -100,7 +99,8 @@ TEST(episode_writer, full_disk_is_reported_and_stored_data_stays_intact) {
   const auto path = dir.file("a.db");
   log_lines log;
   auto o = fast_options(log);
-  o.store.max_size_bytes = 160 * 1024;  // the schema (about 25 pages of 4 KiB) and the episodes fit; 320 KB of raw minutes do not
+  o.store.max_size_bytes =
+      160 * 1024;  // the schema (about 25 pages of 4 KiB) and the episodes fit; 320 KB of raw minutes do not
   {
     db::episode_writer w(path, o);
     for (int i = 0; i < 20; ++i) w.submit(db::store_item{ep(state::standing, t0 + i, t0 + i + 1)});
@@ -198,8 +198,7 @@ TEST(episode_writer, kill_9_during_ingest_loses_at_most_the_last_seconds) {
     if (pid == 0) run_child(path);
     std::this_thread::sleep_for(std::chrono::milliseconds(run_ms(rng)));
     ASSERT_EQ(::kill(pid, SIGKILL), 0);
-    const double killed_t =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    const double killed_t = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFSIGNALED(status));

@@ -20,7 +20,7 @@ TEST(learnt_state_store, keeps_one_state_per_file_under_its_identity) {
   EXPECT_EQ(db::load_learnt_state(c, "wearer a"), l);
   EXPECT_FALSE(db::load_learnt_state(c, "wearer b"));  // another wearer or insole: afresh
   core::wearer_learnt none;
-  db::save_learnt_state(c, "wearer b", none, 200);     // replaces the row
+  db::save_learnt_state(c, "wearer b", none, 200);  // replaces the row
   EXPECT_FALSE(db::load_learnt_state(c, "wearer a"));
   EXPECT_EQ(db::load_learnt_state(c, "wearer b"), none);
 }

@@ -1,7 +1,8 @@
+#include "db/outbox.hpp"
+
 #include <gtest/gtest.h>
 
 #include "db/episode_store.hpp"
-#include "db/outbox.hpp"
 #include "db/schema.hpp"
 #include "db/summary_table.hpp"
 #include "db/transaction.hpp"

@@ -2,13 +2,13 @@
 // and rows that are not well formed.
 #include "db/raw_minute_codec.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <random>
+
+#include <gtest/gtest.h>
 
 using namespace insoled;
 using db::raw_sample;
@@ -37,10 +37,11 @@ std::vector<raw_sample> minute_of_samples() {
     raw_sample s;
     s.t_s = t;
     for (std::size_t k = 0; k < s.adc.size(); ++k) {
-      const double v = 2000 + 1900 * std::sin(2 * std::numbers::pi * (i * 0.01 + 0.1 * static_cast<double>(k))) + noise(rng);
+      const double v =
+          2000 + 1900 * std::sin(2 * std::numbers::pi * (i * 0.01 + 0.1 * static_cast<double>(k))) + noise(rng);
       s.adc[k] = static_cast<std::uint16_t>(std::clamp(v, 0.0, 4095.0));
     }
-    s.adc[3] = 0;          // an unloaded sensor
+    s.adc[3] = 0;                     // an unloaded sensor
     if (i % 7 == 0) s.adc[9] = 4095;  // a saturated one
     out.push_back(s);
     t += 0.01 * (1 + 150e-6);
@@ -107,7 +108,7 @@ TEST(raw_minute_codec, a_gap_is_one_correction_of_its_length) {
   samples[2].adc.fill(4095);
   const auto data = encode(samples);
   EXPECT_EQ(at<std::uint32_t>(data, 17), 1u);
-  EXPECT_EQ(at<std::uint32_t>(data, 41), 2u);                      // at sample 2
+  EXPECT_EQ(at<std::uint32_t>(data, 41), 2u);        // at sample 2
   EXPECT_EQ(at<std::int32_t>(data, 45), 4'990'000);  // beyond the nominal period
   const auto back = db::decode_raw_minute(data);
   ASSERT_TRUE(back);
@@ -158,9 +159,19 @@ TEST(raw_minute_codec, rows_that_are_not_well_formed_decode_to_nothing) {
       {"empty", {}},
       {"header only half there", std::vector<std::byte>(good.begin(), good.begin() + 20)},
       {"truncated by one byte", std::vector<std::byte>(good.begin(), good.end() - 1)},
-      {"a trailing byte", [&] { auto d = good; d.push_back(std::byte{0}); return d; }()},
+      {"a trailing byte",
+       [&] {
+         auto d = good;
+         d.push_back(std::byte{0});
+         return d;
+       }()},
       {"another format", with(0, std::byte{2})},
-      {"no samples", [&] { auto d = good; std::memset(d.data() + 9, 0, 4); return d; }()},
+      {"no samples",
+       [&] {
+         auto d = good;
+         std::memset(d.data() + 9, 0, 4);
+         return d;
+       }()},
       {"a first count above 4095", with(22, std::byte{0x10})},
       {"a correction index beyond the samples", with(41 + 2, std::byte{1})},
       {"a width above 13", with(41 + 8, std::byte{0xff})},
@@ -180,8 +191,8 @@ TEST(raw_minute_codec, corrupted_rows_decode_to_nothing_or_to_counts_in_range) {
   for (int trial = 0; trial < 3000; ++trial) {
     auto d = good;
     switch (how(rng)) {
-      case 0: d[where(rng)] = static_cast<std::byte>(value(rng)); break;     // a byte changed
-      case 1: d.resize(where(rng)); break;                                     // truncated
+      case 0: d[where(rng)] = static_cast<std::byte>(value(rng)); break;                            // a byte changed
+      case 1: d.resize(where(rng)); break;                                                          // truncated
       default: d.insert(d.begin() + static_cast<std::ptrdiff_t>(where(rng)), std::byte{0}); break;  // one more
     }
     const auto back = db::decode_raw_minute(d);

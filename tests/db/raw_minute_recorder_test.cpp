@@ -2,9 +2,9 @@
 // bound on the raw minutes a failing database can make the writer hold.
 #include "db/raw_minute_recorder.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "db/episode_store.hpp"
 #include "tests/db/writer_test_support.hpp"
@@ -20,7 +20,8 @@ const double m0 = std::floor(1'780'000'000.0 / 60) * 60;  // a minute boundary
 
 core::adc_array counts(int i) {
   core::adc_array a;
-  for (std::size_t k = 0; k < a.size(); ++k) a[k] = static_cast<std::uint16_t>((i * 7 + static_cast<int>(k) * 300) % 4096);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    a[k] = static_cast<std::uint16_t>((i * 7 + static_cast<int>(k) * 300) % 4096);
   return a;
 }
 

@@ -3,11 +3,11 @@
 // rows round-trip, a user's removal takes its sessions and tokens with it.
 #include "db/user_store.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <atomic>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "db/access_log_store.hpp"
 #include "db/connection.hpp"

@@ -7,16 +7,17 @@
 //
 // Checked on every input: no crash, no sanitizer report, no exception out of the handler, and an
 // answer that serialises as HTTP with a status from 100 to 599 whose JSON error body parses.
-#include <boost/beast/core/flat_buffer.hpp>
-#include <boost/beast/http.hpp>
-#include <boost/beast/websocket/rfc6455.hpp>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <unistd.h>
+
+#include <boost/beast/core/flat_buffer.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket/rfc6455.hpp>
+#include <nlohmann/json.hpp>
 
 #include "db/episode_store.hpp"
 #include "db/reader_pool.hpp"
@@ -41,7 +42,8 @@ class fuzz_gate final : public server::http::access_gate {
     return real_.login(u, p, a, t);
   }
   std::optional<server::http::caller> session(std::string_view id, double t) override {
-    if (id == "fuzz-session") return server::http::caller{1, "root", server::http::caller_role::admin, std::nullopt, "fuzz-csrf"};
+    if (id == "fuzz-session")
+      return server::http::caller{1, "root", server::http::caller_role::admin, std::nullopt, "fuzz-csrf"};
     return real_.session(id, t);
   }
   void logout(std::string_view id) override { real_.logout(id); }
@@ -88,9 +90,9 @@ struct world {
     board = std::make_unique<server::status_board>(now_s - 100, "fuzz", "ann");
     cfg.web_root = std::string(INSOLED_SOURCE_DIR) + "/web";
     cfg.requests_per_s_per_token = 1e9;  // the limiter would answer 429 to most inputs
-    cfg.summaries_cache_s = 0;          // every input reaches the store and the writer
-    wearers.push_back({"w-fuzz_1", "Fuzz Wearer", "patient", core::time_zone::utc(), 0.69, "fuzz", board.get(),
-                       readers.get()});
+    cfg.summaries_cache_s = 0;           // every input reaches the store and the writer
+    wearers.push_back(
+        {"w-fuzz_1", "Fuzz Wearer", "patient", core::time_zone::utc(), 0.69, "fuzz", board.get(), readers.get()});
     handler = std::make_unique<server::http::request_handler>(cfg, wearers, gate.get(), "fuzz", [] { return now_s; });
   }
   ~world() {

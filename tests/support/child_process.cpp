@@ -1,13 +1,12 @@
 #include "tests/support/child_process.hpp"
 
+#include <cerrno>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <stdexcept>
 
 #include "tests/support/process.hpp"
 
@@ -52,8 +51,8 @@ void child_process::read_available(int timeout_ms) {
 bool child_process::wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (err_.find(needle) == std::string::npos) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || err_fd_ < 0) return false;
     read_available(static_cast<int>(left.count()));
   }
@@ -70,8 +69,8 @@ std::optional<int> child_process::wait(std::chrono::milliseconds timeout) {
   for (;;) {
     const pid_t r = ::waitpid(pid_, &status, WNOHANG);
     if (r == pid_) break;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       ::kill(pid_, SIGKILL);
       ::waitpid(pid_, &status, 0);

@@ -3,11 +3,10 @@
 // test waits for a line to appear (with a time bound), signals it and waits for its exit (killed
 // with SIGKILL when the bound runs out, and always reaped by the destructor).
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <optional>
 #include <string>
+#include <sys/types.h>
 #include <vector>
 
 namespace insoled::test {

@@ -1,21 +1,20 @@
 #include "tests/support/postgres_server.hpp"
 
 #include <arpa/inet.h>
+#include <cctype>
+#include <cstdlib>
 #include <fcntl.h>
+#include <fstream>
 #include <libpq-fe.h>
 #include <netinet/in.h>
 #include <pwd.h>
 #include <signal.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cctype>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #include "tests/support/process.hpp"
@@ -65,8 +64,10 @@ postgres_server::postgres_server() {
   as_postgres_ = ::geteuid() == 0;
   if (as_postgres_) {
     const passwd* pw = ::getpwnam("postgres");
-    if (!pw) throw std::runtime_error("postgres_server: running as root and there is no postgres user "
-                                      "(install Debian's postgresql: scripts/install-deps.sh)");
+    if (!pw)
+      throw std::runtime_error(
+          "postgres_server: running as root and there is no postgres user "
+          "(install Debian's postgresql: scripts/install-deps.sh)");
     if (::chown(dir_.c_str(), pw->pw_uid, pw->pw_gid) != 0)
       throw std::runtime_error("postgres_server: cannot chown " + dir_.string());
   }
@@ -96,12 +97,12 @@ std::string postgres_server::url(const std::string& dbname) const {
 
 void postgres_server::start() {
   if (pid_ > 0) return;
-  const auto argv = as_user(as_postgres_,
-                            {bin_dir + "/postgres", "-D", (dir_ / "data").string(), "-k", dir_.string(), "-p",
-                             std::to_string(port_), "-c", "listen_addresses=127.0.0.1", "-c", "fsync=off",
-                             "-c", "synchronous_commit=off", "-c", "full_page_writes=off", "-c",
-                             "max_connections=200", "-c", "shared_buffers=64MB"},
-                            true);
+  const auto argv =
+      as_user(as_postgres_,
+              {bin_dir + "/postgres", "-D", (dir_ / "data").string(), "-k", dir_.string(), "-p", std::to_string(port_),
+               "-c", "listen_addresses=127.0.0.1", "-c", "fsync=off", "-c", "synchronous_commit=off", "-c",
+               "full_page_writes=off", "-c", "max_connections=200", "-c", "shared_buffers=64MB"},
+              true);
   const std::string log = (dir_ / "postgres.log").string();
   pid_ = ::fork();
   if (pid_ < 0) throw std::runtime_error("postgres_server: fork failed");
@@ -118,7 +119,8 @@ void postgres_server::start() {
 
 void postgres_server::wait_ready(std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  const std::string conninfo = "host=127.0.0.1 port=" + std::to_string(port_) + " user=insoled dbname=postgres connect_timeout=2";
+  const std::string conninfo =
+      "host=127.0.0.1 port=" + std::to_string(port_) + " user=insoled dbname=postgres connect_timeout=2";
   for (;;) {
     if (PQping(conninfo.c_str()) == PQPING_OK) return;
     int status = 0;
@@ -160,7 +162,8 @@ void postgres_server::kill_hard() {
   // The postmaster's children notice it is gone and exit; a new one refuses to start while they
   // hold the shared memory, so wait (bounded) until the port is free of them.
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  const std::string conninfo = "host=127.0.0.1 port=" + std::to_string(port_) + " user=insoled dbname=postgres connect_timeout=1";
+  const std::string conninfo =
+      "host=127.0.0.1 port=" + std::to_string(port_) + " user=insoled dbname=postgres connect_timeout=1";
   while (PQping(conninfo.c_str()) != PQPING_NO_RESPONSE && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(20ms);
 }

@@ -9,12 +9,11 @@
 // server gets SIGKILL too (setpriv --pdeathsig), so no test leaves one behind.
 // Threading: one thread.
 
-#include <sys/types.h>
-
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <sys/types.h>
 
 namespace insoled::test {
 

@@ -2,12 +2,12 @@
 // One private PostgreSQL server for the whole test program (started on first use, stopped at
 // exit by the gtest environment) and a fresh database per test.
 
-#include <gtest/gtest.h>
-
 #include <atomic>
 #include <cctype>
 #include <memory>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "tests/support/postgres_server.hpp"
 

@@ -51,19 +51,31 @@ inline core::recording synthetic_gait(const gait_shape& g, const std::string& na
       double f[5];
       if (!walking) {
         const double sway = 0.1 * std::sin(2 * std::numbers::pi * 0.3 * t + foot);
-        f[0] = 5 * (1 + sway); f[1] = 8 * (1 + sway); f[2] = 5; f[3] = 4; f[4] = 13 * (1 - sway);
+        f[0] = 5 * (1 + sway);
+        f[1] = 8 * (1 + sway);
+        f[2] = 5;
+        f[3] = 4;
+        f[4] = 13 * (1 - sway);
       } else {
         double phase = std::fmod((t - g.stand_s) / g.stride_s + 0.5 * foot, 1.0);
         if (phase < 0.6) {
           const double u = phase / 0.6;  // heel to toe over stance
           const double load = 70 * std::sin(std::numbers::pi * u) + 20;
-          f[4] = load * (1 - u) * 0.6; f[3] = load * 0.1; f[2] = load * 0.1;
-          f[1] = load * u * 0.4; f[0] = load * u * 0.3;
+          f[4] = load * (1 - u) * 0.6;
+          f[3] = load * 0.1;
+          f[2] = load * 0.1;
+          f[1] = load * u * 0.4;
+          f[0] = load * u * 0.3;
         } else {
-          f[0] = g.shuffle_n; f[1] = 0; f[2] = 0; f[3] = 0; f[4] = 0;
+          f[0] = g.shuffle_n;
+          f[1] = 0;
+          f[2] = 0;
+          f[3] = 0;
+          f[4] = 0;
         }
       }
-      for (int k = 0; k < 5; ++k) x.force_n[static_cast<std::size_t>(foot * 5 + k)] = std::max(0.0, f[k] + 0.2 * noise());
+      for (int k = 0; k < 5; ++k)
+        x.force_n[static_cast<std::size_t>(foot * 5 + k)] = std::max(0.0, f[k] + 0.2 * noise());
     }
     r.samples.push_back(x);
   }

@@ -1,9 +1,9 @@
 // ApEn of 10,000 samples with m = 2, r = 0.2 SD (target < 50 ms), against the naive O(N^2 m)
 // double loop.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "core/classify/apen.hpp"
 

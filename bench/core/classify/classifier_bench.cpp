@@ -65,7 +65,8 @@ bench_inputs make_inputs(GrfFn grf_n) {
   for (std::size_t k = 0; k < in.f.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
     const float load = grf_n(k, x(0, i));
-    in.f[k] = {load, load / 2, load / 2, x(1, i), x(2, i), x(3, i), x(4, i), x(5, i), x(6, i), x(7, i), x(8, i), x(9, i)};
+    in.f[k] = {load,    load / 2, load / 2, x(1, i), x(2, i), x(3, i),
+               x(4, i), x(5, i),  x(6, i),  x(7, i), x(8, i), x(9, i)};
   }
   return in;
 }

@@ -5,6 +5,8 @@
 //   usage: cop_w_ceiling MODEL.json LOWPASS_HZ,... WINDOW_N,...
 //   e.g.   cop_w_ceiling /tmp/p.json 1.5,2,3 10,20
 // The model's provenance names the test recordings (paths as given to `insoled train`).
+#include "core/classify/cop_w_ceiling.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -13,7 +15,6 @@
 #include <vector>
 
 #include "config/model_file.hpp"
-#include "core/classify/cop_w_ceiling.hpp"
 #include "core/recording/recording_reader.hpp"
 
 using namespace insoled;
@@ -50,13 +51,14 @@ int main(int argc, char** argv) try {
   for (std::size_t bridge : {0, 30, 60, 100})
     for (std::size_t d : {1, 2, 3, 5, 10, 20, 30})
       o.filter_grid.push_back({0.0, d, bridge, bridge > 0 ? std::size_t{10} : std::size_t{0}});
-  std::printf("%zu test recordings of %s; threshold, factors and post-filter chosen on them (oracle)\n",
-              recs.size(), argv[1]);
+  std::printf("%zu test recordings of %s; threshold, factors and post-filter chosen on them (oracle)\n", recs.size(),
+              argv[1]);
   for (const auto& p : core::cop_w_ceiling(m, recs, o))
-    std::printf("low-pass %.1f Hz, window %zu: best mean %.2f %% (standing %.2f, walking %.2f) at COP_W.TH %.1f deg/s, "
-                "min duration %zu, bridge %zu\n",
-                p.factors.lowpass_hz, p.factors.window_n, 100 * p.result.mean, 100 * p.result.standing,
-                100 * p.result.walking, p.threshold_deg_s, p.filter.min_duration_samples, p.filter.bridge_samples);
+    std::printf(
+        "low-pass %.1f Hz, window %zu: best mean %.2f %% (standing %.2f, walking %.2f) at COP_W.TH %.1f deg/s, "
+        "min duration %zu, bridge %zu\n",
+        p.factors.lowpass_hz, p.factors.window_n, 100 * p.result.mean, 100 * p.result.standing, 100 * p.result.walking,
+        p.threshold_deg_s, p.filter.min_duration_samples, p.filter.bridge_samples);
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "cop_w_ceiling: %s\n", e.what());

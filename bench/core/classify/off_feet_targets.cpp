@@ -15,19 +15,19 @@
 //          a recording or a folder of them; every data set's forces times --scale
 //   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy, sensor 0-9) in
 //          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
-#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "config/model_file.hpp"
 #include "core/classify/make_classifier.hpp"
-#include "core/recording/recording_reader.hpp"
 #include "core/insole/calibration.hpp"
+#include "core/recording/recording_reader.hpp"
 #include "core/signal/sensor_faults.hpp"
 #include "core/sim/sim_day.hpp"
 #include "core/sim/sim_sensor_fault.hpp"
@@ -38,7 +38,8 @@ using namespace insoled;
 namespace {
 
 bool print_misses = false;
-double dump_from_s = -1, dump_to_s = -1;  // --dump FROM:TO: the per-foot sums, label and decision  // --misses: each run of missed off-feet samples (after their first second)
+double dump_from_s = -1, dump_to_s = -1;  // --dump FROM:TO: the per-foot sums, label and decision  // --misses: each
+                                          // run of missed off-feet samples (after their first second)
 
 // A reference label as its PROTOCOL.md code, -1 for none.
 int code_of(std::optional<core::state> s) { return s ? static_cast<int>(*s) : -1; }
@@ -78,7 +79,8 @@ struct tally {
           ++walk_off;
           walk_off_early += s.t_s - run_start < 4.0;
           walk_off_runs += !in_run;
-          if (print_misses && !in_run) std::printf("  walking called off feet at %.2f s (%.2f s into the walk)\n", s.t_s, s.t_s - run_start);
+          if (print_misses && !in_run)
+            std::printf("  walking called off feet at %.2f s (%.2f s into the walk)\n", s.t_s, s.t_s - run_start);
           in_run = true;
         } else {
           in_run = false;
@@ -92,7 +94,8 @@ struct tally {
         if (s.t_s - run_start >= 1.0) {
           ++late;
           late_hit += p == 2;
-          if (print_misses && p != 2 && (i == 0 || static_cast<int>(pred[i - 1]) == 2 || code_of(rec.samples[i - 1].reference) != 2)) {
+          if (print_misses && p != 2 &&
+              (i == 0 || static_cast<int>(pred[i - 1]) == 2 || code_of(rec.samples[i - 1].reference) != 2)) {
             std::size_t j = i;
             double grf = 0;
             while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 2 && static_cast<int>(pred[j]) != 2) {
@@ -123,7 +126,9 @@ core::measurement_params insole(const std::string& name, double dip) {
   return m;
 }
 
-core::sim_group group_of(const std::string& g) { return g == "healthy" ? core::sim_group::healthy : core::sim_group::patient; }
+core::sim_group group_of(const std::string& g) {
+  return g == "healthy" ? core::sim_group::healthy : core::sim_group::patient;
+}
 core::patient_type kind_of(const std::string& g) {
   return g == "pd" ? core::patient_type::parkinsonian : core::patient_type::hemiparetic;
 }
@@ -144,29 +149,38 @@ int main(int argc, char** argv) try {
       if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
       return std::string(argv[++i]);
     };
-    if (a == "--model") model_path = value();
-    else if (a == "--hold-n") hold_n = std::stol(value());
-    else if (a == "--fraction") fraction = std::stod(value());
-    else if (a == "--method") method_name = value();
-    else if (a == "--unfiltered") filtered = false;
-    else if (a == "--misses") print_misses = true;
+    if (a == "--model")
+      model_path = value();
+    else if (a == "--hold-n")
+      hold_n = std::stol(value());
+    else if (a == "--fraction")
+      fraction = std::stod(value());
+    else if (a == "--method")
+      method_name = value();
+    else if (a == "--unfiltered")
+      filtered = false;
+    else if (a == "--misses")
+      print_misses = true;
     else if (a == "--fault") {
       const auto f = split(value());
       fault.kind = *core::parse_injected_fault(f.at(0));
       fault.sensor = std::stoul(f.at(1));
       if (f.size() > 2) fault.stuck_n = std::stod(f[2]);
-    }
-    else if (a == "--dump") {
+    } else if (a == "--dump") {
       const auto v = value();
       dump_from_s = std::stod(v.substr(0, v.find(':')));
       dump_to_s = std::stod(v.substr(v.find(':') + 1));
-    }
-    else if (a == "--dip") dip = std::stod(value());
-    else if (a == "--scale") scale = std::stod(value());
-    else data.push_back(a);
+    } else if (a == "--dip")
+      dip = std::stod(value());
+    else if (a == "--scale")
+      scale = std::stod(value());
+    else
+      data.push_back(a);
   }
   if (model_path.empty() || data.empty()) {
-    std::fprintf(stderr, "usage: off_feet_targets --model M.json [--hold-n N] [--method M] [--unfiltered] [--dip S] [--scale G] DATA...\n");
+    std::fprintf(stderr,
+                 "usage: off_feet_targets --model M.json [--hold-n N] [--method M] [--unfiltered] [--dip S] [--scale "
+                 "G] DATA...\n");
     return 2;
   }
   core::model m = config::load_model(model_path);
@@ -215,22 +229,27 @@ int main(int argc, char** argv) try {
         walking_samples += s.state == 1;
         if (detector.push(forces)) {
           for (std::size_t k = 0; k < core::sensor_count; ++k)
-            if (detector.faults()[k] != core::sensor_fault::none && (fault.kind == core::injected_fault::none || k != fault.sensor)) {
+            if (detector.faults()[k] != core::sensor_fault::none &&
+                (fault.kind == core::injected_fault::none || k != fault.sensor)) {
               ++alarms;
               std::printf("  alarm at %.1f s: sensor %s %s\n", s.t_s, std::string(core::sensor_names[k]).c_str(),
                           std::string(core::fault_name(detector.faults()[k])).c_str());
             }
         }
         for (std::size_t k = 0; k < core::sensor_count; ++k)
-          if (detector.faults()[k] != core::sensor_fault::none && (fault.kind == core::injected_fault::none || k != fault.sensor)) ++alarm_samples;
+          if (detector.faults()[k] != core::sensor_fault::none &&
+              (fault.kind == core::injected_fault::none || k != fault.sensor))
+            ++alarm_samples;
         if (fault.kind != core::injected_fault::none && detect_walking_s < 0 &&
             detector.faults()[fault.sensor] != core::sensor_fault::none)
           detect_walking_s = static_cast<double>(walking_samples) / 100;
       }
-      std::printf("%s: %.1f h, walking %.1f min; false alarms %zu (%.1f sensor-s); injected sensor faulty after %.1f s of walking (%s)\n",
-                  d.c_str(), std::stod(parts[2]), static_cast<double>(walking_samples) / 6000, alarms,
-                  static_cast<double>(alarm_samples) / 100, detect_walking_s,
-                  std::string(core::fault_name(detector.faults()[fault.sensor])).c_str());
+      std::printf(
+          "%s: %.1f h, walking %.1f min; false alarms %zu (%.1f sensor-s); injected sensor faulty after %.1f s of "
+          "walking (%s)\n",
+          d.c_str(), std::stod(parts[2]), static_cast<double>(walking_samples) / 6000, alarms,
+          static_cast<double>(alarm_samples) / 100, detect_walking_s,
+          std::string(core::fault_name(detector.faults()[fault.sensor])).c_str());
       std::fflush(stdout);
       continue;
     } else if (parts[0] == "day" && parts.size() == 5) {
@@ -256,11 +275,11 @@ int main(int argc, char** argv) try {
         run(core::read_recording(f));
       }
     }
-    std::printf("%s: %zu recordings; walking %zu, off feet %zu (%.3f %%; %zu in the first 4 s, %zu runs); "
-                "off-feet %zu detected %.2f %%, after 1 s %zu detected %.2f %%; standing %.2f %%, walking %.2f %%\n",
-                d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs,
-                t.off, pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand),
-                pct(t.walk_ok, t.walk));
+    std::printf(
+        "%s: %zu recordings; walking %zu, off feet %zu (%.3f %%; %zu in the first 4 s, %zu runs); "
+        "off-feet %zu detected %.2f %%, after 1 s %zu detected %.2f %%; standing %.2f %%, walking %.2f %%\n",
+        d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs, t.off,
+        pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand), pct(t.walk_ok, t.walk));
     std::fflush(stdout);
   }
   return 0;

@@ -1,9 +1,9 @@
 // Reading recordings (target: >= 150 MB/s, so that a day of 600 MB reads in a few seconds) and
 // writing them. Bytes processed are the bytes of CSV text.
-#include <benchmark/benchmark.h>
-
 #include <istream>
 #include <ostream>
+
+#include <benchmark/benchmark.h>
 
 #include "bench/core/recording/recording_bench_data.hpp"
 #include "core/recording/recording_reader.hpp"

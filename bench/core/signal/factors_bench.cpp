@@ -1,7 +1,7 @@
 // Streaming factors (METHOD.md section 1): samples per second on one core.
-#include <benchmark/benchmark.h>
-
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "core/signal/factors.hpp"
 

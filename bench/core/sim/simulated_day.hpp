@@ -47,9 +47,12 @@ class simulated_day {
     // Home days are mostly short bouts: walks of 3-20 s (70 %) or up to 10 min, standing up to
     // 3 min, off feet 30 s to 40 min.
     double len_s = 0;
-    if (seg_state_ == core::state::walking) len_s = uniform() < 0.7 ? 3 + 17 * uniform() : 20 + 580 * uniform();
-    else if (seg_state_ == core::state::standing) len_s = 3 + 177 * uniform();
-    else len_s = 30 + 2370 * uniform();
+    if (seg_state_ == core::state::walking)
+      len_s = uniform() < 0.7 ? 3 + 17 * uniform() : 20 + 580 * uniform();
+    else if (seg_state_ == core::state::standing)
+      len_s = 3 + 177 * uniform();
+    else
+      len_s = 30 + 2370 * uniform();
     left_ = static_cast<long>(len_s * 100);
     hole_ticks_ = uniform() < 0.05 ? static_cast<long>(uniform() * 1000) : 0;  // up to 10 s
     hole_at_ = left_ / 2;

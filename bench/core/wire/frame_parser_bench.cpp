@@ -2,11 +2,11 @@
 // frames corrupted, and clean text lines. A stream of 32768 samples is fed in reads of the size
 // given as the argument (4 KiB, and 61 bytes so that most reads end inside a frame), as a serial
 // reader would; frames go into a reused vector.
-#include <benchmark/benchmark.h>
-
 #include <random>
 #include <span>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "core/wire/binary_frame_parser.hpp"
 #include "core/wire/crc16.hpp"
@@ -67,14 +67,10 @@ void run(benchmark::State& st, const std::vector<std::uint8_t>& in) {
   st.SetItemsProcessed(static_cast<std::int64_t>(st.iterations() * out.size()));  // good frames
 }
 
-void bm_binary_parser_clean(benchmark::State& st) {
-  run<binary_frame_parser>(st, binary_stream(0));
-}
+void bm_binary_parser_clean(benchmark::State& st) { run<binary_frame_parser>(st, binary_stream(0)); }
 BENCHMARK(bm_binary_parser_clean)->Arg(4096)->Arg(61);
 
-void bm_binary_parser_1pct_corrupted(benchmark::State& st) {
-  run<binary_frame_parser>(st, binary_stream(100));
-}
+void bm_binary_parser_1pct_corrupted(benchmark::State& st) { run<binary_frame_parser>(st, binary_stream(100)); }
 BENCHMARK(bm_binary_parser_1pct_corrupted)->Arg(4096)->Arg(61);
 
 void bm_text_parser_clean(benchmark::State& st) { run<text_frame_parser>(st, text_stream()); }

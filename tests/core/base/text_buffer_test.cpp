@@ -1,9 +1,9 @@
 #include "core/base/text_buffer.hpp"
 
-#include <gtest/gtest.h>
-
 #include <limits>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 namespace insoled::core {
 namespace {

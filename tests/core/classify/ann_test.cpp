@@ -1,8 +1,8 @@
 #include "core/classify/ann.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "core/classify/ann_training.hpp"
 
@@ -26,7 +26,7 @@ problem make_problem(std::size_t n, unsigned seed) {
   };
   for (Eigen::Index c = 0; c < p.x.cols(); ++c) {
     for (Eigen::Index i = 0; i < 9; ++i) p.x(i, c) = u() - 0.5f;
-    p.x(0, c) = 50 + 40 * u();          // GRF, N
+    p.x(0, c) = 50 + 40 * u();  // GRF, N
     const bool walk = c % 3 == 0;
     p.x(9, c) = walk ? 130 + 500 * u() : 70 * u();  // COP_W, deg/s
     p.y[c] = walk ? 1.0f : 0.0f;
@@ -36,8 +36,15 @@ problem make_problem(std::size_t n, unsigned seed) {
 
 factor_values from_column(const Eigen::MatrixXf& x, Eigen::Index c) {
   factor_values f;
-  f.grf_n = x(0, c); f.cop_x_m = x(1, c); f.cop_y_m = x(2, c); f.cop_lx_m = x(3, c); f.cop_rx_m = x(4, c);
-  f.cop_ly_m = x(5, c); f.cop_ry_m = x(6, c); f.cop_gradient_deg = x(7, c); f.cop_dot_deg_s = x(8, c);
+  f.grf_n = x(0, c);
+  f.cop_x_m = x(1, c);
+  f.cop_y_m = x(2, c);
+  f.cop_lx_m = x(3, c);
+  f.cop_rx_m = x(4, c);
+  f.cop_ly_m = x(5, c);
+  f.cop_ry_m = x(6, c);
+  f.cop_gradient_deg = x(7, c);
+  f.cop_dot_deg_s = x(8, c);
   f.cop_w_deg_s = x(9, c);
   return f;
 }

@@ -1,11 +1,11 @@
 #include "core/classify/apen.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 
@@ -43,9 +43,7 @@ TEST(apen, constant_series_is_zero) {
   EXPECT_EQ(apen(x), 0.0);
 }
 
-TEST(apen, lcg_series_matches_the_method_test_vector) {
-  EXPECT_NEAR(apen(lcg_mod_100(300)), 1.143867614944, 1e-9);
-}
+TEST(apen, lcg_series_matches_the_method_test_vector) { EXPECT_NEAR(apen(lcg_mod_100(300)), 1.143867614944, 1e-9); }
 
 TEST(apen, fewer_than_15_samples_are_refused) {
   std::vector<double> x(14, 1.0);

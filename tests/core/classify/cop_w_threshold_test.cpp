@@ -1,9 +1,9 @@
 #include "core/classify/cop_w_threshold.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

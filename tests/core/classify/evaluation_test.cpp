@@ -1,9 +1,9 @@
 #include "core/classify/evaluation.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

@@ -1,6 +1,6 @@
-#include "core/classify/off_feet.hpp"
-
 #include <gtest/gtest.h>
+
+#include "core/classify/off_feet.hpp"
 
 using namespace insoled::core;
 
@@ -21,7 +21,9 @@ off_feet_params learning(std::size_t learn_blocks) {
 }
 
 // One sample of `load_n` shared equally by the feet (standing or sitting: no steps).
-bool push(off_feet_detector& d, double load_n, bool method_walking) { return d.push(load_n / 2, load_n / 2, method_walking); }
+bool push(off_feet_detector& d, double load_n, bool method_walking) {
+  return d.push(load_n / 2, load_n / 2, method_walking);
+}
 
 // Pushes `seconds` x 100 samples of `load_n`; true iff the last one was off feet.
 bool hold(off_feet_detector& d, double load_n, int seconds, bool method_walking = false) {

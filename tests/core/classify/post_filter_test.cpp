@@ -1,8 +1,8 @@
 #include "core/classify/post_filter.hpp"
 
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

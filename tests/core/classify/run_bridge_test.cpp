@@ -1,10 +1,10 @@
 #include "core/classify/run_bridge.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 
@@ -53,8 +53,8 @@ std::vector<state> offline(std::size_t bridge, std::size_t confirm, const std::v
     std::size_t before = i;
     while (before > 0 && out[before - 1] == out[i - 1]) --before;
     const std::size_t need = std::max<std::size_t>(confirm, 1);
-    if (i > 0 && j < in.size() && j - i < bridge && in[i] != O && out[i - 1] != O &&
-        out[i - 1] != in[i] && in[j] == out[i - 1] && after - j >= need && i - before >= need)
+    if (i > 0 && j < in.size() && j - i < bridge && in[i] != O && out[i - 1] != O && out[i - 1] != in[i] &&
+        in[j] == out[i - 1] && after - j >= need && i - before >= need)
       for (std::size_t k = i; k < j; ++k) out[k] = out[i - 1];
     i = j;
   }
@@ -164,8 +164,8 @@ std::vector<state> runs(std::initializer_list<std::pair<state, std::size_t>> par
   return out;
 }
 
-std::vector<state> advanced(std::size_t bridge, std::size_t confirm, std::size_t advance,
-                            const std::vector<state>& in, std::vector<std::size_t>* pushed_at = nullptr) {
+std::vector<state> advanced(std::size_t bridge, std::size_t confirm, std::size_t advance, const std::vector<state>& in,
+                            std::vector<std::size_t>* pushed_at = nullptr) {
   run_bridge b(bridge, confirm, advance);
   std::vector<state> out;
   for (std::size_t i = 0; i < in.size(); ++i) {

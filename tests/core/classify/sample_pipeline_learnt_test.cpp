@@ -1,8 +1,8 @@
 // What the pipeline learns about the wearer (the off-feet rule's standing load, the swing zeros)
 // can be taken out and put into a new pipeline, as the daemon does across a restart.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+
+#include <gtest/gtest.h>
 
 #include "core/classify/make_classifier.hpp"
 #include "core/classify/sample_pipeline.hpp"
@@ -56,7 +56,8 @@ TEST(sample_pipeline, what_it_learnt_goes_into_a_new_pipeline) {
   const double restored_grf = again.push_forces(rec.samples.front().force_n, 0, false).front().factors.grf_n;
   const double fresh_grf = make_pipeline(m).push_forces(rec.samples.front().force_n, 0, false).front().factors.grf_n;
   double zero_sum = 0;  // what the zeros take off (a reading never goes below 0)
-  for (std::size_t k = 0; k < sensor_count; ++k) zero_sum += std::min((*l.swing_zero_n)[k], rec.samples.front().force_n[k]);
+  for (std::size_t k = 0; k < sensor_count; ++k)
+    zero_sum += std::min((*l.swing_zero_n)[k], rec.samples.front().force_n[k]);
   EXPECT_GT(zero_sum, 5.0);
   EXPECT_NEAR(fresh_grf - restored_grf, zero_sum, 1e-9);
 }

@@ -1,12 +1,12 @@
 #include "core/classify/surrogate.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <complex>
 #include <numeric>
 #include <unsupported/Eigen/FFT>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

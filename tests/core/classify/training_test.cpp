@@ -1,9 +1,9 @@
 #include "core/classify/training.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "core/classify/make_classifier.hpp"
 #include "core/classify/sample_pipeline.hpp"
@@ -165,7 +165,8 @@ TEST(make_classifier, streaming_and_batch_paths_agree) {
     take(pipeline.finish());
     ASSERT_EQ(streamed.size(), rec.samples.size()) << method_name(method);
     EXPECT_EQ(streamed, batch) << method_name(method);
-    for (std::size_t i = 0; i < times.size(); ++i) ASSERT_EQ(times[i], rec.samples[i].t_s) << method_name(method) << " " << i;
+    for (std::size_t i = 0; i < times.size(); ++i)
+      ASSERT_EQ(times[i], rec.samples[i].t_s) << method_name(method) << " " << i;
   }
 }
 

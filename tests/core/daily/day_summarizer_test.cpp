@@ -1,10 +1,10 @@
 #include "core/daily/day_summarizer.hpp"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
 #include <iterator>
 #include <numeric>
+
+#include <gtest/gtest.h>
 
 #include "core/daily/tzif_parser.hpp"
 
@@ -90,12 +90,12 @@ TEST(day_summarizer, bout_bins_percentiles_and_sit_to_stand) {
     now += d;
   };
   add(state::off_feet, 600);
-  add(state::standing, 20);   // sit to stand
+  add(state::standing, 20);  // sit to stand
   add(state::walking, 5);
   add(state::standing, 20);
   add(state::walking, 15);
   add(state::off_feet, 100);
-  add(state::walking, 45);    // sit to stand (straight into walking)
+  add(state::walking, 45);  // sit to stand (straight into walking)
   add(state::standing, 10);
   add(state::walking, 120);
   const auto s = summarize_day(tz, {2026, 5, 1}, eps, {});
@@ -104,8 +104,8 @@ TEST(day_summarizer, bout_bins_percentiles_and_sit_to_stand) {
   EXPECT_EQ(s.bouts_10_30s, 1);
   EXPECT_EQ(s.bouts_30_60s, 1);
   EXPECT_EQ(s.bouts_ge60s, 1);
-  EXPECT_DOUBLE_EQ(s.bout_median_s, 30);             // (15 + 45) / 2
-  EXPECT_DOUBLE_EQ(s.bout_p90_s, 45 + 0.7 * 75);     // rank 2.7 of 5, 15, 45, 120
+  EXPECT_DOUBLE_EQ(s.bout_median_s, 30);          // (15 + 45) / 2
+  EXPECT_DOUBLE_EQ(s.bout_p90_s, 45 + 0.7 * 75);  // rank 2.7 of 5, 15, 45, 120
   EXPECT_DOUBLE_EQ(s.bout_longest_s, 120);
   EXPECT_EQ(s.sit_to_stand, 2);
   EXPECT_DOUBLE_EQ(s.walking_s, 185);

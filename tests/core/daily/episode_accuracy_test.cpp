@@ -1,9 +1,9 @@
 // The builder against a known truth: a two-hour stream of random bouts with a noisy classifier.
 // Issue 6's accuracy targets (walking and standing minutes within 5 %, walking bouts within
 // 10 %, steps within 5 %) must hold for the cleaning itself, before any classifier error.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "core/daily/episode_builder.hpp"
 #include "tests/core/daily/episode_stream.hpp"
@@ -21,7 +21,7 @@ TEST(episode_accuracy, cleaning_keeps_minutes_bouts_and_steps_of_a_noisy_stream)
   while (s.samples().size() < 720'000) {
     // The next state differs from the last; walks of 4-120 s, standing 5-120 s, off feet 10-600 s.
     const auto st = static_cast<state>((static_cast<int>(last) + 1 + (s.uniform() < 0.5)) % 3);
-    const double len = st == state::walking ? 4 + 116 * s.uniform()
+    const double len = st == state::walking    ? 4 + 116 * s.uniform()
                        : st == state::standing ? 5 + 115 * s.uniform()
                                                : 10 + 590 * s.uniform();
     const double len_s = std::round(len * 100) / 100;

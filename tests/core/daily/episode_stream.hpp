@@ -24,7 +24,8 @@ class episode_stream {
       core::classified_sample s;
       s.t_s = now_t_s();
       s.st = st;
-      if (flicker_ > 0 && uniform() < flicker_) s.st = static_cast<core::state>((static_cast<int>(st) + 1 + (uniform() < 0.5)) % 3);
+      if (flicker_ > 0 && uniform() < flicker_)
+        s.st = static_cast<core::state>((static_cast<int>(st) + 1 + (uniform() < 0.5)) % 3);
       s.confidence = 0.9;
       s.gap_before = gap_next_;
       gap_next_ = false;

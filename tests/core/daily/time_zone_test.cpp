@@ -1,10 +1,10 @@
 #include "core/daily/time_zone.hpp"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
 #include <iterator>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/daily/tzif_parser.hpp"
 

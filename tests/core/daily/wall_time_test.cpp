@@ -32,9 +32,9 @@ TEST(wall_time, parses_dates_times_and_offsets) {
 }
 
 TEST(wall_time, refuses_what_is_not_iso_8601) {
-  for (const char* bad : {"", "2026-13-01", "2026-02-30", "2026-01-01T24:00", "2026-01-01T10",
-                          "2026-01-01T10:00:60", "2026-01-01T10:00+2", "2026-01-01X", "yesterday",
-                          "2026-01-01T10:00:00.", "2026-01-01T10:00Zx"}) {
+  for (const char* bad :
+       {"", "2026-13-01", "2026-02-30", "2026-01-01T24:00", "2026-01-01T10", "2026-01-01T10:00:60",
+        "2026-01-01T10:00+2", "2026-01-01X", "yesterday", "2026-01-01T10:00:00.", "2026-01-01T10:00Zx"}) {
     EXPECT_FALSE(parse_wall_time(bad).has_value()) << bad;
   }
 }

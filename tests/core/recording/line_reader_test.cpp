@@ -1,10 +1,10 @@
 #include "core/recording/line_reader.hpp"
 
-#include <gtest/gtest.h>
-
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

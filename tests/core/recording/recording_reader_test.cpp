@@ -1,12 +1,12 @@
 #include "core/recording/recording_reader.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "core/recording/recording_writer.hpp"
 #include "tests/core/recording/recording_test_text.hpp"
@@ -76,10 +76,10 @@ TEST(recording_reader, accepts_crlf_line_ends) {
 }
 
 TEST(recording_reader, keeps_unknown_keys_in_extra) {
-  const auto rec = read_text("# insole-recording: 1\n# source: rig 3: left \n#site:lab\n# note:\n" +
-                             header_row_with_state);
-  EXPECT_EQ(rec.header.extra, (std::map<std::string, std::string>{
-                                  {"source", "rig 3: left"}, {"site", "lab"}, {"note", ""}}));
+  const auto rec =
+      read_text("# insole-recording: 1\n# source: rig 3: left \n#site:lab\n# note:\n" + header_row_with_state);
+  EXPECT_EQ(rec.header.extra,
+            (std::map<std::string, std::string>{{"source", "rig 3: left"}, {"site", "lab"}, {"note", ""}}));
 }
 
 TEST(recording_reader, accepts_a_missing_final_newline) {

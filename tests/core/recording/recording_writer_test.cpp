@@ -1,12 +1,12 @@
 #include "core/recording/recording_writer.hpp"
 
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <cstdint>
 #include <filesystem>
 #include <random>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 #include "core/recording/recording_reader.hpp"
 #include "tests/core/recording/recording_test_text.hpp"
@@ -36,7 +36,8 @@ void expect_bit_identical(const recording& a, const recording& b) {
     ASSERT_EQ(std::bit_cast<std::uint64_t>(a.samples[i].t_s), std::bit_cast<std::uint64_t>(b.samples[i].t_s)) << i;
     for (std::size_t k = 0; k < sensor_count; ++k)
       ASSERT_EQ(std::bit_cast<std::uint64_t>(a.samples[i].force_n[k]),
-                std::bit_cast<std::uint64_t>(b.samples[i].force_n[k])) << i << " " << k;
+                std::bit_cast<std::uint64_t>(b.samples[i].force_n[k]))
+          << i << " " << k;
     ASSERT_EQ(a.samples[i].reference, b.samples[i].reference) << i;
   }
 }
@@ -93,8 +94,8 @@ TEST(recording_writer, leaves_out_what_is_not_set) {
   rec.header.has_state_column = false;
   rec.header.fs_hz = 50;
   rec.samples.push_back({0.02, {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, state::walking});
-  EXPECT_EQ(written(rec), "# insole-recording: 1\n# fs_hz: 50\n" + header_row_without_state +
-                              "0.02,1,2,3,4,5,6,7,8,9,10\n");
+  EXPECT_EQ(written(rec),
+            "# insole-recording: 1\n# fs_hz: 50\n" + header_row_without_state + "0.02,1,2,3,4,5,6,7,8,9,10\n");
 }
 
 TEST(recording_writer, writes_the_shortest_text_that_reads_back) {
@@ -130,9 +131,10 @@ TEST(recording_writer, round_trip_without_state_column_drops_states) {
 
 TEST(recording_writer, round_trips_a_real_recording_through_a_file) {
   const auto rec = read_recording(INSOLED_SHARED_DIR "/data/real/moticon/230927_102114.csv");
-  const auto path = (std::filesystem::temp_directory_path() /
-                     ("insoled_writer_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                      ".csv")).string();
+  const auto path =
+      (std::filesystem::temp_directory_path() /
+       ("insoled_writer_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + ".csv"))
+          .string();
   write_recording(path, rec);
   const auto back = read_recording(path);
   std::filesystem::remove(path);

@@ -1,10 +1,10 @@
 #include "core/signal/factors.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 using namespace insoled::core;
 

@@ -1,7 +1,7 @@
 // measurement_params::initiation_dip_share: an insole that reads low in a walk's first strides.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+
+#include <gtest/gtest.h>
 
 #include "tests/core/sim/simulator_fixture.hpp"
 

@@ -1,12 +1,12 @@
 #include "core/sim/sim_link_faults.hpp"
 
-#include <gtest/gtest.h>
-
 #include <vector>
 
-#include "core/wire/binary_frame_parser.hpp"
+#include <gtest/gtest.h>
+
 #include "core/sim/sim_link.hpp"
 #include "core/sim/sim_trial.hpp"
+#include "core/wire/binary_frame_parser.hpp"
 
 using namespace insoled::core;
 
@@ -15,11 +15,11 @@ TEST(sim_link_faults, parses_the_spec_table) {
     const char* spec;
     bool ok;
   };
-  const row rows[] = {{"none", true},           {"bluetooth", true},       {"harsh", true},
-                      {"drop=0.01", true},      {"drop=1.5", false},       {"garble=0.1,burst=0.2:8", true},
-                      {"burst=0.1:0", false},   {"silence=30:2", true},    {"silence=30", false},
-                      {"drift=-50", true},      {"drift=x", false},        {"jitter=1", false},
-                      {"drop", false},          {"drop=0.1,,", false}};
+  const row rows[] = {{"none", true},         {"bluetooth", true},    {"harsh", true},
+                      {"drop=0.01", true},    {"drop=1.5", false},    {"garble=0.1,burst=0.2:8", true},
+                      {"burst=0.1:0", false}, {"silence=30:2", true}, {"silence=30", false},
+                      {"drift=-50", true},    {"drift=x", false},     {"jitter=1", false},
+                      {"drop", false},        {"drop=0.1,,", false}};
   for (const auto& r : rows) {
     std::string why;
     EXPECT_EQ(parse_link_fault_spec(r.spec, &why).has_value(), r.ok) << r.spec;

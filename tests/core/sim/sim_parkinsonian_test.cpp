@@ -2,11 +2,11 @@
 // as scripts/gait_stats.py measures the real gaitpdb-ga patients (GaPt*, ../shared/data/real):
 // per-foot contact phases above the recording's TAM threshold (eq. 14, per foot) inside walking.
 // The ranges are the real patients' figures (docs/simulator.md, "The Parkinsonian subtype").
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+
+#include <gtest/gtest.h>
 
 #include "tests/core/sim/simulator_fixture.hpp"
 

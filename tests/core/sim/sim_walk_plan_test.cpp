@@ -1,10 +1,11 @@
 // Turns, hesitations and the pace of a walk (core/sim_walk_plan): seeded plans and trials.
-#include <gtest/gtest.h>
+#include "core/sim/sim_walk_plan.hpp"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "core/sim/sim_trial.hpp"
-#include "core/sim/sim_walk_plan.hpp"
 
 using namespace insoled;
 
@@ -61,7 +62,8 @@ TEST(sim_walk_plan, turns_are_walking_with_long_double_support) {
   for (const auto& w : core::make_cohort(core::sim_group::healthy, 6, 11)) {
     const auto rec = core::simulate_trial(w, 1, 11, core::clean_insole(), tp);
     int changes = 0;
-    for (std::size_t i = 1; i < rec.samples.size(); ++i) changes += rec.samples[i].reference != rec.samples[i - 1].reference;
+    for (std::size_t i = 1; i < rec.samples.size(); ++i)
+      changes += rec.samples[i].reference != rec.samples[i - 1].reference;
     EXPECT_EQ(changes, 2) << w.subject;  // stand, walk (turns included), stand
     long_ones += longest_double_support_in_walking(rec) >= 0.4;
   }

@@ -1,7 +1,7 @@
 // The simulator as a sample source: determinism, the measurement chain, the noisy insole, a day.
-#include <gtest/gtest.h>
-
 #include <map>
+
+#include <gtest/gtest.h>
 
 #include "core/sim/sim_day.hpp"
 #include "core/sim/sim_episodes.hpp"

@@ -1,9 +1,9 @@
 // Realism of the paper's trials (section 2.3) on seeded cohorts: the numbers docs/simulator.md
 // quotes, checked against the paper (Tables 2 and 3) and the real recordings of ../shared/data/real.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numeric>
+
+#include <gtest/gtest.h>
 
 #include "tests/core/sim/simulator_fixture.hpp"
 
@@ -187,8 +187,7 @@ TEST(simulator_trial, no_method_is_perfect_on_standing) {
   for (const auto* data : {&healthy(), &patients()}) {
     const auto [st, wk] = cop_w_by_state(*data);
     const double th = quantile(wk, 0.05);
-    const double above =
-        static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
+    const double above = static_cast<double>(std::count_if(st.begin(), st.end(), [th](double x) { return x >= th; }));
     EXPECT_GT(above / static_cast<double>(st.size()), 0.02);
     EXPECT_LT(above / static_cast<double>(st.size()), 0.2);
   }

@@ -1,9 +1,9 @@
 // The binary parser's results do not depend on how the stream is split, and its invariants hold
 // on random and randomly corrupted streams.
-#include <gtest/gtest.h>
-
 #include <random>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/wire/binary_frame_parser.hpp"
 #include "tests/core/wire/frame_test_support.hpp"
@@ -19,10 +19,18 @@ bytes mixed_stream() {
   truncated.resize(21);
   bytes corrupted = binary(make_frame(4, 40));
   corrupted[15] ^= 0x10;
-  return cat({{0x00, 0xA5, 0x5A}, binary(make_frame(1, 10)), binary(make_frame(2, 20)), {0xA5},
-              binary(make_frame(3, 30)), corrupted, binary(make_frame(5, 50)), truncated,
-              binary(make_frame(6, 60)), binary(make_frame(0x5AA5, 0x101)),
-              binary(make_frame(0x5AA6, 0x10B)), {0xA5, 0x5A, 0x01}});
+  return cat({{0x00, 0xA5, 0x5A},
+              binary(make_frame(1, 10)),
+              binary(make_frame(2, 20)),
+              {0xA5},
+              binary(make_frame(3, 30)),
+              corrupted,
+              binary(make_frame(5, 50)),
+              truncated,
+              binary(make_frame(6, 60)),
+              binary(make_frame(0x5AA5, 0x101)),
+              binary(make_frame(0x5AA6, 0x10B)),
+              {0xA5, 0x5A, 0x01}});
 }
 
 raw_frame random_frame(test_rng& rng, std::uint16_t seq, std::uint32_t t_ms) {
@@ -74,8 +82,7 @@ TEST(binary_frame_parser, survives_random_bytes_and_accounts_for_each_one) {
       const auto b = binary(f);
       ASSERT_NE(std::search(in.begin(), in.end(), b.begin(), b.end()), in.end());
     }
-    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 50), whole)
-        << "iteration " << iter;
+    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 50), whole) << "iteration " << iter;
   }
 }
 
@@ -94,12 +101,17 @@ TEST(binary_frame_parser, delivers_every_untouched_frame_of_a_corrupted_stream) 
       const raw_frame f = random_frame(rng, seq, t_ms);
       bytes b = binary(f);
       switch (rng() % 10) {
-        case 0: b[rng() % 32] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;  // bit flip
+        case 0:
+          b[rng() % 32] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+          break;  // bit flip
         // Truncated, but not to 31 bytes: a frame missing only its last byte whose CRC high byte
         // is A5 is (rightly) accepted with the next frame's sync byte, which then loses that
         // frame; 1 in 256 such cases, too often for this test's exact expectations.
         case 1: b.resize(1 + rng() % 30); break;
-        case 2: b.insert(b.begin(), {0xA5, 0x5A}); b.erase(b.begin() + 2 + rng() % 30); break;
+        case 2:
+          b.insert(b.begin(), {0xA5, 0x5A});
+          b.erase(b.begin() + 2 + rng() % 30);
+          break;
         case 3: {  // garbage before an intact frame
           const bytes g = random_bytes(rng, rng() % 40);
           in.insert(in.end(), g.begin(), g.end());
@@ -116,13 +128,14 @@ TEST(binary_frame_parser, delivers_every_untouched_frame_of_a_corrupted_stream) 
     std::size_t next = 0;  // intact frames found so far, in order
     for (const auto& f : whole.frames) {
       lost += f.lost_before;
-      if (next < intact.size() && with_lost(f, 0) == intact[next]) ++next;
-      else ++extras;
+      if (next < intact.size() && with_lost(f, 0) == intact[next])
+        ++next;
+      else
+        ++extras;
     }
     ASSERT_EQ(next, intact.size()) << "iteration " << iter << ": an intact frame was lost";
     ASSERT_EQ(lost, c.lost_samples);
-    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 64), whole)
-        << "iteration " << iter;
+    ASSERT_EQ(feed_random_chunks<binary_frame_parser>(in, rng(), 64), whole) << "iteration " << iter;
   }
   EXPECT_LE(extras, 3u);
 }

@@ -3,9 +3,9 @@
 // random chunks.
 #include "core/wire/binary_frame_parser.hpp"
 
-#include <gtest/gtest.h>
-
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/wire/crc16.hpp"
 #include "tests/core/wire/frame_test_support.hpp"
@@ -49,56 +49,69 @@ bytes with_version(const raw_frame& f, std::uint8_t version) {
 const std::vector<parser_case> cases = {
     {"empty input", {}, {}, {}},
     {"the protocol example", binary(f1), {f1}, {.frames = 1}},
-    {"back-to-back frames", cat({binary(f0), binary(f1), binary(f2)}), {f0, f1, f2},
-     {.frames = 3}},
-    {"resyncs after leading garbage", cat({{0x00, 0x13, 0xA5, 0x00, 0x5A, 0x5A}, binary(f1)}),
-     {f1}, {.frames = 1, .bytes_skipped = 6}},
-    {"an A5 before the sync pair is skipped", cat({{0xA5}, binary(f1)}), {f1},
-     {.frames = 1, .bytes_skipped = 1}},
+    {"back-to-back frames", cat({binary(f0), binary(f1), binary(f2)}), {f0, f1, f2}, {.frames = 3}},
+    {"resyncs after leading garbage",
+     cat({{0x00, 0x13, 0xA5, 0x00, 0x5A, 0x5A}, binary(f1)}),
+     {f1},
+     {.frames = 1, .bytes_skipped = 6}},
+    {"an A5 before the sync pair is skipped", cat({{0xA5}, binary(f1)}), {f1}, {.frames = 1, .bytes_skipped = 1}},
     {"a corrupted crc drops that frame and counts the lost sample",
-     cat({binary(f0), with_byte(binary(f1), 31, 0x00), binary(f2)}), {f0, with_lost(f2, 1)},
+     cat({binary(f0), with_byte(binary(f1), 31, 0x00), binary(f2)}),
+     {f0, with_lost(f2, 1)},
      {.frames = 2, .crc_errors = 1, .bytes_skipped = 32, .lost_samples = 1}},
     {"a corrupted payload byte fails the crc",
-     cat({binary(f0), with_byte(binary(f1), 12, 0x65), binary(f2)}), {f0, with_lost(f2, 1)},
+     cat({binary(f0), with_byte(binary(f1), 12, 0x65), binary(f2)}),
+     {f0, with_lost(f2, 1)},
      {.frames = 2, .crc_errors = 1, .bytes_skipped = 32, .lost_samples = 1}},
     {"a false sync inside a good frame is not looked at",
-     cat({binary(false_sync), binary(after_false_sync)}), {false_sync, after_false_sync},
+     cat({binary(false_sync), binary(after_false_sync)}),
+     {false_sync, after_false_sync},
      {.frames = 2}},
     {"a false sync inside a truncated frame does not cost the next good frame",
-     cat({first(binary(false_sync), 20), binary(f1)}), {f1},
+     cat({first(binary(false_sync), 20), binary(f1)}),
+     {f1},
      {.frames = 1, .crc_errors = 2, .bytes_skipped = 20}},
     {"a false sync inside a corrupted frame does not cost the next good frame",
-     cat({with_byte(binary(false_sync), 20, 0xFF), binary(f1)}), {f1},
+     cat({with_byte(binary(false_sync), 20, 0xFF), binary(f1)}),
+     {f1},
      {.frames = 1, .crc_errors = 2, .bytes_skipped = 32}},
-    {"a truncated frame followed by a good one", cat({first(binary(f0), 17), binary(f1)}), {f1},
+    {"a truncated frame followed by a good one",
+     cat({first(binary(f0), 17), binary(f1)}),
+     {f1},
      {.frames = 1, .crc_errors = 1, .bytes_skipped = 17}},
-    {"a frame cut to its sync pair followed by a good one", cat({first(binary(f0), 2), binary(f1)}),
-     {f1}, {.frames = 1, .bad_version = 1, .bytes_skipped = 2}},
+    {"a frame cut to its sync pair followed by a good one",
+     cat({first(binary(f0), 2), binary(f1)}),
+     {f1},
+     {.frames = 1, .bad_version = 1, .bytes_skipped = 2}},
     {"a wrong version is dropped even with a good crc",
-     cat({with_version(f0, 2), binary(f1)}), {f1},
+     cat({with_version(f0, 2), binary(f1)}),
+     {f1},
      {.frames = 1, .bad_version = 1, .bytes_skipped = 32}},
-    {"an adc count above 4095 is out of range", cat({binary(with_adc(f0, 9, 4096)), binary(f1)}),
-     {f1}, {.frames = 1, .out_of_range = 1, .bytes_skipped = 32}},
-    {"an adc count of 4095 is in range", binary(with_adc(f1, 0, 4095)), {with_adc(f1, 0, 4095)},
-     {.frames = 1}},
+    {"an adc count above 4095 is out of range",
+     cat({binary(with_adc(f0, 9, 4096)), binary(f1)}),
+     {f1},
+     {.frames = 1, .out_of_range = 1, .bytes_skipped = 32}},
+    {"an adc count of 4095 is in range", binary(with_adc(f1, 0, 4095)), {with_adc(f1, 0, 4095)}, {.frames = 1}},
     {"seq wraps 65535 to 0 without loss",
      cat({binary(make_frame(65535, 50)), binary(make_frame(0, 60)), binary(make_frame(2, 80))}),
      {make_frame(65535, 50), make_frame(0, 60), make_frame(2, 80, 100, 1, 1)},
      {.frames = 3, .lost_samples = 1}},
     {"t_ms wraps without loss",
      cat({binary(make_frame(7, 0xFFFFFFFBu)), binary(make_frame(8, 5))}),
-     {make_frame(7, 0xFFFFFFFBu), make_frame(8, 5)}, {.frames = 2}},
+     {make_frame(7, 0xFFFFFFFBu), make_frame(8, 5)},
+     {.frames = 2}},
     {"a device restart is not a loss",
      cat({binary(make_frame(900, 9000)), binary(make_frame(0, 3))}),
-     {make_frame(900, 9000), make_frame(0, 3)}, {.frames = 2}},
-    {"a partial frame at the end waits", cat({binary(f0), first(binary(f1), 10)}), {f0},
-     {.frames = 1}, 10},
-    {"a trailing A5 waits", cat({binary(f0), {0x11, 0xA5}}), {f0},
-     {.frames = 1, .bytes_skipped = 1}, 1},
+     {make_frame(900, 9000), make_frame(0, 3)},
+     {.frames = 2}},
+    {"a partial frame at the end waits", cat({binary(f0), first(binary(f1), 10)}), {f0}, {.frames = 1}, 10},
+    {"a trailing A5 waits", cat({binary(f0), {0x11, 0xA5}}), {f0}, {.frames = 1, .bytes_skipped = 1}, 1},
     {"a run of A5 keeps only the last", bytes(100, 0xA5), {}, {.bytes_skipped = 99}, 1},
     {"a sync pair followed by too few bytes waits", {0xA5, 0x5A, 0x01}, {}, {}, 3},
-    {"reserved flag bits are passed through", binary(make_frame(1, 10, 100, 0xF0)),
-     {make_frame(1, 10, 100, 0xF0)}, {.frames = 1}},
+    {"reserved flag bits are passed through",
+     binary(make_frame(1, 10, 100, 0xF0)),
+     {make_frame(1, 10, 100, 0xF0)},
+     {.frames = 1}},
 };
 
 }  // namespace
@@ -110,8 +123,7 @@ TEST(binary_frame_parser, gives_the_frames_and_counters_of_each_table_case) {
 TEST(binary_frame_parser, accounts_for_every_byte_of_each_table_case) {
   for (const auto& c : cases) {
     const auto r = feed_whole<binary_frame_parser>(c.in);
-    EXPECT_EQ(r.counters.frames * 32 + r.counters.bytes_skipped + r.pending, c.in.size())
-        << c.legend;
+    EXPECT_EQ(r.counters.frames * 32 + r.counters.bytes_skipped + r.pending, c.in.size()) << c.legend;
     EXPECT_LE(r.pending, binary_frame_parser::max_pending_bytes) << c.legend;
   }
 }

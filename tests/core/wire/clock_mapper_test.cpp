@@ -1,10 +1,10 @@
 #include "core/wire/clock_mapper.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdint>
 #include <random>
+
+#include <gtest/gtest.h>
 
 using insoled::core::clock_mapper;
 

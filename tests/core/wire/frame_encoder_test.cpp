@@ -23,8 +23,7 @@ TEST(frame_encoder, encodes_the_protocol_example_byte_exact) {
 
 TEST(frame_encoder, protocol_example_decodes_to_its_fields) {
   raw_frame f;
-  ASSERT_EQ(decode_binary_frame(std::span<const std::uint8_t, 32>(protocol_example.data(), 32), f),
-            frame_check::good);
+  ASSERT_EQ(decode_binary_frame(std::span<const std::uint8_t, 32>(protocol_example.data(), 32), f), frame_check::good);
   EXPECT_EQ(f, make_frame(513, 123456));
 }
 
@@ -33,8 +32,7 @@ TEST(frame_encoder, leaves_lost_before_out_of_the_frame) {
 }
 
 TEST(frame_encoder, encodes_a_text_line) {
-  EXPECT_EQ(encode_text_line(make_frame(513, 123456)),
-            "513,123456,100,200,300,400,500,600,700,800,900,1000\n");
+  EXPECT_EQ(encode_text_line(make_frame(513, 123456)), "513,123456,100,200,300,400,500,600,700,800,900,1000\n");
 }
 
 TEST(frame_encoder, encodes_the_largest_values_as_text) {
@@ -42,6 +40,5 @@ TEST(frame_encoder, encodes_the_largest_values_as_text) {
   f.seq = 65535;
   f.t_ms = 4294967295u;
   f.adc.fill(4095);
-  EXPECT_EQ(encode_text_line(f),
-            "65535,4294967295,4095,4095,4095,4095,4095,4095,4095,4095,4095,4095\n");
+  EXPECT_EQ(encode_text_line(f), "65535,4294967295,4095,4095,4095,4095,4095,4095,4095,4095,4095,4095\n");
 }

@@ -1,8 +1,6 @@
 #pragma once
 // Helpers for the frame parser tests: building streams, feeding them in any split, printing.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <ostream>
@@ -11,6 +9,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/wire/frame_encoder.hpp"
 #include "core/wire/raw_frame.hpp"
@@ -25,9 +25,9 @@ inline void PrintTo(const raw_frame& f, std::ostream* os) {
 }
 
 inline void PrintTo(const frame_counters& c, std::ostream* os) {
-  *os << "{frames " << c.frames << ", crc_errors " << c.crc_errors << ", bad_version "
-      << c.bad_version << ", out_of_range " << c.out_of_range << ", bad_lines " << c.bad_lines
-      << ", bytes_skipped " << c.bytes_skipped << ", lost_samples " << c.lost_samples << '}';
+  *os << "{frames " << c.frames << ", crc_errors " << c.crc_errors << ", bad_version " << c.bad_version
+      << ", out_of_range " << c.out_of_range << ", bad_lines " << c.bad_lines << ", bytes_skipped " << c.bytes_skipped
+      << ", lost_samples " << c.lost_samples << '}';
 }
 
 }  // namespace insoled::core
@@ -53,8 +53,7 @@ inline raw_frame make_frame(std::uint16_t seq, std::uint32_t t_ms, std::uint16_t
   f.flags = flags;
   f.seq = seq;
   f.t_ms = t_ms;
-  for (std::size_t i = 0; i < f.adc.size(); ++i)
-    f.adc[i] = static_cast<std::uint16_t>(base + 100 * i);
+  for (std::size_t i = 0; i < f.adc.size(); ++i) f.adc[i] = static_cast<std::uint16_t>(base + 100 * i);
   f.lost_before = lost_before;
   return f;
 }

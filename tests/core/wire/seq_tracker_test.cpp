@@ -1,9 +1,9 @@
 #include "core/wire/seq_tracker.hpp"
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 using insoled::core::seq_tracker;
 
@@ -26,15 +26,12 @@ const std::vector<seq_case> cases = {
     {"a gap counts the missing samples", {{10, 100, 0}, {13, 130, 2}, {14, 140, 0}}},
     {"seq wraps 65535 to 0 without loss", {{65534, 0, 0}, {65535, 10, 0}, {0, 20, 0}, {1, 30, 0}}},
     {"a gap across the seq wrap", {{65534, 0, 0}, {2, 40, 3}}},
-    {"t_ms wraps without counting a restart",
-     {{7, 0xFFFFFFF6u, 0}, {8, 0, 0}, {10, 20, 1}}},
+    {"t_ms wraps without counting a restart", {{7, 0xFFFFFFF6u, 0}, {8, 0, 0}, {10, 20, 1}}},
     {"a duplicate seq is not a loss of 65535", {{5, 50, 0}, {5, 50, 0}, {6, 60, 0}}},
-    {"the clock going back is a restart, not a loss",
-     {{40000, 400000, 0}, {0, 0, 0}, {1, 10, 0}, {3, 30, 1}}},
+    {"the clock going back is a restart, not a loss", {{40000, 400000, 0}, {0, 0, 0}, {1, 10, 0}, {3, 30, 1}}},
     {"a gap longer than a whole seq cycle is recovered from the clock",
      {{100, 0, 0}, {110, (65536 + 10) * 10, 65536 + 9}}},
-    {"the clock adds no cycle when it is only a little ahead",
-     {{100, 0, 0}, {110, 30000 * 10, 9}}},
+    {"the clock adds no cycle when it is only a little ahead", {{100, 0, 0}, {110, 30000 * 10, 9}}},
     {"a slow clock never subtracts loss", {{100, 0, 0}, {200, 10, 99}}},
 };
 

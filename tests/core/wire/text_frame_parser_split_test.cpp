@@ -1,12 +1,12 @@
 // The text parser's results do not depend on how the stream is split, and on random and randomly
 // corrupted streams it agrees with a plain reference reader written differently (whole buffer,
 // split into lines, then into fields).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "core/wire/seq_tracker.hpp"
 #include "core/wire/text_frame_parser.hpp"
@@ -20,8 +20,10 @@ namespace {
 std::vector<std::string> split_fields(const std::string& s) {
   std::vector<std::string> fields(1);
   for (const char c : s) {
-    if (c == ',') fields.emplace_back();
-    else fields.back() += c;
+    if (c == ',')
+      fields.emplace_back();
+    else
+      fields.back() += c;
   }
   return fields;
 }
@@ -40,8 +42,7 @@ parse_result reference_read(const std::string& in) {
     const std::size_t size = content.size() + 1;
     if (!content.empty() && content.back() == '\r') content.pop_back();
     const auto fields = split_fields(content);
-    if (content.size() > 256 || fields.size() != 12 ||
-        !std::all_of(fields.begin(), fields.end(), all_digits)) {
+    if (content.size() > 256 || fields.size() != 12 || !std::all_of(fields.begin(), fields.end(), all_digits)) {
       ++r.counters.bad_lines;
       r.counters.bytes_skipped += size;
       continue;
@@ -149,8 +150,7 @@ TEST(text_frame_parser, agrees_with_the_reference_on_random_bytes) {
   static const std::string alphabet = "0123456789,\n\r";
   for (int iter = 0; iter < 2000; ++iter) {
     std::string s(rng() % 400, '\0');
-    for (auto& c : s)
-      c = rng() % 10 == 0 ? static_cast<char>(rng()) : alphabet[rng() % alphabet.size()];
+    for (auto& c : s) c = rng() % 10 == 0 ? static_cast<char>(rng()) : alphabet[rng() % alphabet.size()];
     const auto whole = feed_whole<text_frame_parser>(text(s));
     ASSERT_EQ(whole, reference_read(s)) << "iteration " << iter;
     ASSERT_EQ(feed_random_chunks<text_frame_parser>(text(s), rng(), 30), whole);

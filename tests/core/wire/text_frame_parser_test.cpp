@@ -2,10 +2,10 @@
 // counters it must give, fed whole, one byte at a time and in random chunks.
 #include "core/wire/text_frame_parser.hpp"
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "tests/core/wire/frame_test_support.hpp"
 
@@ -18,56 +18,67 @@ raw_frame sample(std::uint16_t seq, std::uint32_t t_ms, std::uint32_t lost_befor
   return make_frame(seq, t_ms, 100, 0, lost_before);
 }
 
-std::string line(std::uint16_t seq, std::uint32_t t_ms) {
-  return encode_text_line(sample(seq, t_ms));
-}
+std::string line(std::uint16_t seq, std::uint32_t t_ms) { return encode_text_line(sample(seq, t_ms)); }
 
 const std::string adcs = "100,200,300,400,500,600,700,800,900,1000";
-const std::string good = line(513, 123456);                         // 52 bytes with its `\n`
+const std::string good = line(513, 123456);                                      // 52 bytes with its `\n`
 const std::string padded_256 = std::string(256 - 51, '0') + good.substr(0, 51);  // leading zeros
 
 const std::vector<parser_case> cases = {
     {"empty input", {}, {}, {}},
     {"one line ended by \\n", text(good), {sample(513, 123456)}, {.frames = 1}},
-    {"one line ended by \\r\\n", text("513,123456," + adcs + "\r\n"), {sample(513, 123456)},
-     {.frames = 1}},
-    {"a gap in seq counts lost samples", text(line(10, 100) + line(13, 130)),
-     {sample(10, 100), sample(13, 130, 2)}, {.frames = 2, .lost_samples = 2}},
-    {"seq wraps 65535 to 0 without loss", text(line(65535, 10) + line(0, 20)),
-     {sample(65535, 10), sample(0, 20)}, {.frames = 2}},
-    {"t_ms wraps without loss", text(line(1, 4294967290u) + line(2, 4)),
-     {sample(1, 4294967290u), sample(2, 4)}, {.frames = 2}},
-    {"resyncs after a leading partial line", text("00,400,500\n" + good), {sample(513, 123456)},
+    {"one line ended by \\r\\n", text("513,123456," + adcs + "\r\n"), {sample(513, 123456)}, {.frames = 1}},
+    {"a gap in seq counts lost samples",
+     text(line(10, 100) + line(13, 130)),
+     {sample(10, 100), sample(13, 130, 2)},
+     {.frames = 2, .lost_samples = 2}},
+    {"seq wraps 65535 to 0 without loss",
+     text(line(65535, 10) + line(0, 20)),
+     {sample(65535, 10), sample(0, 20)},
+     {.frames = 2}},
+    {"t_ms wraps without loss",
+     text(line(1, 4294967290u) + line(2, 4)),
+     {sample(1, 4294967290u), sample(2, 4)},
+     {.frames = 2}},
+    {"resyncs after a leading partial line",
+     text("00,400,500\n" + good),
+     {sample(513, 123456)},
      {.frames = 1, .bad_lines = 1, .bytes_skipped = 11}},
-    {"an empty line is a bad line", text("\n" + good), {sample(513, 123456)},
+    {"an empty line is a bad line",
+     text("\n" + good),
+     {sample(513, 123456)},
      {.frames = 1, .bad_lines = 1, .bytes_skipped = 1}},
     {"a lone \\r\\n is a bad line", text("\r\n"), {}, {.bad_lines = 1, .bytes_skipped = 2}},
-    {"eleven fields are a bad line", text("1,2,3,4,5,6,7,8,9,10,11\n"), {},
-     {.bad_lines = 1, .bytes_skipped = 24}},
-    {"thirteen fields are a bad line", text("1,2,3,4,5,6,7,8,9,10,11,12,13\n"), {},
+    {"eleven fields are a bad line", text("1,2,3,4,5,6,7,8,9,10,11\n"), {}, {.bad_lines = 1, .bytes_skipped = 24}},
+    {"thirteen fields are a bad line",
+     text("1,2,3,4,5,6,7,8,9,10,11,12,13\n"),
+     {},
      {.bad_lines = 1, .bytes_skipped = 30}},
-    {"a trailing comma is a bad line", text("1,2,3,4,5,6,7,8,9,10,11,12,\n"), {},
+    {"a trailing comma is a bad line",
+     text("1,2,3,4,5,6,7,8,9,10,11,12,\n"),
+     {},
      {.bad_lines = 1, .bytes_skipped = 28}},
-    {"an empty field is a bad line", text("1,2,,4,5,6,7,8,9,10,11,12\n"), {},
-     {.bad_lines = 1, .bytes_skipped = 26}},
-    {"a space is a bad line", text("1, 2,3,4,5,6,7,8,9,10,11,12\n"), {},
+    {"an empty field is a bad line", text("1,2,,4,5,6,7,8,9,10,11,12\n"), {}, {.bad_lines = 1, .bytes_skipped = 26}},
+    {"a space is a bad line", text("1, 2,3,4,5,6,7,8,9,10,11,12\n"), {}, {.bad_lines = 1, .bytes_skipped = 28}},
+    {"a sign is a bad line", text("+1,2,3,4,5,6,7,8,9,10,11,12\n"), {}, {.bad_lines = 1, .bytes_skipped = 28}},
+    {"a \\r inside the line is a bad line",
+     text("1,2\r,3,4,5,6,7,8,9,10,11,12\n"),
+     {},
      {.bad_lines = 1, .bytes_skipped = 28}},
-    {"a sign is a bad line", text("+1,2,3,4,5,6,7,8,9,10,11,12\n"), {},
-     {.bad_lines = 1, .bytes_skipped = 28}},
-    {"a \\r inside the line is a bad line", text("1,2\r,3,4,5,6,7,8,9,10,11,12\n"), {},
-     {.bad_lines = 1, .bytes_skipped = 28}},
-    {"\\r\\r\\n is a bad line", text("513,123456," + adcs + "\r\r\n"), {},
-     {.bad_lines = 1, .bytes_skipped = 54}},
-    {"binary garbage is a bad line", {0xA5, 0x5A, 0x00, 0xFF, '\n'}, {},
-     {.bad_lines = 1, .bytes_skipped = 5}},
-    {"an adc count above 4095 is out of range", text("1,2,3,4,5,6,7,8,9,10,11,4096\n"), {},
+    {"\\r\\r\\n is a bad line", text("513,123456," + adcs + "\r\r\n"), {}, {.bad_lines = 1, .bytes_skipped = 54}},
+    {"binary garbage is a bad line", {0xA5, 0x5A, 0x00, 0xFF, '\n'}, {}, {.bad_lines = 1, .bytes_skipped = 5}},
+    {"an adc count above 4095 is out of range",
+     text("1,2,3,4,5,6,7,8,9,10,11,4096\n"),
+     {},
      {.out_of_range = 1, .bytes_skipped = 29}},
-    {"a seq above 65535 is out of range", text("65536,2," + adcs + "\n"), {},
-     {.out_of_range = 1, .bytes_skipped = 49}},
-    {"a t_ms above 2^32-1 is out of range", text("1,4294967296," + adcs + "\n"), {},
+    {"a seq above 65535 is out of range", text("65536,2," + adcs + "\n"), {}, {.out_of_range = 1, .bytes_skipped = 49}},
+    {"a t_ms above 2^32-1 is out of range",
+     text("1,4294967296," + adcs + "\n"),
+     {},
      {.out_of_range = 1, .bytes_skipped = 54}},
     {"a huge number is out of range, not a crash",
-     text("1,2," + std::string(60, '9') + ",4,5,6,7,8,9,10,11,12\n"), {},
+     text("1,2," + std::string(60, '9') + ",4,5,6,7,8,9,10,11,12\n"),
+     {},
      {.out_of_range = 1, .bytes_skipped = 86}},
     {"the largest values are in range",
      text("65535,4294967295,4095,4095,4095,4095,4095,4095,4095,4095,4095,4095\n"),
@@ -77,21 +88,22 @@ const std::vector<parser_case> cases = {
        return f;
      }()},
      {.frames = 1}},
-    {"leading zeros are allowed", text("0513,000123456," + adcs + "\n"), {sample(513, 123456)},
-     {.frames = 1}},
-    {"a line of 256 bytes is good", text(padded_256 + "\n"), {sample(513, 123456)},
-     {.frames = 1}},
-    {"a line of 256 bytes and \\r\\n is good", text(padded_256 + "\r\n"), {sample(513, 123456)},
-     {.frames = 1}},
-    {"a line of 257 bytes is a bad line", text("0" + padded_256 + "\n" + good),
-     {sample(513, 123456)}, {.frames = 1, .bad_lines = 1, .bytes_skipped = 258}},
+    {"leading zeros are allowed", text("0513,000123456," + adcs + "\n"), {sample(513, 123456)}, {.frames = 1}},
+    {"a line of 256 bytes is good", text(padded_256 + "\n"), {sample(513, 123456)}, {.frames = 1}},
+    {"a line of 256 bytes and \\r\\n is good", text(padded_256 + "\r\n"), {sample(513, 123456)}, {.frames = 1}},
+    {"a line of 257 bytes is a bad line",
+     text("0" + padded_256 + "\n" + good),
+     {sample(513, 123456)},
+     {.frames = 1, .bad_lines = 1, .bytes_skipped = 258}},
     {"a very long line is one bad line and costs nothing after it",
-     text(std::string(10000, '1') + "\n" + good), {sample(513, 123456)},
+     text(std::string(10000, '1') + "\n" + good),
+     {sample(513, 123456)},
      {.frames = 1, .bad_lines = 1, .bytes_skipped = 10001}},
-    {"a very long unterminated line is counted at once", text(std::string(1000, 'x')), {},
+    {"a very long unterminated line is counted at once",
+     text(std::string(1000, 'x')),
+     {},
      {.bad_lines = 1, .bytes_skipped = 1000}},
-    {"an unterminated last line waits", text(good + "1,2,3"), {sample(513, 123456)},
-     {.frames = 1}, 5},
+    {"an unterminated last line waits", text(good + "1,2,3"), {sample(513, 123456)}, {.frames = 1}, 5},
     {"a trailing \\r of a full-length line waits", text(padded_256 + "\r"), {}, {}, 257},
 };
 

@@ -1,7 +1,8 @@
+#include "db/postgres/hub_records.hpp"
+
 #include <gtest/gtest.h>
 
 #include "db/postgres/hub_accounts.hpp"
-#include "db/postgres/hub_records.hpp"
 #include "db/postgres/hub_schema.hpp"
 #include "db/postgres/pg_error.hpp"
 #include "tests/support/shared_postgres.hpp"

@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "db/postgres/hub_schema.hpp"
 #include "db/postgres/pg_error.hpp"

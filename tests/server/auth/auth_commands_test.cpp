@@ -1,11 +1,10 @@
 // `insoled user ...` and `insoled token ...` end to end with the real executable on a real
 // database file (passwords on stdin), checked through the auth service the daemon uses; and the
 // first start of `insoled run`, which creates `admin` and logs its password once.
+#include <regex>
 #include <signal.h>
 
 #include <gtest/gtest.h>
-
-#include <regex>
 
 #include "server/auth/auth_service.hpp"
 #include "tests/support/child_process.hpp"
@@ -25,7 +24,8 @@ std::string last_line(const std::string& text) {
   const auto end = text.find_last_not_of('\n');
   if (end == std::string::npos) return {};
   const auto start = text.rfind('\n', end);
-  return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+  return text.substr(start == std::string::npos ? 0 : start + 1,
+                     end - (start == std::string::npos ? 0 : start + 1) + 1);
 }
 
 // `insoled ARGS... --set storage.database=<the test's file>`, with stdin.
@@ -86,7 +86,8 @@ TEST(auth_commands, user_failures_exit_1_with_one_line) {
        "insoled user add: user name 'Root' is not 1-64 characters of a-z, 0-9, '.', '_', '-' starting with a "
        "letter or digit\n"},
       {{"user", "passwd", "nobody"}, "insoled user passwd: no user 'nobody'\n"},
-      {{"user", "remove", "root"}, "insoled user remove: 'root' is the only admin; add another admin before removing it\n"},
+      {{"user", "remove", "root"},
+       "insoled user remove: 'root' is the only admin; add another admin before removing it\n"},
       {{"token", "create", "--user", "nobody"}, "insoled token create: no user 'nobody'\n"},
       {{"token", "revoke", "99"}, "insoled token revoke: no token 99\n"},
   };
@@ -106,13 +107,14 @@ TEST(auth_commands, user_failures_exit_1_with_one_line) {
 
 TEST(auth_commands, usage_errors_exit_2) {
   database_cli c;
-  for (const auto& args : std::vector<std::vector<std::string>>{{"user"},
-                                                                 {"user", "add"},
-                                                                 {"user", "add", "dora", "--role", "boss"},
-                                                                 {"token"},
-                                                                 {"token", "create"},
-                                                                 {"token", "create", "--user", "x", "--expires-days", "0"},
-                                                                 {"token", "revoke", "seven"}}) {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"user"},
+                                             {"user", "add"},
+                                             {"user", "add", "dora", "--role", "boss"},
+                                             {"token"},
+                                             {"token", "create"},
+                                             {"token", "create", "--user", "x", "--expires-days", "0"},
+                                             {"token", "revoke", "seven"}}) {
     const auto r = c.run(args, "some-password\n");
     EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -176,7 +178,8 @@ TEST(auth_commands, the_first_run_creates_admin_and_logs_its_password_once) {
   test::temp_dir dir;
   const std::string db = dir.file("insoled.db");
   // The port is the one the kernel chose (http.port=0), so that parallel tests never collide.
-  const std::regex line("dashboard: http://127\\.0\\.0\\.1:[0-9]+/ — log in as admin with password ([A-Za-z0-9_-]{20})\n");
+  const std::regex line(
+      "dashboard: http://127\\.0\\.0\\.1:[0-9]+/ — log in as admin with password ([A-Za-z0-9_-]{20})\n");
   std::string password;
   {
     test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db}));

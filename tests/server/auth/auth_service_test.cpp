@@ -3,10 +3,10 @@
 // the first start.
 #include "server/auth/auth_service.hpp"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
 #include <iterator>
+
+#include <gtest/gtest.h>
 
 #include "tests/support/temp_dir.hpp"
 
@@ -311,8 +311,7 @@ TEST(auth_service, admin_operations_refuse_bad_input_with_its_kind) {
   EXPECT_EQ(kind_of([&] { f.auth.add_user(std::string(65, 'a'), role::clinician, "long enough", t0); }),
             k::invalid_name);
   EXPECT_EQ(kind_of([&] { f.auth.add_user("dora", role::clinician, "short", t0); }), k::weak_password);
-  EXPECT_EQ(kind_of([&] { f.auth.add_user("dora", role::clinician, std::string(1025, 'p'), t0); }),
-            k::weak_password);
+  EXPECT_EQ(kind_of([&] { f.auth.add_user("dora", role::clinician, std::string(1025, 'p'), t0); }), k::weak_password);
   EXPECT_EQ(kind_of([&] { f.auth.add_user("carla", role::admin, "long enough", t0); }), k::already_exists);
   EXPECT_EQ(kind_of([&] { f.auth.remove_user("nobody"); }), k::not_found);
   EXPECT_EQ(kind_of([&] { f.auth.set_password("nobody", "long enough"); }), k::not_found);

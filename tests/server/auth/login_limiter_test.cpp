@@ -2,9 +2,9 @@
 // and its bounded memory under many keys.
 #include "server/auth/login_limiter.hpp"
 
-#include <gtest/gtest.h>
-
 #include <string>
+
+#include <gtest/gtest.h>
 
 using insoled::config::auth_limits;
 using insoled::server::auth::login_limiter;

@@ -2,9 +2,9 @@
 // input gives.
 #include "server/auth/password_hash.hpp"
 
-#include <gtest/gtest.h>
-
 #include <set>
+
+#include <gtest/gtest.h>
 
 #include "server/auth/secret.hpp"
 
@@ -37,7 +37,9 @@ TEST(secret, random_secrets_are_256_bits_of_base64url) {
   for (int i = 0; i < 100; ++i) {
     const auto s = random_secret();
     EXPECT_EQ(s.size(), 43u);
-    EXPECT_EQ(s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_"), std::string::npos) << s;
+    EXPECT_EQ(s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_"),
+              std::string::npos)
+        << s;
     seen.insert(s);
   }
   EXPECT_EQ(seen.size(), 100u);

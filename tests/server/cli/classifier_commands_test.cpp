@@ -1,15 +1,15 @@
 // train, evaluate, importance and apen end to end on small constructed recordings.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include "core/recording/recording_writer.hpp"
-#include "tests/support/synthetic_gait.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/synthetic_gait.hpp"
 
 using insoled::test::run_insoled;
 namespace fs = std::filesystem;
@@ -30,7 +30,8 @@ class classifier_commands : public ::testing::Test {
                                      insoled::test::synthetic_gait(g, "t" + std::to_string(i)));
     }
     model_ = (dir_ / "model.json").string();
-    const auto r = run_insoled({"train", "--out", model_, "--seed", "3", "--max-epochs", "5", (dir_ / "recs").string()});
+    const auto r =
+        run_insoled({"train", "--out", model_, "--seed", "3", "--max-epochs", "5", (dir_ / "recs").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     train_out_ = r.out;
   }
@@ -61,8 +62,8 @@ TEST_F(classifier_commands, evaluate_json_has_every_method_and_the_counts) {
 }
 
 TEST_F(classifier_commands, evaluate_one_method_as_a_table) {
-  const auto r = run_insoled({"evaluate", "--model", model_, "--method", "cop_w", "--unfiltered",
-                              (dir_ / "recs" / "t0.csv").string()});
+  const auto r = run_insoled(
+      {"evaluate", "--model", model_, "--method", "cop_w", "--unfiltered", (dir_ / "recs" / "t0.csv").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("cop_w  none (paper)"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("\nann "), std::string::npos) << r.out;
@@ -71,7 +72,8 @@ TEST_F(classifier_commands, evaluate_one_method_as_a_table) {
 TEST_F(classifier_commands, importance_lists_every_input) {
   const auto r = run_insoled({"importance", "--model", model_});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"GRF", "COP_X", "COP_gradient", "COP_dot", "COP_W"}) EXPECT_NE(r.out.find(name), std::string::npos);
+  for (const char* name : {"GRF", "COP_X", "COP_gradient", "COP_dot", "COP_W"})
+    EXPECT_NE(r.out.find(name), std::string::npos);
 }
 
 TEST_F(classifier_commands, apen_prints_the_factor_table_and_the_surrogates) {
@@ -106,7 +108,7 @@ TEST_F(classifier_commands, classify_prints_every_samples_state_and_reference) {
 
 TEST_F(classifier_commands, usage_errors_are_one_line_and_exit_2) {
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"train", (dir_ / "recs").string()},                                   // no --out
+           {"train", (dir_ / "recs").string()},  // no --out
            {"evaluate", "--model", model_, "--method", "svm", (dir_ / "recs").string()},
            {"train", "--out", "x.json", "--test-fraction", "2", (dir_ / "recs").string()},
            {"importance"},

@@ -1,11 +1,11 @@
 // `insoled decode` end to end: frame streams built with the encoder, decoded by the binary.
-#include <gtest/gtest.h>
-
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "core/insole/calibration.hpp"
-#include "core/wire/frame_encoder.hpp"
 #include "core/recording/recording_reader.hpp"
+#include "core/wire/frame_encoder.hpp"
 #include "tests/support/process.hpp"
 
 using namespace insoled;
@@ -64,9 +64,9 @@ TEST(decode_command, binary_stream_with_garbage_loss_and_wraps_becomes_a_recordi
 }
 
 TEST(decode_command, text_stream_counts_bad_lines) {
-  const std::string stream =
-      core::encode_text_line(frame(7, 1000)) + "not,a,line\n" /* 11 bytes */ + core::encode_text_line(frame(8, 1010)) +
-      "9,1020,1,2,3,4,5,6,7,8,9,4096\n" /* 30 bytes */ + core::encode_text_line(frame(10, 1030));
+  const std::string stream = core::encode_text_line(frame(7, 1000)) + "not,a,line\n" /* 11 bytes */ +
+                             core::encode_text_line(frame(8, 1010)) + "9,1020,1,2,3,4,5,6,7,8,9,4096\n" /* 30 bytes */ +
+                             core::encode_text_line(frame(10, 1030));
   const auto r = run_insoled({"decode", "--text", "-"}, stream);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err,
@@ -120,10 +120,9 @@ TEST(decode_command, a_truncated_last_frame_counts_in_bytes_skipped) {
 }
 
 TEST(decode_command, a_glitched_text_stamp_with_consecutive_seq_makes_no_gap) {
-  const auto r = run_insoled({"decode", "--text", "-"}, core::encode_text_line(frame(298, 2980)) +
-                                                            core::encode_text_line(frame(299, 2990)) +
-                                                            core::encode_text_line(frame(300, 5)) +
-                                                            core::encode_text_line(frame(301, 3010)));
+  const auto r = run_insoled({"decode", "--text", "-"},
+                             core::encode_text_line(frame(298, 2980)) + core::encode_text_line(frame(299, 2990)) +
+                                 core::encode_text_line(frame(300, 5)) + core::encode_text_line(frame(301, 3010)));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rec = parse(r.out);
   ASSERT_EQ(rec.samples.size(), 4u);

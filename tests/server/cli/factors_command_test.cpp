@@ -1,11 +1,11 @@
 // `insoled factors` end to end: the built binary on recordings written to a temp dir.
-#include <gtest/gtest.h>
-
 #include <charconv>
 #include <sstream>
 
-#include "core/signal/factors.hpp"
+#include <gtest/gtest.h>
+
 #include "core/recording/recording_reader.hpp"
+#include "core/signal/factors.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -63,8 +63,9 @@ TEST(factors_command, prints_the_factor_stream_exactly_with_the_documented_heade
   ASSERT_EQ(rows.size(), expected.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& e = expected[i];
-    const std::vector<double> want = {rec.samples[i].t_s, e.grf_n, e.cop_x_m, e.cop_y_m, e.cop_lx_m, e.cop_rx_m,
-                                      e.cop_ly_m, e.cop_ry_m, e.cop_gradient_deg, e.cop_dot_deg_s, e.cop_w_deg_s};
+    const std::vector<double> want = {rec.samples[i].t_s, e.grf_n,         e.cop_x_m,    e.cop_y_m,
+                                      e.cop_lx_m,         e.cop_rx_m,      e.cop_ly_m,   e.cop_ry_m,
+                                      e.cop_gradient_deg, e.cop_dot_deg_s, e.cop_w_deg_s};
     ASSERT_EQ(rows[i], want) << "row " << i;
   }
   EXPECT_EQ(rows[150][9], 0.0) << "COP_dot restarts after the gap";
@@ -72,7 +73,10 @@ TEST(factors_command, prints_the_factor_stream_exactly_with_the_documented_heade
 
 TEST(factors_command, a_recording_without_height_is_one_clear_error) {
   test::temp_dir dir;
-  const auto path = dir.write("noheight.csv", "# insole-recording: 1\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
+  const auto path =
+      dir.write("noheight.csv",
+                "# insole-recording: "
+                "1\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
   const auto r = run_insoled({"factors", path});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "insoled factors: " + path + ": no height_m in the header; the factors need the sensor geometry\n");
@@ -89,9 +93,11 @@ TEST(factors_command, a_malformed_row_names_file_line_and_column) {
 TEST(factors_command, bad_options_are_usage_errors) {
   test::temp_dir dir;
   const auto path = dir.write("rec.csv", header + "0.00,1,1,1,1,1,1,1,1,1,1,0\n");
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"factors"}, {"factors", path, "--window", "0"}, {"factors", path, "--bogus"},
-           {"factors", path, "--lowpass", "-1"}, {"factors", dir.file("missing.csv")}}) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"factors"},
+                                                                {"factors", path, "--window", "0"},
+                                                                {"factors", path, "--bogus"},
+                                                                {"factors", path, "--lowpass", "-1"},
+                                                                {"factors", dir.file("missing.csv")}}) {
     const auto r = run_insoled(args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

@@ -1,11 +1,11 @@
 // `insoled simulate trials|day|stream` end to end, through the built executable.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
 
-#include "core/wire/binary_frame_parser.hpp"
+#include <gtest/gtest.h>
+
 #include "core/recording/recording_reader.hpp"
+#include "core/wire/binary_frame_parser.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
@@ -38,8 +38,8 @@ TEST(simulate_command, trials_writes_one_labelled_recording_per_trial) {
 TEST(simulate_command, day_writes_the_recording_and_its_episodes) {
   const test::temp_dir tmp;
   const auto rec_path = tmp.file("day.csv"), ep_path = tmp.file("episodes.csv");
-  const auto r = test::run_insoled({"simulate", "day", "--hours", "0.05", "--group", "healthy", "--seed", "2",
-                                    "--out", rec_path, "--episodes", ep_path});
+  const auto r = test::run_insoled({"simulate", "day", "--hours", "0.05", "--group", "healthy", "--seed", "2", "--out",
+                                    rec_path, "--episodes", ep_path});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(core::read_recording(rec_path).samples.size(), 18000u);
   std::ifstream ep(ep_path);
@@ -62,8 +62,8 @@ TEST(simulate_command, stream_to_stdout_sends_parsable_binary_frames) {
 }
 
 TEST(simulate_command, stream_text_with_dropped_samples_leaves_seq_gaps) {
-  const auto r = test::run_insoled(
-      {"simulate", "stream", "--format", "text", "--speed", "0", "--hours", "0.001", "--faults", "drop=0.5", "--to", "-"});
+  const auto r = test::run_insoled({"simulate", "stream", "--format", "text", "--speed", "0", "--hours", "0.001",
+                                    "--faults", "drop=0.5", "--to", "-"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_GT(lines(r.out), 100u);
   EXPECT_LT(lines(r.out), 260u);
@@ -78,9 +78,10 @@ TEST(simulate_command, bad_fault_spec_is_a_usage_error_on_one_line) {
 
 TEST(simulate_command, stream_stops_cleanly_on_sigterm_and_on_a_closed_pipe) {
   const std::string bin = INSOLED_BINARY;
-  const auto term = test::run_process(
-      {"/bin/bash", "-c", bin + " simulate stream --to /dev/null & p=$!; sleep 0.5; kill -TERM $p; wait $p; echo rc=$?"},
-      {}, std::chrono::seconds(20));
+  const auto term =
+      test::run_process({"/bin/bash", "-c",
+                         bin + " simulate stream --to /dev/null & p=$!; sleep 0.5; kill -TERM $p; wait $p; echo rc=$?"},
+                        {}, std::chrono::seconds(20));
   EXPECT_NE(term.out.find("rc=0"), std::string::npos) << term.out << term.err;
   const auto pipe = test::run_process(
       {"/bin/bash", "-c", bin + " simulate stream --speed 0 --to - | head -c 100 >/dev/null; echo rc=${PIPESTATUS[0]}"},

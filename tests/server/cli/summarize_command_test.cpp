@@ -1,9 +1,9 @@
 // `insoled summarize` end to end: a simulated day with its ground truth, through the binary.
-#include <gtest/gtest.h>
-
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -56,16 +56,19 @@ TEST(summarize_command, a_simulated_day_matches_its_ground_truth) {
   insoled::test::temp_dir dir;
   const auto rec = dir.file("day.csv"), eps = dir.file("episodes.csv");
   ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "6", "--group", "healthy", "--seed", "11", "--out", rec,
-                         "--episodes", eps}).exit_code, 0);
+                         "--episodes", eps})
+                .exit_code,
+            0);
   const auto r = run_insoled({"summarize", rec, "--tz", "UTC", "--start", "2026-06-01T06:00:00Z", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["days"].size(), 1u);
   const auto& d = j["days"][0];
-  const std::vector<std::string> fields = {
-      "date", "tz", "coverage_s", "valid", "walking_s", "standing_s", "off_feet_s", "walking_bouts",
-      "bouts_lt10s", "bouts_10_30s", "bouts_30_60s", "bouts_ge60s", "bout_median_s", "bout_p90_s",
-      "bout_longest_s", "steps", "cadence_spm", "sit_to_stand", "walking_min_by_hour"};
+  const std::vector<std::string> fields = {"date",          "tz",           "coverage_s",         "valid",
+                                           "walking_s",     "standing_s",   "off_feet_s",         "walking_bouts",
+                                           "bouts_lt10s",   "bouts_10_30s", "bouts_30_60s",       "bouts_ge60s",
+                                           "bout_median_s", "bout_p90_s",   "bout_longest_s",     "steps",
+                                           "cadence_spm",   "sit_to_stand", "walking_min_by_hour"};
   for (const auto& f : fields) EXPECT_TRUE(d.contains(f)) << f;
   EXPECT_EQ(d.size(), fields.size());
   EXPECT_EQ(d["date"], "2026-06-01");
@@ -92,7 +95,8 @@ TEST(summarize_command, a_simulated_day_matches_its_ground_truth) {
 TEST(summarize_command, days_follow_the_wearers_zone_across_a_25_hour_day) {
   insoled::test::temp_dir dir;
   const auto rec = dir.file("day.csv");
-  ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "3", "--group", "patient", "--seed", "3", "--out", rec}).exit_code, 0);
+  ASSERT_EQ(
+      run_insoled({"simulate", "day", "--hours", "3", "--group", "patient", "--seed", "3", "--out", rec}).exit_code, 0);
   // 23:00 local on 2026-10-24 in Berlin; clocks go back at 03:00 on the 25th.
   const auto r = run_insoled({"summarize", rec, "--tz", "Europe/Berlin", "--start", "2026-10-24T23:00", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -107,7 +111,10 @@ TEST(summarize_command, days_follow_the_wearers_zone_across_a_25_hour_day) {
 
 TEST(summarize_command, a_bad_start_zone_or_set_is_a_usage_error_and_a_bad_file_a_failure) {
   insoled::test::temp_dir dir;
-  const auto rec = dir.write("r.csv", "# height_m: 1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
+  const auto rec =
+      dir.write("r.csv",
+                "# height_m: "
+                "1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
   for (const auto& [args, code] : std::vector<std::pair<std::vector<std::string>, int>>{
            {{"summarize", rec, "--tz", "UTC", "--start", "tomorrow"}, 2},
            {{"summarize", rec, "--tz", "Mars/Olympus_Mons"}, 2},
@@ -141,7 +148,9 @@ TEST(summarize_command, the_table_shows_each_start_with_its_utc_offset) {
 TEST(summarize_command, takes_rules_validity_and_zone_from_the_daemons_configuration) {
   insoled::test::temp_dir dir;
   const auto rec = dir.file("day.csv");
-  ASSERT_EQ(run_insoled({"simulate", "day", "--hours", "0.5", "--group", "healthy", "--seed", "4", "--out", rec}).exit_code, 0);
+  ASSERT_EQ(
+      run_insoled({"simulate", "day", "--hours", "0.5", "--group", "healthy", "--seed", "4", "--out", rec}).exit_code,
+      0);
   const std::vector<std::string> base = {"summarize", rec, "--start", "2026-06-01T06:00:00Z", "--json"};
   auto summarize = [&](std::vector<std::string> extra) {
     auto args = base;
@@ -177,14 +186,17 @@ TEST(summarize_command, takes_rules_validity_and_zone_from_the_daemons_configura
 
 TEST(summarize_command, a_bad_configuration_value_is_its_exact_line) {
   insoled::test::temp_dir dir;
-  const auto rec = dir.write("r.csv", "# height_m: 1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
+  const auto rec =
+      dir.write("r.csv",
+                "# height_m: "
+                "1.7\nt_s,l_toe,l_met1,l_met5,l_mid,l_heel,r_toe,r_met1,r_met5,r_mid,r_heel\n0,1,1,1,1,1,1,1,1,1,1\n");
   const auto r = run_insoled({"summarize", rec, "--tz", "UTC", "--set", "episodes.merge_gap_s=99"});
   EXPECT_EQ(r.exit_code, 2);  // a bad --set is a usage error
   EXPECT_EQ(r.err,
             "insoled summarize: config: episodes.merge_gap_s must be between 0 and 60, got 99 (see insoled "
             "summarize --help)\n");
-  const auto f = run_insoled({"summarize", rec, "--tz", "UTC", "--config",
-                              dir.write("c.json", R"({"episodes": {"min_walking_steps": -1}})")});
+  const auto f = run_insoled(
+      {"summarize", rec, "--tz", "UTC", "--config", dir.write("c.json", R"({"episodes": {"min_walking_steps": -1}})")});
   EXPECT_EQ(f.exit_code, 1);
   EXPECT_EQ(f.err, "insoled summarize: config: episodes.min_walking_steps must be between 0 and 1000, got -1\n");
 }

@@ -2,12 +2,11 @@
 // committed episode stays intact, the file passes PRAGMA integrity_check, and the episode in
 // progress at each kill comes back, on the next start, closed at its last stored sample and
 // marked cut short, having lost at most the checkpoint interval.
+#include <chrono>
 #include <signal.h>
+#include <thread>
 
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <thread>
 
 #include "db/episode_store.hpp"
 #include "tests/support/child_process.hpp"
@@ -55,9 +54,7 @@ std::optional<double> wait_for_checkpoint(const std::string& path, double after_
   return std::nullopt;
 }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 }  // namespace
 
@@ -67,9 +64,10 @@ TEST(daemon_kill, kill_9_during_ingest_never_loses_committed_episodes) {
   std::vector<episode_key> before;
   constexpr int rounds = 5;
   for (int round = 0; round < rounds; ++round) {
-    test::child_process daemon(test::insoled_argv(
-        {"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set", "storage.checkpoint_interval_s=0.5", "--set",
-         "source.seed=" + std::to_string(round + 1), "--set", "logging.level=info"}));
+    test::child_process daemon(
+        test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set",
+                            "storage.checkpoint_interval_s=0.5", "--set", "source.seed=" + std::to_string(round + 1),
+                            "--set", "logging.level=info"}));
     ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
     const double started_s = now_s();
     const auto checkpoint_end = wait_for_checkpoint(db_path, started_s + 0.5, 30s);

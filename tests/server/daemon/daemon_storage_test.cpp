@@ -1,16 +1,15 @@
 // `insoled run` as a process, storing: the cleaning rules and the summaries' validity of the
 // configuration reach the stored record, and with storage.raw_samples every classified sample is
 // kept, with its gaps, in rows of a minute that decode back.
+#include <chrono>
 #include <signal.h>
+#include <thread>
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <thread>
-
 #include "db/episode_store.hpp"
-#include "tests/support/child_process.hpp"
 #include "tests/server/daemon/daemon_log.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
@@ -37,8 +36,8 @@ TEST(daemon_storage, configured_rules_shape_the_record_and_raw_samples_keep_ever
   // Silences of 0.5 s about every second: with max_gap_inside_s = 0.2 each one ends an episode
   // (by default they would stay inside, as gap_s).
   test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set", "source.faults=silence=1:0.5", "--set",
-       "episodes.max_gap_inside_s=0.2", "--set", "summaries.valid_min_coverage_h=0", "--set",
+      {"run", "--set", "http.port=0", "--set", "storage.database=" + db_path, "--set", "source.faults=silence=1:0.5",
+       "--set", "episodes.max_gap_inside_s=0.2", "--set", "summaries.valid_min_coverage_h=0", "--set",
        "storage.raw_samples=true", "--set", "storage.checkpoint_interval_s=0.5"}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 30s)) << daemon.err();
   EXPECT_NE(daemon.err().find("gap inside 0.2 s; a day is valid from 0 h"), std::string::npos) << daemon.err();

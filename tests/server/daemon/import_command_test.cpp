@@ -1,7 +1,6 @@
 // `insoled import`: a recording through the daemon's pipeline into the database, equal
 // to what `insoled summarize` prints of it, and never stored twice.
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "db/episode_store.hpp"
@@ -79,13 +78,15 @@ TEST(import_command, a_second_import_of_the_same_day_is_refused_and_stores_nothi
                            " already holds episodes between 2026-06-01T06:00:00.00+00:00 and "
                            "2026-06-01T07:00:00.00+00:00 (imported before?): nothing imported\n");
   // Half an hour later overlaps too; the day after does not.
-  EXPECT_EQ(test::run_insoled({"import", rec, "--start", "2026-06-01T06:30:00Z", "--set", "storage.database=" + db_path})
-                .exit_code,
-            1);
+  EXPECT_EQ(
+      test::run_insoled({"import", rec, "--start", "2026-06-01T06:30:00Z", "--set", "storage.database=" + db_path})
+          .exit_code,
+      1);
   EXPECT_EQ(db::episode_store(db_path).episodes_between(0, 1e12).size(), before);
-  EXPECT_EQ(test::run_insoled({"import", rec, "--start", "2026-06-02T06:00:00Z", "--set", "storage.database=" + db_path})
-                .exit_code,
-            0);
+  EXPECT_EQ(
+      test::run_insoled({"import", rec, "--start", "2026-06-02T06:00:00Z", "--set", "storage.database=" + db_path})
+          .exit_code,
+      0);
   EXPECT_EQ(db::episode_store(db_path).episodes_between(0, 1e12).size(), 2 * before);
 }
 
@@ -113,8 +114,12 @@ TEST(import_command, an_import_beside_a_running_daemon_leaves_its_episode_in_pro
   const auto rec = simulated_hour(dir);
   const auto db_path = dir.file("insoled.db");
   // What a running daemon keeps in the file: the checkpoint of the episode it is in (a day later).
-  core::episode open{.st = core::state::walking, .start_t_s = start_t_s + 86400, .end_t_s = start_t_s + 86430,
-                     .steps = 30, .classifier = "ann", .mean_confidence = 0.9};
+  core::episode open{.st = core::state::walking,
+                     .start_t_s = start_t_s + 86400,
+                     .end_t_s = start_t_s + 86430,
+                     .steps = 30,
+                     .classifier = "ann",
+                     .mean_confidence = 0.9};
   {
     db::episode_store daemon_store(db_path);
     const db::store_item item{db::checkpoint{open}};

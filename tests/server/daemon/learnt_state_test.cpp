@@ -1,12 +1,11 @@
 // `insoled run` stopped and started again keeps what its pipeline learnt about the wearer and the
 // insole (issue 13 part 5: the standing load of the off-feet rule, the swing zeros), read back
 // through the database; a configuration of another wearer starts afresh.
+#include <chrono>
+#include <cstring>
 #include <signal.h>
 
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <cstring>
 
 #include "core/recording/recording_writer.hpp"
 #include "core/sim/sim_trial.hpp"
@@ -48,9 +47,9 @@ void write_resting(const std::string& path) {
 }
 
 std::string replay_to_end(const std::string& rec, const std::string& db_path, const std::string& height = "1.70") {
-  test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set", "source.path=" + rec, "--set",
-       "source.replay_speed=200", "--set", "storage.database=" + db_path, "--set", "wearer.height_m=" + height}));
+  test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set",
+                                                 "source.path=" + rec, "--set", "source.replay_speed=200", "--set",
+                                                 "storage.database=" + db_path, "--set", "wearer.height_m=" + height}));
   EXPECT_TRUE(daemon.wait_for_stderr("link: finished", 60s)) << daemon.err();
   daemon.signal(SIGINT);
   EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();

@@ -1,18 +1,17 @@
 // `insoled run` replaying a recording: the record keeps the recording's own time at any
 // speed, the end of the file finishes the replay, a loop continues the timeline, and time already
 // stored is never stored twice.
+#include <chrono>
 #include <signal.h>
+#include <thread>
 
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <thread>
 
 #include "core/insole/calibration.hpp"
 #include "core/recording/recording_writer.hpp"
 #include "db/episode_store.hpp"
-#include "tests/support/child_process.hpp"
 #include "tests/server/link/frame_script.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
@@ -50,9 +49,9 @@ std::string write_day(const test::temp_dir& dir, const std::string& name, double
 }
 
 std::vector<std::string> replay_args(const std::string& rec, const std::string& db_path, double speed) {
-  return test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set", "source.path=" + rec, "--set",
-                             "source.replay_speed=" + std::to_string(speed), "--set", "storage.database=" + db_path,
-                             "--set", "summaries.valid_min_coverage_h=0"});
+  return test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set",
+                             "source.path=" + rec, "--set", "source.replay_speed=" + std::to_string(speed), "--set",
+                             "storage.database=" + db_path, "--set", "summaries.valid_min_coverage_h=0"});
 }
 
 // Replays `rec` to its end and stops the daemon; its log.
@@ -139,7 +138,7 @@ TEST(replay_timeline, the_end_of_the_file_finishes_the_replay_and_closes_the_epi
   daemon.signal(SIGINT);
   ASSERT_EQ(daemon.wait(20s), 0) << daemon.err();
   EXPECT_EQ(daemon.err().find("retrying"), std::string::npos) << daemon.err();  // never replayed again
-  const auto after = read_store(db_path).episodes;  // the stop added nothing
+  const auto after = read_store(db_path).episodes;                              // the stop added nothing
   ASSERT_EQ(after.size(), eps.size());
   EXPECT_DOUBLE_EQ(after.back().end_t_s, eps.back().end_t_s);
 }
@@ -211,9 +210,11 @@ TEST(replay_timeline, a_recording_with_a_bad_row_is_reported_and_its_good_part_s
 TEST(replay_timeline, an_empty_or_binary_replay_file_says_what_is_wrong_with_it) {
   test::temp_dir dir;
   const auto empty = dir.write("empty.csv", "");
-  const auto binary = dir.write("binary.csv", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
-  for (const auto& [rec, why] : {std::pair{empty, std::string("got an empty file")},
-                                 std::pair{binary, std::string("expected ")}}) {
+  const auto binary = dir.write("binary.csv", std::string("\x7f"
+                                                          "ELF\x02\x01\x01\0\0\0",
+                                                          10));
+  for (const auto& [rec, why] :
+       {std::pair{empty, std::string("got an empty file")}, std::pair{binary, std::string("expected ")}}) {
     const auto log = replay_to_end(rec, dir.file("insoled.db"), 1);
     EXPECT_NE(log.find("link: finished (" + rec + ":1:"), std::string::npos) << log;
     EXPECT_NE(log.find(why), std::string::npos) << log;

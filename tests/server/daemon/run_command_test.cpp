@@ -1,20 +1,19 @@
 // `insoled run` as a process: bad configurations stop the start with their one line; on a pty
 // fed by `insoled simulate stream` and on the built-in simulator it classifies until SIGTERM or
 // SIGINT and then stops cleanly.
+#include <filesystem>
+#include <fstream>
 #include <pty.h>
+#include <regex>
 #include <signal.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <regex>
-
 #include "config/model_file.hpp"
-#include "tests/support/child_process.hpp"
 #include "tests/server/daemon/daemon_log.hpp"
 #include "tests/server/link/link_harness.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/process.hpp"
 
 using namespace insoled;
@@ -24,8 +23,7 @@ using namespace std::chrono_literals;
 namespace {
 
 std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("insoled_run_test_" + std::to_string(::getpid()) + "_" + name);
+  return std::filesystem::temp_directory_path() / ("insoled_run_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 // A model file the daemon can load (the hand-made TAM model of the link tests).
@@ -77,14 +75,13 @@ TEST(run_command, classifies_a_pty_fed_by_simulate_stream_and_stops_on_sigterm) 
   const std::string slave_path = ::ttyname(slave);
 
   const auto database = temp_path("pty.db");
-  test::child_process daemon(test::insoled_argv(
-      {"run", "--set", "http.port=0", "--set", "source.kind=serial", "--set", "source.path=" + slave_path, "--set",
-       "classifier.model=" + model.path.string(), "--set", "classifier.method=tam", "--set",
-       "storage.database=" + database.string()}));
+  test::child_process daemon(
+      test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=serial", "--set",
+                          "source.path=" + slave_path, "--set", "classifier.model=" + model.path.string(), "--set",
+                          "classifier.method=tam", "--set", "storage.database=" + database.string()}));
   ASSERT_TRUE(daemon.wait_for_stderr("link: opened", 20s)) << daemon.err();
   // The simulated insole writes to the pty's master, as the Bluetooth stack does for rfcomm.
-  test::child_process insole(test::insoled_argv({"simulate", "stream", "--to", "-", "--speed", "5"}),
-                             master);
+  test::child_process insole(test::insoled_argv({"simulate", "stream", "--to", "-", "--speed", "5"}), master);
   ASSERT_TRUE(daemon.wait_for_stderr("link: up", 20s)) << daemon.err();
   insole.signal(SIGTERM);
   EXPECT_EQ(insole.wait(20s), 0) << insole.err();

@@ -1,7 +1,6 @@
 // The admin routes and the real auth_service behind the server: tokens made, used, revoked;
 // users added and removed; the access log of who read which wearer's data.
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "tests/server/http/http_test_support.hpp"
@@ -51,16 +50,27 @@ TEST(admin, tokens_are_made_used_and_revoked_and_reads_are_logged) {
 TEST(admin, users_are_added_listed_and_removed) {
   test::http_fixture server(test::http_fixture::default_config(), 0, true, true);
   const auto root = server.real_token(true);
-  auto r = call(server.port(), bverb::post, "/api/v1/users", root, R"({"name":"bob","role":"clinician","password":"bob-password-1"})");
+  auto r = call(server.port(), bverb::post, "/api/v1/users", root,
+                R"({"name":"bob","role":"clinician","password":"bob-password-1"})");
   ASSERT_EQ(r.status, 201u) << r.body;
-  EXPECT_EQ(call(server.port(), bverb::post, "/api/v1/users", root, R"({"name":"bob","role":"clinician","password":"bob-password-1"})").status, 409u);
-  EXPECT_EQ(call(server.port(), bverb::post, "/api/v1/users", root, R"({"name":"eve","role":"boss","password":"eve-password-1"})").status, 400u);
-  EXPECT_EQ(call(server.port(), bverb::post, "/api/v1/users", root, R"({"name":"eve","role":"clinician","password":"short"})").status, 400u);
+  EXPECT_EQ(call(server.port(), bverb::post, "/api/v1/users", root,
+                 R"({"name":"bob","role":"clinician","password":"bob-password-1"})")
+                .status,
+            409u);
+  EXPECT_EQ(call(server.port(), bverb::post, "/api/v1/users", root,
+                 R"({"name":"eve","role":"boss","password":"eve-password-1"})")
+                .status,
+            400u);
+  EXPECT_EQ(
+      call(server.port(), bverb::post, "/api/v1/users", root, R"({"name":"eve","role":"clinician","password":"short"})")
+          .status,
+      400u);
   r = call(server.port(), bverb::get, "/api/v1/users", root);
   EXPECT_EQ(json::parse(r.body)["users"].size(), 3u);
   // Bob logs in with a session (the real Argon2id check), then is removed: his session ends.
   const std::string origin = "http://127.0.0.1:" + std::to_string(server.port());
-  r = test::fetch(server.port(), bverb::post, "/api/v1/session", {{"Origin", origin}, {"Content-Type", "application/json"}},
+  r = test::fetch(server.port(), bverb::post, "/api/v1/session",
+                  {{"Origin", origin}, {"Content-Type", "application/json"}},
                   R"({"user":"bob","password":"bob-password-1"})");
   ASSERT_EQ(r.status, 200u) << r.body;
   const auto cookie = r.header("set-cookie").substr(0, r.header("set-cookie").find(';'));

@@ -1,9 +1,9 @@
 // REST API v1 against a real server and a real SQLite file (docs/api.md).
-#include <gtest/gtest.h>
-
-#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/server/http/http_test_support.hpp"
 
@@ -111,7 +111,8 @@ TEST_F(api, unknown_wearer_is_404_and_unknown_route_is_404) {
 }
 
 TEST_F(api, wrong_method_is_405_with_allow) {
-  auto r = test::fetch(server.port(), bverb::post, base + "/status", {{"Authorization", "Bearer " + test::clinician_token}}, "{}");
+  auto r = test::fetch(server.port(), bverb::post, base + "/status",
+                       {{"Authorization", "Bearer " + test::clinician_token}}, "{}");
   expect_error(r, 405);
   EXPECT_EQ(r.header("allow"), "GET");
   r = test::fetch(server.port(), bverb::put, "/api/v1/health", {});
@@ -149,7 +150,8 @@ TEST_F(api, summaries_csv_parses_back_with_24_hour_columns) {
   const auto r = get(server.port(), base + "/summaries/daily?format=csv");
   ASSERT_EQ(r.status, 200u);
   EXPECT_EQ(r.header("content-type"), "text/csv; charset=utf-8");
-  EXPECT_NE(r.header("content-disposition").find("attachment; filename=\"insoled-" + test::wearer_id), std::string::npos);
+  EXPECT_NE(r.header("content-disposition").find("attachment; filename=\"insoled-" + test::wearer_id),
+            std::string::npos);
   const auto rows = parse_csv(r.body);
   ASSERT_EQ(rows.size(), 31u);
   const auto& head = rows[0];
@@ -232,7 +234,8 @@ TEST_F(api, episodes_page_newest_first_with_the_one_in_progress_first) {
   std::string cursor;
   int pages = 0;
   do {
-    const auto r = get(server.port(), base + "/episodes?from=2000-01-01&limit=100" + (cursor.empty() ? "" : "&cursor=" + cursor));
+    const auto r =
+        get(server.port(), base + "/episodes?from=2000-01-01&limit=100" + (cursor.empty() ? "" : "&cursor=" + cursor));
     ASSERT_EQ(r.status, 200u) << r.body;
     const auto j = body_of(r);
     EXPECT_LE(j["episodes"].size(), 100u);
@@ -256,7 +259,8 @@ TEST_F(api, episodes_filter_by_state_and_time) {
   ASSERT_EQ(j["episodes"].size(), 125u);
   for (const auto& e : j["episodes"]) EXPECT_EQ(e["state"], "standing");
   EXPECT_TRUE(j["next_cursor"].is_null());
-  const auto narrow = body_of(get(server.port(), base + "/episodes?from=2000-01-01T00:00:00Z&to=2000-01-02T00:00:00%2B01:00"));
+  const auto narrow =
+      body_of(get(server.port(), base + "/episodes?from=2000-01-01T00:00:00Z&to=2000-01-02T00:00:00%2B01:00"));
   EXPECT_TRUE(narrow["episodes"].empty());
   const auto csv = get(server.port(), base + "/episodes?from=2000-01-01&limit=5&format=csv");
   ASSERT_EQ(csv.status, 200u);
@@ -296,7 +300,8 @@ TEST_F(api, session_login_sets_a_strict_http_only_cookie_and_checks_csrf) {
                   R"({"user":"ann","password":"ann-password"})");
   expect_error(r, 403, "Origin");
   r = test::fetch(server.port(), bverb::post, "/api/v1/session",
-                  {{"Origin", origin}, {"Content-Type", "application/json"}}, R"({"user":"ann","password":"ann-password"})");
+                  {{"Origin", origin}, {"Content-Type", "application/json"}},
+                  R"({"user":"ann","password":"ann-password"})");
   ASSERT_EQ(r.status, 200u) << r.body;
   const auto cookie = r.header("set-cookie");
   EXPECT_NE(cookie.find("HttpOnly"), std::string::npos);
@@ -310,10 +315,13 @@ TEST_F(api, session_login_sets_a_strict_http_only_cookie_and_checks_csrf) {
   EXPECT_EQ(body_of(r)["role"], "clinician");
   EXPECT_EQ(test::fetch(server.port(), bverb::get, base + "/status", {{"Cookie", session}}).status, 200u);
   // Logout needs Origin and the CSRF token.
-  expect_error(test::fetch(server.port(), bverb::delete_, "/api/v1/session", {{"Cookie", session}, {"Origin", origin}}), 403, "CSRF");
+  expect_error(test::fetch(server.port(), bverb::delete_, "/api/v1/session", {{"Cookie", session}, {"Origin", origin}}),
+               403, "CSRF");
   expect_error(test::fetch(server.port(), bverb::delete_, "/api/v1/session",
-                           {{"Cookie", session}, {"Origin", "http://evil.example"}, {"X-CSRF-Token", csrf}}), 403, "Origin");
-  r = test::fetch(server.port(), bverb::delete_, "/api/v1/session", {{"Cookie", session}, {"Origin", origin}, {"X-CSRF-Token", csrf}});
+                           {{"Cookie", session}, {"Origin", "http://evil.example"}, {"X-CSRF-Token", csrf}}),
+               403, "Origin");
+  r = test::fetch(server.port(), bverb::delete_, "/api/v1/session",
+                  {{"Cookie", session}, {"Origin", origin}, {"X-CSRF-Token", csrf}});
   ASSERT_EQ(r.status, 200u) << r.body;
   EXPECT_NE(r.header("set-cookie").find("Max-Age=0"), std::string::npos);
   expect_error(test::fetch(server.port(), bverb::get, base + "/status", {{"Cookie", session}}), 401);
@@ -323,12 +331,13 @@ TEST_F(api, failed_logins_are_rate_limited_with_retry_after) {
   const std::string origin = "http://127.0.0.1:" + std::to_string(server.port());
   test::http_reply r;
   for (int i = 0; i < 6; ++i)
-    r = test::fetch(server.port(), bverb::post, "/api/v1/session", {{"Origin", origin}, {"Content-Type", "application/json"}},
-                    R"({"user":"ann","password":"guess"})");
+    r = test::fetch(server.port(), bverb::post, "/api/v1/session",
+                    {{"Origin", origin}, {"Content-Type", "application/json"}}, R"({"user":"ann","password":"guess"})");
   expect_error(r, 429);
   EXPECT_EQ(r.header("retry-after"), "30");
-  expect_error(test::fetch(server.port(), bverb::post, "/api/v1/session", {{"Origin", origin}, {"Content-Type", "application/json"}},
-                           "not json"), 400, "body");
+  expect_error(test::fetch(server.port(), bverb::post, "/api/v1/session",
+                           {{"Origin", origin}, {"Content-Type", "application/json"}}, "not json"),
+               400, "body");
 }
 
 TEST_F(api, admin_routes_need_an_admin) {
@@ -372,11 +381,12 @@ TEST(api_limits, a_daemon_without_storage_answers_503_for_stored_data) {
 
 TEST_F(api, oversized_requests_get_414_431_and_413) {
   expect_error(get(server.port(), base + "/episodes?x=" + std::string(3000, 'a')), 414);
-  const auto r431 = test::raw_exchange(server.port(), "GET /api/v1/health HTTP/1.1\r\nHost: x\r\nX-Big: " +
-                                                          std::string(10000, 'b') + "\r\n\r\n");
+  const auto r431 = test::raw_exchange(
+      server.port(), "GET /api/v1/health HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(10000, 'b') + "\r\n\r\n");
   EXPECT_EQ(r431.substr(0, 12), "HTTP/1.1 431") << r431.substr(0, 100);
-  const auto r413 = test::raw_exchange(server.port(), "POST /api/v1/session HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\n" +
-                                                          std::string(100000, 'c'));
+  const auto r413 =
+      test::raw_exchange(server.port(), "POST /api/v1/session HTTP/1.1\r\nHost: x\r\nContent-Length: 100000\r\n\r\n" +
+                                            std::string(100000, 'c'));
   EXPECT_EQ(r413.substr(0, 12), "HTTP/1.1 413") << r413.substr(0, 100);
   const auto bad = test::raw_exchange(server.port(), "BLAH\r\n\r\n");
   EXPECT_EQ(bad.substr(0, 12), "HTTP/1.1 400") << bad.substr(0, 100);

@@ -1,13 +1,13 @@
 // `insoled run` as a process with its server on: the log names the dashboard's URL, /health
 // answers on it, the wearer id made on first start stays across restarts, and the stop is bounded.
-#include <gtest/gtest.h>
+#include <regex>
 #include <signal.h>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <regex>
 
-#include "tests/support/child_process.hpp"
 #include "tests/server/http/http_test_support.hpp"
+#include "tests/support/child_process.hpp"
 
 using namespace insoled;
 using namespace std::chrono_literals;
@@ -40,8 +40,9 @@ TEST(daemon_http, run_serves_health_on_the_logged_url_and_keeps_the_wearer_id) {
   const auto db = dir.file("insoled.db");
   std::string first_id;
   for (int round = 0; round < 2; ++round) {
-    test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db,
-                                                   "--set", "http.web_root=" + std::string(INSOLED_SOURCE_DIR) + "/web"}));
+    test::child_process daemon(
+        test::insoled_argv({"run", "--set", "http.port=0", "--set", "storage.database=" + db, "--set",
+                            "http.web_root=" + std::string(INSOLED_SOURCE_DIR) + "/web"}));
     const auto s = wait_for_dashboard(daemon);
     ASSERT_NE(s.port, 0) << daemon.err();
     const auto health = test::get(s.port, "/api/v1/health", "");

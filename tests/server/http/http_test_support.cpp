@@ -1,9 +1,10 @@
 #include "tests/server/http/http_test_support.hpp"
 
+#include <cmath>
+
 #include <boost/asio/connect.hpp>
 #include <boost/asio/read.hpp>
 #include <boost/asio/write.hpp>
-#include <cmath>
 
 #include "core/daily/time_zone.hpp"
 #include "server/base/host_clock.hpp"
@@ -37,8 +38,8 @@ login_answer fake_gate::login(std::string_view user, std::string_view password, 
   a.result = login_answer::outcome::ok;
   a.session_id = "session-" + std::to_string(++next_session_);
   a.csrf_token = "csrf-" + std::to_string(next_session_);
-  a.who = {admin ? 2 : 1, std::string(user), admin ? caller_role::admin : caller_role::clinician, std::nullopt,
-           a.csrf_token, {}};
+  a.who = {admin ? 2 : 1, std::string(user), admin ? caller_role::admin : caller_role::clinician,
+           std::nullopt,  a.csrf_token,      {}};
   sessions_[a.session_id] = a.who;
   return a;
 }
@@ -173,11 +174,12 @@ http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_stor
     store_thirty_summary_days(store.db(), now);
     readers_ = std::make_unique<db::reader_pool>(db_path_);
   }
-  server::http::wearer_view w{wearer_id, "Test Wearer", "patient", core::time_zone::utc(), 0.69, "test source",
-                              &status_, readers_.get()};
+  server::http::wearer_view w{wearer_id, "Test Wearer", "patient", core::time_zone::utc(),
+                              0.69,      "test source", &status_,  readers_.get()};
   server::http::access_gate* gate = &gate_;
   if (real_auth) {
-    auth_ = std::make_unique<server::auth::auth_service>(db_path_, config::auth_limits{}, server::auth::password_cost::minimal);
+    auth_ = std::make_unique<server::auth::auth_service>(db_path_, config::auth_limits{},
+                                                         server::auth::password_cost::minimal);
     auth_->add_user("root", server::auth::role::admin, "root-password", now);
     auth_->add_user("ann", server::auth::role::clinician, "ann-password", now);
     root_token_ = auth_->create_token("root", std::nullopt, now).token;

@@ -1,9 +1,9 @@
 // The server's pure parts: query strings, instants, the stream's averaging, the JSON writer,
 // the answer cache.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "server/http/answer_cache.hpp"
@@ -103,8 +103,10 @@ TEST(json_writer, writes_what_nlohmann_reads_back) {
   j.key("t").value(true).key("n").null().key("i").value(-42L);
   j.key("o").begin_object().end_object();
   j.end_object();
-  EXPECT_EQ(out, "{\"a\":[1.5,30,-0,1e+20,0.1,null],\"s\":\"q\\\"b\\\\n\\n\\u0001\xef\xbf\xbd\xc3\xa9\",\"t\":true,\"n\":null,"
-                 "\"i\":-42,\"o\":{}}");
+  EXPECT_EQ(
+      out,
+      "{\"a\":[1.5,30,-0,1e+20,0.1,null],\"s\":\"q\\\"b\\\\n\\n\\u0001\xef\xbf\xbd\xc3\xa9\",\"t\":true,\"n\":null,"
+      "\"i\":-42,\"o\":{}}");
   const auto back = nlohmann::json::parse(out);
   EXPECT_EQ(back["a"][1].get<double>(), 30.0);
   EXPECT_EQ(back["a"][3].get<double>(), 1e20);

@@ -2,11 +2,11 @@
 // thread: while a login is inside the gate, /health and the API are still answered; when the
 // worker's queue is full, a login is refused at once with 503 and Retry-After. The test's gate
 // holds every login until the test lets it go, so nothing here depends on timing.
-#include <gtest/gtest.h>
-
 #include <condition_variable>
 #include <future>
 #include <mutex>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/server/http/http_test_support.hpp"

@@ -1,9 +1,10 @@
 // The dashboard's files: MIME, ETag, gzip, and never anything outside web/.
-#include <gtest/gtest.h>
+#include "server/http/static_files.hpp"
 
 #include <filesystem>
 
-#include "server/http/static_files.hpp"
+#include <gtest/gtest.h>
+
 #include "tests/server/http/http_test_support.hpp"
 
 using namespace insoled;
@@ -47,7 +48,8 @@ TEST(static_files, serves_index_and_files_with_mime_etag_and_caching) {
   EXPECT_EQ(r.status, 304u);
   EXPECT_TRUE(r.body.empty());
   EXPECT_EQ(test::get(server->port(), "/style.css", "").header("content-type"), "text/css; charset=utf-8");
-  EXPECT_EQ(test::get(server->port(), "/js/app.js", "").header("content-type"), "application/javascript; charset=utf-8");
+  EXPECT_EQ(test::get(server->port(), "/js/app.js", "").header("content-type"),
+            "application/javascript; charset=utf-8");
   r = test::fetch(server->port(), bverb::head, "/js/app.js", {});
   EXPECT_EQ(r.status, 200u);
   EXPECT_TRUE(r.body.empty());
@@ -72,14 +74,28 @@ TEST(static_files, never_serves_anything_outside_the_root) {
   test::temp_dir dir;
   auto server = serve_site(dir);
   const char* attempts[] = {
-      "/../secret.txt",       "/js/../../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E/secret.txt",
-      "/%252e%252e/secret.txt", "/..%2fsecret.txt",   "/..%5csecret.txt",   "/..\\secret.txt",
-      "/js%2f..%2f..%2fsecret.txt", "/index.html%00.png", "/link.txt",      "/up/secret.txt",
-      "/.hidden",             "/./index.html",        "/%2e/index.html",    "//etc/passwd",
-      "/js/%2e%2e/%2e%2e/secret.txt", "/nothing.html",
+      "/../secret.txt",
+      "/js/../../secret.txt",
+      "/%2e%2e/secret.txt",
+      "/%2E%2E/secret.txt",
+      "/%252e%252e/secret.txt",
+      "/..%2fsecret.txt",
+      "/..%5csecret.txt",
+      "/..\\secret.txt",
+      "/js%2f..%2f..%2fsecret.txt",
+      "/index.html%00.png",
+      "/link.txt",
+      "/up/secret.txt",
+      "/.hidden",
+      "/./index.html",
+      "/%2e/index.html",
+      "//etc/passwd",
+      "/js/%2e%2e/%2e%2e/secret.txt",
+      "/nothing.html",
   };
   for (const char* target : attempts) {
-    const auto r = test::raw_exchange(server->port(), std::string("GET ") + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    const auto r = test::raw_exchange(
+        server->port(), std::string("GET ") + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
     EXPECT_EQ(r.find("SECRET"), std::string::npos) << target;
     EXPECT_EQ(r.find("HIDDEN"), std::string::npos) << target;
     EXPECT_TRUE(r.starts_with("HTTP/1.1 404") || r.starts_with("HTTP/1.1 400")) << target << ": " << r.substr(0, 40);

@@ -1,15 +1,14 @@
 // The live stream over a real WebSocket: history first, the configured rate, episodes, limits.
-#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <thread>
 
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core/buffers_to_string.hpp>
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/websocket.hpp>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/socket.h>
-#include <sys/time.h>
-
-#include <thread>
 
 #include "server/base/host_clock.hpp"
 #include "tests/server/http/http_test_support.hpp"
@@ -118,7 +117,8 @@ TEST(stream, a_new_client_first_gets_the_last_10_s_then_live_samples_at_25_hz) {
     EXPECT_EQ(m["samples"], 4);
     EXPECT_EQ(m["force_n"].size(), 10u);
     EXPECT_EQ(m["state"], "walking");
-    for (const char* k : {"grf_n", "grf_l_n", "grf_r_n", "cop_m", "cop_l_m", "cop_r_m", "probability", "walking_probability"})
+    for (const char* k :
+         {"grf_n", "grf_l_n", "grf_r_n", "cop_m", "cop_l_m", "cop_r_m", "probability", "walking_probability"})
       EXPECT_TRUE(m.contains(k)) << k;
     ++live;
   }

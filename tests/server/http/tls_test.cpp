@@ -2,7 +2,6 @@
 // subjectAltName IP:127.0.0.1), verified by the client against that certificate; the same
 // sessions and handler as plain HTTP. Also the configuration errors: missing, unreadable, not
 // PEM, a key of another certificate, plain HTTP on a non-loopback address.
-#include <gtest/gtest.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 
@@ -12,6 +11,7 @@
 #include <boost/beast/ssl.hpp>
 #include <boost/beast/websocket.hpp>
 #include <boost/beast/websocket/ssl.hpp>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "server/base/host_clock.hpp"
@@ -39,9 +39,9 @@ struct test_certificate {
                                 "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"},
                                {}, std::chrono::seconds(30));
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    r = test::run_process({"/usr/bin/openssl", "genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256",
-                           "-out", other_key},
-                          {}, std::chrono::seconds(30));
+    r = test::run_process(
+        {"/usr/bin/openssl", "genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", other_key},
+        {}, std::chrono::seconds(30));
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
 };
@@ -108,19 +108,22 @@ TEST(tls, https_answers_with_the_same_handler_and_a_secure_cookie) {
   auto r = client.fetch(server.port(), bhttp::verb::get, "/api/v1/health");
   ASSERT_EQ(r.status, 200u) << r.body;
   EXPECT_EQ(json::parse(r.body)["status"], "ok");
-  r = client.fetch(server.port(), bhttp::verb::get, "/api/v1/wearers", {{"Authorization", "Bearer " + test::clinician_token}});
+  r = client.fetch(server.port(), bhttp::verb::get, "/api/v1/wearers",
+                   {{"Authorization", "Bearer " + test::clinician_token}});
   EXPECT_EQ(r.status, 200u);
   EXPECT_EQ(client.fetch(server.port(), bhttp::verb::get, "/api/v1/wearers").status, 401u);
   // A login through the worker, over TLS: the cookie is Secure, the Origin https.
   const std::string origin = "https://127.0.0.1:" + std::to_string(server.port());
   r = client.fetch(server.port(), bhttp::verb::post, "/api/v1/session",
-                   {{"Origin", origin}, {"Content-Type", "application/json"}}, R"({"user":"ann","password":"ann-password"})");
+                   {{"Origin", origin}, {"Content-Type", "application/json"}},
+                   R"({"user":"ann","password":"ann-password"})");
   ASSERT_EQ(r.status, 200u) << r.body;
   const auto cookie = r.header("set-cookie");
   EXPECT_NE(cookie.find("; HttpOnly; SameSite=Strict; Secure"), std::string::npos) << cookie;
-  r = client.fetch(server.port(), bhttp::verb::post, "/api/v1/session",
-                   {{"Origin", "http://127.0.0.1:" + std::to_string(server.port())}, {"Content-Type", "application/json"}},
-                   R"({"user":"ann","password":"ann-password"})");
+  r = client.fetch(
+      server.port(), bhttp::verb::post, "/api/v1/session",
+      {{"Origin", "http://127.0.0.1:" + std::to_string(server.port())}, {"Content-Type", "application/json"}},
+      R"({"user":"ann","password":"ann-password"})");
   EXPECT_EQ(r.status, 403u);  // an http:// origin is not this server
 }
 
@@ -140,9 +143,8 @@ TEST(tls, wss_streams_the_samples) {
   client.connect(ws, server.port());
   ws.next_layer().set_verify_callback(ssl::host_name_verification("127.0.0.1"));
   ws.next_layer().handshake(ssl::stream_base::client);
-  ws.set_option(websocket::stream_base::decorator([](websocket::request_type& req) {
-    req.set(bhttp::field::authorization, "Bearer " + test::clinician_token);
-  }));
+  ws.set_option(websocket::stream_base::decorator(
+      [](websocket::request_type& req) { req.set(bhttp::field::authorization, "Bearer " + test::clinician_token); }));
   ws.handshake("127.0.0.1:" + std::to_string(server.port()), "/api/v1/wearers/" + test::wearer_id + "/stream");
   beast::flat_buffer b;
   ws.read(b);
@@ -171,12 +173,14 @@ TEST(tls, configuration_errors_are_one_clear_line) {
   };
   EXPECT_EQ(error_of(c.cert, c.key), "no error");
   auto e = error_of(c.dir.file("missing.pem"), c.key);
-  EXPECT_NE(e.find("http.tls.cert " + c.dir.file("missing.pem") + ": cannot read: No such file"), std::string::npos) << e;
+  EXPECT_NE(e.find("http.tls.cert " + c.dir.file("missing.pem") + ": cannot read: No such file"), std::string::npos)
+      << e;
   e = error_of(c.cert, c.dir.file("missing.pem"));
   EXPECT_NE(e.find("http.tls.key"), std::string::npos) << e;
   e = error_of(c.dir.write("garbage.pem", "not a certificate\n"), c.key);
   EXPECT_NE(e.find("not a PEM certificate"), std::string::npos) << e;
-  e = error_of(c.cert, c.dir.write("garbage-key.pem", "-----BEGIN PRIVATE KEY-----\nAAAA\n-----END PRIVATE KEY-----\n"));
+  e = error_of(c.cert,
+               c.dir.write("garbage-key.pem", "-----BEGIN PRIVATE KEY-----\nAAAA\n-----END PRIVATE KEY-----\n"));
   EXPECT_NE(e.find("not a PEM private key"), std::string::npos) << e;
   e = error_of(c.cert, c.other_key);
   EXPECT_NE(e.find("does not belong to the certificate"), std::string::npos) << e;

@@ -1,30 +1,29 @@
 // The clinic under faults, with real parts only: a real PostgreSQL, a real `insoled hub`, real
 // home daemons (`insoled run`) uplinking over real sockets on 127.0.0.1. The
-// homes replay simulated days at 30 times real time. The hub is killed (SIGKILL) in the middle, one home's link is cut and mended (a TCP relay the test
-// controls), PostgreSQL is restarted; afterwards every home's episodes, gaps and daily summaries
-// at the hub equal its own SQLite record exactly, with no duplicate and nothing missing.
-#include <gtest/gtest.h>
-
+// homes replay simulated days at 30 times real time. The hub is killed (SIGKILL) in the middle, one home's link is cut
+// and mended (a TCP relay the test controls), PostgreSQL is restarted; afterwards every home's episodes, gaps and daily
+// summaries at the hub equal its own SQLite record exactly, with no duplicate and nothing missing.
 #include <arpa/inet.h>
-#include <netinet/in.h>
-#include <signal.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
 #include <thread>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
 
 #include "db/postgres/hub_records.hpp"
 #include "db/postgres/pg_connection.hpp"
 #include "tests/server/hub/record_compare.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/eventually.hpp"
+#include "tests/support/loopback_port.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/shared_postgres.hpp"
 #include "tests/support/tcp_cutter.hpp"
-#include "tests/support/eventually.hpp"
-#include "tests/support/loopback_port.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace insoled::test {
@@ -39,9 +38,9 @@ std::string last_line(const std::string& text) {
 }
 
 std::unique_ptr<child_process> start_hub(const std::string& db_url, std::uint16_t port) {
-  auto hub = std::make_unique<child_process>(insoled_argv(
-      {"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
-       "http.web_root=" INSOLED_SOURCE_DIR "/web", "--set", "http.requests_per_s_per_token=10000"}));
+  auto hub = std::make_unique<child_process>(
+      insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
+                    "http.web_root=" INSOLED_SOURCE_DIR "/web", "--set", "http.requests_per_s_per_token=10000"}));
   EXPECT_TRUE(hub->wait_for_stderr("dashboard and ingest at", 30s)) << hub->err();
   return hub;
 }
@@ -85,13 +84,36 @@ TEST(hub_faults, every_homes_record_arrives_whole_through_hub_kills_link_cuts_an
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
     dbs.push_back(dir.file("home" + std::to_string(i) + ".db"));
     const auto port = i == 0 ? link.port() : hub_port;
-    daemons.push_back(std::make_unique<child_process>(insoled_argv(
-        {"run", "--set", "http.port=0", "--set", "storage.database=" + dbs.back(), "--set", "source.kind=replay",
-         "--set", "source.path=" + rec, "--set", "source.replay_speed=30", "--set", "storage.checkpoint_interval_s=0.5", "--set",
-         "summaries.valid_min_coverage_h=0", "--set", "wearer.id=home-" + std::to_string(i), "--set",
-         "uplink.url=http://127.0.0.1:" + std::to_string(port), "--set", "uplink.token=" + tokens[static_cast<std::size_t>(i)],
-         "--set", "uplink.retry_initial_s=0.1", "--set", "uplink.retry_max_s=0.5", "--set",
-         "uplink.status_interval_s=0.2", "--set", "uplink.timeout_s=3"})));
+    daemons.push_back(
+        std::make_unique<child_process>(insoled_argv({"run",
+                                                      "--set",
+                                                      "http.port=0",
+                                                      "--set",
+                                                      "storage.database=" + dbs.back(),
+                                                      "--set",
+                                                      "source.kind=replay",
+                                                      "--set",
+                                                      "source.path=" + rec,
+                                                      "--set",
+                                                      "source.replay_speed=30",
+                                                      "--set",
+                                                      "storage.checkpoint_interval_s=0.5",
+                                                      "--set",
+                                                      "summaries.valid_min_coverage_h=0",
+                                                      "--set",
+                                                      "wearer.id=home-" + std::to_string(i),
+                                                      "--set",
+                                                      "uplink.url=http://127.0.0.1:" + std::to_string(port),
+                                                      "--set",
+                                                      "uplink.token=" + tokens[static_cast<std::size_t>(i)],
+                                                      "--set",
+                                                      "uplink.retry_initial_s=0.1",
+                                                      "--set",
+                                                      "uplink.retry_max_s=0.5",
+                                                      "--set",
+                                                      "uplink.status_interval_s=0.2",
+                                                      "--set",
+                                                      "uplink.timeout_s=3"})));
   }
   for (auto& d : daemons) ASSERT_TRUE(d->wait_for_stderr("uplink to the hub", 30s)) << d->err();
   // Records arrive from every home.

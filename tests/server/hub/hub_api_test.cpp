@@ -1,9 +1,9 @@
 // The hub's REST API over a real PostgreSQL: ingest (idempotent, bounded, device tokens only),
 // who sees whom (a clinician, a stranger clinician, an admin and a device token against every
 // endpoint), the wearers list at hub scale (paging, sorting, the week's walking).
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "core/daily/time_zone.hpp"
@@ -71,21 +71,24 @@ class hub_api : public ::testing::Test {
       json items = json::array();
       std::int64_t id = 1;
       for (int i = 0; i < 20; ++i)
-        items.push_back({{"id", id++},
-                         {"episode", server::episode_json(ep(i % 2 ? core::state::walking : core::state::standing,
-                                                              now - 3600 + 60.0 * i, now - 3600 + 60.0 * i + 60, i % 2 ? 90 : 0))}});
+        items.push_back(
+            {{"id", id++},
+             {"episode", server::episode_json(ep(i % 2 ? core::state::walking : core::state::standing,
+                                                 now - 3600 + 60.0 * i, now - 3600 + 60.0 * i + 60, i % 2 ? 90 : 0))}});
       items.push_back({{"id", id++}, {"gap", server::gap_json({now - 100, now - 90})}});
       // The wearers' zones are Berlin and UTC: a date 1..14 days ago in UTC is the same local date
       // in both except near midnight, which the ratios below do not depend on.
       for (int d = 0; d < 14; ++d)
-        items.push_back({{"id", id++},
-                         {"summary", server::day_json(day_of(date_ago("UTC", d), std::string(w) == "w-a" ? "Europe/Berlin" : "UTC",
-                                                             (std::string(w) == "w-a" ? 1000.0 : 3000.0) + 100.0 * d))}});
-      const auto r = post_ingest(hub.port(), hub.device_token[w],
-                                 {{"sent_t_s", now},
-                                  {"items", items},
-                                  {"in_progress", server::episode_json(ep(core::state::walking, now - 30, now - 1, 40))},
-                                  {"status", {{"link", {{"state", "up"}}}, {"current", {{"state", "walking"}, {"t_s", now - 1}}}}}});
+        items.push_back(
+            {{"id", id++},
+             {"summary", server::day_json(day_of(date_ago("UTC", d), std::string(w) == "w-a" ? "Europe/Berlin" : "UTC",
+                                                 (std::string(w) == "w-a" ? 1000.0 : 3000.0) + 100.0 * d))}});
+      const auto r = post_ingest(
+          hub.port(), hub.device_token[w],
+          {{"sent_t_s", now},
+           {"items", items},
+           {"in_progress", server::episode_json(ep(core::state::walking, now - 30, now - 1, 40))},
+           {"status", {{"link", {{"state", "up"}}}, {"current", {{"state", "walking"}, {"t_s", now - 1}}}}}});
       ASSERT_EQ(r.status, 200u) << r.body;
       ASSERT_EQ(body_of(r)["stored"].size(), items.size());
     }
@@ -145,11 +148,11 @@ TEST_F(hub_api, ingest_is_bounded_and_for_device_tokens_only) {
   json many = json::array();
   for (int i = 0; i < 5001; ++i) many.push_back({{"id", i}, {"gap", server::gap_json({i * 10.0, i * 10.0 + 1})}});
   EXPECT_EQ(post_ingest(hub.port(), hub.device_token["w-a"], {{"items", many}}).status, 413u);
-  EXPECT_EQ(fetch(hub.port(), bhttp::verb::post, "/api/v1/ingest",
-                  {{"Authorization", "Bearer " + hub.device_token["w-a"]}, {"Content-Type", "application/json"}},
-                  "{not json")
-                .status,
-            400u);
+  EXPECT_EQ(
+      fetch(hub.port(), bhttp::verb::post, "/api/v1/ingest",
+            {{"Authorization", "Bearer " + hub.device_token["w-a"]}, {"Content-Type", "application/json"}}, "{not json")
+          .status,
+      400u);
   EXPECT_EQ(fetch(hub.port(), bhttp::verb::post, "/api/v1/ingest",
                   {{"Authorization", "Bearer " + hub.device_token["w-a"]}, {"Content-Type", "text/plain"}}, "{}")
                 .status,
@@ -159,15 +162,17 @@ TEST_F(hub_api, ingest_is_bounded_and_for_device_tokens_only) {
   EXPECT_EQ(post_ingest(hub.port(), "insoled_dev_forged0000000000000000000000000000000", json::object()).status, 401u);
   EXPECT_EQ(post_ingest(hub.port(), hub.clinician_token, json::object()).status, 403u);
   EXPECT_EQ(post_ingest(hub.port(), hub.admin_token, json::object()).status, 403u);
-  const auto r = fetch(hub.port(), bhttp::verb::get, "/api/v1/ingest", {{"Authorization", "Bearer " + hub.device_token["w-a"]}});
+  const auto r =
+      fetch(hub.port(), bhttp::verb::get, "/api/v1/ingest", {{"Authorization", "Bearer " + hub.device_token["w-a"]}});
   EXPECT_EQ(r.status, 405u);
   EXPECT_EQ(r.header("allow"), "POST");
 }
 
 TEST_F(hub_api, a_device_token_writes_its_own_wearer_only_and_a_revoked_one_nothing) {
   // The body may name any wearer: the token decides.
-  const json batch = {{"wearer_id", "w-c"},
-                      {"items", {{{"id", 1}, {"episode", server::episode_json(ep(core::state::walking, 500, 520, 20))}}}}};
+  const json batch = {
+      {"wearer_id", "w-c"},
+      {"items", {{{"id", 1}, {"episode", server::episode_json(ep(core::state::walking, 500, 520, 20))}}}}};
   ASSERT_EQ(post_ingest(hub.port(), hub.device_token["w-b"], batch).status, 200u);
   const auto [b, c] = hub.pool().with([](db::pg::connection& conn) {
     return std::pair(db::pg::count_record(conn, "w-b").episodes, db::pg::count_record(conn, "w-c").episodes);
@@ -176,9 +181,8 @@ TEST_F(hub_api, a_device_token_writes_its_own_wearer_only_and_a_revoked_one_noth
   EXPECT_EQ(c, 0);
   // A new token for w-b revokes the old one.
   const std::string old = hub.device_token["w-b"];
-  hub.pool().with([](db::pg::connection& conn) {
-    return server::hub::create_device_token(conn, "w-b", server::host_now_s());
-  });
+  hub.pool().with(
+      [](db::pg::connection& conn) { return server::hub::create_device_token(conn, "w-b", server::host_now_s()); });
   EXPECT_EQ(post_ingest(hub.port(), old, batch).status, 401u);
 }
 
@@ -186,8 +190,12 @@ TEST_F(hub_api, a_device_token_writes_its_own_wearer_only_and_a_revoked_one_noth
 // device token. Never a byte of another wearer's data: 404 for a wearer one may not see.
 TEST_F(hub_api, who_sees_whom_on_every_endpoint) {
   fill();
-  const std::vector<std::string> resources = {"/status", "/episodes", "/episodes?format=csv", "/gaps",
-                                              "/summaries/daily", "/summaries/daily?format=csv",
+  const std::vector<std::string> resources = {"/status",
+                                              "/episodes",
+                                              "/episodes?format=csv",
+                                              "/gaps",
+                                              "/summaries/daily",
+                                              "/summaries/daily?format=csv",
                                               "/summaries/daily?format=fhir"};
   for (const auto& res : resources) {
     for (const auto* w : {"w-a", "w-b", "w-c"}) {
@@ -237,18 +245,21 @@ TEST_F(hub_api, who_sees_whom_on_every_endpoint) {
 TEST_F(hub_api, a_session_login_at_the_hub_sees_what_its_user_may) {
   fill();
   const std::string origin = "http://127.0.0.1:" + std::to_string(hub.port());
-  auto r = fetch(hub.port(), bhttp::verb::post, "/api/v1/session",
-                 {{"Content-Type", "application/json"}, {"Origin", origin}, {"Host", "127.0.0.1:" + std::to_string(hub.port())}},
-                 R"({"user":"dr","password":"dr-password"})");
+  auto r = fetch(
+      hub.port(), bhttp::verb::post, "/api/v1/session",
+      {{"Content-Type", "application/json"}, {"Origin", origin}, {"Host", "127.0.0.1:" + std::to_string(hub.port())}},
+      R"({"user":"dr","password":"dr-password"})");
   ASSERT_EQ(r.status, 200u) << r.body;
   const auto cookie = r.header("set-cookie").substr(0, r.header("set-cookie").find(';'));
   r = fetch(hub.port(), bhttp::verb::get, "/api/v1/wearers", {{"Cookie", cookie}});
   ASSERT_EQ(r.status, 200u);
   EXPECT_EQ(body_of(r)["wearers"].size(), 1u);
-  EXPECT_EQ(fetch(hub.port(), bhttp::verb::get, "/api/v1/wearers/w-b/summaries/daily", {{"Cookie", cookie}}).status, 404u);
-  r = fetch(hub.port(), bhttp::verb::post, "/api/v1/session",
-            {{"Content-Type", "application/json"}, {"Origin", origin}, {"Host", "127.0.0.1:" + std::to_string(hub.port())}},
-            R"({"user":"dr","password":"wrong-password"})");
+  EXPECT_EQ(fetch(hub.port(), bhttp::verb::get, "/api/v1/wearers/w-b/summaries/daily", {{"Cookie", cookie}}).status,
+            404u);
+  r = fetch(
+      hub.port(), bhttp::verb::post, "/api/v1/session",
+      {{"Content-Type", "application/json"}, {"Origin", origin}, {"Host", "127.0.0.1:" + std::to_string(hub.port())}},
+      R"({"user":"dr","password":"wrong-password"})");
   EXPECT_EQ(r.status, 401u);
 }
 
@@ -303,10 +314,13 @@ TEST_F(hub_api, status_is_the_homes_last_with_its_age) {
   ASSERT_GE(e["episodes"].size(), 1u);
   EXPECT_EQ(e["episodes"][0]["in_progress"], true);
   const auto open_start = e["episodes"][0]["start_t_s"].get<double>();
-  ASSERT_EQ(post_ingest(hub.port(), hub.device_token["w-a"],
-                        {{"items", {{{"id", 99}, {"episode", server::episode_json(ep(core::state::walking, open_start, open_start + 40, 50))}}}}})
-                .status,
-            200u);
+  ASSERT_EQ(
+      post_ingest(hub.port(), hub.device_token["w-a"],
+                  {{"items",
+                    {{{"id", 99},
+                      {"episode", server::episode_json(ep(core::state::walking, open_start, open_start + 40, 50))}}}}})
+          .status,
+      200u);
   e = body_of(get(hub.port(), "/api/v1/wearers/w-a/episodes?limit=3", hub.clinician_token));
   EXPECT_EQ(e["episodes"][0]["in_progress"], false);
   EXPECT_EQ(e["episodes"][0]["start_t_s"].get<double>(), open_start);

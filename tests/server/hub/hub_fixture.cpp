@@ -16,7 +16,8 @@ config::http_config hub_fixture::default_config() {
   return c;
 }
 
-hub_fixture::hub_fixture(config::http_config cfg, std::size_t max_items) : url_(fresh_database()), cfg_(std::move(cfg)) {
+hub_fixture::hub_fixture(config::http_config cfg, std::size_t max_items)
+    : url_(fresh_database()), cfg_(std::move(cfg)) {
   const double now = server::host_now_s();
   {
     db::pg::connection c(url_);
@@ -38,7 +39,7 @@ hub_fixture::hub_fixture(config::http_config cfg, std::size_t max_items) : url_(
   store_ = std::make_unique<server::hub::pg_wearer_store>(*pool_);
   ingest_ = std::make_unique<server::hub::ingest_handler>(*pool_, max_items);
   server_ = std::make_unique<server::http::http_server>(cfg_, server::http::wearer_list{}, gate_.get(), "test-version",
-                                                       0.01, server::http::hub_parts{store_.get(), ingest_.get()});
+                                                        0.01, server::http::hub_parts{store_.get(), ingest_.get()});
   server_->start();
 }
 

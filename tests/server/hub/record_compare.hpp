@@ -2,10 +2,10 @@
 // Whether the hub's copy of a wearer equals a home's SQLite record exactly: every episode (all
 // fields), gap and daily summary (all fields), no duplicate, nothing missing. gtest expectations.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "db/episode_store.hpp"
 #include "db/postgres/hub_records.hpp"

@@ -1,7 +1,6 @@
 // One set of routes over two stores: the home's record, sent to the hub, reads back through the
 // hub's API exactly as through the home's (the same episodes, gaps, summaries, CSV and FHIR).
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "db/episode_store.hpp"
@@ -32,8 +31,10 @@ TEST(same_api, the_hubs_copy_reads_back_as_the_home_serves_it) {
   db::episode_store store(home.db_path(), read_only);
   json items = json::array();
   std::int64_t id = 0;
-  for (const auto& e : store.episodes_between(0, now + 86400)) items.push_back({{"id", ++id}, {"episode", server::episode_json(e)}});
-  for (const auto& g : store.gaps_between(0, now + 86400)) items.push_back({{"id", ++id}, {"gap", server::gap_json(g)}});
+  for (const auto& e : store.episodes_between(0, now + 86400))
+    items.push_back({{"id", ++id}, {"episode", server::episode_json(e)}});
+  for (const auto& g : store.gaps_between(0, now + 86400))
+    items.push_back({{"id", ++id}, {"gap", server::gap_json(g)}});
   for (const auto& d : store.summaries_between({2000, 1, 1}, {2100, 1, 1}))
     items.push_back({{"id", ++id}, {"summary", server::day_json(d)}});
   const auto open = store.in_progress();
@@ -45,9 +46,9 @@ TEST(same_api, the_hubs_copy_reads_back_as_the_home_serves_it) {
   ASSERT_EQ(json::parse(r.body)["stored"].size(), items.size());
 
   const std::string base = "/api/v1/wearers/" + wearer_id;
-  for (const std::string res :
-       {"/episodes?limit=1000", "/episodes?limit=7", "/episodes?state=walking&limit=50", "/episodes?format=csv&limit=1000",
-        "/gaps?from=2000-01-01", "/summaries/daily", "/summaries/daily?format=csv"}) {
+  for (const std::string res : {"/episodes?limit=1000", "/episodes?limit=7", "/episodes?state=walking&limit=50",
+                                "/episodes?format=csv&limit=1000", "/gaps?from=2000-01-01", "/summaries/daily",
+                                "/summaries/daily?format=csv"}) {
     const auto at_home = get(home.port(), base + res, clinician_token);
     const auto at_hub = get(hub.port(), base + res, hub.clinician_token);
     ASSERT_EQ(at_home.status, 200u) << res;
@@ -77,7 +78,8 @@ TEST(same_api, the_hubs_copy_reads_back_as_the_home_serves_it) {
   for (const auto& row : hub_list["wearers"])
     if (row["id"] == wearer_id) lb = row;
   ASSERT_TRUE(lb.is_object()) << hub_list.dump();
-  for (const char* k : {"walking_today_s", "week_walking_s", "baseline_walking_s", "invalid_days_7d", "last_7d", "today"})
+  for (const char* k :
+       {"walking_today_s", "week_walking_s", "baseline_walking_s", "invalid_days_7d", "last_7d", "today"})
     EXPECT_EQ(la[k], lb[k]) << k;
   EXPECT_NEAR(la["week_vs_baseline"].get<double>(), lb["week_vs_baseline"].get<double>(), 1e-12);
 }

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/classify/make_classifier.hpp"
 #include "core/insole/calibration.hpp"
 #include "core/wire/frame_encoder.hpp"
-#include "core/classify/make_classifier.hpp"
 
 namespace insoled::test {
 
@@ -35,8 +35,7 @@ core::raw_frame scripted_frame(std::uint64_t k) {
     const double p = std::fmod(in - 3, 1.0);
     const double pr = std::fmod(p + 0.5, 1.0);
     put_foot(f, 0, p < 0.6 ? 55 * std::sin(std::numbers::pi * p / 0.6) + 5 : 0.5, std::min(p / 0.6, 1.0));
-    put_foot(f, 5, pr < 0.6 ? 55 * std::sin(std::numbers::pi * pr / 0.6) + 5 : 0.5,
-             std::min(pr / 0.6, 1.0));
+    put_foot(f, 5, pr < 0.6 ? 55 * std::sin(std::numbers::pi * pr / 0.6) + 5 : 0.5, std::min(pr / 0.6, 1.0));
   } else {  // off feet: sitting, feet resting
     put_foot(f, 0, 1.5, 0.5);
     put_foot(f, 5, 1.5, 0.5);
@@ -50,8 +49,7 @@ core::raw_frame scripted_frame(std::uint64_t k) {
   return r;
 }
 
-wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const fault_plan& plan,
-                               std::uint32_t seed) {
+wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const fault_plan& plan, std::uint32_t seed) {
   wire_segment w;
   std::mt19937 rng(seed);
   std::uint64_t pending_loss = 0;
@@ -86,8 +84,8 @@ wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const
   return w;
 }
 
-std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered,
-                                        const core::model& m, core::classifier_method method, double height_m) {
+std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered, const core::model& m,
+                                        core::classifier_method method, double height_m) {
   const core::calibration cal;
   core::recording rec;
   rec.name = "offline";

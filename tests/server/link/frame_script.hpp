@@ -10,8 +10,8 @@
 
 #include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
-#include "core/wire/raw_frame.hpp"
 #include "core/recording/recording.hpp"
+#include "core/wire/raw_frame.hpp"
 
 namespace insoled::test {
 
@@ -28,9 +28,9 @@ struct wire_segment {
 };
 
 struct fault_plan {
-  bool garbage = true;     // 1-20 garbage bytes (never 0xA5) before every 37th frame
-  bool corrupt = true;     // every 101st frame sent with a bad CRC
-  bool drop = true;        // every 251st frame and the two after it never sent
+  bool garbage = true;  // 1-20 garbage bytes (never 0xA5) before every 37th frame
+  bool corrupt = true;  // every 101st frame sent with a bad CRC
+  bool drop = true;     // every 251st frame and the two after it never sent
 };
 
 // Samples first_k .. first_k + count - 1 on the wire with the faults of `plan`.
@@ -39,8 +39,7 @@ wire_segment make_wire_segment(std::uint64_t first_k, std::uint64_t count, const
 
 // What the classifier run offline says about the delivered frames: the frames as a recording
 // (t_s from t_ms, forces from the default calibration) through classify_recording.
-std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered,
-                                        const core::model& m, core::classifier_method method,
-                                        double height_m = 1.70);
+std::vector<core::state> offline_states(const std::vector<core::raw_frame>& delivered, const core::model& m,
+                                        core::classifier_method method, double height_m = 1.70);
 
 }  // namespace insoled::test

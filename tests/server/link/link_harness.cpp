@@ -24,8 +24,8 @@ core::model test_model() {
   return m;
 }
 
-link_harness::link_harness(const source_factory& make_source, const server::link_params& params,
-                           const core::model& m, core::classifier_method method, double height_m)
+link_harness::link_harness(const source_factory& make_source, const server::link_params& params, const core::model& m,
+                           core::classifier_method method, double height_m)
     : status_(server::host_now_s(), "test", std::string(core::method_name(method))) {
   auto strand = boost::asio::make_strand(io_);
   auto pipeline = std::make_unique<core::sample_pipeline>(
@@ -36,8 +36,7 @@ link_harness::link_harness(const source_factory& make_source, const server::link
     std::lock_guard lock(mutex_);
     samples_.push_back({s.sample.t_s, s.sample.st, s.sample.gap_before});
   });
-  link_ = server::make_live_link(strand, make_source(strand), params, std::move(pipeline), status_,
-                                 nullptr);
+  link_ = server::make_live_link(strand, make_source(strand), params, std::move(pipeline), status_, nullptr);
   link_->start();
   thread_ = std::thread([this] { io_.run(); });
 }

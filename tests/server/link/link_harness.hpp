@@ -3,8 +3,6 @@
 // thread, the link supervisor, the sample pipeline with a real classifier, the status board. The
 // test waits on status changes (never sleeps) and reads what was classified.
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/strand.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -13,6 +11,9 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
 
 #include "core/classify/method.hpp"
 #include "core/classify/model.hpp"
@@ -53,8 +54,7 @@ offline_comparison compare_with_offline(const std::vector<published>& got, const
 
 class link_harness {
  public:
-  using source_factory =
-      std::function<std::unique_ptr<server::byte_source>(boost::asio::any_io_executor)>;
+  using source_factory = std::function<std::unique_ptr<server::byte_source>(boost::asio::any_io_executor)>;
 
   // Starts at once. `params` as the daemon would get them from the configuration.
   link_harness(const source_factory& make_source, const server::link_params& params,

@@ -3,13 +3,13 @@
 // end-to-end checks.
 #include "server/link/link_supervisor.hpp"
 
-#include <gtest/gtest.h>
-
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/strand.hpp>
 #include <future>
 #include <mutex>
 #include <thread>
+
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/strand.hpp>
+#include <gtest/gtest.h>
 
 #include "server/base/host_clock.hpp"
 #include "tests/server/link/frame_script.hpp"
@@ -109,10 +109,10 @@ TEST(link_supervisor, silence_takes_the_link_down_and_the_reconnect_records_one_
 }
 
 TEST(link_supervisor, a_read_error_takes_the_link_down_at_once_without_waiting_for_silence) {
-  supervised s({test::script_open{}, test::script_bytes{frames(0, 50)},
-                test::script_error{boost::asio::error::connection_reset}, test::script_open{},
-                test::script_bytes{frames(500, 50)}, test::script_silence{}},
-               quick(60));  // a silence would take a minute: only the error can explain a reconnect
+  supervised s(
+      {test::script_open{}, test::script_bytes{frames(0, 50)}, test::script_error{boost::asio::error::connection_reset},
+       test::script_open{}, test::script_bytes{frames(500, 50)}, test::script_silence{}},
+      quick(60));  // a silence would take a minute: only the error can explain a reconnect
   ASSERT_TRUE(s.wait([](const auto& c) { return c.frames.frames == 100; }));
   const auto c = s.counters();
   EXPECT_EQ(c.link_downs, 1u);

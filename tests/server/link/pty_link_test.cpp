@@ -1,13 +1,12 @@
 // The serial source through a real pseudo-terminal pair: frames with garbage, bad CRCs and lost
 // samples, then a hang-up and a reopen of the same path (as /dev/rfcomm0 comes back).
 #include <fcntl.h>
+#include <filesystem>
 #include <pty.h>
+#include <string>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
-
-#include <filesystem>
-#include <string>
 
 #include "config/model_file.hpp"
 #include "server/link/serial_source.hpp"
@@ -53,8 +52,7 @@ void point(const std::filesystem::path& link, const std::string& target) {
 // The whole scenario with model `m` and `method`; the states it published, checked against
 // classify_recording on the same frames. Returns how many were walking and off feet.
 std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, core::classifier_method method) {
-  const auto link_path = std::filesystem::temp_directory_path() /
-                         ("insoled_pty_test_" + std::to_string(::getpid()));
+  const auto link_path = std::filesystem::temp_directory_path() / ("insoled_pty_test_" + std::to_string(::getpid()));
   auto first = std::make_unique<pty_pair>();
   point(link_path, first->slave_path);
 

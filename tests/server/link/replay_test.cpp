@@ -1,13 +1,13 @@
 // Replay of recordings and captures: the same input gives the same states, run after run.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 
+#include <gtest/gtest.h>
+
 #include "config/daemon_config.hpp"
 #include "core/insole/calibration.hpp"
-#include "core/wire/frame_encoder.hpp"
 #include "core/recording/recording_writer.hpp"
+#include "core/wire/frame_encoder.hpp"
 #include "server/link/capture_feed.hpp"
 #include "server/link/paced_source.hpp"
 #include "server/link/recording_feed.hpp"
@@ -19,8 +19,7 @@ using namespace insoled;
 namespace {
 
 std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("insoled_replay_test_" + std::to_string(::getpid()) + "_" + name);
+  return std::filesystem::temp_directory_path() / ("insoled_replay_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 // Replays `make_feed()` at 1000x until the end of the stream; the states published.
@@ -52,9 +51,7 @@ TEST(replay, a_recording_replays_to_the_same_states_every_time) {
     }
     core::write_recording(path.string(), rec);
   }
-  auto feed = [&] {
-    return std::make_unique<server::recording_feed>(path.string(), config::frame_format::binary);
-  };
+  auto feed = [&] { return std::make_unique<server::recording_feed>(path.string(), config::frame_format::binary); };
   const auto first = replay_once(feed);
   const auto second = replay_once(feed);
   std::filesystem::remove(path);
@@ -69,9 +66,7 @@ TEST(replay, a_captured_stream_with_faults_replays_to_the_same_states_every_time
   const auto path = temp_path("capture.bin");
   const auto w = test::make_wire_segment(0, 3000, {}, 9);
   std::ofstream(path, std::ios::binary) << w.bytes;
-  auto feed = [&] {
-    return std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary);
-  };
+  auto feed = [&] { return std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary); };
   const auto first = replay_once(feed);
   const auto second = replay_once(feed);
   std::filesystem::remove(path);
@@ -92,9 +87,7 @@ TEST(replay, a_text_capture_with_bad_lines_gives_the_states_of_its_good_lines) {
       out << core::encode_text_line(f);
     }
   }
-  auto feed = [&] {
-    return std::make_unique<server::capture_feed>(path.string(), config::frame_format::text);
-  };
+  auto feed = [&] { return std::make_unique<server::capture_feed>(path.string(), config::frame_format::text); };
   server::link_params params;
   params.format = config::frame_format::text;
   params.backoff_initial_s = 10;

@@ -6,9 +6,6 @@
 // opens fail with `not_found` and reads stay silent. Every call runs on the strand; counters
 // may be read from the test thread once the link is stopped, or through `opens()` at any time.
 
-#include <boost/asio/any_io_executor.hpp>
-#include <boost/asio/error.hpp>
-#include <boost/asio/post.hpp>
 #include <atomic>
 #include <cstdint>
 #include <deque>
@@ -16,6 +13,10 @@
 #include <string>
 #include <utility>
 #include <variant>
+
+#include <boost/asio/any_io_executor.hpp>
+#include <boost/asio/error.hpp>
+#include <boost/asio/post.hpp>
 
 #include "server/link/byte_source.hpp"
 

@@ -1,15 +1,14 @@
 // The TCP source against a listener on 127.0.0.1: frames over one connection, the bridge closes
 // it, the daemon reconnects and the stream goes on.
 #include <arpa/inet.h>
+#include <memory>
 #include <netinet/in.h>
 #include <poll.h>
+#include <stdexcept>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
-
-#include <memory>
-#include <stdexcept>
 
 #include "server/link/tcp_source.hpp"
 #include "tests/server/link/frame_script.hpp"
@@ -58,9 +57,7 @@ std::unique_ptr<test::link_harness> link_to(const listener& l, const core::model
   params.backoff_initial_s = 0.02;
   const std::uint16_t port = l.port;
   return std::make_unique<test::link_harness>(
-      [port](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port);
-      },
+      [port](boost::asio::any_io_executor ex) { return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port); },
       params, m, core::classifier_method::tam);
 }
 
@@ -95,7 +92,8 @@ TEST(tcp_link, reads_frames_from_a_bridge_and_reconnects_when_it_closes) {
   EXPECT_EQ(st.counters.frames.lost_samples, a.lost + b.lost);
   auto frames = a.delivered;
   frames.insert(frames.end(), b.delivered.begin(), b.delivered.end());
-  const auto cmp = test::compare_with_offline(h.samples(), test::offline_states(frames, test::test_model(), core::classifier_method::tam));
+  const auto cmp = test::compare_with_offline(
+      h.samples(), test::offline_states(frames, test::test_model(), core::classifier_method::tam));
   EXPECT_FALSE(cmp.sizes_differ);
   EXPECT_EQ(cmp.mismatches, 0u);
 }
@@ -110,13 +108,10 @@ TEST(tcp_link, a_refused_connection_is_retried_with_backoff_and_never_gives_up) 
   params.backoff_initial_s = 0.01;
   params.backoff_max_s = 0.04;
   test::link_harness h(
-      [&](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port);
-      },
+      [&](boost::asio::any_io_executor ex) { return std::make_unique<server::tcp_source>(ex, "127.0.0.1", port); },
       params);
-  ASSERT_TRUE(h.wait([](const auto& s) {
-    return s.counters.open_failures >= 5 && s.link == server::link_state::down;
-  }));
+  ASSERT_TRUE(
+      h.wait([](const auto& s) { return s.counters.open_failures >= 5 && s.link == server::link_state::down; }));
   const auto st = h.status().snapshot(0);
   EXPECT_NE(st.last_error.find("cannot open tcp 127.0.0.1:"), std::string::npos) << st.last_error;
 }
@@ -156,6 +151,7 @@ TEST(tcp_link, a_bridging_post_filter_releases_what_it_holds_back_when_the_link_
   const auto cmp = test::compare_with_offline(got, test::offline_states(frames, m, core::classifier_method::tam));
   EXPECT_FALSE(cmp.sizes_differ);
   EXPECT_EQ(cmp.mismatches, 0u);
-  const auto unbridged = test::compare_with_offline(got, test::offline_states(frames, test::test_model(), core::classifier_method::tam));
+  const auto unbridged =
+      test::compare_with_offline(got, test::offline_states(frames, test::test_model(), core::classifier_method::tam));
   EXPECT_GT(unbridged.mismatches, 0u) << "the bridge changed nothing: the test does not test it";
 }

@@ -1,15 +1,14 @@
 // The home's uplink against a real hub over a real PostgreSQL: the outbox drains into the hub,
 // the hub's copy equals the home's SQLite record, an outage is retried and loses nothing, a
 // record written again while queued is sent again.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
+#include <chrono>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <thread>
 #include <unistd.h>
 
-#include <chrono>
-#include <thread>
+#include <gtest/gtest.h>
 
 #include "db/episode_store.hpp"
 #include "db/outbox.hpp"
@@ -47,7 +46,9 @@ void store_day(const std::string& path, int n, double t0) {
   db::set_uplink(store.db(), true);
   std::vector<db::store_item> items;
   for (int i = 0; i < n; ++i) {
-    items.emplace_back(ep(i % 3 == 0 ? core::state::walking : i % 3 == 1 ? core::state::standing : core::state::off_feet,
+    items.emplace_back(ep(i % 3 == 0   ? core::state::walking
+                          : i % 3 == 1 ? core::state::standing
+                                       : core::state::off_feet,
                           t0 + 30.0 * i, t0 + 30.0 * i + 29.5, i % 3 == 0 ? 40 : 0));
     if (i % 50 == 49) items.emplace_back(core::gap{t0 + 30.0 * i + 29.5, t0 + 30.0 * i + 30});
   }
@@ -96,7 +97,8 @@ TEST(hub_url, parses_what_the_uplink_can_reach) {
   u = parse_hub_url("http://[::1]:9000");
   ASSERT_TRUE(u);
   EXPECT_EQ(u->host, "::1");
-  for (const char* bad : {"ftp://x", "http://", "http://h:0", "http://h:70000", "http://h:12x", "hub:80", "http://h/?q"})
+  for (const char* bad :
+       {"ftp://x", "http://", "http://h:0", "http://h:70000", "http://h:12x", "hub:80", "http://h/?q"})
     EXPECT_FALSE(parse_hub_url(bad)) << bad;
 }
 
@@ -110,8 +112,7 @@ TEST(uplink_batch, stays_within_its_bytes_and_reads_the_answer) {
   EXPECT_GT(b.sent.size(), 10u);
   EXPECT_LT(b.sent.size(), 100u);
   EXPECT_TRUE(b.vanished.empty());  // not reached
-  const auto a = server::uplink::read_answer(
-      R"({"stored":[1,2,999],"rejected":[{"id":3,"error":"bad"}]})", b.sent);
+  const auto a = server::uplink::read_answer(R"({"stored":[1,2,999],"rejected":[{"id":3,"error":"bad"}]})", b.sent);
   ASSERT_EQ(a.stored.size(), 2u);
   EXPECT_EQ(a.stored[0], (server::uplink::row_version{1, 3}));
   ASSERT_EQ(a.rejected.size(), 1u);
@@ -129,15 +130,15 @@ TEST(uplink, the_outbox_drains_into_the_hub_and_the_copies_are_equal) {
   const auto path = dir.file("home.db");
   store_day(path, 1500, 1.7e9);
   server::status_board board(server::host_now_s(), "simulator", "ann");
-  server::uplink::uplink_sender sender(uplink_to(hub.port(), hub.device_token["w-b"]), path, &board, home_view("home-1"),
-                                       "test");
+  server::uplink::uplink_sender sender(uplink_to(hub.port(), hub.device_token["w-b"]), path, &board,
+                                       home_view("home-1"), "test");
   ASSERT_TRUE(eventually([&] { return sender.counters().outbox_rows == 0; }, 60s)) << sender.counters().last_error;
   EXPECT_EQ(sender.counters().items_rejected, 0u);
   expect_same_record(hub, "w-b", path);
   // The live status arrives too.
-  ASSERT_TRUE(eventually([&] {
-    return hub.pool().with([](db::pg::connection& c) { return db::pg::get_status(c, "w-b").has_value(); });
-  }, 10s));
+  ASSERT_TRUE(eventually(
+      [&] { return hub.pool().with([](db::pg::connection& c) { return db::pg::get_status(c, "w-b").has_value(); }); },
+      10s));
   // A summary written again after it was sent goes again, and only the hub's copy changes.
   const auto sent_before = sender.counters().items_stored;
   {
@@ -147,10 +148,12 @@ TEST(uplink, the_outbox_drains_into_the_hub_and_the_copies_are_equal) {
     store.recompute_summaries(core::time_zone::utc(), core::time_zone::utc().local_date(1.7e9 + 30 * 1500),
                               core::time_zone::utc().local_date(1.7e9 + 30 * 1500));
   }
-  ASSERT_TRUE(eventually([&] {
-    const auto u = sender.counters();
-    return u.outbox_rows == 0 && u.items_stored >= sent_before + 2;  // the episode and the day again
-  }, 30s));
+  ASSERT_TRUE(eventually(
+      [&] {
+        const auto u = sender.counters();
+        return u.outbox_rows == 0 && u.items_stored >= sent_before + 2;  // the episode and the day again
+      },
+      30s));
   sender.stop();
   expect_same_record(hub, "w-b", path);
 }

@@ -9,4 +9,4 @@ insoled_library(insoled_daily core/daily
     time_zone.cpp
     tzif_parser.cpp
     wall_time.cpp
-  DEPS insoled_classify insoled_recording)
+  DEPS insoled_classify insoled_recording insoled_base)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/base/written_resolution.hpp"
+
 namespace insoled::core {
 
 namespace {
@@ -100,11 +102,19 @@ daily_summary summarize_day(const time_zone& tz, civil_date day, std::span<const
     else
       ++s.bouts_ge60s;
   }
-  s.bout_median_s = percentile(bouts, 0.5);
-  s.bout_p90_s = percentile(bouts, 0.9);
+  s.bout_median_s = round_to_ms(percentile(bouts, 0.5));
+  s.bout_p90_s = round_to_ms(percentile(bouts, 0.9));
   s.bout_longest_s = bouts.empty() ? 0 : bouts.back();
   s.steps = std::lround(walking_steps);
-  s.cadence_spm = s.walking_s > 0 ? 60.0 * walking_steps / s.walking_s : 0;
+  s.cadence_spm = s.walking_s > 0 ? round_to_decimals(60.0 * walking_steps / s.walking_s, cadence_decimals) : 0;
+  // Written at the resolution of core/base/written_resolution.hpp; coverage is the sum of the
+  // three rounded parts, so that the contract coverage = walking + standing + off feet holds to
+  // the millisecond in every copy of the summary.
+  s.walking_s = round_to_ms(s.walking_s);
+  s.standing_s = round_to_ms(s.standing_s);
+  s.off_feet_s = round_to_ms(s.off_feet_s);
+  s.coverage_s = round_to_ms(s.walking_s + s.standing_s + s.off_feet_s);
+  for (double& m : s.walking_min_by_hour) m = round_to_decimals(m, minutes_decimals);
   s.valid = s.coverage_s >= rules.valid_min_coverage_h * 3600.0;
   return s;
 }

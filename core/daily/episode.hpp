@@ -4,12 +4,15 @@
 #include <optional>
 #include <string>
 
+#include "core/base/written_resolution.hpp"
 #include "core/recording/recording.hpp"
 
 namespace insoled::core {
 
 // A cleaned run of one state. Times are seconds since the Unix epoch (UTC); the episode covers
-// [start_t_s, end_t_s), data holes inside included (gap_s of it has no samples).
+// [start_t_s, end_t_s), data holes inside included (gap_s of it has no samples). The builder
+// writes times and gap_s at 1 ms and the confidence at 4 places; the derived values below are
+// rounded likewise (core/base/written_resolution.hpp).
 struct episode {
   state st = state::standing;
   double start_t_s = 0;
@@ -21,17 +24,19 @@ struct episode {
   bool cut_short = false;      // its end is not an observed change of state: a long data gap,
                                // the end of the stream, a stop or a crash ended it
 
-  double duration_s() const { return end_t_s - start_t_s; }
-  double covered_s() const { return duration_s() - gap_s; }  // seconds with samples
-  // Steps per minute over the covered time; 0 when nothing is covered.
-  double cadence_spm() const { return covered_s() > 0 ? 60.0 * static_cast<double>(steps) / covered_s() : 0.0; }
+  double duration_s() const { return round_to_ms(end_t_s - start_t_s); }
+  double covered_s() const { return round_to_ms(duration_s() - gap_s); }  // seconds with samples
+  // Steps per minute over the covered time, to 0.01; 0 when nothing is covered.
+  double cadence_spm() const {
+    return covered_s() > 0 ? round_to_decimals(60.0 * static_cast<double>(steps) / covered_s(), cadence_decimals) : 0.0;
+  }
 };
 
-// A stretch with no samples: [start_t_s, end_t_s), seconds since the Unix epoch (UTC).
+// A stretch with no samples: [start_t_s, end_t_s), seconds since the Unix epoch (UTC), at 1 ms.
 struct gap {
   double start_t_s = 0;
   double end_t_s = 0;
-  double duration_s() const { return end_t_s - start_t_s; }
+  double duration_s() const { return round_to_ms(end_t_s - start_t_s); }
 };
 
 // What one call of the episode builder produced. When both are set, `closed` ends no later than

@@ -43,12 +43,13 @@ episode_builder::episode_builder(episode_rules rules, std::string classifier)
 episode episode_builder::make_episode(state st, const accumulator& a, double end_t_s, bool cut_short) const {
   episode e;
   e.st = st;
-  e.start_t_s = a.start_t_s;
-  e.end_t_s = end_t_s;
+  e.start_t_s = round_to_ms(a.start_t_s);
+  e.end_t_s = round_to_ms(end_t_s);
   e.steps = a.steps;
   e.classifier = classifier_;
-  e.mean_confidence = a.samples ? a.confidence_sum / static_cast<double>(a.samples) : 0.0;
-  e.gap_s = a.gap_s;
+  e.mean_confidence =
+      a.samples ? round_to_decimals(a.confidence_sum / static_cast<double>(a.samples), probability_decimals) : 0.0;
+  e.gap_s = std::min(round_to_ms(a.gap_s), e.duration_s());
   e.cut_short = cut_short;
   return e;
 }
@@ -93,7 +94,7 @@ builder_step episode_builder::push(const classified_sample& s) {
       return out;
     }
     if (dt > rules_.max_sample_interval_s) {
-      hole = gap{*last_t_s_ + rules_.sample_period_s, s.t_s};
+      hole = gap{round_to_ms(*last_t_s_ + rules_.sample_period_s), round_to_ms(s.t_s)};
       out.hole = hole;
       if (hole->duration_s() > rules_.max_gap_inside_s) {
         out.closed = flush();

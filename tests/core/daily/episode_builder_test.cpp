@@ -1,7 +1,10 @@
 #include "core/daily/episode_builder.hpp"
 
+#include <string>
+
 #include <gtest/gtest.h>
 
+#include "core/base/text_buffer.hpp"
 #include "tests/core/daily/episode_stream.hpp"
 
 using namespace insoled::core;
@@ -161,4 +164,51 @@ TEST(episode_builder, sample_not_later_than_the_previous_is_dropped) {
   s.t_s = 100;
   b.push(s);
   EXPECT_EQ(b.dropped_samples(), 2u);
+}
+
+namespace {
+// At most `places` decimals in the shortest form that reads back: what every writer then prints.
+::testing::AssertionResult has_at_most_places(double v, int places) {
+  const std::string text = shortest_decimal(v);
+  const auto dot = text.find('.');
+  const auto decimals = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
+  if (text.find('e') == std::string::npos && decimals <= places) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << text << " has more than " << places << " decimals";
+}
+}  // namespace
+
+TEST(episode_builder, writes_times_at_one_millisecond_and_cadence_at_two_places) {
+  // Sample times as a recording's float32 offsets from a start with milliseconds produce them:
+  // 1796886000.123 + 292.58f is not 1796886292.703 but ...292.7029998.
+  episode_stream pattern(0);
+  pattern.run(state::standing, 7.37)
+      .run(state::walking, 13.13)
+      .hole(1.5)
+      .run(state::walking, 4)
+      .run(state::standing, 9);
+  std::vector<classified_sample> samples = pattern.samples();
+  for (auto& s : samples) s.t_s = 1796886000.123 + static_cast<double>(static_cast<float>(s.t_s));
+  const auto b = build(samples);
+  ASSERT_GE(b.episodes.size(), 3u);
+  for (const auto& e : b.episodes) {
+    EXPECT_TRUE(has_at_most_places(e.start_t_s, 3));
+    EXPECT_TRUE(has_at_most_places(e.end_t_s, 3));
+    EXPECT_TRUE(has_at_most_places(e.gap_s, 3));
+    EXPECT_TRUE(has_at_most_places(e.duration_s(), 3));
+    EXPECT_TRUE(has_at_most_places(e.covered_s(), 3));
+    EXPECT_TRUE(has_at_most_places(e.cadence_spm(), 2));
+    EXPECT_TRUE(has_at_most_places(e.mean_confidence, 4));
+  }
+  for (const auto& g : b.gaps) {
+    EXPECT_TRUE(has_at_most_places(g.start_t_s, 3));
+    EXPECT_TRUE(has_at_most_places(g.duration_s(), 3));
+  }
+  for (const auto& d : b.days) {
+    for (const double v :
+         {d.coverage_s, d.walking_s, d.standing_s, d.off_feet_s, d.bout_median_s, d.bout_p90_s, d.bout_longest_s})
+      EXPECT_TRUE(has_at_most_places(v, 3));
+    EXPECT_TRUE(has_at_most_places(d.cadence_spm, 2));
+    for (const double m : d.walking_min_by_hour) EXPECT_TRUE(has_at_most_places(m, 4));
+    EXPECT_EQ(d.coverage_s, round_to_ms(d.walking_s + d.standing_s + d.off_feet_s));
+  }
 }

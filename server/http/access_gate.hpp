@@ -1,6 +1,6 @@
 #pragma once
 // Who is calling: the server's seam to authentication (users, passwords, sessions, tokens, the
-// access log live in server/auth/, issue 12). The routes ask this interface only; the daemon
+// access log live in server/auth/). The routes ask this interface only; the daemon
 // hands in the adapter over auth::auth_service, tests may hand in their own.
 //
 // Threading: every method may be called from any I/O thread at once.

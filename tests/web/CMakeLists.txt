@@ -10,7 +10,7 @@ endif()
 add_test(NAME web_unit COMMAND ${INSOLED_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/)
 set_tests_properties(web_unit PROPERTIES TIMEOUT 120)
 
-# The browser tests need the daemon's HTTP server (server/http/, issue 12).
+# The browser tests need the daemon's HTTP server (server/http/).
 if(NOT EXISTS ${PROJECT_SOURCE_DIR}/server/http/request_handler.hpp)
   message(STATUS "server/http/ missing: the dashboard's browser tests are not registered")
   return()

@@ -1,5 +1,5 @@
 // The builder against a known truth: a two-hour stream of random bouts with a noisy classifier.
-// Issue 6's accuracy targets (walking and standing minutes within 5 %, walking bouts within
+// The record's accuracy targets (walking and standing minutes within 5 %, walking bouts within
 // 10 %, steps within 5 %) must hold for the cleaning itself, before any classifier error.
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // `insoled run` stopped and started again keeps what its pipeline learnt about the wearer and the
-// insole (issue 13 part 5: the standing load of the off-feet rule, the swing zeros), read back
+// insole (the standing load of the off-feet rule, the swing zeros), read back
 // through the database; a configuration of another wearer starts afresh.
 #include <chrono>
 #include <cstring>

@@ -4,6 +4,7 @@ insoled_library(insoled_daemon server/daemon
   SOURCES
     classifier_setup.cpp
     daemon.cpp
+    database_lock.cpp
     learnt_state_keeper.cpp
     storage_sink.cpp
   DEPS insoled_uplink insoled_http insoled_auth insoled_link insoled_server_base insoled_db insoled_config insoled_classify

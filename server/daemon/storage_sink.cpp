@@ -26,7 +26,8 @@ db::writer_options writer_options_of(const config::daemon_config& c) {
 }  // namespace
 
 storage_sink::storage_sink(const config::daemon_config& c, const std::string& classifier, status_board* status) try
-    : writer_(c.storage.database, writer_options_of(c)),
+    : lock_(c.storage.database),
+      writer_(c.storage.database, writer_options_of(c)),
       recorder_(writer_, c.episodes, classifier, c.storage.checkpoint_interval_s),
       status_(status) {
   if (c.storage.raw_samples) raw_.emplace(writer_);

@@ -15,6 +15,7 @@
 #include "db/episode_recorder.hpp"
 #include "db/episode_writer.hpp"
 #include "db/raw_minute_recorder.hpp"
+#include "server/daemon/database_lock.hpp"
 #include "server/link/sample_sink.hpp"
 #include "server/link/status_board.hpp"
 
@@ -45,6 +46,7 @@ class storage_sink final : public sample_sink {
   // Publishes step's closed episode and a newly opened one on status_.
   void publish(const core::builder_step& step);
 
+  database_lock lock_;  // first: held before the writer opens (and recovers) anything
   db::episode_writer writer_;
   db::episode_recorder recorder_;
   std::optional<db::raw_minute_recorder> raw_;  // when storage.raw_samples

@@ -113,3 +113,24 @@ TEST(run_command, runs_the_built_in_simulator_with_the_default_model_and_stops_o
   EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
   EXPECT_GT(classified_in(daemon.err()), 0u) << daemon.err();
 }
+
+TEST(run_command, a_second_run_on_the_same_database_is_refused_with_one_line_and_the_first_keeps_running) {
+  const auto database = temp_path("twice.db");
+  const std::vector<std::string> args{"run", "--set", "http.port=0", "--set", "storage.database=" + database.string()};
+  test::child_process first(test::insoled_argv(args));
+  ASSERT_TRUE(first.wait_for_stderr("link: up", 20s)) << first.err();
+
+  const auto second = test::run_insoled(args, {}, 30s);
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_EQ(second.err, "insoled run: storage.database " + database.string() +
+                            " is in use by another insoled run (pid " + std::to_string(first.pid()) + ")\n");
+
+  first.signal(SIGINT);
+  EXPECT_EQ(first.wait(20s), 0) << first.err();
+  // The lock ends with its holder: the next run starts (kill -9 is covered by daemon_kill).
+  test::child_process next(test::insoled_argv(args));
+  ASSERT_TRUE(next.wait_for_stderr("link: up", 20s)) << next.err();
+  next.signal(SIGINT);
+  EXPECT_EQ(next.wait(20s), 0) << next.err();
+  for (const auto* suffix : {"", "-wal", "-shm", ".lock"}) std::filesystem::remove(database.string() + suffix);
+}

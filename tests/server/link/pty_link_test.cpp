@@ -128,3 +128,60 @@ TEST(pty_link, reconnects_after_a_hang_up_counts_every_fault_and_matches_the_off
 TEST(pty_link, the_default_ann_model_gives_the_offline_states_through_a_hang_up_too) {
   hang_up_and_reopen(config::load_model(INSOLED_SOURCE_DIR "/models/healthy.json"), core::classifier_method::ann);
 }
+
+TEST(pty_link, fifty_hang_ups_give_fifty_reconnects_every_gap_recorded_and_no_sample_twice) {
+  // RELIABILITY.md, "Serial link": /dev/rfcomm0 going away and coming back 50 times in a stream.
+  constexpr int hang_ups = 50;
+  constexpr std::uint64_t segment_n = 300, skipped_n = 200;  // 3 s of samples, then 2 s unseen
+  const auto link_path = std::filesystem::temp_directory_path() / ("insoled_pty_fifty_" + std::to_string(::getpid()));
+  auto device = std::make_unique<pty_pair>();
+  point(link_path, device->slave_path);
+  server::link_params params;
+  params.silence_timeout_s = 5;
+  params.backoff_initial_s = 0.01;
+  params.backoff_max_s = 0.05;
+  const auto model = test::test_model();
+  test::link_harness h(
+      [&](boost::asio::any_io_executor ex) {
+        return std::make_unique<server::serial_source>(ex, link_path.string(), 115200);
+      },
+      params, model, core::classifier_method::tam);
+
+  std::vector<core::raw_frame> sent;
+  std::uint64_t corrupted = 0, lost = 0, garbage = 0;
+  for (int i = 0; i <= hang_ups; ++i) {
+    ASSERT_TRUE(h.wait([&](const auto& s) { return s.counters.connects == static_cast<std::uint64_t>(i) + 1; }))
+        << "reconnect " << i;
+    const auto seg =
+        test::make_wire_segment(static_cast<std::uint64_t>(i) * (segment_n + skipped_n), segment_n, {}, i + 1);
+    device->write_all(seg.bytes);
+    sent.insert(sent.end(), seg.delivered.begin(), seg.delivered.end());
+    corrupted += seg.corrupted, lost += seg.lost, garbage += seg.garbage_bytes;
+    ASSERT_TRUE(h.wait([&](const auto& s) { return test::all_published(s, sent.size(), h.lag_samples()); }))
+        << "segment " << i;
+    if (i == hang_ups) break;
+    point(link_path, link_path.string() + ".gone");
+    device->hang_up();
+    ASSERT_TRUE(h.wait([&](const auto& s) { return s.counters.link_downs == static_cast<std::uint64_t>(i) + 1; }))
+        << "hang-up " << i;
+    device = std::make_unique<pty_pair>();
+    point(link_path, device->slave_path);
+  }
+  const auto st = h.status().snapshot(0);
+  h.stop();
+  std::filesystem::remove(link_path);
+
+  EXPECT_EQ(st.counters.connects, static_cast<std::uint64_t>(hang_ups) + 1);
+  EXPECT_EQ(st.counters.link_downs, static_cast<std::uint64_t>(hang_ups));
+  EXPECT_EQ(st.counters.gaps, static_cast<std::uint64_t>(hang_ups));  // one per hang-up, none else
+  EXPECT_EQ(st.counters.frames.frames, sent.size());
+  EXPECT_EQ(st.counters.frames.crc_errors, corrupted);
+  EXPECT_EQ(st.counters.frames.lost_samples, lost);
+  // No sample published twice or out of order, and the states are the offline classifier's.
+  const auto c =
+      test::compare_with_offline(h.samples(), test::offline_states(sent, model, core::classifier_method::tam));
+  EXPECT_FALSE(c.sizes_differ);
+  EXPECT_EQ(c.mismatches, 0u);
+  EXPECT_TRUE(c.times_increase);
+  EXPECT_GE(c.gaps, static_cast<std::size_t>(hang_ups));
+}

@@ -1,30 +1,57 @@
 #!/usr/bin/env bash
-# Builds one libFuzzer target of tests/fuzz with clang into build-fuzz/ and runs it for SECONDS at
-# nice 10 (tests/fuzz/README.md). Exits non-zero when the fuzzer finds a crash, a leak or a
-# sanitizer report; the input is then in build-fuzz/fuzz-artifacts/TARGET/.
+# Builds libFuzzer targets of tests/fuzz with clang into build-fuzz/ and runs each for SECONDS at
+# nice 10 (tests/fuzz/README.md). TARGET is one name, `quick` (the targets without Beast, which
+# build in minutes) or `all`. Exits non-zero when a fuzzer finds a crash, a leak, a sanitizer
+# report or a broken property; the input is then in build-fuzz/fuzz-artifacts/TARGET/. A line per
+# target with its figures (executions, coverage, corpus) goes to build-fuzz/fuzz-summary.txt.
 #
 #   scripts/fuzz.sh TARGET SECONDS [extra libFuzzer flags...]     e.g. scripts/fuzz.sh http 600
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 if [ $# -lt 2 ]; then
-  echo "usage: scripts/fuzz.sh TARGET SECONDS [libFuzzer flags...]" >&2
+  echo "usage: scripts/fuzz.sh TARGET|quick|all SECONDS [libFuzzer flags...]" >&2
   exit 2
 fi
-target="$1"
+which="$1"
 seconds="$2"
 shift 2
+quick=(frames recording config model tzif raw_minute)
+case "$which" in
+  quick) targets=("${quick[@]}") ;;
+  all) targets=("${quick[@]}" records http) ;;
+  *) targets=("$which") ;;
+esac
 "$root/scripts/install-deps.sh"
 build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=OFF \
+  CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=ON \
     -DINSOLED_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 fi
-cmake --build "$build" --target "fuzz_$target" -j2
-seeds="$root/tests/fuzz/corpus/$target"
-corpus="$build/fuzz-corpus/$target"
-artifacts="$build/fuzz-artifacts/$target"
-mkdir -p "$corpus" "$artifacts"
-# The corpus it grows comes first (new inputs go there); the seeds are read only.
-nice -n 10 "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 \
-  -artifact_prefix="$artifacts/" -timeout=10 -rss_limit_mb=2048 "$@" "$corpus" "$seeds"
+cmake --build "$build" --target "${targets[@]/#/fuzz_}" -j2
+status=0
+for target in "${targets[@]}"; do
+  seeds="$root/tests/fuzz/corpus/$target"
+  corpus="$build/fuzz-corpus/$target"
+  artifacts="$build/fuzz-artifacts/$target"
+  log="$build/fuzz-$target.log"
+  mkdir -p "$corpus" "$artifacts"
+  # The corpus it grows comes first (new inputs go there); the seeds are read only. Inputs are
+  # capped at 64 KiB so that large seeds do not slow every mutation.
+  if nice -n 10 "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" -timeout=10 -rss_limit_mb=2048 -max_len=65536 "$@" "$corpus" "$seeds" \
+    >"$log" 2>&1; then
+    result=ok
+  else
+    result=FOUND
+    status=1
+    tail -40 "$log" >&2
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
+  feat=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || echo '?')
+  files=$(find "$corpus" -type f | wc -l)
+  line="$(date -u +%FT%TZ) $target ${seconds}s: $result, $runs inputs, cov $cov, ft $feat, corpus $files files"
+  echo "$line" | tee -a "$build/fuzz-summary.txt"
+done
+exit $status

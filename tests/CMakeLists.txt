@@ -19,3 +19,8 @@ add_subdirectory(config)
 add_subdirectory(db)
 add_subdirectory(server)
 add_subdirectory(web)
+# The fuzz targets replay their corpora in the ordinary build; a fuzz build adds the folder itself
+# (top-level CMakeLists.txt).
+if(NOT INSOLED_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -75,6 +75,8 @@ core::episode episode_from_json(const json& j) {
   e.classifier = text(j, w, "classifier", 32);
   e.mean_confidence = number(j, w, "mean_confidence", 0, 1);
   e.gap_s = number(j, w, "gap_s", 0, max_t_s);
+  // The holes are inside the episode (1 ms: the resolution episodes are written at).
+  if (e.gap_s > e.end_t_s - e.start_t_s + 0.001) throw record_error("episode.gap_s: longer than the episode");
   e.cut_short = flag(j, w, "cut_short");
   return e;
 }

@@ -43,14 +43,15 @@ class fuzz_gate final : public server::http::access_gate {
   }
   std::optional<server::http::caller> session(std::string_view id, double t) override {
     if (id == "fuzz-session")
-      return server::http::caller{1, "root", server::http::caller_role::admin, std::nullopt, "fuzz-csrf"};
+      return server::http::caller{1, "root", server::http::caller_role::admin, std::nullopt, "fuzz-csrf", ""};
     return real_.session(id, t);
   }
   void logout(std::string_view id) override { real_.logout(id); }
   std::optional<server::http::caller> bearer(std::string_view token, double t) override {
-    if (token == "fuzz-admin-token") return server::http::caller{1, "root", server::http::caller_role::admin, 7, ""};
+    if (token == "fuzz-admin-token")
+      return server::http::caller{1, "root", server::http::caller_role::admin, 7, "", ""};
     if (token == "fuzz-clinician-token")
-      return server::http::caller{2, "ann", server::http::caller_role::clinician, 8, ""};
+      return server::http::caller{2, "ann", server::http::caller_role::clinician, 8, "", ""};
     return real_.bearer(token, t);
   }
   void record_access(const server::http::caller& w, std::string_view a, std::string_view id, std::string_view r,

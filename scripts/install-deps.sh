@@ -18,6 +18,8 @@ packages=(
   libbenchmark-dev                      # benchmarks (BENCHMARKS.md)
   nodejs                                # the dashboard's build and tests (the machine's Node.js 20 brings npm)
   chromium                              # the dashboard's browser tests (playwright-core drives it)
+  firefox-esr                           # the same in Firefox (puppeteer-core over WebDriver BiDi;
+                                        # playwright-core cannot drive a stock Firefox)
   zlib1g-dev                            # gzip of the dashboard's files (server/http/static_files)
   wrk                                   # the HTTP server's load benchmark (BENCHMARKS.md)
   libssl-dev openssl                    # HTTPS and WSS (server/http/tls_context); the tests make

@@ -1,5 +1,6 @@
 # The dashboard's tests, run by node: its unit tests (web/test/, node's test runner) and the
-# browser tests (Debian's Chromium through playwright-core against a real `insoled run`).
+# browser tests against a real `insoled run`: Debian's Chromium through playwright-core (every
+# test), Debian's firefox-esr through puppeteer-core over WebDriver BiDi (a named subset).
 # scripts/build.sh installs node's packages (npm ci) and builds web/dist/ before cmake runs.
 find_program(INSOLED_NODE node)
 if(NOT INSOLED_NODE)
@@ -21,4 +22,18 @@ set_tests_properties(web_browser PROPERTIES
   TIMEOUT 600
   ENVIRONMENT "INSOLED_BINARY=$<TARGET_FILE:insoled>;INSOLED_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   # Chromium and a daemon at once: not beside the other heavy tests on 2 cores.
+  RUN_SERIAL TRUE)
+
+# Firefox (issue 14: "current Chromium and Firefox"): the subset where engines differ, on its own
+# daemon. About 45 s (launch 6-8 s); registered only where firefox-esr is (install-deps.sh).
+find_program(INSOLED_FIREFOX NAMES firefox-esr firefox)
+if(NOT INSOLED_FIREFOX)
+  message(WARNING "firefox-esr not found: the dashboard's Firefox tests are not registered")
+  return()
+endif()
+add_test(NAME web_browser_firefox
+         COMMAND ${INSOLED_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.firefox.e2e.test.mjs)
+set_tests_properties(web_browser_firefox PROPERTIES
+  TIMEOUT 600
+  ENVIRONMENT "INSOLED_BINARY=$<TARGET_FILE:insoled>;INSOLED_SOURCE_DIR=${PROJECT_SOURCE_DIR};INSOLED_FIREFOX=${INSOLED_FIREFOX}"
   RUN_SERIAL TRUE)

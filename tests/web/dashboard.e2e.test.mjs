@@ -5,47 +5,19 @@
 // BENCHMARKS.md; not asserted: performance is a benchmark, not a test).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readdirSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
-import { tmpdir } from 'node:os';
-import { daemon, insoled, waitFor, SOURCE_DIR } from './daemon.mjs';
+import { waitFor, SOURCE_DIR } from './daemon.mjs';
+import { CLINICIAN, ADMIN, AXE_TAGS, startReplayDaemon } from './fixture.mjs';
 import { launch, AXE_SOURCE, requireWeb } from './browser.mjs';
 
-const CLINICIAN = { name: 'clara', role: 'clinician', password: 'clinician-pass-1' };
-const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
 const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
 const OUT = join(SOURCE_DIR, 'tests/web/output');
 const measured = {};
 
-let d, browser, page, recordings;
+let d, browser, page;
 const csp = [];  // Content-Security-Policy violations and page errors seen
-
-// Simulated trials joined into one recording of a few minutes (standing, walking, standing, ...).
-function makeRecording(dir) {
-  const r = insoled(['simulate', 'trials', '--subjects', '1', '--trials', '6', '--out', dir]);
-  assert.equal(r.status, 0, r.stderr);
-  const files = readdirSync(dir, { recursive: true }).filter((f) => String(f).endsWith('.csv')).sort();
-  assert.ok(files.length > 0, 'simulate trials wrote no recording');
-  const out = [];
-  let offset = 0, header = null;
-  for (const f of files) {
-    const lines = readFileSync(join(dir, String(f)), 'utf8').split('\n').filter(Boolean);
-    const comments = lines.filter((l) => l.startsWith('#') && !/^# *start:/.test(l));
-    const rows = lines.filter((l) => !l.startsWith('#'));
-    if (!header) { header = rows[0]; out.push(...comments, header); }
-    let last = 0;
-    for (const row of rows.slice(1)) {
-      const comma = row.indexOf(',');
-      last = Number(row.slice(0, comma));
-      out.push(`${(last + offset).toFixed(2)}${row.slice(comma)}`);
-    }
-    offset += last + 0.01;
-  }
-  const path = join(dir, 'joined.csv');
-  writeFileSync(path, `${out.join('\n')}\n`);
-  return { path, seconds: offset };
-}
 
 async function shot(name) {
   mkdirSync(SHOTS, { recursive: true });
@@ -55,7 +27,7 @@ async function shot(name) {
 // axe-core in the page: no violations of WCAG 2 A/AA rules (contrast included).
 async function axe(what) {
   await page.evaluate(AXE_SOURCE);
-  const r = await page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] } }));
+  const r = await page.evaluate((tags) => window.axe.run(document, { runOnly: { type: 'tag', values: tags } }), AXE_TAGS);
   const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
   assert.deepEqual(bad, [], `axe-core on ${what}`);
 }
@@ -73,14 +45,7 @@ async function login(user, password) {
 }
 
 before(async () => {
-  recordings = mkdtempSync(join(tmpdir(), 'insoled-rec-'));
-  const rec = makeRecording(recordings);
-  d = new daemon({
-    users: [CLINICIAN, ADMIN],
-    sets: ['source.kind=replay', `source.path=${rec.path}`, 'source.replay_speed=1',
-      'wearer.time_zone=Europe/Berlin', 'wearer.name=Test wearer'],
-  });
-  await d.start();
+  d = await startReplayDaemon();
   browser = await launch();
   page = browser.context.pages()[0] ?? await browser.context.newPage();
   page.on('console', (m) => { if (/Content Security Policy|Refused to/i.test(m.text())) csp.push(m.text()); });
@@ -90,7 +55,6 @@ before(async () => {
 after(async () => {
   await browser?.close();
   await d?.stop();
-  if (recordings) rmSync(recordings, { recursive: true, force: true });
   mkdirSync(OUT, { recursive: true });
   writeFileSync(join(OUT, 'measurements.json'), `${JSON.stringify(measured, null, 2)}\n`);
   console.log(`measurements: ${JSON.stringify(measured)}`);

@@ -24,6 +24,19 @@ set_tests_properties(web_browser PROPERTIES
   # Chromium and a daemon at once: not beside the other heavy tests on 2 cores.
   RUN_SERIAL TRUE)
 
+# The wearers view at hub scale: Chromium against `insoled hub` on a PostgreSQL of its own with 243
+# wearers (paging, server sort, filters over every page). About 20 s.
+if(EXISTS /usr/lib/postgresql/15/bin/initdb)
+  add_test(NAME web_browser_hub
+           COMMAND ${INSOLED_NODE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard.hub.e2e.test.mjs)
+  set_tests_properties(web_browser_hub PROPERTIES
+    TIMEOUT 600
+    ENVIRONMENT "INSOLED_BINARY=$<TARGET_FILE:insoled>;INSOLED_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    RUN_SERIAL TRUE)
+else()
+  message(WARNING "PostgreSQL 15 not found: the dashboard's hub-scale browser test is not registered")
+endif()
+
 # Firefox (issue 14: "current Chromium and Firefox"): the subset where engines differ, on its own
 # daemon. About 45 s (launch 6-8 s); registered only where firefox-esr is (install-deps.sh).
 find_program(INSOLED_FIREFOX NAMES firefox-esr firefox)

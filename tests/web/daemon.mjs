@@ -29,11 +29,14 @@ export async function waitFor(test, what, timeout_ms = 30000, every_ms = 50) {
 
 export class daemon {
   // sets: extra `--set key=value` strings. users: [{name, role, password}] made first with
-  // `insoled user add` (the password on stdin).
-  constructor({ sets = [], users = [] } = {}) {
+  // `insoled user add` (the password on stdin). hub: a PostgreSQL URL: `insoled hub` on that
+  // database instead of `insoled run` on a SQLite file of its own (users with `insoled hub user add`).
+  constructor({ sets = [], users = [], hub = null } = {}) {
     this.dir = mkdtempSync(join(tmpdir(), 'insoled-web-'));
     this.db = join(this.dir, 'insoled.db');
-    this.sets = [`storage.database=${this.db}`, 'http.bind=127.0.0.1', 'http.port=0',
+    this.command = hub ? ['hub'] : ['run'];
+    this.userAdd = hub ? ['hub', 'user', 'add'] : ['user', 'add'];
+    this.sets = [hub ? `hub.database_url=${hub}` : `storage.database=${this.db}`, 'http.bind=127.0.0.1', 'http.port=0',
       `http.web_root=${join(SOURCE_DIR, 'web/dist')}`, ...sets];
     this.users = users;
     this.log = '';
@@ -44,10 +47,10 @@ export class daemon {
 
   async start(timeout_ms = 60000) {
     for (const u of this.users) {
-      const r = insoled(['user', 'add', u.name, '--role', u.role, ...this.setArgs()], { input: `${u.password}\n`, cwd: this.dir });
+      const r = insoled([...this.userAdd, u.name, '--role', u.role, ...this.setArgs()], { input: `${u.password}\n`, cwd: this.dir });
       if (r.status !== 0) throw new Error(`insoled user add ${u.name} failed: ${r.stderr}`);
     }
-    this.proc = spawn(BINARY, ['run', ...this.setArgs()], { cwd: SOURCE_DIR, stdio: ['ignore', 'pipe', 'pipe'] });
+    this.proc = spawn(BINARY, [...this.command, ...this.setArgs()], { cwd: SOURCE_DIR, stdio: ['ignore', 'pipe', 'pipe'] });
     const take = (b) => { this.log += b.toString(); };
     this.proc.stdout.on('data', take);
     this.proc.stderr.on('data', take);

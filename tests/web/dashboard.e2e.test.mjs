@@ -9,8 +9,8 @@ import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
 import { waitFor, SOURCE_DIR } from './daemon.mjs';
-import { CLINICIAN, ADMIN, AXE_TAGS, startReplayDaemon } from './fixture.mjs';
-import { launch, AXE_SOURCE, requireWeb } from './browser.mjs';
+import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon } from './fixture.mjs';
+import { launch, requireWeb } from './browser.mjs';
 
 const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
 const OUT = join(SOURCE_DIR, 'tests/web/output');
@@ -24,13 +24,7 @@ async function shot(name) {
   await page.screenshot({ path: join(SHOTS, `${name}.png`), fullPage: true });
 }
 
-// axe-core in the page: no violations of WCAG 2 A/AA rules (contrast included).
-async function axe(what) {
-  await page.evaluate(AXE_SOURCE);
-  const r = await page.evaluate((tags) => window.axe.run(document, { runOnly: { type: 'tag', values: tags } }), AXE_TAGS);
-  const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-  assert.deepEqual(bad, [], `axe-core on ${what}`);
-}
+const axe = (what) => checkAxe(page, what);
 
 // fetch inside the page, with its session cookie: {status, text, type}.
 const pageFetch = (path, accept = 'application/json') => page.evaluate(async ([p, a]) => {

@@ -12,8 +12,8 @@ import assert from 'node:assert/strict';
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { waitFor, SOURCE_DIR } from './daemon.mjs';
-import { launchFirefox, AXE_SOURCE } from './browser.mjs';
-import { CLINICIAN, ADMIN, AXE_TAGS, startReplayDaemon } from './fixture.mjs';
+import { launchFirefox } from './browser.mjs';
+import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon } from './fixture.mjs';
 
 const OUT = join(SOURCE_DIR, 'tests/web/output');
 const SHOTS = join(OUT, 'firefox');
@@ -31,12 +31,7 @@ async function shot(name) {
   await page.screenshot({ path: join(SHOTS, `${name}.png`), fullPage: true });
 }
 
-async function axe(what) {
-  await page.evaluate(AXE_SOURCE);
-  const r = await page.evaluate((tags) => window.axe.run(document, { runOnly: { type: 'tag', values: tags } }), AXE_TAGS);
-  const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-  assert.deepEqual(bad, [], `axe-core on ${what} in Firefox`);
-}
+const axe = (what) => checkAxe(page, `${what} in Firefox`);
 
 const text = (sel) => page.$eval(sel, (e) => e.textContent);
 const until = (fn, timeout = 30000, ...args) => page.waitForFunction(fn, { timeout, polling: 100 }, ...args);

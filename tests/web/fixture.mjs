@@ -5,11 +5,19 @@ import { readdirSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'n
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 import { daemon, insoled } from './daemon.mjs';
+import { AXE_SOURCE } from './browser.mjs';
 
 export const CLINICIAN = { name: 'clara', role: 'clinician', password: 'clinician-pass-1' };
 export const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
-// The WCAG rules axe-core checks on every view (contrast included).
-export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21aa'];
+// axe-core in the page (playwright's or puppeteer's: both evaluate(fn, arg)): no violation of
+// the WCAG 2 A/AA rules, contrast included. `what` names the view in the failure.
+export async function checkAxe(page, what) {
+  await page.evaluate(AXE_SOURCE);
+  const r = await page.evaluate((tags) => window.axe.run(document, { runOnly: { type: 'tag', values: tags } }),
+    ['wcag2a', 'wcag2aa', 'wcag21aa']);
+  const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
+  assert.deepEqual(bad, [], `axe-core on ${what}`);
+}
 
 // Simulated trials joined into one recording of a few minutes (standing, walking, standing, ...).
 export function makeRecording(dir) {

@@ -2,9 +2,10 @@
 import { render } from 'preact';
 import { useEffect, useState } from 'preact/hooks';
 import { html } from './ui/html.js';
-import { currentSession, logout, onSessionExpired, explain, get, listOf } from './api.js';
+import { currentSession, logout, onSessionExpired, explain, get } from './api.js';
 import { LoginView } from './views/login.js';
-import { WearersView } from './views/wearers.js';
+import { WearersView, firstPageQuery } from './views/wearers.js';
+import { rememberWearers, knownWearer, knownWearers, onlyWearer, onWearersChange, findWearer, prefetchPage } from './lib/known_wearers.js';
 import { LiveView } from './views/live.js';
 import { TodayView } from './views/today.js';
 import { HistoryView } from './views/history.js';
@@ -12,10 +13,10 @@ import { ExportView } from './views/export.js';
 import { AdminView } from './views/admin.js';
 import { parseRoute, wearerLink } from './lib/route.js';
 
-function Nav({ route, session, wearers, onLogout }) {
+function Nav({ route, session, onLogout }) {
   const here = (v, w) => (route.view === v && (!w || route.wearer === w) ? 'page' : undefined);
-  const w = route.wearer ?? (wearers.length === 1 ? wearers[0].id : null);
-  const name = wearers.find((x) => x.id === w)?.name ?? w;
+  const w = route.wearer ?? onlyWearer()?.id ?? null;
+  const name = (w && knownWearer(w)?.name) ?? w;
   return html`<header class="top">
     <a class="brand" href="#/wearers">insoled</a>
     <nav aria-label="Views"><ul>
@@ -36,7 +37,7 @@ function App() {
   const [session, setSession] = useState(undefined);  // undefined: checking; null: logged out
   const [notice, setNotice] = useState('');
   const [route, setRoute] = useState(parseRoute(location.hash));
-  const [wearers, setWearers] = useState([]);
+  const [, setSeen] = useState(0);  // re-render when known_wearers learns rows
 
   useEffect(() => {
     const onHash = () => setRoute(parseRoute(location.hash));
@@ -46,10 +47,17 @@ function App() {
     return () => { removeEventListener('hashchange', onHash); off(); };
   }, []);
 
+  useEffect(() => onWearersChange(() => setSeen((n) => n + 1)), []);
+
+  // The wearers view loads its own pages; the other views need the first page (the export's
+  // choice, the home's one wearer) and the row of the wearer they show (name, zone, height).
   useEffect(() => {
     if (!session) return;
-    get('/wearers').then((a) => setWearers(listOf(a, 'wearers')), () => {});
-  }, [session]);
+    if (route.view !== 'wearers' && knownWearers().length === 0) {
+      get('/wearers', { limit: 100 }).then((a) => rememberWearers(a.wearers, a.total), () => {});
+    }
+    if (route.wearer && !knownWearer(route.wearer)) findWearer(route.wearer).catch(() => {});
+  }, [session, route.view, route.wearer]);
 
   useEffect(() => {  // move focus to the new view's heading, for keyboard and screen reader users
     document.querySelector('main h1')?.focus();
@@ -64,18 +72,21 @@ function App() {
     setSession(null);
     setNotice('You have logged out.');
   };
-  const wearer = wearers.find((w) => w.id === route.wearer) ?? (route.wearer ? { id: route.wearer } : null);
+  const wearer = (route.wearer && knownWearer(route.wearer)) || (route.wearer ? { id: route.wearer } : null);
   let view;
   switch (route.view) {
     case 'live': view = html`<${LiveView} wearer=${wearer} />`; break;
     case 'today': view = html`<${TodayView} wearer=${wearer} />`; break;
     case 'history': view = html`<${HistoryView} wearer=${wearer} />`; break;
-    case 'export': view = html`<${ExportView} wearers=${wearers} session=${session} />`; break;
+    case 'export': view = html`<${ExportView} wearers=${knownWearers()} session=${session} />`; break;
     case 'admin': view = html`<${AdminView} session=${session} />`; break;
     default: view = html`<${WearersView} link=${wearerLink} />`;
   }
-  return html`<${Nav} route=${route} session=${session} wearers=${wearers} onLogout=${onLogout} />
+  return html`<${Nav} route=${route} session=${session} onLogout=${onLogout} />
     <main id="main" data-view=${route.view}>${view}</main>`;
 }
 
+// The first view's data, asked for beside the session check rather than after it (a 401 here,
+// when logged out, is quiet: the session check shows the login).
+if (parseRoute(location.hash).view === 'wearers') prefetchPage(firstPageQuery());
 render(html`<${App} />`, document.getElementById('app'));

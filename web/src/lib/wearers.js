@@ -1,54 +1,62 @@
-// The wearers list's logic: what flags a wearer, sorting and filtering. Pure.
+// The wearers list's logic over the rows of GET /api/v1/wearers (docs/api.md): what flags a
+// wearer, the server's sort keys, the filter. Pure.
+//
+// Why the week and not today: a row carries today's partial walking, the mean of the last 7
+// days' valid days (week_walking_s) and the wearer's own baseline (the 7 days before:
+// baseline_walking_s), not today's walking by hour; today at 10:00 is always "below" a whole
+// day's baseline, so a fall is judged on the week against the baseline, and today's minutes are
+// shown beside it.
 
-// Today's walking so far against the wearer's own last 7 days at the same hour of the day:
-// expected_min is the mean, over those of the 7 days that are valid, of the walking minutes of the
-// hours before `hour_now` (walking_min_by_hour); today_min the same for today. null when no day of
-// the 7 is valid.
-export function walkingAgainstWeek(today, last7, hour_now) {
-  const upTo = (d) => (d.walking_min_by_hour ?? []).slice(0, hour_now).reduce((a, b) => a + (b || 0), 0)
-    + ((d.walking_min_by_hour ?? [])[hour_now] || 0);
-  const valid = last7.filter((d) => d.valid);
-  const today_min = today ? (today.walking_s ?? 0) / 60 : 0;
-  if (valid.length === 0) return { today_min, expected_min: null, ratio: null };
-  const expected_min = valid.reduce((a, d) => a + upTo(d), 0) / valid.length;
-  return { today_min, expected_min, ratio: expected_min > 0 ? today_min / expected_min : null };
-}
+// A fall: the week's mean below half of the baseline, when the baseline is at least 10 min a day
+// (below that a halving is noise).
+export const FELL_RATIO = 0.5;
+export const FELL_MIN_BASELINE_S = 600;
+// At the hub, a link state older than this (the home's last status) is not believed.
+export const STALE_STATUS_S = 120;
 
-// A wearer needs a look: link down, or walking below half of the usual (when at least 10 min were
-// usual by now).
+// Why a wearer needs a look: [] or some of 'link down', 'no news', 'walking fell'.
 export function flags(w) {
   const out = [];
-  if (w.link && w.link !== 'up') out.push('link down');
-  const c = w.walking;
-  if (c && c.expected_min >= 10 && c.ratio !== null && c.ratio < 0.5) out.push('walking fell');
+  if (w.status_age_s !== null && w.status_age_s !== undefined && w.status_age_s > STALE_STATUS_S) out.push('no news');
+  else if (w.link && w.link !== 'up') out.push('link down');
+  if (fell(w)) out.push('walking fell');
   return out;
 }
 
-const KEYS = {
-  name: (w) => (w.name ?? '').toLowerCase(),
-  state: (w) => w.state ?? '',
-  last_sample: (w) => w.last_sample_t_s ?? -Infinity,
-  link: (w) => (w.link === 'up' ? 1 : 0),
-  walking: (w) => w.walking?.today_min ?? -Infinity,
-  flags: (w) => flags(w).length,
-};
-export const SORT_KEYS = Object.keys(KEYS);
-
-// A sorted copy; dir 'asc' or 'desc'; ties keep name order.
-export function sortWearers(list, key, dir = 'asc') {
-  const k = KEYS[key] ?? KEYS.name;
-  const sign = dir === 'desc' ? -1 : 1;
-  return [...list].sort((a, b) => {
-    const ka = k(a), kb = k(b);
-    if (ka < kb) return -sign;
-    if (ka > kb) return sign;
-    return KEYS.name(a) < KEYS.name(b) ? -1 : KEYS.name(a) > KEYS.name(b) ? 1 : 0;
-  });
+export function fell(w) {
+  return typeof w.week_vs_baseline === 'number' && (w.baseline_walking_s ?? 0) >= FELL_MIN_BASELINE_S
+    && w.week_vs_baseline < FELL_RATIO;
 }
 
-// Wearers whose name, id or group contains `text` (any case) and, with onlyFlagged, that have a flag.
-export function filterWearers(list, text, onlyFlagged = false) {
+// The columns the server sorts (GET /wearers?sort=): the view's column key -> the server's key.
+export const SERVER_SORT = {
+  name: 'name', last_sample: 'last_sample', walking_today: 'walking_today',
+  week: 'week_vs_baseline', invalid_days: 'invalid_days',
+};
+
+// The `sort` parameter for a column and a direction ('asc' | 'desc').
+export function sortParam(key, dir) {
+  const k = SERVER_SORT[key] ?? 'name';
+  return dir === 'desc' ? `-${k}` : k;
+}
+
+// Whether a row passes the filter: `text` in its name, id or group (any case) and, with
+// onlyFlagged, a flag.
+export function matches(w, text, onlyFlagged = false) {
   const q = (text ?? '').trim().toLowerCase();
-  return list.filter((w) => (!q || [w.name, w.id, w.group].some((s) => String(s ?? '').toLowerCase().includes(q)))
-    && (!onlyFlagged || flags(w).length > 0));
+  return (!q || [w.name, w.id, w.group].some((s) => String(s ?? '').toLowerCase().includes(q)))
+    && (!onlyFlagged || flags(w).length > 0);
+}
+
+// The week against the baseline as a signed percentage (-40 for 0.6), or null.
+export function changePercent(ratio) {
+  return typeof ratio === 'number' && Number.isFinite(ratio) ? Math.round((ratio - 1) * 100) : null;
+}
+
+// The last 7 days as bars: [{date, walking_s, valid, h}] with h in 0..1 against the largest day
+// (and the baseline, so a flat low week does not fill the bars).
+export function weekBars(w) {
+  const days = Array.isArray(w.last_7d) ? w.last_7d : [];
+  const top = Math.max(w.baseline_walking_s ?? 0, ...days.map((d) => d.walking_s ?? 0), 1);
+  return days.map((d) => ({ date: d.date, walking_s: d.walking_s, valid: !!d.valid, h: (d.walking_s ?? 0) / top }));
 }

@@ -9,7 +9,7 @@ import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
 import { waitFor, SOURCE_DIR } from './daemon.mjs';
-import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon } from './fixture.mjs';
+import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon, firstViewMs } from './fixture.mjs';
 import { launch, requireWeb } from './browser.mjs';
 
 const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
@@ -76,13 +76,18 @@ test('a clinician logs in and sees the wearer within 1 s of the page opening', a
   await login(CLINICIAN.name, CLINICIAN.password);
   await page.waitForSelector('#wearers-table tbody tr');
   assert.match(await page.textContent('#who'), /clara \(clinician\)/);
-  // First view: a fresh tab with the session cookie, from navigation start to the wearers table
-  // filled (its data loaded), on the Performance API's clock.
+  // First view: a fresh tab with the session cookie, from navigation start to the first frame
+  // painted with the wearers table filled (the page's own mark), on the Performance API's clock.
   const fresh = await browser.context.newPage();
   await fresh.goto(`${d.url}/#/wearers`);
   await fresh.waitForSelector('#wearers-table tbody tr');
-  measured.first_view_ms = await fresh.evaluate(() => performance.now());
+  measured.first_view = await fresh.evaluate(firstViewMs);
   await fresh.close();
+  // The same from a tab that has a renderer already (a reload of the page): what the new tab's
+  // process start-up adds is the difference.
+  await page.goto(`${d.url}/?reload#/wearers`);
+  await page.waitForSelector('#wearers-table tbody tr');
+  measured.first_view_reload = await page.evaluate(firstViewMs);
   assert.match(await page.textContent('#wearers-table'), /Test wearer/);
   await shot('wearers');
   await axe('the wearers view');

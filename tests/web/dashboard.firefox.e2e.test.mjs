@@ -13,7 +13,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { waitFor, SOURCE_DIR } from './daemon.mjs';
 import { launchFirefox } from './browser.mjs';
-import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon } from './fixture.mjs';
+import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon, firstViewMs } from './fixture.mjs';
 
 const OUT = join(SOURCE_DIR, 'tests/web/output');
 const SHOTS = join(OUT, 'firefox');
@@ -87,7 +87,7 @@ test('Firefox: a clinician logs in and sees the wearers view with its data', asy
   const fresh = await ff.browser.newPage();
   await fresh.goto(`${d.url}/#/wearers`);
   await fresh.waitForSelector('#wearers-table tbody tr');
-  measured.first_view_ms = await fresh.evaluate(() => performance.now());
+  measured.first_view = await fresh.evaluate(firstViewMs);
   await fresh.close();
   await page.bringToFront();
   await shot('wearers');

@@ -16,7 +16,7 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { daemon, insoled, SOURCE_DIR } from './daemon.mjs';
 import { launch } from './browser.mjs';
-import { checkAxe } from './fixture.mjs';
+import { checkAxe, firstViewMs } from './fixture.mjs';
 import { postgres } from './postgres.mjs';
 
 const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
@@ -121,7 +121,7 @@ test('hub: the admin sees the first page of 100 of 243 wearers, the largest fall
   const fresh = await browser.context.newPage();
   await fresh.goto(`${url}/#/wearers`);
   await fresh.waitForSelector('#wearers-table tbody tr');
-  measured.hub_first_view_ms = await fresh.evaluate(() => performance.now());
+  measured.hub_first_view = await fresh.evaluate(firstViewMs);
   await fresh.close();
 });
 

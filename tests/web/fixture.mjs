@@ -60,3 +60,17 @@ export async function startReplayDaemon() {
   await d.start();
   return d;
 }
+
+// In the page, once its wearers table is filled: the first view's time in ms from navigation start
+// (the page's own "insoled:first-view" mark: the first frame painted with the table filled),
+// with the navigation's split. Evaluated by page.evaluate (either driver).
+export const firstViewMs = async () => {
+  for (let i = 0; i < 200 && !performance.getEntriesByName('insoled:first-view').length; i++) await new Promise((r) => setTimeout(r, 10));
+  const n = performance.getEntriesByType('navigation')[0];
+  const res = (p) => performance.getEntriesByType('resource').find((e) => e.name.includes(p));
+  return {
+    first_view_ms: performance.getEntriesByName('insoled:first-view')[0]?.startTime ?? null,
+    html_ms: n?.responseEnd, app_js_ms: res('/app.js')?.responseEnd, session_ms: res('/api/v1/session')?.responseEnd,
+    wearers_ms: res('/api/v1/wearers')?.responseEnd,
+  };
+};

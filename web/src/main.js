@@ -12,6 +12,7 @@ import { HistoryView } from './views/history.js';
 import { ExportView } from './views/export.js';
 import { AdminView } from './views/admin.js';
 import { parseRoute, wearerLink } from './lib/route.js';
+import { wallClock } from './lib/time.js';
 
 function Nav({ route, session, onLogout }) {
   const here = (v, w) => (route.view === v && (!w || route.wearer === w) ? 'page' : undefined);
@@ -43,7 +44,7 @@ function App() {
     const onHash = () => setRoute(parseRoute(location.hash));
     addEventListener('hashchange', onHash);
     const off = onSessionExpired(() => { setSession(null); setNotice('Your session expired: please log in again.'); });
-    currentSession().then(setSession, (e) => { setSession(null); setNotice(explain(e)); });
+    firstSession.then(setSession, (e) => { setSession(null); setNotice(explain(e)); });
     return () => { removeEventListener('hashchange', onHash); off(); };
   }, []);
 
@@ -86,7 +87,13 @@ function App() {
     <main id="main" data-view=${route.view}>${view}</main>`;
 }
 
-// The first view's data, asked for beside the session check rather than after it (a 401 here,
-// when logged out, is quiet: the session check shows the login).
+// The first view within 1 s (BENCHMARKS.md): what it waited on, in a chain, was the script, then
+// the session check (after the first render), then the wearers (after the session), then
+// ICU's time-zone data (about 70 ms on the first zoned Intl formatter, when the table first
+// drew a time). Now the session check and the first page go out together as the script runs (a
+// 401 on the page, when logged out, is quiet: the session check shows the login), and the zone
+// data loads while they are in flight.
+const firstSession = currentSession();
 if (parseRoute(location.hash).view === 'wearers') prefetchPage(firstPageQuery());
+wallClock(0, 'UTC');
 render(html`<${App} />`, document.getElementById('app'));

@@ -7,7 +7,7 @@
 // as it is), so with a filter set the view reads every page (1,000 rows each, in the server's
 // order, at most MAX_SCAN_PAGES) and filters them here, then pages the matches itself; without
 // one it asks the server for one page of PAGE_ROWS. Both reload every RELOAD_MS / SCAN_RELOAD_MS.
-import { useState } from 'preact/hooks';
+import { useEffect, useState } from 'preact/hooks';
 import { html } from '../ui/html.js';
 import { get, getAll } from '../api.js';
 import { usePoll, useNow } from '../ui/hooks.js';
@@ -115,6 +115,14 @@ export function WearersView({ link }) {
     }
   }
   const flaggedHere = rows.filter((w) => flags(w).length).length;
+  // "insoled:first-view" (Performance API, once per page load): the first frame painted with the
+  // table filled, what the browser tests read as the first view's time (BENCHMARKS.md).
+  useEffect(() => {
+    if (!rows.length || performance.getEntriesByName('insoled:first-view').length) return;
+    requestAnimationFrame(() => setTimeout(() => {
+      if (!performance.getEntriesByName('insoled:first-view').length) performance.mark('insoled:first-view');
+    }, 0));
+  }, [rows.length > 0]);
   const sortLabel = COLUMNS.find(([k]) => k === sort.key)?.[1] ?? sort.key;
   const pager = (where) => data && (hasPrev || hasNext) && html`<nav class="pager" aria-label=${`Pages of wearers (${where})`}>
     <button type="button" id=${`page-prev-${where}`} disabled=${!hasPrev} onClick=${prev}>← Previous ${PAGE_ROWS}</button>

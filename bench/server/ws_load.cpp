@@ -1,7 +1,8 @@
 // A WebSocket load client for the live stream (BENCHMARKS.md): N clients on one thread read
 // /api/v1/wearers/{id}/stream for a while; prints the latency from each sample's time (t_s, the
 // end of its averaging interval; the history sent first is left out) to its arrival, the messages per client and
-// second, and the server's resident memory and CPU from /proc.
+// second, the time from each client's handshake to its first live sample (what a history sent
+// ahead of the live samples delays), and the server's resident memory and CPU from /proc.
 //
 //   bench_ws_load PORT TOKEN CLIENTS SECONDS SERVER_PID [WEARER [WARMUP_S]]
 //
@@ -34,6 +35,7 @@ namespace {
 
 struct stats {
   std::vector<double> latency_ms;
+  std::vector<double> first_live_ms;  // per client: handshake done to its first live sample
   long samples = 0, other = 0, failed = 0;
   bool measuring = false;
 };
@@ -69,8 +71,17 @@ class client : public std::enable_shared_from_this<client> {
       const auto text = beast::buffers_to_string(self->buf_.data());
       self->buf_.consume(self->buf_.size());
       // Cheap type check: the messages start with {"cop_l_m" ... (keys sorted); look for "type":"sample".
+      if (!self->seen_live_ && text.starts_with("{\"cop_l_m\"")) {
+        const auto at = text.find("\"t_s\":");
+        if (at != std::string::npos && std::stod(text.substr(at + 6)) > self->joined_t_s_) {
+          self->seen_live_ = true;
+          self->stats_.first_live_ms.push_back((now - self->joined_t_s_) * 1000);
+        }
+      }
       if (self->stats_.measuring) {
-        if (text.find("\"type\":\"sample\"") != std::string::npos) {
+        if (text.starts_with("{\"type\":\"history\"")) {
+          ++self->stats_.other;  // the history, one message first (samples inside, not live)
+        } else if (text.find("\"type\":\"sample\"") != std::string::npos) {
           const auto at = text.find("\"t_s\":");
           const double t = at == std::string::npos ? 0 : std::stod(text.substr(at + 6));
           if (t > self->joined_t_s_ + 0.1) {  // live, not the history sent first
@@ -89,6 +100,7 @@ class client : public std::enable_shared_from_this<client> {
   stats& stats_;
   std::string token_, target_;
   double joined_t_s_ = 1e300;
+  bool seen_live_ = false;
 };
 
 long proc_field_kb(int pid, const std::string& name) {
@@ -160,6 +172,13 @@ int main(int argc, char** argv) {
   std::printf("clients %d (failed %ld), %.0f s: %.1f samples/s per client, %ld other messages\n", n, s.failed, seconds,
               static_cast<double>(s.samples) / seconds / n, s.other);
   std::printf("latency ms: p50 %.2f  p99 %.2f  max %.2f\n", pct(0.5), pct(0.99), l.empty() ? 0.0 : l.back());
+  auto& f = s.first_live_ms;
+  std::sort(f.begin(), f.end());
+  auto fpct = [&](double p) {
+    return f.empty() ? 0.0 : f[std::min(f.size() - 1, static_cast<std::size_t>(p * static_cast<double>(f.size())))];
+  };
+  std::printf("first live sample after the handshake, ms (%zu clients): p50 %.1f  p99 %.1f  max %.1f\n", f.size(),
+              fpct(0.5), fpct(0.99), f.empty() ? 0.0 : f.back());
   std::printf("server: VmRSS %.1f MB, CPU %.1f %% of a core\n", static_cast<double>(rss_kb) / 1024.0,
               100.0 * (cpu1 - cpu0) / seconds);
   return 0;

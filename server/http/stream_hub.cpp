@@ -58,8 +58,8 @@ void stream_hub::do_status() {
 void stream_hub::join(const std::shared_ptr<stream_client>& client) {
   boost::asio::post(strand_, [self = shared_from_this(), client] {
     if (self->stopped_) return;
-    for (const auto& [t, m] : self->history_) client->deliver(m, message_kind::sample);
-    for (const auto& m : self->recent_episodes_) client->deliver(m, message_kind::episode);
+    if (!self->history_message_) self->history_message_ = history_message(self->history_, self->recent_episodes_);
+    client->deliver(self->history_message_, message_kind::history);
     self->clients_.push_back(client);
     std::lock_guard lock(self->count_mutex_);
     self->count_ = self->clients_.size();
@@ -101,6 +101,7 @@ void stream_hub::on_sample(const stream_sample& s) {
   auto m = sample_message(s);
   history_.emplace_back(s.t_s, m);
   while (!history_.empty() && history_.front().first < s.t_s - history_s_) history_.pop_front();
+  history_message_.reset();
   broadcast(m, message_kind::sample);
 }
 
@@ -109,6 +110,7 @@ void stream_hub::on_episode(const episode_event& e) {
   auto m = episode_message(e, wearer_.id, wearer_.tz);
   recent_episodes_.push_back(m);
   while (recent_episodes_.size() > recent_episode_events) recent_episodes_.pop_front();
+  history_message_.reset();
   broadcast(m, message_kind::episode);
 }
 

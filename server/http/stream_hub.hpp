@@ -2,7 +2,9 @@
 // The live stream of one wearer, broadcast once and sent to many (STYLE habit 6): the status
 // board's samples, averaged to the stream rate, episode events and a status message once a
 // second, each serialized once and handed to every client's own strand. A new client first gets
-// the last stream_history_s of samples and the recent episode events.
+// one `history` message: the last stream_history_s of samples and the recent episode events
+// (built once per change of the history, however many clients join: 500 clients joining at once
+// cost 500 sends of one shared text, not 500 x 250 messages ahead of their first live sample).
 //
 // Threading: the status board's listeners (attach) run on the link's strand and only average and
 // post; everything else runs on the hub's own strand. Lifetime: made with make_shared; attach()
@@ -24,7 +26,9 @@
 
 namespace insoled::server::http {
 
-enum class message_kind { sample, episode, status };
+// sample: dropped oldest first when a client is slow; the others never (history: the first
+// message, one per client).
+enum class message_kind { sample, episode, status, history };
 
 // What the hub needs of a client. deliver() is called on the hub's strand and must only post.
 class stream_client {
@@ -46,7 +50,7 @@ class stream_hub : public std::enable_shared_from_this<stream_hub> {
   // Stops the timer; no message is sent afterwards. Any thread.
   void stop();
 
-  // Registers a client (held weakly) and sends it the history first. Any thread.
+  // Registers a client (held weakly) and sends it the history message first. Any thread.
   void join(const std::shared_ptr<stream_client>& client);
   // Unregisters a client (a slow one being closed): no message is delivered to it afterwards
   // and it no longer counts. Any thread.
@@ -71,6 +75,7 @@ class stream_hub : public std::enable_shared_from_this<stream_hub> {
   // Hub strand only:
   std::deque<std::pair<double, shared_text>> history_;  // (t_s, sample message)
   std::deque<shared_text> recent_episodes_;
+  shared_text history_message_;  // of history_ and recent_episodes_; reset when they change
   std::vector<std::weak_ptr<stream_client>> clients_;
   mutable std::mutex count_mutex_;
   std::size_t count_ = 0;

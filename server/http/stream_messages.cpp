@@ -91,4 +91,25 @@ shared_text status_message(const status_snapshot& s, double now_s, double lag_s)
   return std::make_shared<const std::string>(std::move(out));
 }
 
+shared_text history_message(const std::deque<std::pair<double, shared_text>>& samples,
+                            const std::deque<shared_text>& episodes) {
+  std::size_t size = 64;
+  for (const auto& [t, m] : samples) size += m->size() + 1;
+  for (const auto& m : episodes) size += m->size() + 1;
+  std::string out;
+  out.reserve(size);
+  out += "{\"type\":\"history\",\"samples\":[";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (i) out += ',';
+    out += *samples[i].second;
+  }
+  out += "],\"episodes\":[";
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    if (i) out += ',';
+    out += *episodes[i];
+  }
+  out += "]}";
+  return std::make_shared<const std::string>(std::move(out));
+}
+
 }  // namespace insoled::server::http

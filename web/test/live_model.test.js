@@ -46,6 +46,20 @@ test('replayed history after a reconnect is not stored twice, bad messages are c
   assert.equal(m.status.link, 'up');
 });
 
+test('the history message fills the charts at once; a second one after a reconnect adds only what is new', () => {
+  const m = new live_model(25);
+  const ep = (t) => ({ type: 'episode', event: 'started', episode: { start_t_s: t, state: 'walking' } });
+  assert.equal(m.take({ type: 'history', samples: [sample(1), sample(1.04), sample(1.08)], episodes: [ep(0.5)] }), 'history');
+  assert.deepEqual(m.samples.column('t_s'), [1, 1.04, 1.08]);
+  assert.equal(m.episodes.length, 1);
+  m.take(sample(1.12));
+  assert.equal(m.take({ type: 'history', samples: [sample(1.08), sample(1.12), sample(1.16)], episodes: [ep(0.5), ep(1.1)] }), 'history');
+  assert.deepEqual(m.samples.column('t_s'), [1, 1.04, 1.08, 1.12, 1.16]);
+  assert.deepEqual(m.episodes.map((e) => e.episode.start_t_s), [0.5, 1.1]);
+  assert.equal(m.take({ type: 'history', samples: 'no' }), null);
+  assert.equal(m.dropped, 1);
+});
+
 test('reconnect waits grow to 10 s and carry jitter', () => {
   assert.equal(reconnectDelay_ms(0, 0), 500);
   assert.equal(reconnectDelay_ms(3, 0), 4000);

@@ -1,4 +1,4 @@
-// The live stream over a real WebSocket: history first, the configured rate, episodes, limits.
+// The live stream over a real WebSocket: the history first, in one message, the configured rate, episodes, limits.
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <thread>
@@ -88,24 +88,27 @@ TEST(stream, refuses_a_client_without_a_token) {
   }
 }
 
-TEST(stream, a_new_client_first_gets_the_last_10_s_then_live_samples_at_25_hz) {
+TEST(stream, a_new_client_first_gets_the_last_10_s_in_one_message_then_live_samples_at_25_hz) {
   test::http_fixture server(test::http_fixture::default_config(), 0, false);
   const double t0 = std::floor(server::host_now_s());
   double t = publish(server.status(), t0, 15);  // 15 s: only the last 10 s are kept
   ws_client c(server.port());
   auto first = c.next();
-  ASSERT_EQ(first["type"], "sample");
-  EXPECT_NEAR(first["t_s"].get<double>(), t - 10, 0.05);
-  int history = 1;
-  double last_t = first["t_s"];
-  while (last_t < t - 0.02) {
-    auto m = c.next();
+  ASSERT_EQ(first["type"], "history");
+  const auto& samples = first["samples"];
+  ASSERT_TRUE(samples.is_array());
+  EXPECT_TRUE(first["episodes"].is_array());
+  EXPECT_TRUE(first["episodes"].empty());
+  EXPECT_NEAR(static_cast<double>(samples.size()), 250, 2);
+  ASSERT_FALSE(samples.empty());
+  EXPECT_NEAR(samples.front()["t_s"].get<double>(), t - 10, 0.05);
+  EXPECT_NEAR(samples.back()["t_s"].get<double>(), t, 0.05);
+  double last_t = 0;
+  for (const auto& m : samples) {  // each one a sample message as sent live, oldest first
     ASSERT_EQ(m["type"], "sample");
     EXPECT_GT(m["t_s"].get<double>(), last_t);
     last_t = m["t_s"];
-    ++history;
   }
-  EXPECT_NEAR(history, 250, 2);
   // Live: 2 s at 100 Hz in, 50 averaged samples of 4 out, fields as docs/api.md says.
   const double live_from = t;
   t = publish(server.status(), t, 2);
@@ -129,7 +132,7 @@ TEST(stream, episodes_as_they_open_and_close_and_for_late_clients_too) {
   const double t0 = std::floor(server::host_now_s());
   publish(server.status(), t0, 0.1);
   ws_client early(server.port());
-  early.next_of("sample");  // joined
+  EXPECT_FALSE(early.next_of("history")["samples"].empty());  // joined
   core::episode e;
   e.st = core::state::walking;
   e.start_t_s = t0;
@@ -145,9 +148,14 @@ TEST(stream, episodes_as_they_open_and_close_and_for_late_clients_too) {
   EXPECT_EQ(m["event"], "ended");
   EXPECT_EQ(m["episode"]["steps"], 50);
   EXPECT_EQ(m["episode"]["state"], "walking");
+  // A late client gets them in its history message, oldest first.
   ws_client late(server.port());
-  EXPECT_EQ(late.next_of("episode")["event"], "started");
-  EXPECT_EQ(late.next_of("episode")["event"], "ended");
+  const auto h = late.next_of("history");
+  ASSERT_EQ(h["episodes"].size(), 2u);
+  EXPECT_EQ(h["episodes"][0]["type"], "episode");
+  EXPECT_EQ(h["episodes"][0]["event"], "started");
+  EXPECT_EQ(h["episodes"][1]["event"], "ended");
+  EXPECT_EQ(h["episodes"][1]["episode"]["steps"], 50);
 }
 
 TEST(stream, status_once_a_second) {
@@ -174,8 +182,8 @@ TEST(stream, a_client_too_slow_is_bounded_then_closed) {
   ws_client fine(server.port());
   double t = std::floor(server::host_now_s());
   t = publish(server.status(), t, 0.1);
-  slow.next_of("sample");  // joined; from here it reads nothing
-  fine.next_of("sample");
+  slow.next_of("history");  // joined; from here it reads nothing
+  fine.next_of("history");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int rounds = 0;
   while (server.server().stream_clients() > 1 && std::chrono::steady_clock::now() < deadline) {

@@ -149,8 +149,10 @@ TEST(tls, wss_streams_the_samples) {
   beast::flat_buffer b;
   ws.read(b);
   const auto m = json::parse(beast::buffers_to_string(b.data()));
-  EXPECT_EQ(m["type"], "sample");
-  EXPECT_EQ(m["state"], "walking");
+  ASSERT_EQ(m["type"], "history");
+  ASSERT_FALSE(m["samples"].empty());
+  EXPECT_EQ(m["samples"][0]["type"], "sample");
+  EXPECT_EQ(m["samples"][0]["state"], "walking");
   ws.close(websocket::close_code::normal);
 }
 

@@ -70,8 +70,15 @@ export class live_model {
     } else if (m.type === 'episode') {
       this.episodes.push(m);
       if (this.episodes.length > 20) this.episodes.shift();
-    } else if (Array.isArray(m.messages ?? m.history)) {
-      for (const x of m.messages ?? m.history) this.take(x);
+    } else if (m.type === 'history') {
+      // The first message of every connection: the last 10 s of samples and the recent episode
+      // events, oldest first (docs/api.md). After a reconnect it overlaps what is held; the
+      // sample branch keeps time increasing and the episodes are the server's recent list.
+      if (!Array.isArray(m.samples) || !Array.isArray(m.episodes)) { this.dropped++; return null; }
+      for (const x of m.samples) this.take(x);
+      this.episodes = [];
+      for (const x of m.episodes) this.take(x);
+      this.version++;
       return 'history';
     } else {
       this.dropped++;

@@ -26,7 +26,7 @@ export class live_stream {
     ws.onmessage = (ev) => {
       let m;
       try { m = JSON.parse(ev.data); } catch { this.model.dropped++; return; }
-      if (Array.isArray(m)) for (const x of m) this.model.take(x); else this.model.take(m);
+      this.model.take(m);
     };
     ws.onclose = (ev) => {
       if (this.ws !== ws || this.stopped) return;

@@ -5,60 +5,26 @@
 // BENCHMARKS.md; not asserted: performance is a benchmark, not a test).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readdirSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { join } from 'node:path';
-import { tmpdir } from 'node:os';
-import { daemon, insoled, waitFor, SOURCE_DIR } from './daemon.mjs';
-import { launch, AXE_SOURCE, requireWeb } from './browser.mjs';
+import { waitFor, SOURCE_DIR } from './daemon.mjs';
+import { CLINICIAN, ADMIN, checkAxe, startReplayDaemon, firstViewMs } from './fixture.mjs';
+import { launch, requireWeb } from './browser.mjs';
 
-const CLINICIAN = { name: 'clara', role: 'clinician', password: 'clinician-pass-1' };
-const ADMIN = { name: 'boss', role: 'admin', password: 'admin-pass-12345' };
 const SHOTS = join(SOURCE_DIR, 'docs/screenshots');
 const OUT = join(SOURCE_DIR, 'tests/web/output');
 const measured = {};
 
-let d, browser, page, recordings;
+let d, browser, page;
 const csp = [];  // Content-Security-Policy violations and page errors seen
-
-// Simulated trials joined into one recording of a few minutes (standing, walking, standing, ...).
-function makeRecording(dir) {
-  const r = insoled(['simulate', 'trials', '--subjects', '1', '--trials', '6', '--out', dir]);
-  assert.equal(r.status, 0, r.stderr);
-  const files = readdirSync(dir, { recursive: true }).filter((f) => String(f).endsWith('.csv')).sort();
-  assert.ok(files.length > 0, 'simulate trials wrote no recording');
-  const out = [];
-  let offset = 0, header = null;
-  for (const f of files) {
-    const lines = readFileSync(join(dir, String(f)), 'utf8').split('\n').filter(Boolean);
-    const comments = lines.filter((l) => l.startsWith('#') && !/^# *start:/.test(l));
-    const rows = lines.filter((l) => !l.startsWith('#'));
-    if (!header) { header = rows[0]; out.push(...comments, header); }
-    let last = 0;
-    for (const row of rows.slice(1)) {
-      const comma = row.indexOf(',');
-      last = Number(row.slice(0, comma));
-      out.push(`${(last + offset).toFixed(2)}${row.slice(comma)}`);
-    }
-    offset += last + 0.01;
-  }
-  const path = join(dir, 'joined.csv');
-  writeFileSync(path, `${out.join('\n')}\n`);
-  return { path, seconds: offset };
-}
 
 async function shot(name) {
   mkdirSync(SHOTS, { recursive: true });
   await page.screenshot({ path: join(SHOTS, `${name}.png`), fullPage: true });
 }
 
-// axe-core in the page: no violations of WCAG 2 A/AA rules (contrast included).
-async function axe(what) {
-  await page.evaluate(AXE_SOURCE);
-  const r = await page.evaluate(() => window.axe.run(document, { runOnly: { type: 'tag', values: ['wcag2a', 'wcag2aa', 'wcag21aa'] } }));
-  const bad = r.violations.map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join('; ')}`);
-  assert.deepEqual(bad, [], `axe-core on ${what}`);
-}
+const axe = (what) => checkAxe(page, what);
 
 // fetch inside the page, with its session cookie: {status, text, type}.
 const pageFetch = (path, accept = 'application/json') => page.evaluate(async ([p, a]) => {
@@ -73,14 +39,7 @@ async function login(user, password) {
 }
 
 before(async () => {
-  recordings = mkdtempSync(join(tmpdir(), 'insoled-rec-'));
-  const rec = makeRecording(recordings);
-  d = new daemon({
-    users: [CLINICIAN, ADMIN],
-    sets: ['source.kind=replay', `source.path=${rec.path}`, 'source.replay_speed=1',
-      'wearer.time_zone=Europe/Berlin', 'wearer.name=Test wearer'],
-  });
-  await d.start();
+  d = await startReplayDaemon();
   browser = await launch();
   page = browser.context.pages()[0] ?? await browser.context.newPage();
   page.on('console', (m) => { if (/Content Security Policy|Refused to/i.test(m.text())) csp.push(m.text()); });
@@ -90,7 +49,6 @@ before(async () => {
 after(async () => {
   await browser?.close();
   await d?.stop();
-  if (recordings) rmSync(recordings, { recursive: true, force: true });
   mkdirSync(OUT, { recursive: true });
   writeFileSync(join(OUT, 'measurements.json'), `${JSON.stringify(measured, null, 2)}\n`);
   console.log(`measurements: ${JSON.stringify(measured)}`);
@@ -118,13 +76,18 @@ test('a clinician logs in and sees the wearer within 1 s of the page opening', a
   await login(CLINICIAN.name, CLINICIAN.password);
   await page.waitForSelector('#wearers-table tbody tr');
   assert.match(await page.textContent('#who'), /clara \(clinician\)/);
-  // First view: a fresh tab with the session cookie, from navigation start to the wearers table
-  // filled (its data loaded), on the Performance API's clock.
+  // First view: a fresh tab with the session cookie, from navigation start to the first frame
+  // painted with the wearers table filled (the page's own mark), on the Performance API's clock.
   const fresh = await browser.context.newPage();
   await fresh.goto(`${d.url}/#/wearers`);
   await fresh.waitForSelector('#wearers-table tbody tr');
-  measured.first_view_ms = await fresh.evaluate(() => performance.now());
+  measured.first_view = await fresh.evaluate(firstViewMs);
   await fresh.close();
+  // The same from a tab that has a renderer already (a reload of the page): what the new tab's
+  // process start-up adds is the difference.
+  await page.goto(`${d.url}/?reload#/wearers`);
+  await page.waitForSelector('#wearers-table tbody tr');
+  measured.first_view_reload = await page.evaluate(firstViewMs);
   assert.match(await page.textContent('#wearers-table'), /Test wearer/);
   await shot('wearers');
   await axe('the wearers view');

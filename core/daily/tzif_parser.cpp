@@ -9,6 +9,9 @@ namespace insoled::core {
 
 namespace {
 
+// RFC 8536 section 3.2: a UT offset SHOULD be within -89999..93599 s; we refuse anything else.
+constexpr std::int32_t min_utoff_s = -89999, max_utoff_s = 93599;
+
 class reader {
  public:
   explicit reader(std::span<const std::byte> b) : b_(b) {}
@@ -81,10 +84,14 @@ class tz_lexer {
     while (i_ < s_.size() && std::isalpha(static_cast<unsigned char>(s_[i_]))) ++i_;
     return i_ - start >= 3;
   }
+  // 1 to 3 digits: every number of a TZ rule (hours to 167, days to 365) fits, nothing overflows.
   bool number(int& v) {
     const auto start = i_;
     v = 0;
-    while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) v = v * 10 + (s_[i_++] - '0');
+    while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) {
+      if (i_ - start == 3) return false;
+      v = v * 10 + (s_[i_++] - '0');
+    }
     return i_ > start;
   }
   // [+-]hh[:mm[:ss]] in seconds
@@ -98,6 +105,7 @@ class tz_lexer {
     if (!number(h)) return false;
     if (eat(':') && !number(m)) return false;
     if (eat(':') && !number(sec)) return false;
+    if (h > 167 || m > 59 || sec > 59) return false;  // POSIX.1-2017's range for rule times
     out = sign * (h * 3600 + m * 60 + sec);
     return true;
   }
@@ -146,6 +154,7 @@ std::optional<posix_tz_table> expand_posix_tz(std::string_view rule, int first_y
   if (!lx.name() || !lx.clock(std_posix)) return std::nullopt;
   posix_tz_table out;
   out.std_offset_s = -std_posix;  // POSIX offsets are west-positive
+  if (out.std_offset_s < min_utoff_s || out.std_offset_s > max_utoff_s) return std::nullopt;
   if (lx.done()) return out;
   if (!lx.name()) return std::nullopt;
   std::int32_t dst_offset = out.std_offset_s + 3600;
@@ -154,6 +163,7 @@ std::optional<posix_tz_table> expand_posix_tz(std::string_view rule, int first_y
     if (!lx.clock(dst_posix)) return std::nullopt;
     dst_offset = -dst_posix;
   }
+  if (dst_offset < min_utoff_s || dst_offset > max_utoff_s) return std::nullopt;
   rule_date start, end;
   if (!lx.eat(',') || !lx.date(start) || !lx.eat(',') || !lx.date(end) || !lx.done()) return std::nullopt;
   for (int y = first_year; y <= last_year; ++y) {
@@ -165,6 +175,9 @@ std::optional<posix_tz_table> expand_posix_tz(std::string_view rule, int first_y
   }
   std::sort(out.transitions.begin(), out.transitions.end(),
             [](const auto& a, const auto& b) { return a.utc_t_s < b.utc_t_s; });
+  // A rule whose change and change back fall on one instant has no order: malformed.
+  for (std::size_t i = 1; i < out.transitions.size(); ++i)
+    if (out.transitions[i].utc_t_s == out.transitions[i - 1].utc_t_s) return std::nullopt;
   return out;
 }
 
@@ -176,8 +189,13 @@ std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte>
   const auto h = read_header(r);
   if (!h || !r.has(block_size(*h, 8))) return std::nullopt;
 
+  // RFC 8536: transition times strictly ascending, UT offsets within -89999..93599 s (-25 h to
+  // +26 h). Anything else is refused: time_zone requires a sorted table, and the day arithmetic
+  // of the summaries assumes a local day is about a day long.
   std::vector<std::int64_t> times(h->timecnt);
   for (auto& t : times) t = static_cast<std::int64_t>(r.be(8));
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (times[i] <= times[i - 1]) return std::nullopt;
   std::vector<std::uint8_t> idx(h->timecnt);
   for (auto& i : idx) {
     i = static_cast<std::uint8_t>(r.be(1));
@@ -186,6 +204,7 @@ std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte>
   std::vector<std::int32_t> offsets(h->typecnt);
   for (auto& o : offsets) {
     o = static_cast<std::int32_t>(static_cast<std::uint32_t>(r.be(4)));
+    if (o < min_utoff_s || o > max_utoff_s) return std::nullopt;
     r.skip(2);  // isdst, desigidx
   }
   r.skip(h->charcnt + h->leapcnt * 12 + h->isstdcnt + h->isutcnt);
@@ -202,7 +221,10 @@ std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte>
   }
   if (!footer.empty()) {
     const std::int64_t last = table.empty() ? INT64_MIN : table.back().utc_t_s;
-    const int first_year = table.empty() ? 1970 : civil_from_days(static_cast<long>(last / 86400)).year;
+    // The rule extends the table from the year of its last transition; a table that ends before
+    // 1900 (or a forged time billions of years away) starts the rule in 1900, not in that year.
+    const int first_year =
+        table.empty() ? 1970 : std::max(1900, civil_from_days(static_cast<long>(last / 86400)).year);
     const auto ext = expand_posix_tz(footer, first_year, last_year);
     if (!ext) return std::nullopt;
     for (const auto& t : ext->transitions)

@@ -36,12 +36,12 @@ std::optional<double> approximate_entropy(std::span<const double> x, std::size_t
   // Grid of cells of side h >= r over the first one or two values of each vector: vectors within
   // r of each other lie in the same or adjacent cells. Sorting by cell gives each cell a block.
   const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
-  const double range = *hi_it - *lo_it;
+  const double lo = *lo_it, range = *hi_it - *lo_it;  // lo: clang 14 cannot capture a binding
   const double h = r > 0 ? r * (1 + 1e-9) : (range > 0 ? range * 1e-6 : 1.0);
   const std::size_t dims = std::min<std::size_t>(m, 2);
   using cell = std::pair<std::int64_t, std::int64_t>;
   const auto cell_of = [&](std::size_t i) {
-    const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor((v - *lo_it) / h)); };
+    const auto c = [&](double v) { return static_cast<std::int64_t>(std::floor((v - lo) / h)); };
     return cell{c(x[i]), dims > 1 ? c(x[i + 1]) : 0};
   };
   std::vector<std::size_t> idx(n_m);

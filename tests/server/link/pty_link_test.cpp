@@ -49,6 +49,19 @@ void point(const std::filesystem::path& link, const std::string& target) {
   std::filesystem::rename(tmp, link);  // atomic: the daemon sees the old or the new device
 }
 
+// The link reading the serial device at `path` (a symlink the test points at a pty), reopening it
+// after a hang-up with a backoff from backoff_initial_s to backoff_max_s. `m` must outlive it.
+test::link_harness serial_harness(std::string path, double backoff_initial_s, double backoff_max_s,
+                                  const core::model& m, core::classifier_method method) {
+  server::link_params params;
+  params.silence_timeout_s = 5;
+  params.backoff_initial_s = backoff_initial_s;
+  params.backoff_max_s = backoff_max_s;
+  return test::link_harness(
+      [path](boost::asio::any_io_executor ex) { return std::make_unique<server::serial_source>(ex, path, 115200); },
+      params, m, method);
+}
+
 // The whole scenario with model `m` and `method`; the states it published, checked against
 // classify_recording on the same frames. Returns how many were walking and off feet.
 std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, core::classifier_method method) {
@@ -56,15 +69,7 @@ std::pair<std::size_t, std::size_t> hang_up_and_reopen(const core::model& m, cor
   auto first = std::make_unique<pty_pair>();
   point(link_path, first->slave_path);
 
-  server::link_params params;
-  params.silence_timeout_s = 5;
-  params.backoff_initial_s = 0.02;
-  params.backoff_max_s = 0.2;
-  test::link_harness h(
-      [&](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::serial_source>(ex, link_path.string(), 115200);
-      },
-      params, m, method);
+  auto h = serial_harness(link_path.string(), 0.02, 0.2, m, method);
   EXPECT_TRUE(h.wait([](const auto& s) { return s.counters.connects == 1; }));
 
   // 3000 samples (30 s of device time) with faults, then the hang-up.
@@ -136,16 +141,8 @@ TEST(pty_link, fifty_hang_ups_give_fifty_reconnects_every_gap_recorded_and_no_sa
   const auto link_path = std::filesystem::temp_directory_path() / ("insoled_pty_fifty_" + std::to_string(::getpid()));
   auto device = std::make_unique<pty_pair>();
   point(link_path, device->slave_path);
-  server::link_params params;
-  params.silence_timeout_s = 5;
-  params.backoff_initial_s = 0.01;
-  params.backoff_max_s = 0.05;
   const auto model = test::test_model();
-  test::link_harness h(
-      [&](boost::asio::any_io_executor ex) {
-        return std::make_unique<server::serial_source>(ex, link_path.string(), 115200);
-      },
-      params, model, core::classifier_method::tam);
+  auto h = serial_harness(link_path.string(), 0.01, 0.05, model, core::classifier_method::tam);
 
   std::vector<core::raw_frame> sent;
   std::uint64_t corrupted = 0, lost = 0, garbage = 0;

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The suite's sanitizer and fuzzing part (RELIABILITY.md), as CI runs it after the ordinary tests:
+# one clang build in build-fuzz/ with every library under AddressSanitizer, UndefinedBehavior-
+# Sanitizer and libFuzzer's coverage (INSOLED_FUZZ=ON), then
+#   1. the test programs of what reads input and keeps the record (the wire and recording parsers,
+#      the episode builder and time zones, the configuration and model files, the store and its
+#      writer thread) under the sanitizers: any report fails;
+#   2. each quick fuzz target (tests/fuzz/README.md) for SECONDS (default 15) from its corpus.
+# Not in it, to fit CI's budget on two cores: the numeric core (classify, sim, signal, insole) and
+# the server's and hub's tests (a second instrumented build of Beast's code). RELIABILITY.md says
+# how to run them all: scripts/test.sh --sanitize.
+#
+#   scripts/sanitized-checks.sh [SECONDS]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+seconds="${1:-15}"
+"$root/scripts/install-deps.sh"
+build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+export INSOLED_FUZZ_BUILD_DIR="$build"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=ON \
+  -DINSOLED_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests)
+cmake --build "$build" --target "${programs[@]}" -j2
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+failed=()
+for p in "${programs[@]}"; do
+  exe="$(find "$build/tests" -type f -name "$p" -perm -u+x | head -1)"
+  start=$(date +%s)
+  if (cd "$(dirname "$exe")" && "$exe" --gtest_brief=1 >"$build/$p.log" 2>&1); then
+    echo "sanitized $p: passed in $(($(date +%s) - start)) s"
+  else
+    echo "sanitized $p: FAILED (log: $build/$p.log)"
+    tail -60 "$build/$p.log" >&2
+    failed+=("$p")
+  fi
+done
+"$root/scripts/fuzz.sh" quick "$seconds" || failed+=(fuzzing)
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "sanitized checks failed: ${failed[*]}" >&2
+  exit 1
+fi

@@ -25,11 +25,7 @@ build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 # INSOLED_FUZZ_NO_BUILD=1: run what is built (several runs at once must not share one ninja).
 if [ "${INSOLED_FUZZ_NO_BUILD:-0}" != 1 ]; then
   "$root/scripts/install-deps.sh"
-  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
-  if [ ! -f "$build/CMakeCache.txt" ]; then
-    CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=ON \
-      -DINSOLED_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-  fi
+  source "$root/scripts/fuzz-configure.sh"
   cmake --build "$build" --target "${targets[@]/#/fuzz_}" -j2
 fi
 status=0

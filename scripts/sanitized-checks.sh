@@ -17,9 +17,7 @@ seconds="${1:-15}"
 "$root/scripts/install-deps.sh"
 build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 export INSOLED_FUZZ_BUILD_DIR="$build"
-export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
-CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=ON \
-  -DINSOLED_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+source "$root/scripts/fuzz-configure.sh"
 programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests)
 cmake --build "$build" --target "${programs[@]}" -j2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"

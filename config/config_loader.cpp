@@ -83,11 +83,12 @@ json read_file(const std::string& path) {
   text << in.rdbuf();
   try {
     return json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ...".
+  } catch (const json::exception& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 3, column 5: ...", or
+    // "[json.exception.out_of_range.406] number overflow parsing '1e999'": keep the reason.
     std::string what = e.what();
-    const auto at = what.find("parse error");
-    throw config_error(path + ": " + (at == std::string::npos ? what : what.substr(at)));
+    const auto at = what.find("] ");
+    throw config_error(path + ": " + (at == std::string::npos ? what : what.substr(at + 2)));
   }
 }
 

@@ -291,8 +291,9 @@ core::model parse_model(const std::string& text, const std::string& name) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     // "[json.exception.parse_error.101] parse error at line 1, column 12: ...": keep the reason.
+    // Not only parse_error: a number beyond a double is out_of_range.406 (found by fuzzing).
     std::string why = e.what();
     if (const auto at = why.find("] "); at != std::string::npos) why = why.substr(at + 2);
     throw model_file_error(name + ": not valid JSON: " + why);

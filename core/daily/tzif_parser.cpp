@@ -49,13 +49,17 @@ std::optional<header> read_header(reader& r) {
   h.timecnt = static_cast<std::uint32_t>(r.be(4));
   h.typecnt = static_cast<std::uint32_t>(r.be(4));
   h.charcnt = static_cast<std::uint32_t>(r.be(4));
-  if (h.typecnt == 0) return std::nullopt;
+  // RFC 8536: at least one local time type, and at most 256 (they are indexed by one octet).
+  if (h.typecnt == 0 || h.typecnt > 256) return std::nullopt;
   return h;
 }
 
+// In 64-bit arithmetic: the counts are 32-bit and a forged header would wrap a 32-bit sum (then
+// has() passed for a block of gigabytes; found by fuzzing).
 std::size_t block_size(const header& h, std::size_t time_size) {
-  return h.timecnt * time_size + h.timecnt + h.typecnt * 6 + h.charcnt + h.leapcnt * (time_size + 4) + h.isstdcnt +
-         h.isutcnt;
+  const auto n = [](std::uint32_t c) { return static_cast<std::size_t>(c); };
+  return n(h.timecnt) * time_size + n(h.timecnt) + n(h.typecnt) * 6 + n(h.charcnt) + n(h.leapcnt) * (time_size + 4) +
+         n(h.isstdcnt) + n(h.isutcnt);
 }
 
 // --- POSIX TZ rules (POSIX.1 section 8.3, with RFC 8536's extensions of hours to +-167) ---

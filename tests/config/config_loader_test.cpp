@@ -340,6 +340,10 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        {},
        "config: FILE: parse error at line 2, column 30: syntax error while parsing object key - "
        "unexpected '}'; expected string literal"},
+      {"a number beyond a double (found by fuzzing: it escaped as an exception)",
+       "{\"wearer\": {\"height_m\": 1e999}}",
+       {},
+       "config: FILE: number overflow parsing '1e999'"},
   };
   for (const auto& c : cases) {
     std::optional<temp_file> f;

@@ -116,6 +116,8 @@ TEST(model_file, each_problem_has_its_one_line_message) {
   const auto good = config::model_to_json(sample_model());
   EXPECT_EQ(message_of("{\"format\": ").rfind("m.json: not valid JSON: parse error at line 1, column 12: ", 0), 0u)
       << message_of("{\"format\": ");
+  // Found by fuzzing: a number beyond a double escaped parse_model as nlohmann's out_of_range.
+  EXPECT_EQ(message_of("{\"format\": 1e999}"), "m.json: not valid JSON: number overflow parsing '1e999'");
   EXPECT_EQ(message_of("[1, 2]"), "m.json: top level: expected an object, got array");
   EXPECT_EQ(message_of("{\"format\": \"other\"}"),
             "m.json: format: expected \"insoled-model\", this is not a model file");

@@ -65,3 +65,11 @@ add_executable(bench_hub server/hub_bench.cpp ${PROJECT_SOURCE_DIR}/tests/suppor
 target_link_libraries(bench_hub PRIVATE insoled_hub insoled_http insoled_warnings)
 target_include_directories(bench_hub PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_hub PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW INSOLED_BINARY="$<TARGET_FILE:insoled>")
+
+# What the home's uplink sender costs the home: a real daemon uplinking to a real hub (HTTPS).
+add_executable(bench_uplink server/uplink_cost.cpp ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/process.cpp ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp)
+target_link_libraries(bench_uplink PRIVATE insoled_pg insoled_warnings)
+target_include_directories(bench_uplink PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_uplink PRIVATE INSOLED_BINARY="$<TARGET_FILE:insoled>")
+add_dependencies(bench_uplink insoled)

@@ -1,5 +1,7 @@
 #include "config/config_loader.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -137,8 +139,7 @@ void check_combinations(const daemon_config& c) {
   const auto& h = c.http;
   if (h.tls_cert.empty() != h.tls_key.empty())
     throw config_error("http.tls.cert and http.tls.key must be set together");
-  const bool loopback = h.bind == "127.0.0.1" || h.bind == "::1" || h.bind == "localhost" || h.bind.starts_with("127.");
-  if (h.enabled && !loopback && h.tls_cert.empty() && !h.allow_plain_remote)
+  if (h.enabled && !is_loopback_host(h.bind) && h.tls_cert.empty() && !h.allow_plain_remote)
     throw config_error("http.bind " + json(h.bind).dump() +
                        " is not a loopback address: without "
                        "TLS that needs http.allow_plain_remote=true");
@@ -149,10 +150,14 @@ void check_combinations(const daemon_config& c) {
         "made at the hub)");
   if (!u.url.empty() && !u.url.starts_with("http://") && !u.url.starts_with("https://"))
     throw config_error("uplink.url must start with http:// or https://, got " + json(u.url).dump());
-  if (u.url.starts_with("https://"))
-    throw config_error(
-        "uplink.url is https://, but this build's uplink speaks plain HTTP only; send it to a "
-        "TLS-terminating proxy on this computer (http://127.0.0.1:PORT) until it does");
+  if (!u.ca_file.empty()) {
+    if (!u.url.starts_with("https://"))
+      throw config_error("uplink.ca_file applies to an https:// uplink.url only, got the url " + json(u.url).dump());
+    std::error_code fec;
+    if (!std::filesystem::is_regular_file(u.ca_file, fec) || ::access(u.ca_file.c_str(), R_OK) != 0)
+      throw config_error("uplink.ca_file must be a readable PEM file of the CAs that sign the hub's certificate, got " +
+                         json(u.ca_file).dump());
+  }
   if (!u.url.empty() && c.storage.database.empty())
     throw config_error(
         "uplink.url needs storage.database: the outbox of what the hub has not acknowledged lives there");
@@ -169,6 +174,10 @@ void check_combinations(const daemon_config& c) {
 }
 
 }  // namespace
+
+bool is_loopback_host(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.starts_with("127.");
+}
 
 daemon_config load_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   daemon_config c;

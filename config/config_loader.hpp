@@ -15,4 +15,7 @@ namespace insoled::config {
 // JSON when it parses as JSON, otherwise as a string ("source.kind=tcp"). Throws config_error.
 daemon_config load_config(const std::optional<std::string>& path, const std::vector<std::string>& overrides = {});
 
+// "localhost", 127.0.0.0/8 or ::1 (as http.bind or a url's host): this computer only.
+bool is_loopback_host(const std::string& host);
+
 }  // namespace insoled::config

@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
     }
     c.exec("COMMIT");
     server::hub::add_user_checked(c, "boss", "admin", "boss-password", now, true);
-    admin_token = server::hub::create_api_token(c, "boss", std::nullopt, now);
+    admin_token = server::hub::create_api_token(c, "boss", std::nullopt, now).token;
   }
   config::http_config cfg;
   cfg.port = 0;
@@ -226,8 +226,31 @@ int main(int argc, char** argv) {
                 percentile(ms, 0.9), bytes);
   };
   time_view("/api/v1/wearers?sort=-week_vs_baseline&limit=100");
-  time_view("/api/v1/wearers?sort=name&limit=100&cursor=o5000");
+  // Page 51 by name: the cursor reached by following next_cursor from the first page.
+  {
+    std::string cursor;
+    for (int page = 1; page < 51; ++page) {
+      const auto r = cl.send(bhttp::verb::get, "/api/v1/wearers?sort=name&limit=100" + cursor, admin_token);
+      const auto next = json::parse(r.body())["next_cursor"];
+      if (!next.is_string()) break;
+      cursor = "&cursor=" + next.get<std::string>();
+    }
+    time_view("/api/v1/wearers?sort=name&limit=100" + cursor);
+  }
   time_view("/api/v1/wearers?sort=-week_vs_baseline&limit=1000");
+  time_view("/api/v1/wearers?sort=-week_vs_baseline&limit=100&cursor=" + [&] {
+    const auto r = cl.send(bhttp::verb::get, "/api/v1/wearers?sort=-week_vs_baseline&limit=100", admin_token);
+    return json::parse(r.body())["next_cursor"].get<std::string>();
+  }());
+  // The shifted path: every wearer's newest summary a day before today (after midnight, before
+  // any home has sent the new day's), so the figures come from the 14-day arrays, not the
+  // precomputed ones. The overview rows are moved back a day for this: derived data only.
+  {
+    db::pg::connection c(url);
+    c.exec("UPDATE wearer_overview SET last_date = last_date - 1");
+  }
+  std::printf("with every overview a day old:\n");
+  time_view("/api/v1/wearers?sort=-week_vs_baseline&limit=100");
   const std::string one = "/api/v1/wearers/h" + std::to_string(homes / 2);
   time_view(one + "/summaries/daily?from=" +
             core::to_string(core::civil_from_days(core::days_from_civil(core::parse_civil_date(today).value()) - 89)));

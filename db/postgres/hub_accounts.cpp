@@ -59,6 +59,17 @@ bool remove_user(connection& c, const std::string& name) {
 
 std::int64_t count_users(connection& c) { return c.run("SELECT count(*) FROM users").integer(0, 0); }
 
+std::int64_t count_admins_locked(connection& c) {
+  return c.run("SELECT id FROM users WHERE role = 'admin' FOR UPDATE").rows();
+}
+
+void set_password_hash(connection& c, std::int64_t user_id, const std::string& password_hash) {
+  transaction tx(c);
+  c.run("UPDATE users SET password_hash = $2 WHERE id = $1", user_id, password_hash);
+  c.run("DELETE FROM sessions WHERE user_id = $1", user_id);
+  tx.commit();
+}
+
 void add_session(connection& c, std::int64_t user_id, const hash32& session_hash, const std::string& csrf_token,
                  double now_s) {
   c.run(
@@ -99,6 +110,20 @@ std::optional<api_token_row> find_api_token(connection& c, const hash32& token_h
                        bytea(token_hash));
   if (r.rows() == 0) return std::nullopt;
   return api_token_row{r.integer(0, 0), user_at(r, 0, 4), r.real(0, 1), r.real_or_null(0, 2), r.real_or_null(0, 3)};
+}
+
+std::vector<api_token_row> list_api_tokens(connection& c) {
+  const auto r = c.run(std::string("SELECT t.id, t.created_t_s, t.expires_t_s, t.revoked_t_s, ") + user_columns +
+                       " FROM api_tokens t JOIN users u ON u.id = t.user_id ORDER BY t.id");
+  std::vector<api_token_row> out;
+  for (int i = 0; i < r.rows(); ++i)
+    out.push_back({r.integer(i, 0), user_at(r, i, 4), r.real(i, 1), r.real_or_null(i, 2), r.real_or_null(i, 3)});
+  return out;
+}
+
+bool revoke_api_token(connection& c, std::int64_t id, double now_s) {
+  return c.run("UPDATE api_tokens SET revoked_t_s = $2 WHERE id = $1 AND revoked_t_s IS NULL", id, now_s).affected() >
+         0;
 }
 
 std::int64_t replace_device_token(connection& c, const std::string& wearer_id, const hash32& token_hash, double now_s) {

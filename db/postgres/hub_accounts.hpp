@@ -35,6 +35,11 @@ std::optional<user_row> user_by_id(connection& c, std::int64_t id);
 std::vector<user_row> list_users(connection& c);
 bool remove_user(connection& c, const std::string& name);
 std::int64_t count_users(connection& c);
+// Admins, their rows locked until the transaction ends (FOR UPDATE): removing one may not race
+// another hub removing the other.
+std::int64_t count_admins_locked(connection& c);
+// The new hash, and every session of the user ended.
+void set_password_hash(connection& c, std::int64_t user_id, const std::string& password_hash);
 
 // Sessions: the row's user with the session's id and CSRF token.
 struct session_row {
@@ -59,6 +64,8 @@ struct api_token_row {
 std::int64_t add_api_token(connection& c, std::int64_t user_id, const hash32& token_hash, double now_s,
                            std::optional<double> expires_t_s);
 std::optional<api_token_row> find_api_token(connection& c, const hash32& token_hash);
+std::vector<api_token_row> list_api_tokens(connection& c);  // every one, by id
+bool revoke_api_token(connection& c, std::int64_t id, double now_s);  // false: none, or revoked already
 
 struct device_token_row {
   std::int64_t id = 0;

@@ -141,6 +141,66 @@ CREATE TABLE access_log (
 CREATE INDEX access_log_time ON access_log (t_s);
 CREATE INDEX access_log_wearer ON access_log (wearer_id, t_s);
 )sql",
+    // 2: the wearers list's overview, one row per wearer with summaries, kept by triggers in the
+    // transaction that writes daily_summaries. The 14 days last_date-13 .. last_date as arrays
+    // (index 1 .. 14; walking_s NULL and valid false where no summary), and the list's figures
+    // for "today = last_date" precomputed. A list read for another today (after midnight, a home
+    // offline) shifts the subscripts (s = today - last_date; out-of-range subscripts are NULL in
+    // PostgreSQL) and computes those figures from the arrays instead.
+    R"sql(
+CREATE FUNCTION overview_mean(w double precision[], v boolean[], lo integer, hi integer) RETURNS double precision
+  LANGUAGE sql IMMUTABLE PARALLEL SAFE
+  AS $$ SELECT avg(w[j] ORDER BY j) FROM generate_series(lo, hi) AS j WHERE v[j] $$;
+CREATE FUNCTION overview_valid_n(v boolean[], lo integer, hi integer) RETURNS integer
+  LANGUAGE sql IMMUTABLE PARALLEL SAFE
+  AS $$ SELECT count(*)::integer FROM generate_series(lo, hi) AS j WHERE v[j] $$;
+CREATE TABLE wearer_overview (
+  wearer_id text PRIMARY KEY REFERENCES wearers (id) ON DELETE CASCADE,
+  last_date date NOT NULL,
+  walking_s double precision[] NOT NULL CHECK (cardinality(walking_s) = 14),
+  valid boolean[] NOT NULL CHECK (cardinality(valid) = 14),
+  today_s double precision,
+  week_s double precision,
+  base_s double precision,
+  invalid_n integer NOT NULL
+);
+CREATE FUNCTION refresh_wearer_overview(wid text) RETURNS void LANGUAGE sql AS $$
+  INSERT INTO wearer_overview AS o (wearer_id, last_date, walking_s, valid, today_s, week_s, base_s, invalid_n)
+  SELECT wid, a.d, a.w, a.v, a.w[14], overview_mean(a.w, a.v, 8, 14), overview_mean(a.w, a.v, 1, 7),
+         7 - overview_valid_n(a.v, 7, 13)
+  FROM (SELECT m.d,
+               array(SELECT s.walking_s FROM generate_series(0, 13) AS g(k)
+                     LEFT JOIN daily_summaries s ON s.wearer_id = wid AND s.date = m.d - 13 + g.k ORDER BY g.k) AS w,
+               array(SELECT coalesce(s.valid, false) FROM generate_series(0, 13) AS g(k)
+                     LEFT JOIN daily_summaries s ON s.wearer_id = wid AND s.date = m.d - 13 + g.k ORDER BY g.k) AS v
+        FROM (SELECT max(date) AS d FROM daily_summaries WHERE wearer_id = wid) AS m WHERE m.d IS NOT NULL) AS a
+  ON CONFLICT (wearer_id) DO UPDATE SET last_date = excluded.last_date, walking_s = excluded.walking_s,
+    valid = excluded.valid, today_s = excluded.today_s, week_s = excluded.week_s, base_s = excluded.base_s,
+    invalid_n = excluded.invalid_n
+$$;
+CREATE FUNCTION refresh_overviews_of_rows() RETURNS trigger LANGUAGE plpgsql AS $$
+BEGIN
+  PERFORM refresh_wearer_overview(x.wearer_id) FROM (SELECT DISTINCT wearer_id FROM new_rows) AS x;
+  RETURN NULL;
+END $$;
+CREATE TRIGGER daily_summaries_overview_ins AFTER INSERT ON daily_summaries
+  REFERENCING NEW TABLE AS new_rows FOR EACH STATEMENT EXECUTE FUNCTION refresh_overviews_of_rows();
+CREATE TRIGGER daily_summaries_overview_upd AFTER UPDATE ON daily_summaries
+  REFERENCING NEW TABLE AS new_rows FOR EACH STATEMENT EXECUTE FUNCTION refresh_overviews_of_rows();
+SELECT refresh_wearer_overview(id) FROM wearers;
+)sql",
+    // 3: failed logins counted in the database, so that every hub over it shares one limiter
+    // (server/hub/pg_login_limiter.hpp); key "u:" + user name or "a:" + address.
+    R"sql(
+CREATE TABLE login_failures (
+  key text PRIMARY KEY,
+  window_start_s double precision NOT NULL,
+  failures integer NOT NULL,
+  locked_until_s double precision NOT NULL,
+  forget_at_s double precision NOT NULL
+);
+CREATE INDEX login_failures_forget ON login_failures (forget_at_s);
+)sql",
 };
 
 constexpr std::int64_t migration_lock = 0x696e736f6c6564;  // "insoled"

@@ -6,12 +6,15 @@
 //
 //   1: wearers, episodes, gaps, daily_summaries, in_progress, wearer_status, users, sessions,
 //      api_tokens, device_tokens, assignments, access_log (docs/hub.md)
+//   2: wearer_overview (the wearers list's 14 days per wearer, kept by triggers on
+//      daily_summaries) and its functions
+//   3: login_failures (the failed-login limiter shared by every hub over the database)
 
 #include "db/postgres/pg_connection.hpp"
 
 namespace insoled::db::pg {
 
-inline constexpr int hub_schema_version = 1;
+inline constexpr int hub_schema_version = 3;
 
 // Brings the database to the latest version. Throws pg_error, and std::runtime_error for a
 // database newer than this program.

@@ -5,6 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 insoled_library(insoled_auth server/auth
   SOURCES
+    account_admin.cpp
     auth_service.cpp
     login_limiter.cpp
     password_hash.cpp

@@ -27,41 +27,9 @@ constexpr std::string_view token_prefix = "insoled_";
 
 std::span<const std::byte> bytes(const secret_hash& h) { return {h.data(), h.size()}; }
 
-bool valid_user_name(std::string_view n) {
-  if (n.empty() || n.size() > 64) return false;
-  auto lower_or_digit = [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9'); };
-  if (!lower_or_digit(n.front())) return false;
-  return std::all_of(n.begin(), n.end(), [&](char c) { return lower_or_digit(c) || c == '.' || c == '_' || c == '-'; });
-}
-
-void check_name(std::string_view name) {
-  if (!valid_user_name(name))
-    throw auth_error(auth_error::kind::invalid_name,
-                     "user name '" + std::string(name.substr(0, 80)) +
-                         "' is not 1-64 characters of a-z, 0-9, '.', '_', '-' starting with a letter or digit");
-}
-
-void check_password(std::string_view password) {
-  if (password.size() < 8 || password.size() > 1024)
-    throw auth_error(auth_error::kind::weak_password,
-                     "a password has 8 to 1024 characters, this one has " + std::to_string(password.size()));
-}
-
-[[noreturn]] void no_user(std::string_view name) {
-  throw auth_error(auth_error::kind::not_found, "no user '" + std::string(name.substr(0, 80)) + "'");
-}
-
 role role_of(const std::string& text) { return parse_role(text).value_or(role::clinician); }
 
 }  // namespace
-
-std::optional<role> parse_role(std::string_view name) {
-  if (name == "clinician") return role::clinician;
-  if (name == "admin") return role::admin;
-  return std::nullopt;
-}
-
-std::string_view role_name(role r) { return r == role::admin ? "admin" : "clinician"; }
 
 bool csrf_ok(const principal& p, std::string_view presented) {
   if (p.token_id) return true;
@@ -223,12 +191,12 @@ std::vector<user_info> auth_service::users() {
 }
 
 user_info auth_service::add_user(std::string_view name, role r, std::string_view password, double now_s) {
-  check_name(name);
+  check_user_name(name);
   check_password(password);
   const std::string hash = hash_password(password, impl_->cost);
   std::lock_guard lock(impl_->db_mutex);
   const auto id = impl_->users.insert(name, role_name(r), hash, now_s);
-  if (!id) throw auth_error(auth_error::kind::already_exists, "user '" + std::string(name) + "' exists already");
+  if (!id) throw_user_exists(name);
   return {*id, std::string(name), r, now_s};
 }
 
@@ -237,10 +205,9 @@ void auth_service::remove_user(std::string_view name) {
   std::lock_guard lock(m.db_mutex);
   db::transaction tx(m.db);
   const auto u = m.users.find(name);
-  if (!u) no_user(name);
+  if (!u) throw_no_user(name);
   if (role_of(u->role) == role::admin && m.users.count_with_role(role_name(role::admin)) <= 1)
-    throw auth_error(auth_error::kind::last_admin,
-                     "'" + u->name + "' is the only admin; add another admin before removing it");
+    throw_last_admin(u->name);
   m.users.remove(u->id);
   tx.commit();
 }
@@ -249,30 +216,28 @@ void auth_service::set_password(std::string_view name, std::string_view password
   auto& m = *impl_;
   {
     std::lock_guard lock(m.db_mutex);
-    if (!m.users.find(name)) no_user(name);  // before the slow hash
+    if (!m.users.find(name)) throw_no_user(name);  // before the slow hash
   }
   check_password(password);
   const std::string hash = hash_password(password, m.cost);
   std::lock_guard lock(m.db_mutex);
   db::transaction tx(m.db);
   const auto u = m.users.find(name);
-  if (!u) no_user(name);
+  if (!u) throw_no_user(name);
   m.users.set_password_hash(u->id, hash);
   m.sessions.remove_for_user(u->id);
   tx.commit();
 }
 
 created_token auth_service::create_token(std::string_view user, std::optional<int> expires_days, double now_s) {
-  if (expires_days && (*expires_days < 1 || *expires_days > 3650))
-    throw auth_error(auth_error::kind::invalid_value,
-                     "expires_days must be between 1 and 3650, got " + std::to_string(*expires_days));
+  check_expires_days(expires_days);
   auto& m = *impl_;
   created_token out;
   out.token = std::string(token_prefix) + random_secret();
   if (expires_days) out.expires_t_s = now_s + *expires_days * 86400.0;
   std::lock_guard lock(m.db_mutex);
   const auto u = m.users.find(user);
-  if (!u) no_user(user);
+  if (!u) throw_no_user(user);
   out.id = m.tokens.insert(bytes(hash_secret(out.token)), u->id, now_s, out.expires_t_s);
   return out;
 }

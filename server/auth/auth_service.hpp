@@ -31,16 +31,10 @@
 #include <vector>
 
 #include "config/auth_limits.hpp"
-#include "db/access_log_store.hpp"
+#include "server/auth/account_admin.hpp"
 #include "server/auth/password_hash.hpp"
 
 namespace insoled::server::auth {
-
-enum class role { clinician, admin };
-
-// "clinician" or "admin"; anything else (other case included) gives nullopt.
-std::optional<role> parse_role(std::string_view name);
-std::string_view role_name(role r);
 
 // Who made a request. From a session: token_id empty, csrf_token the session's CSRF token. From an
 // API token: token_id set, csrf_token empty.
@@ -68,51 +62,7 @@ struct login_result {
   std::optional<principal> who;    // ok only
 };
 
-struct user_info {
-  std::int64_t id = 0;
-  std::string name;
-  role r = role::clinician;
-  double created_t_s = 0;
-};
-
-struct token_info {
-  std::int64_t id = 0;
-  std::string user;
-  double created_t_s = 0;
-  std::optional<double> expires_t_s;  // empty: never expires
-  std::optional<double> revoked_t_s;  // set once revoked
-};
-
-// A new API token: `token` is shown once (only its hash is kept).
-struct created_token {
-  std::int64_t id = 0;
-  std::string token;
-  std::optional<double> expires_t_s;
-};
-
-// One row of the access log: t_s, count (identical accesses of one batch folded), user_id, user,
-// token_id, action, wearer_id, remote_addr (db/access_log_store.hpp).
-using access_entry = db::access_row;
-
-// An admin operation refused; `what()` is one line for a person, `kind` is for an HTTP status.
-class auth_error : public std::runtime_error {
- public:
-  enum class kind {
-    invalid_name,    // 400: user names are 1-64 of [a-z0-9._-], starting with a letter or digit
-    weak_password,   // 400: passwords are 8-1024 bytes
-    invalid_value,   // 400: e.g. expires_days out of 1..3650
-    not_found,       // 404: no such user / token
-    already_exists,  // 409: the user name is taken
-    last_admin,      // 409: removing this user would leave no admin
-  };
-  auth_error(kind k, const std::string& what) : std::runtime_error(what), kind_(k) {}
-  kind code() const { return kind_; }
-
- private:
-  kind kind_;
-};
-
-class auth_service {
+class auth_service final : public account_admin {
  public:
   // Opens its own connection to the SQLite file at `database_path` (":memory:" for a private
   // database, e.g. when storage.database is empty) and migrates it to the latest schema.
@@ -121,7 +71,7 @@ class auth_service {
   // in tests (fast logins), and then for every hash of that database.
   auth_service(const std::string& database_path, const config::auth_limits& limits = {},
                password_cost cost = password_cost::interactive);
-  ~auth_service();
+  ~auth_service() override;
   auth_service(const auth_service&) = delete;
   auth_service& operator=(const auth_service&) = delete;
 
@@ -149,21 +99,21 @@ class auth_service {
 
   // --- admin operations (the HTTP layer checks is_admin first; the CLI runs them directly) ---
 
-  std::vector<user_info> users();
+  std::vector<user_info> users() override;
   // Throws auth_error (invalid_name, weak_password, already_exists). Blocking (one hash).
-  user_info add_user(std::string_view name, role r, std::string_view password, double now_s);
+  user_info add_user(std::string_view name, role r, std::string_view password, double now_s) override;
   // Removes the user, its sessions and its tokens (the access log keeps the name). Throws
   // auth_error (not_found, last_admin).
-  void remove_user(std::string_view name);
+  void remove_user(std::string_view name) override;
   // Sets the password and ends the user's sessions. Throws auth_error (not_found, weak_password).
   // Blocking (one hash).
-  void set_password(std::string_view name, std::string_view password);
+  void set_password(std::string_view name, std::string_view password) override;
 
   // `expires_days` empty: never expires. Throws auth_error (not_found, invalid_value).
-  created_token create_token(std::string_view user, std::optional<int> expires_days, double now_s);
-  std::vector<token_info> tokens();  // every token, revoked and expired ones included, by id
+  created_token create_token(std::string_view user, std::optional<int> expires_days, double now_s) override;
+  std::vector<token_info> tokens() override;  // every token, revoked and expired ones included, by id
   // Revokes the token at once (its row stays, for the list). Throws auth_error (not_found).
-  void revoke_token(std::int64_t id, double now_s);
+  void revoke_token(std::int64_t id, double now_s) override;
 
   // --- access log ---
 
@@ -174,7 +124,7 @@ class auth_service {
   void record_access(const principal& who, std::string_view action, std::string_view wearer_id,
                      std::string_view remote_addr, double now_s);
   // Rows with from_s <= t_s < to_s, newest first, at most `limit` (1..10000). Flushes first.
-  std::vector<access_entry> access_log(double from_s, double to_s, int limit);
+  std::vector<access_entry> access_log(double from_s, double to_s, int limit) override;
   void flush();
 
   // --- first start ---

@@ -7,31 +7,46 @@ namespace insoled::server::auth {
 
 namespace {
 
-constexpr std::size_t max_key_bytes = 256;
-
-std::string_view cut(std::string_view key) { return key.substr(0, max_key_bytes); }
+std::string_view cut(std::string_view key) { return key.substr(0, max_limiter_key_bytes); }
 
 }  // namespace
+
+double forgotten_at_s(const failure_count& e, const config::auth_limits& limits) {
+  return std::max(e.locked_until_s, e.failures > 0 ? e.window_start_s + limits.login_window_s : 0.0);
+}
+
+void count_failure(failure_count& e, double now_s, const config::auth_limits& limits) {
+  if (now_s >= forgotten_at_s(e, limits)) e = failure_count{};
+  if (now_s < e.locked_until_s) return;  // attempts while locked are refused before they count
+  if (e.failures == 0 || now_s >= e.window_start_s + limits.login_window_s) {
+    e.window_start_s = now_s;
+    e.failures = 0;
+  }
+  if (++e.failures >= limits.login_max_failures) {
+    e.locked_until_s = now_s + limits.login_lockout_s;
+    e.failures = 0;
+  }
+}
+
+std::int64_t blocked_for_s(const failure_count& e, double now_s) {
+  if (now_s >= e.locked_until_s) return 0;
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(e.locked_until_s - now_s)));
+}
 
 login_limiter::login_limiter(const config::auth_limits& limits) : limits_(limits) {
   entries_.reserve(std::min<std::size_t>(limits_.login_tracked_max, 1024));
 }
 
-double login_limiter::forgotten_at_s(const entry& e) const {
-  return std::max(e.locked_until_s, e.failures > 0 ? e.window_start_s + limits_.login_window_s : 0.0);
-}
-
 std::int64_t login_limiter::blocked_for_s(std::string_view key, double now_s) const {
   const auto it = entries_.find(std::string(cut(key)));
-  if (it == entries_.end() || now_s >= it->second.locked_until_s) return 0;
-  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(it->second.locked_until_s - now_s)));
+  return it == entries_.end() ? 0 : auth::blocked_for_s(it->second, now_s);
 }
 
 void login_limiter::make_room(double now_s) {
-  std::erase_if(entries_, [&](const auto& kv) { return now_s >= forgotten_at_s(kv.second); });
+  std::erase_if(entries_, [&](const auto& kv) { return now_s >= forgotten_at_s(kv.second, limits_); });
   if (entries_.size() < limits_.login_tracked_max) return;
   const auto first = std::min_element(entries_.begin(), entries_.end(), [&](const auto& a, const auto& b) {
-    return forgotten_at_s(a.second) < forgotten_at_s(b.second);
+    return forgotten_at_s(a.second, limits_) < forgotten_at_s(b.second, limits_);
   });
   entries_.erase(first);
 }
@@ -39,21 +54,11 @@ void login_limiter::make_room(double now_s) {
 void login_limiter::failed(std::string_view key, double now_s) {
   std::string k(cut(key));
   auto it = entries_.find(k);
-  if (it != entries_.end() && now_s >= forgotten_at_s(it->second)) it->second = entry{};
   if (it == entries_.end()) {
     if (entries_.size() >= limits_.login_tracked_max) make_room(now_s);
     it = entries_.emplace(std::move(k), entry{}).first;
   }
-  entry& e = it->second;
-  if (now_s < e.locked_until_s) return;  // attempts while locked are refused before they count
-  if (e.failures == 0 || now_s >= e.window_start_s + limits_.login_window_s) {
-    e.window_start_s = now_s;
-    e.failures = 0;
-  }
-  if (++e.failures >= limits_.login_max_failures) {
-    e.locked_until_s = now_s + limits_.login_lockout_s;
-    e.failures = 0;
-  }
+  count_failure(it->second, now_s, limits_);
 }
 
 void login_limiter::forget(std::string_view key) { entries_.erase(std::string(cut(key))); }

@@ -20,6 +20,23 @@
 
 namespace insoled::server::auth {
 
+// One key's failures, and the policy above as pure functions: this limiter's, and the clinic
+// hub's over PostgreSQL (server/hub/pg_login_limiter.hpp, shared by every hub of a database).
+struct failure_count {
+  double window_start_s = 0;
+  int failures = 0;
+  double locked_until_s = 0;
+};
+// When the key may be forgotten (its window and lockout both over).
+double forgotten_at_s(const failure_count& e, const config::auth_limits& limits);
+// Counts one failure at now_s (a forgotten count starts afresh; a failure while locked is not
+// counted).
+void count_failure(failure_count& e, double now_s, const config::auth_limits& limits);
+// Whole seconds (rounded up) until the key may try again; 0 when it may now.
+std::int64_t blocked_for_s(const failure_count& e, double now_s);
+// Keys are cut to this many bytes.
+inline constexpr std::size_t max_limiter_key_bytes = 256;
+
 class login_limiter {
  public:
   explicit login_limiter(const config::auth_limits& limits);
@@ -33,12 +50,7 @@ class login_limiter {
   std::size_t tracked() const { return entries_.size(); }
 
  private:
-  struct entry {
-    double window_start_s = 0;
-    int failures = 0;
-    double locked_until_s = 0;
-  };
-  double forgotten_at_s(const entry& e) const;
+  using entry = failure_count;
   void make_room(double now_s);
 
   config::auth_limits limits_;

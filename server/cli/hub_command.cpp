@@ -152,7 +152,7 @@ void add_hub_command(CLI::App& app, command_registry& out) {
                      auto c = open_hub(o->config);
                      const auto days = o->expires_days > 0 ? std::optional(o->expires_days) : std::nullopt;
                      const auto t = hub::create_api_token(c, o->a, days, wall_now_s());
-                     std::cout << "token for " << o->a << "; shown only now:\n" << t << std::endl;
+                     std::cout << "token for " << o->a << "; shown only now:\n" << t.token << std::endl;
                      return exit_ok;
                    }});
   }

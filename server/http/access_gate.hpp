@@ -11,7 +11,7 @@
 #include <string_view>
 
 namespace insoled::server::auth {
-class auth_service;
+class account_admin;
 }
 
 namespace insoled::server::http {
@@ -51,7 +51,7 @@ class access_gate {
   virtual void record_access(const caller& who, std::string_view action, std::string_view wearer_id,
                              std::string_view remote_address, double now_s) = 0;
   // The service behind the admin routes (/users, /tokens, /audit); null: those answer 501.
-  virtual auth::auth_service* admin_service() { return nullptr; }
+  virtual auth::account_admin* admin_service() { return nullptr; }
 };
 
 }  // namespace insoled::server::http

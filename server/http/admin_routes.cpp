@@ -50,7 +50,7 @@ json optional_time(const std::optional<double>& t) { return t ? json(*t) : json(
   }
 }
 
-response users(auth::auth_service& s, const request& req, const std::vector<std::string_view>& seg, double now_s) {
+response users(auth::account_admin& s, const request& req, const std::vector<std::string_view>& seg, double now_s) {
   if (seg.size() == 1) {
     if (req.method() == verb::get) {
       json list = json::array();
@@ -81,7 +81,7 @@ response users(auth::auth_service& s, const request& req, const std::vector<std:
   throw api_error(status::not_found, "not_found", "no such API route");
 }
 
-response tokens(auth::auth_service& s, const request& req, const std::vector<std::string_view>& seg, double now_s) {
+response tokens(auth::account_admin& s, const request& req, const std::vector<std::string_view>& seg, double now_s) {
   if (seg.size() == 1) {
     if (req.method() == verb::get) {
       json list = json::array();
@@ -118,7 +118,7 @@ response tokens(auth::auth_service& s, const request& req, const std::vector<std
   throw api_error(status::not_found, "not_found", "no such API route");
 }
 
-response audit(auth::auth_service& s, const request& req, std::string_view query, double now_s) {
+response audit(auth::account_admin& s, const request& req, std::string_view query, double now_s) {
   if (req.method() != verb::get) not_allowed("GET");
   const query_params q(query);
   q.allow_only({"from_t_s", "to_t_s", "limit"});
@@ -149,7 +149,7 @@ response audit(auth::auth_service& s, const request& req, std::string_view query
 
 }  // namespace
 
-response admin_route(auth::auth_service& service, const request& req, const std::vector<std::string_view>& seg,
+response admin_route(auth::account_admin& service, const request& req, const std::vector<std::string_view>& seg,
                      std::string_view query, double now_s) {
   try {
     if (seg[0] == "users") return users(service, req, seg, now_s);

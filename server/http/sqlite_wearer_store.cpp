@@ -46,7 +46,14 @@ wearer_list_page sqlite_wearer_store::list(const wearer_list_query& q, const cal
   }
   std::sort(rows.begin(), rows.end(), [&](const wearer_row& a, const wearer_row& b) { return comes_before(a, b, q); });
   page.total = rows.size();
-  for (std::size_t i = q.offset; i < rows.size() && page.rows.size() < q.limit; ++i) page.rows.push_back(rows[i]);
+  for (const auto& r : rows) {
+    if (q.after && !comes_before(*q.after, position_of(r, q), q)) continue;
+    if (page.rows.size() == q.limit) {
+      page.more = true;
+      break;
+    }
+    page.rows.push_back(r);
+  }
   return page;
 }
 

@@ -7,6 +7,9 @@
 #include <openssl/err.h>
 #include <openssl/ssl.h>
 #include <openssl/x509.h>
+#include <openssl/x509_vfy.h>
+
+#include <boost/asio/ip/address.hpp>
 
 namespace insoled::server::http {
 
@@ -56,6 +59,41 @@ std::shared_ptr<ssl::context> make_server_tls_context(const std::string& cert_pa
     throw tls_error("http.tls.key " + key_path + " does not belong to the certificate " + cert_path + ": " +
                     openssl_reason("mismatch"));
   return ctx;
+}
+
+std::shared_ptr<ssl::context> make_client_tls_context(const std::string& ca_file, const char* ca_key) {
+  auto ctx = std::make_shared<ssl::context>(ssl::context::tls_client);
+  SSL_CTX* native = ctx->native_handle();
+  SSL_CTX_set_min_proto_version(native, TLS1_2_VERSION);
+  SSL_CTX_set_options(native, SSL_OP_NO_RENEGOTIATION | SSL_OP_NO_COMPRESSION);
+  SSL_CTX_set_verify(native, SSL_VERIFY_PEER, nullptr);
+  ERR_clear_error();
+  if (!ca_file.empty()) {
+    check_readable(ca_key, ca_file);
+    if (SSL_CTX_load_verify_locations(native, ca_file.c_str(), nullptr) != 1)
+      throw tls_error(std::string(ca_key) + " " + ca_file + ": not a PEM certificate: " + openssl_reason("unreadable"));
+  } else if (SSL_CTX_set_default_verify_paths(native) != 1) {
+    throw tls_error(std::string("the system's CA store cannot be read (set ") + ca_key +
+                    "): " + openssl_reason("unreadable"));
+  }
+  return ctx;
+}
+
+void verify_peer_name(SSL* ssl, const std::string& host) {
+  boost::system::error_code ec;
+  (void)boost::asio::ip::make_address(host, ec);  // ec: not an IP address
+  X509_VERIFY_PARAM* param = SSL_get0_param(ssl);
+  X509_VERIFY_PARAM_set_hostflags(param, X509_CHECK_FLAG_NO_PARTIAL_WILDCARDS);
+  const bool ok = !ec ? X509_VERIFY_PARAM_set1_ip_asc(param, host.c_str()) == 1
+                      : SSL_set1_host(ssl, host.c_str()) == 1 && SSL_set_tlsext_host_name(ssl, host.c_str()) == 1;
+  if (!ok) throw tls_error("the host name " + host + " cannot be checked: " + openssl_reason("refused"));
+}
+
+std::string handshake_failure(SSL* ssl, const std::string& fallback) {
+  ERR_clear_error();
+  const long v = SSL_get_verify_result(ssl);
+  if (v == X509_V_OK) return fallback;
+  return std::string("the hub's certificate is refused: ") + X509_verify_cert_error_string(v);
 }
 
 }  // namespace insoled::server::http

@@ -46,25 +46,32 @@ std::optional<double> week_vs_baseline(const walking_overview& o) {
   return ratio(o.week_walking_s, o.baseline_walking_s);
 }
 
-bool comes_before(const wearer_row& a, const wearer_row& b, const wearer_list_query& q) {
-  auto key = [&](const wearer_row& r) -> std::optional<double> {
-    switch (q.sort) {
-      case wearer_sort::walking_today: return r.walking.today_walking_s.value_or(0);
-      case wearer_sort::today_vs_baseline: return today_vs_baseline(r.walking);
-      case wearer_sort::week_vs_baseline: return week_vs_baseline(r.walking);
-      case wearer_sort::invalid_days: return static_cast<double>(r.walking.invalid_days_7d);
-      case wearer_sort::last_sample: return r.live.last_sample_t_s;
-      default: return std::nullopt;
-    }
-  };
-  if (q.sort == wearer_sort::name && a.wearer.name != b.wearer.name)
-    return q.descending ? a.wearer.name > b.wearer.name : a.wearer.name < b.wearer.name;
-  if (q.sort != wearer_sort::name && q.sort != wearer_sort::id) {
-    const auto ka = key(a), kb = key(b);
-    if (ka.has_value() != kb.has_value()) return ka.has_value();  // missing last
-    if (ka && *ka != *kb) return q.descending ? *ka > *kb : *ka < *kb;
+list_position position_of(const wearer_row& r, const wearer_list_query& q) {
+  list_position p;
+  p.id = r.wearer.id;
+  switch (q.sort) {
+    case wearer_sort::name: p.name = r.wearer.name; break;
+    case wearer_sort::id: break;
+    case wearer_sort::walking_today: p.key = r.walking.today_walking_s.value_or(0); break;
+    case wearer_sort::today_vs_baseline: p.key = today_vs_baseline(r.walking); break;
+    case wearer_sort::week_vs_baseline: p.key = week_vs_baseline(r.walking); break;
+    case wearer_sort::invalid_days: p.key = static_cast<double>(r.walking.invalid_days_7d); break;
+    case wearer_sort::last_sample: p.key = r.live.last_sample_t_s; break;
   }
-  return q.descending && q.sort == wearer_sort::id ? a.wearer.id > b.wearer.id : a.wearer.id < b.wearer.id;
+  return p;
+}
+
+bool comes_before(const list_position& a, const list_position& b, const wearer_list_query& q) {
+  if (q.sort == wearer_sort::name && a.name != b.name) return q.descending ? a.name > b.name : a.name < b.name;
+  if (q.sort != wearer_sort::name && q.sort != wearer_sort::id) {
+    if (a.key.has_value() != b.key.has_value()) return a.key.has_value();  // missing last
+    if (a.key && *a.key != *b.key) return q.descending ? *a.key > *b.key : *a.key < *b.key;
+  }
+  return q.descending && q.sort == wearer_sort::id ? a.id > b.id : a.id < b.id;
+}
+
+bool comes_before(const wearer_row& a, const wearer_row& b, const wearer_list_query& q) {
+  return comes_before(position_of(a, q), position_of(b, q), q);
 }
 
 }  // namespace insoled::server::http

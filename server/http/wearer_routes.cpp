@@ -181,20 +181,73 @@ wearer_sort sort_param(const query_params& q, bool& descending) {
                           *text + "\"");
 }
 
-std::string list_cursor_text(std::size_t offset) { return "o" + std::to_string(offset); }
-
-std::size_t list_cursor_param(const query_params& q) {
-  const auto c = q.get("cursor");
-  if (!c) return 0;
-  if (c->size() < 2 || c->size() > 10 || c->front() != 'o')
-    throw bad_parameter("cursor", "not a cursor this server gave out");
-  std::size_t v = 0;
-  for (std::size_t i = 1; i < c->size(); ++i) {
-    const char ch = (*c)[i];
-    if (ch < '0' || ch > '9') throw bad_parameter("cursor", "not a cursor this server gave out");
-    v = v * 10 + static_cast<std::size_t>(ch - '0');
+// The wearers list's cursor: "w1" and hex of [sort, descending, has key, the key's 8 bytes (when
+// it has one), the name's length (2 bytes) and bytes (sort by name), the id]. Opaque to clients;
+// bound to the sort it was made for.
+std::string list_cursor_text(const list_position& p, const wearer_list_query& q) {
+  std::string raw;
+  raw += static_cast<char>(q.sort);
+  raw += static_cast<char>(q.descending ? 1 : 0);
+  raw += static_cast<char>(p.key ? 1 : 0);
+  if (p.key) {
+    const auto bits = std::bit_cast<std::uint64_t>(*p.key);
+    for (int i = 7; i >= 0; --i) raw += static_cast<char>((bits >> (8 * i)) & 0xff);
   }
-  return v;
+  if (q.sort == wearer_sort::name) {
+    raw += static_cast<char>((p.name.size() >> 8) & 0xff);
+    raw += static_cast<char>(p.name.size() & 0xff);
+    raw += p.name;
+  }
+  raw += p.id;
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out = "w1";
+  for (unsigned char c : raw) {
+    out += hex[c >> 4];
+    out += hex[c & 15];
+  }
+  return out;
+}
+
+std::optional<list_position> list_cursor_param(const query_params& q, const wearer_list_query& lq) {
+  const auto c = q.get("cursor");
+  if (!c) return std::nullopt;
+  const auto bad = [] { return bad_parameter("cursor", "not a cursor this server gave out for this sort"); };
+  if (c->size() < 8 || c->size() > 1200 || !c->starts_with("w1") || c->size() % 2) throw bad();
+  std::string raw;
+  for (std::size_t i = 2; i < c->size(); i += 2) {
+    int v = 0;
+    for (const char ch : c->substr(i, 2)) {
+      const int d = ch >= '0' && ch <= '9' ? ch - '0' : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10 : -1;
+      if (d < 0) throw bad();
+      v = v * 16 + d;
+    }
+    raw += static_cast<char>(v);
+  }
+  std::string_view r(raw);
+  if (static_cast<unsigned char>(r[0]) != static_cast<unsigned>(lq.sort) || r[1] != (lq.descending ? 1 : 0) ||
+      (r[2] != 0 && r[2] != 1))
+    throw bad();
+  list_position p;
+  const bool has_key = r[2] == 1;
+  r.remove_prefix(3);
+  if (has_key) {
+    if (r.size() < 8) throw bad();
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i) bits = bits << 8 | static_cast<unsigned char>(r[static_cast<std::size_t>(i)]);
+    p.key = std::bit_cast<double>(bits);
+    if (!std::isfinite(*p.key)) throw bad();
+    r.remove_prefix(8);
+  }
+  if (lq.sort == wearer_sort::name) {
+    if (r.size() < 2) throw bad();
+    const std::size_t n = static_cast<unsigned char>(r[0]) * 256u + static_cast<unsigned char>(r[1]);
+    if (r.size() < 2 + n) throw bad();
+    p.name = std::string(r.substr(2, n));
+    r.remove_prefix(2 + n);
+  }
+  if (r.empty() || r.size() > 64) throw bad();
+  p.id = std::string(r);
+  return p;
 }
 
 }  // namespace
@@ -235,13 +288,13 @@ response wearer_routes::wearers(const request& req, std::string_view query, cons
   q.allow_only({"limit", "cursor", "sort"});
   wearer_list_query lq;
   lq.limit = limit_param(q, 100);
-  lq.offset = list_cursor_param(q);
   lq.sort = sort_param(q, lq.descending);
+  lq.after = list_cursor_param(q, lq);
   const auto page = read_store([&] { return store_.list(lq, who, now_s); });
   json list = json::array();
   for (const auto& r : page.rows) list.push_back(wearer_row_json(r));
   json body = {{"wearers", std::move(list)}, {"total", page.total}, {"next_cursor", nullptr}};
-  if (lq.offset + page.rows.size() < page.total) body["next_cursor"] = list_cursor_text(lq.offset + page.rows.size());
+  if (page.more && !page.rows.empty()) body["next_cursor"] = list_cursor_text(position_of(page.rows.back(), lq), lq);
   return json_response(req, body);
 }
 

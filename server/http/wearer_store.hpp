@@ -56,16 +56,25 @@ struct wearer_row {
 
 enum class wearer_sort { name, id, walking_today, today_vs_baseline, week_vs_baseline, invalid_days, last_sample };
 
+// A row's place in the list's order, what a cursor holds (keyset paging: the next page is the
+// rows after this place, however many came before).
+struct list_position {
+  std::optional<double> key;  // the numeric sorts' key; empty: missing (last either way)
+  std::string name;           // sort by name
+  std::string id;             // the tie-break (and the key of sort by id)
+};
+
 struct wearer_list_query {
   std::size_t limit = 100;  // 1..1000
-  std::size_t offset = 0;   // the cursor
   wearer_sort sort = wearer_sort::name;
-  bool descending = false;  // ties and missing values: by id, missing values last either way
+  bool descending = false;              // ties and missing values: by id, missing values last either way
+  std::optional<list_position> after;   // the cursor: rows strictly after this place
 };
 
 struct wearer_list_page {
   std::vector<wearer_row> rows;
   std::size_t total = 0;  // wearers `who` may see
+  bool more = false;      // rows follow the page
 };
 
 class wearer_store {
@@ -89,7 +98,10 @@ class wearer_store {
 
 // The overview of `days` (any order; other days are ignored) for the local date `today`.
 walking_overview overview_of(const std::vector<core::daily_summary>& days, core::civil_date today);
-// The order of the wearers list; `a` before `b`.
+// The order of the wearers list; `a` before `b`. The numeric sorts' keys: walking_today (0 when
+// missing), today_vs_baseline, week_vs_baseline, invalid_days, last_sample.
+list_position position_of(const wearer_row& r, const wearer_list_query& q);
+bool comes_before(const list_position& a, const list_position& b, const wearer_list_query& q);
 bool comes_before(const wearer_row& a, const wearer_row& b, const wearer_list_query& q);
 // today_walking_s / baseline, week / baseline; empty without a baseline (or a zero one).
 std::optional<double> today_vs_baseline(const walking_overview& o);

@@ -4,7 +4,9 @@ insoled_library(insoled_hub server/hub
     hub_admin.cpp
     hub_main.cpp
     ingest_handler.cpp
+    pg_account_admin.cpp
     pg_gate.cpp
+    pg_login_limiter.cpp
     pg_wearer_store.cpp
     record_json.cpp
   DEPS insoled_http insoled_auth insoled_server_base insoled_pg insoled_db insoled_config insoled_daily

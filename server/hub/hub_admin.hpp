@@ -3,8 +3,8 @@
 // wearers, the homes' device tokens, users, API tokens, and which clinician follows whom, each
 // checked here (names, groups, zones, heights, passwords) before it reaches PostgreSQL.
 //
-// Threading: one thread. Errors: std::invalid_argument (one line) for a bad value,
-// std::runtime_error for a missing user or wearer, db::pg::pg_error from the database.
+// Threading: one thread. Errors: std::invalid_argument or auth::auth_error (one line) for a bad
+// value, std::runtime_error (auth_error for a user) for a missing user or wearer, db::pg::pg_error from the database.
 
 #include <optional>
 #include <string>
@@ -13,6 +13,7 @@
 #include "db/postgres/hub_accounts.hpp"
 #include "db/postgres/hub_records.hpp"
 #include "db/postgres/pg_connection.hpp"
+#include "server/auth/account_admin.hpp"
 
 namespace insoled::server::hub {
 
@@ -24,12 +25,13 @@ void put_wearer_checked(db::pg::connection& c, const db::pg::wearer_row& w);
 // its hash. Throws std::runtime_error for an unknown wearer.
 std::string create_device_token(db::pg::connection& c, const std::string& wearer_id, double now_s);
 
-// Users: names 1-64 of [a-z0-9._-] starting with a letter or digit, role clinician or admin,
-// passwords 8-1024 bytes, hashed with Argon2id (`minimal_cost` only in tests).
+// Users: names and passwords by the rules of server/auth/account_admin.hpp (auth_error:
+// invalid_name, weak_password, already_exists), role clinician or admin (std::invalid_argument),
+// hashed with Argon2id (`minimal_cost` only in tests).
 std::int64_t add_user_checked(db::pg::connection& c, const std::string& name, const std::string& role,
                               const std::string& password, double now_s, bool minimal_cost = false);
-// A new API token of the user ("insoled_..."), shown once.
-std::string create_api_token(db::pg::connection& c, const std::string& user, std::optional<int> expires_days,
+// A new API token of the user ("insoled_..."), shown once. auth_error: not_found, invalid_value.
+auth::created_token create_api_token(db::pg::connection& c, const std::string& user, std::optional<int> expires_days,
                              double now_s);
 // Clinician `user` follows `wearer_id`. Throws std::runtime_error for an unknown user or wearer.
 void assign_checked(db::pg::connection& c, const std::string& user, const std::string& wearer_id);

@@ -14,13 +14,6 @@ namespace {
 constexpr std::size_t max_secret_chars = 128;
 constexpr double session_touch_s = 60;
 
-db::pg::hash32 hash_of(std::string_view secret) {
-  const auto h = auth::hash_secret(secret);
-  db::pg::hash32 out;
-  std::memcpy(out.data(), h.data(), out.size());
-  return out;
-}
-
 http::caller caller_of(const db::pg::user_row& u, std::optional<std::int64_t> token_id, std::string csrf) {
   http::caller c;
   c.user_id = u.id;
@@ -33,8 +26,15 @@ http::caller caller_of(const db::pg::user_row& u, std::optional<std::int64_t> to
 
 }  // namespace
 
+db::pg::hash32 secret_hash32(std::string_view secret) {
+  const auto h = auth::hash_secret(secret);
+  db::pg::hash32 out;
+  std::memcpy(out.data(), h.data(), out.size());
+  return out;
+}
+
 pg_gate::pg_gate(db::pg::pool& pool, const config::auth_limits& limits)
-    : pool_(pool), limits_(limits), by_user_(limits), by_addr_(limits) {
+    : pool_(pool), limits_(limits), limiter_(pool, limits), admin_(pool, [this] { flush(); }) {
   auth::init_sodium();
   dummy_hash_ = auth::hash_password(auth::random_secret(), auth::password_cost::interactive);
 }
@@ -44,14 +44,10 @@ pg_gate::~pg_gate() { flush(); }
 http::login_answer pg_gate::login(std::string_view user, std::string_view password, std::string_view remote_address,
                                   double now_s) {
   http::login_answer out;
-  {
-    std::lock_guard lock(limiter_mutex_);
-    const auto wait = std::max(by_user_.blocked_for_s(user, now_s), by_addr_.blocked_for_s(remote_address, now_s));
-    if (wait > 0) {
-      out.result = http::login_answer::outcome::rate_limited;
-      out.retry_after_s = static_cast<double>(wait);
-      return out;
-    }
+  if (const auto wait = limiter_.blocked_for_s(user, remote_address, now_s); wait > 0) {
+    out.result = http::login_answer::outcome::rate_limited;
+    out.retry_after_s = static_cast<double>(wait);
+    return out;
   }
   std::optional<db::pg::user_row> row;
   if (!user.empty() && user.size() <= 64)
@@ -59,22 +55,17 @@ http::login_answer pg_gate::login(std::string_view user, std::string_view passwo
   // The same Argon2id check whether or not the user exists.
   const bool match = auth::verify_password(row ? row->password_hash : dummy_hash_, password);
   if (!row || !match) {
-    std::lock_guard lock(limiter_mutex_);
-    by_user_.failed(user, now_s);
-    by_addr_.failed(remote_address, now_s);
+    limiter_.failed(user, remote_address, now_s);
     out.result = http::login_answer::outcome::bad_credentials;
     return out;
   }
-  {
-    std::lock_guard lock(limiter_mutex_);
-    by_user_.forget(user);
-  }
+  limiter_.forget_user(user);
   out.session_id = auth::random_secret();
   out.csrf_token = auth::random_secret();
   const double idle_s = limits_.session_idle_min * 60, max_s = limits_.session_max_h * 3600;
   pool_.with([&](db::pg::connection& c) {
     c.run("DELETE FROM sessions WHERE last_seen_t_s < $1 OR created_t_s < $2", now_s - idle_s, now_s - max_s);
-    db::pg::add_session(c, row->id, hash_of(out.session_id), out.csrf_token, now_s);
+    db::pg::add_session(c, row->id, secret_hash32(out.session_id), out.csrf_token, now_s);
     return 0;
   });
   out.result = http::login_answer::outcome::ok;
@@ -84,7 +75,7 @@ http::login_answer pg_gate::login(std::string_view user, std::string_view passwo
 
 std::optional<http::caller> pg_gate::session(std::string_view session_id, double now_s) {
   if (session_id.empty() || session_id.size() > max_secret_chars) return std::nullopt;
-  const auto h = hash_of(session_id);
+  const auto h = secret_hash32(session_id);
   return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {
     const auto s = db::pg::find_session(c, h);
     if (!s) return std::nullopt;
@@ -100,13 +91,13 @@ std::optional<http::caller> pg_gate::session(std::string_view session_id, double
 
 void pg_gate::logout(std::string_view session_id) {
   if (session_id.empty() || session_id.size() > max_secret_chars) return;
-  const auto h = hash_of(session_id);
+  const auto h = secret_hash32(session_id);
   pool_.with([&](db::pg::connection& c) { return db::pg::delete_session(c, h); });
 }
 
 std::optional<http::caller> pg_gate::bearer(std::string_view token, double now_s) {
   if (token.size() > max_secret_chars || !token.starts_with("insoled_")) return std::nullopt;
-  const auto h = hash_of(token);
+  const auto h = secret_hash32(token);
   if (token.starts_with(device_token_prefix))
     return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {
       const auto t = db::pg::find_device_token(c, h);

@@ -3,11 +3,12 @@
 // passwords, browser sessions, API tokens, the homes' device tokens and the access log, with the
 // same rules as the home's server/auth (secrets stored as BLAKE2b-256 hashes only, the same
 // answer and work for an unknown user as for a wrong password, failed logins limited per user
-// and per address, idle and absolute session expiry).
+// and per address, idle and absolute session expiry). The failed logins are counted in
+// PostgreSQL (pg_login_limiter.hpp), shared by every hub over the database.
 //
-// The limiter is this process's: hubs behind a load balancer each count their own failures
-// (docs/scale.md). Admin operations over HTTP (/users, /tokens, /audit) are not served by the
-// hub (501); the hub's admin uses `insoled hub user|wearer|device-token|assign` (hub_admin.hpp).
+// The admin routes (/users, /tokens, /audit) are served over the same tables
+// (pg_account_admin.hpp); wearers, device tokens and assignments are `insoled hub ...`
+// (hub_admin.hpp).
 //
 // Threading: every method from any I/O thread. login() blocks for one Argon2id check.
 // Errors: pg_error from the pool propagates (the request answers 500/503); record_access never
@@ -20,13 +21,17 @@
 #include "config/auth_limits.hpp"
 #include "db/postgres/hub_accounts.hpp"
 #include "db/postgres/pg_pool.hpp"
-#include "server/auth/login_limiter.hpp"
+#include "server/hub/pg_account_admin.hpp"
+#include "server/hub/pg_login_limiter.hpp"
 #include "server/http/access_gate.hpp"
 
 namespace insoled::server::hub {
 
 // API tokens start with this (as the home's); device tokens with "insoled_dev_".
 inline constexpr std::string_view device_token_prefix = "insoled_dev_";
+
+// A secret's BLAKE2b-256 hash (server/auth/secret.hpp) as the hub's tables store it.
+db::pg::hash32 secret_hash32(std::string_view secret);
 
 class pg_gate final : public http::access_gate {
  public:
@@ -42,17 +47,18 @@ class pg_gate final : public http::access_gate {
   // Buffered: written when a second has passed since the last write, and at destruction.
   void record_access(const http::caller& who, std::string_view action, std::string_view wearer_id,
                      std::string_view remote_address, double now_s) override;
+  auth::account_admin* admin_service() override { return &admin_; }
   void flush();
 
  private:
   db::pg::pool& pool_;
   config::auth_limits limits_;
   std::string dummy_hash_;
-  std::mutex limiter_mutex_;
-  auth::login_limiter by_user_, by_addr_;
+  pg_login_limiter limiter_;
   std::mutex log_mutex_;
   std::vector<db::pg::access_row> pending_;
   double last_flush_s_ = 0;
+  pg_account_admin admin_;
 };
 
 }  // namespace insoled::server::hub

@@ -13,21 +13,40 @@ using nlohmann::json;
 
 bool is_admin(const http::caller& who) { return who.role == http::caller_role::admin && who.device_wearer_id.empty(); }
 
+// The numeric sorts' key over the list's columns (position_of in server/http/wearer_overview.cpp
+// computes the same from a row, for the cursor); NULL for name and id.
+std::string sort_key(const http::wearer_list_query& q) {
+  switch (q.sort) {
+    case http::wearer_sort::walking_today: return "coalesce(today_s, 0)";
+    case http::wearer_sort::today_vs_baseline: return "CASE WHEN base_s > 0 THEN coalesce(today_s, 0) / base_s END";
+    case http::wearer_sort::week_vs_baseline: return "CASE WHEN base_s > 0 THEN week_s / base_s END";
+    case http::wearer_sort::invalid_days: return "invalid_n::float8";
+    case http::wearer_sort::last_sample: return "last_sample_t_s";
+    default: return "NULL::float8";
+  }
+}
+
 // The ORDER BY of each sort: fixed SQL, never a parameter's text.
 std::string order_by(const http::wearer_list_query& q) {
   const std::string dir = q.descending ? " DESC" : " ASC";
   switch (q.sort) {
     case http::wearer_sort::name: return "name COLLATE \"C\"" + dir + ", id COLLATE \"C\"";
     case http::wearer_sort::id: return "id COLLATE \"C\"" + dir;
-    case http::wearer_sort::walking_today: return "coalesce(today_s, 0)" + dir + ", id COLLATE \"C\"";
-    case http::wearer_sort::today_vs_baseline:
-      return "CASE WHEN base_s > 0 THEN coalesce(today_s, 0) / base_s END" + dir + " NULLS LAST, id COLLATE \"C\"";
-    case http::wearer_sort::week_vs_baseline:
-      return "CASE WHEN base_s > 0 THEN week_s / base_s END" + dir + " NULLS LAST, id COLLATE \"C\"";
-    case http::wearer_sort::invalid_days: return "invalid_n" + dir + ", id COLLATE \"C\"";
-    case http::wearer_sort::last_sample: return "last_sample_t_s" + dir + " NULLS LAST, id COLLATE \"C\"";
+    default: return "k" + dir + " NULLS LAST, id COLLATE \"C\"";
   }
-  return "id";
+}
+
+// The rows after the cursor (c: has, its key ck, name cn, id ci), in the order above: fixed SQL.
+std::string after_cursor(const http::wearer_list_query& q) {
+  const char* cmp = q.descending ? "<" : ">";
+  switch (q.sort) {
+    case http::wearer_sort::name:
+      return std::string("(name COLLATE \"C\" ") + cmp + " c.cn OR (name = c.cn AND id COLLATE \"C\" > c.ci))";
+    case http::wearer_sort::id: return std::string("id COLLATE \"C\" ") + cmp + " c.ci";
+    default:
+      return std::string("(CASE WHEN c.ck IS NULL THEN k IS NULL AND id COLLATE \"C\" > c.ci ELSE k ") + cmp +
+             " c.ck OR (k = c.ck AND id COLLATE \"C\" > c.ci) OR k IS NULL END)";
+  }
 }
 
 // "2026-12-10 3600.5 true,2026-12-11 ..." (the query's last7) into the overview's week.
@@ -90,37 +109,48 @@ std::optional<http::wearer_view> pg_wearer_store::find(std::string_view id, cons
 http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, const http::caller& who, double now_s) {
   http::wearer_list_page page;
   if (!who.device_wearer_id.empty()) return page;
-  // The order and the page from numeric aggregates over one join of the wearers' last 14 days
-  // (a hash join, not a subquery per wearer); the week's text only for the page's rows.
+  // One scan of the wearers one may see with their overview row (db/postgres/hub_schema.cpp,
+  // migration 2: the figures precomputed for today = the newest summary's date, else computed
+  // from its 14-day arrays shifted by sh days), "today" once per time zone, the sort key, the
+  // rows after the cursor, and the week's text only for the page's rows. No summary row is read.
   const std::string order = order_by(q);
   const std::string sql =
-      "WITH v AS (SELECT w.id, w.name, w.group_name, w.tz, w.height_m, "
-      "(to_timestamp($1::float8) AT TIME ZONE w.tz)::date AS today FROM wearers w "
+      "WITH z AS (SELECT t.tz, (to_timestamp($1::float8) AT TIME ZONE t.tz)::date AS today "
+      "FROM (SELECT DISTINCT tz FROM wearers) t), "
+      "v AS (SELECT w.id, w.name, w.group_name, w.tz, w.height_m, z.today, s.link, s.state, s.last_sample_t_s, "
+      "s.received_t_s, o.last_date, o.walking_s AS ow, o.valid AS ov, o.today_s AS t0, o.week_s AS w0, "
+      "o.base_s AS b0, o.invalid_n AS i0, z.today - o.last_date AS sh FROM wearers w JOIN z ON z.tz = w.tz "
+      "LEFT JOIN wearer_status s ON s.wearer_id = w.id LEFT JOIN wearer_overview o ON o.wearer_id = w.id "
       "WHERE $2 OR EXISTS (SELECT 1 FROM assignments a WHERE a.user_id = $3 AND a.wearer_id = w.id)), "
-      "d AS (SELECT ds.wearer_id, max(ds.walking_s) FILTER (WHERE ds.date = v.today) AS today_s, "
-      "avg(ds.walking_s) FILTER (WHERE ds.date > v.today - 7 AND ds.valid) AS week_s, "
-      "avg(ds.walking_s) FILTER (WHERE ds.date <= v.today - 7 AND ds.valid) AS base_s, "
-      "7 - count(*) FILTER (WHERE ds.date >= v.today - 7 AND ds.date < v.today AND ds.valid) AS invalid_n "
-      "FROM v JOIN daily_summaries ds ON ds.wearer_id = v.id AND ds.date > v.today - 14 AND ds.date <= v.today "
-      "GROUP BY ds.wearer_id), "
-      "r AS (SELECT v.*, s.link, s.state, s.last_sample_t_s, s.received_t_s, d.today_s, d.week_s, d.base_s, "
-      "coalesce(d.invalid_n, 7) AS invalid_n, count(*) OVER () AS total FROM v "
-      "LEFT JOIN wearer_status s ON s.wearer_id = v.id LEFT JOIN d ON d.wearer_id = v.id), "
-      "p AS (SELECT * FROM r ORDER BY " +
-      order +
-      " LIMIT $4 OFFSET $5) "
+      "r AS (SELECT v.*, CASE WHEN sh = 0 THEN t0 ELSE ow[14 + sh] END AS today_s, "
+      "CASE WHEN sh = 0 THEN w0 ELSE overview_mean(ow, ov, 8 + sh, 14 + sh) END AS week_s, "
+      "CASE WHEN sh = 0 THEN b0 ELSE overview_mean(ow, ov, 1 + sh, 7 + sh) END AS base_s, "
+      "coalesce(CASE WHEN sh = 0 THEN i0 ELSE 7 - overview_valid_n(ov, 7 + sh, 13 + sh) END, 7) AS invalid_n "
+      "FROM v), "
+      "kk AS (SELECT r.*, " +
+      sort_key(q) +
+      " AS k, count(*) OVER () AS total FROM r), "
+      "c AS (SELECT $5::boolean AS has, $6::float8 AS ck, $7::text AS cn, $8::text AS ci), "
+      "p AS (SELECT kk.* FROM kk, c WHERE NOT c.has OR " +
+      after_cursor(q) + " ORDER BY " + order +
+      " LIMIT $4) "
       "SELECT id, name, group_name, tz, height_m, to_char(today, 'YYYY-MM-DD'), link, state, last_sample_t_s, "
       "received_t_s, today_s, week_s, base_s, invalid_n, "
-      "(SELECT string_agg(to_char(x.date, 'YYYY-MM-DD') || ' ' || x.walking_s::text || ' ' || x.valid::text, ',' "
-      "ORDER BY x.date) FROM daily_summaries x WHERE x.wearer_id = p.id AND x.date > p.today - 7 AND x.date <= "
-      "p.today), "
+      "(SELECT string_agg(to_char(p.last_date - 14 + j, 'YYYY-MM-DD') || ' ' || p.ow[j]::text || ' ' || "
+      "p.ov[j]::text, ',' ORDER BY j) FROM generate_series(8 + p.sh, 14 + p.sh) AS j WHERE p.ow[j] IS NOT NULL), "
       "total FROM p ORDER BY " +
       order;
+  const auto& at = q.after;
   const auto r = pool_.with([&](db::pg::connection& c) {
-    return c.run(sql, now_s, is_admin(who), who.user_id, static_cast<std::int64_t>(q.limit),
-                 static_cast<std::int64_t>(q.offset));
+    return c.run(sql, now_s, is_admin(who), who.user_id, static_cast<std::int64_t>(q.limit) + 1, at.has_value(),
+                 at ? at->key : std::optional<double>(), at ? at->name : std::string(), at ? at->id : std::string());
   });
   for (int i = 0; i < r.rows(); ++i) {
+    page.total = static_cast<std::size_t>(r.integer(i, 15));
+    if (page.rows.size() == q.limit) {
+      page.more = true;
+      break;
+    }
     http::wearer_row row;
     auto& w = row.wearer;
     w.id = std::string(r.text(i, 0));
@@ -139,10 +169,9 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
     row.walking.baseline_walking_s = r.real_or_null(i, 12);
     row.walking.invalid_days_7d = static_cast<int>(r.integer(i, 13));
     if (!r.is_null(i, 14)) read_last7(r.text(i, 14), today, row.walking);
-    page.total = static_cast<std::size_t>(r.integer(i, 15));
     page.rows.push_back(std::move(row));
   }
-  if (r.rows() == 0 && q.offset > 0) {  // past the end: the total still
+  if (r.rows() == 0 && at) {  // past the end: the total still
     const auto n = pool_.with([&](db::pg::connection& c) {
       return c
           .run(

@@ -1,8 +1,8 @@
 # The home's uplink to the clinic hub: the outbox's sender on its own thread, the batch format,
-# a bounded HTTP POST.
+# a bounded HTTP(S) client.
 insoled_library(insoled_uplink server/uplink
   SOURCES
-    http_post.cpp
+    hub_client.cpp
     hub_url.cpp
     uplink_batch.cpp
     uplink_sender.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// uplink.url taken apart: "http://host[:port][/prefix]". Pure.
+// uplink.url taken apart: "http[s]://host[:port][/prefix]". Pure.
 
 #include <cstdint>
 #include <optional>

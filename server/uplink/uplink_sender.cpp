@@ -1,16 +1,19 @@
 #include "server/uplink/uplink_sender.hpp"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
 
+#include "config/config_loader.hpp"
 #include "db/connection.hpp"
 #include "db/outbox.hpp"
 #include "db/schema.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/base/log.hpp"
 #include "server/http/status_json.hpp"
-#include "server/uplink/http_post.hpp"
+#include "server/uplink/hub_client.hpp"
 #include "server/uplink/uplink_batch.hpp"
 
 namespace insoled::server::uplink {
@@ -19,8 +22,11 @@ namespace {
 
 hub_url checked_url(const std::string& text) {
   const auto u = parse_hub_url(text);
-  if (!u) throw std::runtime_error("uplink.url is not http://host[:port][/path]: " + text);
-  if (u->tls) throw std::runtime_error("uplink.url is https://, which this build's uplink cannot speak yet");
+  if (!u) throw std::runtime_error("uplink.url is not http[s]://host[:port][/path]: " + text);
+  if (!u->tls && !config::is_loopback_host(u->host))
+    log(log_level::warning, "uplink: ", text,
+        " is plain http:// to another computer: the device token and the wearer's record cross the network "
+        "unencrypted; use https://");
   return *u;
 }
 
@@ -29,7 +35,7 @@ hub_url checked_url(const std::string& text) {
 uplink_sender::uplink_sender(const config::uplink_config& cfg, std::string database_path, const status_board* board,
                              http::wearer_view wearer, std::string version)
     : cfg_(cfg),
-      url_(checked_url(cfg.url)),
+      client_(std::make_unique<hub_client>(checked_url(cfg.url), cfg.ca_file, cfg.timeout_s)),
       path_(std::move(database_path)),
       board_(board),
       wearer_(std::move(wearer)),
@@ -78,7 +84,7 @@ bool uplink_sender::send_once() {
   if (board_) status = http::status_document(wearer_, board_->snapshot(now_s), version_, now_s);
   const auto batch = build_batch(entries, open, status ? &*status : nullptr, now_s, cfg_.max_batch_bytes);
   if (!batch.vanished.empty()) db::remove_outbox(conn, batch.vanished);
-  const auto answer = post_json(url_, "/api/v1/ingest", cfg_.token, batch.body, cfg_.timeout_s);
+  const auto answer = client_->post_json("/api/v1/ingest", cfg_.token, batch.body);
   if (answer.status != 200)
     throw std::runtime_error("the hub answered " + std::to_string(answer.status) + ": " + answer.body.substr(0, 200));
   const auto a = read_answer(answer.body, batch.sent);
@@ -99,6 +105,7 @@ bool uplink_sender::send_once() {
 }
 
 void uplink_sender::run() {
+  ::pthread_setname_np(::pthread_self(), "uplink");  // for top -H and bench_uplink
   double backoff_s = cfg_.retry_initial_s;
   for (;;) {
     bool finishing = false;  // as it was before this read of the outbox
@@ -135,6 +142,8 @@ void uplink_sender::run() {
     if (!was_failing)
       log(log_level::warning, "uplink: ", error, "; the outbox keeps the record, retrying (backoff up to ",
           cfg_.retry_max_s, " s)");
+    else
+      log(log_level::debug, "uplink: failed again, next try in ", backoff_s, " s: ", error);
     if (!wait_for(backoff_s)) return;
     backoff_s = std::min(backoff_s * 2, cfg_.retry_max_s);
   }

@@ -15,6 +15,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -23,7 +24,7 @@
 #include "config/daemon_config.hpp"
 #include "server/http/wearer_view.hpp"
 #include "server/link/status_board.hpp"
-#include "server/uplink/hub_url.hpp"
+#include "server/uplink/hub_client.hpp"
 
 namespace insoled::server::uplink {
 
@@ -41,7 +42,10 @@ struct uplink_counters {
 class uplink_sender {
  public:
   // `wearer`: the identity, zone and lag in the status document (status_json.hpp). Throws
-  // std::runtime_error (one line) for a uplink.url that cannot be parsed or is https.
+  // std::runtime_error (one line) for a uplink.url that cannot be parsed, http::tls_error for a
+  // uplink.ca_file that cannot be loaded. A plain http:// url to a host other than this computer
+  // is taken with a warning (the record and the token travel unencrypted; a VPN may be the
+  // clinic's choice).
   uplink_sender(const config::uplink_config& cfg, std::string database_path, const status_board* board,
                 http::wearer_view wearer, std::string version);
   ~uplink_sender();
@@ -62,7 +66,7 @@ class uplink_sender {
   bool wait_for(double seconds);  // false when stopped meanwhile
 
   config::uplink_config cfg_;
-  hub_url url_;
+  std::unique_ptr<hub_client> client_;  // the sender thread's only
   std::string path_;
   const status_board* board_;
   http::wearer_view wearer_;

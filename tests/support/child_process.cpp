@@ -49,8 +49,17 @@ void child_process::read_available(int timeout_ms) {
 }
 
 bool child_process::wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout) {
+  return wait_for_stderr(needle, 1, timeout);
+}
+
+bool child_process::wait_for_stderr(const std::string& needle, std::size_t times, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (err_.find(needle) == std::string::npos) {
+  const auto found = [&] {
+    std::size_t n = 0;
+    for (auto at = err_.find(needle); at != std::string::npos && n < times; at = err_.find(needle, at + 1)) ++n;
+    return n >= times;
+  };
+  while (!found()) {
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0 || err_fd_ < 0) return false;

@@ -21,6 +21,8 @@ class child_process {
 
   // Reads stderr until it contains `needle` (true) or `timeout` passes or stderr closes (false).
   bool wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout);
+  // The same, until stderr contains `needle` at least `times` times.
+  bool wait_for_stderr(const std::string& needle, std::size_t times, std::chrono::milliseconds timeout);
   void signal(int signal_number) const;
   // The exit code (128 + signal when killed by one); SIGKILL and nullopt after `timeout`.
   std::optional<int> wait(std::chrono::milliseconds timeout);

@@ -3,6 +3,7 @@ insoled_add_test(http_tests
   SOURCES
     ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/test_certificate.cpp
     admin_test.cpp
     api_test.cpp
     daemon_http_test.cpp

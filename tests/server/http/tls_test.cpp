@@ -1,5 +1,5 @@
-// HTTPS and WSS with a certificate the test makes itself (the openssl command, a P-256 key,
-// subjectAltName IP:127.0.0.1), verified by the client against that certificate; the same
+// HTTPS and WSS with a certificate the test makes itself (tests/support/test_certificate.hpp: a
+// P-256 key, subjectAltName IP:127.0.0.1), verified by the client against that certificate; the same
 // sessions and handler as plain HTTP. Also the configuration errors: missing, unreadable, not
 // PEM, a key of another certificate, plain HTTP on a non-loopback address.
 #include <sys/socket.h>
@@ -18,6 +18,7 @@
 #include "server/http/tls_context.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/test_certificate.hpp"
 
 using namespace insoled;
 namespace asio = boost::asio;
@@ -26,25 +27,9 @@ namespace beast = boost::beast;
 namespace bhttp = boost::beast::http;
 namespace websocket = boost::beast::websocket;
 using nlohmann::json;
+using test::test_certificate;
 
 namespace {
-
-// A self-signed certificate for 127.0.0.1 and its key, and a key of nobody's certificate.
-struct test_certificate {
-  test::temp_dir dir;
-  std::string cert = dir.file("cert.pem"), key = dir.file("key.pem"), other_key = dir.file("other.pem");
-  test_certificate() {
-    auto r = test::run_process({"/usr/bin/openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt",
-                                "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out", cert, "-days", "2",
-                                "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"},
-                               {}, std::chrono::seconds(30));
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    r = test::run_process(
-        {"/usr/bin/openssl", "genpkey", "-algorithm", "EC", "-pkeyopt", "ec_paramgen_curve:P-256", "-out", other_key},
-        {}, std::chrono::seconds(30));
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-  }
-};
 
 config::http_config tls_config(const test_certificate& c) {
   auto cfg = test::http_fixture::default_config();

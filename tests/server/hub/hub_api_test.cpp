@@ -8,8 +8,10 @@
 
 #include "core/daily/time_zone.hpp"
 #include "db/postgres/hub_records.hpp"
+#include "db/time_zone_file.hpp"
 #include "server/base/host_clock.hpp"
 #include "server/http/activity_json.hpp"
+#include "server/http/wearer_store.hpp"
 #include "server/hub/hub_admin.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/server/hub/hub_fixture.hpp"
@@ -224,10 +226,23 @@ TEST_F(hub_api, who_sees_whom_on_every_endpoint) {
   EXPECT_EQ(get(hub.port(), "/api/v1/wearers", hub.device_token["w-a"]).status, 403u);
   // The stream lives at home: none at the hub, for anyone.
   EXPECT_EQ(get(hub.port(), "/api/v1/wearers/w-a/stream", hub.clinician_token).status, 426u);
-  // Admin routes of the home are not the hub's (its admin uses `insoled hub ...`).
-  EXPECT_EQ(get(hub.port(), "/api/v1/users", hub.admin_token).status, 501u);
-  EXPECT_EQ(get(hub.port(), "/api/v1/users", hub.clinician_token).status, 403u);
-  EXPECT_EQ(get(hub.port(), "/api/v1/users", hub.device_token["w-a"]).status, 403u);
+  // The admin routes: admins only, as at home.
+  for (const auto* route : {"/api/v1/users", "/api/v1/tokens", "/api/v1/audit"}) {
+    EXPECT_EQ(get(hub.port(), route, hub.admin_token).status, 200u) << route;
+    EXPECT_EQ(get(hub.port(), route, hub.clinician_token).status, 403u) << route;
+    EXPECT_EQ(get(hub.port(), route, hub.stranger_token).status, 403u) << route;
+    EXPECT_EQ(get(hub.port(), route, hub.device_token["w-a"]).status, 403u) << route;
+  }
+  EXPECT_EQ(get(hub.port(), "/api/v1/users", "").status, 401u);
+  for (const auto* token : {&hub.clinician_token, &hub.device_token["w-a"]}) {
+    const auto r = fetch(hub.port(), bhttp::verb::post, "/api/v1/users",
+                         {{"Authorization", "Bearer " + *token}, {"Content-Type", "application/json"}},
+                         R"({"name":"eve","role":"admin","password":"eve-password"})");
+    EXPECT_EQ(r.status, 403u) << r.body;
+    EXPECT_EQ(fetch(hub.port(), bhttp::verb::delete_, "/api/v1/users/boss", {{"Authorization", "Bearer " + *token}})
+                  .status,
+              403u);
+  }
   EXPECT_EQ(get(hub.port(), "/api/v1/session", hub.device_token["w-a"]).status, 403u);
   EXPECT_EQ(get(hub.port(), "/api/v1/session", hub.clinician_token).status, 200u);
   // Every read is in the access log.
@@ -240,6 +255,76 @@ TEST_F(hub_api, who_sees_whom_on_every_endpoint) {
   }
   EXPECT_TRUE(dr_read_a);
   EXPECT_FALSE(anyone_read_c_as_dr);
+}
+
+// The home's admin API over the hub's PostgreSQL: users, passwords, API tokens, the access log.
+TEST_F(hub_api, the_admin_routes_manage_users_and_tokens_in_postgresql) {
+  fill();
+  const auto admin = [&](bhttp::verb v, const std::string& target, const std::string& body = {}) {
+    return fetch(hub.port(), v, target,
+                 {{"Authorization", "Bearer " + hub.admin_token}, {"Content-Type", "application/json"}}, body);
+  };
+  auto r = admin(bhttp::verb::post, "/api/v1/users", R"({"name":"dr-new","role":"clinician","password":"pw-123456"})");
+  ASSERT_EQ(r.status, 201u) << r.body;
+  EXPECT_EQ(body_of(r)["role"], "clinician");
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"dr-new","role":"clinician","password":"pw-123456"})")
+                .status,
+            409u);
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"Bad Name","role":"clinician","password":"pw-123456"})")
+                .status,
+            400u);
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"short","role":"clinician","password":"pw"})").status,
+            400u);
+  auto users = body_of(admin(bhttp::verb::get, "/api/v1/users"))["users"];
+  std::vector<std::string> names;
+  for (const auto& u : users) names.push_back(u["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"dr", "nobody", "boss", "dr-new"}));
+  // The new user logs in; a new password ends the session.
+  const std::string origin = "http://127.0.0.1:" + std::to_string(hub.port());
+  const auto login = [&](const std::string& password) {
+    return fetch(hub.port(), bhttp::verb::post, "/api/v1/session",
+                 {{"Content-Type", "application/json"}, {"Origin", origin}},
+                 R"({"user":"dr-new","password":")" + password + R"("})");
+  };
+  r = login("pw-123456");
+  ASSERT_EQ(r.status, 200u) << r.body;
+  const auto cookie = r.header("set-cookie").substr(0, r.header("set-cookie").find(';'));
+  EXPECT_EQ(fetch(hub.port(), bhttp::verb::get, "/api/v1/session", {{"Cookie", cookie}}).status, 200u);
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users/dr-new/password", R"({"password":"pw-654321"})").status, 200u);
+  EXPECT_EQ(fetch(hub.port(), bhttp::verb::get, "/api/v1/session", {{"Cookie", cookie}}).status, 401u);
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users/ghost/password", R"({"password":"pw-654321"})").status, 404u);
+  // A token for the new user, listed, working, revoked.
+  r = admin(bhttp::verb::post, "/api/v1/tokens", R"({"user":"dr-new","expires_days":30})");
+  ASSERT_EQ(r.status, 201u) << r.body;
+  const auto token = body_of(r)["token"].get<std::string>();
+  const auto id = body_of(r)["id"].get<std::int64_t>();
+  EXPECT_GT(body_of(r)["expires_t_s"].get<double>(), now + 29 * 86400);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers", token).status, 200u);
+  const auto tokens = body_of(admin(bhttp::verb::get, "/api/v1/tokens"))["tokens"];
+  ASSERT_EQ(tokens.size(), 4u);
+  EXPECT_EQ(tokens[3]["user"], "dr-new");
+  EXPECT_TRUE(tokens[3]["revoked_t_s"].is_null());
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/tokens", R"({"user":"dr-new","expires_days":0})").status, 400u);
+  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/tokens", R"({"user":"ghost"})").status, 404u);
+  EXPECT_EQ(admin(bhttp::verb::delete_, "/api/v1/tokens/" + std::to_string(id)).status, 200u);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers", token).status, 401u);
+  EXPECT_EQ(admin(bhttp::verb::delete_, "/api/v1/tokens/" + std::to_string(id)).status, 404u);
+  // Users go, but never the last admin.
+  EXPECT_EQ(admin(bhttp::verb::delete_, "/api/v1/users/dr-new").status, 200u);
+  EXPECT_EQ(admin(bhttp::verb::delete_, "/api/v1/users/dr-new").status, 404u);
+  EXPECT_EQ(admin(bhttp::verb::delete_, "/api/v1/users/boss").status, 409u);
+  EXPECT_EQ(body_of(admin(bhttp::verb::get, "/api/v1/users"))["users"].size(), 3u);
+  // The access log: the admin's operations and the clinician's reads, newest first.
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers/w-a/summaries/daily", hub.clinician_token).status, 200u);
+  const auto entries = body_of(admin(bhttp::verb::get, "/api/v1/audit?limit=500"))["entries"];
+  bool removed = false, read = false;
+  for (const auto& e : entries) {
+    if (e["user"] == "boss" && e["action"] == "admin DELETE users") removed = true;
+    if (e["user"] == "dr" && e["action"] == "summaries/daily" && e["wearer_id"] == "w-a") read = true;
+  }
+  EXPECT_TRUE(removed) << entries.dump();
+  EXPECT_TRUE(read) << entries.dump();
+  EXPECT_EQ(admin(bhttp::verb::get, "/api/v1/audit?limit=0").status, 400u);
 }
 
 TEST_F(hub_api, a_session_login_at_the_hub_sees_what_its_user_may) {
@@ -298,6 +383,69 @@ TEST_F(hub_api, the_wearers_list_pages_and_sorts_by_walking_against_the_baseline
   EXPECT_EQ(get(hub.port(), "/api/v1/wearers?sort=shoe_size", hub.admin_token).status, 400u);
   EXPECT_EQ(get(hub.port(), "/api/v1/wearers?cursor=zz", hub.admin_token).status, 400u);
   EXPECT_EQ(get(hub.port(), "/api/v1/wearers?limit=0", hub.admin_token).status, 400u);
+}
+
+// Keyset paging: for every sort, both ways, the pages followed by their cursors (one and two rows
+// each) list exactly the one-page order; a wearer whose newest summary is yesterday's (the
+// overview's shifted path) gets the figures overview_of computes at home from the same days.
+TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
+  fill();
+  // w-c (New York): its local days 1..14 ago only, two of them not valid.
+  const auto ny = db::load_time_zone("America/New_York");
+  const auto ny_today = ny.local_date(server::host_now_s());
+  const auto ny_ago = [&](int d) { return core::to_string(core::civil_from_days(core::days_from_civil(ny_today) - d)); };
+  std::vector<core::daily_summary> days;
+  json items = json::array();
+  for (int d = 1; d <= 14; ++d) {
+    days.push_back(day_of(ny_ago(d), "America/New_York", 500.0 + 50 * d, d != 3 && d != 9));
+    items.push_back({{"id", d}, {"summary", server::day_json(days.back())}});
+  }
+  ASSERT_EQ(post_ingest(hub.port(), hub.device_token["w-c"], {{"sent_t_s", now}, {"items", items}}).status, 200u);
+  const auto all = body_of(get(hub.port(), "/api/v1/wearers?sort=id", hub.admin_token))["wearers"];
+  ASSERT_EQ(all.size(), 3u);
+  const auto& c = all[2];
+  ASSERT_EQ(c["id"], "w-c");
+  const auto o = server::http::overview_of(days, ny_today);
+  EXPECT_TRUE(c["walking_today_s"].is_null());
+  EXPECT_EQ(c["week_walking_s"], *o.week_walking_s);
+  EXPECT_EQ(c["baseline_walking_s"], *o.baseline_walking_s);
+  EXPECT_EQ(c["invalid_days_7d"], o.invalid_days_7d);
+  EXPECT_EQ(c["invalid_days_7d"], 1);
+  ASSERT_EQ(c["last_7d"].size(), 7u);
+  EXPECT_TRUE(c["last_7d"][6]["walking_s"].is_null());
+  EXPECT_EQ(c["last_7d"][5]["walking_s"], 550.0);
+  EXPECT_EQ(c["last_7d"][5]["date"], ny_ago(1));
+
+  for (const char* sort : {"name", "id", "walking_today", "today_vs_baseline", "week_vs_baseline", "invalid_days",
+                           "last_sample"})
+    for (const char* dir : {"", "-"}) {
+      const std::string base = std::string("/api/v1/wearers?sort=") + dir + sort;
+      std::vector<std::string> whole;
+      for (const auto& r : body_of(get(hub.port(), base, hub.admin_token))["wearers"]) whole.push_back(r["id"]);
+      ASSERT_EQ(whole.size(), 3u) << base;
+      for (const int limit : {1, 2}) {
+        std::vector<std::string> paged;
+        std::string cursor;
+        for (int page = 0; page < 5; ++page) {
+          const auto j = body_of(get(hub.port(), base + "&limit=" + std::to_string(limit) + cursor, hub.admin_token));
+          ASSERT_TRUE(j.is_object()) << base << cursor;
+          EXPECT_EQ(j["total"], 3);
+          for (const auto& r : j["wearers"]) paged.push_back(r["id"]);
+          if (j["next_cursor"].is_null()) break;
+          cursor = "&cursor=" + j["next_cursor"].get<std::string>();
+        }
+        EXPECT_EQ(paged, whole) << base << " limit " << limit;
+      }
+    }
+  // A cursor is bound to its sort.
+  const auto j = body_of(get(hub.port(), "/api/v1/wearers?sort=name&limit=1", hub.admin_token));
+  const auto cursor = j["next_cursor"].get<std::string>();
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers?sort=name&limit=1&cursor=" + cursor, hub.admin_token).status, 200u);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers?sort=-name&limit=1&cursor=" + cursor, hub.admin_token).status, 400u);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers?sort=id&limit=1&cursor=" + cursor, hub.admin_token).status, 400u);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers?sort=name&cursor=" + cursor.substr(0, cursor.size() - 1), hub.admin_token)
+                .status,
+            400u);
 }
 
 TEST_F(hub_api, status_is_the_homes_last_with_its_age) {

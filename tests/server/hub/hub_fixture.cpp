@@ -29,9 +29,9 @@ hub_fixture::hub_fixture(config::http_config cfg, std::size_t max_items)
     server::hub::add_user_checked(c, "nobody", "clinician", "nobody-password", now, true);
     server::hub::add_user_checked(c, "boss", "admin", "boss-password", now, true);
     server::hub::assign_checked(c, "dr", "w-a");
-    clinician_token = server::hub::create_api_token(c, "dr", std::nullopt, now);
-    stranger_token = server::hub::create_api_token(c, "nobody", std::nullopt, now);
-    admin_token = server::hub::create_api_token(c, "boss", std::nullopt, now);
+    clinician_token = server::hub::create_api_token(c, "dr", std::nullopt, now).token;
+    stranger_token = server::hub::create_api_token(c, "nobody", std::nullopt, now).token;
+    admin_token = server::hub::create_api_token(c, "boss", std::nullopt, now).token;
     for (const char* w : {"w-a", "w-b", "w-c"}) device_token[w] = server::hub::create_device_token(c, w, now);
   }
   pool_ = std::make_unique<db::pg::pool>(url_, 4);

@@ -231,9 +231,9 @@ int main(int argc, char** argv) {
     std::string cursor;
     for (int page = 1; page < 51; ++page) {
       const auto r = cl.send(bhttp::verb::get, "/api/v1/wearers?sort=name&limit=100" + cursor, admin_token);
-      const auto next = json::parse(r.body())["next_cursor"];
-      if (!next.is_string()) break;
-      cursor = "&cursor=" + next.get<std::string>();
+      const auto next_cursor = json::parse(r.body())["next_cursor"];
+      if (!next_cursor.is_string()) break;
+      cursor = "&cursor=" + next_cursor.get<std::string>();
     }
     time_view("/api/v1/wearers?sort=name&limit=100" + cursor);
   }

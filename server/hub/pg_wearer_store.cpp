@@ -26,6 +26,26 @@ std::string sort_key(const http::wearer_list_query& q) {
   }
 }
 
+// Over the overview's 14-day arrays shifted by sh (a wearer whose newest summary is not today's):
+// the valid days' walking summed over the 7 days from subscript first + sh, and their count,
+// written out term by term in date order. Out-of-range subscripts are NULL, so they count as
+// invalid; the sum's order is avg()'s and overview_of's, so the mean is bit for bit theirs.
+// Plain arithmetic per row: no function call, no subquery.
+std::string shifted_sum(int first, bool count) {
+  std::string out = "(";
+  for (int j = first; j < first + 7; ++j) {
+    const std::string at = "[" + std::to_string(j) + " + sh]";
+    if (j > first) out += " + ";
+    out += "CASE WHEN ov" + at + " THEN " + (count ? std::string("1") : "ow" + at) + " ELSE 0 END";
+  }
+  return out + ")";
+}
+
+std::string shifted_mean(int first) {
+  return "CASE WHEN " + shifted_sum(first, true) + " > 0 THEN " + shifted_sum(first, false) + " / " +
+         shifted_sum(first, true) + " END";
+}
+
 // The ORDER BY of each sort: fixed SQL, never a parameter's text.
 std::string order_by(const http::wearer_list_query& q) {
   const std::string dir = q.descending ? " DESC" : " ASC";
@@ -111,7 +131,7 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
   if (!who.device_wearer_id.empty()) return page;
   // One scan of the wearers one may see with their overview row (db/postgres/hub_schema.cpp,
   // migration 2: the figures precomputed for today = the newest summary's date, else computed
-  // from its 14-day arrays shifted by sh days), "today" once per time zone, the sort key, the
+  // from its 14-day arrays shifted by sh days, inline), "today" once per time zone, the sort key, the
   // rows after the cursor, and the week's text only for the page's rows. No summary row is read.
   const std::string order = order_by(q);
   const std::string sql =
@@ -123,9 +143,15 @@ http::wearer_list_page pg_wearer_store::list(const http::wearer_list_query& q, c
       "LEFT JOIN wearer_status s ON s.wearer_id = w.id LEFT JOIN wearer_overview o ON o.wearer_id = w.id "
       "WHERE $2 OR EXISTS (SELECT 1 FROM assignments a WHERE a.user_id = $3 AND a.wearer_id = w.id)), "
       "r AS (SELECT v.*, CASE WHEN sh = 0 THEN t0 ELSE ow[14 + sh] END AS today_s, "
-      "CASE WHEN sh = 0 THEN w0 ELSE overview_mean(ow, ov, 8 + sh, 14 + sh) END AS week_s, "
-      "CASE WHEN sh = 0 THEN b0 ELSE overview_mean(ow, ov, 1 + sh, 7 + sh) END AS base_s, "
-      "coalesce(CASE WHEN sh = 0 THEN i0 ELSE 7 - overview_valid_n(ov, 7 + sh, 13 + sh) END, 7) AS invalid_n "
+      "CASE WHEN sh = 0 THEN w0 ELSE " +
+      shifted_mean(8) +
+      " END AS week_s, "
+      "CASE WHEN sh = 0 THEN b0 ELSE " +
+      shifted_mean(1) +
+      " END AS base_s, "
+      "coalesce(CASE WHEN sh = 0 THEN i0 ELSE 7 - " +
+      shifted_sum(7, true) +
+      " END, 7) AS invalid_n "
       "FROM v), "
       "kk AS (SELECT r.*, " +
       sort_key(q) +

@@ -75,8 +75,11 @@ bool uplink_sender::wait_for(double seconds) {
 }
 
 bool uplink_sender::send_once() {
-  // A connection per attempt: cheap next to a POST, and a replaced or repaired file is picked up.
-  db::connection conn(path_, db::connection::open_mode::read_write_create, 2000);
+  // One connection while the posts succeed (opening the file and reading its schema every second
+  // was most of the sender's CPU); a new one after a failure, so a replaced or repaired file is
+  // picked up.
+  if (!conn_) conn_ = std::make_unique<db::connection>(path_, db::connection::open_mode::read_write_create, 2000);
+  auto& conn = *conn_;
   const auto entries = db::read_outbox(conn, cfg_.max_batch_items);
   const auto open = db::stored_in_progress(conn);
   const double now_s = host_now_s();
@@ -120,6 +123,7 @@ void uplink_sender::run() {
       more = send_once();
     } catch (const std::exception& e) {
       error = e.what();
+      conn_.reset();
     }
     bool was_failing = false;
     {

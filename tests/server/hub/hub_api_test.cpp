@@ -406,7 +406,7 @@ TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
   const auto& c = all[2];
   ASSERT_EQ(c["id"], "w-c");
   const auto o = server::http::overview_of(days, ny_today);
-  EXPECT_TRUE(c["walking_today_s"].is_null());
+  EXPECT_EQ(c["walking_today_s"], 0);  // no summary today: 0, as at home
   EXPECT_EQ(c["week_walking_s"], *o.week_walking_s);
   EXPECT_EQ(c["baseline_walking_s"], *o.baseline_walking_s);
   EXPECT_EQ(c["invalid_days_7d"], o.invalid_days_7d);
@@ -421,8 +421,10 @@ TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
     for (const char* dir : {"", "-"}) {
       const std::string base = std::string("/api/v1/wearers?sort=") + dir + sort;
       std::vector<std::string> whole;
-      for (const auto& r : body_of(get(hub.port(), base, hub.admin_token))["wearers"]) whole.push_back(r["id"]);
-      ASSERT_EQ(whole.size(), 3u) << base;
+      const auto one_page = get(hub.port(), base, hub.admin_token);
+      const auto listed = body_of(one_page);
+      for (const auto& r : listed["wearers"]) whole.push_back(r["id"]);
+      ASSERT_EQ(whole.size(), 3u) << base << ": " << one_page.status << " " << one_page.body;
       for (const int limit : {1, 2}) {
         std::vector<std::string> paged;
         std::string cursor;

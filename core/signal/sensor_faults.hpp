@@ -1,5 +1,5 @@
 #pragma once
-// Per-sensor faults found from walking (issue 13 part 4): a sensor that reads nothing while the
+// Per-sensor faults found from walking (docs/classifiers.md): a sensor that reads nothing while the
 // rest of its foot is loaded (dead), one that does not change (stuck), one pinned at full scale
 // (saturated) and one whose reading jumps far more than its neighbours' (erratic).
 //

@@ -1,5 +1,5 @@
 #pragma once
-// A faulty sensor, injected into what an insole reads (issue 13 part 4): dead (reads nothing),
+// A faulty sensor, injected into what an insole reads (for the fault detector and its tests): dead (reads nothing),
 // stuck (holds one reading), saturated (pinned at the ADC's full scale), noisy (erratic: noise
 // far above its neighbours'). Applied to calibrated forces, so it serves simulated and real
 // recordings alike. Deterministic for a seed.

@@ -1,4 +1,4 @@
-// The REST client of issue 12 (/api/v1): same-origin, cookie session, CSRF token on every
+// The REST client of the API (/api/v1, docs/api.md): same-origin, cookie session, CSRF token on every
 // state-changing request, errors as api_error carrying the server's {"error", "detail"}.
 
 export const API = '/api/v1';
@@ -56,7 +56,7 @@ export async function request(method, path, { query, body, accept, as = 'json', 
 
 export const get = (path, query, opts) => request('GET', path, { query, ...opts });
 
-// All pages of a cursor-paginated list (issue 12: `cursor` in, `next_cursor` out), at most
+// All pages of a cursor-paginated list (`cursor` in, `next_cursor` out), at most
 // max_pages pages. key: the list's field in each answer.
 export async function getAll(path, query, key, max_pages = 50) {
   const out = [];

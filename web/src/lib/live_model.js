@@ -1,4 +1,4 @@
-// The live view's state, fed by the WebSocket messages of issue 12 (`sample`, `episode`,
+// The live view's state, fed by the stream's WebSocket messages (docs/api.md) (`sample`, `episode`,
 // `status`). Pure apart from holding state: no DOM, no socket; the view reads it once per frame.
 
 import { ring } from './ring.js';

@@ -1,4 +1,4 @@
-// The link and classifier status of issue 12 (REST /wearers/{id}/status and the stream's
+// The link and classifier status (REST /wearers/{id}/status and the stream's
 // `status` message) in one flat shape for the page. Pure; tolerant of absent fields (null).
 
 const num = (x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);

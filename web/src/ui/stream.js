@@ -1,4 +1,4 @@
-// The WebSocket of issue 12 (/api/v1/wearers/{id}/stream) with reconnection: after any close it
+// The live stream WebSocket (/api/v1/wearers/{id}/stream, docs/api.md) with reconnection: after any close it
 // tries again (reconnect.js delays) until stop(). Messages go to model.take().
 import { reconnectDelay_ms } from '../lib/reconnect.js';
 

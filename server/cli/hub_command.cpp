@@ -135,7 +135,7 @@ void add_hub_command(CLI::App& app, command_registry& out) {
     sub->add_option("name", o->a, "User name")->required();
     out.push_back({sub, [o] {
                      auto c = open_hub(o->config);
-                     if (!db::pg::remove_user(c, o->a)) throw std::runtime_error("no user " + o->a);
+                     hub::remove_user_checked(c, o->a);  // the last admin stays, as over HTTP
                      std::cout << "removed user " << o->a << "\n";
                      return exit_ok;
                    }});

@@ -5,7 +5,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "db/postgres/hub_accounts.hpp"
 #include "db/postgres/pg_error.hpp"
+#include "db/postgres/pg_transaction.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/auth/account_admin.hpp"
 #include "server/auth/password_hash.hpp"
@@ -99,6 +101,16 @@ std::optional<std::string> ensure_hub_admin(db::pg::connection& c, double now_s)
     return std::nullopt;  // another hub made it first
   }
   return password;
+}
+
+void remove_user_checked(db::pg::connection& c, const std::string& name) {
+  db::pg::transaction tx(c);
+  const auto admins = db::pg::count_admins_locked(c);
+  const auto u = db::pg::find_user(c, name);
+  if (!u) auth::throw_no_user(name);
+  if (u->role == "admin" && admins <= 1) auth::throw_last_admin(name);
+  db::pg::remove_user(c, name);  // its sessions, tokens and assignments go with it (ON DELETE CASCADE)
+  tx.commit();
 }
 
 }  // namespace insoled::server::hub

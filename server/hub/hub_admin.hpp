@@ -30,9 +30,13 @@ std::string create_device_token(db::pg::connection& c, const std::string& wearer
 // hashed with Argon2id (`minimal_cost` only in tests).
 std::int64_t add_user_checked(db::pg::connection& c, const std::string& name, const std::string& role,
                               const std::string& password, double now_s, bool minimal_cost = false);
+// Removes a user with its sessions, tokens and assignments, in one transaction that locks the
+// admins' rows first, so that two hubs (or a hub and the command line) can never remove the last
+// two admins at once. auth_error: not_found, last_admin.
+void remove_user_checked(db::pg::connection& c, const std::string& name);
 // A new API token of the user ("insoled_..."), shown once. auth_error: not_found, invalid_value.
 auth::created_token create_api_token(db::pg::connection& c, const std::string& user, std::optional<int> expires_days,
-                             double now_s);
+                                     double now_s);
 // Clinician `user` follows `wearer_id`. Throws std::runtime_error for an unknown user or wearer.
 void assign_checked(db::pg::connection& c, const std::string& user, const std::string& wearer_id);
 void unassign_checked(db::pg::connection& c, const std::string& user, const std::string& wearer_id);

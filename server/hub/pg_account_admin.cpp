@@ -42,13 +42,7 @@ auth::user_info pg_account_admin::add_user(std::string_view name, auth::role r, 
 void pg_account_admin::remove_user(std::string_view name) {
   const std::string n(name);
   pool_.with([&](db::pg::connection& c) {
-    db::pg::transaction tx(c);
-    const auto admins = db::pg::count_admins_locked(c);
-    const auto u = db::pg::find_user(c, n);
-    if (!u) auth::throw_no_user(n);
-    if (u->role == "admin" && admins <= 1) auth::throw_last_admin(n);
-    db::pg::remove_user(c, n);  // its sessions, tokens and assignments go with it (ON DELETE CASCADE)
-    tx.commit();
+    remove_user_checked(c, n);
     return 0;
   });
 }
@@ -69,8 +63,7 @@ void pg_account_admin::set_password(std::string_view name, std::string_view pass
 
 auth::created_token pg_account_admin::create_token(std::string_view user, std::optional<int> expires_days,
                                                    double now_s) {
-  return pool_.with(
-      [&](db::pg::connection& c) { return create_api_token(c, std::string(user), expires_days, now_s); });
+  return pool_.with([&](db::pg::connection& c) { return create_api_token(c, std::string(user), expires_days, now_s); });
 }
 
 std::vector<auth::token_info> pg_account_admin::tokens() {

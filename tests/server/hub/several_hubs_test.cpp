@@ -1,7 +1,9 @@
 // Several `insoled hub` processes over one PostgreSQL, as behind a load balancer: they keep no
 // state of their own, so failed logins counted at one count at the other: three failures spread
 // over two hubs lock the name (and the address, all 127.0.0.1 here) at both, and at a hub started
-// afterwards. Counted per process, as before, neither hub would have locked.
+// afterwards. Counted per process, as before, neither hub would have locked. And the command line
+// keeps the last admin as the HTTP route does.
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <signal.h>
@@ -39,8 +41,9 @@ TEST(several_hubs, share_the_failed_login_limiter_through_postgresql) {
   shared_postgres();
   const auto db_url = fresh_database();
   for (const char* name : {"dr-a", "dr-b"}) {
-    const auto r = run_insoled({"hub", "user", "add", name, "--role", "clinician", "--set", "hub.database_url=" + db_url},
-                               std::string(name) + "-password\n");
+    const auto r =
+        run_insoled({"hub", "user", "add", name, "--role", "clinician", "--set", "hub.database_url=" + db_url},
+                    std::string(name) + "-password\n");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const std::uint16_t port_a = free_loopback_port(), port_b = free_loopback_port();
@@ -63,6 +66,29 @@ TEST(several_hubs, share_the_failed_login_limiter_through_postgresql) {
     h->signal(SIGTERM);
     EXPECT_EQ(h->wait(20s), 0) << h->err();
   }
+}
+
+TEST(hub_command, user_remove_keeps_the_last_admin_as_the_http_route_does) {
+  shared_postgres();
+  const auto db_url = fresh_database();
+  const std::vector<std::string> at{"--set", "hub.database_url=" + db_url};
+  auto hub = [&](std::vector<std::string> args, const std::string& in = {}) {
+    args.insert(args.end(), at.begin(), at.end());
+    return run_insoled(args, in);
+  };
+  ASSERT_EQ(hub({"hub", "user", "add", "root", "--role", "admin"}, "root-password\n").exit_code, 0);
+  ASSERT_EQ(hub({"hub", "user", "add", "dr-a", "--role", "clinician"}, "dr-a-password\n").exit_code, 0);
+  const auto last = hub({"hub", "user", "remove", "root"});
+  EXPECT_EQ(last.exit_code, 1);
+  EXPECT_NE(last.err.find("is the only admin"), std::string::npos) << last.err;
+  EXPECT_EQ(std::count(last.err.begin(), last.err.end(), '\n'), 1) << last.err;
+  const auto unknown = hub({"hub", "user", "remove", "nobody"});
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_NE(unknown.err.find("no user 'nobody'"), std::string::npos) << unknown.err;
+  EXPECT_EQ(hub({"hub", "user", "remove", "dr-a"}).exit_code, 0);
+  const auto left = hub({"hub", "user", "list"});
+  EXPECT_NE(left.out.find("root"), std::string::npos) << left.out;
+  EXPECT_EQ(left.out.find("dr-a"), std::string::npos) << left.out;
 }
 
 }  // namespace

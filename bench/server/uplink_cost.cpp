@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
   const auto cert = dir.file("hub.pem"), key = dir.file("hub.key");
   if (tls) {
     r = test::run_process({"/usr/bin/openssl", "req", "-x509", "-newkey", "ec", "-pkeyopt",
-                           "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out", cert, "-days", "2", "-subj",
-                           "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"});
+                           "ec_paramgen_curve:prime256v1", "-nodes", "-keyout", key, "-out", cert, "-days", "2",
+                           "-subj", "/CN=127.0.0.1", "-addext", "subjectAltName=IP:127.0.0.1"});
     if (r.exit_code != 0) return std::fprintf(stderr, "%s\n", r.err.c_str()), 1;
   }
   std::vector<std::string> hub_argv = {"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=0"};
@@ -131,13 +131,21 @@ int main(int argc, char** argv) {
   const auto port = std::stoi(log.substr(at));
   const std::string url = std::string(tls ? "https" : "http") + "://127.0.0.1:" + std::to_string(port);
 
-  std::vector<std::string> on = {"run", "--set", "http.port=0", "--set", "storage.database=" + dir.file("on.db"),
-                                 "--set", "wearer.id=home-1", "--set", "uplink.url=" + url, "--set",
+  std::vector<std::string> on = {"run",
+                                 "--set",
+                                 "http.port=0",
+                                 "--set",
+                                 "storage.database=" + dir.file("on.db"),
+                                 "--set",
+                                 "wearer.id=home-1",
+                                 "--set",
+                                 "uplink.url=" + url,
+                                 "--set",
                                  "uplink.token=" + token};
   if (tls) on.insert(on.end(), {"--set", "uplink.ca_file=" + cert});
   const auto with = measure(on, seconds, true);
-  const auto without = measure({"run", "--set", "http.port=0", "--set", "storage.database=" + dir.file("off.db")},
-                               seconds, false);
+  const auto without =
+      measure({"run", "--set", "http.port=0", "--set", "storage.database=" + dir.file("off.db")}, seconds, false);
   std::printf("uplink %s, %.0f s each, status every 1 s:\n", tls ? "https" : "http", seconds);
   std::printf("  the uplink thread: %.4f %% of a core\n", with.uplink_pct);
   std::printf("  the daemon, uplink on: %.3f %% of a core (load %.1f)\n", with.process_pct, with.load);

@@ -227,8 +227,7 @@ std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte>
     const std::int64_t last = table.empty() ? INT64_MIN : table.back().utc_t_s;
     // The rule extends the table from the year of its last transition; a table that ends before
     // 1900 (or a forged time billions of years away) starts the rule in 1900, not in that year.
-    const int first_year =
-        table.empty() ? 1970 : std::max(1900, civil_from_days(static_cast<long>(last / 86400)).year);
+    const int first_year = table.empty() ? 1970 : std::max(1900, civil_from_days(static_cast<long>(last / 86400)).year);
     const auto ext = expand_posix_tz(footer, first_year, last_year);
     if (!ext) return std::nullopt;
     for (const auto& t : ext->transitions)

@@ -64,7 +64,7 @@ struct api_token_row {
 std::int64_t add_api_token(connection& c, std::int64_t user_id, const hash32& token_hash, double now_s,
                            std::optional<double> expires_t_s);
 std::optional<api_token_row> find_api_token(connection& c, const hash32& token_hash);
-std::vector<api_token_row> list_api_tokens(connection& c);  // every one, by id
+std::vector<api_token_row> list_api_tokens(connection& c);            // every one, by id
 bool revoke_api_token(connection& c, std::int64_t id, double now_s);  // false: none, or revoked already
 
 struct device_token_row {

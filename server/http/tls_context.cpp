@@ -4,12 +4,11 @@
 #include <cstring>
 #include <fstream>
 
+#include <boost/asio/ip/address.hpp>
 #include <openssl/err.h>
 #include <openssl/ssl.h>
 #include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
-
-#include <boost/asio/ip/address.hpp>
 
 namespace insoled::server::http {
 

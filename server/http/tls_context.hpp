@@ -1,7 +1,7 @@
 #pragma once
 // TLS in one place for the project: the server side of every server (the clinicians' server,
-// the clinic hub's HTTPS endpoint) and the client side of the home's uplink. The server's is an OpenSSL context through asio::ssl made from
-// a PEM certificate chain and its private key, TLS 1.2 and newer only, server cipher order, no
+// the clinic hub's HTTPS endpoint) and the client side of the home's uplink. The server's is an OpenSSL context through
+// asio::ssl made from a PEM certificate chain and its private key, TLS 1.2 and newer only, server cipher order, no
 // renegotiation, no compression, no session tickets.
 //
 //   auto ctx = make_server_tls_context(cfg.tls_cert, cfg.tls_key);  // throws tls_error

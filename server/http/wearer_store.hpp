@@ -67,8 +67,8 @@ struct list_position {
 struct wearer_list_query {
   std::size_t limit = 100;  // 1..1000
   wearer_sort sort = wearer_sort::name;
-  bool descending = false;              // ties and missing values: by id, missing values last either way
-  std::optional<list_position> after;   // the cursor: rows strictly after this place
+  bool descending = false;             // ties and missing values: by id, missing values last either way
+  std::optional<list_position> after;  // the cursor: rows strictly after this place
 };
 
 struct wearer_list_page {

@@ -21,7 +21,8 @@ namespace {
 
 std::string url_of(const config::http_config& h, std::uint16_t port) {
   const bool v6 = h.bind.find(':') != std::string::npos;
-  return (h.tls_cert.empty() ? "http://" : "https://") + (v6 ? "[" + h.bind + "]" : h.bind) + ":" + std::to_string(port) + "/";
+  return (h.tls_cert.empty() ? "http://" : "https://") + (v6 ? "[" + h.bind + "]" : h.bind) + ":" +
+         std::to_string(port) + "/";
 }
 
 }  // namespace

@@ -21,9 +21,9 @@
 #include "config/auth_limits.hpp"
 #include "db/postgres/hub_accounts.hpp"
 #include "db/postgres/pg_pool.hpp"
+#include "server/http/access_gate.hpp"
 #include "server/hub/pg_account_admin.hpp"
 #include "server/hub/pg_login_limiter.hpp"
-#include "server/http/access_gate.hpp"
 
 namespace insoled::server::hub {
 

@@ -28,8 +28,9 @@ pg_login_limiter::pg_login_limiter(db::pg::pool& pool, const config::auth_limits
 
 std::int64_t pg_login_limiter::blocked_for_s(std::string_view user, std::string_view address, double now_s) {
   const auto until = pool_.with([&](db::pg::connection& c) {
-    return c.run("SELECT coalesce(max(locked_until_s), 0) FROM login_failures WHERE key IN ($1, $2)",
-                 key_of('u', user), key_of('a', address))
+    return c
+        .run("SELECT coalesce(max(locked_until_s), 0) FROM login_failures WHERE key IN ($1, $2)", key_of('u', user),
+             key_of('a', address))
         .real(0, 0);
   });
   auth::failure_count e;

@@ -77,8 +77,8 @@ void hub_client::connect(clock::time_point deadline) {
   }
   ec = run(io_, [&](auto handler) { secure_->async_handshake(asio::ssl::stream_base::client, handler); });
   if (ec) {
-    const auto why = http::handshake_failure(
-        secure_->native_handle(), ec == beast::error::timeout ? std::string("timed out") : ec.message());
+    const auto why = http::handshake_failure(secure_->native_handle(),
+                                             ec == beast::error::timeout ? std::string("timed out") : ec.message());
     close();
     throw std::runtime_error("the TLS handshake with " + where_ + " failed: " + why);
   }

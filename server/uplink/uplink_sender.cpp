@@ -1,9 +1,8 @@
 #include "server/uplink/uplink_sender.hpp"
 
-#include <pthread.h>
-
 #include <algorithm>
 #include <memory>
+#include <pthread.h>
 #include <stdexcept>
 
 #include "config/config_loader.hpp"

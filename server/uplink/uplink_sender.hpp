@@ -67,8 +67,8 @@ class uplink_sender {
   bool wait_for(double seconds);  // false when stopped meanwhile
 
   config::uplink_config cfg_;
-  std::unique_ptr<hub_client> client_;      // the sender thread's only
-  std::unique_ptr<db::connection> conn_;    // the sender thread's only; reset after a failure
+  std::unique_ptr<hub_client> client_;    // the sender thread's only
+  std::unique_ptr<db::connection> conn_;  // the sender thread's only; reset after a failure
   std::string path_;
   const status_board* board_;
   http::wearer_view wearer_;

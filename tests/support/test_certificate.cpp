@@ -30,8 +30,8 @@ pem_pair make_certificate(const temp_dir& dir, const std::string& stem, const st
   }
   const auto csr = dir.file(stem + ".csr");
   const auto ext = dir.write(stem + ".ext", "subjectAltName=" + san + "\nbasicConstraints=CA:FALSE\n");
-  run_openssl({openssl, "req", "-new", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
-               "-keyout", p.key, "-out", csr, "-subj", "/CN=" + stem});
+  run_openssl({openssl, "req", "-new", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes", "-keyout",
+               p.key, "-out", csr, "-subj", "/CN=" + stem});
   run_openssl({openssl, "x509", "-req", "-in", csr, "-CA", issuer->cert, "-CAkey", issuer->key, "-days",
                std::to_string(days), "-extfile", ext, "-out", p.cert});
   return p;

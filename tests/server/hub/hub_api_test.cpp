@@ -239,9 +239,9 @@ TEST_F(hub_api, who_sees_whom_on_every_endpoint) {
                          {{"Authorization", "Bearer " + *token}, {"Content-Type", "application/json"}},
                          R"({"name":"eve","role":"admin","password":"eve-password"})");
     EXPECT_EQ(r.status, 403u) << r.body;
-    EXPECT_EQ(fetch(hub.port(), bhttp::verb::delete_, "/api/v1/users/boss", {{"Authorization", "Bearer " + *token}})
-                  .status,
-              403u);
+    EXPECT_EQ(
+        fetch(hub.port(), bhttp::verb::delete_, "/api/v1/users/boss", {{"Authorization", "Bearer " + *token}}).status,
+        403u);
   }
   EXPECT_EQ(get(hub.port(), "/api/v1/session", hub.device_token["w-a"]).status, 403u);
   EXPECT_EQ(get(hub.port(), "/api/v1/session", hub.clinician_token).status, 200u);
@@ -270,9 +270,10 @@ TEST_F(hub_api, the_admin_routes_manage_users_and_tokens_in_postgresql) {
   EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"dr-new","role":"clinician","password":"pw-123456"})")
                 .status,
             409u);
-  EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"Bad Name","role":"clinician","password":"pw-123456"})")
-                .status,
-            400u);
+  EXPECT_EQ(
+      admin(bhttp::verb::post, "/api/v1/users", R"({"name":"Bad Name","role":"clinician","password":"pw-123456"})")
+          .status,
+      400u);
   EXPECT_EQ(admin(bhttp::verb::post, "/api/v1/users", R"({"name":"short","role":"clinician","password":"pw"})").status,
             400u);
   auto users = body_of(admin(bhttp::verb::get, "/api/v1/users"))["users"];
@@ -393,7 +394,9 @@ TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
   // w-c (New York): its local days 1..14 ago only, two of them not valid.
   const auto ny = db::load_time_zone("America/New_York");
   const auto ny_today = ny.local_date(server::host_now_s());
-  const auto ny_ago = [&](int d) { return core::to_string(core::civil_from_days(core::days_from_civil(ny_today) - d)); };
+  const auto ny_ago = [&](int d) {
+    return core::to_string(core::civil_from_days(core::days_from_civil(ny_today) - d));
+  };
   std::vector<core::daily_summary> days;
   json items = json::array();
   for (int d = 1; d <= 14; ++d) {
@@ -416,8 +419,8 @@ TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
   EXPECT_EQ(c["last_7d"][5]["walking_s"], 550.0);
   EXPECT_EQ(c["last_7d"][5]["date"], ny_ago(1));
 
-  for (const char* sort : {"name", "id", "walking_today", "today_vs_baseline", "week_vs_baseline", "invalid_days",
-                           "last_sample"})
+  for (const char* sort :
+       {"name", "id", "walking_today", "today_vs_baseline", "week_vs_baseline", "invalid_days", "last_sample"})
     for (const char* dir : {"", "-"}) {
       const std::string base = std::string("/api/v1/wearers?sort=") + dir + sort;
       std::vector<std::string> whole;

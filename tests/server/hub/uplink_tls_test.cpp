@@ -36,9 +36,9 @@ std::string last_line(const std::string& text) {
 }
 
 std::unique_ptr<child_process> start_tls_hub(const std::string& db_url, std::uint16_t port, const pem_pair& cert) {
-  auto hub = std::make_unique<child_process>(insoled_argv(
-      {"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
-       "http.tls.cert=" + cert.cert, "--set", "http.tls.key=" + cert.key}));
+  auto hub = std::make_unique<child_process>(
+      insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
+                    "http.tls.cert=" + cert.cert, "--set", "http.tls.key=" + cert.key}));
   EXPECT_TRUE(hub->wait_for_stderr("dashboard and ingest at", 30s)) << hub->err();
   return hub;
 }
@@ -47,13 +47,39 @@ std::unique_ptr<child_process> start_tls_hub(const std::string& db_url, std::uin
 std::unique_ptr<child_process> start_home(const std::string& wearer, const std::string& database,
                                           const std::string& recording, const std::string& url,
                                           const std::string& token, const std::string& ca_file) {
-  return std::make_unique<child_process>(insoled_argv(
-      {"run", "--set", "http.port=0", "--set", "storage.database=" + database, "--set", "source.kind=replay", "--set",
-       "source.path=" + recording, "--set", "source.replay_speed=60", "--set", "storage.checkpoint_interval_s=0.5",
-       "--set", "summaries.valid_min_coverage_h=0", "--set", "wearer.id=" + wearer, "--set", "uplink.url=" + url,
-       "--set", "uplink.token=" + token, "--set", "uplink.ca_file=" + ca_file, "--set", "uplink.retry_initial_s=0.1",
-       "--set", "uplink.retry_max_s=0.4", "--set", "uplink.status_interval_s=0.2", "--set", "uplink.timeout_s=3",
-       "--set", "logging.level=debug"}));
+  return std::make_unique<child_process>(insoled_argv({"run",
+                                                       "--set",
+                                                       "http.port=0",
+                                                       "--set",
+                                                       "storage.database=" + database,
+                                                       "--set",
+                                                       "source.kind=replay",
+                                                       "--set",
+                                                       "source.path=" + recording,
+                                                       "--set",
+                                                       "source.replay_speed=60",
+                                                       "--set",
+                                                       "storage.checkpoint_interval_s=0.5",
+                                                       "--set",
+                                                       "summaries.valid_min_coverage_h=0",
+                                                       "--set",
+                                                       "wearer.id=" + wearer,
+                                                       "--set",
+                                                       "uplink.url=" + url,
+                                                       "--set",
+                                                       "uplink.token=" + token,
+                                                       "--set",
+                                                       "uplink.ca_file=" + ca_file,
+                                                       "--set",
+                                                       "uplink.retry_initial_s=0.1",
+                                                       "--set",
+                                                       "uplink.retry_max_s=0.4",
+                                                       "--set",
+                                                       "uplink.status_interval_s=0.2",
+                                                       "--set",
+                                                       "uplink.timeout_s=3",
+                                                       "--set",
+                                                       "logging.level=debug"}));
 }
 
 // Every episode, gap and daily summary the home stored, and its outbox's rows.

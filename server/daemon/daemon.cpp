@@ -105,21 +105,25 @@ int run_daemon(const config::daemon_config& c) {
   http::auth_gate gate(logins);
   sample_sink* sink = storage.get();
 
+  // The one wearer of this home, as the server and the uplink present it (`pool`: the server's
+  // read-only connections; the uplink reads none).
+  const auto this_wearer = [&](db::reader_pool* pool) {
+    return http::wearer_view{wearer_id,
+                             c.wearer.name,
+                             c.wearer.group,
+                             db::load_time_zone(c.wearer.time_zone),
+                             static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
+                             status.snapshot(0).source,
+                             &status,
+                             pool,
+                             c.wearer.height_m};
+  };
   std::unique_ptr<db::reader_pool> readers;
   std::unique_ptr<http::http_server> server;
   if (c.http.enabled) {
     if (!c.storage.database.empty()) readers = std::make_unique<db::reader_pool>(c.storage.database);
-    http::wearer_view w{wearer_id,
-                        c.wearer.name,
-                        c.wearer.group,
-                        db::load_time_zone(c.wearer.time_zone),
-                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
-                        status.snapshot(0).source,
-                        &status,
-                        readers.get(),
-                        c.wearer.height_m};
-    server = std::make_unique<http::http_server>(c.http, http::wearer_list{std::move(w)}, &gate, INSOLED_VERSION,
-                                                 1 / sample_rate_hz);
+    server = std::make_unique<http::http_server>(c.http, http::wearer_list{this_wearer(readers.get())}, &gate,
+                                                 INSOLED_VERSION, 1 / sample_rate_hz);
     server->attach({&status});
     server->start();
     log(log_level::info, "insoled: wearer ", server->wearers().front().id, " (", c.wearer.name, "); dashboard at ",
@@ -131,17 +135,8 @@ int run_daemon(const config::daemon_config& c) {
   // The uplink to the clinic hub, on its own thread (the outbox fills in the storage's transactions).
   std::unique_ptr<uplink::uplink_sender> uplink;
   if (!c.uplink.url.empty()) {
-    http::wearer_view w{wearer_id,
-                        c.wearer.name,
-                        c.wearer.group,
-                        db::load_time_zone(c.wearer.time_zone),
-                        static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
-                        status.snapshot(0).source,
-                        &status,
-                        nullptr,
-                        c.wearer.height_m};
-    uplink =
-        std::make_unique<uplink::uplink_sender>(c.uplink, c.storage.database, &status, std::move(w), INSOLED_VERSION);
+    uplink = std::make_unique<uplink::uplink_sender>(c.uplink, c.storage.database, &status, this_wearer(nullptr),
+                                                     INSOLED_VERSION);
     log(log_level::info, "insoled: uplink to the hub at ", c.uplink.url);
   }
   // What the pipeline learnt about the wearer before a restart; kept while it runs.

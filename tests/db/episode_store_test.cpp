@@ -16,6 +16,7 @@
 #include "db/time_zone_file.hpp"
 #include "db/transaction.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/test_episode.hpp"
 
 using namespace insoled;
 using core::state;
@@ -23,14 +24,7 @@ using core::state;
 namespace {
 
 core::episode ep(state st, double a, double b, long steps = 0) {
-  core::episode e;
-  e.st = st;
-  e.start_t_s = a;
-  e.end_t_s = b;
-  e.steps = steps;
-  e.classifier = "ann";
-  e.mean_confidence = 0.875;
-  return e;
+  return ::insoled::test::test_episode(st, a, b, steps);
 }
 
 std::int64_t count(db::connection& c, const std::string& table) {

@@ -92,6 +92,14 @@ process_result run_process(const std::vector<std::string>& argv, const std::stri
   return r;
 }
 
+std::string last_line(const std::string& text) {
+  const auto end = text.find_last_not_of('\n');
+  if (end == std::string::npos) return {};
+  const auto start = text.rfind('\n', end);
+  const auto from = start == std::string::npos ? 0 : start + 1;
+  return text.substr(from, end - from + 1);
+}
+
 process_result run_insoled(const std::vector<std::string>& args, const std::string& stdin_data,
                            std::chrono::milliseconds timeout) {
   std::vector<std::string> argv{INSOLED_BINARY};

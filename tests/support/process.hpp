@@ -22,6 +22,10 @@ struct process_result {
 process_result run_process(const std::vector<std::string>& argv, const std::string& stdin_data = {},
                            std::chrono::milliseconds timeout = std::chrono::seconds(120));
 
+// The last line of a program's output without its newline ("" for none): where the CLI prints a
+// token or a password for scripts.
+std::string last_line(const std::string& text);
+
 // The built `insoled` executable followed by `args`.
 process_result run_insoled(const std::vector<std::string>& args, const std::string& stdin_data = {},
                            std::chrono::milliseconds timeout = std::chrono::seconds(120));

@@ -6,21 +6,13 @@
 #include "db/postgres/hub_schema.hpp"
 #include "db/postgres/pg_error.hpp"
 #include "tests/support/shared_postgres.hpp"
+#include "tests/support/test_episode.hpp"
 
 namespace insoled::db::pg {
 namespace {
 
 core::episode ep(core::state s, double start, double end, long steps = 0, bool cut = false) {
-  core::episode e;
-  e.st = s;
-  e.start_t_s = start;
-  e.end_t_s = end;
-  e.steps = steps;
-  e.classifier = "ann";
-  e.mean_confidence = 0.8125;
-  e.gap_s = 0.25;
-  e.cut_short = cut;
-  return e;
+  return ::insoled::test::test_episode(s, start, end, steps, 0.8125, 0.25, cut);
 }
 
 core::daily_summary day(const std::string& date, double walking_s) {

@@ -14,19 +14,12 @@
 using namespace insoled;
 using namespace std::chrono_literals;
 using server::auth::auth_service;
+using test::last_line;
 using outcome = server::auth::login_result::outcome;
 
 namespace {
 
 double now_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
-
-std::string last_line(const std::string& text) {
-  const auto end = text.find_last_not_of('\n');
-  if (end == std::string::npos) return {};
-  const auto start = text.rfind('\n', end);
-  return text.substr(start == std::string::npos ? 0 : start + 1,
-                     end - (start == std::string::npos ? 0 : start + 1) + 1);
-}
 
 // `insoled ARGS... --set storage.database=<the test's file>`, with stdin.
 struct database_cli {

@@ -31,12 +31,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string last_line(const std::string& text) {
-  auto t = text;
-  while (!t.empty() && t.back() == '\n') t.pop_back();
-  return t.substr(t.rfind('\n') + 1);
-}
-
 std::unique_ptr<child_process> start_hub(const std::string& db_url, std::uint16_t port) {
   auto hub = std::make_unique<child_process>(
       insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",

@@ -15,6 +15,7 @@
 #include "server/hub/hub_admin.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/server/hub/hub_fixture.hpp"
+#include "tests/support/test_episode.hpp"
 
 namespace insoled::test {
 namespace {
@@ -30,14 +31,7 @@ http_reply post_ingest(std::uint16_t port, const std::string& token, const json&
 }
 
 core::episode ep(core::state s, double start, double end, long steps) {
-  core::episode e;
-  e.st = s;
-  e.start_t_s = start;
-  e.end_t_s = end;
-  e.steps = steps;
-  e.classifier = "ann";
-  e.mean_confidence = 0.75;
-  return e;
+  return ::insoled::test::test_episode(s, start, end, steps, 0.75);
 }
 
 core::daily_summary day_of(const std::string& date, const std::string& tz, double walking_s, bool valid = true) {

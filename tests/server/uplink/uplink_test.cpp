@@ -22,6 +22,7 @@
 #include "tests/support/eventually.hpp"
 #include "tests/support/loopback_port.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/test_episode.hpp"
 
 namespace insoled::test {
 namespace {
@@ -30,14 +31,7 @@ using namespace std::chrono_literals;
 using server::uplink::parse_hub_url;
 
 core::episode ep(core::state s, double start, double end, long steps) {
-  core::episode e;
-  e.st = s;
-  e.start_t_s = start;
-  e.end_t_s = end;
-  e.steps = steps;
-  e.classifier = "ann";
-  e.mean_confidence = 0.625;
-  return e;
+  return ::insoled::test::test_episode(s, start, end, steps, 0.625);
 }
 
 // A home's SQLite record of `n` episodes (with gaps and summaries), uplink on.

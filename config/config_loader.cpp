@@ -93,11 +93,25 @@ json read_file(const std::string& path) {
   }
 }
 
+// Whether `text` is UTF-8, by the JSON library's own check (it refuses to write anything else).
+bool is_utf8(const std::string& text) {
+  try {
+    (void)json(text).dump();
+    return true;
+  } catch (const json::type_error&) {
+    return false;
+  }
+}
+
 void apply_override(const std::string& assignment, daemon_config& c) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw config_error("--set expects key=value, got \"" + assignment + "\"");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   if (!find_option(key)) unknown_key(key);
+  // Everything the configuration holds is UTF-8 (names and zones reach the JSON answers and the
+  // dashboard): the parser checks a file, this an override. Found by fuzzing: an invalid byte in
+  // a --set value escaped the loader as nlohmann's type_error.316.
+  if (!is_utf8(text)) throw config_error("--set " + key + ": the value is not valid UTF-8");
   json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (value.is_discarded() || value.is_object() || value.is_array()) value = text;
   apply(key, value, c);

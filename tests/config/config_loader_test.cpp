@@ -349,6 +349,10 @@ TEST(config_loader, each_bad_configuration_stops_with_its_exact_line) {
        {},
        "config: FILE: parse error at line 2, column 30: syntax error while parsing object key - "
        "unexpected '}'; expected string literal"},
+      {"an override that is not UTF-8 (found by fuzzing: it escaped as an exception)",
+       nullptr,
+       {"source.kind=\x9d"},
+       "config: --set source.kind: the value is not valid UTF-8"},
       {"a number beyond a double (found by fuzzing: it escaped as an exception)",
        "{\"wearer\": {\"height_m\": 1e999}}",
        {},

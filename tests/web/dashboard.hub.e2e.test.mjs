@@ -95,6 +95,15 @@ after(async () => {
 });
 
 const apiIds = (query) => page.evaluate(async (q) => (await (await fetch(`/api/v1/wearers?${q}`)).json()).wearers.map((w) => w.id), query);
+// The ids of page `n` (0-based) of a query, following the server's opaque cursors from the first page.
+const apiPageIds = (query, n) => page.evaluate(async ([q, k]) => {
+  let cursor = '';
+  for (let i = 0; ; ++i) {
+    const answer = await (await fetch(`/api/v1/wearers?${q}${cursor ? `&cursor=${encodeURIComponent(cursor)}` : ''}`)).json();
+    if (i === k) return answer.wearers.map((w) => w.id);
+    cursor = answer.next_cursor;
+  }
+}, [query, n]);
 const shownIds = () => page.evaluate(() => [...document.querySelectorAll('#wearers-table tbody tr')].map((r) => r.dataset.wearer));
 const range = () => page.textContent('#page-range-top');
 
@@ -128,7 +137,7 @@ test('hub: the admin sees the first page of 100 of 243 wearers, the largest fall
 test('hub: the pages follow the server\'s cursors to the last and back', async () => {
   await page.click('#page-next-top');
   await page.waitForFunction((t) => document.querySelector('#page-range-top')?.textContent === `101–200 of ${t}`, TOTAL);
-  assert.deepEqual(await shownIds(), await apiIds('limit=100&sort=week_vs_baseline&cursor=o100'));
+  assert.deepEqual(await shownIds(), await apiPageIds('limit=100&sort=week_vs_baseline', 1));
   await page.click('#page-next-top');
   await page.waitForFunction((t) => document.querySelector('#page-range-top')?.textContent === `201–${t} of ${t}`, TOTAL);
   assert.equal(await page.locator('#wearers-table tbody tr').count(), TOTAL - 200);

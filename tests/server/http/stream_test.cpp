@@ -219,8 +219,10 @@ TEST(stream, an_inbound_message_over_the_limit_closes_the_client) {
     b.consume(b.size());
   }
   // Beast fails the connection with close code 1009; the client may see the close frame or, when
-  // the socket is torn down first, a broken pipe. Either way it is over, without a timeout.
+  // the socket is torn down first, a broken pipe, a reset, an end of stream or (its own reply to
+  // the close failing on a socket already shut down, seen under load) "not connected". Either way
+  // it is over, without a timeout.
   EXPECT_TRUE(ec == websocket::error::closed || ec == asio::error::broken_pipe || ec == asio::error::connection_reset ||
-              ec == asio::error::eof)
+              ec == asio::error::eof || ec == asio::error::not_connected)
       << ec.message();
 }

@@ -225,9 +225,13 @@ std::optional<time_zone> parse_tzif(std::string name, std::span<const std::byte>
   }
   if (!footer.empty()) {
     const std::int64_t last = table.empty() ? INT64_MIN : table.back().utc_t_s;
-    // The rule extends the table from the year of its last transition; a table that ends before
-    // 1900 (or a forged time billions of years away) starts the rule in 1900, not in that year.
-    const int first_year = table.empty() ? 1970 : std::max(1900, civil_from_days(static_cast<long>(last / 86400)).year);
+    // The rule extends the table from the year of its last transition. That day is clamped to
+    // 1900..last_year first: a table ending before 1900 starts the rule in 1900, and a forged time
+    // billions of years away never reaches the calendar (whose year is an int).
+    const std::int64_t from_day = days_from_civil({1900, 1, 1});
+    const std::int64_t to_day = std::max<std::int64_t>(from_day, days_from_civil({last_year, 12, 31}));
+    const long last_day = static_cast<long>(std::clamp(last / 86400, from_day, to_day));
+    const int first_year = table.empty() ? 1970 : civil_from_days(last_day).year;
     const auto ext = expand_posix_tz(footer, first_year, last_year);
     if (!ext) return std::nullopt;
     for (const auto& t : ext->transitions)

@@ -15,19 +15,19 @@ fi
 which="$1"
 seconds="$2"
 shift 2
-quick=(frames recording config model tzif raw_minute)
+build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
+# INSOLED_FUZZ_NO_BUILD=1: run what is built (several runs at once must not share one ninja;
+# sanitized-checks.sh builds the targets with its test programs in one go).
+building=yes
+[ "${INSOLED_FUZZ_NO_BUILD:-0}" = 1 ] && building=no
+[ "$building" = yes ] && "$root/scripts/install-deps.sh"
+source "$root/scripts/fuzz-configure.sh"
 case "$which" in
-  quick) targets=("${quick[@]}") ;;
-  all) targets=("${quick[@]}" records http) ;;
+  quick) targets=("${quick_fuzz_targets[@]}") ;;
+  all) targets=("${quick_fuzz_targets[@]}" records http) ;;
   *) targets=("$which") ;;
 esac
-build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-# INSOLED_FUZZ_NO_BUILD=1: run what is built (several runs at once must not share one ninja).
-if [ "${INSOLED_FUZZ_NO_BUILD:-0}" != 1 ]; then
-  "$root/scripts/install-deps.sh"
-  source "$root/scripts/fuzz-configure.sh"
-  cmake --build "$build" --target "${targets[@]/#/fuzz_}" -j2
-fi
+[ "$building" = yes ] && cmake --build "$build" --target "${targets[@]/#/fuzz_}" -j2
 status=0
 for target in "${targets[@]}"; do
   seeds="$root/tests/fuzz/corpus/$target"

@@ -19,7 +19,8 @@ build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 export INSOLED_FUZZ_BUILD_DIR="$build"
 source "$root/scripts/fuzz-configure.sh"
 programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests)
-cmake --build "$build" --target "${programs[@]}" -j2
+# One build of both, so that the two cores stay busy to the end.
+cmake --build "$build" --target "${programs[@]}" "${quick_fuzz_targets[@]/#/fuzz_}" -j2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 failed=()
@@ -34,7 +35,7 @@ for p in "${programs[@]}"; do
     failed+=("$p")
   fi
 done
-"$root/scripts/fuzz.sh" quick "$seconds" || failed+=(fuzzing)
+INSOLED_FUZZ_NO_BUILD=1 "$root/scripts/fuzz.sh" quick "$seconds" || failed+=(fuzzing)
 if [ ${#failed[@]} -gt 0 ]; then
   echo "sanitized checks failed: ${failed[*]}" >&2
   exit 1

@@ -12,6 +12,7 @@ endif()
 option(INSOLED_WERROR "Treat warnings in our own code as errors" OFF)
 option(INSOLED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(INSOLED_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(INSOLED_TSAN "Build with ThreadSanitizer (a build of its own: scripts/tsan-checks.sh)" OFF)
 option(INSOLED_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; a build of its own: scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -29,6 +30,15 @@ if(INSOLED_SANITIZE)
   target_compile_options(insoled_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=all -Wno-maybe-uninitialized)
   target_link_options(insoled_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(INSOLED_TSAN)
+  if(INSOLED_SANITIZE OR INSOLED_FUZZ)
+    message(FATAL_ERROR "INSOLED_TSAN cannot share a build with INSOLED_SANITIZE or INSOLED_FUZZ")
+  endif()
+  # Every library and program: a race between any two of our threads is reported.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(INSOLED_FUZZ)

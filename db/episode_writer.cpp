@@ -50,7 +50,13 @@ void episode_writer::close() {
 }
 
 void episode_writer::open_store() {
-  store_.emplace(path_, options_.store);
+  // Crash recovery belongs to the first open only: when a write failed and the store is reopened,
+  // the checkpoint in the file is this writer's own episode in progress, still going on, not one
+  // a crash left behind (recovering it would close it cut short and refuse the rest of it).
+  auto store_options = options_.store;
+  if (opened_once_) store_options.recover_in_progress = false;
+  store_.emplace(path_, store_options);
+  opened_once_ = true;
   if (const auto& r = store_->recovered())
     log(log_level::warning, "recovered an episode cut short by a crash (state " +
                                 std::to_string(static_cast<int>(r->st)) + ", " +
@@ -160,7 +166,8 @@ bool episode_writer::gather(std::vector<queued>& batch) {
   return true;
 }
 
-episode_writer::attempt episode_writer::account(const std::vector<queued>& batch, bool ok) {
+episode_writer::attempt episode_writer::account(const std::vector<queued>& batch, const std::string& error) {
+  const bool ok = error.empty();
   std::uint64_t weight = 0, raw_minutes = 0;
   for (const auto& q : batch) {
     weight += q.weight;
@@ -173,7 +180,9 @@ episode_writer::attempt episode_writer::account(const std::vector<queued>& batch
     stats_.committed += weight;
     stats_.raw_pending -= raw_minutes;
     stats_.failing = false;
+    stats_.last_error.clear();
   } else {
+    stats_.last_error = error;
     ++stats_.failures;
     stats_.failing = true;
     a.give_up = give_up_at_ && std::chrono::steady_clock::now() >= *give_up_at_;
@@ -194,6 +203,7 @@ void episode_writer::run() {
   std::vector<queued> batch;
   double backoff_s = options_.retry_initial_s;
   std::uint64_t rejected_reported = 0;
+  std::string error_reported;  // a fault is logged once, again only when its reason changes
   while (gather(batch)) {
     std::string error;
     try {
@@ -202,7 +212,7 @@ void episode_writer::run() {
       error = describe(e);
       store_.reset();  // reopen next time: the file may have been fixed, remounted or replaced
     }
-    const attempt a = account(batch, error.empty());
+    const attempt a = account(batch, error);
     // Log outside the lock: a slow sink must never hold up the real-time caller's submit().
     if (a.rejected > rejected_reported) {
       log(log_level::warning,
@@ -212,6 +222,7 @@ void episode_writer::run() {
     if (error.empty()) {
       if (a.recovered)
         log(log_level::info, "writing to " + path_ + " again after " + std::to_string(a.failures) + " failed attempts");
+      error_reported.clear();
       batch.clear();
       backoff_s = options_.retry_initial_s;
       written_.notify_all();
@@ -221,8 +232,12 @@ void episode_writer::run() {
       log(log_level::error, "giving up at shutdown, " + std::to_string(batch.size()) + " items not stored: " + error);
       return;
     }
-    log(log_level::warning, "cannot write " + std::to_string(batch.size()) + " items: " + error +
-                                "; keeping them, retrying in " + core::rounded_decimal(backoff_s, 2) + " s");
+    if (error != error_reported)
+      log(log_level::warning, "cannot write " + std::to_string(batch.size()) + " items: " + error +
+                                  "; keeping them and retrying (first in " + core::rounded_decimal(backoff_s, 2) +
+                                  " s, then at most every " + core::rounded_decimal(options_.retry_max_s, 2) +
+                                  " s); said again only when the reason changes");
+    error_reported = error;
     wait_before_retry(backoff_s);
     backoff_s = std::min(backoff_s * 2, options_.retry_max_s);
   }

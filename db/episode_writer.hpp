@@ -57,7 +57,8 @@ struct writer_stats {
   std::uint64_t failures = 0;     // failed write attempts
   // Committed but left out: episodes and gaps over time already stored (write_outcome).
   std::uint64_t refused_covered = 0;
-  bool failing = false;  // the last attempt failed
+  bool failing = false;    // the last attempt failed
+  std::string last_error;  // why it failed ("" while writing works)
 };
 
 class episode_writer {
@@ -104,8 +105,8 @@ class episode_writer {
   bool gather(std::vector<queued>& batch);
   // One transaction; throws what the store throws.
   void write_batch(const std::vector<queued>& batch);
-  // The batch's fate in the counters: committed when `ok`, else one more failure.
-  attempt account(const std::vector<queued>& batch, bool ok);
+  // The batch's fate in the counters: committed when `error` is empty, else one more failure.
+  attempt account(const std::vector<queued>& batch, const std::string& error);
   // Waits backoff_s, or less when the shutdown's retry time ends first.
   void wait_before_retry(double backoff_s);
   void log(log_level level, const std::string& line) const;
@@ -120,6 +121,7 @@ class episode_writer {
   writer_stats stats_;
   bool stop_ = false;
   std::optional<episode_store> store_;                               // writer thread only
+  bool opened_once_ = false;                                         // writer thread only
   std::optional<std::chrono::steady_clock::time_point> give_up_at_;  // writer thread only
   std::thread thread_;
 };

@@ -11,6 +11,7 @@ packages=(
   libsqlite3-dev sqlite3                # storage
   tzdata                                # IANA time zones for daily summaries (read as TZif files)
   e2fsprogs                             # chattr, for the read-only database test
+  faketime                              # the host clock stepped under a running daemon (libfaketime)
   libsodium-dev                         # clinicians' logins: Argon2id password hashes, random
                                         # session ids and API tokens, constant-time comparisons
   libcli11-dev                          # the command line: subcommands, --help, usage errors

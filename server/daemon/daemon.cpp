@@ -18,6 +18,7 @@
 #include "db/time_zone_file.hpp"
 #include "server/auth/auth_service.hpp"
 #include "server/base/host_clock.hpp"
+#include "server/base/host_clock_watch.hpp"
 #include "server/base/log.hpp"
 #include "server/daemon/classifier_setup.hpp"
 #include "server/daemon/learnt_state_keeper.hpp"
@@ -75,6 +76,7 @@ std::string dashboard_url(const config::http_config& h, std::uint16_t port) {
 int run_daemon(const config::daemon_config& c) {
   set_log_level(c.logging.level);
   ::signal(SIGPIPE, SIG_IGN);
+  const host_clock_watch clock_watch;  // logs a step of the host's clock; the record keeps its time
   auto chosen = make_configured_classifier(c);
   const std::string method(chosen.classifier->name());
 
@@ -116,7 +118,9 @@ int run_daemon(const config::daemon_config& c) {
                              status.snapshot(0).source,
                              &status,
                              pool,
-                             c.wearer.height_m};
+                             c.wearer.height_m,
+                             storage ? std::function<db::writer_stats()>([&storage] { return storage->stats(); })
+                                     : std::function<db::writer_stats()>()};
   };
   std::unique_ptr<db::reader_pool> readers;
   std::unique_ptr<http::http_server> server;

@@ -41,6 +41,8 @@ class storage_sink final : public sample_sink {
   // Closes the episode in progress (cut short), writes what is queued (a failing write is retried
   // for at most 2 s) and stops the storage thread; false when anything accepted was not stored.
   bool flush() override;
+  // The storage thread's counters and state (any thread).
+  db::writer_stats stats() const { return writer_.stats(); }
 
  private:
   // Publishes step's closed episode and a newly opened one on status_.

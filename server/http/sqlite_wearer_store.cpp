@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/base/written_resolution.hpp"
+#include "server/base/host_clock_watch.hpp"
 #include "server/http/activity_json.hpp"
 #include "server/http/api_error.hpp"
 #include "server/http/status_json.hpp"
@@ -75,7 +77,11 @@ std::vector<core::gap> sqlite_wearer_store::gaps(const wearer_view& w, double fr
 }
 
 nlohmann::json sqlite_wearer_store::status(const wearer_view& w, double now_s) {
-  return status_document(w, w.status->snapshot(now_s), version_, now_s);
+  auto doc = status_document(w, w.status->snapshot(now_s), version_, now_s);
+  // The host's wall clock minus the record's time (server/base/host_clock_watch.hpp): not 0 once
+  // the clock stepped while the daemon ran.
+  doc["host_clock_offset_s"] = core::round_to_ms(host_clock_offset_s());
+  return doc;
 }
 
 }  // namespace insoled::server::http

@@ -32,6 +32,15 @@ json link_json(const status_snapshot& s) {
             {"gap_s", s.counters.gap_s}}}};
 }
 
+// The storage thread: "ok" while writing works, "failing" while a write is being retried (the
+// items are kept), "none" without storage (and at the hub, which stores in PostgreSQL).
+json storage_json(const wearer_view& w) {
+  if (!w.storage) return {{"state", "none"}};
+  const auto s = w.storage();
+  return {{"state", s.failing ? "failing" : "ok"}, {"last_error", s.last_error}, {"committed", s.committed},
+          {"waiting", s.accepted - s.committed},   {"refused", s.rejected},      {"failed_attempts", s.failures}};
+}
+
 }  // namespace
 
 json status_document(const wearer_view& w, const status_snapshot& s, const std::string& version, double now_s) {
@@ -60,6 +69,7 @@ json status_document(const wearer_view& w, const status_snapshot& s, const std::
           {"samples", s.samples},
           {"current", std::move(current)},
           {"episode_in_progress", std::move(open)},
+          {"storage", storage_json(w)},
           {"uptime_s", s.uptime_s},
           {"version", version}};
 }

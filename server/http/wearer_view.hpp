@@ -3,11 +3,13 @@
 // serves one (its list, with the status board and the SQLite readers); the clinic hub makes one
 // per request from PostgreSQL (server/hub), without board or readers.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/daily/time_zone.hpp"
+#include "db/episode_writer.hpp"
 #include "db/reader_pool.hpp"
 #include "server/link/status_board.hpp"
 
@@ -25,6 +27,9 @@ struct wearer_view {
   const status_board* status = nullptr;
   db::reader_pool* store = nullptr;
   double height_m = 0;  // 0: not known
+  // The storage thread's state (the status's "storage"); empty at the hub and without storage.
+  // Thread-safe, quick (a mutex, never SQLite).
+  std::function<db::writer_stats()> storage{};
 };
 
 using wearer_list = std::vector<wearer_view>;

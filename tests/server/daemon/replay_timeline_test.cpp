@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/insole/calibration.hpp"
 #include "core/recording/recording_writer.hpp"
 #include "db/episode_store.hpp"
+#include "tests/server/daemon/stored_record.hpp"
 #include "tests/server/link/frame_script.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -24,15 +24,8 @@ constexpr double start_t_s = 1796544000;  // 2026-12-06T08:00:00Z
 // `seconds` of the scripted day (3 s standing, 4 s walking, ...) as a recording that starts at
 // start_t_s; `bad_row_at` > 0 puts a malformed row there.
 std::string write_day(const test::temp_dir& dir, const std::string& name, double seconds, std::size_t bad_row_at = 0) {
-  const core::calibration cal;
-  core::recording rec;
-  rec.header.height_m = 1.70;
-  rec.header.has_state_column = false;
-  rec.header.start = "2026-12-06T08:00:00Z";  // start_t_s
-  for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(seconds * 100); ++k)
-    rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(test::scripted_frame(k).adc), std::nullopt});
   const auto path = dir.file(name);
-  core::write_recording(path, rec);
+  core::write_recording(path, test::scripted_recording(seconds, "2026-12-06T08:00:00Z"));  // start_t_s
   if (bad_row_at > 0) {  // the row of sample bad_row_at gets a letter for its first force
     std::ifstream in(path);
     std::string text((std::istreambuf_iterator<char>(in)), {}), out;
@@ -63,35 +56,7 @@ std::string replay_to_end(const std::string& rec, const std::string& db_path, do
   return daemon.err();
 }
 
-struct stored {
-  std::vector<core::episode> episodes;
-  std::vector<core::daily_summary> days;
-};
-
-stored read_store(const std::string& db_path) {
-  db::store_options o;
-  o.read_only = true;
-  db::episode_store store(db_path, o);
-  const auto day = core::time_zone::utc().local_date(start_t_s);
-  return {store.episodes_between(0, 1e12), store.summaries_between(day, core::next_day(day))};
-}
-
-void expect_same_record(const stored& a, const stored& b) {
-  ASSERT_EQ(a.episodes.size(), b.episodes.size());
-  for (std::size_t i = 0; i < a.episodes.size(); ++i) {
-    EXPECT_EQ(a.episodes[i].st, b.episodes[i].st) << i;
-    EXPECT_DOUBLE_EQ(a.episodes[i].start_t_s, b.episodes[i].start_t_s) << i;
-    EXPECT_DOUBLE_EQ(a.episodes[i].end_t_s, b.episodes[i].end_t_s) << i;
-    EXPECT_EQ(a.episodes[i].steps, b.episodes[i].steps) << i;
-  }
-  ASSERT_EQ(a.days.size(), b.days.size());
-  for (std::size_t i = 0; i < a.days.size(); ++i) {
-    EXPECT_DOUBLE_EQ(a.days[i].coverage_s, b.days[i].coverage_s);
-    EXPECT_DOUBLE_EQ(a.days[i].walking_s, b.days[i].walking_s);
-    EXPECT_DOUBLE_EQ(a.days[i].standing_s, b.days[i].standing_s);
-    EXPECT_EQ(a.days[i].steps, b.days[i].steps);
-  }
-}
+test::stored_record read_store(const std::string& db_path) { return test::read_stored_record(db_path, start_t_s); }
 
 // Every stored episode after the first starts where the one before it ends, or later.
 void expect_no_overlap(const std::vector<core::episode>& eps) {
@@ -112,7 +77,7 @@ TEST(replay_timeline, a_replay_at_1x_and_at_100x_stores_the_same_record_to_the_s
   EXPECT_NEAR(a.episodes.back().end_t_s, start_t_s + 5, 1e-6);
   ASSERT_EQ(a.days.size(), 1u);
   EXPECT_NEAR(a.days.front().coverage_s, 5, 0.02);
-  expect_same_record(a, b);
+  test::expect_same_record(a, b);
 }
 
 TEST(replay_timeline, the_end_of_the_file_finishes_the_replay_and_closes_the_episode_in_progress) {
@@ -189,7 +154,7 @@ TEST(replay_timeline, a_second_replay_of_the_same_day_stores_nothing_twice_and_s
   EXPECT_NE(log.find(" warning: storage: not storing the episode 2026-12-06T08:00:00.00Z to "), std::string::npos)
       << log;
   EXPECT_NE(log.find("over time already in " + db_path), std::string::npos) << log;
-  expect_same_record(read_store(db_path), first);
+  test::expect_same_record(read_store(db_path), first);
 }
 
 TEST(replay_timeline, a_recording_with_a_bad_row_is_reported_and_its_good_part_stored_once) {

@@ -22,6 +22,17 @@ void put_foot(core::force_array& f, std::size_t first, double load_n, double pha
 
 }  // namespace
 
+core::recording scripted_recording(double seconds, const std::string& start_iso) {
+  const core::calibration cal;
+  core::recording rec;
+  rec.header.height_m = 1.70;
+  rec.header.has_state_column = false;
+  rec.header.start = start_iso;
+  for (std::uint64_t k = 0; k < static_cast<std::uint64_t>(seconds * 100); ++k)
+    rec.samples.push_back({static_cast<double>(k) * 0.01, cal.to_newtons(scripted_frame(k).adc), std::nullopt});
+  return rec;
+}
+
 core::raw_frame scripted_frame(std::uint64_t k) {
   const double t_s = static_cast<double>(k) * 0.01;
   const double cycle_s = 11;

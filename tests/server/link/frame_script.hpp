@@ -19,6 +19,10 @@ namespace insoled::test {
 // 2 s standing, 2 s off feet, repeated.
 core::raw_frame scripted_frame(std::uint64_t k);
 
+// `seconds` of the scripted day as a recording (forces from the default calibration, no state
+// column, height 1.70 m) whose header starts it at `start_iso` ("2026-12-06T08:00:00Z").
+core::recording scripted_recording(double seconds, const std::string& start_iso);
+
 struct wire_segment {
   std::string bytes;                       // what goes on the wire
   std::vector<core::raw_frame> delivered;  // the good frames in it, in order

@@ -228,8 +228,10 @@ core::model model_from(const json& j) {
                       " model file; this build reads version " + std::to_string(core::model_version));
   core::model m;
   m.group = text(field(j, "", "group"), "group");
-  if (m.group != "healthy" && m.group != "patient")
-    throw field_error("group: expected \"healthy\" or \"patient\", got " + json(m.group).dump());
+  // "mixed": what `insoled train` writes for recordings of both groups (e.g. a real folder of
+  // controls and patients, cross-validated by scripts/compare-mlp.py).
+  if (m.group != "healthy" && m.group != "patient" && m.group != "mixed")
+    throw field_error("group: expected \"healthy\", \"patient\" or \"mixed\", got " + json(m.group).dump());
   m.factors = factors_from(field(j, "", "factors"), "factors");
   const json& o = field(j, "", "off_feet");
   m.off_feet.standing_load_n =

@@ -109,40 +109,45 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
   double best_loss = std::numeric_limits<double>::infinity();
   std::size_t since_best = 0;
 
+  const auto batches_per_pass = static_cast<std::size_t>((x.cols() + batch - 1) / batch);
+  const std::size_t passes = std::max<std::size_t>(
+      1, (opt.min_batches_per_epoch + batches_per_pass - 1) / std::max<std::size_t>(batches_per_pass, 1));
   for (std::size_t epoch = 1; epoch <= opt.max_epochs; ++epoch) {
-    for (std::size_t k = order.size(); k > 1; --k)  // Fisher-Yates with our own generator
-      std::swap(order[k - 1], order[gen.next_u64() % k]);
-    for (Eigen::Index start = 0; start < x.cols(); start += batch) {
-      const Eigen::Index n = std::min(batch, x.cols() - start);
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const Eigen::Index c = order[static_cast<std::size_t>(start + k)];
-        xb.col(k) = x.col(c);
-        yb[k] = train_y[c];
-        wb[k] = train_y[c] > 0.5f ? w1 : w0;
+    for (std::size_t pass = 0; pass < passes; ++pass) {
+      for (std::size_t k = order.size(); k > 1; --k)  // Fisher-Yates with our own generator
+        std::swap(order[k - 1], order[gen.next_u64() % k]);
+      for (Eigen::Index start = 0; start < x.cols(); start += batch) {
+        const Eigen::Index n = std::min(batch, x.cols() - start);
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const Eigen::Index c = order[static_cast<std::size_t>(start + k)];
+          xb.col(k) = x.col(c);
+          yb[k] = train_y[c];
+          wb[k] = train_y[c] > 0.5f ? w1 : w0;
+        }
+        const auto xn = xb.leftCols(n);
+        const matrix h = ((p.w1 * xn).colwise() + p.b1).array().tanh().matrix();
+        const row z = (p.w2.transpose() * h).array() + p.b2;
+        row dz(n);  // d loss / d z of the mean weighted cross-entropy
+        float wsum = 0;
+        for (Eigen::Index k = 0; k < n; ++k) wsum += wb[k];
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const float prob = 1.0f / (1.0f + std::exp(-clamp_logit(z[k])));
+          dz[k] = wb[k] * (prob - yb[k]) / wsum;
+        }
+        const vector g_w2 = h * dz.transpose();
+        const float g_b2 = dz.sum();
+        const matrix dh = ((p.w2 * dz).array() * (1 - h.array().square())).matrix();
+        const matrix g_w1 = dh * xn.transpose();
+        const vector g_b1 = dh.rowwise().sum();
+        b1t *= 0.9f;
+        b2t *= 0.999f;
+        adam_step(p.w1, st.m.w1, st.v.w1, g_w1, lr, b1t, b2t);
+        adam_step(p.b1, st.m.b1, st.v.b1, g_b1, lr, b1t, b2t);
+        adam_step(p.w2, st.m.w2, st.v.w2, g_w2, lr, b1t, b2t);
+        mb2 = 0.9f * mb2 + 0.1f * g_b2;
+        vb2 = 0.999f * vb2 + 0.001f * g_b2 * g_b2;
+        p.b2 -= lr * (mb2 / (1 - b1t)) / (std::sqrt(vb2 / (1 - b2t)) + 1e-8f);
       }
-      const auto xn = xb.leftCols(n);
-      const matrix h = ((p.w1 * xn).colwise() + p.b1).array().tanh().matrix();
-      const row z = (p.w2.transpose() * h).array() + p.b2;
-      row dz(n);  // d loss / d z of the mean weighted cross-entropy
-      float wsum = 0;
-      for (Eigen::Index k = 0; k < n; ++k) wsum += wb[k];
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const float prob = 1.0f / (1.0f + std::exp(-clamp_logit(z[k])));
-        dz[k] = wb[k] * (prob - yb[k]) / wsum;
-      }
-      const vector g_w2 = h * dz.transpose();
-      const float g_b2 = dz.sum();
-      const matrix dh = ((p.w2 * dz).array() * (1 - h.array().square())).matrix();
-      const matrix g_w1 = dh * xn.transpose();
-      const vector g_b1 = dh.rowwise().sum();
-      b1t *= 0.9f;
-      b2t *= 0.999f;
-      adam_step(p.w1, st.m.w1, st.v.w1, g_w1, lr, b1t, b2t);
-      adam_step(p.b1, st.m.b1, st.v.b1, g_b1, lr, b1t, b2t);
-      adam_step(p.w2, st.m.w2, st.v.w2, g_w2, lr, b1t, b2t);
-      mb2 = 0.9f * mb2 + 0.1f * g_b2;
-      vb2 = 0.999f * vb2 + 0.001f * g_b2 * g_b2;
-      p.b2 -= lr * (mb2 / (1 - b1t)) / (std::sqrt(vb2 / (1 - b2t)) + 1e-8f);
     }
     result.epochs_run = epoch;
     if (vx.cols() == 0) continue;

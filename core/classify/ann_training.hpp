@@ -16,6 +16,12 @@ struct ann_training_options {
   std::size_t max_epochs = 25;  // passes over the training set
   std::size_t patience = 4;     // stop after this many epochs without a better validation loss
   std::size_t batch_size = 512;
+  // An epoch is at least this many mini-batches: a small training set (one real recording, some
+  // 1000 samples, 2 batches a pass) is passed over several times per epoch, in a new seeded
+  // order each time, so that its network is trained at all (with 2 batches per epoch, 25 epochs
+  // were 50 Adam steps, and the ANN said walking everywhere). Sets of 200 x batch_size samples or
+  // more (the default models: about a million) take one pass per epoch, as before.
+  std::size_t min_batches_per_epoch = 200;
   double learning_rate = 0.01;  // Adam step size; halved after each epoch without improvement
   bool balance_classes = true;  // weight each class by N / (2 N_c): the score is the mean of
                                 // the two per-state accuracies, not the overall share

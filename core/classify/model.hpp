@@ -51,7 +51,7 @@ struct training_provenance {
 };
 
 struct model {
-  std::string group;      // "healthy", "patient", or a wearer's name
+  std::string group;      // "healthy", "patient" or "mixed" (trained on both)
   factor_params factors;  // COP_W window, contact threshold, optional COP low-pass
   off_feet_params off_feet;
   tam_params tam;                    // eq. 14

@@ -20,6 +20,8 @@ site_array drag_sites(double u) {
 }
 // A pivot on the heel in a turn.
 constexpr site_array pivot_sites{0, 0.05, 0.1, 0.25, 0.6};
+// A flat sliding sole in a shuffled (Parkinsonian) turn: all five sites, the midfoot most (GaPt07).
+constexpr site_array slide_sites{0.15, 0.25, 0.15, 0.3, 0.15};
 
 // The vertical force of a stance has two humps (weight acceptance and push-off) around a
 // mid-stance valley. In the real gaitpdb-ga controls the total of both feet is about 1.04 times
@@ -134,7 +136,7 @@ site_array gait_model::plan_loads(foot_side f, double t, const site_array& stand
     const double next_hs = i + 1 < list.size() ? list[i + 1].heel_strike_s : s.foot_off_s + 0.5;
     const double u = std::clamp((t - s.foot_off_s) / (next_hs - s.foot_off_s), 0.0, 1.0);
     const double env = std::pow(std::sin(pi * u), 0.3) * (1 + 0.2 * std::sin(6 * pi * u + s.drag_load_n));
-    const site_array shape = s.pivot_on_heel ? pivot_sites : drag_sites(u);
+    const site_array shape = s.slide_flat ? slide_sites : s.pivot_on_heel ? pivot_sites : drag_sites(u);
     site_array out;
     for (std::size_t k = 0; k < sensors_per_foot; ++k) out[k] = shape[k] * s.drag_load_n * env * texture[k];
     return out;

@@ -22,8 +22,9 @@ void draw_drag(const wearer& w, foot_side f, bool first_step, stance_interval& s
 // Which steps of the bout belong to a turn. A turn (real gaitpdb-ga laps, one about every 25 s:
 // GaCo01 at 26.6-29.1 s) takes 3-5 short pivot steps; they cover about a third of a step length
 // each, so a bout with turns has more steps than its straight distance needs.
+// With wearer::shuffled_turns a turn takes 6-10 quick short steps instead (en-bloc turning).
 std::vector<bool> turning_steps(int straight_steps, double step_m, double distance_m, double turn_every_m, int& turns,
-                                seeded_rng& rng) {
+                                bool shuffled, seeded_rng& rng) {
   std::vector<bool> out(static_cast<std::size_t>(straight_steps), false);
   turns = 0;
   if (turn_every_m <= 0) return out;
@@ -31,7 +32,7 @@ std::vector<bool> turning_steps(int straight_steps, double step_m, double distan
   for (double d = turn_every_m; d < distance_m - 1.0; d += turn_every_m)
     at.push_back(static_cast<std::size_t>(std::clamp<long>(std::lround(d / step_m), 2, straight_steps - 1)));
   for (auto it = at.rbegin(); it != at.rend(); ++it) {
-    const int n = 3 + static_cast<int>(rng.uniform() * 3);
+    const int n = shuffled ? 6 + static_cast<int>(rng.uniform() * 5) : 3 + static_cast<int>(rng.uniform() * 3);
     out.insert(out.begin() + static_cast<std::ptrdiff_t>(*it), static_cast<std::size_t>(n), true);
     ++turns;
   }
@@ -69,7 +70,7 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
   const double step_m = w.step_length_m * rng.lognormal(1.0, 0.03) * std::sqrt(speed_scale);
   p.cycle_s = 2 * step_m / p.speed_mps;
   const int straight_steps = std::max(2, static_cast<int>(std::lround(distance_m / step_m)));
-  const auto turning = turning_steps(straight_steps, step_m, distance_m, turn_every_m, p.turns, rng);
+  const auto turning = turning_steps(straight_steps, step_m, distance_m, turn_every_m, p.turns, w.shuffled_turns, rng);
   p.steps = static_cast<int>(turning.size());
   const double T = p.cycle_s;
   for (std::size_t f = 0; f < 2; ++f) {
@@ -106,7 +107,9 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
     if (w.has_affected_side) share = next == w.affected ? w.affected_step_share : w.unaffected_step_share;
     drift = drift_rho * drift + std::sqrt(1 - drift_rho * drift_rho) * drift_sd * rng.normal();
     const bool turn_step = k + 1 < turning.size() && turning[k + 1];
-    t += share * T * std::exp(drift) * rng.lognormal(1.0, w.stride_cv) * (turn_step ? rng.uniform(1.0, 1.2) : 1.0);
+    // Turn steps take a little longer; shuffled (Parkinsonian) turn steps are quick and short.
+    const double turn_scale = !turn_step ? 1.0 : w.shuffled_turns ? rng.uniform(0.75, 1.0) : rng.uniform(1.0, 1.2);
+    t += share * T * std::exp(drift) * rng.lognormal(1.0, w.stride_cv) * turn_scale;
   }
   p.last_heel_strike_s = hs.back();
 
@@ -146,17 +149,26 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
       s.site_scale[site_toe] *= rng.uniform(0.5, 0.9);
       s.site_scale[site_met1] *= 1 + side;
       s.site_scale[site_met5] *= 1 - side;
+      if (w.shuffled_turns) s.load_scale *= rng.uniform(0.7, 0.9);  // real PD turn stances: lighter
     }
     // This foot lifts again only if it strikes again (k + 2 exists); the opposite foot's heel
     // strike k + 1 must come first, so the foot-off is at least a double support after it.
     if (k + 2 < hs.size()) {
-      const double swing = (1 - sf) * (hs[k + 2] - hs[k]);
+      double swing = (1 - sf) * (hs[k + 2] - hs[k]);
+      // A shuffled turn step barely lifts the foot: a very short swing, a long double support.
+      if (s.turning && w.shuffled_turns) swing = std::min(swing, rng.uniform(0.1, 0.25));
       s.foot_off_s = std::max(hs[k + 2] - swing, hs[k + 1] + 0.04);
       // The roll-over follows this stride's own timing (the pace drifts), so the foot is still
       // loaded until it lifts.
       s.stance_s = s.foot_off_s - s.heel_strike_s;
       draw_drag(w, f, false, s, rng);
-      if (s.turning && !s.dragged_after && rng.chance(0.6)) {
+      if (s.turning && w.shuffled_turns && rng.chance(0.7)) {
+        // The Parkinsonian turn's "swing" foot often slides flat (real GaPt07 50.2-50.6 s: 6-14 N
+        // spread over the sole for half a second while the other foot carries the weight).
+        s.dragged_after = true;
+        s.slide_flat = true;
+        s.drag_load_n = w.standing_load_n * rng.uniform(0.05, 0.2);
+      } else if (s.turning && !s.dragged_after && rng.chance(0.6)) {
         // In a turn the swing foot often keeps a light contact while it pivots (real turns:
         // 1-6 N on the heel or the forefoot of the "swing" foot).
         s.dragged_after = true;
@@ -187,13 +199,22 @@ walk_plan make_walk_plan(const wearer& w, double distance_m, double speed_scale,
         p.warps.empty() ? -inf : p.warps.back().plan_s + p.warps.back().duration_s * p.warps.back().rate;
     if (hs[k] <= last_end) continue;
     time_warp wp;
-    if (patient && rng.chance(w.hesitations_per_step)) {
+    const double hesitation_chance = w.hesitations_per_step * (w.shuffled_turns && s.turning ? 3 : 1);
+    if (patient && rng.chance(hesitation_chance)) {
       wp.hesitation = true;
       wp.plan_s = hs[k] + 0.3 * ds;
       wp.rate = rng.uniform(0.03, 0.1);
-      wp.duration_s = std::min(rng.uniform(0.4, 1.0), 0.4 * ds / wp.rate);
-      wp.sway_period_s = rng.uniform(0.35, 0.7);
-      wp.sway_share = rng.uniform(0.1, 0.3);
+      if (w.shuffled_turns) {
+        // Freezing-like stepping in place (real GaPt03 63.1-64.2 s: each foot in turn unloads to
+        // a few newtons and reloads, about once a second, for over a second).
+        wp.duration_s = std::min(rng.uniform(0.8, 1.6), 0.4 * ds / wp.rate);
+        wp.sway_period_s = rng.uniform(0.7, 1.4);
+        wp.sway_share = rng.uniform(0.6, 0.9);
+      } else {
+        wp.duration_s = std::min(rng.uniform(0.4, 1.0), 0.4 * ds / wp.rate);
+        wp.sway_period_s = rng.uniform(0.35, 0.7);
+        wp.sway_share = rng.uniform(0.1, 0.3);
+      }
       ++p.hesitations;
     } else if (s.turning) {
       wp.plan_s = hs[k] + 0.1 * ds;

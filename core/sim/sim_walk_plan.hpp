@@ -30,7 +30,8 @@ struct stance_interval {
   bool dragged_after = false;
   double drag_load_n = 0;
   bool pivot_on_heel = false;
-  bool turning = false;  // a step of a turn (shorter, pivoting, COP rotated)
+  bool slide_flat = false;  // ... or the whole sole sliding flat (wearer::shuffled_turns)
+  bool turning = false;     // a step of a turn (shorter, pivoting, COP rotated)
 };
 
 // A stretch of real time in which the plan runs at `rate` (< 1): a slowed weight transfer in a

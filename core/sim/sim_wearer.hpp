@@ -93,6 +93,14 @@ struct wearer {
   // Hesitations (patients only): chance per step of a freezing-like stop of 0.4-1 s in double
   // support, the weight shifting between the feet while the trunk keeps moving.
   double hesitations_per_step = 0;
+  // Parkinsonian turning and freezing (a setting, off by default; `simulate trials --pd-turns`,
+  // issue 13 part 3; docs/simulator.md): turns of 6-10 quick short steps with very short swings
+  // (0.1-0.25 s) and long double support, the swing foot often sliding flat on the floor (5-20 %
+  // of the standing load spread over the sole), lighter stances; and freezing-like stepping in
+  // place (0.8-1.6 s, the weight rocking from foot to foot at 0.7-1.4 Hz until one foot nearly
+  // unloads), three times as often on a turn's steps. What the default patient model called
+  // standing in real Parkinsonian walking (gaitpdb-ga GaPt03-07: turns and hesitations).
+  bool shuffled_turns = false;
 
   double cadence_steps_min() const { return 60.0 * speed_mps / step_length_m; }
   double cycle_s() const { return 2.0 * step_length_m / speed_mps; }

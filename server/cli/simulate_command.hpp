@@ -19,6 +19,7 @@ struct simulate_common {
   std::string insole = "clean";              // clean | noisy
   std::string patient_type = "hemiparetic";  // hemiparetic | parkinsonian | mixed (patients only)
   double initiation_dip = 0;                 // measurement_params::initiation_dip_share (0 = off)
+  bool pd_turns = false;                     // wearer::shuffled_turns for every simulated wearer
   core::patient_type sim_patient_type() const {
     return patient_type == "parkinsonian" ? core::patient_type::parkinsonian
            : patient_type == "mixed"      ? core::patient_type::mixed

@@ -31,6 +31,7 @@ int run_day(const day_options& o) {
   const bool pd = o.common.group == "patient" && kind == core::patient_type::parkinsonian;
   auto w =
       core::make_wearer(o.common.sim_group(), o.common.group == "patient" ? (pd ? "D01" : "P01") : "H01", rng, kind);
+  w.shuffled_turns = o.common.pd_turns;
   const auto limit = static_cast<std::uint64_t>(std::llround(o.hours * 3600 * 100));
   core::simulator sim(w, core::make_day_source(w), o.common.measurement(), o.common.seed, 100, limit);
 

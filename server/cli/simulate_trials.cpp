@@ -20,7 +20,8 @@ struct trials_options {
 
 int run_trials(const trials_options& o) {
   std::filesystem::create_directories(o.out_dir);
-  const auto cohort = core::make_cohort(o.common.sim_group(), o.subjects, o.common.seed, o.common.sim_patient_type());
+  auto cohort = core::make_cohort(o.common.sim_group(), o.subjects, o.common.seed, o.common.sim_patient_type());
+  for (auto& w : cohort) w.shuffled_turns = o.common.pd_turns;
   const auto m = o.common.measurement();
   std::size_t samples = 0;
   for (const auto& w : cohort) {

@@ -37,7 +37,10 @@ int run_train(train_args& a) {
     }
   if (standing == 0 || walking == 0)
     throw std::runtime_error("the recordings need samples labelled standing (0) and walking (1)");
-  if (recs.size() < 3) throw std::runtime_error("need at least 3 recordings to split into train, validation and test");
+  // With --test-fraction 0 (cross-validation, the test set held out by the caller) two will do.
+  if (a.opt.test_fraction > 0 && recs.size() < 3)
+    throw std::runtime_error("need at least 3 recordings to split into train, validation and test");
+  if (recs.size() < 2) throw std::runtime_error("need at least 2 recordings to split into train and validation");
   if (a.cop_w_lowpass_hz) {
     a.opt.cop_w_factors = a.opt.factors;
     a.opt.cop_w_factors->lowpass_hz = *a.cop_w_lowpass_hz;

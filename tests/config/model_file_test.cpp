@@ -227,7 +227,7 @@ TEST(model_file, every_field_out_of_range_or_of_an_unknown_name_is_refused_with_
       "m.json: post_filters.ann.min_duration_samples: expected a whole number between 1 and 1000, got 1000000000");
   EXPECT_EQ(with([](auto& k) { k["ann"]["inputs"] = {"x"}; }).rfind("m.json: ann.inputs: expected [\"", 0), 0u);
   EXPECT_EQ(with([](auto& k) { k["group"] = "alien"; }),
-            "m.json: group: expected \"healthy\" or \"patient\", got \"alien\"");
+            "m.json: group: expected \"healthy\", \"patient\" or \"mixed\", got \"alien\"");
   EXPECT_EQ(with([](auto& k) { k["cop_w"]["threshold_deg_s"] = 1e9; }),
             "m.json: cop_w.threshold_deg_s: expected a number between 0 and 100000, got 1000000000.0");
 }

@@ -8,5 +8,5 @@ insoled_add_test(cli_tests
     simulate_command_test.cpp
     summarize_command_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
-  LIBS insoled_signal insoled_wire insoled_recording nlohmann_json::nlohmann_json)
+  LIBS insoled_signal insoled_wire insoled_recording insoled_config nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests insoled)

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "config/model_file.hpp"
 #include "core/recording/recording_reader.hpp"
 #include "core/signal/factors.hpp"
 #include "tests/support/process.hpp"
@@ -102,4 +103,33 @@ TEST(factors_command, bad_options_are_usage_errors) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
+}
+
+TEST(factors_command, with_a_model_prints_the_factors_its_ann_reads_swing_zero_included) {
+  test::temp_dir dir;
+  // A walk with a 1 N preload on every sensor: the swing zero of the shipped model takes it off.
+  std::string body = header;
+  for (int k = 0; k < 600; ++k) {
+    body += std::to_string(k / 100) + "." + (k % 100 < 10 ? "0" : "") + std::to_string(k % 100);
+    const bool left_swing = (k / 50) % 2 == 0;
+    for (int i = 0; i < 10; ++i) body += "," + std::to_string(((i < 5) == left_swing ? 0 : 8 + (k + i) % 5) + 1) + ".0";
+    body += ",1\n";
+  }
+  const auto path = dir.write("rec.csv", body);
+  const std::string model = std::string(INSOLED_SOURCE_DIR) + "/models/healthy.json";
+  const auto r = run_insoled({"factors", path, "--model", model});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string first;
+  const auto rows = parse_csv(r.out, first);
+  const auto m = config::load_model(model);
+  ASSERT_GT(m.factors.swing_zero_ratio, 0) << "the shipped model learns the swing zero";
+  const auto rec = core::read_recording(path);
+  const auto expected = core::compute_factors(rec, m.factors);
+  const auto plain = core::compute_factors(rec, core::factor_params{});
+  ASSERT_EQ(rows.size(), expected.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(rows[i][1], expected[i].grf_n) << "row " << i;
+  EXPECT_LT(rows.back()[1], plain.back().grf_n - 5) << "the learnt preload is taken off the GRF";
+
+  const auto both = run_insoled({"factors", path, "--model", model, "--window", "5"});
+  EXPECT_EQ(both.exit_code, 2) << "--model excludes the factor options";
 }

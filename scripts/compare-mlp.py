@@ -19,7 +19,7 @@ unfiltered), i.e. the project's own evaluation; the MLP here, by the same rule.
 
 Debian's python3-sklearn is installed with apt-get when missing (only this script needs it).
   usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR]
-Prints a markdown table (docs/classifiers.md, "Issue 13 part 2"). About 10-20 min of CPU.
+Prints a markdown table (docs/classifiers.md, "Issue 13 part 2"). About 25 minutes on the shared 2-core machine.
 """
 import argparse
 import glob

@@ -28,9 +28,10 @@ void add_simulate_common_options(CLI::App& app, simulate_common& c) {
                  "dips to about this share of quiet standing (e.g. 0.4; 0 = off)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  app.add_flag("--pd-turns", c.pd_turns,
-               "Parkinsonian turning and freezing: turns of 6-10 quick shuffled steps with very short swings and "
-               "a sliding foot, and freezing-like stepping in place (patients; trials and day: docs/simulator.md)");
+  app.add_flag(
+      "--pd-turns", c.pd_turns,
+      "Parkinsonian turning and freezing: turns of 6-10 quick shuffled steps with very short swings and "
+      "a sliding foot, and freezing-like stepping in place (trials and day; stream: ignored; docs/simulator.md)");
 }
 
 void add_simulate_command(CLI::App& app, command_registry& out) {

@@ -24,7 +24,7 @@ building=yes
 source "$root/scripts/fuzz-configure.sh"
 case "$which" in
   quick) targets=("${quick_fuzz_targets[@]}") ;;
-  all) targets=("${quick_fuzz_targets[@]}" records http) ;;
+  all) targets=("${quick_fuzz_targets[@]}" "${server_fuzz_targets[@]}") ;;
   *) targets=("$which") ;;
 esac
 [ "$building" = yes ] && cmake --build "$build" --target "${targets[@]/#/fuzz_}" -j2

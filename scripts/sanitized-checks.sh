@@ -2,13 +2,16 @@
 # The suite's sanitizer and fuzzing part (RELIABILITY.md), as CI runs it after the ordinary tests:
 # one clang build in build-fuzz/ with every library under AddressSanitizer, UndefinedBehavior-
 # Sanitizer and libFuzzer's coverage (INSOLED_FUZZ=ON), then
-#   1. the test programs of what reads input and keeps the record (the wire and recording parsers,
-#      the episode builder and time zones, the configuration and model files, the store and its
-#      writer thread) under the sanitizers: any report fails;
-#   2. each quick fuzz target (tests/fuzz/README.md) for SECONDS (default 15) from its corpus.
-# Not in it, to fit CI's budget on two cores: the numeric core (classify, sim, signal, insole) and
-# the server's and hub's tests (a second instrumented build of Beast's code). RELIABILITY.md says
-# how to run them all: scripts/test.sh --sanitize.
+#   1. the test programs of what reads input, keeps the record and serves it (the wire and
+#      recording parsers, the episode builder and time zones, the configuration and model files,
+#      the store and its writer thread, the HTTP server and the WebSocket stream, `insoled run` as
+#      a process, instrumented, and the clinic hub on a real PostgreSQL) under the sanitizers: any
+#      report fails;
+#   2. every fuzz target (tests/fuzz/README.md), the uplink's ingest and the HTTP server's
+#      included, for SECONDS (default 15) from its corpus.
+# Not in it, to fit CI's budget on two cores: the numeric core (classify, sim, signal, insole),
+# the link's and the uplink's and the CLI's test programs. RELIABILITY.md says how to run them all:
+# scripts/test.sh --sanitize.
 #
 #   scripts/sanitized-checks.sh [SECONDS]
 set -euo pipefail
@@ -18,9 +21,11 @@ seconds="${1:-15}"
 build="${INSOLED_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 export INSOLED_FUZZ_BUILD_DIR="$build"
 source "$root/scripts/fuzz-configure.sh"
-programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests)
-# One build of both, so that the two cores stay busy to the end.
-cmake --build "$build" --target "${programs[@]}" "${quick_fuzz_targets[@]/#/fuzz_}" -j2
+programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests http_tests
+  daemon_tests hub_tests)
+targets=("${quick_fuzz_targets[@]}" "${server_fuzz_targets[@]}")
+# One build of all, so that the two cores stay busy to the end.
+cmake --build "$build" --target "${programs[@]}" insoled "${targets[@]/#/fuzz_}" -j2
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 failed=()
@@ -35,7 +40,7 @@ for p in "${programs[@]}"; do
     failed+=("$p")
   fi
 done
-INSOLED_FUZZ_NO_BUILD=1 "$root/scripts/fuzz.sh" quick "$seconds" || failed+=(fuzzing)
+INSOLED_FUZZ_NO_BUILD=1 "$root/scripts/fuzz.sh" all "$seconds" || failed+=(fuzzing)
 if [ ${#failed[@]} -gt 0 ]; then
   echo "sanitized checks failed: ${failed[*]}" >&2
   exit 1

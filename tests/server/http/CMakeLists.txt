@@ -16,3 +16,8 @@ insoled_add_test(http_tests
   LIBS insoled_http)
 add_dependencies(http_tests insoled)
 target_compile_definitions(http_tests PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
+# HTTP abuse against a real `insoled run` (slow-loris, floods, oversized headers, invalid WebSocket
+# frames, brute force, forged credentials): every request of a legitimate client is answered.
+add_test(NAME http_abuse COMMAND python3 ${PROJECT_SOURCE_DIR}/bench/server/http_abuse.py
+         --insoled $<TARGET_FILE:insoled> --phase-s 2 --strict)
+set_tests_properties(http_abuse PROPERTIES TIMEOUT 180)

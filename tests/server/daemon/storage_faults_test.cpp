@@ -25,6 +25,7 @@
 
 #include "core/recording/recording_writer.hpp"
 #include "db/episode_store.hpp"
+#include "tests/server/daemon/running_daemon.hpp"
 #include "tests/server/daemon/stored_record.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/server/link/frame_script.hpp"
@@ -39,8 +40,6 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* password = "storage-fault-password-1";
-
 // Root, in a mount namespace of this process's own (mounts made here are seen by its children and
 // vanish with it); "" when done, else why not.
 std::string private_mounts() {
@@ -51,47 +50,21 @@ std::string private_mounts() {
   return {};
 }
 
-// An admin "ops" in the database at `db_path` (created), with an API token: the token.
-std::string make_token(const std::string& db_path) {
-  const auto add = test::run_insoled(
-      {"user", "add", "ops", "--role", "admin", "--set", "storage.database=" + db_path}, std::string(password) + "\n",
-      60s);
-  EXPECT_EQ(add.exit_code, 0) << add.err;
-  const auto token =
-      test::run_insoled({"token", "create", "--user", "ops", "--set", "storage.database=" + db_path}, {}, 60s);
-  EXPECT_EQ(token.exit_code, 0) << token.err;
-  return test::last_line(token.out);
-}
-
 // The scripted day (3 s standing, 4 s walking, 2 s standing, 2 s off feet, ...) replayed at `speed`
 // into `db_path`, with the server on a free port; `before`: a command that runs insoled.
 std::vector<std::string> daemon_args(const std::string& rec, const std::string& db_path, double speed,
                                      std::vector<std::string> before = {}) {
   auto argv = test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set",
-                                  "source.path=" + rec, "--set", "source.replay_speed=" + std::to_string(speed), "--set",
-                                  "storage.database=" + db_path, "--set", "summaries.valid_min_coverage_h=0"});
+                                  "source.path=" + rec, "--set", "source.replay_speed=" + std::to_string(speed),
+                                  "--set", "storage.database=" + db_path, "--set", "summaries.valid_min_coverage_h=0"});
   before.insert(before.end(), argv.begin(), argv.end());
   return before;
-}
-
-std::uint16_t port_of(test::child_process& daemon) {
-  EXPECT_TRUE(daemon.wait_for_stderr("dashboard at http://127.0.0.1:", 60s)) << daemon.err();
-  std::smatch m;
-  static const std::regex re("dashboard at http://127\\.0\\.0\\.1:([0-9]+)/");
-  const std::string err = daemon.err();
-  return std::regex_search(err, m, re) ? static_cast<std::uint16_t>(std::stoi(m[1])) : 0;
 }
 
 json storage_of(std::uint16_t port, const std::string& token, const std::string& wearer) {
   const auto r = test::get(port, "/api/v1/wearers/" + wearer + "/status", token);
   EXPECT_EQ(r.status, 200u) << r.body;
   return r.status == 200 ? json::parse(r.body).at("storage") : json::object();
-}
-
-std::string wearer_of(std::uint16_t port, const std::string& token) {
-  const auto r = test::get(port, "/api/v1/wearers", token);
-  EXPECT_EQ(r.status, 200u) << r.body;
-  return r.status == 200 ? json::parse(r.body).at("wearers").at(0).at("id").get<std::string>() : std::string();
 }
 
 std::size_t count_of(const std::string& text, const std::string& needle) {
@@ -115,9 +88,7 @@ replay_case make_replay(const test::temp_dir& dir) {
   core::write_recording(c.rec, test::scripted_recording(replay_s, replay_start));
   const auto ref_db = dir.file("reference.sqlite");
   test::child_process ref(daemon_args(c.rec, ref_db, 100));
-  EXPECT_TRUE(ref.wait_for_stderr("link: finished", 60s)) << ref.err();
-  ref.signal(SIGINT);
-  EXPECT_EQ(ref.wait(30s), 0) << ref.err();
+  test::finish_replay(ref);
   c.reference = test::read_stored_record(ref_db, replay_start_t_s);
   EXPECT_GT(c.reference.episodes.size(), 50u);
   return c;
@@ -125,9 +96,7 @@ replay_case make_replay(const test::temp_dir& dir) {
 
 // The faulted run to the end of its replay and its stop; then its record against the reference.
 void finish_and_compare(test::child_process& daemon, const std::string& db_path, const replay_case& c) {
-  ASSERT_TRUE(daemon.wait_for_stderr("link: finished", 90s)) << daemon.err();
-  daemon.signal(SIGINT);
-  ASSERT_EQ(daemon.wait(30s), 0) << daemon.err();
+  test::finish_replay(daemon);
   {
     db::store_options o;
     o.read_only = true;
@@ -136,6 +105,23 @@ void finish_and_compare(test::child_process& daemon, const std::string& db_path,
   }
   test::expect_same_record(test::read_stored_record(db_path, replay_start_t_s), c.reference);
 }
+
+// A daemon replaying `c` into `db_path` (`before`: a command that runs it), its server's port, its
+// wearer, once it has committed a few items.
+struct started {
+  test::child_process daemon;
+  std::uint16_t port = 0;
+  std::string wearer;
+  started(const replay_case& c, const std::string& db_path, const std::string& token,
+          std::vector<std::string> before = {})
+      : daemon(daemon_args(c.rec, db_path, 20, std::move(before))) {
+    port = test::dashboard_port(daemon);
+    if (port == 0) return;
+    wearer = test::first_wearer(port, token);
+    EXPECT_TRUE(test::eventually([&] { return storage_of(port, token, wearer).value("committed", 0) > 10; }, 60s, 50ms))
+        << daemon.err();
+  }
+};
 
 // Waits until the running daemon's storage reads `state` and has made at least `attempts` failed
 // attempts so far.
@@ -158,14 +144,14 @@ TEST(storage_faults, a_full_file_system_is_said_once_and_every_kept_item_is_writ
   ASSERT_EQ(::mkdir(fs.c_str(), 0700), 0);
   ASSERT_EQ(::mount("tmpfs", fs.c_str(), "tmpfs", 0, "size=8m"), 0) << std::strerror(errno);
   const auto db_path = fs + "/home.sqlite";
-  const auto token = make_token(db_path);
+  const auto token = test::make_admin_token(db_path);
   const auto replay = make_replay(dir);
 
-  test::child_process daemon(daemon_args(replay.rec, db_path, 20));
-  const auto port = port_of(daemon);
-  ASSERT_NE(port, 0);
-  const auto wearer = wearer_of(port, token);
-  ASSERT_TRUE(test::eventually([&] { return storage_of(port, token, wearer).value("committed", 0) > 10; }, 60s, 50ms));
+  started run(replay, db_path, token);
+  ASSERT_NE(run.port, 0);
+  auto& daemon = run.daemon;
+  const auto port = run.port;
+  const auto& wearer = run.wearer;
 
   // Every free byte taken by another file: the next transaction meets ENOSPC.
   const auto filler = fs + "/filler";
@@ -202,16 +188,16 @@ TEST(storage_faults, a_database_read_only_at_the_start_is_refused_in_one_line_an
   const auto home = dir.file("home");
   ASSERT_EQ(::mkdir(home.c_str(), 0755), 0);
   const auto db_path = home + "/home.sqlite";
-  make_token(db_path);
+  test::make_admin_token(db_path);
   ASSERT_EQ(::chmod(dir.path().c_str(), 0755), 0);
   ASSERT_EQ(::chown(home.c_str(), 65534, 65534), 0);
   ASSERT_EQ(::chown(db_path.c_str(), 65534, 65534), 0);
   ASSERT_EQ(::chmod(db_path.c_str(), 0444), 0);
   const auto before = test::run_process({"/usr/bin/sha256sum", db_path}).out;
-  const auto r = test::run_process({"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups",
-                                    test::insoled_argv({})[0], "run", "--set", "http.port=0", "--set",
-                                    "storage.database=" + db_path},
-                                   {}, 60s);
+  const auto r = test::run_process(
+      {"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", test::insoled_argv({})[0], "run",
+       "--set", "http.port=0", "--set", "storage.database=" + db_path},
+      {}, 60s);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(r.err, "insoled run: cannot open or create storage.database: exec (" + db_path +
                        "): attempt to write a readonly database\n");
@@ -221,13 +207,13 @@ TEST(storage_faults, a_database_read_only_at_the_start_is_refused_in_one_line_an
 TEST(storage_faults, a_database_locked_by_another_writer_is_said_once_reads_go_on_and_the_daemon_catches_up) {
   test::temp_dir dir;
   const auto db_path = dir.file("home.sqlite");
-  const auto token = make_token(db_path);
+  const auto token = test::make_admin_token(db_path);
   const auto replay = make_replay(dir);
-  test::child_process daemon(daemon_args(replay.rec, db_path, 20));
-  const auto port = port_of(daemon);
-  ASSERT_NE(port, 0);
-  const auto wearer = wearer_of(port, token);
-  ASSERT_TRUE(test::eventually([&] { return storage_of(port, token, wearer).value("committed", 0) > 10; }, 60s, 50ms));
+  started run(replay, db_path, token);
+  ASSERT_NE(run.port, 0);
+  auto& daemon = run.daemon;
+  const auto port = run.port;
+  const auto& wearer = run.wearer;
 
   // Another program (a backup, the sqlite3 shell) holds the write lock.
   sqlite3* holder = nullptr;

@@ -23,7 +23,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 programs=(link_tests db_tests http_tests uplink_tests daemon_tests)
 cmake --build "$build" --target "${programs[@]}" insoled -j2
-export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1"
+export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=$root/tests/tsan-suppressions.txt"
 failed=()
 for p in "${programs[@]}"; do
   exe="$(find "$build/tests" -type f -name "$p" -perm -u+x | head -1)"

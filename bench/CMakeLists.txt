@@ -17,6 +17,7 @@ insoled_add_benchmark(bench_core
     core/recording/recording_bench_data.cpp
     core/recording/recording_reader_bench.cpp
     core/signal/factors_bench.cpp
+    core/signal/sensor_fault_guard_bench.cpp
     core/sim/simulator_bench.cpp
     core/wire/frame_parser_bench.cpp
   LIBS insoled_config insoled_sim insoled_classify)

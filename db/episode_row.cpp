@@ -14,7 +14,8 @@ void bind_episode(statement& st, const core::episode& e) {
       .bind(4, std::int64_t{e.steps})
       .bind(5, std::string_view(e.classifier))
       .bind(6, e.mean_confidence)
-      .bind(7, e.gap_s);
+      .bind(7, e.gap_s)
+      .bind(8, std::int64_t{e.faulty_sensors});
 }
 
 core::episode read_episode(const statement& st) {
@@ -26,6 +27,8 @@ core::episode read_episode(const statement& st) {
   e.classifier = st.column_text(4);
   e.mean_confidence = st.column_double(5);
   e.gap_s = st.column_double(6);
+  // Only the ten sensors' bits: a damaged value cannot name a sensor that does not exist.
+  e.faulty_sensors = static_cast<std::uint16_t>(st.column_int64(7) & ((1 << core::sensor_count) - 1));
   return e;
 }
 

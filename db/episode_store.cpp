@@ -41,11 +41,11 @@ std::string overlap_sql(const std::string& table) {
 
 struct episode_store::statements {
   explicit statements(connection& db)
-      : insert_episode(db, sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8)")),
+      : insert_episode(db, sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)")),
         clear_checkpoint(db, "DELETE FROM in_progress WHERE start_t_s <= ?1"),
         put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ",
                                ") "
-                               "SELECT 1,?1,?2,?3,?4,?5,?6,?7 WHERE NOT EXISTS "
+                               "SELECT 1,?1,?2,?3,?4,?5,?6,?7,?8 WHERE NOT EXISTS "
                                "(SELECT 1 FROM episodes WHERE start_t_s >= ?2) AND NOT EXISTS "
                                "(SELECT 1 FROM (SELECT end_t_s FROM episodes WHERE start_t_s < ?2 "
                                "ORDER BY start_t_s DESC LIMIT 1) WHERE end_t_s > ?2 + 1e-6)")),
@@ -92,7 +92,7 @@ void episode_store::recover() {
   open->cut_short = true;
   transaction tx(db_);
   bind_episode(st_->insert_episode, *open);
-  st_->insert_episode.bind(8, 1).step();
+  st_->insert_episode.bind(9, 1).step();
   st_->insert_episode.reset();
   db_.exec("DELETE FROM in_progress");
   tx.commit();
@@ -139,7 +139,7 @@ write_outcome episode_store::write(std::span<const store_item> items) {
         continue;
       }
       bind_episode(st_->insert_episode, *e);
-      st_->insert_episode.bind(8, e->cut_short ? 1 : 0);
+      st_->insert_episode.bind(9, e->cut_short ? 1 : 0);
       st_->insert_episode.run();
       st_->clear_checkpoint.bind(1, e->start_t_s + 1e-6);
       st_->clear_checkpoint.run();
@@ -177,7 +177,7 @@ std::vector<core::episode> episode_store::episodes_between(double t0, double t1)
   std::vector<core::episode> out;
   while (st.step()) {
     out.push_back(read_episode(st));
-    out.back().cut_short = st.column_int64(7) != 0;
+    out.back().cut_short = st.column_int64(detail::episode_column_count) != 0;
   }
   return out;
 }

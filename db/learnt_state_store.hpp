@@ -1,7 +1,7 @@
 #pragma once
-// The learnt_state table (schema.hpp, version 6 on this branch; 7 once the outbox table is
-// merged before it): what the daemon's pipeline has learnt about the wearer and their insole
-// (core::wearer_learnt: the off-feet rule's standing load, the swing zeros), kept so that a
+// The learnt_state table (schema.hpp, version 7; sensor_faults since 8): what the daemon's
+// pipeline has learnt about the wearer and their insole (core::wearer_learnt: the off-feet rule's
+// standing load, the swing zeros, the sensor faults and since when), kept so that a
 // restart or a crash does not learn it again from scratch. One row, tagged with the identity of
 // the configuration it was learnt under (the wearer and the insole); a row of another identity
 // is never restored.
@@ -17,7 +17,7 @@ namespace insoled::db {
 class connection;
 
 // What is stored under `identity`, or nullopt when the file holds nothing or another identity's.
-// A row that cannot be read as a state (damaged BLOBs) is nullopt too. REQUIRES: schema >= 6.
+// A row that cannot be read as a state (damaged BLOBs) is nullopt too. REQUIRES: schema >= 8.
 // Throws sqlite_error.
 std::optional<core::wearer_learnt> load_learnt_state(connection& db, std::string_view identity);
 

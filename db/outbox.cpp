@@ -52,7 +52,7 @@ std::vector<outbox_entry> read_outbox(connection& db, std::size_t limit) {
       episode.bind(1, rows.column_double(3));
       if (episode.step()) {
         auto ep = detail::read_episode(episode);
-        ep.cut_short = episode.column_int64(7) != 0;
+        ep.cut_short = episode.column_int64(detail::episode_column_count) != 0;
         e.item = std::move(ep);
       }
     } else if (kind == 1) {

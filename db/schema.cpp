@@ -180,6 +180,14 @@ CREATE TABLE learnt_state (
   swing_zero_n BLOB
 );
 )sql",
+    // 8: data quality: the sensors with a fault declared (core/signal/sensor_faults.hpp) during an
+    // episode, bit k for sensor k (0: all sound; every older row is 0, from before detection); and
+    // the detector's state kept across a restart (db/learnt_state_store.hpp), NULL when none saved.
+    R"sql(
+ALTER TABLE episodes ADD COLUMN faulty_sensors INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE in_progress ADD COLUMN faulty_sensors INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE learnt_state ADD COLUMN sensor_faults BLOB;
+)sql",
 };
 
 }  // namespace

@@ -9,12 +9,13 @@
 //   5: users, api_tokens, sessions, access_log (the clinicians' logins, server/auth/)
 //   6: outbox and its triggers on episodes, gaps, daily_summaries (the uplink, db/outbox.hpp)
 //   7: learnt_state (what the pipeline learnt about the wearer and insole, db/learnt_state_store.hpp)
+//   8: episodes.faulty_sensors, in_progress.faulty_sensors (data quality), learnt_state.sensor_faults
 
 namespace insoled::db {
 
 class connection;
 
-inline constexpr int schema_version = 7;
+inline constexpr int schema_version = 8;
 
 // Brings the file to `target` (default: the latest), each step in its own transaction, which
 // reads the version again under the write lock (so connections that migrate the same file at

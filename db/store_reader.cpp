@@ -33,7 +33,7 @@ std::vector<core::episode> store_reader::episodes(const episode_page_query& q) {
   std::vector<core::episode> out;
   while (st.step()) {
     out.push_back(detail::read_episode(st));
-    out.back().cut_short = st.column_int64(7) != 0;
+    out.back().cut_short = st.column_int64(detail::episode_column_count) != 0;
   }
   return out;
 }

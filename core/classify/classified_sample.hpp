@@ -1,6 +1,8 @@
 #pragma once
 // One classified sample, the input of the episode builder (METHOD.md section 5).
 
+#include <cstdint>
+
 #include "core/recording/recording.hpp"
 
 namespace insoled::core {
@@ -15,6 +17,7 @@ struct classified_sample {
   double grf_r_n = 0;          // right foot's force sum GRF_R
   double grf_th_l_n = 0;       // left foot's GRF_TH (METHOD.md eq. 14); <= 0: no step detection
   double grf_th_r_n = 0;       // right foot's GRF_TH
+  std::uint16_t faulty_sensors = 0;  // bit k: sensor k had a fault declared (core/signal/sensor_faults.hpp)
 };
 
 }  // namespace insoled::core

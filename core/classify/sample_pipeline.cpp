@@ -5,6 +5,17 @@
 
 namespace insoled::core {
 
+namespace {
+
+// Per sensor, the force its ADC's full scale (4094, PROTOCOL.md section 4) reads as.
+force_array full_scale_of(const calibration& cal) {
+  force_array out{};
+  for (std::size_t k = 0; k < sensor_count; ++k) out[k] = cal.to_newtons(k, 4094);
+  return out;
+}
+
+}  // namespace
+
 sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
                                  const factor_params& factors, std::unique_ptr<classifier> decide,
                                  const tam_params& steps, run_bridge bridge)
@@ -12,7 +23,8 @@ sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& 
       factors_(geometry, fs_hz, factors),
       classifier_(std::move(decide)),
       steps_(steps),
-      bridge_(std::move(bridge)) {
+      bridge_(std::move(bridge)),
+      fault_guard_(full_scale_of(cal), fs_hz) {
   assert(classifier_);
 }
 
@@ -29,10 +41,21 @@ std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array&
     bridge_.finish();
     release();
     classifier_->reset();
+    fault_guard_.reset();
+  }
+  force_array guarded_n = force_n;
+  if (fault_guard_.apply(guarded_n)) {
+    const auto& now = fault_guard_.faults();
+    for (std::size_t k = 0; k < sensor_count; ++k)
+      if (now[k] != fault_state_.fault[k]) {
+        fault_state_.fault[k] = now[k];
+        fault_state_.since_t_s[k] = now[k] == sensor_fault::none ? 0.0 : t_s;
+      }
   }
   pipeline_sample current;
+  current.sensor_faults = fault_state_;
   current.force_n = force_n;
-  current.factors = factors_.push(current.force_n, gap);
+  current.factors = factors_.push(guarded_n, gap);
   const classification c = classifier_->classify(current.factors);
   current.walking_probability = c.walking_probability;
 
@@ -44,6 +67,7 @@ std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array&
   s.grf_r_n = current.factors.grf_r_n;
   s.grf_th_l_n = steps_.left_th_n;
   s.grf_th_r_n = steps_.right_th_n;
+  s.faulty_sensors = faulty_mask(fault_state_.fault);
   pending_.push_back(current);
   bridge_.push(c.state);
   release();
@@ -58,9 +82,13 @@ std::span<const pipeline_sample> sample_pipeline::finish() {
   return released_;
 }
 
-wearer_learnt sample_pipeline::learnt() const { return {classifier_->learnt(), factors_.swing_zeros_n()}; }
+wearer_learnt sample_pipeline::learnt() const {
+  return {classifier_->learnt(), factors_.swing_zeros_n(), fault_state_};
+}
 
 void sample_pipeline::restore(const wearer_learnt& l) {
+  fault_guard_.restore(l.sensor_faults.fault);
+  fault_state_ = l.sensor_faults;
   classifier_->restore(l.off_feet);
   if (l.swing_zero_n) factors_.restore_swing_zeros(*l.swing_zero_n);
 }

@@ -3,7 +3,10 @@
 // (METHOD.md section 1) -> the configured classifier, off feet included (METHOD.md sections 3, 5)
 // -> the episode builder's input. The same steps as classify_recording() over a recording, one
 // sample at a time: after any gap (lost samples or a link gap) the factors restart and the
-// classifier is reset.
+// classifier is reset. Every sample's calibrated forces go through the sensor-fault guard first
+// (core/signal/sensor_fault_guard.hpp: the detector, and the reading of a sensor with a fault
+// declared replaced by an estimate, for the factors only; force_n keeps what the insole read),
+// whose state each output sample carries (and its classified_sample as the mask faulty_sensors).
 //
 // Pure: time comes with the sample. Not thread-safe; one instance per stream.
 
@@ -20,6 +23,8 @@
 #include "core/classify/tam.hpp"
 #include "core/insole/calibration.hpp"
 #include "core/signal/factors.hpp"
+#include "core/signal/sensor_fault_guard.hpp"
+#include "core/signal/sensor_faults.hpp"
 #include "core/wire/raw_frame.hpp"
 
 namespace insoled::core {
@@ -29,6 +34,7 @@ struct pipeline_sample {
   double walking_probability = 0;  // the classifier's, in [0, 1]
   force_array force_n{};           // calibrated forces, sensor order
   factor_values factors;           // of this sample
+  sensor_fault_state sensor_faults;  // the sensor-fault detector's state after this sample
 };
 
 // What the pipeline has learnt about the wearer and their insole, as opposed to the stream: kept
@@ -36,6 +42,7 @@ struct pipeline_sample {
 struct wearer_learnt {
   off_feet_learnt off_feet;                 // the standing load (core/classify/off_feet.hpp)
   std::optional<force_array> swing_zero_n;  // the sensors' zeros (core/signal/swing_zero.hpp)
+  sensor_fault_state sensor_faults;         // the faults found (core/signal/sensor_faults.hpp)
 
   bool operator==(const wearer_learnt&) const = default;
 };
@@ -72,6 +79,8 @@ class sample_pipeline {
   // ignored).
   void restore(const wearer_learnt& l);
   std::size_t lag_samples() const { return bridge_.lag_samples(); }
+  // The sensor faults as of the last sample pushed (since_t_s in the samples' t_s).
+  const sensor_fault_state& sensor_faults() const { return fault_state_; }
 
  private:
   void release();
@@ -81,6 +90,8 @@ class sample_pipeline {
   std::unique_ptr<classifier> classifier_;
   tam_params steps_;
   run_bridge bridge_;
+  sensor_fault_guard fault_guard_;
+  sensor_fault_state fault_state_;
   bool first_ = true;
   bool restart_ = false;                 // finish() was called: the next sample follows a gap
   std::deque<pipeline_sample> pending_;  // decided, held back by the bridge

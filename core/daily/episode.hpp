@@ -1,6 +1,7 @@
 #pragma once
 // Episodes (bouts) and data gaps: what the episode builder emits and the store keeps.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -23,6 +24,9 @@ struct episode {
   double gap_s = 0;            // seconds without samples inside [start_t_s, end_t_s)
   bool cut_short = false;      // its end is not an observed change of state: a long data gap,
                                // the end of the stream, a stop or a crash ended it
+  // Data quality: bit k set when sensor k (PROTOCOL.md section 1 order) had a fault declared
+  // (core/signal/sensor_faults.hpp) on any sample of the episode; 0: every sensor was sound.
+  std::uint16_t faulty_sensors = 0;
 
   double duration_s() const { return round_to_ms(end_t_s - start_t_s); }
   double covered_s() const { return round_to_ms(duration_s() - gap_s); }  // seconds with samples

@@ -14,6 +14,7 @@ void episode_builder::accumulator::add(const classified_sample& s, int strikes) 
   last_t_s = s.t_s;
   steps += strikes;
   confidence_sum += s.confidence;
+  faulty_sensors = static_cast<std::uint16_t>(faulty_sensors | s.faulty_sensors);
   ++samples;
   ++samples_by_state[code(s.st)];
 }
@@ -22,6 +23,7 @@ void episode_builder::accumulator::absorb(const accumulator& o) {
   last_t_s = std::max(last_t_s, o.last_t_s);
   steps += o.steps;
   confidence_sum += o.confidence_sum;
+  faulty_sensors = static_cast<std::uint16_t>(faulty_sensors | o.faulty_sensors);
   samples += o.samples;
   gap_s += o.gap_s;
   for (std::size_t i = 0; i < samples_by_state.size(); ++i) samples_by_state[i] += o.samples_by_state[i];
@@ -51,6 +53,7 @@ episode episode_builder::make_episode(state st, const accumulator& a, double end
       a.samples ? round_to_decimals(a.confidence_sum / static_cast<double>(a.samples), probability_decimals) : 0.0;
   e.gap_s = std::min(round_to_ms(a.gap_s), e.duration_s());
   e.cut_short = cut_short;
+  e.faulty_sensors = a.faulty_sensors;
   return e;
 }
 

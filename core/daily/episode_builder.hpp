@@ -53,6 +53,7 @@ class episode_builder {
     double last_t_s = 0;  // time of the last sample added
     long steps = 0;
     double confidence_sum = 0;
+    std::uint16_t faulty_sensors = 0;  // OR of the samples' masks
     std::uint64_t samples = 0;
     double gap_s = 0;
     std::array<std::uint64_t, 3> samples_by_state{};  // indexed by the state code (PROTOCOL.md section 6)

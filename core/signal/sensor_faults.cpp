@@ -17,6 +17,23 @@ std::string_view fault_name(sensor_fault f) {
   return "none";
 }
 
+std::uint16_t faulty_mask(const sensor_fault_array& f) {
+  std::uint16_t m = 0;
+  for (std::size_t k = 0; k < sensor_count; ++k)
+    if (f[k] != sensor_fault::none) m = static_cast<std::uint16_t>(m | (1u << k));
+  return m;
+}
+
+std::string faulty_names(std::uint16_t mask, std::string_view sep) {
+  std::string out;
+  for (std::size_t k = 0; k < sensor_count; ++k)
+    if (mask & (1u << k)) {
+      if (!out.empty()) out += sep;
+      out += sensor_names[k];
+    }
+  return out;
+}
+
 sensor_fault_detector::sensor_fault_detector(const force_array& full_scale_n, double fs_hz)
     : full_scale_n_(full_scale_n), fs_hz_(fs_hz) {
   assert(fs_hz > 0);
@@ -26,6 +43,15 @@ sensor_fault_detector::sensor_fault_detector(const force_array& full_scale_n, do
 void sensor_fault_detector::reset() {
   for (auto& c : cycle_) c = cycle{};
   have_prev_ = false;
+}
+
+void sensor_fault_detector::restore(const sensor_fault_array& f) {
+  faults_ = f;
+  for (std::size_t k = 0; k < sensor_count; ++k) {
+    recent_[k].fill(f[k]);
+    recent_n_[k] = f[k] == sensor_fault::none ? 0 : window;
+    recent_next_[k] = 0;
+  }
 }
 
 sensor_fault sensor_fault_detector::verdict(const cycle& c) const {

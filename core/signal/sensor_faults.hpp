@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "core/insole/sensor_layout.hpp"
@@ -25,6 +26,20 @@ enum class sensor_fault : std::uint8_t { none, dead, stuck, saturated, erratic }
 std::string_view fault_name(sensor_fault f);  // "none", "dead", "stuck", "saturated", "erratic"
 
 using sensor_fault_array = std::array<sensor_fault, sensor_count>;
+
+// Bit k set: sensor k (sensor order) has a fault. 0: every sensor is sound.
+std::uint16_t faulty_mask(const sensor_fault_array& f);
+// The names (sensor_names) of the sensors set in `mask`, joined by `sep`; "" for 0.
+std::string faulty_names(std::uint16_t mask, std::string_view sep);
+
+// The faults as they stand and since when each was declared (the time of the sample that
+// declared it, in the caller's clock; 0 for a sound sensor).
+struct sensor_fault_state {
+  sensor_fault_array fault{};
+  std::array<double, sensor_count> since_t_s{};
+
+  bool operator==(const sensor_fault_state&) const = default;
+};
 
 class sensor_fault_detector {
  public:
@@ -49,6 +64,9 @@ class sensor_fault_detector {
   bool push(const force_array& force_n);
   // A gap: the cycles in progress are dropped; the verdicts so far are kept.
   void reset();
+  // Puts back faults found before (a restart): each as if its whole window had found it, so that
+  // clearing it takes the same evidence as after a live declaration. Before the first sample.
+  void restore(const sensor_fault_array& f);
 
   const sensor_fault_array& faults() const { return faults_; }
 

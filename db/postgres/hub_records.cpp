@@ -29,7 +29,8 @@ std::array<double, 24> hours_of(std::string_view text) {
   return h;
 }
 
-constexpr const char* episode_columns = "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s";
+constexpr const char* episode_columns =
+    "state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, faulty_sensors";
 
 core::episode episode_at(const result& r, int i, int col0) {
   core::episode e;
@@ -40,6 +41,7 @@ core::episode episode_at(const result& r, int i, int col0) {
   e.classifier = std::string(r.text(i, col0 + 4));
   e.mean_confidence = r.real(i, col0 + 5);
   e.gap_s = r.real(i, col0 + 6);
+  e.faulty_sensors = static_cast<std::uint16_t>(r.integer(i, col0 + 7) & ((1 << core::sensor_count) - 1));
   return e;
 }
 
@@ -87,7 +89,7 @@ void upsert_episodes(connection& c, const std::string& wearer_id, const std::vec
   if (episodes.empty()) return;
   std::map<double, const core::episode*> by_start;  // ON CONFLICT may touch a row once per statement
   for (const auto& e : episodes) by_start[e.start_t_s] = &e;
-  std::vector<std::int64_t> state, steps;
+  std::vector<std::int64_t> state, steps, faulty;
   std::vector<double> start, end, conf, gap;
   std::vector<std::string> classifier;
   std::vector<bool> cut;
@@ -100,17 +102,18 @@ void upsert_episodes(connection& c, const std::string& wearer_id, const std::vec
     conf.push_back(e->mean_confidence);
     gap.push_back(e->gap_s);
     cut.push_back(e->cut_short);
+    faulty.push_back(e->faulty_sensors);
   }
   c.run(
       "INSERT INTO episodes (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, "
-      "cut_short) "
+      "cut_short, faulty_sensors) "
       "SELECT $1, * FROM unnest($2::smallint[], $3::float8[], $4::float8[], $5::bigint[], $6::text[], $7::float8[], "
-      "$8::float8[], $9::boolean[]) "
+      "$8::float8[], $9::boolean[], $10::integer[]) "
       "ON CONFLICT (wearer_id, start_t_s) DO UPDATE SET state = EXCLUDED.state, end_t_s = EXCLUDED.end_t_s, "
       "steps = EXCLUDED.steps, classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, "
-      "gap_s = EXCLUDED.gap_s, cut_short = EXCLUDED.cut_short",
+      "gap_s = EXCLUDED.gap_s, cut_short = EXCLUDED.cut_short, faulty_sensors = EXCLUDED.faulty_sensors",
       wearer_id, array_literal(state), array_literal(start), array_literal(end), array_literal(steps),
-      array_literal(classifier), array_literal(conf), array_literal(gap), array_literal(cut));
+      array_literal(classifier), array_literal(conf), array_literal(gap), array_literal(cut), array_literal(faulty));
   // An episode in progress that has closed since is listed closed only.
   c.run("DELETE FROM in_progress WHERE wearer_id = $1 AND start_t_s = ANY($2::float8[])", wearer_id,
         array_literal(start));
@@ -193,14 +196,17 @@ void put_in_progress(connection& c, const std::string& wearer_id, const std::opt
   const auto& e = *open;
   // Not when that episode is already stored closed (a late status after its end).
   c.run(
-      "INSERT INTO in_progress (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s) "
-      "SELECT $1::text, $2::smallint, $3::float8, $4::float8, $5::bigint, $6::text, $7::float8, $8::float8 WHERE NOT "
+      "INSERT INTO in_progress (wearer_id, state, start_t_s, end_t_s, steps, classifier, mean_confidence, gap_s, "
+      "faulty_sensors) "
+      "SELECT $1::text, $2::smallint, $3::float8, $4::float8, $5::bigint, $6::text, $7::float8, $8::float8, "
+      "$9::integer WHERE NOT "
       "EXISTS (SELECT 1 FROM episodes WHERE wearer_id = $1 AND "
       "start_t_s = $3::float8) ON CONFLICT (wearer_id) DO UPDATE SET state = EXCLUDED.state, "
       "start_t_s = EXCLUDED.start_t_s, end_t_s = EXCLUDED.end_t_s, steps = EXCLUDED.steps, "
-      "classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, gap_s = EXCLUDED.gap_s",
+      "classifier = EXCLUDED.classifier, mean_confidence = EXCLUDED.mean_confidence, gap_s = EXCLUDED.gap_s, "
+      "faulty_sensors = EXCLUDED.faulty_sensors",
       wearer_id, code_of(e.st), e.start_t_s, e.end_t_s, static_cast<std::int64_t>(e.steps), e.classifier,
-      e.mean_confidence, e.gap_s);
+      e.mean_confidence, e.gap_s, std::int64_t{e.faulty_sensors});
 }
 
 void put_status(connection& c, const status_row& s) {
@@ -227,7 +233,7 @@ std::vector<core::episode> get_episodes(connection& c, const std::string& wearer
   out.reserve(static_cast<std::size_t>(r.rows()));
   for (int i = 0; i < r.rows(); ++i) {
     out.push_back(episode_at(r, i, 0));
-    out.back().cut_short = r.boolean(i, 7);
+    out.back().cut_short = r.boolean(i, 8);
   }
   return out;
 }

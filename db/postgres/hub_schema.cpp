@@ -201,6 +201,12 @@ CREATE TABLE login_failures (
 );
 CREATE INDEX login_failures_forget ON login_failures (forget_at_s);
 )sql",
+    // 4: data quality: the sensors with a fault declared during an episode (bit k for sensor k,
+    // 0: all sound), as the home's SQLite episodes.faulty_sensors (schema 8 there).
+    R"sql(
+ALTER TABLE episodes ADD COLUMN faulty_sensors integer NOT NULL DEFAULT 0;
+ALTER TABLE in_progress ADD COLUMN faulty_sensors integer NOT NULL DEFAULT 0;
+)sql",
 };
 
 constexpr std::int64_t migration_lock = 0x696e736f6c6564;  // "insoled"

@@ -9,12 +9,13 @@
 //   2: wearer_overview (the wearers list's 14 days per wearer, kept by triggers on
 //      daily_summaries) and its functions
 //   3: login_failures (the failed-login limiter shared by every hub over the database)
+//   4: episodes.faulty_sensors, in_progress.faulty_sensors (data quality, a bit per sensor)
 
 #include "db/postgres/pg_connection.hpp"
 
 namespace insoled::db::pg {
 
-inline constexpr int hub_schema_version = 3;
+inline constexpr int hub_schema_version = 4;
 
 // Brings the database to the latest version. Throws pg_error, and std::runtime_error for a
 // database newer than this program.

@@ -1,2 +1,2 @@
-# What every part of the daemon uses: the log and the host clock.
-insoled_library(insoled_server_base server/base SOURCES log.cpp DEPS insoled_config)
+# What every part of the daemon uses: the log, the host clock, UTC time text.
+insoled_library(insoled_server_base server/base SOURCES log.cpp utc_text.cpp DEPS insoled_config)

@@ -6,7 +6,7 @@
 
 #include "server/cli/auth_database.hpp"
 #include "server/cli/commands.hpp"
-#include "server/cli/utc_text.hpp"
+#include "server/base/utc_text.hpp"
 
 namespace insoled::server::cli {
 

@@ -11,7 +11,7 @@
 #include "server/cli/option_help.hpp"
 #include "server/cli/recording_inputs.hpp"
 #include "server/cli/report_table.hpp"
-#include "server/cli/utc_text.hpp"
+#include "server/base/utc_text.hpp"
 
 namespace insoled::server::cli {
 

@@ -34,8 +34,13 @@ learnt_state_keeper::learnt_state_keeper(const config::daemon_config& c, core::s
     if (const auto l = db::load_learnt_state(*db_, identity_)) {
       pipeline.restore(*l);
       const auto now = pipeline.learnt();
+      status.set_sensor_faults(now.sensor_faults);
+      std::string faults;
+      for (std::size_t k = 0; k < core::sensor_count; ++k)
+        if (now.sensor_faults.fault[k] != core::sensor_fault::none)
+          faults += ", " + fault_change_line(k, {}, now.sensor_faults);
       log(log_level::info, "insoled: learnt state restored from ", c.storage.database, " (",
-          now.off_feet.block_means_n.size(), " s on the feet", now.swing_zero_n ? ", swing zeros" : "", ")");
+          now.off_feet.block_means_n.size(), " s on the feet", now.swing_zero_n ? ", swing zeros" : "", faults, ")");
     } else {
       log(log_level::info, "insoled: no learnt state for this wearer and insole in ", c.storage.database,
           "; learning afresh");
@@ -46,8 +51,12 @@ learnt_state_keeper::learnt_state_keeper(const config::daemon_config& c, core::s
         "); it is learnt afresh at every start");
     return;
   }
-  status.add_listener([this](const core::pipeline_sample&) {
-    if (++since_save_ >= save_interval_samples) save();
+  seen_faults_ = pipeline.sensor_faults().fault;
+  status.add_listener([this](const core::pipeline_sample& s) {
+    // A fault declared or cleared is saved at once: it is rare, and what a restart must not miss.
+    const bool faults_changed = s.sensor_faults.fault != seen_faults_;
+    seen_faults_ = s.sensor_faults.fault;
+    if (++since_save_ >= save_interval_samples || faults_changed) save();
   });
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Keeps what the daemon's pipeline learnt about the wearer and the insole (core::wearer_learnt:
-// the off-feet rule's standing load, the swing zeros) in the daemon's SQLite file
+// the off-feet rule's standing load, the swing zeros, the sensor faults) in the daemon's SQLite file
 // (db/learnt_state_store.hpp), so that a restart or a crash does not learn it from scratch:
-// restored when the keeper is made, saved every save_interval_samples classified samples and at
-// the stop. A configuration of another wearer or insole (identity_of) starts afresh and, at its
+// restored when the keeper is made, saved every save_interval_samples classified samples, when a
+// sensor fault is declared or cleared, and at the stop. A configuration of another wearer or insole (identity_of) starts afresh and, at its
 // first save, replaces the old row.
 //
 // Threading: the listener it adds to the status board runs on the link's strand, as does the
@@ -49,6 +49,7 @@ class learnt_state_keeper {
   core::sample_pipeline* pipeline_;
   std::unique_ptr<db::connection> db_;
   std::uint64_t since_save_ = 0;
+  core::sensor_fault_array seen_faults_{};  // the faults of the last sample listened to
 };
 
 }  // namespace insoled::server

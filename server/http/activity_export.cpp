@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/signal/sensor_faults.hpp"
 #include "server/http/activity_json.hpp"
 #include "server/http/json_writer.hpp"
 #include "server/http/time_text.hpp"
@@ -144,7 +145,7 @@ json episode_entry_json(const export_wearer& w, const listed_episode& e) {
 std::string episodes_csv(const export_wearer& w, const std::vector<listed_episode>& episodes) {
   std::string out =
       "wearer_id,tz,state,start,end,start_t_s,end_t_s,duration_s,steps,cadence_spm,classifier,mean_confidence,"
-      "gap_s,cut_short,in_progress\r\n";
+      "gap_s,cut_short,in_progress,data_quality,faulty_sensors\r\n";
   const std::string id = csv_field(w.id), tz = csv_field(w.tz->name());
   for (const auto& le : episodes) {
     const auto& e = le.episode;
@@ -152,7 +153,8 @@ std::string episodes_csv(const export_wearer& w, const std::vector<listed_episod
            iso_local(e.end_t_s, *w.tz) + ',' + number_text(e.start_t_s) + ',' + number_text(e.end_t_s) + ',' +
            number_text(e.duration_s()) + ',' + integer_text(e.steps) + ',' + number_text(e.cadence_spm()) + ',' +
            csv_field(e.classifier) + ',' + number_text(e.mean_confidence) + ',' + number_text(e.gap_s) + ',' +
-           (e.cut_short ? "true" : "false") + ',' + (le.in_progress ? "true" : "false") + "\r\n";
+           (e.cut_short ? "true" : "false") + ',' + (le.in_progress ? "true" : "false") + ',' +
+           data_quality_name(e.faulty_sensors) + ',' + core::faulty_names(e.faulty_sensors, ";") + "\r\n";
   }
   return out;
 }

@@ -13,12 +13,28 @@ const char* state_name(core::state s) {
   return "unknown";
 }
 
+const char* data_quality_name(std::uint16_t faulty_sensors) { return faulty_sensors ? "sensor_fault" : "ok"; }
+
+nlohmann::json faulty_sensors_json(std::uint16_t faulty_sensors) {
+  auto out = nlohmann::json::array();
+  for (std::size_t k = 0; k < core::sensor_count; ++k)
+    if (faulty_sensors & (1u << k)) out.push_back(core::sensor_names[k]);
+  return out;
+}
+
 nlohmann::json episode_json(const core::episode& e) {
-  return {{"state", state_name(e.st)},  {"start_t_s", e.start_t_s},
-          {"end_t_s", e.end_t_s},       {"duration_s", e.duration_s()},
-          {"steps", e.steps},           {"cadence_spm", e.cadence_spm()},
-          {"classifier", e.classifier}, {"mean_confidence", e.mean_confidence},
-          {"gap_s", e.gap_s},           {"cut_short", e.cut_short}};
+  return {{"state", state_name(e.st)},
+          {"start_t_s", e.start_t_s},
+          {"end_t_s", e.end_t_s},
+          {"duration_s", e.duration_s()},
+          {"steps", e.steps},
+          {"cadence_spm", e.cadence_spm()},
+          {"classifier", e.classifier},
+          {"mean_confidence", e.mean_confidence},
+          {"gap_s", e.gap_s},
+          {"cut_short", e.cut_short},
+          {"data_quality", data_quality_name(e.faulty_sensors)},
+          {"faulty_sensors", faulty_sensors_json(e.faulty_sensors)}};
 }
 
 nlohmann::json gap_json(const core::gap& g) {

@@ -32,6 +32,18 @@ json link_json(const status_snapshot& s) {
             {"gap_s", s.counters.gap_s}}}};
 }
 
+// The faulty sensors only, in sensor order: [] when every sensor is sound.
+json sensor_faults_json(const core::sensor_fault_state& f, const core::time_zone& tz) {
+  auto out = json::array();
+  for (std::size_t k = 0; k < core::sensor_count; ++k)
+    if (f.fault[k] != core::sensor_fault::none)
+      out.push_back({{"sensor", core::sensor_names[k]},
+                     {"fault", core::fault_name(f.fault[k])},
+                     {"since_t_s", f.since_t_s[k]},
+                     {"since", iso_local(f.since_t_s[k], tz)}});
+  return out;
+}
+
 }  // namespace
 
 json status_document(const wearer_view& w, const status_snapshot& s, const std::string& version, double now_s) {
@@ -60,6 +72,7 @@ json status_document(const wearer_view& w, const status_snapshot& s, const std::
           {"samples", s.samples},
           {"current", std::move(current)},
           {"episode_in_progress", std::move(open)},
+          {"sensor_faults", sensor_faults_json(s.sensor_faults, w.tz)},
           {"uptime_s", s.uptime_s},
           {"version", version}};
 }

@@ -80,6 +80,17 @@ shared_text status_message(const status_snapshot& s, double now_s, double lag_s)
     j.null();
   j.key("link").value(to_string(s.link));
   j.key("samples").value(static_cast<long long>(s.samples));
+  // The faulty sensors only ([] when all are sound), as the status API's sensor_faults.
+  j.key("sensor_faults").begin_array();
+  for (std::size_t k = 0; k < core::sensor_count; ++k)
+    if (s.sensor_faults.fault[k] != core::sensor_fault::none) {
+      j.begin_object();
+      j.key("fault").value(core::fault_name(s.sensor_faults.fault[k]));
+      j.key("sensor").value(core::sensor_names[k]);
+      j.key("since_t_s").value(s.sensor_faults.since_t_s[k]);
+      j.end_object();
+    }
+  j.end_array();
   j.key("state");
   if (s.current)
     j.value(state_name(s.current->sample.st));

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/daily/civil_date.hpp"
+#include "core/insole/sensor_layout.hpp"
 
 namespace insoled::server::hub {
 
@@ -50,6 +51,26 @@ bool flag(const json& j, const char* where, const char* key) {
   return v.get<bool>();
 }
 
+// "faulty_sensors": the names of core/insole/sensor_layout.hpp, each at most once, as a mask; a
+// home from before sensor-fault detection sends none (0: all sound).
+std::uint16_t faulty_sensors(const json& j, const char* where) {
+  const auto it = j.find("faulty_sensors");
+  if (it == j.end()) return 0;
+  const std::string key = std::string(where) + ".faulty_sensors";
+  if (!it->is_array() || it->size() > core::sensor_count) throw record_error(key + ": expected up to 10 sensor names");
+  std::uint16_t mask = 0;
+  for (const auto& name : *it) {
+    if (!name.is_string()) throw record_error(key + ": expected sensor names");
+    const auto& n = name.get_ref<const std::string&>();
+    std::size_t k = 0;
+    while (k < core::sensor_count && core::sensor_names[k] != n) ++k;
+    if (k == core::sensor_count) throw record_error(key + ": not a sensor name");
+    if (mask & (1u << k)) throw record_error(key + ": a sensor named twice");
+    mask = static_cast<std::uint16_t>(mask | (1u << k));
+  }
+  return mask;
+}
+
 constexpr double max_t_s = 1e11;           // year 5138: beyond it a clock is wrong
 constexpr double max_day_s = 25 * 3600.0;  // a local day with a DST hour
 constexpr long max_count = 100000000;
@@ -78,6 +99,7 @@ core::episode episode_from_json(const json& j) {
   // The holes are inside the episode (1 ms: the resolution episodes are written at).
   if (e.gap_s > e.end_t_s - e.start_t_s + 0.001) throw record_error("episode.gap_s: longer than the episode");
   e.cut_short = flag(j, w, "cut_short");
+  e.faulty_sensors = faulty_sensors(j, w);
   return e;
 }
 

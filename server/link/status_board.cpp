@@ -2,6 +2,9 @@
 
 #include <utility>
 
+#include "server/base/log.hpp"
+#include "server/base/utc_text.hpp"
+
 namespace insoled::server {
 
 std::string_view to_string(link_state s) {
@@ -41,13 +44,38 @@ void status_board::set_counters(const link_counters& c) {
   changed_.notify_all();
 }
 
+std::string fault_change_line(std::size_t k, const core::sensor_fault_state& was, const core::sensor_fault_state& now) {
+  const std::string name(core::sensor_names[k]);
+  if (now.fault[k] == core::sensor_fault::none)
+    return "sensor fault cleared: " + name + " (" + std::string(core::fault_name(was.fault[k])) + " since " +
+           utc_text(was.since_t_s[k]) + ")";
+  return "sensor fault: " + name + " " + std::string(core::fault_name(now.fault[k])) + " since " +
+         utc_text(now.since_t_s[k]);
+}
+
+void status_board::set_sensor_faults(const core::sensor_fault_state& f) {
+  {
+    std::lock_guard lock(mutex_);
+    status_.sensor_faults = f;
+  }
+  changed_.notify_all();
+}
+
 void status_board::publish(const core::pipeline_sample& s) {
+  core::sensor_fault_state was;
   {
     std::lock_guard lock(mutex_);
     status_.current = s;
     ++status_.samples;
+    was = status_.sensor_faults;
+    status_.sensor_faults = s.sensor_faults;
   }
   changed_.notify_all();
+  if (was.fault != s.sensor_faults.fault)
+    for (std::size_t k = 0; k < core::sensor_count; ++k)
+      if (was.fault[k] != s.sensor_faults.fault[k])
+        log(s.sensor_faults.fault[k] == core::sensor_fault::none ? log_level::info : log_level::warning,
+            fault_change_line(k, was, s.sensor_faults));
   for (const auto& l : listeners_) l(s);
 }
 

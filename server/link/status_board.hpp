@@ -38,8 +38,15 @@ struct status_snapshot {
   std::uint64_t samples = 0;                     // classified since start
   std::optional<core::pipeline_sample> current;  // the latest one (state, probability, forces)
   std::optional<core::episode> open_episode;     // the episode in progress, as it was when it started
+  // Per sensor, its fault and since when (core/signal/sensor_faults.hpp; since_t_s in the
+  // samples' time): the latest sample's, or what was restored at the start before any sample.
+  core::sensor_fault_state sensor_faults;
   double uptime_s = 0;
 };
+
+// The log line of sensor `k` going from `was` to `now` ("sensor fault: l_heel dead since
+// 2026-12-17T06:01:02Z" or "sensor fault cleared: l_heel (dead since ...)").
+std::string fault_change_line(std::size_t k, const core::sensor_fault_state& was, const core::sensor_fault_state& now);
 
 class status_board {
  public:
@@ -50,8 +57,11 @@ class status_board {
   void set_link(link_state s, std::string_view error = {});
   void set_counters(const link_counters& c);
   void set_replay(bool replay);
-  // Stores `s` as the current sample, then calls every listener with it (outside the lock).
+  // Stores `s` as the current sample, then calls every listener with it (outside the lock). A
+  // sensor whose fault changed with it is one log line (fault_change_line).
   void publish(const core::pipeline_sample& s);
+  // The sensor faults restored at the start (before the link starts; not logged as a change).
+  void set_sensor_faults(const core::sensor_fault_state& f);
 
   // Records the event (open_episode), then calls every episode listener with it.
   void publish_episode(const episode_event& e);

@@ -121,6 +121,7 @@ TEST(episode_store, episodes_and_gaps_round_trip_by_time_range) {
   auto cut = ep(state::off_feet, t0 + 30, t0 + 40);
   cut.cut_short = true;
   cut.gap_s = 2.5;
+  cut.faulty_sensors = 1 << 4;  // data quality: l_heel had a fault declared
   const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10), ep(state::walking, t0 + 10, t0 + 30, 40),
                                           cut, core::gap{t0 + 40, t0 + 100}};
   store.write(items);
@@ -131,6 +132,8 @@ TEST(episode_store, episodes_and_gaps_round_trip_by_time_range) {
   EXPECT_DOUBLE_EQ(all[1].mean_confidence, 0.875);
   EXPECT_TRUE(all[2].cut_short);
   EXPECT_DOUBLE_EQ(all[2].gap_s, 2.5);
+  EXPECT_EQ(all[2].faulty_sensors, 1 << 4);
+  EXPECT_EQ(all[1].faulty_sensors, 0);
   const auto mid = store.episodes_between(t0 + 15, t0 + 31);  // the walk (overlapping) and the cut one
   ASSERT_EQ(mid.size(), 2u);
   EXPECT_EQ(mid[0].st, state::walking);
@@ -144,9 +147,11 @@ TEST(episode_store, reopen_closes_the_checkpointed_episode_cut_short) {
   const auto path = dir.file("a.db");
   {
     db::episode_store store(path);
+    auto last = ep(state::walking, t0 + 10, t0 + 25, 20);
+    last.faulty_sensors = 1 << 9;
     const std::vector<db::store_item> items{ep(state::standing, t0, t0 + 10),
                                             db::checkpoint{ep(state::walking, t0 + 10, t0 + 20, 10)},
-                                            db::checkpoint{ep(state::walking, t0 + 10, t0 + 25, 20)}};
+                                            db::checkpoint{last}};
     store.write(items);
     // The process dies here: the walk never closes.
   }
@@ -159,6 +164,7 @@ TEST(episode_store, reopen_closes_the_checkpointed_episode_cut_short) {
     ASSERT_EQ(eps.size(), 2u);
     EXPECT_TRUE(eps[1].cut_short);
     EXPECT_EQ(eps[1].steps, 20);
+    EXPECT_EQ(eps[1].faulty_sensors, 1 << 9) << "the checkpoint keeps the data quality";
     EXPECT_FALSE(store.in_progress());
   }
   db::episode_store again(path);

@@ -15,6 +15,10 @@
 //          a recording or a folder of them; every data set's forces times --scale
 //   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy, sensor 0-9) in
 //          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
+//   --guard none|detect|fresh|kept: the readings go through core/signal/sensor_fault_guard.hpp
+//          before classification (the daemon's pipeline): detect = detection only (no change),
+//          fresh = substitution, a new guard per recording, kept = one guard per data set, its
+//          faults kept across recordings (the daemon, whose fault state survives a restart)
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -28,6 +32,7 @@
 #include "core/classify/make_classifier.hpp"
 #include "core/insole/calibration.hpp"
 #include "core/recording/recording_reader.hpp"
+#include "core/signal/sensor_fault_guard.hpp"
 #include "core/signal/sensor_faults.hpp"
 #include "core/sim/sim_day.hpp"
 #include "core/sim/sim_sensor_fault.hpp"
@@ -143,6 +148,7 @@ int main(int argc, char** argv) try {
   double dip = 0, scale = 1;
   std::vector<std::string> data;
   core::sensor_fault_injection fault;
+  std::string guard_mode = "none";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&] {
@@ -166,6 +172,10 @@ int main(int argc, char** argv) try {
       fault.kind = *core::parse_injected_fault(f.at(0));
       fault.sensor = std::stoul(f.at(1));
       if (f.size() > 2) fault.stuck_n = std::stod(f[2]);
+    } else if (a == "--guard") {
+      guard_mode = value();
+      if (guard_mode != "none" && guard_mode != "detect" && guard_mode != "fresh" && guard_mode != "kept")
+        throw std::runtime_error("--guard: none, detect, fresh or kept");
     } else if (a == "--dump") {
       const auto v = value();
       dump_from_s = std::stod(v.substr(0, v.find(':')));
@@ -191,11 +201,27 @@ int main(int argc, char** argv) try {
   for (const auto& d : data) {
     tally t;
     const auto parts = split(d);
+    std::optional<core::sensor_fault_guard> guard;  // one per data set with --guard kept
     const auto run = [&](core::recording rec) {
       core::sensor_fault_injector inject(fault, 11);
       for (auto& s : rec.samples) {
         for (auto& x : s.force_n) x *= scale;
         inject.apply(s.t_s, s.force_n);
+      }
+      if (guard_mode != "none") {
+        if (guard_mode != "kept" || !guard) {
+          const core::calibration cal;
+          core::force_array full_scale;
+          for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
+          guard.emplace(full_scale, rec.header.fs_hz, guard_mode != "detect");
+        } else {
+          guard->reset();  // the next recording follows a gap; what was found is kept
+        }
+        for (auto& s : rec.samples) guard->apply(s.force_n);
+        for (std::size_t k = 0; k < core::sensor_count; ++k)
+          if (guard->faults()[k] != core::sensor_fault::none)
+            std::printf("  %s: faulty at its end: %s %s\n", rec.name.c_str(), std::string(core::sensor_names[k]).c_str(),
+                        std::string(core::fault_name(guard->faults()[k])).c_str());
       }
       t.add(rec, core::classify_recording(m, method, filtered, rec));
     };

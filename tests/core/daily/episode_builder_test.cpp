@@ -212,3 +212,18 @@ TEST(episode_builder, writes_times_at_one_millisecond_and_cadence_at_two_places)
     EXPECT_EQ(d.coverage_s, round_to_ms(d.walking_s + d.standing_s + d.off_feet_s));
   }
 }
+
+TEST(episode_builder, an_episode_carries_every_sensor_fault_declared_during_it) {
+  episode_stream s;
+  s.run(state::standing, 30).run(state::off_feet, 30).run(state::standing, 30);
+  auto samples = s.samples();
+  // l_heel faulty from the middle of the first standing to the middle of the off-feet spell,
+  // r_met1 for one sample of the off-feet spell.
+  for (std::size_t i = 1500; i < 4500; ++i) samples[i].faulty_sensors = 1 << 4;
+  samples[4000].faulty_sensors |= 1 << 6;
+  const auto b = build(samples);
+  ASSERT_EQ(b.episodes.size(), 3u);
+  EXPECT_EQ(b.episodes[0].faulty_sensors, 1 << 4);
+  EXPECT_EQ(b.episodes[1].faulty_sensors, (1 << 4) | (1 << 6));
+  EXPECT_EQ(b.episodes[2].faulty_sensors, 0) << "sound again";
+}

@@ -1,10 +1,12 @@
 // core/signal/sensor_faults.hpp on simulated walks with a fault injected (core/sim/sim_sensor_fault.hpp):
-// found within 30 s of walking, and no alarm on clean walks of either insole.
+// found within 30 s of walking, and no alarm on clean walks of either insole; the guard
+// (core/signal/sensor_fault_guard.hpp) that fills a faulty reading in, and a restored fault.
 #include "core/signal/sensor_faults.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/insole/calibration.hpp"
+#include "core/signal/sensor_fault_guard.hpp"
 #include "core/sim/sim_sensor_fault.hpp"
 #include "core/sim/sim_trial.hpp"
 
@@ -85,4 +87,70 @@ TEST(sensor_faults, clean_walks_raise_no_alarm_on_either_insole) {
   for (const auto g : {sim_group::healthy, sim_group::patient})
     for (const auto& m : {clean_insole(), noisy_insole()})
       for (int trial = 1; trial <= 3; ++trial) EXPECT_FALSE(run(g, m, {}, sensor_fault::none, trial).other_alarm);
+}
+
+// The guard (core/signal/sensor_fault_guard.hpp): a dead left heel, once declared, reads as an
+// estimate from the rest of its foot, so that the foot's load in stance is near what a sound
+// insole reads; on a sound insole it changes nothing.
+TEST(sensor_fault_guard, a_dead_heel_is_filled_in_from_the_rest_of_its_foot_and_a_sound_insole_is_left_alone) {
+  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
+  trial_params p;
+  p.distance_m = 40;
+  p.turn_every_m = 10;
+  for (const bool dead : {true, false}) {
+    auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+    sensor_fault_guard guard(full_scale(), 100);
+    double true_sum = 0, guarded_sum = 0, dead_sum = 0;
+    std::size_t changed = 0;
+    while (!sim.done()) {
+      const auto& s = sim.next();
+      auto forces = s.force_n;
+      if (dead) forces[4] = 0;
+      const auto read = forces;
+      guard.apply(forces);
+      for (std::size_t k = 0; k < sensor_count; ++k) changed += forces[k] != read[k];
+      if (guard.faults()[4] == sensor_fault::dead && s.state == 1) {
+        for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+          true_sum += s.force_n[k];
+          guarded_sum += forces[k];
+          dead_sum += read[k];
+        }
+      }
+    }
+    if (dead) {
+      ASSERT_GT(true_sum, 0) << "the dead heel was declared while walking";
+      EXPECT_LT(dead_sum, 0.8 * true_sum) << "the heel carries a good part of the foot's load";
+      EXPECT_NEAR(guarded_sum / true_sum, 1.0, 0.15) << "the estimate restores the foot's load";
+    } else {
+      EXPECT_EQ(changed, 0u);
+      EXPECT_EQ(faulty_mask(guard.faults()), 0);
+    }
+  }
+}
+
+// A restored fault holds until the strides show the sensor sound for most of a window again.
+TEST(sensor_fault_guard, a_restored_fault_clears_only_on_the_evidence_of_sound_strides) {
+  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
+  trial_params p;
+  p.distance_m = 40;
+  p.turn_every_m = 10;
+  auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+  sensor_fault_detector d(full_scale(), 100);
+  sensor_fault_array restored{};
+  restored[6] = sensor_fault::stuck;
+  d.restore(restored);
+  EXPECT_EQ(d.faults()[6], sensor_fault::stuck);
+  int changes = 0;
+  std::size_t samples_until_clear = 0, n = 0;
+  while (!sim.done()) {
+    const auto& s = sim.next();
+    ++n;
+    if (d.push(s.force_n)) {
+      ++changes;
+      if (d.faults()[6] == sensor_fault::none && samples_until_clear == 0) samples_until_clear = n;
+    }
+  }
+  EXPECT_EQ(d.faults()[6], sensor_fault::none) << "40 m of sound strides clear it";
+  EXPECT_EQ(changes, 1);
+  EXPECT_GT(samples_until_clear, 400u) << "not on the first stride";
 }

@@ -76,6 +76,7 @@ TEST_F(HubRecords, EpisodeUpsertsNeverDuplicateAndCorrectionsOverwrite) {
   auto corrected = batch[1];
   corrected.end_t_s = 1101;
   corrected.steps = 2;
+  corrected.faulty_sensors = 0b1000010000;  // l_heel and r_heel had a fault declared
   upsert_episodes(c, "w1", {corrected, corrected});  // twice in one batch: the last wins
   episode_range q;
   q.from_t_s = 0;
@@ -86,6 +87,8 @@ TEST_F(HubRecords, EpisodeUpsertsNeverDuplicateAndCorrectionsOverwrite) {
   EXPECT_TRUE(got[0].cut_short);
   EXPECT_EQ(got[1].end_t_s, 1101);
   EXPECT_EQ(got[1].steps, 2);
+  EXPECT_EQ(got[1].faulty_sensors, 0b1000010000);
+  EXPECT_EQ(got[0].faulty_sensors, 0);
   EXPECT_EQ(got[2].start_t_s, 1000.125);
   EXPECT_EQ(got[2].classifier, "ann");
   EXPECT_EQ(got[2].mean_confidence, 0.8125);
@@ -142,9 +145,12 @@ TEST_F(HubRecords, GapsInProgressAndStatus) {
   EXPECT_EQ(g[1].end_t_s, 32);
   EXPECT_FALSE(get_in_progress(c, "w1"));
   put_in_progress(c, "w1", ep(core::state::walking, 50, 60, 7));
-  put_in_progress(c, "w1", ep(core::state::walking, 50, 65, 9));
+  auto open = ep(core::state::walking, 50, 65, 9);
+  open.faulty_sensors = 1 << 6;
+  put_in_progress(c, "w1", open);
   ASSERT_TRUE(get_in_progress(c, "w1"));
   EXPECT_EQ(get_in_progress(c, "w1")->end_t_s, 65);
+  EXPECT_EQ(get_in_progress(c, "w1")->faulty_sensors, 1 << 6);
   put_in_progress(c, "w1", std::nullopt);
   EXPECT_FALSE(get_in_progress(c, "w1"));
   put_status(c, {"w1", 1000, 999, "up", "walking", 998.5, R"({"link":{"state":"up"}})"});

@@ -6,6 +6,7 @@ insoled_add_test(http_tests
     ${PROJECT_SOURCE_DIR}/tests/support/test_certificate.cpp
     admin_test.cpp
     api_test.cpp
+    daemon_fault_test.cpp
     daemon_http_test.cpp
     http_test_support.cpp
     parsing_test.cpp
@@ -13,6 +14,6 @@ insoled_add_test(http_tests
     static_files_test.cpp
     stream_test.cpp
     tls_test.cpp
-  LIBS insoled_http)
+  LIBS insoled_http insoled_sim)
 add_dependencies(http_tests insoled)
 target_compile_definitions(http_tests PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

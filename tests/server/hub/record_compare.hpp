@@ -26,7 +26,7 @@ inline bool same_summary(const core::daily_summary& a, const core::daily_summary
 inline bool same_episode(const core::episode& a, const core::episode& b) {
   return a.st == b.st && a.start_t_s == b.start_t_s && a.end_t_s == b.end_t_s && a.steps == b.steps &&
          a.classifier == b.classifier && a.mean_confidence == b.mean_confidence && a.gap_s == b.gap_s &&
-         a.cut_short == b.cut_short;
+         a.cut_short == b.cut_short && a.faulty_sensors == b.faulty_sensors;
 }
 
 // Adds a failure per difference; returns the number of rows compared.

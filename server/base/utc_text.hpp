@@ -3,10 +3,10 @@
 
 #include <string>
 
-namespace insoled::server::cli {
+namespace insoled::server {
 
 // `t_s`: seconds since the Unix epoch.
 std::string utc_text(double t_s);
 std::string utc_now();
 
-}  // namespace insoled::server::cli
+}  // namespace insoled::server

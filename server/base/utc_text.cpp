@@ -1,10 +1,10 @@
-#include "server/cli/utc_text.hpp"
+#include "server/base/utc_text.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <ctime>
 
-namespace insoled::server::cli {
+namespace insoled::server {
 
 std::string utc_text(double t_s) {
   const auto t = static_cast<std::time_t>(std::floor(t_s));
@@ -19,4 +19,4 @@ std::string utc_now() {
   return utc_text(std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
 
-}  // namespace insoled::server::cli
+}  // namespace insoled::server

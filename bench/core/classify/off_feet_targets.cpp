@@ -18,7 +18,8 @@
 //   --guard none|detect|fresh|kept: the readings go through core/signal/sensor_fault_guard.hpp
 //          before classification (the daemon's pipeline): detect = detection only (no change),
 //          fresh = substitution, a new guard per recording, kept = one guard per data set, its
-//          faults kept across recordings (the daemon, whose fault state survives a restart)
+//          faults kept across recordings (the daemon, whose fault state survives a restart); each
+//          recording ending with a sensor faulty prints it
 #include <cstdio>
 #include <cstdlib>
 #include <exception>

@@ -40,6 +40,7 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
     std::string cell;
     std::istringstream cells(line);
     while (std::getline(cells, cell, ',')) row.push_back(cell);
+    if (!line.empty() && line.back() == ',') row.emplace_back();  // a last field that is empty
     rows.push_back(row);
   }
   return rows;
@@ -268,7 +269,14 @@ TEST_F(api, episodes_filter_by_state_and_time) {
   ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(rows[0][0], "wearer_id");
   EXPECT_EQ(rows[1][0], test::wearer_id);
-  EXPECT_EQ(rows[1].back(), "true");  // in progress
+  ASSERT_EQ(rows[0].size(), 17u);
+  ASSERT_EQ(rows[1].size(), 17u);
+  EXPECT_EQ(rows[0][14], "in_progress");
+  EXPECT_EQ(rows[1][14], "true");  // in progress
+  EXPECT_EQ(rows[0][15], "data_quality");
+  EXPECT_EQ(rows[1][15], "ok");
+  EXPECT_EQ(rows[0][16], "faulty_sensors");
+  EXPECT_EQ(rows[1][16], "");
 }
 
 TEST_F(api, episodes_refuse_bad_parameters_naming_them) {

@@ -145,12 +145,13 @@ TEST(daemon_faults, a_dead_heel_is_logged_shown_in_the_status_marked_on_episodes
     EXPECT_LT(since, replay_start_t_s + 30) << "within 30 s of walking";
     EXPECT_EQ(f["since"].get<std::string>().substr(0, 17), "2026-01-05T10:00:");
 
-    // Episodes: those that began after the fault carry it, those that ended before it do not.
+    // Episodes: those with samples after the fault carry it (the walk in which it was found
+    // included), those that ended before it do not.
     const auto page = api.get("/episodes?from=2026-01-05&to=2026-01-06&limit=1000");
     std::size_t marked = 0, clean = 0;
     for (const auto& e : page["episodes"]) {
-      const double start = e["start_t_s"], end = e["end_t_s"];
-      if (start >= since) {
+      const double end = e["end_t_s"];
+      if (end > since) {
         EXPECT_EQ(e["data_quality"], "sensor_fault") << e.dump();
         EXPECT_EQ(e["faulty_sensors"], json::array({"l_heel"})) << e.dump();
         ++marked;
@@ -161,6 +162,7 @@ TEST(daemon_faults, a_dead_heel_is_logged_shown_in_the_status_marked_on_episodes
       }
     }
     EXPECT_GT(marked, 0u) << page.dump();
+    EXPECT_GT(clean, 0u) << "the standing before the first strides: " << page.dump();
     const auto csv = api.get_text("/episodes?from=2026-01-05&to=2026-01-06&format=csv");
     EXPECT_NE(csv.find(",in_progress,data_quality,faulty_sensors\r\n"), std::string::npos) << csv;
     EXPECT_NE(csv.find(",sensor_fault,l_heel\r\n"), std::string::npos) << csv;

@@ -11,8 +11,7 @@
 namespace insoled::server {
 
 double host_clock_offset_s() {
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double wall_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   return wall_s - host_now_s();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// One episode as a row of the episodes and in_progress tables (schema.hpp, version 1; faulty_sensors since 8). Internal to
-// db/: the store writes rows with it, the readers read them.
+// One episode as a row of the episodes and in_progress tables (schema.hpp, version 1; faulty_sensors since 8). Internal
+// to db/: the store writes rows with it, the readers read them.
 
 #include "core/daily/episode.hpp"
 

@@ -41,7 +41,8 @@ std::string overlap_sql(const std::string& table) {
 
 struct episode_store::statements {
   explicit statements(connection& db)
-      : insert_episode(db, sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)")),
+      : insert_episode(db,
+                       sql("INSERT OR REPLACE INTO episodes (", ", cut_short) VALUES (?1,?2,?3,?4,?5,?6,?7,?8,?9)")),
         clear_checkpoint(db, "DELETE FROM in_progress WHERE start_t_s <= ?1"),
         put_checkpoint(db, sql("INSERT OR REPLACE INTO in_progress (id, ",
                                ") "

@@ -51,8 +51,8 @@ std::optional<core::sensor_fault_state> sensor_faults_from_blob(const std::vecto
 }  // namespace
 
 std::optional<core::wearer_learnt> load_learnt_state(connection& db, std::string_view identity) {
-  statement st(db,
-               "SELECT standing_block_means, swing_zero_n, sensor_faults FROM learnt_state WHERE id = 1 AND identity = ?");
+  statement st(
+      db, "SELECT standing_block_means, swing_zero_n, sensor_faults FROM learnt_state WHERE id = 1 AND identity = ?");
   st.bind(1, identity);
   if (!st.step()) return std::nullopt;
   core::wearer_learnt out;

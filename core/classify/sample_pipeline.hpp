@@ -30,10 +30,10 @@
 namespace insoled::core {
 
 struct pipeline_sample {
-  classified_sample sample;        // what the episode builder takes: t_s, state, confidence, ...
-  double walking_probability = 0;  // the classifier's, in [0, 1]
-  force_array force_n{};           // calibrated forces, sensor order
-  factor_values factors;           // of this sample
+  classified_sample sample;          // what the episode builder takes: t_s, state, confidence, ...
+  double walking_probability = 0;    // the classifier's, in [0, 1]
+  force_array force_n{};             // calibrated forces, sensor order
+  factor_values factors;             // of this sample
   sensor_fault_state sensor_faults;  // the sensor-fault detector's state after this sample
 };
 

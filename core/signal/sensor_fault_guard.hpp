@@ -18,9 +18,9 @@ namespace insoled::core {
 
 class sensor_fault_guard {
  public:
-  static constexpr double loaded_rest_n = 5;   // a sample teaches the fits when its rest carries more
-  static constexpr double fit_decay = 1e-3;    // per loaded sample: a memory of about 10 s of load
-  static constexpr double ridge = 1e-3;        // relative ridge term: a fit of collinear sensors stays bounded
+  static constexpr double loaded_rest_n = 5;  // a sample teaches the fits when its rest carries more
+  static constexpr double fit_decay = 1e-3;   // per loaded sample: a memory of about 10 s of load
+  static constexpr double ridge = 1e-3;       // relative ridge term: a fit of collinear sensors stays bounded
 
   // As sensor_fault_detector's. `substitute` false: detection only, readings left as they are.
   sensor_fault_guard(const force_array& full_scale_n, double fs_hz, bool substitute = true);

@@ -4,9 +4,9 @@
 #include <memory>
 #include <optional>
 
+#include "server/base/utc_text.hpp"
 #include "server/cli/auth_database.hpp"
 #include "server/cli/commands.hpp"
-#include "server/base/utc_text.hpp"
 
 namespace insoled::server::cli {
 

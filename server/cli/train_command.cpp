@@ -6,12 +6,12 @@
 
 #include "config/model_file.hpp"
 #include "core/classify/training.hpp"
+#include "server/base/utc_text.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/model_summary.hpp"
 #include "server/cli/option_help.hpp"
 #include "server/cli/recording_inputs.hpp"
 #include "server/cli/report_table.hpp"
-#include "server/base/utc_text.hpp"
 
 namespace insoled::server::cli {
 

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <memory>
 
+#include "server/base/utc_text.hpp"
 #include "server/cli/auth_database.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/password_prompt.hpp"
-#include "server/base/utc_text.hpp"
 
 namespace insoled::server::cli {
 

@@ -3,8 +3,8 @@
 // the off-feet rule's standing load, the swing zeros, the sensor faults) in the daemon's SQLite file
 // (db/learnt_state_store.hpp), so that a restart or a crash does not learn it from scratch:
 // restored when the keeper is made, saved every save_interval_samples classified samples, when a
-// sensor fault is declared or cleared, and at the stop. A configuration of another wearer or insole (identity_of) starts afresh and, at its
-// first save, replaces the old row.
+// sensor fault is declared or cleared, and at the stop. A configuration of another wearer or insole (identity_of)
+// starts afresh and, at its first save, replaces the old row.
 //
 // Threading: the listener it adds to the status board runs on the link's strand, as does the
 // pipeline it reads; save() may be called from any thread once the strand has stopped. Its own

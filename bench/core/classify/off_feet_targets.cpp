@@ -221,7 +221,8 @@ int main(int argc, char** argv) try {
         for (auto& s : rec.samples) guard->apply(s.force_n);
         for (std::size_t k = 0; k < core::sensor_count; ++k)
           if (guard->faults()[k] != core::sensor_fault::none)
-            std::printf("  %s: faulty at its end: %s %s\n", rec.name.c_str(), std::string(core::sensor_names[k]).c_str(),
+            std::printf("  %s: faulty at its end: %s %s\n", rec.name.c_str(),
+                        std::string(core::sensor_names[k]).c_str(),
                         std::string(core::fault_name(guard->faults()[k])).c_str());
       }
       t.add(rec, core::classify_recording(m, method, filtered, rec));

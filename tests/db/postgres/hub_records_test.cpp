@@ -76,7 +76,7 @@ TEST_F(HubRecords, EpisodeUpsertsNeverDuplicateAndCorrectionsOverwrite) {
   auto corrected = batch[1];
   corrected.end_t_s = 1101;
   corrected.steps = 2;
-  corrected.faulty_sensors = 0b1000010000;  // l_heel and r_heel had a fault declared
+  corrected.faulty_sensors = 0b1000010000;           // l_heel and r_heel had a fault declared
   upsert_episodes(c, "w1", {corrected, corrected});  // twice in one batch: the last wins
   episode_range q;
   q.from_t_s = 0;

@@ -12,6 +12,7 @@
 #include "db/connection.hpp"
 #include "db/statement.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/resting_recording.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
@@ -29,20 +30,6 @@ void write_walk(const std::string& path) {
   for (auto& s : rec.samples)
     for (auto& f : s.force_n) f += 1.0;
   rec.header.has_state_column = false;
-  core::write_recording(path, rec);
-}
-
-// 3 s of feet resting lightly (1 N a sensor): nothing to learn from.
-void write_resting(const std::string& path) {
-  core::recording rec;
-  rec.header.height_m = 1.70;
-  rec.header.has_state_column = false;
-  for (int k = 0; k < 300; ++k) {
-    core::recorded_sample s;
-    s.t_s = k * 0.01;
-    s.force_n.fill(1.0);
-    rec.samples.push_back(s);
-  }
   core::write_recording(path, rec);
 }
 
@@ -100,7 +87,7 @@ TEST(learnt_state, a_restarted_daemon_keeps_the_standing_load_and_the_swing_zero
 
   // Restarted on the same wearer and insole, with nothing to learn from: the state is restored
   // (the log says so) and saved again as it was.
-  write_resting(rec);
+  test::write_resting_recording(rec);
   const auto second_log = replay_to_end(rec, db_path);
   EXPECT_NE(second_log.find("learnt state restored from " + db_path + " (" + std::to_string(means.size()) +
                             " s on the feet, swing zeros)"),

@@ -14,6 +14,7 @@
 #include "core/sim/sim_trial.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/resting_recording.hpp"
 
 using namespace insoled;
 using namespace std::chrono_literals;
@@ -43,20 +44,6 @@ void write_walk(const std::string& path, bool dead_heel) {
   core::write_recording(path, rec);
 }
 
-// 3 s of feet resting lightly: no strides, so no evidence for or against a fault.
-void write_resting(const std::string& path) {
-  core::recording rec;
-  rec.header.height_m = 1.70;
-  rec.header.has_state_column = false;
-  for (int k = 0; k < 300; ++k) {
-    core::recorded_sample s;
-    s.t_s = k * 0.01;
-    s.force_n.fill(1.0);
-    rec.samples.push_back(s);
-  }
-  core::write_recording(path, rec);
-}
-
 struct replay {
   explicit replay(const std::string& rec, const std::string& db)
       : daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set",
@@ -82,10 +69,10 @@ struct replay {
     std::smatch m;
     const std::string err = daemon.err();
     if (!std::regex_search(err, m, std::regex("log in as admin with password ([^ \n]+)"))) return {};
-    const auto login = test::fetch(port, boost::beast::http::verb::post, "/api/v1/session",
-                                   {{"Origin", "http://127.0.0.1:" + std::to_string(port)},
-                                    {"Content-Type", "application/json"}},
-                                   json{{"user", "admin"}, {"password", m[1].str()}}.dump());
+    const auto login =
+        test::fetch(port, boost::beast::http::verb::post, "/api/v1/session",
+                    {{"Origin", "http://127.0.0.1:" + std::to_string(port)}, {"Content-Type", "application/json"}},
+                    json{{"user", "admin"}, {"password", m[1].str()}}.dump());
     if (login.status != 200) return {};
     const auto c = login.header("set-cookie");
     return c.substr(0, c.find(';'));
@@ -99,7 +86,8 @@ struct wearer_api {
   std::string cookie, id;
 
   json get(const std::string& path) const {
-    const auto r = test::fetch(port, boost::beast::http::verb::get, "/api/v1/wearers/" + id + path, {{"Cookie", cookie}});
+    const auto r =
+        test::fetch(port, boost::beast::http::verb::get, "/api/v1/wearers/" + id + path, {{"Cookie", cookie}});
     EXPECT_EQ(r.status, 200u) << path << ": " << r.body;
     return r.status == 200 ? json::parse(r.body) : json();
   }
@@ -170,7 +158,7 @@ TEST(daemon_faults, a_dead_heel_is_logged_shown_in_the_status_marked_on_episodes
 
   // Restarted on the same wearer and insole with nothing to judge: the fault is restored, logged
   // and in the status before any stride.
-  write_resting(rec);
+  test::write_resting_recording(rec);
   {
     replay r(rec, db);
     wearer_api api{r.port(), cookie, {}};

@@ -144,6 +144,8 @@ TEST(uplink_tls, a_verified_hub_gets_the_record_and_every_refusal_says_why_and_k
     ASSERT_TRUE(d.wait_for_stderr(why[i], 30s)) << homes[i] << ":\n" << d.err();
     EXPECT_NE(d.err().find("the outbox keeps the record, retrying"), std::string::npos) << d.err();
     EXPECT_TRUE(d.wait_for_stderr("uplink: failed again", 2, 30s)) << homes[i] << ":\n" << d.err();
+    // A few records kept in its outbox before the stop (waited on: slow under the sanitizers).
+    EXPECT_TRUE(eventually([&] { return records_and_outbox(dbs[i]).first > 3; }, 60s)) << homes[i];
   }
   for (auto& d : daemons) d->signal(SIGINT);
   for (std::size_t i = 0; i < homes.size(); ++i) EXPECT_EQ(daemons[i]->wait(30s), 0) << daemons[i]->err();

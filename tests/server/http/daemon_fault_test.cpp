@@ -12,6 +12,7 @@
 #include "core/recording/recording_writer.hpp"
 #include "core/sim/sim_sensor_fault.hpp"
 #include "core/sim/sim_trial.hpp"
+#include "tests/server/daemon/running_daemon.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/resting_recording.hpp"
@@ -56,13 +57,7 @@ struct replay {
   }
 
   // The port of the logged dashboard URL; 0 when it did not show.
-  std::uint16_t port() {
-    if (!daemon.wait_for_stderr("dashboard at", 30s)) return 0;
-    std::smatch m;
-    const std::string err = daemon.err();
-    if (!std::regex_search(err, m, std::regex("dashboard at http://127\\.0\\.0\\.1:([0-9]+)/"))) return 0;
-    return static_cast<std::uint16_t>(std::stoi(m[1]));
-  }
+  std::uint16_t port() { return test::dashboard_port(daemon); }
   // Logs in as admin with the password of the first start; the session cookie, "" on failure.
   std::string log_in(std::uint16_t port) {
     if (!daemon.wait_for_stderr("log in as admin", 30s)) return {};

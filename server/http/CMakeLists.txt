@@ -12,7 +12,8 @@ insoled_library(insoled_http server/http
     connection_limits.cpp
     episode_listing.cpp
     http_server.cpp
-    http_session.cpp
+    http_session_plain.cpp
+    http_session_tls.cpp
     http_types.cpp
     json_writer.cpp
     query_params.cpp
@@ -25,7 +26,8 @@ insoled_library(insoled_http server/http
     status_json.cpp
     stream_hub.cpp
     stream_messages.cpp
-    stream_session.cpp
+    stream_session_plain.cpp
+    stream_session_tls.cpp
     time_text.cpp
     tls_context.cpp
     wearer_overview.cpp

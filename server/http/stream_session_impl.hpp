@@ -1,4 +1,7 @@
-#include "server/http/stream_session.hpp"
+#pragma once
+// The template code of stream_session<Stream> (stream_session.hpp), included only by the two files that
+// instantiate it, stream_session_plain.cpp and stream_session_tls.cpp: one per stream, so that the two
+// instantiations (Beast's heaviest code, minutes each under the sanitizers) compile in parallel.
 
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
@@ -7,15 +10,16 @@
 #include <boost/beast/websocket/ssl.hpp>
 
 #include "server/base/log.hpp"
+#include "server/http/stream_session.hpp"
 
 namespace insoled::server::http {
 
 namespace beast = boost::beast;
 namespace websocket = boost::beast::websocket;
 
-namespace {
-constexpr auto close_grace = std::chrono::seconds(10);  // a slow client's close: frame or teardown
-}
+namespace stream_session_detail {
+inline constexpr auto close_grace = std::chrono::seconds(10);  // a slow client's close: frame or teardown
+}  // namespace stream_session_detail
 
 template <class Stream>
 stream_session<Stream>::stream_session(Stream&& stream, std::shared_ptr<stream_hub> hub, const config::http_config& cfg,
@@ -147,7 +151,7 @@ void stream_session<Stream>::close_slow() {
     queue_.erase(queue_.begin() + 1, queue_.end());  // the one in flight finishes first
   else
     queue_.clear();
-  close_timer_.expires_after(close_grace);
+  close_timer_.expires_after(stream_session_detail::close_grace);
   close_timer_.async_wait([self = this->shared_from_this()](beast::error_code ec) {
     if (!ec) self->teardown();
   });
@@ -171,8 +175,5 @@ void stream_session<Stream>::teardown() {
   beast::get_lowest_layer(ws_).socket().shutdown(boost::asio::ip::tcp::socket::shutdown_both, ignored);
   beast::get_lowest_layer(ws_).socket().close(ignored);
 }
-
-template class stream_session<plain_stream>;
-template class stream_session<tls_stream>;
 
 }  // namespace insoled::server::http

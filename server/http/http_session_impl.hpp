@@ -1,4 +1,7 @@
-#include "server/http/http_session.hpp"
+#pragma once
+// The template code of http_session<Stream> (http_session.hpp), included only by the two files that
+// instantiate it, http_session_plain.cpp and http_session_tls.cpp: one per stream, so that the two
+// instantiations (Beast's heaviest code, minutes each under the sanitizers) compile in parallel.
 
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
@@ -11,25 +14,24 @@
 
 #include "core/base/steady_duration.hpp"
 #include "server/base/log.hpp"
+#include "server/http/http_session.hpp"
 #include "server/http/stream_session.hpp"
 
 namespace insoled::server::http {
 
 namespace beast = boost::beast;
 
-namespace {
-
-using core::steady_duration;
+namespace http_session_detail {
 
 // A minimal request to answer a request that could not be parsed.
-request bare_request() {
+inline request bare_request() {
   request r;
   r.version(11);
   r.keep_alive(false);
   return r;
 }
 
-}  // namespace
+}  // namespace http_session_detail
 
 template <class Stream>
 http_session<Stream>::http_session(Stream&& stream, session_context& ctx, connection_ticket ticket)
@@ -48,7 +50,7 @@ void http_session<Stream>::run() {
   auto self = this->shared_from_this();
   if constexpr (tls) {
     boost::asio::dispatch(stream_.get_executor(), [self] {
-      beast::get_lowest_layer(self->stream_).expires_after(steady_duration(self->ctx_.cfg.read_timeout_s));
+      beast::get_lowest_layer(self->stream_).expires_after(core::steady_duration(self->ctx_.cfg.read_timeout_s));
       self->stream_.async_handshake(boost::asio::ssl::stream_base::server,
                                     beast::bind_front_handler(&http_session::on_handshake, self));
     });
@@ -69,7 +71,7 @@ void http_session<Stream>::do_read() {
   parser_->header_limit(ctx_.cfg.max_header_bytes);
   parser_->body_limit(ctx_.cfg.max_body_bytes);
   beast::get_lowest_layer(stream_).expires_after(
-      steady_duration(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
+      core::steady_duration(first_ ? ctx_.cfg.read_timeout_s : ctx_.cfg.idle_timeout_s));
   first_ = false;
   beast_http::async_read(stream_, buffer_, *parser_,
                          beast::bind_front_handler(&http_session::on_read, this->shared_from_this()));
@@ -79,13 +81,14 @@ template <class Stream>
 void http_session<Stream>::on_read(beast::error_code ec, std::size_t) {
   if (ec == beast_http::error::end_of_stream) return do_close();
   if (ec == beast_http::error::header_limit)
-    return send(make_error(bare_request(), beast_http::status::request_header_fields_too_large, "headers_too_large",
+    return send(make_error(http_session_detail::bare_request(), beast_http::status::request_header_fields_too_large,
+                           "headers_too_large",
                            "the request headers exceed " + std::to_string(ctx_.cfg.max_header_bytes) + " bytes"));
   if (ec == beast_http::error::body_limit)
-    return send(make_error(bare_request(), beast_http::status::payload_too_large, "body_too_large",
+    return send(make_error(http_session_detail::bare_request(), beast_http::status::payload_too_large, "body_too_large",
                            "the request body exceeds " + std::to_string(ctx_.cfg.max_body_bytes) + " bytes"));
   if (ec && ec.category() == beast_http::make_error_code(beast_http::error::bad_target).category())
-    return send(make_error(bare_request(), beast_http::status::bad_request, "bad_request",
+    return send(make_error(http_session_detail::bare_request(), beast_http::status::bad_request, "bad_request",
                            "malformed request: " + ec.message()));
   if (ec) return fail(ec, "read");
   if (beast::websocket::is_upgrade(parser_->get())) {
@@ -109,7 +112,7 @@ void http_session<Stream>::handle_slow(request req) {
     boost::asio::post(self->stream_.get_executor(), [self, res] { self->send(std::move(*res)); });
   };
   if (ctx_.worker->submit(std::move(job))) return;
-  auto res = make_error(bare_request(), beast_http::status::service_unavailable, "busy",
+  auto res = make_error(http_session_detail::bare_request(), beast_http::status::service_unavailable, "busy",
                         "too many logins and password changes at once; try again shortly");
   res.set(beast_http::field::retry_after, "1");
   send(std::move(res));
@@ -119,7 +122,7 @@ template <class Stream>
 void http_session<Stream>::send(response res) {
   const bool close = res.need_eof();
   pending_ = std::make_shared<response>(std::move(res));
-  beast::get_lowest_layer(stream_).expires_after(steady_duration(ctx_.cfg.read_timeout_s));
+  beast::get_lowest_layer(stream_).expires_after(core::steady_duration(ctx_.cfg.read_timeout_s));
   beast_http::async_write(stream_, *pending_,
                           beast::bind_front_handler(&http_session::on_write, this->shared_from_this(), close));
 }
@@ -160,7 +163,7 @@ void http_session<Stream>::upgrade(request req) {
 template <class Stream>
 void http_session<Stream>::do_close() {
   if constexpr (tls) {
-    beast::get_lowest_layer(stream_).expires_after(steady_duration(ctx_.cfg.read_timeout_s));
+    beast::get_lowest_layer(stream_).expires_after(core::steady_duration(ctx_.cfg.read_timeout_s));
     stream_.async_shutdown([self = this->shared_from_this()](beast::error_code ec) {
       if (ec) self->fail(ec, "TLS shutdown");
       beast::error_code ignored;
@@ -171,8 +174,5 @@ void http_session<Stream>::do_close() {
     stream_.socket().shutdown(boost::asio::ip::tcp::socket::shutdown_send, ec);
   }
 }
-
-template class http_session<plain_stream>;
-template class http_session<tls_stream>;
 
 }  // namespace insoled::server::http

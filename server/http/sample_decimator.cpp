@@ -16,6 +16,7 @@ std::optional<stream_sample> sample_decimator::take() {
                     &out.cop_rx_m, &out.cop_ry_m, &out.walking_probability})
     *v /= n;
   out.t_s = static_cast<double>(*bucket_ + 1) * period_s_;
+  returned_ = bucket_;
   sum_ = {};
   bucket_.reset();
   return out;
@@ -23,7 +24,10 @@ std::optional<stream_sample> sample_decimator::take() {
 
 std::optional<stream_sample> sample_decimator::push(const core::pipeline_sample& s) {
   const double t = s.sample.t_s;
-  const auto bucket = static_cast<long long>(std::floor(t / period_s_));
+  auto bucket = static_cast<long long>(std::floor(t / period_s_));
+  // A sample of an interval already returned (it came after the one expected to be its last, by
+  // jitter) is averaged into the next interval: one message per interval, times increasing.
+  if (returned_ && bucket <= *returned_) bucket = *returned_ + 1;
   std::optional<stream_sample> done;
   if (bucket_ && *bucket_ != bucket) done = take();
   bucket_ = bucket;
@@ -42,7 +46,11 @@ std::optional<stream_sample> sample_decimator::push(const core::pipeline_sample&
   sum_.walking_probability += s.walking_probability;
   sum_.st = s.sample.st;
   sum_.probability = s.sample.confidence;
-  if (!done && t + 1.5 * sample_period_s_ > static_cast<double>(bucket + 1) * period_s_) done = take();
+  // s is the interval's last expected sample when the next one (a period later) falls at or beyond
+  // its end: a window one sample period wide, which exactly one of a regular stream's samples
+  // enters, whatever their phase (1 µs of slack for the rounding of times since the epoch).
+  constexpr double slack_s = 1e-6;
+  if (!done && t + sample_period_s_ >= static_cast<double>(bucket + 1) * period_s_ - slack_s) done = take();
   return done;
 }
 

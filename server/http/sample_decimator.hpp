@@ -1,7 +1,8 @@
 #pragma once
 // Averages the 100 Hz classified samples down to the live stream's rate: each output covers one
 // interval of 1/rate_hz (aligned to multiples of it in sample time) and is the mean of the
-// samples in it, not a pick. Pure; one instance per stream, fed in time order.
+// samples in it, not a pick. One output per interval, with increasing times, whatever the phase
+// of the samples against the intervals' grid. Pure; one instance per stream, fed in time order.
 
 #include <array>
 #include <cstddef>
@@ -37,7 +38,8 @@ class sample_decimator {
   std::optional<stream_sample> take();
 
   double period_s_, sample_period_s_;
-  std::optional<long long> bucket_;  // index of the open interval
+  std::optional<long long> bucket_;    // index of the open interval
+  std::optional<long long> returned_;  // index of the last interval returned
   stream_sample sum_;
 };
 

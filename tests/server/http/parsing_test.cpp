@@ -2,6 +2,7 @@
 // the answer cache.
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -92,6 +93,41 @@ TEST(sample_decimator, a_hole_closes_the_interval_with_what_it_had) {
   ASSERT_TRUE(s);
   EXPECT_EQ(s->samples, 1u);
   EXPECT_DOUBLE_EQ(s->force_n[0], 2);
+}
+
+// Found by bench_ws_load: with the samples' phase in the second half of each 10 ms against the
+// 40 ms grid, two samples of an interval counted as its last and the stream sent 50 messages a
+// second, every other one a single sample with the time of the one before.
+TEST(sample_decimator, one_message_per_interval_at_any_phase_and_with_jitter) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter_s(-0.002, 0.002);
+  for (int phase_tenth_ms = 0; phase_tenth_ms < 100; ++phase_tenth_ms) {
+    for (const bool jittered : {false, true}) {
+      sample_decimator d(25, 0.01);
+      std::vector<stream_sample> out;
+      const int n = 1000;  // 10 s
+      for (int i = 0; i < n; ++i) {
+        const double t = 1.8e9 + i * 0.01 + phase_tenth_ms * 1e-4 + (jittered ? jitter_s(rng) : 0);
+        if (auto s = d.push(sample_at(t, 1))) out.push_back(*s);
+      }
+      SCOPED_TRACE(testing::Message() << "phase " << phase_tenth_ms * 0.1 << " ms, jitter " << jittered);
+      ASSERT_GE(out.size(), 248u);
+      ASSERT_LE(out.size(), 251u);
+      std::size_t averaged = 0;
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        averaged += out[k].samples;
+        if (k > 0) {
+          ASSERT_NEAR(out[k].t_s - out[k - 1].t_s, 0.04, 1e-6) << "at message " << k;
+        }
+      }
+      EXPECT_GE(averaged, static_cast<std::size_t>(n - 5));  // all but the open interval's
+      if (!jittered) {
+        for (std::size_t k = 1; k + 1 < out.size(); ++k) {
+          ASSERT_EQ(out[k].samples, 4u) << "at message " << k;
+        }
+      }
+    }
+  }
 }
 
 TEST(json_writer, writes_what_nlohmann_reads_back) {

@@ -40,8 +40,12 @@ void paced_source::async_read_some(std::span<std::uint8_t> buffer, read_handler 
     return;
   }
   if (chunk_read_ < chunk_.size()) return deliver(buffer, h);
+  // The read completes when the next sample is due or, above 1000 samples a second (a fast
+  // replay), when a millisecond's worth of them is: at most 1000 wake-ups a second.
+  const std::int64_t batch =
+      std::max<std::int64_t>(1, std::chrono::nanoseconds(std::chrono::milliseconds(1)) / period_);
   // Signed arithmetic: with an unsigned index, `now - due` would wrap for a due time ahead.
-  const auto elapsed = period_ * static_cast<std::int64_t>(index_);
+  const auto elapsed = period_ * (static_cast<std::int64_t>(index_) + batch - 1);
   auto due = start_ + elapsed;
   const auto now = std::chrono::steady_clock::now();
   if (now - due > std::chrono::seconds(1)) {
@@ -55,6 +59,14 @@ void paced_source::async_read_some(std::span<std::uint8_t> buffer, read_handler 
     chunk_read_ = 0;
     if (!feed_->next(chunk_)) return h(boost::asio::error::eof, 0);
     ++index_;
+    // Every further sample already due goes out in the same read, as many as `buffer` holds: at
+    // a high replay speed a wake-up finds many due, and one timer wait per sample (100,000 a
+    // second at 1000 times real time) cost more than the samples' processing. The end of the
+    // feed inside a batch is seen again by the next read.
+    const auto woke = std::chrono::steady_clock::now();
+    while (chunk_.size() < buffer.size() && start_ + period_ * static_cast<std::int64_t>(index_) <= woke &&
+           feed_->next(chunk_))
+      ++index_;
     deliver(buffer, h);
   });
 }

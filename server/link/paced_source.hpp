@@ -1,6 +1,7 @@
 #pragma once
 // A byte_source that hands out a chunk_feed's samples on a fixed schedule: sample k becomes
-// readable at open time + k * period_s (absolute, so the rate does not drift). If it falls more
+// readable at open time + k * period_s (absolute, so the rate does not drift); a read returns
+// every sample due by then that fits its buffer. If it falls more
 // than a second behind (the host was suspended) it starts the schedule again from now instead of
 // bursting. At the end of the feed, reads fail with boost::asio::error::eof (and finished() says
 // whether that end is for good).

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <boost/asio/io_context.hpp>
 #include <gtest/gtest.h>
 
 #include "config/daemon_config.hpp"
@@ -123,4 +124,50 @@ TEST(paced_source, hands_out_samples_at_their_period_not_as_fast_as_it_can) {
   std::filesystem::remove(path);
   EXPECT_EQ(h.samples().size(), 50u);
   EXPECT_GE(elapsed, std::chrono::milliseconds(490));  // sample 49 is due 0.49 s after the first
+}
+
+namespace {
+
+// Reads `path` through a paced_source at `period_s` into a 64 KiB buffer until its end: the bytes
+// and the number of reads it took.
+std::pair<std::string, std::size_t> read_paced(const std::filesystem::path& path, double period_s) {
+  boost::asio::io_context io;
+  server::paced_source src(
+      io.get_executor(), std::make_unique<server::capture_feed>(path.string(), config::frame_format::binary), period_s);
+  std::vector<std::uint8_t> buffer(65536);
+  std::string got;
+  std::size_t reads = 0;
+  std::function<void()> read = [&] {
+    src.async_read_some(buffer, [&](const boost::system::error_code& ec, std::size_t n) {
+      if (ec) return;
+      ++reads;
+      got.append(reinterpret_cast<const char*>(buffer.data()), n);
+      read();
+    });
+  };
+  src.async_open([&](const boost::system::error_code& ec) {
+    EXPECT_FALSE(ec);
+    read();
+  });
+  io.run_for(std::chrono::seconds(30));
+  return {got, reads};
+}
+
+}  // namespace
+
+TEST(paced_source, a_fast_replay_hands_out_every_sample_due_in_one_read) {
+  const auto fast_path = temp_path("fast.bin"), slow_path = temp_path("slow.bin");
+  const auto fast_w = test::make_wire_segment(0, 2000, {false, false, false}, 5);
+  const auto slow_w = test::make_wire_segment(0, 100, {false, false, false}, 5);
+  std::ofstream(fast_path, std::ios::binary) << fast_w.bytes;
+  std::ofstream(slow_path, std::ios::binary) << slow_w.bytes;
+  const auto [fast, fast_reads] = read_paced(fast_path, 1e-5);  // 1000 times real time
+  const auto [slow, slow_reads] = read_paced(slow_path, 2e-3);  // 5 times: a sample per wake-up
+  std::filesystem::remove(fast_path);
+  std::filesystem::remove(slow_path);
+  EXPECT_EQ(fast, fast_w.bytes);
+  EXPECT_EQ(slow, slow_w.bytes);
+  // A millisecond's worth (100 samples) or more per wake-up, not one timer wait per sample.
+  EXPECT_LE(fast_reads, 2000u / 50);
+  EXPECT_GT(slow_reads, 10u);  // paced, not all at once (a late wake-up may find two due)
 }

@@ -163,7 +163,7 @@ const std::vector<option>& options() {
       integer("http.max_stream_clients", 0, 100000, INSOLED_MEMBER(http.max_stream_clients)),
       real("http.summaries_cache_s", 0, 60, INSOLED_MEMBER(http.summaries_cache_s)),
       real("http.requests_per_s_per_token", 0.1, 1e7, INSOLED_MEMBER(http.requests_per_s_per_token)),
-      real("http.stream_rate_hz", 1, 100, INSOLED_MEMBER(http.stream_rate_hz)),
+      real("http.stream_rate_hz", 0.1, 100, INSOLED_MEMBER(http.stream_rate_hz)),
       real("http.stream_history_s", 0, 60, INSOLED_MEMBER(http.stream_history_s)),
       integer("http.stream_queue_messages", 16, 100000, INSOLED_MEMBER(http.stream_queue_messages)),
       real("http.stream_slow_close_s", 0.1, 600, INSOLED_MEMBER(http.stream_slow_close_s)),

@@ -13,6 +13,7 @@ insoled_add_test(hub_tests
     hub_fixture.cpp
     same_api_test.cpp
     several_hubs_test.cpp
+    soak_test.cpp
     uplink_tls_test.cpp
   LIBS insoled_hub insoled_http)
 add_dependencies(hub_tests insoled)

@@ -17,6 +17,7 @@
 
 #include "db/postgres/hub_records.hpp"
 #include "db/postgres/pg_connection.hpp"
+#include "tests/server/hub/hub_process.hpp"
 #include "tests/server/hub/record_compare.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/eventually.hpp"
@@ -31,12 +32,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::unique_ptr<child_process> start_hub(const std::string& db_url, std::uint16_t port) {
-  auto hub = std::make_unique<child_process>(
-      insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
-                    "http.web_root=" INSOLED_SOURCE_DIR "/web", "--set", "http.requests_per_s_per_token=10000"}));
-  EXPECT_TRUE(hub->wait_for_stderr("dashboard and ingest at", 30s)) << hub->err();
-  return hub;
+std::unique_ptr<child_process> start_busy_hub(const std::string& db_url, std::uint16_t port) {
+  return start_hub(db_url, port, {"http.web_root=" INSOLED_SOURCE_DIR "/web", "http.requests_per_s_per_token=10000"});
 }
 
 std::int64_t episodes_at_hub(const std::string& db_url, const std::string& wearer) {
@@ -57,16 +54,11 @@ TEST(hub_faults, every_homes_record_arrives_whole_through_hub_kills_link_cuts_an
   std::vector<std::string> tokens;
   for (int i = 0; i < homes; ++i) {
     const std::string id = "home-" + std::to_string(i);
-    auto r = run_insoled({"hub", "wearer", "add", id, "--name", "Home " + std::to_string(i), "--group", "healthy",
-                          "--tz", "UTC", "--height", "1.7", "--set", "hub.database_url=" + db_url});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    r = run_insoled({"hub", "device-token", id, "--set", "hub.database_url=" + db_url});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    tokens.push_back(last_line(r.out));
-    ASSERT_TRUE(tokens.back().starts_with("insoled_dev_")) << r.out;
+    tokens.push_back(add_hub_wearer(db_url, id, "Home " + std::to_string(i)));
+    ASSERT_FALSE(tokens.back().empty());
   }
   const auto hub_port = free_loopback_port();
-  auto hub = start_hub(db_url, hub_port);
+  auto hub = start_busy_hub(db_url, hub_port);
   tcp_cutter link(hub_port);  // home 0 reaches the hub through this
 
   // Each home replays an hour of its own simulated day at 30 times real time.
@@ -121,7 +113,7 @@ TEST(hub_faults, every_homes_record_arrives_whole_through_hub_kills_link_cuts_an
   link.cut();  // 2. home 0's link goes too, and stays cut longer
   for (auto& d : daemons) EXPECT_TRUE(d->wait_for_stderr("uplink: ", 30s));
   const auto before = episodes_at_hub(db_url, "home-1");
-  hub = start_hub(db_url, hub_port);
+  hub = start_busy_hub(db_url, hub_port);
   ASSERT_TRUE(eventually([&] { return episodes_at_hub(db_url, "home-1") > before; }, 60s)) << daemons[1]->err();
 
   // 3. PostgreSQL restarts under the running hub.

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/http/http_test_support.hpp"
+#include "tests/server/hub/hub_process.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/loopback_port.hpp"
 #include "tests/support/process.hpp"
@@ -22,12 +23,8 @@ namespace {
 using namespace std::chrono_literals;
 namespace bhttp = boost::beast::http;
 
-std::unique_ptr<child_process> start_hub(const std::string& db_url, std::uint16_t port) {
-  auto hub = std::make_unique<child_process>(
-      insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
-                    "http.login_max_failures=3", "--set", "http.login_lockout_s=600"}));
-  EXPECT_TRUE(hub->wait_for_stderr("dashboard and ingest at", 30s)) << hub->err();
-  return hub;
+std::unique_ptr<child_process> start_locking_hub(const std::string& db_url, std::uint16_t port) {
+  return start_hub(db_url, port, {"http.login_max_failures=3", "http.login_lockout_s=600"});
 }
 
 unsigned login(std::uint16_t port, const std::string& user, const std::string& password) {
@@ -47,8 +44,8 @@ TEST(several_hubs, share_the_failed_login_limiter_through_postgresql) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const std::uint16_t port_a = free_loopback_port(), port_b = free_loopback_port();
-  auto a = start_hub(db_url, port_a);
-  auto b = start_hub(db_url, port_b);
+  auto a = start_locking_hub(db_url, port_a);
+  auto b = start_locking_hub(db_url, port_b);
   EXPECT_EQ(login(port_a, "dr-a", "dr-a-password"), 200u);
   EXPECT_EQ(login(port_b, "dr-a", "dr-a-password"), 200u);
   // Failures spread over both hubs add up: the third locks the name at both, right password or not.
@@ -60,7 +57,7 @@ TEST(several_hubs, share_the_failed_login_limiter_through_postgresql) {
   // A hub started now knows it too: the lock is in the database, not in a process.
   b->signal(SIGTERM);
   EXPECT_EQ(b->wait(20s), 0) << b->err();
-  b = start_hub(db_url, port_b);
+  b = start_locking_hub(db_url, port_b);
   EXPECT_EQ(login(port_b, "dr-b", "dr-b-password"), 429u);
   for (auto* h : {a.get(), b.get()}) {
     h->signal(SIGTERM);

@@ -15,6 +15,7 @@
 #include "db/outbox.hpp"
 #include "db/postgres/pg_connection.hpp"
 #include "db/statement.hpp"
+#include "tests/server/hub/hub_process.hpp"
 #include "tests/server/hub/record_compare.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/eventually.hpp"
@@ -30,11 +31,7 @@ namespace {
 using namespace std::chrono_literals;
 
 std::unique_ptr<child_process> start_tls_hub(const std::string& db_url, std::uint16_t port, const pem_pair& cert) {
-  auto hub = std::make_unique<child_process>(
-      insoled_argv({"hub", "--set", "hub.database_url=" + db_url, "--set", "http.port=" + std::to_string(port), "--set",
-                    "http.tls.cert=" + cert.cert, "--set", "http.tls.key=" + cert.key}));
-  EXPECT_TRUE(hub->wait_for_stderr("dashboard and ingest at", 30s)) << hub->err();
-  return hub;
+  return start_hub(db_url, port, {"http.tls.cert=" + cert.cert, "http.tls.key=" + cert.key});
 }
 
 // A home replaying `recording` at 60 times real time, uplinking to `url` and trusting `ca_file`.
@@ -104,12 +101,8 @@ TEST(uplink_tls, a_verified_hub_gets_the_record_and_every_refusal_says_why_and_k
   const std::vector<std::string> homes = {"good", "wrong-ca", "wrong-name", "expired"};
   std::vector<std::string> tokens;
   for (const auto& id : homes) {
-    auto r = run_insoled({"hub", "wearer", "add", id, "--name", id, "--group", "healthy", "--tz", "UTC", "--height",
-                          "1.7", "--set", "hub.database_url=" + db_url});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    r = run_insoled({"hub", "device-token", id, "--set", "hub.database_url=" + db_url});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    tokens.push_back(last_line(r.out));
+    tokens.push_back(add_hub_wearer(db_url, id, id));
+    ASSERT_FALSE(tokens.back().empty());
   }
   const auto port = free_loopback_port(), expired_port = free_loopback_port();
   auto hub = start_tls_hub(db_url, port, good);

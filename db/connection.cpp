@@ -68,4 +68,6 @@ std::int64_t connection::changes() const { return sqlite3_changes64(db_); }
 
 bool connection::read_only() const { return sqlite3_db_readonly(db_, "main") == 1; }
 
+void connection::set_busy_timeout(int busy_timeout_ms) { sqlite3_busy_timeout(db_, busy_timeout_ms); }
+
 }  // namespace insoled::db

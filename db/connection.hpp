@@ -37,6 +37,8 @@ class connection {
   // Rows changed by the last INSERT, UPDATE or DELETE.
   std::int64_t changes() const;
   bool read_only() const;
+  // How long a statement waits for another connection's lock before SQLITE_BUSY (0: not at all).
+  void set_busy_timeout(int busy_timeout_ms);
 
   sqlite3* handle() const { return db_; }
   const std::string& path() const { return path_; }

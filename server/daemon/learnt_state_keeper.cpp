@@ -51,6 +51,10 @@ learnt_state_keeper::learnt_state_keeper(const config::daemon_config& c, core::s
         "); it is learnt afresh at every start");
     return;
   }
+  // The saves run on the link's strand: a lock held by another writer (a backup) must not stall
+  // the live classification for the busy timeout; a save that meets one fails at once and the next
+  // one, a minute later, tries again.
+  db_->set_busy_timeout(0);
   seen_faults_ = pipeline.sensor_faults().fault;
   status.add_listener([this](const core::pipeline_sample& s) {
     // A fault declared or cleared is saved at once: it is rare, and what a restart must not miss.
@@ -67,8 +71,15 @@ void learnt_state_keeper::save() {
   if (!db_) return;
   try {
     db::save_learnt_state(*db_, identity_, pipeline_->learnt(), host_now_s());
+    if (!last_error_.empty()) log(log_level::info, "insoled: the learnt state is saved again");
+    last_error_.clear();
   } catch (const std::exception& e) {
-    log(log_level::warning, "insoled: cannot save the learnt state (", e.what(), ")");
+    // Said once, and again only when the reason changes (a full disk or a read-only file system
+    // fails every save, once a minute).
+    if (last_error_ != e.what())
+      log(log_level::warning, "insoled: cannot save the learnt state (", e.what(),
+          "); trying again a minute of samples later, said again only when the reason changes");
+    last_error_ = e.what();
   }
 }
 

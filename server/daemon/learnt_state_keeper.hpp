@@ -9,7 +9,8 @@
 // Threading: the listener it adds to the status board runs on the link's strand, as does the
 // pipeline it reads; save() may be called from any thread once the strand has stopped. Its own
 // SQLite connection, used on one thread at a time. Errors are logged, never thrown after the
-// constructor: a database that cannot keep the state costs a re-learning, not the daemon.
+// constructor: a database that cannot keep the state costs a re-learning, not the daemon. A failing
+// save is logged once per reason; it never waits for another writer's lock (busy timeout 0).
 
 #include <cstdint>
 #include <memory>
@@ -50,6 +51,7 @@ class learnt_state_keeper {
   std::unique_ptr<db::connection> db_;
   std::uint64_t since_save_ = 0;
   core::sensor_fault_array seen_faults_{};  // the faults of the last sample listened to
+  std::string last_error_;                  // of the last save, "" when it worked
 };
 
 }  // namespace insoled::server

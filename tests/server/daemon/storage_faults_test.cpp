@@ -1,6 +1,7 @@
 // A running `insoled run` whose database stops taking writes: a real small file system filled to
 // the last byte (the kernel's ENOSPC, not SQLite's page limit) and the database locked by another
-// writer; and a database that is read-only when the daemon starts.
+// writer; a file system the kernel makes read-only under it (an ext4 error); and a database that
+// is read-only when the daemon starts.
 // Each time the daemon keeps running and classifying, says so once in its log (however many
 // retries), shows it in the API's status ("storage"), answers the API at once (reading goes on in
 // all three: WAL readers need no room, no write permission and no write lock; a store that cannot
@@ -10,6 +11,7 @@
 //
 // The full file system needs root (CI runs as root): the test process takes a mount namespace of
 // its own, so that its tmpfs vanishes with it whatever happens. Elsewhere it skips and says why.
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <regex>
@@ -202,6 +204,78 @@ TEST(storage_faults, a_database_read_only_at_the_start_is_refused_in_one_line_an
   EXPECT_EQ(r.err, "insoled run: cannot open or create storage.database: exec (" + db_path +
                        "): attempt to write a readonly database\n");
   EXPECT_EQ(test::run_process({"/usr/bin/sha256sum", db_path}).out, before);
+}
+
+// The kernel takes the file system away under the daemon: an ext4 error on a loop device mounted
+// errors=remount-ro, the emergency read-only remount a failing disk causes
+// (/sys/fs/ext4/DEV/trigger_fs_error makes one). Nothing brings the file back while the daemon
+// runs (only fsck and a new mount do), so the promise is: it keeps classifying and serving, says
+// it once per reason (the storage's and the learnt state's), the API answers from what is stored,
+// its stop says that what it kept could not be written; and after fsck every episode committed
+// before the error is in the file, unchanged, and the file passes integrity_check.
+TEST(storage_faults, a_file_system_the_kernel_makes_read_only_is_said_once_reads_go_on_and_nothing_committed_is_lost) {
+  if (const auto why = private_mounts(); !why.empty()) GTEST_SKIP() << why;
+  if (::access("/usr/sbin/mkfs.ext4", X_OK) != 0 || ::access("/usr/sbin/e2fsck", X_OK) != 0)
+    GTEST_SKIP() << "needs e2fsprogs (mkfs.ext4, e2fsck)";
+  test::temp_dir dir;
+  const auto image = dir.file("disk.img"), fs = dir.file("fs");
+  ASSERT_EQ(::mkdir(fs.c_str(), 0700), 0);
+  std::ofstream(image).flush();
+  ASSERT_EQ(::truncate(image.c_str(), 32 << 20), 0);
+  ASSERT_EQ(test::run_process({"/usr/sbin/mkfs.ext4", "-q", "-F", image}).exit_code, 0);
+  const auto mount_image = [&] {
+    const auto m = test::run_process({"/usr/bin/mount", "-o", "loop,errors=remount-ro", image, fs});
+    return m.exit_code == 0 ? std::string() : m.err;
+  };
+  if (const auto err = mount_image(); !err.empty()) GTEST_SKIP() << "no loop mount here: " << err;
+  auto source = test::run_process({"/usr/bin/findmnt", "-n", "-o", "SOURCE", fs}).out;  // "/dev/loop0\n"
+  while (!source.empty() && std::isspace(static_cast<unsigned char>(source.back()))) source.pop_back();
+  const auto device = source.substr(source.rfind('/') + 1);
+  const auto db_path = fs + "/home.sqlite";
+  const auto token = test::make_admin_token(db_path);
+  const auto replay = make_replay(dir);
+  started run(replay, db_path, token);
+  ASSERT_NE(run.port, 0);
+  auto& daemon = run.daemon;
+  const auto before = test::read_stored_record(db_path, replay_start_t_s);
+  ASSERT_GT(before.episodes.size(), 2u);
+
+  std::ofstream("/sys/fs/ext4/" + device + "/trigger_fs_error") << "1" << std::flush;
+  ASSERT_TRUE(storage_reaches(run.port, token, run.wearer, "failing", 3)) << daemon.err();
+  ASSERT_TRUE(daemon.wait_for_stderr("cannot save the learnt state", 60s)) << daemon.err();
+  // Reading needs no write: the API answers from what is stored.
+  EXPECT_EQ(test::get(run.port, "/api/v1/wearers/" + run.wearer + "/episodes?limit=5", token).status, 200u);
+  ASSERT_TRUE(storage_reaches(run.port, token, run.wearer, "failing", 6)) << daemon.err();
+  // Once per reason: the first failed write meets the I/O error, the later ones the read-only file.
+  EXPECT_LE(count_of(daemon.err(), "cannot write"), 2u) << daemon.err();
+  EXPECT_LE(count_of(daemon.err(), "cannot save the learnt state"), 2u) << daemon.err();
+  ASSERT_TRUE(daemon.wait_for_stderr("link: finished", 90s)) << daemon.err();
+  daemon.signal(SIGINT);
+  EXPECT_EQ(daemon.wait(30s), 1) << daemon.err();  // what it kept could not be written: said, exit 1
+  EXPECT_NE(daemon.err().find("data was lost at the stop"), std::string::npos) << daemon.err();
+
+  // The administrator's repair: unmount, fsck, mount again.
+  ASSERT_EQ(test::run_process({"/usr/bin/umount", fs}).exit_code, 0);
+  const auto fsck = test::run_process({"/usr/sbin/e2fsck", "-f", "-y", image});
+  EXPECT_LE(fsck.exit_code, 1) << fsck.out << fsck.err;  // 0: clean, 1: errors corrected
+  ASSERT_EQ(mount_image(), "");
+  {
+    db::store_options o;
+    o.read_only = true;
+    db::episode_store store(db_path, o);
+    EXPECT_EQ(store.db().pragma("integrity_check"), "ok");
+  }
+  const auto after = test::read_stored_record(db_path, replay_start_t_s);
+  // Every episode committed before the error (the last one read may be the checkpoint of the
+  // episode then in progress, which a later commit extends), unchanged.
+  ASSERT_GE(after.episodes.size(), before.episodes.size() - 1);
+  for (std::size_t i = 0; i + 1 < before.episodes.size(); ++i) {
+    EXPECT_EQ(after.episodes[i].st, before.episodes[i].st) << i;
+    EXPECT_EQ(after.episodes[i].start_t_s, before.episodes[i].start_t_s) << i;
+    EXPECT_EQ(after.episodes[i].end_t_s, before.episodes[i].end_t_s) << i;
+    EXPECT_EQ(after.episodes[i].steps, before.episodes[i].steps) << i;
+  }
+  EXPECT_EQ(test::run_process({"/usr/bin/umount", fs}).exit_code, 0);
 }
 
 TEST(storage_faults, a_database_locked_by_another_writer_is_said_once_reads_go_on_and_the_daemon_catches_up) {

@@ -67,8 +67,7 @@ class stream_clients {
  private:
   class client : public std::enable_shared_from_this<client> {
    public:
-    client(stream_clients& owner, boost::asio::ip::tcp::endpoint ep)
-        : owner_(owner), ep_(ep), retry_(owner.io_) {}
+    client(stream_clients& owner, boost::asio::ip::tcp::endpoint ep) : owner_(owner), ep_(ep), retry_(owner.io_) {}
 
     void connect() {
       namespace beast = boost::beast;
@@ -111,11 +110,16 @@ class stream_clients {
         // The messages' keys are sorted, so "type" is not first: a search, not a parse (tens of
         // thousands of messages a second reach the clients in a fast replay).
         self->add([&](stream_counts& c) {
-          if (text.find("\"type\":\"sample\"") != std::string::npos) ++c.samples;
-          else if (text.find("\"type\":\"status\"") != std::string::npos) ++c.statuses;
-          else if (text.find("\"type\":\"episode\"") != std::string::npos) ++c.episodes;
-          else if (text.find("\"type\":\"history\"") != std::string::npos) ++c.histories;
-          else ++c.other;
+          if (text.find("\"type\":\"sample\"") != std::string::npos)
+            ++c.samples;
+          else if (text.find("\"type\":\"status\"") != std::string::npos)
+            ++c.statuses;
+          else if (text.find("\"type\":\"episode\"") != std::string::npos)
+            ++c.episodes;
+          else if (text.find("\"type\":\"history\"") != std::string::npos)
+            ++c.histories;
+          else
+            ++c.other;
         });
         self->read();
       });

@@ -85,15 +85,16 @@ long fds_of(pid_t pid) {
 // Samples a process's memory and descriptors every 250 ms on a thread of its own until stopped.
 class process_watch {
  public:
-  explicit process_watch(pid_t pid) : thread_([this, pid] {
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!stop_) {
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      samples_.push_back({t, rss_kb_of(pid), fds_of(pid)});
-      std::unique_lock lock(mutex_);
-      wake_.wait_for(lock, 250ms, [this] { return stop_.load(); });
-    }
-  }) {}
+  explicit process_watch(pid_t pid)
+      : thread_([this, pid] {
+          const auto t0 = std::chrono::steady_clock::now();
+          while (!stop_) {
+            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            samples_.push_back({t, rss_kb_of(pid), fds_of(pid)});
+            std::unique_lock lock(mutex_);
+            wake_.wait_for(lock, 250ms, [this] { return stop_.load(); });
+          }
+        }) {}
   ~process_watch() { stop(); }
   // The samples taken; joins the thread.
   const std::vector<process_sample>& stop() {
@@ -196,8 +197,7 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
   stream_clients clients(port, token, wearer, dashboards);
 
   const auto began = std::chrono::steady_clock::now();
-  ASSERT_TRUE(daemon.wait_for_stderr(
-      "link: finished", std::chrono::seconds(static_cast<long>(120 + 3 * replay_s))))
+  ASSERT_TRUE(daemon.wait_for_stderr("link: finished", std::chrono::seconds(static_cast<long>(120 + 3 * replay_s))))
       << daemon.err();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   const auto got = clients.counts();
@@ -217,10 +217,11 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
   }
   const auto& last = samples.back();
   const auto mb = [](long kb) { return static_cast<double>(kb) / 1024; };
-  std::printf("soak: %.0f h at %.0fx in %.0f s wall; daemon VmRSS %.1f MB at the start, %.1f MB at %.0f s, max after "
-              "%.1f MB, %.1f MB at the end; descriptors %ld, %ld, max after %ld, %ld\n",
-              hours, speed, wall_s, mb(samples.front().rss_kb), mb(settled.rss_kb), settled.t_s, mb(rss_max),
-              mb(last.rss_kb), samples.front().fds, settled.fds, fds_max, last.fds);
+  std::printf(
+      "soak: %.0f h at %.0fx in %.0f s wall; daemon VmRSS %.1f MB at the start, %.1f MB at %.0f s, max after "
+      "%.1f MB, %.1f MB at the end; descriptors %ld, %ld, max after %ld, %ld\n",
+      hours, speed, wall_s, mb(samples.front().rss_kb), mb(settled.rss_kb), settled.t_s, mb(rss_max), mb(last.rss_kb),
+      samples.front().fds, settled.fds, fds_max, last.fds);
   EXPECT_LE(rss_max - settled.rss_kb, 8 * 1024) << "memory grew after the first fifth of the run";
   EXPECT_LE(fds_max - settled.fds, 2) << "descriptors grew after the first fifth of the run";
   RecordProperty("rss_settled_kb", static_cast<int>(settled.rss_kb));
@@ -238,21 +239,21 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
     min_ep = std::min(min_ep, c.episodes);
     max_ep = std::max(max_ep, c.episodes);
   }
-  std::printf("soak: %d dashboards: samples %llu-%llu each (the recording's %.0f at %.2g Hz), status messages at "
-              "least %llu, episode messages %llu-%llu, connections lost %llu\n",
-              dashboards, static_cast<unsigned long long>(min_samples), static_cast<unsigned long long>(max_samples),
-              hours * 3600 * stream_rate_hz, stream_rate_hz, static_cast<unsigned long long>(min_status),
-              static_cast<unsigned long long>(min_ep), static_cast<unsigned long long>(max_ep),
-              static_cast<unsigned long long>(drops));
+  std::printf(
+      "soak: %d dashboards: samples %llu-%llu each (the recording's %.0f at %.2g Hz), status messages at "
+      "least %llu, episode messages %llu-%llu, connections lost %llu\n",
+      dashboards, static_cast<unsigned long long>(min_samples), static_cast<unsigned long long>(max_samples),
+      hours * 3600 * stream_rate_hz, stream_rate_hz, static_cast<unsigned long long>(min_status),
+      static_cast<unsigned long long>(min_ep), static_cast<unsigned long long>(max_ep),
+      static_cast<unsigned long long>(drops));
   EXPECT_EQ(drops, 0u);
   // Samples may be dropped for a client that falls behind (its queue is bounded); most arrive.
   EXPECT_GE(static_cast<double>(min_samples), 0.8 * hours * 3600 * stream_rate_hz);
   EXPECT_GE(static_cast<double>(min_status), 0.5 * wall_s);  // once a second
 
   // The home's record against the same recording summarized offline.
-  const auto offline =
-      run_insoled({"summarize", rec, "--tz", zone, "--start", start, "--json"}, {},
-                  std::chrono::seconds(static_cast<long>(600 + hours * 5)));
+  const auto offline = run_insoled({"summarize", rec, "--tz", zone, "--start", start, "--json"}, {},
+                                   std::chrono::seconds(static_cast<long>(600 + hours * 5)));
   ASSERT_EQ(offline.exit_code, 0) << offline.err;
   const auto want = nlohmann::json::parse(offline.out);
   db::store_options ro;
@@ -262,9 +263,9 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
   ASSERT_EQ(days.size(), want.at("days").size());
   for (std::size_t i = 0; i < days.size(); ++i)
     EXPECT_TRUE(same_summary(days[i], server::hub::summary_from_json(want["days"][i])))
-        << days[i].date << ": home " << std::setprecision(17) << days[i].walking_s << " s walking, " << days[i].standing_s
-        << " standing, " << days[i].coverage_s << " coverage, " << days[i].steps << " steps; offline "
-        << want["days"][i].dump();
+        << days[i].date << ": home " << std::setprecision(17) << days[i].walking_s << " s walking, "
+        << days[i].standing_s << " standing, " << days[i].coverage_s << " coverage, " << days[i].steps
+        << " steps; offline " << want["days"][i].dump();
   const auto episodes = home.episodes_between(0, 1e12);
   // Episode messages are never dropped: each client has the start and the end of every episode
   // after it joined (the joins take a fraction of a second, tens of seconds of the recording).

@@ -4,7 +4,9 @@
 Starts the daemon on its simulated insole (a database of its own in a scratch folder, an admin
 with an API token made by `insoled user add` / `insoled token create`), then runs one attack after
 another, each for --phase-s seconds, while a legitimate client asks GET .../status every 50 ms on
-a connection of its own from 127.0.0.1. The attackers connect from 127.0.0.2 (all of 127/8 is
+a connection of its own from 127.0.0.1. The legitimate client is a process of its own (this script
+with --legit-client, blocking sockets): a clinician is on another machine, and timed inside the
+attackers' asyncio loop its latency was mostly Python's scheduling behind the attack tasks. The attackers connect from 127.0.0.2 (all of 127/8 is
 loopback), as an attacker from another address would, so that the per-address limits apply to
 them and not to the clinician. Attacks:
   baseline       nothing
@@ -34,36 +36,69 @@ import shutil
 import signal
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
 ATTACKER = "127.0.0.2"
 
 
-async def legit_client(port, path, token, stop, lat_ms, errors):
-    reader = writer = None
-    while not stop.is_set():
+def legit_process(port, path, token):
+    """The legitimate client, in a process of its own (`--legit-client`): a clinician is on another
+    machine, so its latency must not include this script's own scheduling behind the attack tasks.
+    Blocking sockets, no asyncio. Reads commands on stdin: "go" starts a phase (a new connection, one
+    request every 50 ms), "stop" ends it and prints one JSON line {"lat_ms": [...], "errors": [...]},
+    end of input ends the process."""
+    import select
+    import socket
+    import sys
+
+    def exchange(sock, buf):
+        sock.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer {token}\r\n\r\n".encode())
+        while b"\r\n\r\n" not in buf:
+            chunk = sock.recv(65536)
+            if not chunk:
+                raise ConnectionResetError("closed by the server")
+            buf += chunk
+        head, _, rest = buf.partition(b"\r\n\r\n")
+        status = int(head.split(b" ", 2)[1])
+        length = int(re.search(rb"(?i)content-length: *(\d+)", head).group(1))
+        while len(rest) < length:
+            chunk = sock.recv(65536)
+            if not chunk:
+                raise ConnectionResetError("closed by the server")
+            rest += chunk
+        return status, rest[length:]
+
+    running, sock, buf, lat_ms, errors = False, None, b"", [], []
+    while True:
+        ready, _, _ = select.select([sys.stdin], [], [], 0.05 if running else None)
+        if ready:
+            cmd = sys.stdin.readline().strip()
+            if cmd == "go":
+                running, lat_ms, errors = True, [], []
+            elif cmd == "stop" or not cmd:
+                print(json.dumps({"lat_ms": lat_ms, "errors": errors}), flush=True)
+                running = False
+                if sock:
+                    sock.close()
+                sock, buf = None, b""
+                if not cmd:
+                    return
+            continue
         t0 = time.perf_counter()
         try:
-            if writer is None:
-                reader, writer = await asyncio.wait_for(asyncio.open_connection("127.0.0.1", port), 5)
-            writer.write(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer {token}\r\n\r\n".encode())
-            await writer.drain()
-            head = await asyncio.wait_for(reader.readuntil(b"\r\n\r\n"), 5)
-            status = int(head.split(b" ", 2)[1])
-            length = int(re.search(rb"(?i)content-length: *(\d+)", head).group(1))
-            await asyncio.wait_for(reader.readexactly(length), 5)
+            if sock is None:
+                sock, buf = socket.create_connection(("127.0.0.1", port), timeout=5), b""
+            status, buf = exchange(sock, buf)
             lat_ms.append((time.perf_counter() - t0) * 1000)
             if status != 200:
                 errors.append(f"status {status}")
         except Exception as e:  # a refused, reset or timed-out request is a failure of the promise
             errors.append(type(e).__name__)
-            if writer:
-                writer.close()
-            reader = writer = None
-        await asyncio.sleep(0.05)
-    if writer:
-        writer.close()
+            if sock:
+                sock.close()
+            sock, buf = None, b""
 
 
 async def attacker_connect(port):
@@ -201,24 +236,41 @@ async def run(args, port, token, attacker_token, wearer):
               ("ws_garbage", lambda stop, got: ws_garbage(port, stream_path, attacker_token, stop, got)),
               ("brute_force", lambda stop, got: brute_force(port, stop, got)),
               ("forged", lambda stop, got: forged(port, status_path, stop, got))]
+    legit = await asyncio.create_subprocess_exec(
+        sys.executable, os.path.abspath(__file__), "--legit-client", str(port), status_path, token,
+        stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
     worst, failures = 0.0, 0
-    for name, attack in phases:
-        if args.only and name not in args.only.split(","):
-            continue
-        stop, lat, errs, got = asyncio.Event(), [], [], {}
-        legit = asyncio.create_task(legit_client(port, status_path, token, stop, lat, errs))
-        atk = asyncio.create_task(attack(stop, got))
-        await asyncio.sleep(args.phase_s)
-        stop.set()
-        await asyncio.wait_for(asyncio.gather(legit, atk, return_exceptions=True), 30)
-        worst = max([worst] + lat)
-        failures += len(errs) + (0 if lat else 1)
-        print(f"{name:12s} legitimate client: {summary(lat, errs)}; attackers got {dict(sorted(got.items()))}",
-              flush=True)
-        if errs:
-            print(f"{'':12s} failures: {errs[:10]}", flush=True)
+    try:
+        for name, attack in phases:
+            if args.only and name not in args.only.split(","):
+                continue
+            stop, got = asyncio.Event(), {}
+            legit.stdin.write(b"go\n")
+            await legit.stdin.drain()
+            atk = asyncio.create_task(attack(stop, got))
+            await asyncio.sleep(args.phase_s)
+            legit.stdin.write(b"stop\n")
+            await legit.stdin.drain()
+            answer = json.loads(await asyncio.wait_for(legit.stdout.readline(), 30))
+            lat, errs = answer["lat_ms"], answer["errors"]
+            stop.set()
+            await asyncio.wait_for(asyncio.gather(atk, return_exceptions=True), 30)
+            worst, failures = report(name, lat, errs, got, worst, failures)
+    finally:
+        legit.stdin.close()
+        await asyncio.wait_for(legit.wait(), 30)
     print(f"worst legitimate answer over all phases: {worst:.1f} ms", flush=True)
     return failures
+
+
+def report(name, lat, errs, got, worst, failures):
+    worst = max([worst] + lat)
+    failures += len(errs) + (0 if lat else 1)
+    print(f"{name:12s} legitimate client: {summary(lat, errs)}; attackers got {dict(sorted(got.items()))}",
+          flush=True)
+    if errs:
+        print(f"{'':12s} failures: {errs[:10]}", flush=True)
+    return worst, failures
 
 
 def main():
@@ -229,7 +281,10 @@ def main():
     ap.add_argument("--only", help="comma-separated phases")
     ap.add_argument("--strict", action="store_true",
                     help="exit 1 when the legitimate client misses an answer (the ctest; no timing asserted)")
+    ap.add_argument("--legit-client", nargs=3, metavar=("PORT", "PATH", "TOKEN"), help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.legit_client:
+        return legit_process(int(args.legit_client[0]), args.legit_client[1], args.legit_client[2])
     scratch = tempfile.mkdtemp(prefix="insoled-abuse-")
     db = os.path.join(scratch, "home.sqlite")
     daemon = None

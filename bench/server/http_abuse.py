@@ -21,6 +21,7 @@ Prints, per phase, the legitimate client's answers, failures and latency (median
 and what the attackers got back. Needs only Python's standard library.
 
   bench/server/http_abuse.py [--insoled build/server/insoled] [--phase-s 10] [--only PHASES] [--strict]
+                             [--compare-in-loop]
 
 ctest `http_abuse` runs it with 2 s phases and --strict: every request of the legitimate client
 answered 200 under every attack (its latency is a figure of RELIABILITY.md, never asserted).
@@ -28,6 +29,7 @@ answered 200 under every attack (its latency is a figure of RELIABILITY.md, neve
 import argparse
 import asyncio
 import base64
+import errno
 import json
 import os
 import random
@@ -101,6 +103,34 @@ def legit_process(port, path, token):
             sock, buf = None, b""
 
 
+async def in_loop_client(port, path, token, stop, lat_ms, errors):
+    """--compare-in-loop only: the legitimate client as this script first ran it, a task of the
+    attackers' own asyncio loop, timed beside the separate process to show what the harness adds."""
+    reader = writer = None
+    while not stop.is_set():
+        t0 = time.perf_counter()
+        try:
+            if writer is None:
+                reader, writer = await asyncio.wait_for(asyncio.open_connection("127.0.0.1", port), 5)
+            writer.write(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer {token}\r\n\r\n".encode())
+            await writer.drain()
+            head = await asyncio.wait_for(reader.readuntil(b"\r\n\r\n"), 5)
+            status = int(head.split(b" ", 2)[1])
+            length = int(re.search(rb"(?i)content-length: *(\d+)", head).group(1))
+            await asyncio.wait_for(reader.readexactly(length), 5)
+            lat_ms.append((time.perf_counter() - t0) * 1000)
+            if status != 200:
+                errors.append(f"status {status}")
+        except Exception as e:
+            errors.append(type(e).__name__)
+            if writer:
+                writer.close()
+            reader = writer = None
+        await asyncio.sleep(0.05)
+    if writer:
+        writer.close()
+
+
 async def attacker_connect(port):
     return await asyncio.wait_for(asyncio.open_connection("127.0.0.1", port, local_addr=(ATTACKER, 0)), 5)
 
@@ -113,7 +143,7 @@ async def slowloris(port, stop, got):
             w.write(b"GET /api/v1/health HTTP/1.1\r\nHost: x\r\n")
             conns.append(w)
         except Exception as e:
-            got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+            got[failure_name(e)] = got.get(failure_name(e), 0) + 1
     got["open"] = len(conns)
     while not stop.is_set():
         for w in conns:
@@ -143,7 +173,7 @@ async def one_exchange(port, data, got, read_limit=65536):
         got[key] = got.get(key, 0) + 1
         w.close()
     except Exception as e:
-        got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+        got[failure_name(e)] = got.get(failure_name(e), 0) + 1
 
 
 async def flood(port, stop, got):
@@ -191,7 +221,7 @@ async def ws_garbage(port, path, token, stop, got):
                     got["left open 3 s"] = got.get("left open 3 s", 0) + 1
                 w.close()
             except Exception as e:
-                got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+                got[failure_name(e)] = got.get(failure_name(e), 0) + 1
     await asyncio.gather(*(task(i) for i in range(8)))
 
 
@@ -215,6 +245,14 @@ async def forged(port, path, stop, got):
             auth = f"Cookie: insoled_session={fake}\r\n" if i % 2 else f"Authorization: Bearer {fake}\r\n"
             await one_exchange(port, f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\n{auth}\r\n".encode(), got)
     await asyncio.gather(*(task(i) for i in range(8)))
+
+
+def failure_name(e):
+    """An exception as the attackers' tally names it: a plain OSError with its errno (e.g. EADDRNOTAVAIL,
+    this machine's ports for 127.0.0.2 used up by TIME_WAIT, is not an answer of the server)."""
+    if type(e) is OSError and e.errno:
+        return f"OSError {errno.errorcode.get(e.errno, e.errno)}"
+    return type(e).__name__
 
 
 def summary(lat_ms, errors):
@@ -248,6 +286,9 @@ async def run(args, port, token, attacker_token, wearer):
             legit.stdin.write(b"go\n")
             await legit.stdin.drain()
             atk = asyncio.create_task(attack(stop, got))
+            in_loop_lat, in_loop_errs = [], []
+            if args.compare_in_loop:
+                in_loop = asyncio.create_task(in_loop_client(port, status_path, token, stop, in_loop_lat, in_loop_errs))
             await asyncio.sleep(args.phase_s)
             legit.stdin.write(b"stop\n")
             await legit.stdin.drain()
@@ -256,6 +297,10 @@ async def run(args, port, token, attacker_token, wearer):
             stop.set()
             await asyncio.wait_for(asyncio.gather(atk, return_exceptions=True), 30)
             worst, failures = report(name, lat, errs, got, worst, failures)
+            if args.compare_in_loop:
+                await asyncio.wait_for(in_loop, 30)
+                print(f"{'':12s} the same client inside the attackers' loop: {summary(in_loop_lat, in_loop_errs)}",
+                      flush=True)
     finally:
         legit.stdin.close()
         await asyncio.wait_for(legit.wait(), 30)
@@ -281,6 +326,8 @@ def main():
     ap.add_argument("--only", help="comma-separated phases")
     ap.add_argument("--strict", action="store_true",
                     help="exit 1 when the legitimate client misses an answer (the ctest; no timing asserted)")
+    ap.add_argument("--compare-in-loop", action="store_true",
+                    help="also time a second legitimate client inside the attackers' asyncio loop (the old way)")
     ap.add_argument("--legit-client", nargs=3, metavar=("PORT", "PATH", "TOKEN"), help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.legit_client:

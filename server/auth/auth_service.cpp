@@ -19,7 +19,6 @@ namespace insoled::server::auth {
 namespace {
 
 constexpr double session_touch_s = 60;         // the idle expiry is written at most this often
-constexpr std::size_t max_secret_chars = 128;  // longer cookies / tokens are not ours: no hashing
 constexpr std::size_t max_log_field = 256;     // access log texts are cut to this
 constexpr std::size_t log_batch_rows = 256;
 constexpr double log_batch_s = 1;
@@ -152,7 +151,7 @@ login_result auth_service::login(std::string_view user, std::string_view passwor
 }
 
 std::optional<principal> auth_service::session(std::string_view session_id, double now_s) {
-  if (session_id.empty() || session_id.size() > max_secret_chars) return std::nullopt;
+  if (!is_secret_text(session_id)) return std::nullopt;  // not one of ours: no hashing, no lookup
   auto& m = *impl_;
   const auto h = hash_secret(session_id);
   std::lock_guard lock(m.db_mutex);
@@ -167,14 +166,14 @@ std::optional<principal> auth_service::session(std::string_view session_id, doub
 }
 
 bool auth_service::logout(std::string_view session_id) {
-  if (session_id.empty() || session_id.size() > max_secret_chars) return false;
+  if (!is_secret_text(session_id)) return false;
   const auto h = hash_secret(session_id);
   std::lock_guard lock(impl_->db_mutex);
   return impl_->sessions.remove(bytes(h));
 }
 
 std::optional<principal> auth_service::bearer(std::string_view token, double now_s) {
-  if (!token.starts_with(token_prefix) || token.size() > max_secret_chars) return std::nullopt;
+  if (!token.starts_with(token_prefix) || !is_secret_text(token.substr(token_prefix.size()))) return std::nullopt;
   auto& m = *impl_;
   const auto h = hash_secret(token);
   std::lock_guard lock(m.db_mutex);

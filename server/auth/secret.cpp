@@ -24,6 +24,15 @@ std::string random_secret(std::size_t bytes) {
   return text;
 }
 
+bool is_secret_text(std::string_view text) {
+  constexpr std::size_t secret_chars = 43;  // 256 bits in base64url without padding
+  if (text.size() != secret_chars) return false;
+  for (const char c : text)
+    if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_'))
+      return false;
+  return true;
+}
+
 secret_hash hash_secret(std::string_view secret) {
   init_sodium();
   secret_hash out;

@@ -20,6 +20,12 @@ void init_sodium();
 // (32 bytes: 256 bits, 43 characters).
 std::string random_secret(std::size_t bytes = 32);
 
+// True when `text` has the form random_secret() gives for 32 bytes: exactly 43 characters of the
+// base64url alphabet. Session ids, CSRF tokens and the part of an API or device token after its
+// prefix have this form; a presented credential of any other form is refused before any hashing
+// or store lookup (it looks only at the presented text, never at a stored secret).
+bool is_secret_text(std::string_view text);
+
 secret_hash hash_secret(std::string_view secret);
 
 // Equal contents, in time that depends on the lengths only (sodium_memcmp).

@@ -11,7 +11,6 @@ namespace insoled::server::hub {
 
 namespace {
 
-constexpr std::size_t max_secret_chars = 128;
 constexpr double session_touch_s = 60;
 
 http::caller caller_of(const db::pg::user_row& u, std::optional<std::int64_t> token_id, std::string csrf) {
@@ -74,7 +73,7 @@ http::login_answer pg_gate::login(std::string_view user, std::string_view passwo
 }
 
 std::optional<http::caller> pg_gate::session(std::string_view session_id, double now_s) {
-  if (session_id.empty() || session_id.size() > max_secret_chars) return std::nullopt;
+  if (!auth::is_secret_text(session_id)) return std::nullopt;  // not one of ours: no hashing, no query
   const auto h = secret_hash32(session_id);
   return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {
     const auto s = db::pg::find_session(c, h);
@@ -90,15 +89,17 @@ std::optional<http::caller> pg_gate::session(std::string_view session_id, double
 }
 
 void pg_gate::logout(std::string_view session_id) {
-  if (session_id.empty() || session_id.size() > max_secret_chars) return;
+  if (!auth::is_secret_text(session_id)) return;
   const auto h = secret_hash32(session_id);
   pool_.with([&](db::pg::connection& c) { return db::pg::delete_session(c, h); });
 }
 
 std::optional<http::caller> pg_gate::bearer(std::string_view token, double now_s) {
-  if (token.size() > max_secret_chars || !token.starts_with("insoled_")) return std::nullopt;
+  const bool device = token.starts_with(device_token_prefix);
+  const std::string_view prefix = device ? device_token_prefix : "insoled_";
+  if (!token.starts_with(prefix) || !auth::is_secret_text(token.substr(prefix.size()))) return std::nullopt;
   const auto h = secret_hash32(token);
-  if (token.starts_with(device_token_prefix))
+  if (device)
     return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {
       const auto t = db::pg::find_device_token(c, h);
       if (!t || t->revoked_t_s) return std::nullopt;

@@ -40,9 +40,24 @@ TEST(secret, random_secrets_are_256_bits_of_base64url) {
     EXPECT_EQ(s.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_"),
               std::string::npos)
         << s;
+    EXPECT_TRUE(is_secret_text(s)) << s;
     seen.insert(s);
   }
   EXPECT_EQ(seen.size(), 100u);
+}
+
+TEST(secret, only_the_form_of_a_random_secret_is_secret_text) {
+  const auto s = random_secret();
+  EXPECT_FALSE(is_secret_text(""));
+  EXPECT_FALSE(is_secret_text(s.substr(1)));
+  EXPECT_FALSE(is_secret_text(s + "A"));
+  EXPECT_FALSE(is_secret_text(std::string(100000, 'a')));
+  for (const char bad : {'=', '+', '/', ' ', ';', '\0', '\xff'}) {
+    std::string t = s;
+    t[20] = bad;
+    EXPECT_FALSE(is_secret_text(t)) << static_cast<int>(bad);
+  }
+  EXPECT_TRUE(is_secret_text(std::string(43, '-')));
 }
 
 TEST(secret, hashes_are_blake2b_256_of_the_text) {

@@ -18,7 +18,8 @@ store_reader::store_reader(const std::string& path) : db_(path, connection::open
 }
 
 std::vector<core::daily_summary> store_reader::summaries(core::civil_date first, core::civil_date last) {
-  return get_summaries(db_, first, last);
+  if (!summaries_) summaries_.emplace(db_);
+  return summaries_->run(first, last);
 }
 
 std::vector<core::episode> store_reader::episodes(const episode_page_query& q) {

@@ -15,6 +15,7 @@
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode.hpp"
 #include "db/connection.hpp"
+#include "db/summary_table.hpp"
 
 namespace insoled::db {
 
@@ -47,6 +48,7 @@ class store_reader {
 
  private:
   connection db_;
+  std::optional<summary_query> summaries_;  // prepared at the first summaries(), kept (after db_: goes first)
 };
 
 }  // namespace insoled::db

@@ -64,9 +64,13 @@ void put_summaries(connection& db, const std::vector<core::daily_summary>& days)
   }
 }
 
-std::vector<core::daily_summary> get_summaries(connection& db, core::civil_date first, core::civil_date last) {
-  statement st(
-      db, std::string("SELECT ") + columns + " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date");
+summary_query::summary_query(connection& db)
+    : st_(db, std::string("SELECT ") + columns +
+                  " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date") {}
+
+std::vector<core::daily_summary> summary_query::run(core::civil_date first, core::civil_date last) {
+  auto& st = st_;
+  reset_on_exit ready(st);
   const auto a = core::to_string(first), b = core::to_string(last);
   st.bind(1, std::string_view(a)).bind(2, std::string_view(b));
   std::vector<core::daily_summary> out;
@@ -94,6 +98,10 @@ std::vector<core::daily_summary> get_summaries(connection& db, core::civil_date 
     out.push_back(std::move(d));
   }
   return out;
+}
+
+std::vector<core::daily_summary> get_summaries(connection& db, core::civil_date first, core::civil_date last) {
+  return summary_query(db).run(first, last);
 }
 
 }  // namespace insoled::db

@@ -13,6 +13,7 @@
 #include "db/schema.hpp"
 #include "db/sqlite_error.hpp"
 #include "db/statement.hpp"
+#include "db/store_reader.hpp"
 #include "db/time_zone_file.hpp"
 #include "db/transaction.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -205,6 +206,24 @@ TEST(episode_store, summaries_recompute_and_read_back) {
     EXPECT_EQ(read[i].walking_bouts, made[i].walking_bouts);
     EXPECT_EQ(read[i].valid, made[i].valid);
   }
+}
+
+TEST(store_reader, its_kept_summaries_query_answers_each_range_and_sees_new_rows) {
+  test::temp_dir dir;
+  db::episode_store store(dir.file("a.db"));
+  const auto tz = db::load_time_zone("Europe/Berlin");
+  db::store_reader reader(dir.file("a.db"));
+  EXPECT_TRUE(reader.summaries({2026, 10, 1}, {2026, 10, 31}).empty());
+  const double a = tz.day_start_t_s({2026, 10, 24}) + 22 * 3600;
+  store.write(std::vector<db::store_item>{ep(state::walking, a, a + 4 * 3600, 20000)});
+  store.recompute_summaries(tz, {2026, 10, 24}, {2026, 10, 25});
+  // The same prepared statement, new bindings each time, the writer's new rows seen.
+  EXPECT_EQ(reader.summaries({2026, 10, 1}, {2026, 10, 31}).size(), 2u);
+  const auto one = reader.summaries({2026, 10, 25}, {2026, 10, 25});
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].date, "2026-10-25");
+  EXPECT_TRUE(reader.summaries({2026, 11, 1}, {2026, 10, 1}).empty());
+  EXPECT_EQ(reader.summaries({2026, 10, 24}, {2026, 10, 25}).size(), 2u);
 }
 
 namespace {

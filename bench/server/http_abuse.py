@@ -4,7 +4,9 @@
 Starts the daemon on its simulated insole (a database of its own in a scratch folder, an admin
 with an API token made by `insoled user add` / `insoled token create`), then runs one attack after
 another, each for --phase-s seconds, while a legitimate client asks GET .../status every 50 ms on
-a connection of its own from 127.0.0.1. The attackers connect from 127.0.0.2 (all of 127/8 is
+a connection of its own from 127.0.0.1. The legitimate client is a process of its own (this script
+with --legit-client, blocking sockets): a clinician is on another machine, and timed inside the
+attackers' asyncio loop its latency was mostly Python's scheduling behind the attack tasks. The attackers connect from 127.0.0.2 (all of 127/8 is
 loopback), as an attacker from another address would, so that the per-address limits apply to
 them and not to the clinician. Attacks:
   baseline       nothing
@@ -19,6 +21,7 @@ Prints, per phase, the legitimate client's answers, failures and latency (median
 and what the attackers got back. Needs only Python's standard library.
 
   bench/server/http_abuse.py [--insoled build/server/insoled] [--phase-s 10] [--only PHASES] [--strict]
+                             [--compare-in-loop]
 
 ctest `http_abuse` runs it with 2 s phases and --strict: every request of the legitimate client
 answered 200 under every attack (its latency is a figure of RELIABILITY.md, never asserted).
@@ -26,6 +29,7 @@ answered 200 under every attack (its latency is a figure of RELIABILITY.md, neve
 import argparse
 import asyncio
 import base64
+import errno
 import json
 import os
 import random
@@ -34,13 +38,74 @@ import shutil
 import signal
 import statistics
 import subprocess
+import sys
 import tempfile
 import time
 
 ATTACKER = "127.0.0.2"
 
 
-async def legit_client(port, path, token, stop, lat_ms, errors):
+def legit_process(port, path, token):
+    """The legitimate client, in a process of its own (`--legit-client`): a clinician is on another
+    machine, so its latency must not include this script's own scheduling behind the attack tasks.
+    Blocking sockets, no asyncio. Reads commands on stdin: "go" starts a phase (a new connection, one
+    request every 50 ms), "stop" ends it and prints one JSON line {"lat_ms": [...], "errors": [...]},
+    end of input ends the process."""
+    import select
+    import socket
+    import sys
+
+    def exchange(sock, buf):
+        sock.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer {token}\r\n\r\n".encode())
+        while b"\r\n\r\n" not in buf:
+            chunk = sock.recv(65536)
+            if not chunk:
+                raise ConnectionResetError("closed by the server")
+            buf += chunk
+        head, _, rest = buf.partition(b"\r\n\r\n")
+        status = int(head.split(b" ", 2)[1])
+        length = int(re.search(rb"(?i)content-length: *(\d+)", head).group(1))
+        while len(rest) < length:
+            chunk = sock.recv(65536)
+            if not chunk:
+                raise ConnectionResetError("closed by the server")
+            rest += chunk
+        return status, rest[length:]
+
+    running, sock, buf, lat_ms, errors = False, None, b"", [], []
+    while True:
+        ready, _, _ = select.select([sys.stdin], [], [], 0.05 if running else None)
+        if ready:
+            cmd = sys.stdin.readline().strip()
+            if cmd == "go":
+                running, lat_ms, errors = True, [], []
+            elif cmd == "stop" or not cmd:
+                print(json.dumps({"lat_ms": lat_ms, "errors": errors}), flush=True)
+                running = False
+                if sock:
+                    sock.close()
+                sock, buf = None, b""
+                if not cmd:
+                    return
+            continue
+        t0 = time.perf_counter()
+        try:
+            if sock is None:
+                sock, buf = socket.create_connection(("127.0.0.1", port), timeout=5), b""
+            status, buf = exchange(sock, buf)
+            lat_ms.append((time.perf_counter() - t0) * 1000)
+            if status != 200:
+                errors.append(f"status {status}")
+        except Exception as e:  # a refused, reset or timed-out request is a failure of the promise
+            errors.append(type(e).__name__)
+            if sock:
+                sock.close()
+            sock, buf = None, b""
+
+
+async def in_loop_client(port, path, token, stop, lat_ms, errors):
+    """--compare-in-loop only: the legitimate client as this script first ran it, a task of the
+    attackers' own asyncio loop, timed beside the separate process to show what the harness adds."""
     reader = writer = None
     while not stop.is_set():
         t0 = time.perf_counter()
@@ -56,7 +121,7 @@ async def legit_client(port, path, token, stop, lat_ms, errors):
             lat_ms.append((time.perf_counter() - t0) * 1000)
             if status != 200:
                 errors.append(f"status {status}")
-        except Exception as e:  # a refused, reset or timed-out request is a failure of the promise
+        except Exception as e:
             errors.append(type(e).__name__)
             if writer:
                 writer.close()
@@ -78,7 +143,7 @@ async def slowloris(port, stop, got):
             w.write(b"GET /api/v1/health HTTP/1.1\r\nHost: x\r\n")
             conns.append(w)
         except Exception as e:
-            got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+            got[failure_name(e)] = got.get(failure_name(e), 0) + 1
     got["open"] = len(conns)
     while not stop.is_set():
         for w in conns:
@@ -108,7 +173,7 @@ async def one_exchange(port, data, got, read_limit=65536):
         got[key] = got.get(key, 0) + 1
         w.close()
     except Exception as e:
-        got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+        got[failure_name(e)] = got.get(failure_name(e), 0) + 1
 
 
 async def flood(port, stop, got):
@@ -156,7 +221,7 @@ async def ws_garbage(port, path, token, stop, got):
                     got["left open 3 s"] = got.get("left open 3 s", 0) + 1
                 w.close()
             except Exception as e:
-                got[type(e).__name__] = got.get(type(e).__name__, 0) + 1
+                got[failure_name(e)] = got.get(failure_name(e), 0) + 1
     await asyncio.gather(*(task(i) for i in range(8)))
 
 
@@ -182,6 +247,14 @@ async def forged(port, path, stop, got):
     await asyncio.gather(*(task(i) for i in range(8)))
 
 
+def failure_name(e):
+    """An exception as the attackers' tally names it: a plain OSError with its errno (e.g. EADDRNOTAVAIL,
+    this machine's ports for 127.0.0.2 used up by TIME_WAIT, is not an answer of the server)."""
+    if type(e) is OSError and e.errno:
+        return f"OSError {errno.errorcode.get(e.errno, e.errno)}"
+    return type(e).__name__
+
+
 def summary(lat_ms, errors):
     if not lat_ms:
         return f"no answer at all, {len(errors)} failures"
@@ -201,24 +274,48 @@ async def run(args, port, token, attacker_token, wearer):
               ("ws_garbage", lambda stop, got: ws_garbage(port, stream_path, attacker_token, stop, got)),
               ("brute_force", lambda stop, got: brute_force(port, stop, got)),
               ("forged", lambda stop, got: forged(port, status_path, stop, got))]
+    legit = await asyncio.create_subprocess_exec(
+        sys.executable, os.path.abspath(__file__), "--legit-client", str(port), status_path, token,
+        stdin=asyncio.subprocess.PIPE, stdout=asyncio.subprocess.PIPE)
     worst, failures = 0.0, 0
-    for name, attack in phases:
-        if args.only and name not in args.only.split(","):
-            continue
-        stop, lat, errs, got = asyncio.Event(), [], [], {}
-        legit = asyncio.create_task(legit_client(port, status_path, token, stop, lat, errs))
-        atk = asyncio.create_task(attack(stop, got))
-        await asyncio.sleep(args.phase_s)
-        stop.set()
-        await asyncio.wait_for(asyncio.gather(legit, atk, return_exceptions=True), 30)
-        worst = max([worst] + lat)
-        failures += len(errs) + (0 if lat else 1)
-        print(f"{name:12s} legitimate client: {summary(lat, errs)}; attackers got {dict(sorted(got.items()))}",
-              flush=True)
-        if errs:
-            print(f"{'':12s} failures: {errs[:10]}", flush=True)
+    try:
+        for name, attack in phases:
+            if args.only and name not in args.only.split(","):
+                continue
+            stop, got = asyncio.Event(), {}
+            legit.stdin.write(b"go\n")
+            await legit.stdin.drain()
+            atk = asyncio.create_task(attack(stop, got))
+            in_loop_lat, in_loop_errs = [], []
+            if args.compare_in_loop:
+                in_loop = asyncio.create_task(in_loop_client(port, status_path, token, stop, in_loop_lat, in_loop_errs))
+            await asyncio.sleep(args.phase_s)
+            legit.stdin.write(b"stop\n")
+            await legit.stdin.drain()
+            answer = json.loads(await asyncio.wait_for(legit.stdout.readline(), 30))
+            lat, errs = answer["lat_ms"], answer["errors"]
+            stop.set()
+            await asyncio.wait_for(asyncio.gather(atk, return_exceptions=True), 30)
+            worst, failures = report(name, lat, errs, got, worst, failures)
+            if args.compare_in_loop:
+                await asyncio.wait_for(in_loop, 30)
+                print(f"{'':12s} the same client inside the attackers' loop: {summary(in_loop_lat, in_loop_errs)}",
+                      flush=True)
+    finally:
+        legit.stdin.close()
+        await asyncio.wait_for(legit.wait(), 30)
     print(f"worst legitimate answer over all phases: {worst:.1f} ms", flush=True)
     return failures
+
+
+def report(name, lat, errs, got, worst, failures):
+    worst = max([worst] + lat)
+    failures += len(errs) + (0 if lat else 1)
+    print(f"{name:12s} legitimate client: {summary(lat, errs)}; attackers got {dict(sorted(got.items()))}",
+          flush=True)
+    if errs:
+        print(f"{'':12s} failures: {errs[:10]}", flush=True)
+    return worst, failures
 
 
 def main():
@@ -229,7 +326,12 @@ def main():
     ap.add_argument("--only", help="comma-separated phases")
     ap.add_argument("--strict", action="store_true",
                     help="exit 1 when the legitimate client misses an answer (the ctest; no timing asserted)")
+    ap.add_argument("--compare-in-loop", action="store_true",
+                    help="also time a second legitimate client inside the attackers' asyncio loop (the old way)")
+    ap.add_argument("--legit-client", nargs=3, metavar=("PORT", "PATH", "TOKEN"), help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.legit_client:
+        return legit_process(int(args.legit_client[0]), args.legit_client[1], args.legit_client[2])
     scratch = tempfile.mkdtemp(prefix="insoled-abuse-")
     db = os.path.join(scratch, "home.sqlite")
     daemon = None

@@ -42,7 +42,7 @@ sensor_fault_detector::sensor_fault_detector(const force_array& full_scale_n, do
 
 void sensor_fault_detector::reset() {
   for (auto& c : cycle_) c = cycle{};
-  have_prev_ = false;
+  have_prev_ = 0;
 }
 
 void sensor_fault_detector::restore(const sensor_fault_array& f) {
@@ -59,12 +59,16 @@ sensor_fault sensor_fault_detector::verdict(const cycle& c) const {
   if (static_cast<double>(c.at_full_scale) >= 0.5 * n) return sensor_fault::saturated;
   if (c.max_n < dead_share * c.rest_peak_n) return sensor_fault::dead;
   if (c.max_n - c.min_n <= stuck_range_n) return sensor_fault::stuck;
+  if (c.rough_samples == 0) return sensor_fault::none;
+  const double m = static_cast<double>(c.rough_samples);
   double others[4];
-  for (int j = 0; j < 4; ++j) others[j] = c.rest_change_n[j] / n;
+  for (int j = 0; j < 4; ++j)
+    others[j] = c.rest_rough_n[j] / m / std::max(c.rest_max_n[j] - c.rest_min_n[j], min_range_n);
   std::nth_element(others, others + 2, others + 4);
   const double median = 0.5 * (others[1] + others[2]);  // of four: the mean of the middle two
-  const double own = c.change_n / n;
-  if (own > erratic_min_n && own > erratic_ratio * std::max(median, 0.02)) return sensor_fault::erratic;
+  const double own_n = c.rough_n / m;
+  const double own = own_n / std::max(c.max_n - c.min_n, min_range_n);
+  if (own_n > erratic_min_n && own > erratic_ratio * median) return sensor_fault::erratic;
   return sensor_fault::none;
 }
 
@@ -121,17 +125,25 @@ bool sensor_fault_detector::push(const force_array& force_n) {
     }
     if (c.in_stance) ++c.stance_n;
     if (c.seen_swing) {
+      int j = 0;
+      for (std::size_t o = first; o < first + sensors_per_foot; ++o) {
+        if (o == k) continue;
+        c.rest_max_n[j] = c.samples == 0 ? force_n[o] : std::max(c.rest_max_n[j], force_n[o]);
+        c.rest_min_n[j] = c.samples == 0 ? force_n[o] : std::min(c.rest_min_n[j], force_n[o]);
+        ++j;
+      }
       if (c.samples == 0) {
         c.max_n = c.min_n = x;
       } else {
         c.max_n = std::max(c.max_n, x);
         c.min_n = std::min(c.min_n, x);
-        if (have_prev_) {
-          c.change_n += std::abs(x - prev_[k]);
-          int j = 0;
-          for (std::size_t o = first; o < first + sensors_per_foot; ++o)
-            if (o != k) c.rest_change_n[j++] += std::abs(force_n[o] - prev_[o]);
-        }
+      }
+      if (have_prev_ == 2) {  // the second difference: what the reading does beyond a straight line
+        c.rough_n += std::abs(x - 2 * prev_[k] + prev2_[k]);
+        j = 0;
+        for (std::size_t o = first; o < first + sensors_per_foot; ++o)
+          if (o != k) c.rest_rough_n[j++] += std::abs(force_n[o] - 2 * prev_[o] + prev2_[o]);
+        ++c.rough_samples;
       }
       ++c.samples;
       c.at_full_scale += x >= 0.98 * full_scale_n_[k];
@@ -139,8 +151,9 @@ bool sensor_fault_detector::push(const force_array& force_n) {
       if (c.samples > static_cast<std::size_t>((max_swing_s + max_stance_s) * fs_hz_)) c = cycle{};  // not a stride
     }
   }
+  prev2_ = prev_;
   prev_ = force_n;
-  have_prev_ = true;
+  have_prev_ = std::min(have_prev_ + 1, 2);
   return changed;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Per-sensor faults found from walking (docs/classifiers.md): a sensor that reads nothing while the
 // rest of its foot is loaded (dead), one that does not change (stuck), one pinned at full scale
-// (saturated) and one whose reading jumps far more than its neighbours' (erratic).
+// (saturated) and one whose reading is far noisier, for the load it carries, than its neighbours'
+// (erratic).
 //
 // Evidence comes only from strides: for each sensor, the rest of its foot (the other four) is cut
 // into swing (below swing_share of its recent stance peak) and stance (above stance_share); each
@@ -51,8 +52,16 @@ class sensor_fault_detector {
   static constexpr double min_stance_s = 0.2, max_stance_s = 3.0;
   static constexpr double dead_share = 0.02;      // peak below this share of the rest's: dead
   static constexpr double stuck_range_n = 0.005;  // no change at all over a cycle (and not zero)
-  static constexpr double erratic_ratio = 2;      // mean |change| over the neighbours' median
-  static constexpr double erratic_min_n = 1.0;    // ... and at least this per sample
+  // Erratic: noise is what a sensor reads beyond its smooth loading curve, measured as the mean
+  // |second difference| per sample; a sensor's noise scales with the load it carries (a pressure
+  // cell's quantum is pressure times its area, an FSR's drift a share of its reading: the Moticon
+  // heel, two large cells under the most loaded site, reads 2-3 times its neighbours' noise in N
+  // on clean data), so each sensor's noise is taken relative to its own range over the cycle
+  // (max - min), and erratic is that relative noise over erratic_ratio times the neighbours'
+  // median, with at least erratic_min_n of noise (below it no reading is disturbed).
+  static constexpr double erratic_ratio = 2.5;
+  static constexpr double erratic_min_n = 1.0;
+  static constexpr double min_range_n = 1.0;  // the range a relative noise is taken against, at least
   static constexpr int window = 6, declare_of = 5, clear_of = 1;
 
   // `full_scale_n`: per sensor, the force its ADC's full scale reads as (calibration::to_newtons
@@ -74,9 +83,9 @@ class sensor_fault_detector {
   struct cycle {  // one sensor's view of one swing-to-swing cycle of the rest of its foot
     bool in_stance = false, seen_swing = false;
     std::size_t swing_n = 0, stance_n = 0;
-    double rest_peak_n = 0, max_n = 0, min_n = 0, change_n = 0, prev_n = 0;
-    double rest_change_n[4] = {0, 0, 0, 0};
-    std::size_t samples = 0, at_full_scale = 0;
+    double rest_peak_n = 0, max_n = 0, min_n = 0, rough_n = 0;
+    double rest_rough_n[4] = {0, 0, 0, 0}, rest_max_n[4] = {0, 0, 0, 0}, rest_min_n[4] = {0, 0, 0, 0};
+    std::size_t samples = 0, at_full_scale = 0, rough_samples = 0;
   };
   sensor_fault verdict(const cycle& c) const;
   bool record(std::size_t k, sensor_fault v);
@@ -88,8 +97,8 @@ class sensor_fault_detector {
   std::array<std::array<sensor_fault, window>, sensor_count> recent_{};
   std::array<int, sensor_count> recent_n_{}, recent_next_{};
   sensor_fault_array faults_{};
-  force_array prev_{};
-  bool have_prev_ = false;
+  force_array prev_{}, prev2_{};
+  int have_prev_ = 0;  // 0, 1 or 2 samples before this one (prev_, prev2_)
 };
 
 }  // namespace insoled::core

@@ -10,6 +10,7 @@ std::optional<injected_fault> parse_injected_fault(std::string_view name) {
   if (name == "stuck") return injected_fault::stuck;
   if (name == "saturated") return injected_fault::saturated;
   if (name == "noisy") return injected_fault::noisy;
+  if (name == "swapped") return injected_fault::swapped;
   return std::nullopt;
 }
 
@@ -27,6 +28,7 @@ void sensor_fault_injector::apply(double t_s, force_array& force_n) {
       break;
     case injected_fault::saturated: x = f_.full_scale_n; break;
     case injected_fault::noisy: x = std::max(0.0, x + f_.noise_sd_n * rng_.normal()); break;
+    case injected_fault::swapped: std::swap(x, force_n[(f_.sensor + sensors_per_foot) % sensor_count]); break;
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // A faulty sensor, injected into what an insole reads (for the fault detector and its tests): dead (reads nothing),
 // stuck (holds one reading), saturated (pinned at the ADC's full scale), noisy (erratic: noise
-// far above its neighbours'). Applied to calibrated forces, so it serves simulated and real
+// far above its neighbours'), swapped (the sensor's channel exchanged with its mirror's on the
+// other insole, e.g. l_heel <-> r_heel: both read the other foot's site). Applied to calibrated forces, so it serves simulated and real
 // recordings alike. Deterministic for a seed.
 
 #include <cstdint>
@@ -13,7 +14,7 @@
 
 namespace insoled::core {
 
-enum class injected_fault : std::uint8_t { none, dead, stuck, saturated, noisy };
+enum class injected_fault : std::uint8_t { none, dead, stuck, saturated, noisy, swapped };
 std::optional<injected_fault> parse_injected_fault(std::string_view name);  // "dead", "stuck", ...
 
 struct sensor_fault_injection {

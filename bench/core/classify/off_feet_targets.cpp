@@ -13,13 +13,15 @@
 //                 over simulated days, streamed: its alarms (false ones without --fault) and, with
 //                 --fault, the walking seconds until the injected sensor shows a fault
 //          a recording or a folder of them; every data set's forces times --scale
-//   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy, sensor 0-9) in
+//   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy|swapped, sensor 0-9;
+//          swapped exchanges it with its mirror on the other foot, so both are the injected ones) in
 //          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
 //   --guard none|detect|fresh|kept: the readings go through core/signal/sensor_fault_guard.hpp
 //          before classification (the daemon's pipeline): detect = detection only (no change),
 //          fresh = substitution, a new guard per recording, kept = one guard per data set, its
 //          faults kept across recordings (the daemon, whose fault state survives a restart); each
 //          recording ending with a sensor faulty prints it
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -218,12 +220,26 @@ int main(int argc, char** argv) try {
         } else {
           guard->reset();  // the next recording follows a gap; what was found is kept
         }
-        for (auto& s : rec.samples) guard->apply(s.force_n);
-        for (std::size_t k = 0; k < core::sensor_count; ++k)
+        // Each sensor's first fault during the recording (a false alarm may clear before its end).
+        std::array<core::sensor_fault, core::sensor_count> first_fault{};
+        std::array<double, core::sensor_count> first_t_s{};
+        for (auto& s : rec.samples) {
+          guard->apply(s.force_n);
+          for (std::size_t k = 0; k < core::sensor_count; ++k)
+            if (first_fault[k] == core::sensor_fault::none && guard->faults()[k] != core::sensor_fault::none) {
+              first_fault[k] = guard->faults()[k];
+              first_t_s[k] = s.t_s;
+            }
+        }
+        for (std::size_t k = 0; k < core::sensor_count; ++k) {
+          if (first_fault[k] != core::sensor_fault::none)
+            std::printf("  %s: %s %s from %.2f s\n", rec.name.c_str(), std::string(core::sensor_names[k]).c_str(),
+                        std::string(core::fault_name(first_fault[k])).c_str(), first_t_s[k]);
           if (guard->faults()[k] != core::sensor_fault::none)
             std::printf("  %s: faulty at its end: %s %s\n", rec.name.c_str(),
                         std::string(core::sensor_names[k]).c_str(),
                         std::string(core::fault_name(guard->faults()[k])).c_str());
+        }
       }
       t.add(rec, core::classify_recording(m, method, filtered, rec));
     };
@@ -246,6 +262,12 @@ int main(int argc, char** argv) try {
       core::force_array full_scale;
       for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
       core::sensor_fault_detector detector(full_scale, 100);
+      const auto injected = [&](std::size_t k) {  // the sensors the injected fault is on
+        if (fault.kind == core::injected_fault::none) return false;
+        return k == fault.sensor ||
+               (fault.kind == core::injected_fault::swapped &&
+                k == (fault.sensor + core::sensors_per_foot) % core::sensor_count);
+      };
       core::sensor_fault_injector inject(fault, 11);
       std::size_t alarms = 0, alarm_samples = 0, walking_samples = 0;
       double detect_walking_s = -1;
@@ -258,7 +280,7 @@ int main(int argc, char** argv) try {
         if (detector.push(forces)) {
           for (std::size_t k = 0; k < core::sensor_count; ++k)
             if (detector.faults()[k] != core::sensor_fault::none &&
-                (fault.kind == core::injected_fault::none || k != fault.sensor)) {
+                !injected(k)) {
               ++alarms;
               std::printf("  alarm at %.1f s: sensor %s %s\n", s.t_s, std::string(core::sensor_names[k]).c_str(),
                           std::string(core::fault_name(detector.faults()[k])).c_str());
@@ -266,7 +288,7 @@ int main(int argc, char** argv) try {
         }
         for (std::size_t k = 0; k < core::sensor_count; ++k)
           if (detector.faults()[k] != core::sensor_fault::none &&
-              (fault.kind == core::injected_fault::none || k != fault.sensor))
+              !injected(k))
             ++alarm_samples;
         if (fault.kind != core::injected_fault::none && detect_walking_s < 0 &&
             detector.faults()[fault.sensor] != core::sensor_fault::none)

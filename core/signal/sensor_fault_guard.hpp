@@ -33,9 +33,8 @@ class sensor_fault_guard {
   const sensor_fault_array& faults() const { return detector_.faults(); }
 
   // Whether a sensor with fault `f` has its reading replaced: dead, stuck and saturated (a reading
-  // that says nothing). Not erratic: its reading still follows the load, the classifier holds up
-  // through 2 N of noise better than through the estimate, and the detector's one kind of false
-  // alarm on real data (the heavily loaded heels of the Moticon recordings) is erratic.
+  // that says nothing). Not erratic: its reading still follows the load, and the classifier was
+  // measured to hold up through 2 N of noise better than through the estimate (docs/classifiers.md).
   static bool replaced(sensor_fault f);
 
  private:

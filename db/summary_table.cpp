@@ -65,8 +65,8 @@ void put_summaries(connection& db, const std::vector<core::daily_summary>& days)
 }
 
 summary_query::summary_query(connection& db)
-    : st_(db, std::string("SELECT ") + columns +
-                  " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date") {}
+    : st_(db,
+          std::string("SELECT ") + columns + " FROM daily_summaries WHERE date >= ?1 AND date <= ?2 ORDER BY date") {}
 
 std::vector<core::daily_summary> summary_query::run(core::civil_date first, core::civil_date last) {
   auto& st = st_;

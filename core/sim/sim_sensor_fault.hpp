@@ -2,8 +2,8 @@
 // A faulty sensor, injected into what an insole reads (for the fault detector and its tests): dead (reads nothing),
 // stuck (holds one reading), saturated (pinned at the ADC's full scale), noisy (erratic: noise
 // far above its neighbours'), swapped (the sensor's channel exchanged with its mirror's on the
-// other insole, e.g. l_heel <-> r_heel: both read the other foot's site). Applied to calibrated forces, so it serves simulated and real
-// recordings alike. Deterministic for a seed.
+// other insole, e.g. l_heel <-> r_heel: both read the other foot's site). Applied to calibrated forces, so it serves
+// simulated and real recordings alike. Deterministic for a seed.
 
 #include <cstdint>
 #include <optional>

@@ -18,8 +18,8 @@ namespace insoled::server::auth {
 
 namespace {
 
-constexpr double session_touch_s = 60;         // the idle expiry is written at most this often
-constexpr std::size_t max_log_field = 256;     // access log texts are cut to this
+constexpr double session_touch_s = 60;      // the idle expiry is written at most this often
+constexpr std::size_t max_log_field = 256;  // access log texts are cut to this
 constexpr std::size_t log_batch_rows = 256;
 constexpr double log_batch_s = 1;
 constexpr std::string_view token_prefix = "insoled_";

@@ -264,9 +264,8 @@ int main(int argc, char** argv) try {
       core::sensor_fault_detector detector(full_scale, 100);
       const auto injected = [&](std::size_t k) {  // the sensors the injected fault is on
         if (fault.kind == core::injected_fault::none) return false;
-        return k == fault.sensor ||
-               (fault.kind == core::injected_fault::swapped &&
-                k == (fault.sensor + core::sensors_per_foot) % core::sensor_count);
+        return k == fault.sensor || (fault.kind == core::injected_fault::swapped &&
+                                     k == (fault.sensor + core::sensors_per_foot) % core::sensor_count);
       };
       core::sensor_fault_injector inject(fault, 11);
       std::size_t alarms = 0, alarm_samples = 0, walking_samples = 0;
@@ -279,17 +278,14 @@ int main(int argc, char** argv) try {
         walking_samples += s.state == 1;
         if (detector.push(forces)) {
           for (std::size_t k = 0; k < core::sensor_count; ++k)
-            if (detector.faults()[k] != core::sensor_fault::none &&
-                !injected(k)) {
+            if (detector.faults()[k] != core::sensor_fault::none && !injected(k)) {
               ++alarms;
               std::printf("  alarm at %.1f s: sensor %s %s\n", s.t_s, std::string(core::sensor_names[k]).c_str(),
                           std::string(core::fault_name(detector.faults()[k])).c_str());
             }
         }
         for (std::size_t k = 0; k < core::sensor_count; ++k)
-          if (detector.faults()[k] != core::sensor_fault::none &&
-              !injected(k))
-            ++alarm_samples;
+          if (detector.faults()[k] != core::sensor_fault::none && !injected(k)) ++alarm_samples;
         if (fault.kind != core::injected_fault::none && detect_walking_s < 0 &&
             detector.faults()[fault.sensor] != core::sensor_fault::none)
           detect_walking_s = static_cast<double>(walking_samples) / 100;

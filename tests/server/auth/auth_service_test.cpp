@@ -255,7 +255,7 @@ TEST(auth_service, forged_tokens_are_refused) {
   }
   EXPECT_FALSE(f.auth.bearer(t.substr(0, t.size() - 1), t0));
   EXPECT_FALSE(f.auth.bearer(t + "x", t0));
-  EXPECT_FALSE(f.auth.bearer(t.substr(8), t0));  // without its prefix
+  EXPECT_FALSE(f.auth.bearer(t.substr(8), t0));                        // without its prefix
   EXPECT_FALSE(f.auth.bearer("insoled_" + std::string(43, '='), t0));  // not base64url: refused unhashed
   EXPECT_FALSE(f.auth.bearer("", t0));
   EXPECT_TRUE(f.auth.bearer(t, t0));

@@ -4,13 +4,11 @@
 # Sanitizer and libFuzzer's coverage (INSOLED_FUZZ=ON), then
 #   1. the test programs of what reads input, keeps the record and serves it (the wire and
 #      recording parsers, the episode builder and time zones, the configuration and model files,
-#      the store and its writer thread, the HTTP server and the WebSocket stream, `insoled run`
-#      as a process, instrumented, and the clinic hub on a real PostgreSQL) under the
-#      sanitizers: any report fails;
-#   2. every fuzz target (tests/fuzz/README.md; the uplink's ingest and the HTTP server's
-#      included) for SECONDS (default 15).
-# INSOLED_SANITIZE_SERVER=0 leaves out what has Beast's code (the HTTP, daemon and hub programs,
-# the two fuzz targets with Beast).
+#      the store and its writer thread; with INSOLED_SANITIZE_SERVER=1 also the HTTP server and
+#      the WebSocket stream, `insoled run` as a process, instrumented, and the clinic hub on a
+#      real PostgreSQL) under the sanitizers: any report fails;
+#   2. every quick fuzz target (tests/fuzz/README.md; all of them, the uplink's ingest and the
+#      HTTP server's included, with INSOLED_SANITIZE_SERVER=1) for SECONDS (default 15).
 # Not in it, to fit CI's budget on two cores: the numeric core (classify, sim, signal, insole),
 # the link's and the uplink's and the CLI's test programs. RELIABILITY.md says how to run them all:
 # scripts/test.sh --sanitize.
@@ -26,14 +24,14 @@ source "$root/scripts/fuzz-configure.sh"
 programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests db_tests)
 targets=("${quick_fuzz_targets[@]}")
 which_fuzz=quick
-# The server's, the daemon's and the hub's programs and the two fuzz targets with Beast's code
-# too, unless INSOLED_SANITIZE_SERVER=0 (the parsers' and the store's programs only: the clang
-# build of Beast's code is most of this script's time). Under ASan the soak replays 2 hours, not 24.
-if [ "${INSOLED_SANITIZE_SERVER:-1}" = 1 ]; then
+# INSOLED_SANITIZE_SERVER=1: also the server's, the daemon's and the hub's programs and the two
+# fuzz targets with Beast's code. Not in CI: with them a fresh-clone CI run took 32 min here
+# (the clang build of Beast's code), over the 30-minute budget.
+if [ "${INSOLED_SANITIZE_SERVER:-0}" = 1 ]; then
   programs+=(http_tests daemon_tests hub_tests)
   targets+=("${server_fuzz_targets[@]}")
   which_fuzz=all
-  export INSOLED_SOAK_HOURS="${INSOLED_SOAK_HOURS:-2}"
+  export INSOLED_SOAK_HOURS="${INSOLED_SOAK_HOURS:-2}"  # the soak (hub_tests) replays 2 h under ASan, not 24
 fi
 # One build of all, so that the two cores stay busy to the end.
 extra=()

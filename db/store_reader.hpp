@@ -32,6 +32,9 @@ class store_reader {
   // Opens `path` read-only. Throws sqlite_error when it cannot be opened or is not an insoled
   // database (schema version < 3).
   explicit store_reader(const std::string& path);
+  // Neither copied nor moved: the kept summaries' query refers to this reader's connection.
+  store_reader(const store_reader&) = delete;
+  store_reader& operator=(const store_reader&) = delete;
 
   // Stored summaries of days first..last, by date.
   std::vector<core::daily_summary> summaries(core::civil_date first, core::civil_date last);

@@ -45,6 +45,12 @@
 #include "tests/support/shared_postgres.hpp"
 #include "tests/support/temp_dir.hpp"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define INSOLED_CLANG_ASAN 1
+#endif
+#endif
+
 namespace insoled::test {
 namespace {
 
@@ -222,7 +228,13 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
       "%.1f MB, %.1f MB at the end; descriptors %ld, %ld, max after %ld, %ld\n",
       hours, speed, wall_s, mb(samples.front().rss_kb), mb(settled.rss_kb), settled.t_s, mb(rss_max), mb(last.rss_kb),
       samples.front().fds, settled.fds, fds_max, last.fds);
+#if defined(__SANITIZE_ADDRESS__) || defined(INSOLED_CLANG_ASAN)
+  // Under ASan its quarantine keeps up to 256 MB of freed memory in the daemon's resident set
+  // (measured: 188 to 446 MB over 2 h): the leak checker at the daemon's exit is the check there.
+  (void)rss_max;
+#else
   EXPECT_LE(rss_max - settled.rss_kb, 8 * 1024) << "memory grew after the first fifth of the run";
+#endif
   EXPECT_LE(fds_max - settled.fds, 2) << "descriptors grew after the first fifth of the run";
   RecordProperty("rss_settled_kb", static_cast<int>(settled.rss_kb));
   RecordProperty("rss_max_kb", static_cast<int>(rss_max));

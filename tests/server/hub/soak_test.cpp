@@ -41,6 +41,7 @@
 #include "tests/server/hub/record_compare.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/loopback_port.hpp"
+#include "tests/support/proc_status.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/shared_postgres.hpp"
 #include "tests/support/temp_dir.hpp"
@@ -71,14 +72,6 @@ struct process_sample {
   long fds;
 };
 
-long rss_kb_of(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  return -1;
-}
-
 long fds_of(pid_t pid) {
   std::error_code ec;
   long n = 0;
@@ -96,7 +89,7 @@ class process_watch {
           const auto t0 = std::chrono::steady_clock::now();
           while (!stop_) {
             const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            samples_.push_back({t, rss_kb_of(pid), fds_of(pid)});
+            samples_.push_back({t, proc_status_kb(pid, "VmRSS"), fds_of(pid)});
             std::unique_lock lock(mutex_);
             wake_.wait_for(lock, 250ms, [this] { return stop_.load(); });
           }

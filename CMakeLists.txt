@@ -25,10 +25,12 @@ add_library(insoled_warnings INTERFACE)
 target_compile_options(insoled_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${INSOLED_WERROR}>:-Werror>)
 if(INSOLED_SANITIZE)
-  # GCC 12 reports false maybe-uninitialized warnings inside <regex> and <functional> when the
-  # sanitizers instrument them; the ordinary build keeps the warning.
+  # GCC 12's flow warnings see the sanitizers' checks as paths of their own and report false
+  # maybe-uninitialized (inside <regex> and <functional>) and restrict (std::string's copy in
+  # core/base/text_buffer.cpp: "accessing 9223372036854775810 or more bytes"); the ordinary build
+  # keeps both warnings.
   target_compile_options(insoled_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                         -fno-sanitize-recover=all -Wno-maybe-uninitialized)
+                         -fno-sanitize-recover=all -Wno-maybe-uninitialized -Wno-restrict)
   target_link_options(insoled_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 

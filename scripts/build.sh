@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is missing and builds insoled into build/ (Release with debug info, warnings as
-# errors). Extra arguments go to cmake's configure step, e.g. -DINSOLED_SANITIZE=ON.
+# Installs what is missing and builds insoled into build/ (or INSOLED_BUILD_DIR; Release with
+# debug info, warnings as errors). Extra arguments go to cmake's configure step after ours, so
+# they win, e.g. -DINSOLED_SANITIZE=ON or -DINSOLED_WERROR=OFF.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"

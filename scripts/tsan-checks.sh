@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The threaded parts under ThreadSanitizer (RELIABILITY.md), as CI runs it after the sanitized
-# checks: one clang build in build-tsan/ with every library and program instrumented
-# (INSOLED_TSAN=ON), then the test programs of the parts that run threads:
+# The threaded parts under ThreadSanitizer (RELIABILITY.md), as CI runs it last in scripts/test.sh:
+# one clang build in build-tsan/ with every library and program instrumented (INSOLED_TSAN=ON),
+# then the test programs of the parts that run threads:
 #   link_tests    the link's strand, its supervisor and sources, the status board's readers
 #   db_tests      the storage thread (episode_writer) beside its submitters and the readers
 #   http_tests    the HTTP server's I/O threads, the password workers, the WebSocket fan-out

@@ -103,14 +103,17 @@ auth_service::~auth_service() {
   impl_->flush_log();
 }
 
+std::int64_t auth_service::login_blocked_for_s(std::string_view user, std::string_view remote_addr, double now_s) {
+  auto& m = *impl_;
+  std::lock_guard lock(m.limiter_mutex);
+  return std::max(m.by_user.blocked_for_s(user, now_s), m.by_addr.blocked_for_s(remote_addr, now_s));
+}
+
 login_result auth_service::login(std::string_view user, std::string_view password, std::string_view remote_addr,
                                  double now_s) {
   auto& m = *impl_;
   login_result out;
-  {
-    std::lock_guard lock(m.limiter_mutex);
-    out.retry_after_s = std::max(m.by_user.blocked_for_s(user, now_s), m.by_addr.blocked_for_s(remote_addr, now_s));
-  }
+  out.retry_after_s = login_blocked_for_s(user, remote_addr, now_s);
   if (out.retry_after_s > 0) {
     out.result = login_result::outcome::rate_limited;
     return out;

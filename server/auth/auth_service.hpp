@@ -84,6 +84,9 @@ class auth_service final : public account_admin {
   // password. `remote_addr` is the peer's address as text (IPv6: whatever prefix the caller
   // chooses to key on). Blocking (one Argon2id check).
   login_result login(std::string_view user, std::string_view password, std::string_view remote_addr, double now_s);
+  // Whole seconds until login() counts an attempt for `user` from `remote_addr` again; 0 when it
+  // would check the password now. Never blocks beyond the limiter's mutex (no hashing, no SQL).
+  std::int64_t login_blocked_for_s(std::string_view user, std::string_view remote_addr, double now_s);
 
   // The session's principal, or nullopt when unknown, idle longer than session_idle_min or older
   // than session_max_h (then it is deleted). Refreshes the idle expiry (written at most once a

@@ -42,6 +42,15 @@ class access_gate {
   virtual ~access_gate() = default;
   virtual login_answer login(std::string_view user, std::string_view password, std::string_view remote_address,
                              double now_s) = 0;
+  // Seconds until a login for `user` from `remote_address` is counted again (> 0: login() would
+  // answer rate_limited without checking a password), if the gate knows it without blocking
+  // (no hashing, no database); nullopt when it cannot say so cheaply. The server then answers a
+  // locked-out login on its I/O thread, so that a flood of them never queues for the password
+  // workers ahead of a legitimate login.
+  virtual std::optional<double> login_locked_for_s(std::string_view /*user*/, std::string_view /*remote_address*/,
+                                                   double /*now_s*/) {
+    return std::nullopt;
+  }
   // A live session (its idle expiry refreshed), or nothing.
   virtual std::optional<caller> session(std::string_view session_id, double now_s) = 0;
   virtual void logout(std::string_view session_id) = 0;

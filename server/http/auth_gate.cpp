@@ -32,6 +32,11 @@ login_answer auth_gate::login(std::string_view user, std::string_view password, 
   return a;
 }
 
+std::optional<double> auth_gate::login_locked_for_s(std::string_view user, std::string_view remote_address,
+                                                    double now_s) {
+  return static_cast<double>(service_.login_blocked_for_s(user, remote_address, now_s));
+}
+
 std::optional<caller> auth_gate::session(std::string_view session_id, double now_s) {
   const auto p = service_.session(session_id, now_s);
   if (!p) return std::nullopt;

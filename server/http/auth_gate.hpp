@@ -17,6 +17,8 @@ class auth_gate final : public access_gate {
 
   login_answer login(std::string_view user, std::string_view password, std::string_view remote_address,
                      double now_s) override;
+  std::optional<double> login_locked_for_s(std::string_view user, std::string_view remote_address,
+                                           double now_s) override;
   std::optional<caller> session(std::string_view session_id, double now_s) override;
   void logout(std::string_view session_id) override;
   std::optional<caller> bearer(std::string_view token, double now_s) override;

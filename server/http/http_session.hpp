@@ -5,7 +5,7 @@
 // body size, read timeout for the first request, idle timeout between keep-alive requests),
 // answers it through the request_handler, one request at a time, and hands a stream upgrade over
 // to a stream_session on the same stream. Logins and password changes
-// (request_handler::is_slow) run on the slow_worker; the session waits for their answer without
+// (request_handler::needs_worker) run on the slow_worker; the session waits for their answer without
 // holding its I/O thread. Parse errors answer 400, 413 or 431 and close; under TLS the close is
 // a TLS shutdown, bounded by the read timeout.
 //
@@ -36,7 +36,7 @@ struct session_context {
   request_handler& handler;
   // The hub of each wearer, by position in the wearer list.
   std::vector<std::shared_ptr<stream_hub>> hubs;
-  // Runs request_handler::is_slow requests; null: on the I/O thread.
+  // Runs request_handler::needs_worker requests; null: on the I/O thread.
   slow_worker* worker = nullptr;
 };
 

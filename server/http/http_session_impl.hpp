@@ -97,8 +97,8 @@ void http_session<Stream>::on_read(beast::error_code ec, std::size_t) {
     return send(
         make_error(req, beast_http::status::not_found, "not_found", "WebSocket only at /api/v1/wearers/{id}/stream"));
   }
-  if (ctx_.worker && request_handler::is_slow(parser_->get())) return handle_slow(parser_->release());
   const std::string remote = ticket_.address();
+  if (ctx_.worker && ctx_.handler.needs_worker(parser_->get(), remote)) return handle_slow(parser_->release());
   send(ctx_.handler.handle(parser_->get(), remote));
 }
 

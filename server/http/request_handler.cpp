@@ -86,10 +86,17 @@ bool request_handler::is_stream_target(std::string_view target) {
          seg[5] == "stream";
 }
 
-bool request_handler::is_slow(const request& req) {
+bool request_handler::needs_worker(const request& req, std::string_view remote_address) const {
   if (req.method() != verb::post) return false;
   const auto path = req.target().substr(0, req.target().find('?'));
-  return path == "/api/v1/session" || path == "/api/v1/users" || path.starts_with("/api/v1/users/");
+  if (path == "/api/v1/users" || path.starts_with("/api/v1/users/")) return true;
+  if (path != "/api/v1/session") return false;
+  if (!gate_) return false;  // answered 503 at once
+  // The user name as session_route reads it; a body it would refuse is refused as fast here.
+  const auto body = json::parse(req.body(), nullptr, false);
+  if (!body.is_object() || !body.contains("user") || !body["user"].is_string()) return false;
+  const auto locked_s = gate_->login_locked_for_s(body["user"].get_ref<const std::string&>(), remote_address, now_s_());
+  return !(locked_s && *locked_s > 0);
 }
 
 response request_handler::handle(const request& req, std::string_view remote_address) {

@@ -59,8 +59,10 @@ class request_handler {
   // Whether `target` is a stream path (/api/v1/wearers/{id}/stream).
   static bool is_stream_target(std::string_view target);
   // The requests that hash a password (Argon2id, ~0.2 s of CPU): a login, an admin adding a user
-  // or setting a password. The session runs them on the slow_worker, off its I/O thread.
-  static bool is_slow(const request& req);
+  // or setting a password. The session runs them on the slow_worker, off its I/O thread. Not a
+  // login the gate already knows to be locked out (access_gate::login_locked_for_s): handle()
+  // answers it 429 at once, with no hashing, on the caller's thread.
+  bool needs_worker(const request& req, std::string_view remote_address) const;
 
  private:
   response dispatch(const request& req, std::string_view remote_address, double now_s);

@@ -95,9 +95,14 @@ void pg_gate::logout(std::string_view session_id) {
 }
 
 std::optional<http::caller> pg_gate::bearer(std::string_view token, double now_s) {
-  const bool device = token.starts_with(device_token_prefix);
-  const std::string_view prefix = device ? device_token_prefix : "insoled_";
-  if (!token.starts_with(prefix) || !auth::is_secret_text(token.substr(prefix.size()))) return std::nullopt;
+  // The shape tells the two kinds apart: a device token is the device prefix and a secret, an API
+  // token "insoled_" and a secret, so an API token whose secret begins with "dev_" (one in 64^4)
+  // is still an API token (it is 12 characters shorter than a device token).
+  constexpr std::string_view api_token_prefix = "insoled_";
+  const bool device =
+      token.starts_with(device_token_prefix) && auth::is_secret_text(token.substr(device_token_prefix.size()));
+  if (!device && !(token.starts_with(api_token_prefix) && auth::is_secret_text(token.substr(api_token_prefix.size()))))
+    return std::nullopt;
   const auto h = secret_hash32(token);
   if (device)
     return pool_.with([&](db::pg::connection& c) -> std::optional<http::caller> {

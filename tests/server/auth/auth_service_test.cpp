@@ -109,7 +109,10 @@ TEST(auth_service, failed_logins_lock_the_user_name_from_any_address_then_it_rec
   for (int i = 0; i < 3; ++i)
     EXPECT_EQ(f.auth.login("carla", "guess" + std::to_string(i), "198.51.100." + std::to_string(i), t0 + i).result,
               outcome::bad_credentials);
-  // Locked: even the right password from a fresh address is refused, without a check.
+  // Locked: even the right password from a fresh address is refused, without a check; the
+  // server asks beforehand (login_blocked_for_s) to answer it without a password worker.
+  EXPECT_EQ(f.auth.login_blocked_for_s("carla", "203.0.113.9", t0 + 10), 892);
+  EXPECT_EQ(f.auth.login_blocked_for_s("admin", "203.0.113.9", t0 + 10), 0);
   const auto locked = f.auth.login("carla", "carla-password", "203.0.113.9", t0 + 10);
   EXPECT_EQ(locked.result, outcome::rate_limited);
   EXPECT_EQ(locked.retry_after_s, 892);  // locked at t0 + 2 for 900 s
@@ -124,6 +127,8 @@ TEST(auth_service, failed_logins_lock_the_address_for_every_user_name_then_it_re
   fixture f;
   for (const char* name : {"a1", "b2", "c3"})
     EXPECT_EQ(f.auth.login(name, "x", "198.51.100.7", t0).result, outcome::bad_credentials);
+  EXPECT_EQ(f.auth.login_blocked_for_s("anyone", "198.51.100.7", t0 + 1), 899);
+  EXPECT_EQ(f.auth.login_blocked_for_s("anyone", "198.51.100.8", t0 + 1), 0);
   const auto locked = f.auth.login("carla", "carla-password", "198.51.100.7", t0 + 1);
   EXPECT_EQ(locked.result, outcome::rate_limited);
   EXPECT_EQ(locked.retry_after_s, 899);

@@ -21,9 +21,14 @@ using server::http::caller_role;
 using server::http::login_answer;
 
 login_answer fake_gate::login(std::string_view user, std::string_view password, std::string_view, double) {
+  login_answer a;
+  if (locked_users.contains(user)) {  // as auth_service: refused before any password check
+    a.result = login_answer::outcome::rate_limited;
+    a.retry_after_s = 30;
+    return a;
+  }
   if (on_login) on_login();
   std::lock_guard lock(mutex_);
-  login_answer a;
   if (failed_logins >= 5) {
     a.result = login_answer::outcome::rate_limited;
     a.retry_after_s = 30;
@@ -42,6 +47,10 @@ login_answer fake_gate::login(std::string_view user, std::string_view password, 
            std::nullopt,  a.csrf_token,      {}};
   sessions_[a.session_id] = a.who;
   return a;
+}
+
+std::optional<double> fake_gate::login_locked_for_s(std::string_view user, std::string_view, double) {
+  return locked_users.contains(user) ? 30.0 : 0.0;
 }
 
 std::optional<caller> fake_gate::session(std::string_view id, double) {

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ class fake_gate : public server::http::access_gate {
  public:
   server::http::login_answer login(std::string_view user, std::string_view password, std::string_view remote_address,
                                    double now_s) override;
+  // A user of locked_users: 30 s (login() answers rate_limited for them too); others: 0.
+  std::optional<double> login_locked_for_s(std::string_view user, std::string_view remote_address,
+                                           double now_s) override;
   std::optional<server::http::caller> session(std::string_view session_id, double now_s) override;
   void logout(std::string_view session_id) override;
   std::optional<server::http::caller> bearer(std::string_view token, double now_s) override;
@@ -39,7 +43,9 @@ class fake_gate : public server::http::access_gate {
 
   std::vector<std::string> accesses() const;  // "user action wearer"
   int failed_logins = 0;
-  // Called at the start of every login, on the thread that runs it (set before the requests).
+  std::set<std::string, std::less<>> locked_users;  // set before the requests
+  // Called at the start of every login that checks a password (not one of locked_users), on the
+  // thread that runs it (set before the requests).
   std::function<void()> on_login;
 
  private:

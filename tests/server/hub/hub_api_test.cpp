@@ -164,6 +164,19 @@ TEST_F(hub_api, ingest_is_bounded_and_for_device_tokens_only) {
   EXPECT_EQ(r.header("allow"), "POST");
 }
 
+// An API token is "insoled_" and 43 random characters, so about one in 64^4 begins
+// "insoled_dev_" like a device token: it is still the user's token, not refused.
+TEST_F(hub_api, an_api_token_that_looks_like_a_device_token_is_still_its_users) {
+  const std::string token = "insoled_dev_" + std::string(39, 'Q');  // "insoled_" and 43 characters
+  hub.pool().with([&](db::pg::connection& c) {
+    db::pg::add_api_token(c, db::pg::find_user(c, "dr")->id, server::hub::secret_hash32(token), now, std::nullopt);
+    return 0;
+  });
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers/w-a/summaries/daily", token).status, 200u);
+  EXPECT_EQ(get(hub.port(), "/api/v1/wearers/w-b/summaries/daily", token).status, 404u);  // dr follows w-a only
+  EXPECT_EQ(post_ingest(hub.port(), token, json::object()).status, 403u);                 // no device token
+}
+
 TEST_F(hub_api, a_device_token_writes_its_own_wearer_only_and_a_revoked_one_nothing) {
   // The body may name any wearer: the token decides.
   const json batch = {

@@ -6,9 +6,7 @@
 # and, on the first start, the admin's password are repeated on the last lines.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-# Warnings are shown, not fatal, here: a newer compiler's new warning must not stop the main job.
-# The test command (scripts/test.sh, CI) builds with warnings as errors.
-"$root/scripts/build.sh" -DINSOLED_WERROR=OFF
+"$root/scripts/build.sh"
 log="$(mktemp)"
 # A first start with no arguments: fill the new database with four weeks of simulated days in the
 # background (scripts/demo-history.sh, through the real pipeline), so that the dashboard's history

@@ -41,7 +41,7 @@ std::optional<core::sensor_fault_state> sensor_faults_from_blob(const std::vecto
   std::memcpy(out.since_t_s.data(), b.data() + core::sensor_count, core::sensor_count * sizeof(double));
   for (std::size_t k = 0; k < core::sensor_count; ++k) {
     const auto code = static_cast<unsigned>(b[k]);
-    if (code > static_cast<unsigned>(core::sensor_fault::erratic)) return std::nullopt;
+    if (code > static_cast<unsigned>(core::last_sensor_fault)) return std::nullopt;
     out.fault[k] = static_cast<core::sensor_fault>(code);
     if (!std::isfinite(out.since_t_s[k]) || out.since_t_s[k] < 0) return std::nullopt;
   }

@@ -18,7 +18,8 @@ void rest_of(const force_array& f, std::size_t k, double (&out)[4]) {
 }  // namespace
 
 bool sensor_fault_guard::replaced(sensor_fault f) {
-  return f == sensor_fault::dead || f == sensor_fault::stuck || f == sensor_fault::saturated;
+  return f == sensor_fault::dead || f == sensor_fault::stuck || f == sensor_fault::saturated ||
+         f == sensor_fault::swapped;
 }
 
 sensor_fault_guard::sensor_fault_guard(const force_array& full_scale_n, double fs_hz, bool substitute)
@@ -59,9 +60,18 @@ double sensor_fault_guard::estimate(const fit& f, const double (&rest)[4]) const
 }
 
 bool sensor_fault_guard::apply(force_array& force_n) {
-  const bool changed = detector_.push(force_n);
+  const bool changed = detector_.push(force_n);  // the readings as they come: a swap stays in view
   if (!substitute_) return changed;
-  const auto& faults = detector_.faults();
+  sensor_fault_array faults = detector_.faults();
+  // A sensor and its mirror both swapped: the two channels are exchanged back, and both are sound
+  // readings again (a lone swapped sensor, its mirror not declared, is estimated like a dead one).
+  for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+    const std::size_t mirror = k + sensors_per_foot;
+    if (faults[k] == sensor_fault::swapped && faults[mirror] == sensor_fault::swapped) {
+      std::swap(force_n[k], force_n[mirror]);
+      faults[k] = faults[mirror] = sensor_fault::none;
+    }
+  }
   const auto foot_sound = [&](std::size_t k) {
     const std::size_t first = k / sensors_per_foot * sensors_per_foot;
     for (std::size_t o = first; o < first + sensors_per_foot; ++o)

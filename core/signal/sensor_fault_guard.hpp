@@ -1,11 +1,12 @@
 #pragma once
 // Classifying through one faulty sensor (docs/classifiers.md, "Issue 13", part 4): the sensor-fault
-// detector (sensor_faults.hpp) judges every sample's readings, and each sensor declared dead,
-// stuck or saturated has its reading replaced, for the factors only, by an estimate from the other four
-// sensors of its foot: a linear fit (least squares, no constant) of its mirror sensor on the other
-// foot against that foot's other four, learnt live from the loaded samples of the last 10 s or so
-// (both feet load alike, so the fit carries over; with the mirror faulty too, the sensor's own fit
-// from before its fault; before any fit, a quarter of the rest's sum).
+// detector (sensor_faults.hpp) judges every sample's readings as they come. A sensor and its mirror
+// on the other foot both declared swapped are exchanged back. Each other sensor declared dead,
+// stuck, saturated or swapped has its reading replaced, for the factors only, by an estimate from
+// the other four sensors of its foot: a linear fit (least squares, no constant) of its mirror
+// sensor on the other foot against that foot's other four, learnt live from the loaded samples of
+// the last 10 s or so (both feet load alike, so the fit carries over; with the mirror faulty too,
+// the sensor's own fit from before its fault; before any fit, a quarter of the rest's sum).
 //
 // Not thread-safe; one per stream. O(1) per sample (a 4 x 4 solve per faulty sensor).
 
@@ -32,9 +33,10 @@ class sensor_fault_guard {
   void restore(const sensor_fault_array& f) { detector_.restore(f); }
   const sensor_fault_array& faults() const { return detector_.faults(); }
 
-  // Whether a sensor with fault `f` has its reading replaced: dead, stuck and saturated (a reading
-  // that says nothing). Not erratic: its reading still follows the load, and the classifier was
-  // measured to hold up through 2 N of noise better than through the estimate (docs/classifiers.md).
+  // Whether a sensor with fault `f` has its reading replaced: dead, stuck, saturated and swapped (a
+  // reading that says nothing about its own foot; a swapped pair is exchanged back instead). Not
+  // erratic: its reading still follows the load, and the classifier was measured to hold up
+  // through 2 N of noise better than through the estimate (docs/classifiers.md).
   static bool replaced(sensor_fault f);
 
  private:

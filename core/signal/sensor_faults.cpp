@@ -13,6 +13,7 @@ std::string_view fault_name(sensor_fault f) {
     case sensor_fault::stuck: return "stuck";
     case sensor_fault::saturated: return "saturated";
     case sensor_fault::erratic: return "erratic";
+    case sensor_fault::swapped: return "swapped";
   }
   return "none";
 }
@@ -42,16 +43,61 @@ sensor_fault_detector::sensor_fault_detector(const force_array& full_scale_n, do
 
 void sensor_fault_detector::reset() {
   for (auto& c : cycle_) c = cycle{};
+  for (auto& p : pair_) p = pair_sums{};
   have_prev_ = 0;
 }
 
 void sensor_fault_detector::restore(const sensor_fault_array& f) {
   faults_ = f;
   for (std::size_t k = 0; k < sensor_count; ++k) {
-    recent_[k].fill(f[k]);
-    recent_n_[k] = f[k] == sensor_fault::none ? 0 : window;
+    cycle_faults_[k] = f[k] == sensor_fault::swapped ? sensor_fault::none : f[k];
+    recent_[k].fill(cycle_faults_[k]);
+    recent_n_[k] = cycle_faults_[k] == sensor_fault::none ? 0 : window;
     recent_next_[k] = 0;
   }
+  for (std::size_t p = 0; p < sensors_per_foot; ++p)
+    swapped_[p] = f[p] == sensor_fault::swapped || f[p + sensors_per_foot] == sensor_fault::swapped;
+  for (std::size_t p = 0; p < swap_pairs; ++p) {
+    swap_recent_[p].fill(swapped_[p]);
+    swap_n_[p] = swapped_[p] ? window : 0;
+    swap_next_[p] = 0;
+  }
+}
+
+bool sensor_fault_detector::compose(std::size_t k) {
+  sensor_fault now = cycle_faults_[k];
+  if (now == sensor_fault::none && swapped_[k % sensors_per_foot]) now = sensor_fault::swapped;
+  const bool changed = now != faults_[k];
+  faults_[k] = now;
+  return changed;
+}
+
+bool sensor_fault_detector::judge_pair(std::size_t p) {
+  auto& s = pair_[p];
+  const double n = s.n;
+  const auto corr = [n](double sa, double saa, double sb, double sbb, double sab) {
+    const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
+    return va > 1e-9 && vb > 1e-9 ? (sab - sa * sb / n) / std::sqrt(va * vb) : 0.0;
+  };
+  const double straight = corr(s.sl, s.sll, s.sL, s.sLL, s.slL) + corr(s.sr, s.srr, s.sR, s.sRR, s.srR);
+  const double exchanged = corr(s.sl, s.sll, s.sR, s.sRR, s.slR) + corr(s.sr, s.srr, s.sL, s.sLL, s.srL);
+  s = pair_sums{};
+  // One swapped pair puts a wrong channel among the other pairs' four too: only the pair that
+  // fits the exchange best (of the last blocks) votes for it.
+  const double margin = exchanged - straight;
+  last_margin_[p] = margin;
+  bool vote = margin > swap_margin;
+  for (std::size_t q = 0; q < swap_pairs; ++q) vote = vote && (q == p || margin >= last_margin_[q]);
+  auto& r = swap_recent_[p];
+  r[static_cast<std::size_t>(swap_next_[p])] = vote;
+  swap_next_[p] = (swap_next_[p] + 1) % window;
+  swap_n_[p] = std::min(swap_n_[p] + 1, window);
+  int votes = 0;
+  for (int i = 0; i < swap_n_[p]; ++i) votes += r[static_cast<std::size_t>(i)];
+  if (votes >= declare_of) swapped_[p] = true;
+  if (votes <= clear_of) swapped_[p] = false;
+  const bool a = compose(p), b = compose(p + sensors_per_foot);
+  return a || b;
 }
 
 sensor_fault sensor_fault_detector::verdict(const cycle& c) const {
@@ -78,19 +124,18 @@ bool sensor_fault_detector::record(std::size_t k, sensor_fault v) {
   recent_next_[k] = (recent_next_[k] + 1) % window;
   recent_n_[k] = std::min(recent_n_[k] + 1, window);
   int faulty = 0;
-  std::array<int, 5> by_kind{};
+  std::array<int, static_cast<std::size_t>(last_sensor_fault) + 1> by_kind{};
   for (int i = 0; i < recent_n_[k]; ++i) {
     const auto f = r[static_cast<std::size_t>(i)];
     faulty += f != sensor_fault::none;
     ++by_kind[static_cast<std::size_t>(f)];
   }
-  sensor_fault now = faults_[k];
+  sensor_fault now = cycle_faults_[k];
   for (std::size_t f = 1; f < by_kind.size(); ++f)
     if (by_kind[f] >= declare_of) now = static_cast<sensor_fault>(f);
   if (faulty <= clear_of) now = sensor_fault::none;
-  const bool changed = now != faults_[k];
-  faults_[k] = now;
-  return changed;
+  cycle_faults_[k] = now;
+  return compose(k);
 }
 
 bool sensor_fault_detector::push(const force_array& force_n) {
@@ -150,6 +195,32 @@ bool sensor_fault_detector::push(const force_array& force_n) {
       if (c.in_stance) c.rest_peak_n = std::max(c.rest_peak_n, rest);
       if (c.samples > static_cast<std::size_t>((max_swing_s + max_stance_s) * fs_hz_)) c = cycle{};  // not a stride
     }
+  }
+  for (std::size_t p = 0; p < swap_pairs; ++p) {
+    const std::size_t q = p + sensors_per_foot;
+    if (!cycle_[p].seen_swing || !cycle_[q].seen_swing) continue;  // both feet stepping
+    double left = 0, right = 0;
+    for (std::size_t o = 0; o < sensors_per_foot; ++o) {
+      if (o == p) continue;
+      left += std::min(force_n[o], 200.0);
+      right += std::min(force_n[o + sensors_per_foot], 200.0);
+    }
+    const double l = force_n[p], r = force_n[q];
+    auto& s = pair_[p];
+    s.n += 1;
+    s.sl += l;
+    s.sll += l * l;
+    s.sr += r;
+    s.srr += r * r;
+    s.sL += left;
+    s.sLL += left * left;
+    s.sR += right;
+    s.sRR += right * right;
+    s.slL += l * left;
+    s.slR += l * right;
+    s.srL += r * left;
+    s.srR += r * right;
+    if (s.n >= swap_block_s * fs_hz_) changed = judge_pair(p) || changed;
   }
   prev2_ = prev_;
   prev_ = force_n;

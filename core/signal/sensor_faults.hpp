@@ -1,8 +1,9 @@
 #pragma once
 // Per-sensor faults found from walking (docs/classifiers.md): a sensor that reads nothing while the
 // rest of its foot is loaded (dead), one that does not change (stuck), one pinned at full scale
-// (saturated) and one whose reading is far noisier, for the load it carries, than its neighbours'
-// (erratic).
+// (saturated), one whose reading is far noisier, for the load it carries, than its neighbours'
+// (erratic), and one whose channel is exchanged with its mirror's on the other insole (swapped:
+// it goes with the other foot; toe, metatarsals and cuboid, not the heel, see below).
 //
 // Evidence comes only from strides: for each sensor, the rest of its foot (the other four) is cut
 // into swing (below swing_share of its recent stance peak) and stance (above stance_share); each
@@ -23,8 +24,11 @@
 
 namespace insoled::core {
 
-enum class sensor_fault : std::uint8_t { none, dead, stuck, saturated, erratic };
-std::string_view fault_name(sensor_fault f);  // "none", "dead", "stuck", "saturated", "erratic"
+// Stored as its number (db learnt_state): new kinds go at the end.
+enum class sensor_fault : std::uint8_t { none, dead, stuck, saturated, erratic, swapped };
+inline constexpr sensor_fault last_sensor_fault = sensor_fault::swapped;
+// "none", "dead", "stuck", "saturated", "erratic", "swapped"
+std::string_view fault_name(sensor_fault f);
 
 using sensor_fault_array = std::array<sensor_fault, sensor_count>;
 
@@ -62,6 +66,19 @@ class sensor_fault_detector {
   static constexpr double erratic_ratio = 2.5;
   static constexpr double erratic_min_n = 1.0;
   static constexpr double min_range_n = 1.0;  // the range a relative noise is taken against, at least
+  // Swapped, judged per pair of mirror sensors (l_k, r_k) over blocks of swap_block_s of walking
+  // (both feet's cycles under way): a sound sensor goes with its own foot's other four, so
+  // corr(l_k, left four) + corr(r_k, right four) exceeds the same with the feet exchanged; with the
+  // two channels swapped it is the other way round. A block votes swapped when the exchanged sum
+  // is above the straight one by swap_margin and by at least the other pairs' last margins (one
+  // swapped pair disturbs the others' four: the best-fitting pair is the swap); declared and
+  // cleared as the cycles' verdicts are. So one swapped pair at a time is found.
+  // Not the heel: its load is out of phase with its own forefoot (heel strike while the other foot
+  // pushes off), and on the gaitpdb-ga insole, whose heel sensor loads at heel strike only, a sound
+  // heel goes with the other foot's four (docs/classifiers.md).
+  static constexpr double swap_block_s = 3.0;
+  static constexpr double swap_margin = 0.2;
+  static constexpr std::size_t swap_pairs = 4;  // toe, 1st and 5th metatarsal, cuboid
   static constexpr int window = 6, declare_of = 5, clear_of = 1;
 
   // `full_scale_n`: per sensor, the force its ADC's full scale reads as (calibration::to_newtons
@@ -96,6 +113,19 @@ class sensor_fault_detector {
   std::array<double, sensor_count> peak_ema_n_{};  // recent stance peak of the rest of the foot
   std::array<std::array<sensor_fault, window>, sensor_count> recent_{};
   std::array<int, sensor_count> recent_n_{}, recent_next_{};
+  struct pair_sums {  // correlations of l_k and r_k with each foot's four others (the mirror left out)
+    double n = 0, sl = 0, sll = 0, sr = 0, srr = 0;  // l_k, r_k
+    double sL = 0, sLL = 0, sR = 0, sRR = 0;         // left four, right four
+    double slL = 0, slR = 0, srL = 0, srR = 0;
+  };
+  bool judge_pair(std::size_t p);  // a block has ended: its vote on pair p; true if a fault changed
+  bool compose(std::size_t k);     // faults_[k] from both kinds of evidence; true if it changed
+  std::array<pair_sums, swap_pairs> pair_{};
+  std::array<std::array<bool, window>, swap_pairs> swap_recent_{};
+  std::array<int, swap_pairs> swap_n_{}, swap_next_{};
+  std::array<double, swap_pairs> last_margin_{};  // exchanged - straight of each pair's last block
+  std::array<bool, sensors_per_foot> swapped_{};
+  sensor_fault_array cycle_faults_{};  // from the cycles; faults_ adds the swaps
   sensor_fault_array faults_{};
   force_array prev_{}, prev2_{};
   int have_prev_ = 0;  // 0, 1 or 2 samples before this one (prev_, prev2_)

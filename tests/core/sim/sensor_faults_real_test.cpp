@@ -96,6 +96,30 @@ TEST(sensor_faults_real, noise_on_a_sensor_of_a_real_insole_is_found_within_30_s
   }
 }
 
+// A toe, a metatarsal and a cuboid channel exchanged with its mirror's on the other insole, on a
+// real healthy wearer of each real insole (a Moticon recording with 19 s of walking, a gaitpdb-ga
+// control) and a Parkinson's patient: both sensors of the pair found swapped within 30 s.
+TEST(sensor_faults_real, a_channel_swapped_between_the_insoles_is_found_on_both_sensors_within_30_s) {
+  for (const char* name : {"moticon/230927_102137.csv", "gaitpdb-ga/GaCo06_01.csv", "gaitpdb-ga/GaPt09_01.csv"}) {
+    const auto rec = read_recording((real_root / name).string());
+    for (const std::size_t sensor : {0u, 2u, 3u}) {
+      sensor_fault_injection f;
+      f.kind = injected_fault::swapped;
+      f.sensor = sensor;
+      const auto o = run(rec, f);
+      const std::size_t mirror = sensor + sensors_per_foot;
+      for (std::size_t k = 0; k < sensor_count; ++k) {
+        if (k == sensor || k == mirror) {
+          EXPECT_EQ(o.first_fault[k], sensor_fault::swapped) << name << " " << sensor_names[k];
+          EXPECT_LE(o.walking_s_to_fault[k], 30) << name << " " << sensor_names[k];
+        } else {
+          EXPECT_EQ(o.first_fault[k], sensor_fault::none) << name << " swap of " << sensor << ": " << sensor_names[k];
+        }
+      }
+    }
+  }
+}
+
 TEST(sensor_fault_injector, a_swap_exchanges_a_sensor_with_its_mirror_on_the_other_foot) {
   sensor_fault_injection f;
   f.kind = injected_fault::swapped;

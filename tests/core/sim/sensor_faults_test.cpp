@@ -1,5 +1,6 @@
 // core/signal/sensor_faults.hpp on simulated walks with a fault injected (core/sim/sim_sensor_fault.hpp):
-// found within 30 s of walking, and no alarm on clean walks of either insole; the guard
+// found within 30 s of walking (a swap on both sensors of the pair), and no alarm on clean walks
+// of either insole; the guard
 // (core/signal/sensor_fault_guard.hpp) that fills a faulty reading in, and a restored fault.
 #include "core/signal/sensor_faults.hpp"
 
@@ -47,6 +48,11 @@ outcome run(sim_group g, const measurement_params& m, const sensor_fault_injecti
     d.push(forces);
     for (std::size_t k = 0; k < sensor_count; ++k) {
       if (k == f.sensor && f.kind != injected_fault::none) continue;
+      if (k == (f.sensor + sensors_per_foot) % sensor_count && f.kind == injected_fault::swapped) {
+        // The mirror carries the injected fault too: swapped, or nothing yet.
+        out.other_alarm = out.other_alarm || (d.faults()[k] != sensor_fault::none && d.faults()[k] != expect);
+        continue;
+      }
       out.other_alarm = out.other_alarm || d.faults()[k] != sensor_fault::none;
     }
     if (f.kind != injected_fault::none && out.walking_s_to_detect < 0 && d.faults()[f.sensor] == expect)
@@ -78,6 +84,25 @@ TEST(sensor_faults, each_fault_of_a_sensor_is_found_within_30_s_of_walking) {
         EXPECT_GE(o.walking_s_to_detect, 0) << fault_name(expect) << " sensor " << sensor;
         EXPECT_LE(o.walking_s_to_detect, bound_s) << fault_name(expect) << " sensor " << sensor;
         EXPECT_FALSE(o.other_alarm) << fault_name(expect) << " sensor " << sensor;
+      }
+    }
+  }
+}
+
+// A channel exchanged with its mirror's on the other insole (toe, 1st metatarsal of the right
+// foot, cuboid; the heel is not judged, see sensor_faults.hpp): both sensors swapped within 30 s.
+TEST(sensor_faults, a_channel_swapped_between_the_insoles_is_found_within_30_s_of_walking) {
+  for (const auto g : {sim_group::healthy, sim_group::patient}) {
+    for (const auto& m : {clean_insole(), noisy_insole()}) {
+      for (const std::size_t sensor : {0u, 6u, 8u}) {
+        sensor_fault_injection f;
+        f.kind = injected_fault::swapped;
+        f.sensor = sensor;
+        const auto o = run(g, m, f, sensor_fault::swapped);
+        EXPECT_GE(o.walking_s_to_detect, 0) << "sensor " << sensor;
+        EXPECT_LE(o.walking_s_to_detect, 30) << "sensor " << sensor;
+        EXPECT_FALSE(o.other_alarm) << "sensor " << sensor;
+        EXPECT_EQ(o.faults[(sensor + sensors_per_foot) % sensor_count], sensor_fault::swapped) << "mirror of " << sensor;
       }
     }
   }
@@ -153,4 +178,31 @@ TEST(sensor_fault_guard, a_restored_fault_clears_only_on_the_evidence_of_sound_s
   EXPECT_EQ(d.faults()[6], sensor_fault::none) << "40 m of sound strides clear it";
   EXPECT_EQ(changes, 1);
   EXPECT_GT(samples_until_clear, 400u) << "not on the first stride";
+}
+
+// A swapped pair, once declared, is exchanged back: the guard's readings are the true ones again.
+TEST(sensor_fault_guard, a_swapped_pair_is_exchanged_back_once_declared) {
+  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
+  trial_params p;
+  p.distance_m = 40;
+  p.turn_every_m = 10;
+  auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+  sensor_fault_guard guard(full_scale(), 100);
+  sensor_fault_injection f;
+  f.kind = injected_fault::swapped;
+  f.sensor = 2;  // l_met5 <-> r_met5
+  sensor_fault_injector inject(f, 3);
+  std::size_t declared = 0, restored = 0;
+  while (!sim.done()) {
+    const auto& s = sim.next();
+    auto forces = s.force_n;
+    inject.apply(s.t_s, forces);
+    guard.apply(forces);
+    if (guard.faults()[2] == sensor_fault::swapped && guard.faults()[7] == sensor_fault::swapped) {
+      ++declared;
+      restored += forces == s.force_n;
+    }
+  }
+  ASSERT_GT(declared, 1000u) << "declared within the walk";
+  EXPECT_EQ(restored, declared);
 }

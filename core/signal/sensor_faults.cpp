@@ -64,6 +64,12 @@ void sensor_fault_detector::restore(const sensor_fault_array& f) {
   }
 }
 
+bool sensor_fault_detector::stepping(std::size_t k) const {
+  const auto& c = cycle_[k];
+  const auto samples = [this](double s) { return static_cast<std::size_t>(s * fs_hz_); };
+  return c.after_stance && c.swing_n <= samples(max_swing_s) && c.stance_n <= samples(max_stance_s);
+}
+
 bool sensor_fault_detector::compose(std::size_t k) {
   sensor_fault now = cycle_faults_[k];
   if (now == sensor_fault::none && swapped_[k % sensors_per_foot]) now = sensor_fault::swapped;
@@ -79,14 +85,17 @@ bool sensor_fault_detector::judge_pair(std::size_t p) {
     const double va = saa - sa * sa / n, vb = sbb - sb * sb / n;
     return va > 1e-9 && vb > 1e-9 ? (sab - sa * sb / n) / std::sqrt(va * vb) : 0.0;
   };
-  const double straight = corr(s.sl, s.sll, s.sL, s.sLL, s.slL) + corr(s.sr, s.srr, s.sR, s.sRR, s.srR);
-  const double exchanged = corr(s.sl, s.sll, s.sR, s.sRR, s.slR) + corr(s.sr, s.srr, s.sL, s.sLL, s.srL);
+  const double l_own = corr(s.sl, s.sll, s.sL, s.sLL, s.slL), r_own = corr(s.sr, s.srr, s.sR, s.sRR, s.srR);
+  const double l_other = corr(s.sl, s.sll, s.sR, s.sRR, s.slR), r_other = corr(s.sr, s.srr, s.sL, s.sLL, s.srL);
   s = pair_sums{};
+  const double margin = (l_other + r_other) - (l_own + r_own);
+  last_margin_[p] = margin;
+  // A swap exchanges both channels: each must read more like the other foot than its own, and go
+  // with the foot it is then given (a block in which everything moves together, or nothing does,
+  // says nothing either way).
+  bool vote = margin > swap_margin && l_other > l_own && r_other > r_own && l_other > 0 && r_other > 0;
   // One swapped pair puts a wrong channel among the other pairs' four too: only the pair that
   // fits the exchange best (of the last blocks) votes for it.
-  const double margin = exchanged - straight;
-  last_margin_[p] = margin;
-  bool vote = margin > swap_margin;
   for (std::size_t q = 0; q < swap_pairs; ++q) vote = vote && (q == p || margin >= last_margin_[q]);
   auto& r = swap_recent_[p];
   r[static_cast<std::size_t>(swap_next_[p])] = vote;
@@ -159,6 +168,7 @@ bool sensor_fault_detector::push(const force_array& force_n) {
         changed = record(k, verdict(c)) || changed;
       }
       c = cycle{};
+      c.after_stance = true;  // this swing follows a stance: the foot is stepping
     }
     if (swing) {
       if (!c.seen_swing || c.stance_n == 0) {
@@ -198,7 +208,7 @@ bool sensor_fault_detector::push(const force_array& force_n) {
   }
   for (std::size_t p = 0; p < swap_pairs; ++p) {
     const std::size_t q = p + sensors_per_foot;
-    if (!cycle_[p].seen_swing || !cycle_[q].seen_swing) continue;  // both feet stepping
+    if (!stepping(p) || !stepping(q)) continue;  // both feet in steady walking
     double left = 0, right = 0;
     for (std::size_t o = 0; o < sensors_per_foot; ++o) {
       if (o == p) continue;

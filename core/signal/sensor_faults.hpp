@@ -66,18 +66,22 @@ class sensor_fault_detector {
   static constexpr double erratic_ratio = 2.5;
   static constexpr double erratic_min_n = 1.0;
   static constexpr double min_range_n = 1.0;  // the range a relative noise is taken against, at least
-  // Swapped, judged per pair of mirror sensors (l_k, r_k) over blocks of swap_block_s of walking
-  // (both feet's cycles under way): a sound sensor goes with its own foot's other four, so
-  // corr(l_k, left four) + corr(r_k, right four) exceeds the same with the feet exchanged; with the
-  // two channels swapped it is the other way round. A block votes swapped when the exchanged sum
-  // is above the straight one by swap_margin and by at least the other pairs' last margins (one
-  // swapped pair disturbs the others' four: the best-fitting pair is the swap); declared and
-  // cleared as the cycles' verdicts are. So one swapped pair at a time is found.
+  // Swapped, judged per pair of mirror sensors (l_k, r_k) over blocks of swap_block_s of samples in
+  // which both feet are stepping (stepping(): a foot lifted from a stance, swing and stance no
+  // longer than a stride's; sitting, lying, insoles off and standing give no samples, as their
+  // readings are the sensors' noise and correlate at random): a sound sensor goes with its own
+  // foot's other four, so corr(l_k, left four) + corr(r_k, right four) exceeds the same with the
+  // feet exchanged; with the two channels swapped it is the other way round. A block votes
+  // swapped when the exchanged sum is above the straight one by swap_margin, each of the two
+  // sensors on its own reads more like the other foot than its own and goes with it (a positive
+  // correlation), and the margin is at least the other pairs' last (one swapped pair disturbs the
+  // others' four: the best-fitting pair is the swap); declared and cleared as the cycles' verdicts
+  // are (5 of the last 6 blocks: at least 15 s of stepping). So one swapped pair at a time is found.
   // Not the heel: its load is out of phase with its own forefoot (heel strike while the other foot
   // pushes off), and on the gaitpdb-ga insole, whose heel sensor loads at heel strike only, a sound
   // heel goes with the other foot's four (docs/classifiers.md).
   static constexpr double swap_block_s = 3.0;
-  static constexpr double swap_margin = 0.2;
+  static constexpr double swap_margin = 0.5;
   static constexpr std::size_t swap_pairs = 4;  // toe, 1st and 5th metatarsal, cuboid
   static constexpr int window = 6, declare_of = 5, clear_of = 1;
 
@@ -99,6 +103,7 @@ class sensor_fault_detector {
  private:
   struct cycle {  // one sensor's view of one swing-to-swing cycle of the rest of its foot
     bool in_stance = false, seen_swing = false;
+    bool after_stance = false;  // the cycle began with a stance ending (not after a gap or a long rest)
     std::size_t swing_n = 0, stance_n = 0;
     double rest_peak_n = 0, max_n = 0, min_n = 0, rough_n = 0;
     double rest_rough_n[4] = {0, 0, 0, 0}, rest_max_n[4] = {0, 0, 0, 0}, rest_min_n[4] = {0, 0, 0, 0};
@@ -120,6 +125,10 @@ class sensor_fault_detector {
   };
   bool judge_pair(std::size_t p);  // a block has ended: its vote on pair p; true if a fault changed
   bool compose(std::size_t k);     // faults_[k] from both kinds of evidence; true if it changed
+  // Whether sensor k's foot is stepping: its cycle under way began at the end of a stance (a foot
+  // lifted, not a foot that has been light for long), and its swing and stance are no longer than
+  // a stride's.
+  bool stepping(std::size_t k) const;
   std::array<pair_sums, swap_pairs> pair_{};
   std::array<std::array<bool, window>, swap_pairs> swap_recent_{};
   std::array<int, swap_pairs> swap_n_{}, swap_next_{};

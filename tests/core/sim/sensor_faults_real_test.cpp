@@ -96,18 +96,19 @@ TEST(sensor_faults_real, noise_on_a_sensor_of_a_real_insole_is_found_within_30_s
   }
 }
 
-// A toe, a metatarsal and a cuboid channel exchanged with its mirror's on the other insole, on a
-// real healthy wearer of each real insole (a Moticon recording with 19 s of walking, a gaitpdb-ga
-// control) and a Parkinson's patient: both sensors of the pair found swapped within 30 s.
+// One channel of each judged pair (the left toe, the right 1st metatarsal, the left 5th metatarsal,
+// the right cuboid) exchanged with its mirror's on the other insole, on a real healthy wearer of
+// each real insole (a Moticon recording with 19 s of walking, a gaitpdb-ga control) and a
+// Parkinson's patient: both sensors of the pair found swapped within 30 s, nothing else flagged.
 TEST(sensor_faults_real, a_channel_swapped_between_the_insoles_is_found_on_both_sensors_within_30_s) {
   for (const char* name : {"moticon/230927_102137.csv", "gaitpdb-ga/GaCo06_01.csv", "gaitpdb-ga/GaPt09_01.csv"}) {
     const auto rec = read_recording((real_root / name).string());
-    for (const std::size_t sensor : {0u, 2u, 3u}) {
+    for (const std::size_t sensor : {0u, 6u, 2u, 8u}) {
       sensor_fault_injection f;
       f.kind = injected_fault::swapped;
       f.sensor = sensor;
       const auto o = run(rec, f);
-      const std::size_t mirror = sensor + sensors_per_foot;
+      const std::size_t mirror = (sensor + sensors_per_foot) % sensor_count;
       for (std::size_t k = 0; k < sensor_count; ++k) {
         if (k == sensor || k == mirror) {
           EXPECT_EQ(o.first_fault[k], sensor_fault::swapped) << name << " " << sensor_names[k];

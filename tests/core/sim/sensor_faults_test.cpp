@@ -4,6 +4,9 @@
 // (core/signal/sensor_fault_guard.hpp) that fills a faulty reading in, and a restored fault.
 #include "core/signal/sensor_faults.hpp"
 
+#include <cstdio>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "core/insole/calibration.hpp"
@@ -89,20 +92,24 @@ TEST(sensor_faults, each_fault_of_a_sensor_is_found_within_30_s_of_walking) {
   }
 }
 
-// A channel exchanged with its mirror's on the other insole (toe, 1st metatarsal of the right
-// foot, cuboid; the heel is not judged, see sensor_faults.hpp): both sensors swapped within 30 s.
+// A channel exchanged with its mirror's on the other insole, one of each pair judged (the left toe,
+// the right 1st metatarsal, the left 5th metatarsal, the right cuboid; the heel is not judged, see
+// sensor_faults.hpp): both sensors swapped within 30 s of walking, no other sensor flagged.
 TEST(sensor_faults, a_channel_swapped_between_the_insoles_is_found_within_30_s_of_walking) {
   for (const auto g : {sim_group::healthy, sim_group::patient}) {
-    for (const auto& m : {clean_insole(), noisy_insole()}) {
-      for (const std::size_t sensor : {0u, 6u, 8u}) {
+    for (const bool noisy : {false, true}) {
+      for (const std::size_t sensor : {0u, 6u, 2u, 8u}) {
         sensor_fault_injection f;
         f.kind = injected_fault::swapped;
         f.sensor = sensor;
-        const auto o = run(g, m, f, sensor_fault::swapped);
-        EXPECT_GE(o.walking_s_to_detect, 0) << "sensor " << sensor;
-        EXPECT_LE(o.walking_s_to_detect, 30) << "sensor " << sensor;
-        EXPECT_FALSE(o.other_alarm) << "sensor " << sensor;
-        EXPECT_EQ(o.faults[(sensor + sensors_per_foot) % sensor_count], sensor_fault::swapped) << "mirror of " << sensor;
+        const auto o = run(g, noisy ? noisy_insole() : clean_insole(), f, sensor_fault::swapped);
+        const std::string what = std::string(g == sim_group::healthy ? "healthy" : "patient") +
+                                 (noisy ? ", noisy insole" : ", clean insole") + ", sensor " + std::to_string(sensor);
+        EXPECT_GE(o.walking_s_to_detect, 0) << what;
+        EXPECT_LE(o.walking_s_to_detect, 30) << what;
+        EXPECT_FALSE(o.other_alarm) << what;
+        EXPECT_EQ(o.faults[(sensor + sensors_per_foot) % sensor_count], sensor_fault::swapped) << "mirror, " << what;
+        std::printf("swap %s: found after %.2f s of walking\n", what.c_str(), o.walking_s_to_detect);
       }
     }
   }

@@ -20,6 +20,8 @@ TEST(learnt_state_store, keeps_one_state_per_file_under_its_identity) {
   l.sensor_faults.since_t_s[4] = 1797459000.25;
   l.sensor_faults.fault[7] = core::sensor_fault::erratic;
   l.sensor_faults.since_t_s[7] = 1797459100.5;
+  l.sensor_faults.fault[0] = l.sensor_faults.fault[5] = core::sensor_fault::swapped;  // the last code
+  l.sensor_faults.since_t_s[0] = l.sensor_faults.since_t_s[5] = 1797459200.75;
   db::save_learnt_state(c, "wearer a", l, 100);
   EXPECT_EQ(db::load_learnt_state(c, "wearer a"), l);
   EXPECT_FALSE(db::load_learnt_state(c, "wearer b"));  // another wearer or insole: afresh
@@ -47,4 +49,6 @@ TEST(learnt_state_store, a_damaged_row_is_not_restored) {
   EXPECT_TRUE(db::load_learnt_state(c, "w"));
   c.exec("UPDATE learnt_state SET sensor_faults = x'09' || zeroblob(89)");
   EXPECT_FALSE(db::load_learnt_state(c, "w"));  // code 9 is no fault
+  c.exec("UPDATE learnt_state SET sensor_faults = x'06' || zeroblob(89)");
+  EXPECT_FALSE(db::load_learnt_state(c, "w"));  // nor 6, one past core::last_sensor_fault (swapped)
 }

@@ -65,6 +65,14 @@ outcome run(sim_group g, const measurement_params& m, const sensor_fault_injecti
   return out;
 }
 
+// The healthy test wearer's 40 m walk with turns every 10 m on the clean insole.
+simulator forty_metre_walk() {
+  trial_params p;
+  p.distance_m = 40;
+  p.turn_every_m = 10;
+  return make_trial_simulator(make_cohort(sim_group::healthy, 1, 9).front(), 1, 9, clean_insole(), p);
+}
+
 }  // namespace
 
 TEST(sensor_faults, each_fault_of_a_sensor_is_found_within_30_s_of_walking) {
@@ -125,12 +133,8 @@ TEST(sensor_faults, clean_walks_raise_no_alarm_on_either_insole) {
 // estimate from the rest of its foot, so that the foot's load in stance is near what a sound
 // insole reads; on a sound insole it changes nothing.
 TEST(sensor_fault_guard, a_dead_heel_is_filled_in_from_the_rest_of_its_foot_and_a_sound_insole_is_left_alone) {
-  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
-  trial_params p;
-  p.distance_m = 40;
-  p.turn_every_m = 10;
   for (const bool dead : {true, false}) {
-    auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+    auto sim = forty_metre_walk();
     sensor_fault_guard guard(full_scale(), 100);
     double true_sum = 0, guarded_sum = 0, dead_sum = 0;
     std::size_t changed = 0;
@@ -162,11 +166,7 @@ TEST(sensor_fault_guard, a_dead_heel_is_filled_in_from_the_rest_of_its_foot_and_
 
 // A restored fault holds until the strides show the sensor sound for most of a window again.
 TEST(sensor_fault_guard, a_restored_fault_clears_only_on_the_evidence_of_sound_strides) {
-  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
-  trial_params p;
-  p.distance_m = 40;
-  p.turn_every_m = 10;
-  auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+  auto sim = forty_metre_walk();
   sensor_fault_detector d(full_scale(), 100);
   sensor_fault_array restored{};
   restored[6] = sensor_fault::stuck;
@@ -189,11 +189,7 @@ TEST(sensor_fault_guard, a_restored_fault_clears_only_on_the_evidence_of_sound_s
 
 // A swapped pair, once declared, is exchanged back: the guard's readings are the true ones again.
 TEST(sensor_fault_guard, a_swapped_pair_is_exchanged_back_once_declared) {
-  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
-  trial_params p;
-  p.distance_m = 40;
-  p.turn_every_m = 10;
-  auto sim = make_trial_simulator(w, 1, 9, clean_insole(), p);
+  auto sim = forty_metre_walk();
   sensor_fault_guard guard(full_scale(), 100);
   sensor_fault_injection f;
   f.kind = injected_fault::swapped;

@@ -2,7 +2,8 @@
 // sensor: the fault is one log line, it shows in the status API (read over real HTTP with a real
 // login), the episodes recorded while it is active carry data_quality "sensor_fault" (JSON and
 // CSV), and a restart keeps the fault (the learnt state). The same walk on a sound insole raises
-// nothing.
+// nothing. A 5th-metatarsal channel exchanged between the insoles is logged, shown and marked on
+// both sensors as swapped.
 #include <regex>
 #include <signal.h>
 
@@ -26,23 +27,25 @@ namespace {
 constexpr const char* replay_start = "2026-01-05T10:00:00Z";
 constexpr double replay_start_t_s = 1767607200;  // the same instant
 
-// A simulated walk of 60 m with turns every 15 m; with `dead_heel`, the left heel (sensor 4)
-// reads nothing from the first sample.
-void write_walk(const std::string& path, bool dead_heel) {
+// A simulated walk of 60 m with turns every 15 m, with `fault` (e.g. the left heel, sensor 4,
+// reading nothing) from the first sample.
+void write_walk(const std::string& path, const core::sensor_fault_injection& f) {
   const auto cohort = core::make_cohort(core::sim_group::healthy, 1, 9);
   core::trial_params p;
   p.distance_m = 60;
   p.turn_every_m = 15;
   auto rec = core::simulate_trial(cohort.front(), 1, 9, core::clean_insole(), p);
-  core::sensor_fault_injection f;
-  if (dead_heel) {
-    f.kind = core::injected_fault::dead;
-    f.sensor = 4;
-  }
   core::sensor_fault_injector inject(f, 1);
   for (auto& s : rec.samples) inject.apply(s.t_s, s.force_n);
   rec.header.has_state_column = false;
   core::write_recording(path, rec);
+}
+
+core::sensor_fault_injection injected(core::injected_fault kind, std::size_t sensor) {
+  core::sensor_fault_injection f;
+  f.kind = kind;
+  f.sensor = sensor;
+  return f;
 }
 
 struct replay {
@@ -106,7 +109,7 @@ TEST(daemon_faults, a_dead_heel_is_logged_shown_in_the_status_marked_on_episodes
   test::temp_dir dir;
   const auto db = dir.file("insoled.db");
   const auto rec = dir.file("walk.csv");
-  write_walk(rec, true);
+  write_walk(rec, injected(core::injected_fault::dead, 4));
   std::string cookie;
   {
     replay r(rec, db);
@@ -176,7 +179,7 @@ TEST(daemon_faults, a_sound_insole_raises_nothing) {
   test::temp_dir dir;
   const auto db = dir.file("insoled.db");
   const auto rec = dir.file("walk.csv");
-  write_walk(rec, false);
+  write_walk(rec, {});
   replay r(rec, db);
   auto api = connect(r);
   ASSERT_FALSE(api.id.empty()) << r.daemon.err();
@@ -188,4 +191,35 @@ TEST(daemon_faults, a_sound_insole_raises_nothing) {
   const auto page = api.get("/episodes?from=2026-01-05&to=2026-01-06&limit=1000");
   EXPECT_GE(page["episodes"].size(), 2u) << page.dump();
   for (const auto& e : page["episodes"]) EXPECT_EQ(e["data_quality"], "ok") << e.dump();
+}
+
+TEST(daemon_faults, a_channel_swapped_between_the_insoles_is_logged_shown_and_marked_on_both_sensors) {
+  test::temp_dir dir;
+  const auto db = dir.file("insoled.db");
+  const auto rec = dir.file("walk.csv");
+  write_walk(rec, injected(core::injected_fault::swapped, 2));  // l_met5 <-> r_met5
+  replay r(rec, db);
+  auto api = connect(r);
+  ASSERT_FALSE(api.id.empty()) << r.daemon.err();
+  ASSERT_TRUE(r.daemon.wait_for_stderr("sensor fault: r_met5 swapped since 2026-01-05T10:00:", 60s)) << r.daemon.err();
+  ASSERT_TRUE(r.daemon.wait_for_stderr("link: finished", 60s)) << r.daemon.err();
+  const std::string err = r.daemon.err();
+  EXPECT_NE(err.find("sensor fault: l_met5 swapped since 2026-01-05T10:00:"), std::string::npos) << err;
+  EXPECT_EQ(std::regex_search(err, std::regex("sensor fault: (?!l_met5|r_met5)")), false) << "only the pair: " << err;
+  const auto status = api.get("/status");
+  ASSERT_EQ(status["sensor_faults"].size(), 2u) << status.dump();
+  EXPECT_EQ(status["sensor_faults"][0]["sensor"], "l_met5");
+  EXPECT_EQ(status["sensor_faults"][1]["sensor"], "r_met5");
+  for (const auto& f : status["sensor_faults"]) {
+    EXPECT_EQ(f["fault"], "swapped") << f.dump();
+    EXPECT_LT(f["since_t_s"].get<double>(), replay_start_t_s + 30) << "within 30 s of walking";
+  }
+  const auto page = api.get("/episodes?from=2026-01-05&to=2026-01-06&limit=1000");
+  std::size_t marked = 0;
+  for (const auto& e : page["episodes"])
+    if (e["data_quality"] == "sensor_fault") {
+      EXPECT_EQ(e["faulty_sensors"], json::array({"l_met5", "r_met5"})) << e.dump();
+      ++marked;
+    }
+  EXPECT_GT(marked, 0u) << page.dump();
 }

@@ -55,7 +55,8 @@ json filter_json(const core::post_filter_params& p) {
           {"min_duration_samples", p.min_duration_samples},
           {"bridge_samples", p.bridge_samples},
           {"bridge_confirm_samples", p.bridge_confirm_samples},
-          {"stop_advance_samples", p.stop_advance_samples}};
+          {"stop_advance_samples", p.stop_advance_samples},
+          {"step_veto_samples", p.step_veto_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
@@ -77,6 +78,8 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   p.bridge_confirm_samples = bridge_field("bridge_confirm_samples");
   // Absent in files written before the stop advance existed: none.
   p.stop_advance_samples = bridge_field("stop_advance_samples");
+  // Absent in files written before the step veto existed: none. It holds a run back as long.
+  p.step_veto_samples = bridge_field("step_veto_samples");
   return p;
 }
 

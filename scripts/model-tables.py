@@ -15,6 +15,7 @@ def filter_text(f):
     if f.get("min_duration_samples", 1) > 1: parts.append(f"min {f['min_duration_samples']}")
     if f.get("bridge_samples", 0) > 1: parts.append(f"bridge {f['bridge_samples']}")
     if f.get("stop_advance_samples", 0) > 0: parts.append(f"stop advance {f['stop_advance_samples']}")
+    if f.get("step_veto_samples", 0) > 0: parts.append(f"step veto {f['step_veto_samples']}")
     return ", ".join(parts)
 
 for path in sys.argv[1:]:

@@ -14,6 +14,9 @@ namespace insoled::core {
 struct classification {
   core::state state = core::state::standing;
   double walking_probability = 0;  // in [0, 1]; threshold methods give 0 or 1
+  // The off-feet rule's step detector (core/classify/off_feet.hpp) found a step at this sample;
+  // set by the classifiers of make_classifier.hpp, read by the post-filter's step veto.
+  bool step = false;
 };
 
 // Not thread-safe; one instance per stream.

@@ -20,11 +20,11 @@ class model_classifier final : public classifier {
   // that the off-feet rule can learn the wearer's load from what the method calls walking.
   classification classify(const factor_values& f) override {
     const classification method = inner_->classify(f);
-    if (off_.push(f.grf_l_n, f.grf_r_n, method.state == state::walking)) {
-      filter_.reset();
-      return {state::off_feet, 0.0};
-    }
-    return filter_.apply(method);
+    const bool off = off_.push(f.grf_l_n, f.grf_r_n, method.state == state::walking);
+    if (off) filter_.reset();
+    classification out = off ? classification{state::off_feet, 0.0} : filter_.apply(method);
+    out.step = off_.stepped();
+    return out;
   }
   void reset() override {
     inner_->reset();
@@ -81,13 +81,18 @@ std::vector<state> classify_recording(const model& m, classifier_method method, 
 }
 
 std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec,
-                                      std::span<const factor_values> factors) {
+                                      std::span<const factor_values> factors, std::vector<std::size_t>* released_at) {
   auto c = make_classifier(m, method, filtered);
   run_bridge bridge = filtered ? bridge_of(filter_of(m, method)) : run_bridge();
   std::vector<state> out;
   out.reserve(factors.size());
+  if (released_at) released_at->clear();
+  std::size_t pushed = 0;
   const auto release = [&] {
-    while (bridge.ready()) out.push_back(bridge.pop());
+    while (bridge.ready()) {
+      out.push_back(bridge.pop());
+      if (released_at) released_at->push_back(pushed);
+    }
   };
   for (std::size_t i = 0; i < factors.size(); ++i) {
     if (i > 0 && is_sample_gap(rec.samples[i - 1].t_s, rec.samples[i].t_s, rec.header.fs_hz)) {
@@ -95,7 +100,9 @@ std::vector<state> classify_recording(const model& m, classifier_method method, 
       bridge.finish();
       release();
     }
-    bridge.push(c->classify(factors[i]).state);
+    const classification d = c->classify(factors[i]);
+    bridge.push(d.state, d.step);
+    ++pushed;
     release();
   }
   bridge.finish();

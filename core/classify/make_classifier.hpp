@@ -33,8 +33,10 @@ post_filter_params& filter_of(model& m, classifier_method method);
 // finished, at each gap in the samples. REQUIRES: rec.header.height_m is set.
 std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec);
 // The same over factors already computed with factors_of(m, method). REQUIRES: factors.size() ==
-// samples.
+// samples. `released_at` (optional): for each sample, how many samples had been pushed when its
+// decision came out (its lag is released_at[i] - i - 1 samples; the live pipeline's is the same).
 std::vector<state> classify_recording(const model& m, classifier_method method, bool filtered, const recording& rec,
-                                      std::span<const factor_values> factors);
+                                      std::span<const factor_values> factors,
+                                      std::vector<std::size_t>* released_at = nullptr);
 
 }  // namespace insoled::core

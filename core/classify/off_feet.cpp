@@ -79,6 +79,7 @@ void off_feet_detector::restore(const off_feet_learnt& l) {
 }
 
 bool off_feet_detector::push(double left_n, double right_n, bool method_walking) {
+  stepped_ = false;
   if (p_.standing_load_n <= 0) return false;
   const double grf_n = left_n + right_n;
   if (fill_ == ring_.size())
@@ -132,6 +133,7 @@ bool off_feet_detector::push(double left_n, double right_n, bool method_walking)
     if (++block_n_ == ring_.size()) end_block();
   }
   last_off_ = off;
+  stepped_ = stepped;
   return off;
 }
 

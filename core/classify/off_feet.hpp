@@ -86,6 +86,9 @@ class off_feet_detector {
   // The stepping hold restarts too, unless the last sample was off feet (a gap while seated).
   void reset();
   double reference_load_n() const { return reference_n_; }
+  // Whether the last push() found a step (a heel strike or a foot-off in single support; never
+  // with stepping_hold_n 0).
+  bool stepped() const { return stepped_; }
 
   off_feet_learnt learnt() const;
   // Replaces what was learnt (the last learn_blocks of `l`) and recomputes the reference.
@@ -107,6 +110,7 @@ class off_feet_detector {
   std::size_t held_n_[2] = {0, 0};   // samples since the foot last changed between the two
   std::size_t quiet_n_ = 0;
   bool last_off_ = false;
+  bool stepped_ = false;
   // Learning: the block being filled, and the means of the last on-feet blocks (a ring).
   std::size_t block_n_ = 0, block_walking_n_ = 0;
   bool block_stepped_ = false;

@@ -3,8 +3,9 @@
 // probability and a minimum state duration, both causal, so every transition they keep comes at
 // most (min_duration_samples - 1) samples later than the unfiltered one; then a bridge over short
 // runs (core/classify/run_bridge.hpp), which does not shift transitions but releases every decision
-// bridge_samples - 1 samples late, and the optional stop advance, which moves the end of each
-// walk earlier and holds every decision back stop_advance_samples more.
+// bridge_samples - 1 samples late, the optional stop advance, which moves the end of each
+// walk earlier and holds every decision back stop_advance_samples more, and the optional step
+// veto, which holds back only the short standing runs with a step inside a walk.
 
 #include <cstddef>
 
@@ -29,15 +30,20 @@ struct post_filter_params {
   // After the bridge: a walk's end is moved this many samples earlier (run_bridge.hpp), for a
   // method whose factor lags the end of the motion (COP_W's window and COP low-pass). 0 = off.
   std::size_t stop_advance_samples = 0;
+  // Last: a standing run of at most this many samples between two walking runs, with a step of
+  // the off-feet rule's detector in it, is walking from that step on (run_bridge.hpp,
+  // step_veto.hpp); it needs that detector (off_feet_params::stepping_hold_n > 0). 0 = off.
+  std::size_t step_veto_samples = 0;
 
   bool enabled() const {
-    return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1 || stop_advance_samples > 0;
+    return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1 || stop_advance_samples > 0 ||
+           step_veto_samples > 0;
   }
 };
 
 // The bridge part of `p`, for the pipeline and classify_recording.
 inline run_bridge bridge_of(const post_filter_params& p) {
-  return run_bridge(p.bridge_samples, p.bridge_confirm_samples, p.stop_advance_samples);
+  return run_bridge(p.bridge_samples, p.bridge_confirm_samples, p.stop_advance_samples, p.step_veto_samples);
 }
 
 // Not thread-safe; one instance per stream.

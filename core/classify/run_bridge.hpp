@@ -27,12 +27,18 @@
 // the trunk does, so only stops are moved. It holds every decision back advance_samples more.
 // Runs that end at off feet or that the end of the input leaves open are not advanced.
 //
+// Last, optionally, the step veto (core/classify/step_veto.hpp): a standing run of at most
+// `veto_samples` between two walking runs, with a step in it, is walking from that step on. It
+// holds back only the decisions of such a run (from its step on, while it is at most that long),
+// so lag_samples() stays the usual lag and those few wait up to veto_samples more.
+//
 // Not thread-safe; one instance per stream. The decisions are released in input order.
 
 #include <cstddef>
 #include <deque>
 #include <optional>
 
+#include "core/classify/step_veto.hpp"
 #include "core/recording/recording.hpp"
 
 namespace insoled::core {
@@ -40,46 +46,75 @@ namespace insoled::core {
 class run_bridge {
  public:
   // bridge_samples 0 or 1: no bridge (confirm_samples unused); advance_samples 0: no stop advance;
-  // both: every decision is released at once, unchanged.
-  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0, std::size_t advance_samples = 0)
-      : bridge_(bridge_samples), confirm_(bridge_samples > 1 ? confirm_samples : 0), advance_(advance_samples) {}
+  // veto_samples 0: no step veto; all three: every decision is released at once, unchanged.
+  explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0, std::size_t advance_samples = 0,
+                      std::size_t veto_samples = 0)
+      : bridge_(bridge_samples),
+        confirm_(bridge_samples > 1 ? confirm_samples : 0),
+        advance_(advance_samples),
+        veto_(veto_samples) {}
 
-  // Takes the decision of the next sample.
-  void push(state s) {
-    pending_.push_back(s);
+  // Takes the decision of the next sample; `step`: the off-feet rule's step detector fired at it
+  // (classification::step; only the step veto reads it).
+  void push(state s, bool step = false) {
+    pending_.push_back({s, step});
     fill();
+    pump();
   }
-  // Whether the oldest pending decision is final: lag_samples() more have come in after it, or
-  // finish() was called and any are pending.
-  bool ready() const { return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty())); }
+  // Whether the oldest pending decision is final: lag_samples() more have come in after it (and
+  // the step veto does not hold it), or finish() was called and any are pending.
+  bool ready() const { return veto_.ready(); }
   // Releases the oldest pending decision, bridged. REQUIRES: ready().
-  state pop();
+  state pop() { return veto_.pop(); }
   // No more input in this stream (a gap, the end): every pending decision becomes final (the open
-  // run is kept). Once the last one is popped the bridge starts a new stream, as after reset().
+  // run is kept, a held standing run stays standing). Once the last one is popped the bridge
+  // starts a new stream, as after reset().
   // REQUIRES: no push() between finish() and popping the last pending decision.
   void finish() {
     finishing_ = true;
     fill();
+    pump();
+    if (pending_.empty() && bridged_.empty()) reset_bridge();  // nothing was pending
+    veto_.finish();
   }
   // Forgets everything, pending decisions included (call after releasing them with finish()).
   void reset();
 
+  // The usual lag; a standing run that the step veto holds waits up to max_hold_samples() more.
   std::size_t lag_samples() const { return (bridge_ > 1 ? bridge_ - 1 + confirm_ : 0) + advance_; }
-  std::size_t pending() const { return pending_.size() + bridged_.size(); }
+  std::size_t max_hold_samples() const { return veto_.max_run_samples(); }
+  std::size_t pending() const { return pending_.size() + bridged_.size() + veto_.pending(); }
 
  private:
+  struct decision {
+    state s;
+    bool step;
+  };
   bool bridge_ready() const { return !pending_.empty() && (finishing_ || pending_.size() >= bridge_ + confirm_); }
-  state pop_bridged();
+  decision pop_bridged();
   // Moves the bridge's final decisions on to the stop advance, up to advance_ + 1 of them.
   void fill() {
     while (bridge_ready() && bridged_.size() <= advance_) bridged_.push_back(pop_bridged());
   }
+  bool advanced_ready() const {
+    return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty()));
+  }
+  decision pop_advanced();
+  // Moves the stop advance's final decisions on to the step veto.
+  void pump() {
+    while (advanced_ready()) {
+      const decision d = pop_advanced();
+      veto_.push(d.s, d.step);
+    }
+  }
+  void reset_bridge();
 
   std::size_t bridge_;
   std::size_t confirm_;
   std::size_t advance_;
-  std::deque<state> pending_;  // not yet bridged
-  std::deque<state> bridged_;  // bridged, waiting for the stop advance
+  step_veto veto_;
+  std::deque<decision> pending_;  // not yet bridged
+  std::deque<decision> bridged_;  // bridged, waiting for the stop advance
   std::optional<state> last_;  // the last decision released in this stream
   std::size_t last_run_ = 0;   // how many decisions in a row were released as *last_
   bool finishing_ = false;

@@ -69,7 +69,7 @@ std::span<const pipeline_sample> sample_pipeline::push_forces(const force_array&
   s.grf_th_r_n = steps_.right_th_n;
   s.faulty_sensors = faulty_mask(fault_state_.fault);
   pending_.push_back(current);
-  bridge_.push(c.state);
+  bridge_.push(c.state, c.step);
   release();
   return released_;
 }

@@ -264,6 +264,7 @@ void choose_filters(model& m, const training_options& opt, double fs_hz, const s
   choose_filter(m, classifier_method::ann, ann_grid, bridge, confirm, all, validation);
   choose_filter(m, classifier_method::cop_w, cop_w_grid, bridge, confirm, all, validation);
   choose_filter(m, classifier_method::tam, tam_grid, bridge, confirm, all, validation);
+  for (classifier_method method : all_methods) filter_of(m, method).step_veto_samples = samples(opt.step_veto_s);
 }
 
 // What the model was made from and how, and each method's figures on the test recordings.

@@ -66,6 +66,13 @@ struct training_options {
   double bridge_s = 0.6;
   // ... where the state around the short run then holds for at least this long (run_bridge.hpp).
   double bridge_confirm_s = 0.1;
+  // The post-filters' step veto (core/classify/step_veto.hpp) in seconds, the same for every method,
+  // set after the grid's choice (not fitted, and not part of it): a standing run at most this long
+  // between two walking runs, with a step of the off-feet rule's detector in it, is walking from
+  // that step on. A stop between two walks with a step inside it (the last step, settling, the
+  // first step) takes longer; stepping in place, the quick steps of a turn and a sliding swing
+  // foot do not. Needs off_feet.stepping_hold_n > 0 (no step is detected otherwise). 0 = off.
+  double step_veto_s = 2.0;
   std::string date_utc;           // stored in the provenance
   std::vector<std::string> data;  // what the recordings came from, for the provenance
 };

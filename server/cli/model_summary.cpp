@@ -14,6 +14,7 @@ std::string filter_text(const core::post_filter_params& p) {
                 p.hysteresis, p.min_duration_samples, p.bridge_samples, p.bridge_confirm_samples);
   std::string out = b;
   if (p.stop_advance_samples > 0) out += ", stop advance " + std::to_string(p.stop_advance_samples) + " samples";
+  if (p.step_veto_samples > 0) out += ", step veto " + std::to_string(p.step_veto_samples) + " samples";
   return out;
 }
 

@@ -120,6 +120,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
              0.0, 10.0);
   add_ranged(sub, "--bridge-confirm-s", args->opt.bridge_confirm_s, "... where the state around then holds this long",
              0.0, 10.0);
+  add_ranged(sub, "--step-veto-s", args->opt.step_veto_s,
+             "Post-filter step veto of every method: a standing run at most this long between two walks, with a "
+             "step of the off-feet rule in it, is walking from the step on; 0 = off",
+             0.0, 10.0);
   sub->add_flag("--no-class-balance", args->no_class_balance,
                 "ANN: weight each sample alike in the loss (by default each class weighs alike: N / (2 N_c) per "
                 "sample of class c)");

@@ -185,6 +185,20 @@ TEST(model_file, the_stop_advance_round_trips_and_is_none_in_older_files) {
   EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.cop_w.stop_advance_samples: expected at most 1000");
 }
 
+TEST(model_file, the_step_veto_round_trips_and_is_none_in_older_files) {
+  auto m = sample_model();
+  m.ann_filter.step_veto_samples = 200;
+  const auto back = config::parse_model(config::model_to_json(m), "m.json");
+  EXPECT_EQ(back.ann_filter.step_veto_samples, 200u);
+  EXPECT_EQ(back.tam_filter.step_veto_samples, 0u);
+  auto j = nlohmann::json::parse(config::model_to_json(m));
+  for (const char* method : {"tam", "cop_w", "ann"})
+    ASSERT_EQ(j["post_filters"][method].erase("step_veto_samples"), 1u);
+  EXPECT_EQ(config::parse_model(j.dump(), "m.json").ann_filter.step_veto_samples, 0u);
+  j["post_filters"]["ann"]["step_veto_samples"] = 1001;
+  EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.ann.step_veto_samples: expected at most 1000");
+}
+
 TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
   auto m = sample_model();
   core::ann_augmentation_record a;

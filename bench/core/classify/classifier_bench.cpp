@@ -107,21 +107,27 @@ void bm_model_classifier_ann(benchmark::State& st) {
 BENCHMARK(bm_model_classifier_ann);
 
 // The post-filter's bridge (core/classify/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
-// the stop advance, over a walk with a double-support pause every 0.5 s and a stop every 10 s:
-// one decision in, one out, per iteration.
+// the stop advance and the step veto, over a walk with a double-support pause every 0.5 s, a
+// stop every 10 s and a step every 0.5 s (so each stop is held by the veto for its first 2 s):
+// one decision in, and those now final out, per iteration.
 void bm_run_bridge_60(benchmark::State& st) {
   std::vector<state> in(4096);
   for (std::size_t k = 0; k < in.size(); ++k)
     in[k] = (k % 1000) < 300 ? state::standing : (k % 50) < 20 ? state::standing : state::walking;
-  run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)));  // the default models' bridge
+  // The default models' bridge.
+  run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)), static_cast<std::size_t>(st.range(1)));
   std::size_t k = 0;
   for (auto _ : st) {
-    b.push(in[k]);
-    if (b.ready()) benchmark::DoNotOptimize(b.pop());
+    b.push(in[k], k % 50 == 0);
+    while (b.ready()) benchmark::DoNotOptimize(b.pop());
     k = (k + 1) & 4095;
   }
   st.SetItemsProcessed(st.iterations());
 }
-BENCHMARK(bm_run_bridge_60)->ArgName("stop_advance")->Arg(0)->Arg(60);  // 60: the patient COP_W
+BENCHMARK(bm_run_bridge_60)
+    ->ArgNames({"stop_advance", "step_veto"})
+    ->Args({0, 0})
+    ->Args({60, 0})  // 60: the patient COP_W
+    ->Args({0, 200});  // 200: the default models' step veto
 
 }  // namespace

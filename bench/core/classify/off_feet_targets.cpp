@@ -4,9 +4,12 @@
 // not part of the daemon; one line per data set:
 //   walking samples called off feet (and how many in the first 4 s of a walk, in how many runs),
 //   off-feet samples detected (all, and those 1 s or more after the start of their run),
-//   standing and walking accuracy.
+//   standing and walking accuracy,
+//   the decisions held back beyond the post-filter's usual lag (by the step veto,
+//   core/classify/step_veto.hpp): how many, and the longest lag of any decision.
 //   usage: off_feet_targets --model M.json [--hold-n N] [--method ann|tam|cop_w] [--unfiltered]
-//                           [--dip SHARE] [--scale GAIN] DATA...
+//                           [--step-veto-s S] [--dip SHARE] [--scale GAIN] DATA...
+//   --step-veto-s: the method's step veto set to S seconds (0 = off) instead of the model's
 //   DATA:  trials:GROUP:SUBJECTS:TRIALS:SEED:INSOLE[:DISTANCE_M:TURN_EVERY_M]   (GROUP healthy|patient|pd)
 //          day:GROUP:HOURS:SEED:INSOLE
 //          faultweek:GROUP:HOURS:SEED:INSOLE   the sensor-fault detector (core/signal/sensor_faults.hpp)
@@ -21,7 +24,9 @@
 //          fresh = substitution, a new guard per recording, kept = one guard per data set, its
 //          faults kept across recordings (the daemon, whose fault state survives a restart); each
 //          recording ending with a sensor faulty prints it
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -57,6 +62,7 @@ struct tally {
   std::size_t off = 0, off_hit = 0, late = 0, late_hit = 0;
   std::size_t stand = 0, stand_ok = 0, walk_ok = 0;
   std::size_t recordings = 0;
+  std::size_t samples = 0, held = 0, longest_lag = 0;  // decisions released later than the usual lag; the longest lag
 
   void add(const core::recording& rec, const std::vector<core::state>& pred) {
     ++recordings;
@@ -146,6 +152,7 @@ core::patient_type kind_of(const std::string& g) {
 int main(int argc, char** argv) try {
   std::string model_path, method_name = "ann";
   long hold_n = -1;
+  double veto_s = -1;
   double fraction = -1;
   bool filtered = true;
   double dip = 0, scale = 1;
@@ -162,6 +169,8 @@ int main(int argc, char** argv) try {
       model_path = value();
     else if (a == "--hold-n")
       hold_n = std::stol(value());
+    else if (a == "--step-veto-s")
+      veto_s = std::stod(value());
     else if (a == "--fraction")
       fraction = std::stod(value());
     else if (a == "--method")
@@ -200,6 +209,8 @@ int main(int argc, char** argv) try {
   if (hold_n >= 0) m.off_feet.stepping_hold_n = static_cast<std::size_t>(hold_n);
   if (fraction >= 0) m.off_feet.fraction = fraction;
   const auto method = *core::parse_method(method_name);
+  if (veto_s >= 0) core::filter_of(m, method).step_veto_samples = static_cast<std::size_t>(std::lround(veto_s * 100));
+  const std::size_t usual_lag = core::bridge_of(core::filter_of(m, method)).lag_samples();
   filtered = filtered && core::filter_of(m, method).enabled();
   for (const auto& d : data) {
     tally t;
@@ -241,7 +252,15 @@ int main(int argc, char** argv) try {
                         std::string(core::fault_name(guard->faults()[k])).c_str());
         }
       }
-      t.add(rec, core::classify_recording(m, method, filtered, rec));
+      std::vector<std::size_t> released_at;
+      const auto factors = core::compute_factors(rec, core::factors_of(m, method));
+      t.add(rec, core::classify_recording(m, method, filtered, rec, factors, &released_at));
+      t.samples += released_at.size();
+      for (std::size_t i = 0; i < released_at.size(); ++i) {
+        const std::size_t lag = released_at[i] - i - 1;
+        t.held += filtered && lag > usual_lag;
+        t.longest_lag = std::max(t.longest_lag, lag);
+      }
     };
     if (parts[0] == "trials" && parts.size() >= 6) {
       core::trial_params p;
@@ -323,9 +342,12 @@ int main(int argc, char** argv) try {
     }
     std::printf(
         "%s: %zu recordings; walking %zu, off feet %zu (%.3f %%; %zu in the first 4 s, %zu runs); "
-        "off-feet %zu detected %.2f %%, after 1 s %zu detected %.2f %%; standing %.2f %%, walking %.2f %%\n",
+        "off-feet %zu detected %.2f %%, after 1 s %zu detected %.2f %%; standing %.2f %% (%zu of %zu), walking %.2f "
+        "%% (%zu of %zu); held beyond the usual lag of %zu samples: %zu (%.3f %%), longest lag %zu samples\n",
         d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs, t.off,
-        pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand), pct(t.walk_ok, t.walk));
+        pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand), t.stand_ok, t.stand,
+        pct(t.walk_ok, t.walk), t.walk_ok, t.walk, usual_lag, t.held, pct(t.held, t.samples),
+        t.longest_lag);
     std::fflush(stdout);
   }
   return 0;

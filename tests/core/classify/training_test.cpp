@@ -111,12 +111,17 @@ TEST(training, every_method_gets_the_bridge_unless_it_is_switched_off) {
   const auto bridged = train_model(recs, quick());  // bridge_s 0.6 at 100 Hz
   for (const auto* f : {&bridged.tam_filter, &bridged.cop_w_filter, &bridged.ann_filter}) {
     EXPECT_EQ(f->bridge_samples, 60u);
+    EXPECT_EQ(f->step_veto_samples, 200u);  // step_veto_s 2
     EXPECT_TRUE(f->enabled());
   }
   auto opt = quick();
   opt.bridge_s = 0;
+  opt.step_veto_s = 0;
   const auto plain = train_model(recs, opt);
-  for (const auto* f : {&plain.tam_filter, &plain.cop_w_filter, &plain.ann_filter}) EXPECT_EQ(f->bridge_samples, 0u);
+  for (const auto* f : {&plain.tam_filter, &plain.cop_w_filter, &plain.ann_filter}) {
+    EXPECT_EQ(f->bridge_samples, 0u);
+    EXPECT_EQ(f->step_veto_samples, 0u);
+  }
   // Every filtered report is a bridged one.
   std::size_t filtered = 0;
   for (const auto& r : bridged.provenance.reports) filtered += r.filtered;
@@ -135,12 +140,14 @@ TEST(training, tam_misses_shuffling_steps_that_the_ann_catches) {
 TEST(make_classifier, streaming_and_batch_paths_agree) {
   const auto recs = cohort(6);
   auto m = train_model(recs, quick());
-  // A bridge (and a stop advance) on every method, and a gap in the recording: the daemon's pipeline (which holds
-  // samples back for the bridge and flushes them at the gap) must give the batch path's states.
+  // A bridge (and a stop advance) on every method, the training's step veto (2 s), and a gap in the recording: the
+  // daemon's pipeline (which holds samples back for the bridge and the veto and flushes them at the gap) must give
+  // the batch path's states.
   for (auto* f : {&m.tam_filter, &m.cop_w_filter, &m.ann_filter}) {
     f->bridge_samples = 30;
     f->bridge_confirm_samples = 5;
     f->stop_advance_samples = 15;  // and a stop advance, which holds them back longer
+    EXPECT_EQ(f->step_veto_samples, 200u);
   }
   recording rec = recs[0];
   rec.samples.erase(rec.samples.begin() + 400, rec.samples.begin() + 450);

@@ -1,0 +1,241 @@
+// The post-filter's step veto (core/classify/step_veto.hpp), alone, as the last stage of the run
+// bridge (run_bridge.hpp), and in the daemon's pipeline with the off-feet rule's step events.
+#include "core/classify/step_veto.hpp"
+
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/classify/make_classifier.hpp"
+#include "core/classify/run_bridge.hpp"
+#include "core/classify/sample_pipeline.hpp"
+#include "core/insole/sensor_layout.hpp"
+#include "tests/support/synthetic_gait.hpp"
+
+using namespace insoled;
+using namespace insoled::core;
+
+namespace {
+
+constexpr auto S = state::standing;
+constexpr auto W = state::walking;
+constexpr auto O = state::off_feet;
+
+struct input {
+  std::vector<state> states;
+  std::vector<bool> steps;
+};
+
+// Runs of {state, length}; a step at every index in `step_at`.
+input make(std::initializer_list<std::pair<state, std::size_t>> runs, std::initializer_list<std::size_t> step_at = {}) {
+  input in;
+  for (const auto& [s, n] : runs) in.states.insert(in.states.end(), n, s);
+  in.steps.assign(in.states.size(), false);
+  for (std::size_t k : step_at) in.steps.at(k) = true;
+  return in;
+}
+
+std::vector<state> states(std::initializer_list<std::pair<state, std::size_t>> runs) { return make(runs).states; }
+
+struct released {
+  std::vector<state> states;
+  std::vector<std::size_t> pushed_at;  // how many inputs had been pushed when each came out
+};
+
+template <class Stage>
+released run(Stage& b, const input& in) {
+  released out;
+  for (std::size_t i = 0; i < in.states.size(); ++i) {
+    b.push(in.states[i], in.steps[i]);
+    while (b.ready()) {
+      out.states.push_back(b.pop());
+      out.pushed_at.push_back(i + 1);
+    }
+  }
+  b.finish();
+  while (b.ready()) {
+    out.states.push_back(b.pop());
+    out.pushed_at.push_back(in.states.size());
+  }
+  return out;
+}
+
+released veto(std::size_t max_n, const input& in) {
+  step_veto v(max_n);
+  return run(v, in);
+}
+
+// The rule written offline: a standing run of at most max_n between two walking runs, with a
+// step in it, is walking from its first step on.
+std::vector<state> offline(std::size_t max_n, const input& in) {
+  std::vector<state> out = in.states;
+  const std::size_t n = in.states.size();
+  std::size_t i = 0;
+  while (i < n) {
+    std::size_t j = i;
+    while (j < n && in.states[j] == in.states[i]) ++j;
+    if (in.states[i] == S && i > 0 && in.states[i - 1] == W && j < n && in.states[j] == W && j - i <= max_n)
+      for (std::size_t k = i; k < j; ++k)
+        if (in.steps[k]) {
+          for (std::size_t m = k; m < j; ++m) out[m] = W;
+          break;
+        }
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(step_veto, a_short_standing_run_with_a_step_between_two_walks_is_walking_from_the_step_on) {
+  const auto in = make({{W, 10}, {S, 8}, {W, 10}}, {13});
+  const auto out = veto(20, in);
+  EXPECT_EQ(out.states, states({{W, 10}, {S, 3}, {W, 15}}));
+  // Before the step: released at once; from it on: held until walking comes back (sample 18).
+  for (std::size_t k = 0; k < 13; ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
+  for (std::size_t k = 13; k < 18; ++k) EXPECT_EQ(out.pushed_at[k], 19u) << k;
+}
+
+TEST(step_veto, a_run_without_a_step_stays_standing_and_is_not_held) {
+  const auto in = make({{W, 10}, {S, 8}, {W, 10}}, {3, 22});  // steps in the walks only
+  const auto out = veto(20, in);
+  EXPECT_EQ(out.states, in.states);
+  for (std::size_t k = 0; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
+}
+
+TEST(step_veto, a_run_longer_than_the_limit_stays_standing_and_waits_at_most_the_limit) {
+  // 21 standing samples with a step at the first: a stop, not a pause.
+  const auto in = make({{W, 10}, {S, 21}, {W, 10}}, {10});
+  const auto out = veto(20, in);
+  EXPECT_EQ(out.states, in.states);
+  // Held from the step until the run grew past 20 (its 21st sample, input 31), then released.
+  for (std::size_t k = 10; k < 31; ++k) EXPECT_EQ(out.pushed_at[k], 31u) << k;
+  for (std::size_t k = 31; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
+  // Exactly at the limit it is a pause.
+  EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {10})).states, states({{W, 40}}));
+}
+
+TEST(step_veto, only_between_two_walks) {
+  // The first run, a run after off feet, a run before off feet, a run the end leaves open.
+  for (const auto& in : {make({{S, 5}, {W, 10}}, {2}), make({{O, 5}, {S, 5}, {W, 10}}, {7}),
+                         make({{W, 10}, {S, 5}, {O, 5}}, {11}), make({{W, 10}, {S, 5}}, {11})})
+    EXPECT_EQ(veto(20, in).states, in.states);
+}
+
+TEST(step_veto, off_changes_nothing_and_holds_nothing) {
+  const auto in = make({{W, 10}, {S, 8}, {W, 10}, {S, 3}, {O, 4}}, {12, 14, 29});
+  const auto out = veto(0, in);
+  EXPECT_EQ(out.states, in.states);
+  for (std::size_t k = 0; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
+  // The same for the run bridge without a veto: the steps are ignored.
+  run_bridge b(6, 2, 0, 0);
+  run_bridge plain(6, 2);
+  input no_steps = in;
+  no_steps.steps.assign(in.steps.size(), false);
+  EXPECT_EQ(run(b, in).states, run(plain, no_steps).states);
+}
+
+TEST(step_veto, finish_releases_a_held_run_as_standing_and_starts_a_new_stream) {
+  step_veto v(20);
+  for (state s : states({{W, 5}, {S, 4}})) v.push(s, true);
+  std::vector<state> out;
+  while (v.ready()) out.push_back(v.pop());
+  EXPECT_EQ(out.size(), 5u);  // the standing run is held from its step (its first sample) on
+  EXPECT_EQ(v.pending(), 4u);
+  v.finish();
+  while (v.ready()) out.push_back(v.pop());
+  EXPECT_EQ(out, states({{W, 5}, {S, 4}}));
+  // The next stream's first run has no walk before it.
+  for (state s : states({{S, 3}, {W, 2}})) v.push(s, true);
+  EXPECT_EQ(v.pending(), 5u);
+  out.clear();
+  while (v.ready()) out.push_back(v.pop());
+  EXPECT_EQ(out, states({{S, 3}, {W, 2}}));
+}
+
+TEST(step_veto, streaming_agrees_with_the_rule_written_offline) {
+  std::mt19937 gen(11);
+  std::discrete_distribution<int> pick({6, 6, 1});
+  std::uniform_int_distribution<int> length(1, 30);
+  std::bernoulli_distribution step(0.05);
+  for (int trial = 0; trial < 300; ++trial) {
+    input in;
+    while (in.states.size() < 300)
+      in.states.insert(in.states.end(), static_cast<std::size_t>(length(gen)), static_cast<state>(pick(gen)));
+    for (std::size_t k = 0; k < in.states.size(); ++k) in.steps.push_back(step(gen));
+    const std::size_t max_n = static_cast<std::size_t>(trial % 25);
+    const auto out = veto(max_n, in);
+    ASSERT_EQ(out.states, max_n == 0 ? in.states : offline(max_n, in)) << "trial " << trial << ", max " << max_n;
+    for (std::size_t k = 0; k < out.pushed_at.size(); ++k)
+      ASSERT_LE(out.pushed_at[k], k + 1 + max_n) << "trial " << trial << ": held longer than the limit";
+  }
+}
+
+TEST(step_veto, in_the_run_bridge_it_acts_on_the_bridged_decisions_and_keeps_the_usual_lag) {
+  // A 3-sample pause is bridged (bridge 5), a 12-sample one with a step is vetoed (limit 20), a
+  // 12-sample one without a step stays, and so does the final stop.
+  const auto in = make({{S, 20}, {W, 20}, {S, 3}, {W, 20}, {S, 12}, {W, 20}, {S, 12}, {W, 20}, {S, 30}}, {65});
+  run_bridge b(5, 2, 0, 20);
+  EXPECT_EQ(b.lag_samples(), 6u);
+  EXPECT_EQ(b.max_hold_samples(), 20u);
+  const auto out = run(b, in);
+  EXPECT_EQ(out.states, states({{S, 20}, {W, 43}, {S, 2}, {W, 30}, {S, 12}, {W, 20}, {S, 30}}));
+  // Everything outside the vetoed run comes out at the bridge's lag.
+  for (std::size_t k = 0; k + 6 < in.states.size(); ++k) {
+    if (k >= 65 && k < 75) continue;
+    EXPECT_EQ(out.pushed_at[k], k + 7) << k;
+  }
+}
+
+TEST(step_veto, the_pipeline_turns_tams_double_supports_into_walking_with_the_off_feet_rules_steps) {
+  // TAM calls every double support standing, and each begins with a heel strike: a step of the
+  // off-feet rule. The final stop (3 s) is longer than the veto and keeps its times.
+  model m;
+  m.group = "healthy";
+  m.factors.contact_n = 5;
+  m.off_feet.standing_load_n = 70;
+  m.off_feet.stepping_hold_n = 200;
+  m.tam = {10, 10};
+  const auto rec = test::synthetic_gait(test::gait_shape{.stand_s = 3, .walk_s = 8});
+  const auto classify = [&](std::size_t veto_samples) {
+    post_filter_params p;
+    p.step_veto_samples = veto_samples;
+    m.tam_filter = p;
+    sample_pipeline pipe(calibration{}, make_sensor_geometry(1.70), 100, m.factors,
+                         make_classifier(m, classifier_method::tam, true), m.tam, bridge_of(p));
+    std::vector<pipeline_sample> out;
+    std::size_t held_most = 0;
+    for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+      for (const auto& s : pipe.push_forces(rec.samples[i].force_n, rec.samples[i].t_s, false)) out.push_back(s);
+      held_most = std::max(held_most, i + 1 - out.size());
+    }
+    for (const auto& s : pipe.finish()) out.push_back(s);
+    EXPECT_LE(held_most, veto_samples);
+    return out;
+  };
+  const auto plain = classify(0);
+  const auto vetoed = classify(200);
+  ASSERT_EQ(plain.size(), rec.samples.size());
+  ASSERT_EQ(vetoed.size(), rec.samples.size());
+  std::size_t walk_standing_plain = 0, walk_standing_vetoed = 0, changed_outside = 0;
+  std::size_t last_walking_plain = 0, last_walking_vetoed = 0;
+  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+    ASSERT_EQ(vetoed[k].sample.t_s, rec.samples[k].t_s) << k;
+    const bool in_walk = rec.samples[k].reference == W;
+    if (in_walk) {
+      walk_standing_plain += plain[k].sample.st == S;
+      walk_standing_vetoed += vetoed[k].sample.st == S;
+    } else if (plain[k].sample.st != vetoed[k].sample.st) {
+      ++changed_outside;
+    }
+    if (plain[k].sample.st == W) last_walking_plain = k;
+    if (vetoed[k].sample.st == W) last_walking_vetoed = k;
+  }
+  EXPECT_GT(walk_standing_plain, 100u) << "TAM's double supports: the test does not test the veto";
+  EXPECT_LT(walk_standing_vetoed, walk_standing_plain / 10);
+  EXPECT_EQ(changed_outside, 0u);
+  EXPECT_EQ(last_walking_vetoed, last_walking_plain);  // the stop is not moved
+}

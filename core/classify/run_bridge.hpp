@@ -28,9 +28,10 @@
 // Runs that end at off feet or that the end of the input leaves open are not advanced.
 //
 // Last, optionally, the step veto (core/classify/step_veto.hpp): a standing run of at most
-// `veto_samples` between two walking runs, with a step in it, is walking from that step on. It
-// holds back only the decisions of such a run (from its step on, while it is at most that long),
-// so lag_samples() stays the usual lag and those few wait up to veto_samples more.
+// `veto_samples` between two walking runs (the second one holding for confirm_samples), with a
+// step in it, is walking from that step on. It holds back only the decisions of such a run (from
+// its step on, while it is at most that long, and the walking that may confirm it), so
+// lag_samples() stays the usual lag and those few wait up to max_hold_samples() more.
 //
 // Not thread-safe; one instance per stream. The decisions are released in input order.
 
@@ -52,7 +53,7 @@ class run_bridge {
       : bridge_(bridge_samples),
         confirm_(bridge_samples > 1 ? confirm_samples : 0),
         advance_(advance_samples),
-        veto_(veto_samples) {}
+        veto_(veto_samples, confirm_) {}
 
   // Takes the decision of the next sample; `step`: the off-feet rule's step detector fired at it
   // (classification::step; only the step veto reads it).
@@ -82,7 +83,7 @@ class run_bridge {
 
   // The usual lag; a standing run that the step veto holds waits up to max_hold_samples() more.
   std::size_t lag_samples() const { return (bridge_ > 1 ? bridge_ - 1 + confirm_ : 0) + advance_; }
-  std::size_t max_hold_samples() const { return veto_.max_run_samples(); }
+  std::size_t max_hold_samples() const { return veto_.max_hold_samples(); }
   std::size_t pending() const { return pending_.size() + bridged_.size() + veto_.pending(); }
 
  private:

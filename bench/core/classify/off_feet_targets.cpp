@@ -102,6 +102,15 @@ struct tally {
       } else if (ref == 0) {
         ++stand;
         stand_ok += p == 0;
+        if (print_misses && p == 1 && (i == 0 || static_cast<int>(pred[i - 1]) != 1)) {
+          std::size_t j = i;
+          while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 0 && static_cast<int>(pred[j]) == 1) ++j;
+          std::size_t end = j;
+          while (end < rec.samples.size() && code_of(rec.samples[end].reference) == 0) ++end;
+          std::printf("  %s: standing called walking at %.2f s (%.2f s into the stand, %.2f s before its end): %zu samples\n",
+                      rec.name.c_str(), s.t_s, s.t_s - run_start,
+                      (end < rec.samples.size() ? rec.samples[end].t_s : rec.samples.back().t_s) - s.t_s, j - i);
+        }
       } else if (ref == 2) {
         ++off;
         off_hit += p == 2;

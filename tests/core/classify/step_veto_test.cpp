@@ -63,21 +63,24 @@ released run(Stage& b, const input& in) {
   return out;
 }
 
-released veto(std::size_t max_n, const input& in) {
-  step_veto v(max_n);
+released veto(std::size_t max_n, const input& in, std::size_t confirm = 1) {
+  step_veto v(max_n, confirm);
   return run(v, in);
 }
 
-// The rule written offline: a standing run of at most max_n between two walking runs, with a
-// step in it, is walking from its first step on.
-std::vector<state> offline(std::size_t max_n, const input& in) {
+// The rule written offline: a standing run of at most max_n between two walking runs, the second
+// at least `confirm` long, with a step in it, is walking from its first step on.
+std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   std::vector<state> out = in.states;
   const std::size_t n = in.states.size();
   std::size_t i = 0;
   while (i < n) {
     std::size_t j = i;
     while (j < n && in.states[j] == in.states[i]) ++j;
-    if (in.states[i] == S && i > 0 && in.states[i - 1] == W && j < n && in.states[j] == W && j - i <= max_n)
+    std::size_t after = j;
+    while (after < n && in.states[after] == W) ++after;
+    if (in.states[i] == S && i > 0 && in.states[i - 1] == W && after - j >= std::max<std::size_t>(confirm, 1) &&
+        j - i <= max_n)
       for (std::size_t k = i; k < j; ++k)
         if (in.steps[k]) {
           for (std::size_t m = k; m < j; ++m) out[m] = W;
@@ -116,6 +119,19 @@ TEST(step_veto, a_run_longer_than_the_limit_stays_standing_and_waits_at_most_the
   for (std::size_t k = 31; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
   // Exactly at the limit it is a pause.
   EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {10})).states, states({{W, 40}}));
+}
+
+TEST(step_veto, only_where_the_walking_after_the_run_holds_for_the_confirmation) {
+  // The end of a walk: standing from the last step on, a weight shift read as walking for 2
+  // samples, standing for good: the stop stays where it was.
+  const auto end = make({{W, 10}, {S, 8}, {W, 2}, {S, 30}}, {12});
+  EXPECT_EQ(veto(20, end, 3).states, end.states);
+  // The same pause inside a walk that goes on is walking from the step; the walking that
+  // confirms it waits with it.
+  const auto out = veto(20, make({{W, 10}, {S, 8}, {W, 10}}, {12}), 3);
+  EXPECT_EQ(out.states, states({{W, 10}, {S, 2}, {W, 16}}));
+  for (std::size_t k = 12; k < 21; ++k) EXPECT_EQ(out.pushed_at[k], 21u) << k;
+  EXPECT_EQ(step_veto(20, 3).max_hold_samples(), 23u);
 }
 
 TEST(step_veto, only_between_two_walks) {
@@ -167,10 +183,13 @@ TEST(step_veto, streaming_agrees_with_the_rule_written_offline) {
       in.states.insert(in.states.end(), static_cast<std::size_t>(length(gen)), static_cast<state>(pick(gen)));
     for (std::size_t k = 0; k < in.states.size(); ++k) in.steps.push_back(step(gen));
     const std::size_t max_n = static_cast<std::size_t>(trial % 25);
-    const auto out = veto(max_n, in);
-    ASSERT_EQ(out.states, max_n == 0 ? in.states : offline(max_n, in)) << "trial " << trial << ", max " << max_n;
+    const std::size_t confirm = static_cast<std::size_t>(trial % 7);
+    const auto out = veto(max_n, in, confirm);
+    ASSERT_EQ(out.states, max_n == 0 ? in.states : offline(max_n, in, confirm))
+        << "trial " << trial << ", max " << max_n << ", confirm " << confirm;
+    const std::size_t hold = step_veto(max_n, confirm).max_hold_samples();
     for (std::size_t k = 0; k < out.pushed_at.size(); ++k)
-      ASSERT_LE(out.pushed_at[k], k + 1 + max_n) << "trial " << trial << ": held longer than the limit";
+      ASSERT_LE(out.pushed_at[k], k + 1 + hold) << "trial " << trial << ": held longer than the limit";
   }
 }
 
@@ -180,12 +199,12 @@ TEST(step_veto, in_the_run_bridge_it_acts_on_the_bridged_decisions_and_keeps_the
   const auto in = make({{S, 20}, {W, 20}, {S, 3}, {W, 20}, {S, 12}, {W, 20}, {S, 12}, {W, 20}, {S, 30}}, {65});
   run_bridge b(5, 2, 0, 20);
   EXPECT_EQ(b.lag_samples(), 6u);
-  EXPECT_EQ(b.max_hold_samples(), 20u);
+  EXPECT_EQ(b.max_hold_samples(), 22u);  // 20 + the confirmation
   const auto out = run(b, in);
   EXPECT_EQ(out.states, states({{S, 20}, {W, 43}, {S, 2}, {W, 30}, {S, 12}, {W, 20}, {S, 30}}));
   // Everything outside the vetoed run comes out at the bridge's lag.
   for (std::size_t k = 0; k + 6 < in.states.size(); ++k) {
-    if (k >= 65 && k < 75) continue;
+    if (k >= 65 && k <= 75) continue;  // held; 75 waits for the confirmation with them
     EXPECT_EQ(out.pushed_at[k], k + 7) << k;
   }
 }

@@ -4,50 +4,37 @@
 
 namespace insoled::core {
 
-void step_veto::confirm_if_due() {
-  if (resume_n_ < confirm_) return;
-  // The held standing decisions are those before the resume_n_ walking ones.
-  for (std::size_t k = final_n_; k + resume_n_ < queue_.size(); ++k) queue_[k] = state::walking;
-  release_held();
-}
-
 void step_veto::push(state s, bool step) {
+  queue_.push_back(s);
   if (max_ == 0) {
-    queue_.push_back(s);
     ++final_n_;
     return;
   }
-  if (resume_n_ > 0) {
-    if (s == state::walking) {  // the walking after a held standing run
-      queue_.push_back(s);
-      ++run_n_;
-      ++resume_n_;
-      confirm_if_due();
-      return;
+  const bool walking = s == state::walking;
+  if (in_pause_) {
+    ++pause_n_;
+    if (s == state::off_feet) {
+      end_pause();
+    } else if (walking && ++walk_n_ >= confirm_) {
+      // The walk goes on: the pause is walking from its step on (the walking in it already is).
+      if (holding_)
+        for (std::size_t k = final_n_; k + walk_n_ < queue_.size(); ++k) queue_[k] = state::walking;
+      end_pause();
+    } else if (!walking) {
+      walk_n_ = 0;
+      // Longer than max_: a stop, kept as it was; after a blip of walking a new pause starts here.
+      if (pause_n_ > max_) end_pause();
     }
-    release_held();  // walking for less than the confirmation: the held run stays standing
   }
-  if (run_state_ && *run_state_ == s) {
-    ++run_n_;
-  } else {
-    if (holding_ && s == state::walking) {  // a held standing run ends with walking: confirm it
-      start_run(s);
-      queue_.push_back(s);
-      resume_n_ = 1;
-      confirm_if_due();
-      return;
-    }
-    release_held();  // a held run that off feet ends stays standing
-    start_run(s);
+  if (!in_pause_ && s == state::standing && last_walking_) {
+    final_n_ = queue_.size() - 1;  // all before it; this one is decided below
+    in_pause_ = true;
+    pause_n_ = 1;
+    walk_n_ = 0;
   }
-  const bool candidate = s == state::standing && before_run_ == state::walking && run_n_ <= max_;
-  if (candidate && (holding_ || step)) {
-    holding_ = true;
-    queue_.push_back(s);  // held, from the step on
-    return;
-  }
-  queue_.push_back(s);
-  release_held();  // longer than max_ (a stop), or no step: as it is
+  last_walking_ = walking;
+  if (in_pause_ && step) holding_ = true;
+  if (!holding_) final_n_ = queue_.size();
 }
 
 state step_veto::pop() {
@@ -59,16 +46,14 @@ state step_veto::pop() {
 }
 
 void step_veto::finish() {
-  release_held();
-  before_run_.reset();
-  run_state_.reset();
-  run_n_ = 0;
+  end_pause();
+  last_walking_ = false;
 }
 
 void step_veto::reset() {
   queue_.clear();
-  final_n_ = 0;
   finish();
+  final_n_ = 0;
 }
 
 }  // namespace insoled::core

@@ -1,29 +1,31 @@
 #pragma once
-// The last part of the post-filter (not in the paper; issue 13 part 3): a run of standing of at
-// most `max_run_samples` between two runs of walking, in which a step occurs, is walking from
-// that step on; the walking after it must hold for `confirm_samples` (the bridge's confirmation,
-// run_bridge.hpp): at the end of a walk the classifier often says standing, then walking for a
-// sample or two (the last weight shift), then standing for good, and vetoing the first standing
-// from the last step on would move the stop late. A step is an event of the off-feet rule's step detector (core/classify/off_feet.hpp:
-// a heel strike or a foot-off in single support, classification::step), so no second detector.
-// Why: on real Parkinson's walking most of what the ANN calls standing is runs of 0.3-1.6 s with
-// the feet stepping (stepping in place, the quick short steps of a turn, a sliding swing foot),
-// longer than the bridge (run_bridge.hpp) joins; a settling stance at the end of a walk has no
-// step, and a real stop between two walks takes longer than 2 s.
+// The last part of the post-filter (not in the paper; issue 13 part 3): a pause of at most
+// `max_run_samples` inside a walk, in which a step occurs, is walking from that step on. A pause
+// starts at a standing decision that follows walking and ends where walking comes back for
+// `confirm_samples` (the bridge's confirmation, run_bridge.hpp); walking for less inside it is
+// part of the pause. A step is an event of the off-feet rule's step detector
+// (core/classify/off_feet.hpp: a heel strike or a foot-off in single support,
+// classification::step), so there is no second detector.
 //
-// Latency: a decision is released at once unless it belongs to a standing run that follows
-// walking, holds a step at or before it and is still at most max_run_samples long; such a
-// decision is held until the run ends (walking resumes for confirm_samples: released as walking;
-// off feet, walking for less, or the end of the input: released as standing) or grows past
-// max_run_samples (released as standing); the walking that may confirm it waits with it. So the
-// usual lag does not grow; a held decision waits at most max_run_samples + confirm_samples more.
-// Held runs released as standing keep their times: a stop is not moved.
+// Why: on real Parkinson's walking most of what the ANN calls standing lies in runs of 0.3-1.6 s
+// with the feet stepping (stepping in place, the quick short steps of a turn, a sliding swing
+// foot), longer than the bridge joins, often broken by a few samples of walking; a real stop
+// between two walks (the last step, settling, the first step) takes longer than 2 s. Why the
+// confirmation: at the end of a walk the classifier often says standing from the last step on,
+// then walking for a sample or two (the last weight shift), then standing for good; that blip is
+// not the walk resuming, and taking it for one would move the stop late.
+//
+// Latency: a decision is released at once unless it lies in a pause, at or after a step in it,
+// while the pause is at most max_run_samples long; such a decision is held until the pause ends:
+// walking confirmed (released as walking), the pause growing past max_run_samples, off feet or
+// the end of the input (released as they were). So the usual lag does not grow; a held decision
+// waits at most max_run_samples + confirm_samples more. Pauses released as they were keep their
+// times: a stop is not moved.
 //
 // Not thread-safe; one instance per stream. Decisions are released in input order.
 
 #include <cstddef>
 #include <deque>
-#include <optional>
 
 #include "core/recording/recording.hpp"
 
@@ -40,39 +42,32 @@ class step_veto {
   bool ready() const { return final_n_ > 0; }
   // Releases the oldest decision. REQUIRES: ready().
   state pop();
-  // No more input in this stream: every held decision is final (as standing), and the next push
+  // No more input in this stream: every held decision is final, as it was, and the next push
   // starts a new stream (its first run has no walking before it).
   void finish();
   void reset();
 
-  std::size_t max_run_samples() const { return max_; }
   // The longest a decision waits beyond its arrival (0 when off).
   std::size_t max_hold_samples() const { return max_ > 0 ? max_ + confirm_ : 0; }
   std::size_t pending() const { return queue_.size(); }
 
  private:
-  void release_held() {
+  // Ends the pause; every decision so far is final.
+  void end_pause() {
     final_n_ = queue_.size();
-    holding_ = false;
-    resume_n_ = 0;
-  }
-  // The walking after a held run has lasted confirm_: the run becomes walking, all is released.
-  void confirm_if_due();
-  void start_run(state s) {
-    before_run_ = run_state_;
-    run_state_ = s;
-    run_n_ = 1;
+    in_pause_ = holding_ = false;
+    pause_n_ = walk_n_ = 0;
   }
 
   std::size_t max_;
   std::size_t confirm_;
-  std::deque<state> queue_;          // decisions not yet popped; the first final_n_ are final
+  std::deque<state> queue_;  // decisions not yet popped; the first final_n_ are final
   std::size_t final_n_ = 0;
-  std::optional<state> before_run_;  // the state of the run before the current one
-  std::optional<state> run_state_;   // the current run's state (as input)
-  std::size_t run_n_ = 0;            // its length so far
-  bool holding_ = false;             // a standing run after walking, with a step, is held
-  std::size_t resume_n_ = 0;         // > 0: the walking after the held run, so far (held too)
+  bool last_walking_ = false;  // the last decision pushed was walking
+  bool in_pause_ = false;
+  bool holding_ = false;     // a step came in this pause: held from it on
+  std::size_t pause_n_ = 0;  // the pause's length so far, the walking at its end included
+  std::size_t walk_n_ = 0;   // the walking at its end (0: the last decision was standing)
 };
 
 }  // namespace insoled::core

@@ -68,25 +68,42 @@ released veto(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   return run(v, in);
 }
 
-// The rule written offline: a standing run of at most max_n between two walking runs, the second
-// at least `confirm` long, with a step in it, is walking from its first step on.
+// The rule written offline: a pause starts at a standing decision after walking and runs on
+// over standing and over walking runs shorter than `confirm`; one that is at most max_n long
+// (counted to its last standing decision) and ends in walking of at least `confirm`, with a step
+// in it, is walking from its first step on.
 std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   std::vector<state> out = in.states;
   const std::size_t n = in.states.size();
-  std::size_t i = 0;
+  confirm = std::max<std::size_t>(confirm, 1);
+  std::size_t i = 1;
   while (i < n) {
+    if (in.states[i] != S || in.states[i - 1] != W) {
+      ++i;
+      continue;
+    }
     std::size_t j = i;
-    while (j < n && in.states[j] == in.states[i]) ++j;
-    std::size_t after = j;
-    while (after < n && in.states[after] == W) ++after;
-    if (in.states[i] == S && i > 0 && in.states[i - 1] == W && after - j >= std::max<std::size_t>(confirm, 1) &&
-        j - i <= max_n)
-      for (std::size_t k = i; k < j; ++k)
-        if (in.steps[k]) {
-          for (std::size_t m = k; m < j; ++m) out[m] = W;
+    bool confirmed = false;
+    while (j < n && in.states[j] != O) {
+      if (in.states[j] == W) {
+        std::size_t e = j;
+        while (e < n && in.states[e] == W) ++e;
+        if (e - j >= confirm) {
+          confirmed = true;
           break;
         }
-    i = j;
+        j = e;
+        continue;
+      }
+      if (j - i + 1 > max_n) break;
+      ++j;
+    }
+    for (std::size_t k = i; confirmed && k < j; ++k)
+      if (in.steps[k]) {
+        for (std::size_t m = k; m < j; ++m) out[m] = W;
+        break;
+      }
+    i = std::max(j, i + 1);
   }
   return out;
 }
@@ -121,7 +138,7 @@ TEST(step_veto, a_run_longer_than_the_limit_stays_standing_and_waits_at_most_the
   EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {10})).states, states({{W, 40}}));
 }
 
-TEST(step_veto, only_where_the_walking_after_the_run_holds_for_the_confirmation) {
+TEST(step_veto, only_where_the_walking_after_the_pause_holds_for_the_confirmation) {
   // The end of a walk: standing from the last step on, a weight shift read as walking for 2
   // samples, standing for good: the stop stays where it was.
   const auto end = make({{W, 10}, {S, 8}, {W, 2}, {S, 30}}, {12});
@@ -132,6 +149,8 @@ TEST(step_veto, only_where_the_walking_after_the_run_holds_for_the_confirmation)
   EXPECT_EQ(out.states, states({{W, 10}, {S, 2}, {W, 16}}));
   for (std::size_t k = 12; k < 21; ++k) EXPECT_EQ(out.pushed_at[k], 21u) << k;
   EXPECT_EQ(step_veto(20, 3).max_hold_samples(), 23u);
+  // Walking shorter than the confirmation inside a pause is part of it.
+  EXPECT_EQ(veto(20, make({{W, 10}, {S, 4}, {W, 2}, {S, 4}, {W, 10}}, {11}), 3).states, states({{W, 10}, {S, 1}, {W, 19}}));
 }
 
 TEST(step_veto, only_between_two_walks) {

@@ -15,22 +15,31 @@ void step_veto::push(state s, bool step) {
     ++pause_n_;
     if (s == state::off_feet) {
       end_pause();
-    } else if (walking && ++walk_n_ >= confirm_) {
-      // The walk goes on: the pause is walking from its step on (the walking in it already is).
-      if (holding_)
-        for (std::size_t k = final_n_; k + walk_n_ < queue_.size(); ++k) queue_[k] = state::walking;
-      end_pause();
-    } else if (!walking) {
+    } else if (walking) {
+      tail_stepped_ = tail_stepped_ || step;
+      if (++walk_n_ >= confirm_) {
+        // The walk goes on: the pause is walking from its step on (the walking in it already is).
+        if (holding_)
+          for (std::size_t k = final_n_; k + walk_n_ < queue_.size(); ++k) queue_[k] = state::walking;
+        const bool stepped = tail_stepped_;
+        end_pause();
+        walk_stepped_ = stepped;  // the walk after the pause began at its last walking run
+      }
+    } else {
       walk_n_ = 0;
-      // Longer than max_: a stop, kept as it was; after a blip of walking a new pause starts here.
-      if (pause_n_ > max_) end_pause();
+      tail_stepped_ = false;
+      if (pause_n_ > max_) end_pause();  // longer than max_: a stop, kept as it was
     }
-  }
-  if (!in_pause_ && s == state::standing && last_walking_) {
+  } else if (walking) {
+    walk_stepped_ = walk_stepped_ || step;
+  } else if (s == state::standing && last_walking_ && walk_stepped_) {
     final_n_ = queue_.size() - 1;  // all before it; this one is decided below
     in_pause_ = true;
     pause_n_ = 1;
     walk_n_ = 0;
+    walk_stepped_ = tail_stepped_ = false;
+  } else {
+    walk_stepped_ = false;
   }
   last_walking_ = walking;
   if (in_pause_ && step) holding_ = true;

@@ -7,6 +7,10 @@
 // (core/classify/off_feet.hpp: a heel strike or a foot-off in single support,
 // classification::step), so there is no second detector.
 //
+// A pause is inside a walk only where the walking before it (since the last pause, or since the
+// last standing or off feet) held a step: at the start of a stream (a recording, the link back)
+// the classifier may call a foot being put down walking, and the standing after it is no pause.
+//
 // Why: on real Parkinson's walking most of what the ANN calls standing lies in runs of 0.3-1.6 s
 // with the feet stepping (stepping in place, the quick short steps of a turn, a sliding swing
 // foot), longer than the bridge joins, often broken by a few samples of walking; a real stop
@@ -55,7 +59,7 @@ class step_veto {
   // Ends the pause; every decision so far is final.
   void end_pause() {
     final_n_ = queue_.size();
-    in_pause_ = holding_ = false;
+    in_pause_ = holding_ = walk_stepped_ = tail_stepped_ = false;
     pause_n_ = walk_n_ = 0;
   }
 
@@ -68,6 +72,8 @@ class step_veto {
   bool holding_ = false;     // a step came in this pause: held from it on
   std::size_t pause_n_ = 0;  // the pause's length so far, the walking at its end included
   std::size_t walk_n_ = 0;   // the walking at its end (0: the last decision was standing)
+  bool tail_stepped_ = false;  // a step in that walking
+  bool walk_stepped_ = false;  // outside a pause: a step in the walking since the last pause or stand
 };
 
 }  // namespace insoled::core

@@ -102,7 +102,7 @@ struct tally {
       } else if (ref == 0) {
         ++stand;
         stand_ok += p == 0;
-        if (print_misses && p == 1 && (i == 0 || static_cast<int>(pred[i - 1]) != 1)) {
+        if (print_misses && p == 1 && (i == 0 || static_cast<int>(pred[i - 1]) != 1 || code_of(rec.samples[i - 1].reference) != 0)) {
           std::size_t j = i;
           while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 0 && static_cast<int>(pred[j]) == 1) ++j;
           std::size_t end = j;

@@ -68,17 +68,25 @@ released veto(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   return run(v, in);
 }
 
-// The rule written offline: a pause starts at a standing decision after walking and runs on
-// over standing and over walking runs shorter than `confirm`; one that is at most max_n long
-// (counted to its last standing decision) and ends in walking of at least `confirm`, with a step
-// in it, is walking from its first step on.
+// The rule written offline: a pause starts at a standing decision after walking that held a
+// step (since the last pause or the last other decision) and runs on over standing and over
+// walking runs shorter than `confirm`; one that is at most max_n long (counted to its last
+// standing decision) and ends in walking of at least `confirm`, with a step in it, is walking
+// from its first step on.
 std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   std::vector<state> out = in.states;
   const std::size_t n = in.states.size();
   confirm = std::max<std::size_t>(confirm, 1);
-  std::size_t i = 1;
+  bool walk_stepped = false;
+  std::size_t i = 0;
   while (i < n) {
-    if (in.states[i] != S || in.states[i - 1] != W) {
+    if (in.states[i] == W) {
+      walk_stepped = walk_stepped || in.steps[i];
+      ++i;
+      continue;
+    }
+    if (in.states[i] != S || i == 0 || in.states[i - 1] != W || !walk_stepped) {
+      walk_stepped = false;
       ++i;
       continue;
     }
@@ -103,7 +111,8 @@ std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confi
         for (std::size_t m = k; m < j; ++m) out[m] = W;
         break;
       }
-    i = std::max(j, i + 1);
+    walk_stepped = false;
+    i = j;
   }
   return out;
 }
@@ -111,7 +120,7 @@ std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confi
 }  // namespace
 
 TEST(step_veto, a_short_standing_run_with_a_step_between_two_walks_is_walking_from_the_step_on) {
-  const auto in = make({{W, 10}, {S, 8}, {W, 10}}, {13});
+  const auto in = make({{W, 10}, {S, 8}, {W, 10}}, {3, 13});
   const auto out = veto(20, in);
   EXPECT_EQ(out.states, states({{W, 10}, {S, 3}, {W, 15}}));
   // Before the step: released at once; from it on: held until walking comes back (sample 18).
@@ -128,40 +137,42 @@ TEST(step_veto, a_run_without_a_step_stays_standing_and_is_not_held) {
 
 TEST(step_veto, a_run_longer_than_the_limit_stays_standing_and_waits_at_most_the_limit) {
   // 21 standing samples with a step at the first: a stop, not a pause.
-  const auto in = make({{W, 10}, {S, 21}, {W, 10}}, {10});
+  const auto in = make({{W, 10}, {S, 21}, {W, 10}}, {3, 10});
   const auto out = veto(20, in);
   EXPECT_EQ(out.states, in.states);
   // Held from the step until the run grew past 20 (its 21st sample, input 31), then released.
   for (std::size_t k = 10; k < 31; ++k) EXPECT_EQ(out.pushed_at[k], 31u) << k;
   for (std::size_t k = 31; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
   // Exactly at the limit it is a pause.
-  EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {10})).states, states({{W, 40}}));
+  EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {3, 10})).states, states({{W, 40}}));
 }
 
 TEST(step_veto, only_where_the_walking_after_the_pause_holds_for_the_confirmation) {
   // The end of a walk: standing from the last step on, a weight shift read as walking for 2
   // samples, standing for good: the stop stays where it was.
-  const auto end = make({{W, 10}, {S, 8}, {W, 2}, {S, 30}}, {12});
+  const auto end = make({{W, 10}, {S, 8}, {W, 2}, {S, 30}}, {3, 12});
   EXPECT_EQ(veto(20, end, 3).states, end.states);
   // The same pause inside a walk that goes on is walking from the step; the walking that
   // confirms it waits with it.
-  const auto out = veto(20, make({{W, 10}, {S, 8}, {W, 10}}, {12}), 3);
+  const auto out = veto(20, make({{W, 10}, {S, 8}, {W, 10}}, {3, 12}), 3);
   EXPECT_EQ(out.states, states({{W, 10}, {S, 2}, {W, 16}}));
   for (std::size_t k = 12; k < 21; ++k) EXPECT_EQ(out.pushed_at[k], 21u) << k;
   EXPECT_EQ(step_veto(20, 3).max_hold_samples(), 23u);
   // Walking shorter than the confirmation inside a pause is part of it.
-  EXPECT_EQ(veto(20, make({{W, 10}, {S, 4}, {W, 2}, {S, 4}, {W, 10}}, {11}), 3).states, states({{W, 10}, {S, 1}, {W, 19}}));
+  EXPECT_EQ(veto(20, make({{W, 10}, {S, 4}, {W, 2}, {S, 4}, {W, 10}}, {3, 11}), 3).states, states({{W, 10}, {S, 1}, {W, 19}}));
 }
 
 TEST(step_veto, only_between_two_walks) {
-  // The first run, a run after off feet, a run before off feet, a run the end leaves open.
+  // The first run, a run after off feet, a run before off feet, a run the end leaves open, and a
+  // run after walking without a step (a foot put down at the start of a stream).
   for (const auto& in : {make({{S, 5}, {W, 10}}, {2}), make({{O, 5}, {S, 5}, {W, 10}}, {7}),
-                         make({{W, 10}, {S, 5}, {O, 5}}, {11}), make({{W, 10}, {S, 5}}, {11})})
+                         make({{W, 10}, {S, 5}, {O, 5}}, {3, 11}), make({{W, 10}, {S, 5}}, {3, 11}),
+                         make({{W, 10}, {S, 5}, {W, 10}}, {11})})  // the last: no step in the walk before
     EXPECT_EQ(veto(20, in).states, in.states);
 }
 
 TEST(step_veto, off_changes_nothing_and_holds_nothing) {
-  const auto in = make({{W, 10}, {S, 8}, {W, 10}, {S, 3}, {O, 4}}, {12, 14, 29});
+  const auto in = make({{W, 10}, {S, 8}, {W, 10}, {S, 3}, {O, 4}}, {3, 12, 14, 29});
   const auto out = veto(0, in);
   EXPECT_EQ(out.states, in.states);
   for (std::size_t k = 0; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
@@ -215,7 +226,7 @@ TEST(step_veto, streaming_agrees_with_the_rule_written_offline) {
 TEST(step_veto, in_the_run_bridge_it_acts_on_the_bridged_decisions_and_keeps_the_usual_lag) {
   // A 3-sample pause is bridged (bridge 5), a 12-sample one with a step is vetoed (limit 20), a
   // 12-sample one without a step stays, and so does the final stop.
-  const auto in = make({{S, 20}, {W, 20}, {S, 3}, {W, 20}, {S, 12}, {W, 20}, {S, 12}, {W, 20}, {S, 30}}, {65});
+  const auto in = make({{S, 20}, {W, 20}, {S, 3}, {W, 20}, {S, 12}, {W, 20}, {S, 12}, {W, 20}, {S, 30}}, {30, 65, 80});
   run_bridge b(5, 2, 0, 20);
   EXPECT_EQ(b.lag_samples(), 6u);
   EXPECT_EQ(b.max_hold_samples(), 22u);  // 20 + the confirmation

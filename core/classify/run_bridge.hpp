@@ -116,8 +116,8 @@ class run_bridge {
   step_veto veto_;
   std::deque<decision> pending_;  // not yet bridged
   std::deque<decision> bridged_;  // bridged, waiting for the stop advance
-  std::optional<state> last_;  // the last decision released in this stream
-  std::size_t last_run_ = 0;   // how many decisions in a row were released as *last_
+  std::optional<state> last_;     // the last decision released in this stream
+  std::size_t last_run_ = 0;      // how many decisions in a row were released as *last_
   bool finishing_ = false;
 };
 

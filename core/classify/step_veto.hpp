@@ -69,9 +69,9 @@ class step_veto {
   std::size_t final_n_ = 0;
   bool last_walking_ = false;  // the last decision pushed was walking
   bool in_pause_ = false;
-  bool holding_ = false;     // a step came in this pause: held from it on
-  std::size_t pause_n_ = 0;  // the pause's length so far, the walking at its end included
-  std::size_t walk_n_ = 0;   // the walking at its end (0: the last decision was standing)
+  bool holding_ = false;       // a step came in this pause: held from it on
+  std::size_t pause_n_ = 0;    // the pause's length so far, the walking at its end included
+  std::size_t walk_n_ = 0;     // the walking at its end (0: the last decision was standing)
   bool tail_stepped_ = false;  // a step in that walking
   bool walk_stepped_ = false;  // outside a pause: a step in the walking since the last pause or stand
 };

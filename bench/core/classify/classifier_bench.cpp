@@ -127,7 +127,7 @@ void bm_run_bridge_60(benchmark::State& st) {
 BENCHMARK(bm_run_bridge_60)
     ->ArgNames({"stop_advance", "step_veto"})
     ->Args({0, 0})
-    ->Args({60, 0})  // 60: the patient COP_W
+    ->Args({60, 0})    // 60: the patient COP_W
     ->Args({0, 200});  // 200: the default models' step veto
 
 }  // namespace

@@ -102,14 +102,17 @@ struct tally {
       } else if (ref == 0) {
         ++stand;
         stand_ok += p == 0;
-        if (print_misses && p == 1 && (i == 0 || static_cast<int>(pred[i - 1]) != 1 || code_of(rec.samples[i - 1].reference) != 0)) {
+        if (print_misses && p == 1 &&
+            (i == 0 || static_cast<int>(pred[i - 1]) != 1 || code_of(rec.samples[i - 1].reference) != 0)) {
           std::size_t j = i;
-          while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 0 && static_cast<int>(pred[j]) == 1) ++j;
+          while (j < rec.samples.size() && code_of(rec.samples[j].reference) == 0 && static_cast<int>(pred[j]) == 1)
+            ++j;
           std::size_t end = j;
           while (end < rec.samples.size() && code_of(rec.samples[end].reference) == 0) ++end;
-          std::printf("  %s: standing called walking at %.2f s (%.2f s into the stand, %.2f s before its end): %zu samples\n",
-                      rec.name.c_str(), s.t_s, s.t_s - run_start,
-                      (end < rec.samples.size() ? rec.samples[end].t_s : rec.samples.back().t_s) - s.t_s, j - i);
+          std::printf(
+              "  %s: standing called walking at %.2f s (%.2f s into the stand, %.2f s before its end): %zu samples\n",
+              rec.name.c_str(), s.t_s, s.t_s - run_start,
+              (end < rec.samples.size() ? rec.samples[end].t_s : rec.samples.back().t_s) - s.t_s, j - i);
         }
       } else if (ref == 2) {
         ++off;
@@ -355,8 +358,7 @@ int main(int argc, char** argv) try {
         "%% (%zu of %zu); held beyond the usual lag of %zu samples: %zu (%.3f %%), longest lag %zu samples\n",
         d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs, t.off,
         pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand), t.stand_ok, t.stand,
-        pct(t.walk_ok, t.walk), t.walk_ok, t.walk, usual_lag, t.held, pct(t.held, t.samples),
-        t.longest_lag);
+        pct(t.walk_ok, t.walk), t.walk_ok, t.walk, usual_lag, t.held, pct(t.held, t.samples), t.longest_lag);
     std::fflush(stdout);
   }
   return 0;

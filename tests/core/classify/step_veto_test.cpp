@@ -159,7 +159,8 @@ TEST(step_veto, only_where_the_walking_after_the_pause_holds_for_the_confirmatio
   for (std::size_t k = 12; k < 21; ++k) EXPECT_EQ(out.pushed_at[k], 21u) << k;
   EXPECT_EQ(step_veto(20, 3).max_hold_samples(), 23u);
   // Walking shorter than the confirmation inside a pause is part of it.
-  EXPECT_EQ(veto(20, make({{W, 10}, {S, 4}, {W, 2}, {S, 4}, {W, 10}}, {3, 11}), 3).states, states({{W, 10}, {S, 1}, {W, 19}}));
+  EXPECT_EQ(veto(20, make({{W, 10}, {S, 4}, {W, 2}, {S, 4}, {W, 10}}, {3, 11}), 3).states,
+            states({{W, 10}, {S, 1}, {W, 19}}));
 }
 
 TEST(step_veto, only_between_two_walks) {

@@ -171,32 +171,34 @@ TEST(model_file, a_bridge_longer_than_ten_seconds_and_a_bad_cop_w_low_pass_are_r
             "m.json: off_feet.learn_blocks: expected at most 86400 (a day of 1 s blocks)");
 }
 
-TEST(model_file, the_stop_advance_round_trips_and_is_none_in_older_files) {
+// A post_filters field added after the first model files: set on `method` it round-trips and
+// leaves the other methods at 0, a file without it (an older one) reads 0, and above 1000 it is
+// refused with its path.
+namespace {
+void expect_added_post_filter_field(const std::string& field, std::size_t core::post_filter_params::*member,
+                                    core::post_filter_params core::model::*set,
+                                    core::post_filter_params core::model::*other, const std::string& method) {
   auto m = sample_model();
-  m.cop_w_filter.stop_advance_samples = 60;
+  m.*set.*member = 60;
   const auto back = config::parse_model(config::model_to_json(m), "m.json");
-  EXPECT_EQ(back.cop_w_filter.stop_advance_samples, 60u);
-  EXPECT_EQ(back.ann_filter.stop_advance_samples, 0u);
+  EXPECT_EQ(back.*set.*member, 60u) << field;
+  EXPECT_EQ(back.*other.*member, 0u) << field;
   auto j = nlohmann::json::parse(config::model_to_json(m));
-  for (const char* method : {"tam", "cop_w", "ann"})
-    ASSERT_EQ(j["post_filters"][method].erase("stop_advance_samples"), 1u);
-  EXPECT_EQ(config::parse_model(j.dump(), "m.json").cop_w_filter.stop_advance_samples, 0u);
-  j["post_filters"]["cop_w"]["stop_advance_samples"] = 1001;
-  EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.cop_w.stop_advance_samples: expected at most 1000");
+  for (const char* each : {"tam", "cop_w", "ann"}) ASSERT_EQ(j["post_filters"][each].erase(field), 1u) << field;
+  EXPECT_EQ(config::parse_model(j.dump(), "m.json").*set.*member, 0u) << field;
+  j["post_filters"][method][field] = 1001;
+  EXPECT_EQ(message_of(j.dump()), "m.json: post_filters." + method + "." + field + ": expected at most 1000");
+}
+}  // namespace
+
+TEST(model_file, the_stop_advance_round_trips_and_is_none_in_older_files) {
+  expect_added_post_filter_field("stop_advance_samples", &core::post_filter_params::stop_advance_samples,
+                                 &core::model::cop_w_filter, &core::model::ann_filter, "cop_w");
 }
 
 TEST(model_file, the_step_veto_round_trips_and_is_none_in_older_files) {
-  auto m = sample_model();
-  m.ann_filter.step_veto_samples = 200;
-  const auto back = config::parse_model(config::model_to_json(m), "m.json");
-  EXPECT_EQ(back.ann_filter.step_veto_samples, 200u);
-  EXPECT_EQ(back.tam_filter.step_veto_samples, 0u);
-  auto j = nlohmann::json::parse(config::model_to_json(m));
-  for (const char* method : {"tam", "cop_w", "ann"})
-    ASSERT_EQ(j["post_filters"][method].erase("step_veto_samples"), 1u);
-  EXPECT_EQ(config::parse_model(j.dump(), "m.json").ann_filter.step_veto_samples, 0u);
-  j["post_filters"]["ann"]["step_veto_samples"] = 1001;
-  EXPECT_EQ(message_of(j.dump()), "m.json: post_filters.ann.step_veto_samples: expected at most 1000");
+  expect_added_post_filter_field("step_veto_samples", &core::post_filter_params::step_veto_samples,
+                                 &core::model::ann_filter, &core::model::tam_filter, "ann");
 }
 
 TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {

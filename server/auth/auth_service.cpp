@@ -22,7 +22,6 @@ constexpr double session_touch_s = 60;      // the idle expiry is written at mos
 constexpr std::size_t max_log_field = 256;  // access log texts are cut to this
 constexpr std::size_t log_batch_rows = 256;
 constexpr double log_batch_s = 1;
-constexpr std::string_view token_prefix = "insoled_";
 
 std::span<const std::byte> bytes(const secret_hash& h) { return {h.data(), h.size()}; }
 
@@ -176,7 +175,8 @@ bool auth_service::logout(std::string_view session_id) {
 }
 
 std::optional<principal> auth_service::bearer(std::string_view token, double now_s) {
-  if (!token.starts_with(token_prefix) || !is_secret_text(token.substr(token_prefix.size()))) return std::nullopt;
+  if (!token.starts_with(api_token_prefix) || !is_secret_text(token.substr(api_token_prefix.size())))
+    return std::nullopt;
   auto& m = *impl_;
   const auto h = hash_secret(token);
   std::lock_guard lock(m.db_mutex);
@@ -235,7 +235,7 @@ created_token auth_service::create_token(std::string_view user, std::optional<in
   check_expires_days(expires_days);
   auto& m = *impl_;
   created_token out;
-  out.token = std::string(token_prefix) + random_secret();
+  out.token = std::string(api_token_prefix) + random_secret();
   if (expires_days) out.expires_t_s = now_s + *expires_days * 86400.0;
   std::lock_guard lock(m.db_mutex);
   const auto u = m.users.find(user);

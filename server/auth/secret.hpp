@@ -16,6 +16,9 @@ using secret_hash = std::array<std::byte, 32>;
 // Initialises libsodium once (further calls are cheap). Throws std::runtime_error when it cannot.
 void init_sodium();
 
+// What every API token begins with, before its secret, at home and at the hub.
+inline constexpr std::string_view api_token_prefix = "insoled_";
+
 // `bytes` random bytes from libsodium's CSPRNG, encoded base64url without padding
 // (32 bytes: 256 bits, 43 characters).
 std::string random_secret(std::size_t bytes = 32);

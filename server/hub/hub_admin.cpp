@@ -74,7 +74,7 @@ auth::created_token create_api_token(db::pg::connection& c, const std::string& u
   auth::check_expires_days(expires_days);
   const auto id = user_id_of(c, user);
   auth::created_token t;
-  t.token = "insoled_" + auth::random_secret();
+  t.token = std::string(auth::api_token_prefix) + auth::random_secret();
   if (expires_days) t.expires_t_s = now_s + 86400.0 * *expires_days;
   t.id = db::pg::add_api_token(c, id, secret_hash32(t.token), now_s, t.expires_t_s);
   return t;

@@ -98,7 +98,7 @@ std::optional<http::caller> pg_gate::bearer(std::string_view token, double now_s
   // The shape tells the two kinds apart: a device token is the device prefix and a secret, an API
   // token "insoled_" and a secret, so an API token whose secret begins with "dev_" (one in 64^4)
   // is still an API token (it is 12 characters shorter than a device token).
-  constexpr std::string_view api_token_prefix = "insoled_";
+  using auth::api_token_prefix;
   const bool device =
       token.starts_with(device_token_prefix) && auth::is_secret_text(token.substr(device_token_prefix.size()));
   if (!device && !(token.starts_with(api_token_prefix) && auth::is_secret_text(token.substr(api_token_prefix.size()))))

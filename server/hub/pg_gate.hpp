@@ -27,7 +27,7 @@
 
 namespace insoled::server::hub {
 
-// API tokens start with this (as the home's); device tokens with "insoled_dev_".
+// What a home's device token begins with (an API token: auth::api_token_prefix, as at home).
 inline constexpr std::string_view device_token_prefix = "insoled_dev_";
 
 // A secret's BLAKE2b-256 hash (server/auth/secret.hpp) as the hub's tables store it.

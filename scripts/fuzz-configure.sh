@@ -4,8 +4,8 @@
 # -O1 with line tables only: what the sanitizers' own documentation advises (readable stacks, a
 # third less compile time than -O2 -g, which CI's budget needs). BUILD_TESTING is on so that the
 # same build can make the test programs that sanitized-checks.sh runs; nothing is built here.
-quick_fuzz_targets=(frames recording config model tzif raw_minute)
-server_fuzz_targets=(records http)  # with Beast's code: the uplink's ingest, the HTTP server
+quick_fuzz_targets=(frames recording config model tzif raw_minute records)
+server_fuzz_targets=(http)  # with Beast's code (the HTTP server): a longer build, in CI all the same
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DINSOLED_FUZZ=ON -DBUILD_TESTING=ON \

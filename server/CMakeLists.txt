@@ -4,6 +4,7 @@ find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(base)
 add_subdirectory(link)
+add_subdirectory(records)
 add_subdirectory(auth)
 add_subdirectory(http)
 add_subdirectory(hub)

@@ -29,6 +29,6 @@ insoled_library(insoled_cli server/cli
     token_command.cpp
     train_command.cpp
     user_command.cpp
-  DEPS insoled_daemon insoled_hub insoled_http insoled_auth insoled_db insoled_config insoled_sim insoled_daily insoled_classify
+  DEPS insoled_daemon insoled_hub insoled_http insoled_records insoled_auth insoled_db insoled_config insoled_sim insoled_daily insoled_classify
        insoled_signal insoled_recording insoled_wire insoled_insole insoled_base CLI11::CLI11
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -24,7 +24,7 @@
 #include "server/cli/recording_pipeline.hpp"
 #include "server/cli/recording_stream.hpp"
 #include "server/daemon/classifier_setup.hpp"
-#include "server/http/activity_json.hpp"
+#include "server/records/activity_json.hpp"
 
 namespace insoled::server::cli {
 
@@ -78,8 +78,8 @@ void print_text(const core::activity_record& r, const core::time_zone& tz) {
       std::snprintf(steps, sizeof steps, "%ld", e.steps);
       std::snprintf(cadence, sizeof cadence, "%.1f", e.cadence_spm());
     }
-    std::printf("%-28s %-9s %10.2f %6s %8s %6.3f %s\n", local_time_text(e.start_t_s, tz).c_str(), state_name(e.st),
-                e.duration_s(), steps, cadence, e.mean_confidence, notes.c_str());
+    std::printf("%-28s %-9s %10.2f %6s %8s %6.3f %s\n", local_time_text(e.start_t_s, tz).c_str(),
+                records::state_name(e.st), e.duration_s(), steps, cadence, e.mean_confidence, notes.c_str());
   }
   if (!r.gaps.empty()) {
     std::printf("\ngaps (%zu, no samples)\n%-28s %10s\n", r.gaps.size(), "start", "duration_s");
@@ -115,7 +115,7 @@ int run_summarize(const summarize_options& o) {
   }
   const core::activity_record record = record_of(rec, c, start_t_s, tz);
   if (o.json)
-    std::cout << activity_json(record).dump() << "\n";
+    std::cout << records::activity_json(record).dump() << "\n";
   else
     print_text(record, tz);
   return std::cout ? exit_ok : exit_failure;

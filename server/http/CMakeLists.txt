@@ -6,7 +6,6 @@ insoled_library(insoled_http server/http
   SOURCES
     activity_export.cpp
     answer_cache.cpp
-    activity_json.cpp
     admin_routes.cpp
     auth_gate.cpp
     connection_limits.cpp
@@ -15,7 +14,6 @@ insoled_library(insoled_http server/http
     http_session_plain.cpp
     http_session_tls.cpp
     http_types.cpp
-    json_writer.cpp
     query_params.cpp
     rate_limiter.cpp
     request_handler.cpp
@@ -32,7 +30,7 @@ insoled_library(insoled_http server/http
     tls_context.cpp
     wearer_overview.cpp
     wearer_routes.cpp
-  DEPS insoled_link insoled_auth insoled_server_base insoled_db insoled_config insoled_daily insoled_classify
+  DEPS insoled_records insoled_link insoled_auth insoled_server_base insoled_db insoled_config insoled_daily insoled_classify
        insoled_recording insoled_insole Boost::headers nlohmann_json::nlohmann_json Threads::Threads
        OpenSSL::SSL OpenSSL::Crypto
   PRIVATE_DEPS ZLIB::ZLIB)

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "core/signal/sensor_faults.hpp"
-#include "server/http/activity_json.hpp"
-#include "server/http/json_writer.hpp"
 #include "server/http/time_text.hpp"
+#include "server/records/activity_json.hpp"
+#include "server/records/json_writer.hpp"
 
 namespace insoled::server::http {
 
@@ -32,7 +32,7 @@ json quantity(double value, const char* unit, const char* code) {
 
 std::string number_text(double v) {
   std::string out;
-  append_number(out, v);
+  records::append_number(out, v);
   return out;
 }
 
@@ -62,11 +62,11 @@ std::string summaries_json_text(const export_wearer& w, const std::vector<core::
                                 const std::string& today) {
   std::string out;
   out.reserve(128 + 480 * days.size());
-  json_writer j(out);
+  records::json_writer j(out);
   j.begin_object().key("days").begin_array();
   for (const auto& d : days) {
     const bool partial = d.date == today;
-    write_day(j, d, &partial);
+    records::write_day(j, d, &partial);
   }
   j.end_array();
   j.key("tz").value(w.tz->name());
@@ -135,7 +135,7 @@ json summaries_fhir(const export_wearer& w, const std::vector<core::daily_summar
 }
 
 json episode_entry_json(const export_wearer& w, const listed_episode& e) {
-  auto j = episode_json(e.episode);
+  auto j = records::episode_json(e.episode);
   j["start"] = iso_local(e.episode.start_t_s, *w.tz);
   j["end"] = iso_local(e.episode.end_t_s, *w.tz);
   j["in_progress"] = e.in_progress;
@@ -149,18 +149,18 @@ std::string episodes_csv(const export_wearer& w, const std::vector<listed_episod
   const std::string id = csv_field(w.id), tz = csv_field(w.tz->name());
   for (const auto& le : episodes) {
     const auto& e = le.episode;
-    out += id + ',' + tz + ',' + state_name(e.st) + ',' + iso_local(e.start_t_s, *w.tz) + ',' +
+    out += id + ',' + tz + ',' + records::state_name(e.st) + ',' + iso_local(e.start_t_s, *w.tz) + ',' +
            iso_local(e.end_t_s, *w.tz) + ',' + number_text(e.start_t_s) + ',' + number_text(e.end_t_s) + ',' +
            number_text(e.duration_s()) + ',' + integer_text(e.steps) + ',' + number_text(e.cadence_spm()) + ',' +
            csv_field(e.classifier) + ',' + number_text(e.mean_confidence) + ',' + number_text(e.gap_s) + ',' +
            (e.cut_short ? "true" : "false") + ',' + (le.in_progress ? "true" : "false") + ',' +
-           data_quality_name(e.faulty_sensors) + ',' + core::faulty_names(e.faulty_sensors, ";") + "\r\n";
+           records::data_quality_name(e.faulty_sensors) + ',' + core::faulty_names(e.faulty_sensors, ";") + "\r\n";
   }
   return out;
 }
 
 json gap_entry_json(const export_wearer& w, const core::gap& g) {
-  auto j = gap_json(g);
+  auto j = records::gap_json(g);
   j["start"] = iso_local(g.start_t_s, *w.tz);
   j["end"] = iso_local(g.end_t_s, *w.tz);
   return j;

@@ -4,9 +4,9 @@
 
 #include "core/base/written_resolution.hpp"
 #include "server/base/host_clock_watch.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/http/api_error.hpp"
 #include "server/http/status_json.hpp"
+#include "server/records/activity_json.hpp"
 
 namespace insoled::server::http {
 
@@ -34,7 +34,7 @@ wearer_list_page sqlite_wearer_store::list(const wearer_list_query& q, const cal
     const auto s = w.status->snapshot(now_s);
     r.live.link = std::string(to_string(s.link));
     if (s.current) {
-      r.live.state = state_name(s.current->sample.st);
+      r.live.state = records::state_name(s.current->sample.st);
       r.live.last_sample_t_s = s.current->sample.t_s;
     }
     const auto today = w.tz.local_date(now_s);

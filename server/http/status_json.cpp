@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "server/http/activity_json.hpp"
 #include "server/http/time_text.hpp"
+#include "server/records/activity_json.hpp"
 
 namespace insoled::server::http {
 
@@ -59,17 +59,14 @@ json status_document(const wearer_view& w, const status_snapshot& s, const std::
   json current = nullptr;
   if (s.current) {
     const auto& c = *s.current;
-    current = {{"state", state_name(c.sample.st)},
-               {"probability", c.sample.confidence},
-               {"walking_probability", c.walking_probability},
-               {"t_s", c.sample.t_s},
-               {"time", iso_local(c.sample.t_s, w.tz)},
-               {"age_s", now_s - c.sample.t_s}};
+    current = {{"state", records::state_name(c.sample.st)},    {"probability", c.sample.confidence},
+               {"walking_probability", c.walking_probability}, {"t_s", c.sample.t_s},
+               {"time", iso_local(c.sample.t_s, w.tz)},        {"age_s", now_s - c.sample.t_s}};
   }
   json open = nullptr;
   if (s.open_episode) {
     const auto& e = *s.open_episode;
-    open = {{"state", state_name(e.st)},
+    open = {{"state", records::state_name(e.st)},
             {"start_t_s", e.start_t_s},
             {"start", iso_local(e.start_t_s, w.tz)},
             {"duration_s", std::max(0.0, (s.current ? s.current->sample.t_s : now_s) - e.start_t_s)}};

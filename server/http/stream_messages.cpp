@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "server/http/activity_export.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/http/http_types.hpp"
-#include "server/http/json_writer.hpp"
+#include "server/records/activity_json.hpp"
+#include "server/records/json_writer.hpp"
 
 namespace insoled::server::http {
 
@@ -27,7 +27,7 @@ shared_text sample_message(const stream_sample& s) {
   // nlohmann-json writes them.
   std::string out;
   out.reserve(420);
-  json_writer j(out);
+  records::json_writer j(out);
   auto xy = [&](const char* k, double x, double y) {
     j.key(k).begin_object().key("x").value(r4(x)).key("y").value(r4(y)).end_object();
   };
@@ -43,7 +43,7 @@ shared_text sample_message(const stream_sample& s) {
   j.key("grf_r_n").value(r4(s.grf_r_n));
   j.key("probability").value(r4(s.probability));
   j.key("samples").value(static_cast<long long>(s.samples));
-  j.key("state").value(state_name(s.st));
+  j.key("state").value(records::state_name(s.st));
   j.key("t_s").value(std::round(s.t_s * 1000) / 1000);
   j.key("type").value("sample");
   j.key("walking_probability").value(r4(s.walking_probability));
@@ -63,7 +63,7 @@ shared_text status_message(const status_snapshot& s, double now_s, double lag_s)
   const auto& f = s.counters.frames;
   std::string out;
   out.reserve(300);
-  json_writer j(out);
+  records::json_writer j(out);
   j.begin_object();
   j.key("counters").begin_object();
   j.key("crc_errors").value(static_cast<long long>(f.crc_errors));
@@ -93,7 +93,7 @@ shared_text status_message(const status_snapshot& s, double now_s, double lag_s)
   j.end_array();
   j.key("state");
   if (s.current)
-    j.value(state_name(s.current->sample.st));
+    j.value(records::state_name(s.current->sample.st));
   else
     j.null();
   j.key("t_s").value(std::round(now_s * 1000) / 1000);

@@ -7,11 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "server/http/activity_export.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/http/api_error.hpp"
 #include "server/http/episode_listing.hpp"
 #include "server/http/query_params.hpp"
 #include "server/http/time_text.hpp"
+#include "server/records/activity_json.hpp"
 
 namespace insoled::server::http {
 
@@ -91,7 +91,7 @@ std::optional<core::state> state_param(const query_params& q) {
   const auto text = q.get("state");
   if (!text) return std::nullopt;
   for (auto s : {core::state::standing, core::state::walking, core::state::off_feet})
-    if (*text == state_name(s)) return s;
+    if (*text == records::state_name(s)) return s;
   throw bad_parameter("state", "expected standing, walking or off_feet, got \"" + *text + "\"");
 }
 

@@ -7,7 +7,7 @@
 #include "db/postgres/hub_records.hpp"
 #include "db/postgres/pg_transaction.hpp"
 #include "server/http/api_error.hpp"
-#include "server/hub/record_json.hpp"
+#include "server/records/record_json.hpp"
 
 namespace insoled::server::hub {
 
@@ -49,15 +49,15 @@ parsed_batch parse(const json& body, const std::string& wearer_id, std::size_t m
       const auto id = item["id"].get<std::int64_t>();
       try {
         if (item.contains("episode"))
-          b.episodes.push_back(episode_from_json(item["episode"]));
+          b.episodes.push_back(records::episode_from_json(item["episode"]));
         else if (item.contains("gap"))
-          b.gaps.push_back(gap_from_json(item["gap"]));
+          b.gaps.push_back(records::gap_from_json(item["gap"]));
         else if (item.contains("summary"))
-          b.summaries.push_back(summary_from_json(item["summary"]));
+          b.summaries.push_back(records::summary_from_json(item["summary"]));
         else
-          throw record_error("item: expected an episode, a gap or a summary");
+          throw records::record_error("item: expected an episode, a gap or a summary");
         b.stored.push_back(id);
-      } catch (const record_error& e) {
+      } catch (const records::record_error& e) {
         b.rejected.push_back({{"id", id}, {"error", e.what()}});
       }
     }
@@ -66,8 +66,8 @@ parsed_batch parse(const json& body, const std::string& wearer_id, std::size_t m
     b.has_in_progress = true;
     if (!p->is_null()) {
       try {
-        b.in_progress = episode_from_json(*p);
-      } catch (const record_error& e) {
+        b.in_progress = records::episode_from_json(*p);
+      } catch (const records::record_error& e) {
         throw http::bad_parameter("in_progress", e.what());
       }
     }

@@ -6,6 +6,6 @@ insoled_library(insoled_uplink server/uplink
     hub_url.cpp
     uplink_batch.cpp
     uplink_sender.cpp
-  DEPS insoled_http insoled_link insoled_server_base insoled_db insoled_config Boost::headers
+  DEPS insoled_http insoled_records insoled_link insoled_server_base insoled_db insoled_config Boost::headers
        nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(insoled_uplink PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)

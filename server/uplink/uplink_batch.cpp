@@ -3,7 +3,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "server/http/activity_json.hpp"
+#include "server/records/activity_json.hpp"
 
 namespace insoled::server::uplink {
 
@@ -13,18 +13,18 @@ built_batch build_batch(const std::vector<db::outbox_entry>& entries, const std:
                         const json* status, double sent_t_s, std::size_t max_bytes) {
   built_batch b;
   json body = {{"sent_t_s", sent_t_s}};
-  body["in_progress"] = in_progress ? episode_json(*in_progress) : json(nullptr);
+  body["in_progress"] = in_progress ? records::episode_json(*in_progress) : json(nullptr);
   if (status) body["status"] = *status;
   std::size_t bytes = body.dump().size() + 16;
   json items = json::array();
   for (const auto& e : entries) {
     json item;
     if (const auto* ep = std::get_if<core::episode>(&e.item))
-      item = {{"id", e.id}, {"episode", episode_json(*ep)}};
+      item = {{"id", e.id}, {"episode", records::episode_json(*ep)}};
     else if (const auto* g = std::get_if<core::gap>(&e.item))
-      item = {{"id", e.id}, {"gap", gap_json(*g)}};
+      item = {{"id", e.id}, {"gap", records::gap_json(*g)}};
     else if (const auto* d = std::get_if<core::daily_summary>(&e.item))
-      item = {{"id", e.id}, {"summary", day_json(*d)}};
+      item = {{"id", e.id}, {"summary", records::day_json(*d)}};
     else {
       b.vanished.emplace_back(e.id, e.version);
       continue;

@@ -1,6 +1,6 @@
 #pragma once
 // One POST /api/v1/ingest body from outbox rows (docs/hub.md, "The ingest protocol"), and the
-// hub's answer read back. The records are encoded by server/http/activity_json.hpp, the JSON
+// hub's answer read back. The records are encoded by server/records/activity_json.hpp, the JSON
 // the API serves, so the hub reads exactly what the home stores. Pure.
 
 #include <cstdint>

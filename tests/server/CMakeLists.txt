@@ -1,6 +1,7 @@
 add_subdirectory(cli)
 add_subdirectory(link)
 add_subdirectory(daemon)
+add_subdirectory(records)
 add_subdirectory(http)
 add_subdirectory(auth)
 add_subdirectory(hub)

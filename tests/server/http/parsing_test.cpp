@@ -1,15 +1,10 @@
-// The server's pure parts: query strings, instants, the stream's averaging, the JSON writer,
-// the answer cache.
-#include <cmath>
-#include <limits>
+// The server's pure parts: query strings, instants, the stream's averaging, the answer cache.
 #include <random>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "server/http/answer_cache.hpp"
 #include "server/http/api_error.hpp"
-#include "server/http/json_writer.hpp"
 #include "server/http/query_params.hpp"
 #include "server/http/sample_decimator.hpp"
 #include "server/http/time_text.hpp"
@@ -128,31 +123,6 @@ TEST(sample_decimator, one_message_per_interval_at_any_phase_and_with_jitter) {
       }
     }
   }
-}
-
-TEST(json_writer, writes_what_nlohmann_reads_back) {
-  std::string out;
-  json_writer j(out);
-  j.begin_object();
-  j.key("a").begin_array().value(1.5).value(30.0).value(-0.0).value(1e20).value(0.1).value(std::nan("")).end_array();
-  j.key("s").value(std::string_view("q\"b\\n\n\x01\xff\xc3\xa9"));
-  j.key("t").value(true).key("n").null().key("i").value(-42L);
-  j.key("o").begin_object().end_object();
-  j.end_object();
-  EXPECT_EQ(
-      out,
-      "{\"a\":[1.5,30,-0,1e+20,0.1,null],\"s\":\"q\\\"b\\\\n\\n\\u0001\xef\xbf\xbd\xc3\xa9\",\"t\":true,\"n\":null,"
-      "\"i\":-42,\"o\":{}}");
-  const auto back = nlohmann::json::parse(out);
-  EXPECT_EQ(back["a"][1].get<double>(), 30.0);
-  EXPECT_EQ(back["a"][3].get<double>(), 1e20);
-  EXPECT_EQ(back["s"].get<std::string>(), "q\"b\\n\n\x01\xef\xbf\xbd\xc3\xa9");
-  std::string n;
-  append_number(n, 123456789012345.0);
-  EXPECT_EQ(n, "123456789012345");
-  n.clear();
-  append_number(n, std::numeric_limits<double>::infinity());
-  EXPECT_EQ(n, "");  // the CSV's empty cell
 }
 
 TEST(answer_cache, reuses_an_answer_for_ttl_then_makes_it_again) {

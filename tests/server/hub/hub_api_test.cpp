@@ -10,9 +10,9 @@
 #include "db/postgres/hub_records.hpp"
 #include "db/time_zone_file.hpp"
 #include "server/base/host_clock.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/http/wearer_store.hpp"
 #include "server/hub/hub_admin.hpp"
+#include "server/records/activity_json.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/server/hub/hub_fixture.hpp"
 #include "tests/support/test_episode.hpp"
@@ -67,23 +67,23 @@ class hub_api : public ::testing::Test {
       json items = json::array();
       std::int64_t id = 1;
       for (int i = 0; i < 20; ++i)
-        items.push_back(
-            {{"id", id++},
-             {"episode", server::episode_json(ep(i % 2 ? core::state::walking : core::state::standing,
-                                                 now - 3600 + 60.0 * i, now - 3600 + 60.0 * i + 60, i % 2 ? 90 : 0))}});
-      items.push_back({{"id", id++}, {"gap", server::gap_json({now - 100, now - 90})}});
+        items.push_back({{"id", id++},
+                         {"episode", server::records::episode_json(
+                                         ep(i % 2 ? core::state::walking : core::state::standing, now - 3600 + 60.0 * i,
+                                            now - 3600 + 60.0 * i + 60, i % 2 ? 90 : 0))}});
+      items.push_back({{"id", id++}, {"gap", server::records::gap_json({now - 100, now - 90})}});
       // The wearers' zones are Berlin and UTC: a date 1..14 days ago in UTC is the same local date
       // in both except near midnight, which the ratios below do not depend on.
       for (int d = 0; d < 14; ++d)
-        items.push_back(
-            {{"id", id++},
-             {"summary", server::day_json(day_of(date_ago("UTC", d), std::string(w) == "w-a" ? "Europe/Berlin" : "UTC",
-                                                 (std::string(w) == "w-a" ? 1000.0 : 3000.0) + 100.0 * d))}});
+        items.push_back({{"id", id++},
+                         {"summary", server::records::day_json(
+                                         day_of(date_ago("UTC", d), std::string(w) == "w-a" ? "Europe/Berlin" : "UTC",
+                                                (std::string(w) == "w-a" ? 1000.0 : 3000.0) + 100.0 * d))}});
       const auto r = post_ingest(
           hub.port(), hub.device_token[w],
           {{"sent_t_s", now},
            {"items", items},
-           {"in_progress", server::episode_json(ep(core::state::walking, now - 30, now - 1, 40))},
+           {"in_progress", server::records::episode_json(ep(core::state::walking, now - 30, now - 1, 40))},
            {"status", {{"link", {{"state", "up"}}}, {"current", {{"state", "walking"}, {"t_s", now - 1}}}}}});
       ASSERT_EQ(r.status, 200u) << r.body;
       ASSERT_EQ(body_of(r)["stored"].size(), items.size());
@@ -92,9 +92,9 @@ class hub_api : public ::testing::Test {
 };
 
 TEST_F(hub_api, ingest_answers_the_ids_it_stored_and_retries_never_duplicate) {
-  json items = {{{"id", 7}, {"episode", server::episode_json(ep(core::state::walking, 1000.25, 1030.5, 30))}},
-                {{"id", 8}, {"gap", server::gap_json({1030.5, 1040})}},
-                {{"id", 9}, {"summary", server::day_json(day_of("2026-12-01", "Europe/Berlin", 1234.5))}}};
+  json items = {{{"id", 7}, {"episode", server::records::episode_json(ep(core::state::walking, 1000.25, 1030.5, 30))}},
+                {{"id", 8}, {"gap", server::records::gap_json({1030.5, 1040})}},
+                {{"id", 9}, {"summary", server::records::day_json(day_of("2026-12-01", "Europe/Berlin", 1234.5))}}};
   for (int i = 0; i < 3; ++i) {
     const auto r = post_ingest(hub.port(), hub.device_token["w-a"], {{"items", items}});
     ASSERT_EQ(r.status, 200u) << r.body;
@@ -123,11 +123,11 @@ TEST_F(hub_api, ingest_answers_the_ids_it_stored_and_retries_never_duplicate) {
 }
 
 TEST_F(hub_api, malformed_items_are_rejected_by_id_and_the_rest_stored) {
-  auto bad = server::episode_json(ep(core::state::walking, 2000, 1990, 3));  // ends before it starts
-  auto odd = server::day_json(day_of("2026-12-02", "UTC", 100));
+  auto bad = server::records::episode_json(ep(core::state::walking, 2000, 1990, 3));  // ends before it starts
+  auto odd = server::records::day_json(day_of("2026-12-02", "UTC", 100));
   odd["walking_min_by_hour"] = json::array({1, 2});
   const json items = {{{"id", 1}, {"episode", bad}},
-                      {{"id", 2}, {"episode", server::episode_json(ep(core::state::standing, 3000, 3010, 0))}},
+                      {{"id", 2}, {"episode", server::records::episode_json(ep(core::state::standing, 3000, 3010, 0))}},
                       {{"id", 3}, {"summary", odd}},
                       {{"id", 4}, {"nonsense", 1}}};
   const auto r = post_ingest(hub.port(), hub.device_token["w-b"], {{"items", items}});
@@ -142,7 +142,8 @@ TEST_F(hub_api, malformed_items_are_rejected_by_id_and_the_rest_stored) {
 
 TEST_F(hub_api, ingest_is_bounded_and_for_device_tokens_only) {
   json many = json::array();
-  for (int i = 0; i < 5001; ++i) many.push_back({{"id", i}, {"gap", server::gap_json({i * 10.0, i * 10.0 + 1})}});
+  for (int i = 0; i < 5001; ++i)
+    many.push_back({{"id", i}, {"gap", server::records::gap_json({i * 10.0, i * 10.0 + 1})}});
   EXPECT_EQ(post_ingest(hub.port(), hub.device_token["w-a"], {{"items", many}}).status, 413u);
   EXPECT_EQ(
       fetch(hub.port(), bhttp::verb::post, "/api/v1/ingest",
@@ -181,7 +182,7 @@ TEST_F(hub_api, a_device_token_writes_its_own_wearer_only_and_a_revoked_one_noth
   // The body may name any wearer: the token decides.
   const json batch = {
       {"wearer_id", "w-c"},
-      {"items", {{{"id", 1}, {"episode", server::episode_json(ep(core::state::walking, 500, 520, 20))}}}}};
+      {"items", {{{"id", 1}, {"episode", server::records::episode_json(ep(core::state::walking, 500, 520, 20))}}}}};
   ASSERT_EQ(post_ingest(hub.port(), hub.device_token["w-b"], batch).status, 200u);
   const auto [b, c] = hub.pool().with([](db::pg::connection& conn) {
     return std::pair(db::pg::count_record(conn, "w-b").episodes, db::pg::count_record(conn, "w-c").episodes);
@@ -408,7 +409,7 @@ TEST_F(hub_api, every_sort_pages_by_key_exactly_as_one_page) {
   json items = json::array();
   for (int d = 1; d <= 14; ++d) {
     days.push_back(day_of(ny_ago(d), "America/New_York", 500.0 + 50 * d, d != 3 && d != 9));
-    items.push_back({{"id", d}, {"summary", server::day_json(days.back())}});
+    items.push_back({{"id", d}, {"summary", server::records::day_json(days.back())}});
   }
   ASSERT_EQ(post_ingest(hub.port(), hub.device_token["w-c"], {{"sent_t_s", now}, {"items", items}}).status, 200u);
   const auto all = body_of(get(hub.port(), "/api/v1/wearers?sort=id", hub.admin_token))["wearers"];
@@ -475,10 +476,11 @@ TEST_F(hub_api, status_is_the_homes_last_with_its_age) {
   EXPECT_EQ(e["episodes"][0]["in_progress"], true);
   const auto open_start = e["episodes"][0]["start_t_s"].get<double>();
   ASSERT_EQ(
-      post_ingest(hub.port(), hub.device_token["w-a"],
-                  {{"items",
-                    {{{"id", 99},
-                      {"episode", server::episode_json(ep(core::state::walking, open_start, open_start + 40, 50))}}}}})
+      post_ingest(
+          hub.port(), hub.device_token["w-a"],
+          {{"items",
+            {{{"id", 99},
+              {"episode", server::records::episode_json(ep(core::state::walking, open_start, open_start + 40, 50))}}}}})
           .status,
       200u);
   e = body_of(get(hub.port(), "/api/v1/wearers/w-a/episodes?limit=3", hub.clinician_token));

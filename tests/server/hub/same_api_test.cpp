@@ -5,8 +5,8 @@
 
 #include "db/episode_store.hpp"
 #include "server/base/host_clock.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/hub/hub_admin.hpp"
+#include "server/records/activity_json.hpp"
 #include "tests/server/http/http_test_support.hpp"
 #include "tests/server/hub/hub_fixture.hpp"
 
@@ -32,16 +32,16 @@ TEST(same_api, the_hubs_copy_reads_back_as_the_home_serves_it) {
   json items = json::array();
   std::int64_t id = 0;
   for (const auto& e : store.episodes_between(0, now + 86400))
-    items.push_back({{"id", ++id}, {"episode", server::episode_json(e)}});
+    items.push_back({{"id", ++id}, {"episode", server::records::episode_json(e)}});
   for (const auto& g : store.gaps_between(0, now + 86400))
-    items.push_back({{"id", ++id}, {"gap", server::gap_json(g)}});
+    items.push_back({{"id", ++id}, {"gap", server::records::gap_json(g)}});
   for (const auto& d : store.summaries_between({2000, 1, 1}, {2100, 1, 1}))
-    items.push_back({{"id", ++id}, {"summary", server::day_json(d)}});
+    items.push_back({{"id", ++id}, {"summary", server::records::day_json(d)}});
   const auto open = store.in_progress();
   ASSERT_TRUE(open);
   const auto r = fetch(hub.port(), bhttp::verb::post, "/api/v1/ingest",
                        {{"Authorization", "Bearer " + device}, {"Content-Type", "application/json"}},
-                       json{{"items", items}, {"in_progress", server::episode_json(*open)}}.dump());
+                       json{{"items", items}, {"in_progress", server::records::episode_json(*open)}}.dump());
   ASSERT_EQ(r.status, 200u) << r.body;
   ASSERT_EQ(json::parse(r.body)["stored"].size(), items.size());
 

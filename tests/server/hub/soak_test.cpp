@@ -34,7 +34,7 @@
 #include "core/recording/recording_writer.hpp"
 #include "db/episode_store.hpp"
 #include "db/postgres/pg_connection.hpp"
-#include "server/hub/record_json.hpp"
+#include "server/records/record_json.hpp"
 #include "tests/server/daemon/running_daemon.hpp"
 #include "tests/server/http/stream_clients.hpp"
 #include "tests/server/hub/hub_process.hpp"
@@ -267,7 +267,7 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
   const auto days = home.summaries_between({1970, 1, 1}, {2200, 1, 1});
   ASSERT_EQ(days.size(), want.at("days").size());
   for (std::size_t i = 0; i < days.size(); ++i)
-    EXPECT_TRUE(same_summary(days[i], server::hub::summary_from_json(want["days"][i])))
+    EXPECT_TRUE(same_summary(days[i], server::records::summary_from_json(want["days"][i])))
         << days[i].date << ": home " << std::setprecision(17) << days[i].walking_s << " s walking, "
         << days[i].standing_s << " standing, " << days[i].coverage_s << " coverage, " << days[i].steps
         << " steps; offline " << want["days"][i].dump();
@@ -277,7 +277,7 @@ TEST(soak, a_replay_at_full_speed_with_50_dashboards_and_the_uplink_keeps_memory
   EXPECT_GE(static_cast<double>(min_ep), 2.0 * static_cast<double>(episodes.size()) - 40);
   ASSERT_EQ(episodes.size(), want.at("episodes").size());
   for (std::size_t i = 0; i < episodes.size(); ++i) {
-    const auto e = server::hub::episode_from_json(want["episodes"][i]);
+    const auto e = server::records::episode_from_json(want["episodes"][i]);
     EXPECT_TRUE(e.st == episodes[i].st && e.start_t_s == episodes[i].start_t_s && e.end_t_s == episodes[i].end_t_s &&
                 e.steps == episodes[i].steps)
         << "episode " << i << ": home " << static_cast<int>(episodes[i].st) << " " << std::setprecision(17)

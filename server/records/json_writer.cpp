@@ -1,9 +1,9 @@
-#include "server/http/json_writer.hpp"
+#include "server/records/json_writer.hpp"
 
 #include <charconv>
 #include <cmath>
 
-namespace insoled::server::http {
+namespace insoled::server::records {
 
 namespace {
 
@@ -181,4 +181,4 @@ json_writer& json_writer::null() {
   return *this;
 }
 
-}  // namespace insoled::server::http
+}  // namespace insoled::server::records

@@ -1,5 +1,5 @@
 #pragma once
-// A home's records read back from the JSON that server/http/activity_json.hpp writes (the
+// A home's records read back from the JSON that server/records/activity_json.hpp writes (the
 // uplink's items): episodes, gaps, daily summaries. Everything a peer sent is checked: types,
 // finite numbers, ranges, lengths.
 //
@@ -12,7 +12,7 @@
 #include "core/daily/daily_summary.hpp"
 #include "core/daily/episode.hpp"
 
-namespace insoled::server::hub {
+namespace insoled::server::records {
 
 class record_error : public std::runtime_error {
  public:
@@ -23,4 +23,4 @@ core::episode episode_from_json(const nlohmann::json& j);
 core::gap gap_from_json(const nlohmann::json& j);
 core::daily_summary summary_from_json(const nlohmann::json& j);
 
-}  // namespace insoled::server::hub
+}  // namespace insoled::server::records

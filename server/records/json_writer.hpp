@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace insoled::server::http {
+namespace insoled::server::records {
 
 // The shortest text that reads back as v (whole numbers below 1e15 without exponent or point);
 // "" when v is not finite.
@@ -52,4 +52,4 @@ class json_writer {
   bool after_key_ = false;
 };
 
-}  // namespace insoled::server::http
+}  // namespace insoled::server::records

@@ -1,8 +1,8 @@
-#include "server/http/activity_json.hpp"
+#include "server/records/activity_json.hpp"
 
-#include "server/http/json_writer.hpp"
+#include "server/records/json_writer.hpp"
 
-namespace insoled::server {
+namespace insoled::server::records {
 
 const char* state_name(core::state s) {
   switch (s) {
@@ -41,7 +41,7 @@ nlohmann::json gap_json(const core::gap& g) {
   return {{"start_t_s", g.start_t_s}, {"end_t_s", g.end_t_s}, {"duration_s", g.duration_s()}};
 }
 
-void write_day(http::json_writer& out, const core::daily_summary& d, const bool* partial) {
+void write_day(json_writer& out, const core::daily_summary& d, const bool* partial) {
   out.begin_object();
   out.key("bout_longest_s").value(d.bout_longest_s);
   out.key("bout_median_s").value(d.bout_median_s);
@@ -70,7 +70,7 @@ void write_day(http::json_writer& out, const core::daily_summary& d, const bool*
 
 nlohmann::json day_json(const core::daily_summary& d) {
   std::string text;
-  http::json_writer w(text);
+  json_writer w(text);
   write_day(w, d);
   return nlohmann::json::parse(text);
 }
@@ -84,4 +84,4 @@ nlohmann::json activity_json(const core::activity_record& r) {
   return out;
 }
 
-}  // namespace insoled::server
+}  // namespace insoled::server::records

@@ -1,4 +1,4 @@
-#include "server/hub/record_json.hpp"
+#include "server/records/record_json.hpp"
 
 #include <cmath>
 #include <string>
@@ -6,7 +6,7 @@
 #include "core/daily/civil_date.hpp"
 #include "core/insole/sensor_layout.hpp"
 
-namespace insoled::server::hub {
+namespace insoled::server::records {
 
 namespace {
 
@@ -143,4 +143,4 @@ core::daily_summary summary_from_json(const json& j) {
   return d;
 }
 
-}  // namespace insoled::server::hub
+}  // namespace insoled::server::records

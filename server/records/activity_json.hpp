@@ -8,11 +8,9 @@
 
 #include "core/daily/activity_record.hpp"
 
-namespace insoled::server::http {
-class json_writer;
-}
+namespace insoled::server::records {
 
-namespace insoled::server {
+class json_writer;
 
 // "standing", "walking" or "off_feet" (PROTOCOL.md section 6).
 const char* state_name(core::state s);
@@ -26,9 +24,9 @@ nlohmann::json episode_json(const core::episode& e);
 nlohmann::json gap_json(const core::gap& g);
 // A day's object, keys sorted (as nlohmann-json writes them); with `partial` when given. The
 // one description of a day's fields: day_json is its text read back.
-void write_day(http::json_writer& out, const core::daily_summary& d, const bool* partial = nullptr);
+void write_day(json_writer& out, const core::daily_summary& d, const bool* partial = nullptr);
 nlohmann::json day_json(const core::daily_summary& d);
 // {"episodes": [...], "gaps": [...], "days": [...]}
 nlohmann::json activity_json(const core::activity_record& r);
 
-}  // namespace insoled::server
+}  // namespace insoled::server::records

@@ -27,12 +27,12 @@
 #include "db/postgres/hub_schema.hpp"
 #include "db/postgres/pg_pool.hpp"
 #include "server/base/host_clock.hpp"
-#include "server/http/activity_json.hpp"
 #include "server/http/http_server.hpp"
 #include "server/hub/hub_admin.hpp"
 #include "server/hub/ingest_handler.hpp"
 #include "server/hub/pg_gate.hpp"
 #include "server/hub/pg_wearer_store.hpp"
+#include "server/records/activity_json.hpp"
 #include "tests/support/postgres_server.hpp"
 
 namespace {
@@ -79,8 +79,8 @@ std::string home_day(int home, int episodes, double day0, const std::string& tod
     e.classifier = "ann";
     e.mean_confidence = 0.8;
     t = e.end_t_s;
-    items.push_back({{"id", ++id}, {"episode", server::episode_json(e)}});
-    if (i % 60 == 59) items.push_back({{"id", ++id}, {"gap", server::gap_json({t, t + 5})}}), t += 5;
+    items.push_back({{"id", ++id}, {"episode", server::records::episode_json(e)}});
+    if (i % 60 == 59) items.push_back({{"id", ++id}, {"gap", server::records::gap_json({t, t + 5})}}), t += 5;
   }
   const auto d0 = core::parse_civil_date(today).value();
   for (int d = 0; d < 14; ++d) {
@@ -94,7 +94,7 @@ std::string home_day(int home, int episodes, double day0, const std::string& tod
     s.off_feet_s = s.coverage_s - s.walking_s - s.standing_s;
     s.steps = static_cast<long>(s.walking_s * 1.8);
     s.walking_min_by_hour[10] = s.walking_s / 60;
-    items.push_back({{"id", ++id}, {"summary", server::day_json(s)}});
+    items.push_back({{"id", ++id}, {"summary", server::records::day_json(s)}});
   }
   return json{{"sent_t_s", day0 + 86400}, {"items", items}}.dump();
 }
@@ -180,7 +180,7 @@ int main(int argc, char** argv) {
   {
     const std::string status_body =
         json{{"sent_t_s", now},
-             {"in_progress", server::episode_json([&] {
+             {"in_progress", server::records::episode_json([&] {
                 core::episode e;
                 e.start_t_s = now - 20;
                 e.end_t_s = now - 1;

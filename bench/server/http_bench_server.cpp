@@ -90,8 +90,8 @@ int main(int argc, char** argv) {
   server::http::auth_gate gate(auth);
   db::reader_pool readers(db_path, 8);
   server::status_board board(now_s, "synthetic 100 Hz", "ann");
-  server::http::wearer_view w{"bench", "Bench Wearer", "healthy", core::time_zone::utc(),
-                              0.69,    "synthetic",    &board,    &readers};
+  server::http::wearer_view w{"bench",     "Bench Wearer", "healthy", core::time_zone::utc(), 0.69, 2.79,
+                              "synthetic", &board,         &readers};
   server::http::http_server srv(cfg, {w}, &gate, "bench", 0.01);
   srv.attach({&board});
   srv.start();

@@ -79,6 +79,9 @@ class sample_pipeline {
   // ignored).
   void restore(const wearer_learnt& l);
   std::size_t lag_samples() const { return bridge_.lag_samples(); }
+  // The longest a decision waits: lag_samples(), or more for the few that the step veto holds
+  // (run_bridge::max_hold_samples()).
+  std::size_t max_lag_samples() const { return bridge_.lag_samples() + bridge_.max_hold_samples(); }
   // The sensor faults as of the last sample pushed (since_t_s in the samples' t_s).
   const sensor_fault_state& sensor_faults() const { return fault_state_; }
 

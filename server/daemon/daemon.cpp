@@ -115,6 +115,7 @@ int run_daemon(const config::daemon_config& c) {
                              c.wearer.group,
                              db::load_time_zone(c.wearer.time_zone),
                              static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
+                             static_cast<double>(pipeline->max_lag_samples()) / sample_rate_hz,
                              status.snapshot(0).source,
                              &status,
                              pool,

@@ -75,6 +75,7 @@ json status_document(const wearer_view& w, const status_snapshot& s, const std::
           {"link", link_json(s)},
           {"method", s.method},
           {"lag_s", w.lag_s},
+          {"max_lag_s", w.max_lag_s},
           {"samples", s.samples},
           {"current", std::move(current)},
           {"episode_in_progress", std::move(open)},

@@ -234,14 +234,9 @@ json pg_wearer_store::status(const http::wearer_view& w, double now_s) {
   json doc;
   if (s) doc = json::parse(s->status_json, nullptr, false);
   if (!s || !doc.is_object())
-    doc = {{"link", {{"state", "unknown"}}},
-           {"method", nullptr},
-           {"lag_s", nullptr},
-           {"samples", nullptr},
-           {"current", nullptr},
-           {"episode_in_progress", nullptr},
-           {"uptime_s", nullptr},
-           {"version", nullptr}};
+    doc = {{"link", {{"state", "unknown"}}}, {"method", nullptr},   {"lag_s", nullptr},
+           {"max_lag_s", nullptr},           {"samples", nullptr},  {"current", nullptr},
+           {"episode_in_progress", nullptr}, {"uptime_s", nullptr}, {"version", nullptr}};
   doc["wearer_id"] = w.id;  // the hub's id (a home may call itself otherwise)
   doc["uplink"] = s ? json{{"received_t_s", s->received_t_s}, {"age_s", now_s - s->received_t_s}}
                     : json{{"received_t_s", nullptr}, {"age_s", nullptr}};

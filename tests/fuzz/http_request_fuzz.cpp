@@ -93,7 +93,7 @@ struct world {
     cfg.requests_per_s_per_token = 1e9;  // the limiter would answer 429 to most inputs
     cfg.summaries_cache_s = 0;           // every input reaches the store and the writer
     wearers.push_back(
-        {"w-fuzz_1", "Fuzz Wearer", "patient", core::time_zone::utc(), 0.69, "fuzz", board.get(), readers.get()});
+        {"w-fuzz_1", "Fuzz Wearer", "patient", core::time_zone::utc(), 0.69, 2.79, "fuzz", board.get(), readers.get()});
     handler = std::make_unique<server::http::request_handler>(cfg, wearers, gate.get(), "fuzz", [] { return now_s; });
   }
   ~world() {

@@ -100,6 +100,7 @@ TEST_F(api, status_reports_link_counters_lag_and_version) {
   EXPECT_TRUE(j["link"]["counters"].contains("crc_errors"));
   EXPECT_TRUE(j["link"]["counters"].contains("lost_samples"));
   EXPECT_DOUBLE_EQ(j["lag_s"].get<double>(), 0.69);
+  EXPECT_DOUBLE_EQ(j["max_lag_s"].get<double>(), 2.79);
   EXPECT_EQ(j["method"], "ann");
   EXPECT_EQ(j["version"], "test-version");
   EXPECT_TRUE(j["current"].is_null());

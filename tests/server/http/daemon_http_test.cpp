@@ -69,6 +69,15 @@ TEST(daemon_http, run_serves_health_on_the_logged_url_and_keeps_the_wearer_id) {
       const auto wearers = test::fetch(s.port, boost::beast::http::verb::get, "/api/v1/wearers", {{"Cookie", cookie}});
       EXPECT_EQ(wearers.status, 200u) << wearers.body;
       EXPECT_NE(wearers.body.find(s.wearer), std::string::npos);
+      // The status's two lags are the running pipeline's: the post-filter's hold-back, and the
+      // longest wait, when the default model's step veto holds a pause (docs/api.md).
+      const auto status = test::fetch(s.port, boost::beast::http::verb::get, "/api/v1/wearers/" + s.wearer + "/status",
+                                      {{"Cookie", cookie}});
+      ASSERT_EQ(status.status, 200u) << status.body;
+      const auto doc = nlohmann::json::parse(status.body);
+      EXPECT_GT(doc["lag_s"].get<double>(), 0.1) << status.body;
+      EXPECT_GT(doc["max_lag_s"].get<double>(), doc["lag_s"].get<double>() + 1.0) << status.body;
+      EXPECT_LT(doc["max_lag_s"].get<double>(), doc["lag_s"].get<double>() + 5.0) << status.body;
     } else {
       EXPECT_EQ(s.wearer, first_id);
       EXPECT_FALSE(printed) << "the password is printed on the first start only";

@@ -1,13 +1,13 @@
 // The text JSON writer of the exports (server/records/json_writer.hpp): what it writes,
 // nlohmann-json reads back.
+#include "server/records/json_writer.hpp"
+
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-
-#include "server/records/json_writer.hpp"
 
 using namespace insoled::server::records;
 

@@ -1,13 +1,14 @@
 // The records a home sends up, read back by the hub (server/records/record_json.hpp): what
 // activity_json.hpp writes reads back to the same record, and every field a peer gets wrong is
 // refused with one line that names it.
+#include "server/records/record_json.hpp"
+
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "server/records/activity_json.hpp"
-#include "server/records/record_json.hpp"
 
 using namespace insoled;
 using namespace insoled::server::records;
@@ -106,7 +107,8 @@ TEST(record_json, every_wrong_field_is_refused_with_one_line_naming_it) {
   const auto read_episode = [](const json& j) { return episode_from_json(j); };
   EXPECT_EQ(refusal(read_episode, json::array()), "episode: expected an object");
   EXPECT_EQ(refusal(read_episode, without(ep, "end_t_s")), "episode.end_t_s: missing");
-  EXPECT_EQ(refusal(read_episode, with(ep, "state", "running")), "episode.state: expected standing, walking or off_feet");
+  EXPECT_EQ(refusal(read_episode, with(ep, "state", "running")),
+            "episode.state: expected standing, walking or off_feet");
   EXPECT_EQ(refusal(read_episode, with(ep, "start_t_s", "1000")), "episode.start_t_s: expected a number");
   EXPECT_EQ(refusal(read_episode, with(ep, "start_t_s", -1)), "episode.start_t_s: out of range");
   EXPECT_EQ(refusal(read_episode, with(ep, "end_t_s", 1797458999.0)), "episode.end_t_s: before start_t_s");

@@ -70,6 +70,7 @@ server::http::wearer_view home_view(const std::string& id) {
   w.name = "home";
   w.group = "patient";
   w.lag_s = 0.69;
+  w.max_lag_s = 2.79;
   return w;
 }
 

@@ -18,7 +18,11 @@ The ANN is scored by `insoled evaluate --json` (post-filtered as the daemon runs
 unfiltered), i.e. the project's own evaluation; the MLP here, by the same rule.
 
 Debian's python3-sklearn is installed with apt-get when missing (only this script needs it).
-  usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR]
+  usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR] [--first-seed N] [--train-extra OPTIONS]
+--first-seed: the simulated cohorts' seeds are N, N+10, ... (default 601, the table in
+docs/classifiers.md; take others for a tuning set, and fresh ones for figures nobody tuned on).
+--train-extra: options added to the default models' for `insoled train` (a variant to measure).
+With --keep DIR, cohorts already in DIR are reused (not simulated again).
 Prints a markdown table (docs/classifiers.md, "Issue 13 part 2"). About 25 minutes on the shared 2-core machine.
 """
 import argparse
@@ -118,7 +122,17 @@ def ann_scores(model, test_paths, into_post, into_paper):
         into.add((j["standing"] or 0) * ns, ns, (j["walking"] or 0) * nw, nw)
 
 
-def mlp_scores(model, train_paths, test_paths, into, seed):
+def mlp_scores(model, train_paths, test_paths, into, seed, cache=None):
+    """The MLP's counts on test_paths, added to `into`. With `cache` (a file path), a result stored
+    there for the same recordings, seed and factor settings is reused: the MLP does not depend
+    on the ANN's training options, so a variant of those need not refit it."""
+    key = {"train": train_paths, "test": test_paths, "seed": seed,
+           "factors": json.load(open(model))["factors"]}
+    if cache and os.path.exists(cache):
+        stored = json.load(open(cache))
+        if stored["key"] == key:
+            into.add(*stored["counts"])
+            return
     from sklearn.neural_network import MLPClassifier
     from sklearn.pipeline import make_pipeline
     from sklearn.preprocessing import StandardScaler
@@ -127,23 +141,32 @@ def mlp_scores(model, train_paths, test_paths, into, seed):
     mlp = make_pipeline(StandardScaler(), MLPClassifier(hidden_layer_sizes=(20,), random_state=seed))
     mlp.fit(x, y)
     p = mlp.predict(tx)
-    into.add(float(((p == 0) & (ty == 0)).sum()), int((ty == 0).sum()), float(((p == 1) & (ty == 1)).sum()),
-             int((ty == 1).sum()))
+    counts = [float(((p == 0) & (ty == 0)).sum()), int((ty == 0).sum()), float(((p == 1) & (ty == 1)).sum()),
+              int((ty == 1).sum())]
+    into.add(*counts)
+    if cache:
+        json.dump({"key": key, "counts": counts}, open(cache, "w"))
+
+
+TRAIN_EXTRA = []  # --train-extra
+MLP_CACHE = False  # with --keep: MLP results kept beside the models and reused
 
 
 def one_fold(work, name, train_paths, test_paths, extra, post, paper, mlp, seed):
     model = os.path.join(work, name + ".json")
-    run(["train", "--out", model] + default_train_options() + extra + train_paths)
+    run(["train", "--out", model] + default_train_options() + TRAIN_EXTRA + extra + train_paths)
     ann_scores(model, test_paths, post, paper)
-    mlp_scores(model, train_paths, test_paths, mlp, seed)
+    mlp_scores(model, train_paths, test_paths, mlp, seed, MLP_CACHE and os.path.join(work, name + ".mlp.json"))
     return model
 
 
 def simulated(work, group, insole, dip, seed):
     """An insole's cohort: 16 wearers x 10 straight trials + 3 longer walks with turns."""
-    out = os.path.join(work, f"sim-{group}-{insole}-{dip}")
+    out = os.path.join(work, f"sim-{group}-{insole}-{dip}-{seed}")
     turns = ["--distance-m", "15", "--turn-every-m", "5"] if group == "healthy" else ["--distance-m", "6", "--turn-every-m", "3"]
     common = ["--group", group, "--subjects", "16", "--insole", insole, "--initiation-dip", str(dip)]
+    if os.path.isdir(out + "/straight") and os.path.isdir(out + "/turns"):  # kept from an earlier run
+        return sorted(glob.glob(out + "/*/*.csv"))
     run(["simulate", "trials"] + common + ["--trials", "10", "--seed", str(seed), "--out", out + "/straight"])
     run(["simulate", "trials"] + common + ["--trials", "3", "--seed", str(seed + 1), "--out", out + "/turns"] + turns)
     return sorted(glob.glob(out + "/*/*.csv"))
@@ -152,11 +175,12 @@ def simulated(work, group, insole, dip, seed):
 def sim_row(work, group, insole, dip, seed):
     paths = simulated(work, group, insole, dip, seed)
     post, paper, mlp = tally(), tally(), tally()
-    model = os.path.join(work, f"sim-{group}-{insole}-{dip}.json")
-    run(["train", "--out", model] + default_train_options() + paths)
+    model = os.path.join(work, f"sim-{group}-{insole}-{dip}-{seed}.json")
+    run(["train", "--out", model] + default_train_options() + TRAIN_EXTRA + paths)
     split = json.load(open(model))["provenance"]["split"]
     ann_scores(model, split["test"], post, paper)
-    mlp_scores(model, split["train"] + split["validation"], split["test"], mlp, seed)
+    mlp_scores(model, split["train"] + split["validation"], split["test"], mlp, seed,
+               MLP_CACHE and model[:-len(".json")] + ".mlp.json")
     label = f"sim {group}, {insole}" + (f", initiation dip {dip}" if dip else "") + f" (16 x 13, seed {seed}/{seed + 1})"
     return label, len(split["test"]), post, paper, mlp
 
@@ -191,15 +215,20 @@ def pct(x):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--only", help="comma-separated subset: sim-healthy-clean, sim-patient-noisy, ..., real-gaitpdb-ga, real-moticon")
-    ap.add_argument("--keep", help="keep the cohorts and models in this folder")
+    ap.add_argument("--keep", help="keep the cohorts and models in this folder (cohorts in it are reused)")
+    ap.add_argument("--first-seed", type=int, default=601, help="seed of the first simulated cohort (default 601)")
+    ap.add_argument("--train-extra", default="", help="options added to the default models' for insoled train")
     a = ap.parse_args()
+    TRAIN_EXTRA.extend(shlex.split(a.train_extra))
+    global MLP_CACHE
+    MLP_CACHE = bool(a.keep)
     ensure_sklearn()
     if not os.access(INSOLED, os.X_OK):
         sys.exit(f"compare-mlp: {INSOLED} not built (scripts/build.sh)")
     work = a.keep or tempfile.mkdtemp()
     os.makedirs(work, exist_ok=True)
     jobs = []
-    seed = 601
+    seed = a.first_seed
     for group in ("healthy", "patient"):
         for insole, dip in (("clean", 0), ("noisy", 0), ("clean", 0.4)):
             name = f"sim-{group}-{insole}" + ("-dip" if dip else "")

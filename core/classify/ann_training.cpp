@@ -31,9 +31,16 @@ struct adam_state {
 
 float clamp_logit(float z) { return std::clamp(z, -30.0f, 30.0f); }
 
-// Weighted cross-entropy of `x` (already normalised) under `p`, in chunks.
-double loss_of(const params& p, const matrix& x, const vector& y, float w0, float w1) {
+// Weighted cross-entropy of `x` (already in training coordinates) under `p`, in chunks, and the
+// mean of the two per-state accuracies (walking iff z >= 0; a state without samples is left out).
+struct scored {
+  double loss = 0;
+  double accuracy = 0;
+};
+
+scored score_of(const params& p, const matrix& x, const vector& y, float w0, float w1) {
   double total = 0, weight = 0;
+  double right[2] = {0, 0}, count[2] = {0, 0};
   const Eigen::Index chunk = 8192;
   for (Eigen::Index c = 0; c < x.cols(); c += chunk) {
     const Eigen::Index n = std::min(chunk, x.cols() - c);
@@ -42,13 +49,26 @@ double loss_of(const params& p, const matrix& x, const vector& y, float w0, floa
     for (Eigen::Index k = 0; k < n; ++k) {
       const float zz = clamp_logit(z[k]);
       const float yk = y[c + k];
-      const float w = yk > 0.5f ? w1 : w0;
+      const bool walking = yk > 0.5f;
+      const float w = walking ? w1 : w0;
       // -log sigmoid(z) = log(1 + e^-z); -log(1 - sigmoid(z)) = log(1 + e^z)
-      total += w * (yk > 0.5f ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
+      total += w * (walking ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
       weight += w;
+      count[walking] += 1;
+      right[walking] += (z[k] >= 0) == walking;
     }
   }
-  return weight > 0 ? total / weight : 0;
+  scored out;
+  out.loss = weight > 0 ? total / weight : 0;
+  double sum = 0;
+  int states = 0;
+  for (int k = 0; k < 2; ++k)
+    if (count[k] > 0) {
+      sum += right[k] / count[k];
+      ++states;
+    }
+  out.accuracy = states ? sum / states : 0;
+  return out;
 }
 
 template <typename M>
@@ -70,13 +90,27 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
   const auto n_hid = static_cast<Eigen::Index>(ann_hidden_count);
 
   ann_training_result result;
-  // Normalisation: divide by the largest |value| of each input (METHOD.md section 3).
+  // Normalisation: divide by the largest |value| of each input (METHOD.md section 3). Training
+  // runs in coordinates u = (x - shift) / spread: the paper's (shift 0, spread = that scale) or,
+  // with `standardise`, each input's mean and SD; the network is folded back into the paper's
+  // coordinates at the end.
   vector scale = train_x.cwiseAbs().rowwise().maxCoeff();
   for (Eigen::Index i = 0; i < n_in; ++i)
     if (!(scale[i] > 0)) scale[i] = 1;
-  const vector inv = scale.cwiseInverse();
-  const matrix x = inv.asDiagonal() * train_x;
-  const matrix vx = val_x.cols() ? matrix(inv.asDiagonal() * val_x) : matrix();
+  vector shift = vector::Zero(n_in), spread = scale;
+  if (opt.standardise) {
+    const Eigen::VectorXd mean = train_x.cast<double>().rowwise().mean();
+    for (Eigen::Index i = 0; i < n_in; ++i) {
+      const double var = (train_x.row(i).cast<double>().array() - mean[i]).square().mean();
+      shift[i] = static_cast<float>(mean[i]);
+      spread[i] = var > 0 ? static_cast<float>(std::sqrt(var)) : 1.0f;
+    }
+  }
+  const vector inv = spread.cwiseInverse();
+  const matrix x = opt.standardise ? matrix(inv.asDiagonal() * (train_x.colwise() - shift)) : matrix(inv.asDiagonal() * train_x);
+  const matrix vx = val_x.cols() == 0 ? matrix()
+                    : opt.standardise ? matrix(inv.asDiagonal() * (val_x.colwise() - shift))
+                                      : matrix(inv.asDiagonal() * val_x);
 
   const double n_walk = train_y.sum();
   const double n_all = static_cast<double>(train_y.size());
@@ -105,14 +139,19 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
   vector yb(batch), wb(batch);
   float lr = static_cast<float>(opt.learning_rate);
   float b1t = 1, b2t = 1;
+  const auto l2 = static_cast<float>(opt.l2);
   params best = p;
   double best_loss = std::numeric_limits<double>::infinity();
+  double best_score = -std::numeric_limits<double>::infinity();  // the criterion's, higher is better
   std::size_t since_best = 0;
 
   const auto batches_per_pass = static_cast<std::size_t>((x.cols() + batch - 1) / batch);
   const std::size_t passes = std::max<std::size_t>(
       1, (opt.min_batches_per_epoch + batches_per_pass - 1) / std::max<std::size_t>(batches_per_pass, 1));
   for (std::size_t epoch = 1; epoch <= opt.max_epochs; ++epoch) {
+    ann_epoch record;
+    record.learning_rate = lr;
+    double epoch_loss = 0, epoch_weight = 0;
     for (std::size_t pass = 0; pass < passes; ++pass) {
       for (std::size_t k = order.size(); k > 1; --k)  // Fisher-Yates with our own generator
         std::swap(order[k - 1], order[gen.next_u64() % k]);
@@ -131,13 +170,20 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
         float wsum = 0;
         for (Eigen::Index k = 0; k < n; ++k) wsum += wb[k];
         for (Eigen::Index k = 0; k < n; ++k) {
-          const float prob = 1.0f / (1.0f + std::exp(-clamp_logit(z[k])));
+          const float zz = clamp_logit(z[k]);
+          const float prob = 1.0f / (1.0f + std::exp(-zz));
           dz[k] = wb[k] * (prob - yb[k]) / wsum;
+          epoch_loss += wb[k] * (yb[k] > 0.5f ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
         }
-        const vector g_w2 = h * dz.transpose();
+        epoch_weight += wsum;
+        vector g_w2 = h * dz.transpose();
         const float g_b2 = dz.sum();
         const matrix dh = ((p.w2 * dz).array() * (1 - h.array().square())).matrix();
-        const matrix g_w1 = dh * xn.transpose();
+        matrix g_w1 = dh * xn.transpose();
+        if (l2 > 0) {
+          g_w1 += l2 * p.w1;
+          g_w2 += l2 * p.w2;
+        }
         const vector g_b1 = dh.rowwise().sum();
         b1t *= 0.9f;
         b2t *= 0.999f;
@@ -150,26 +196,43 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
       }
     }
     result.epochs_run = epoch;
-    if (vx.cols() == 0) continue;
-    const double vl = loss_of(p, vx, val_y, w0, w1);
-    if (vl < best_loss) {
-      best_loss = vl;
+    record.train_loss = epoch_weight > 0 ? epoch_loss / epoch_weight : 0;
+    if (vx.cols() == 0) {
+      result.history.push_back(record);
+      continue;
+    }
+    const scored v = score_of(p, vx, val_y, w0, w1);
+    record.validation_loss = v.loss;
+    record.validation_accuracy = v.accuracy;
+    result.history.push_back(record);
+    const double criterion = opt.stop == ann_training_options::stop_on::loss ? -v.loss : v.accuracy;
+    if (criterion > best_score) {
+      best_score = criterion;
+      best_loss = v.loss;
       best = p;
       result.best_epoch = epoch;
       since_best = 0;
     } else {
-      lr *= 0.5f;
+      if (opt.halve_learning_rate) lr *= 0.5f;
       if (++since_best >= opt.patience) break;
     }
   }
   if (vx.cols() == 0) best = p;
-  result.train_loss = loss_of(best, x, train_y, w0, w1);
+  result.train_loss = score_of(best, x, train_y, w0, w1).loss;
   result.validation_loss = vx.cols() ? best_loss : 0;
 
   ann_network& net = result.net;
   for (std::size_t i = 0; i < ann_input_count; ++i) net.input_scale[i] = scale[static_cast<Eigen::Index>(i)];
+  // Back to the paper's coordinates x / scale: W u + b with u = (x - shift) / spread is
+  // W diag(scale / spread) (x / scale) + b - W (shift / spread). Exact (factors of 1, shift 0)
+  // without `standardise`.
   net.w1 = best.w1.cast<double>();
   net.b1 = best.b1.cast<double>();
+  if (opt.standardise) {
+    const Eigen::VectorXd sp = spread.cast<double>();
+    net.b1 -= net.w1 * shift.cast<double>().cwiseQuotient(sp);
+    net.w1 = net.w1 * scale.cast<double>().cwiseQuotient(sp).asDiagonal();
+  }
   net.w2 = best.w2.cast<double>();
   net.b2 = best.b2;
   return result;

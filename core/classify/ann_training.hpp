@@ -4,6 +4,7 @@
 // Deterministic: the same data, options and seed give the same network bit for bit.
 
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -23,8 +24,26 @@ struct ann_training_options {
   // more (the default models: about a million) take one pass per epoch, as before.
   std::size_t min_batches_per_epoch = 200;
   double learning_rate = 0.01;  // Adam step size; halved after each epoch without improvement
+  bool halve_learning_rate = true;  // false: the step size stays learning_rate throughout
   bool balance_classes = true;  // weight each class by N / (2 N_c): the score is the mean of
                                 // the two per-state accuracies, not the overall share
+  // Train in standardised coordinates (each input minus its training mean, over its SD), the
+  // result folded back into the paper's network (inputs over their largest |value|) so that the
+  // model is the same function stored the same way. false: train on the max-abs inputs directly.
+  bool standardise = false;
+  // L2 penalty on the weights (not the biases): 0.5 * l2 * |W|^2 added to the mean loss.
+  double l2 = 0;
+  // The validation score that early stopping keeps the best of: the weighted cross-entropy, or the
+  // mean of the two per-state accuracies (higher is better; ties keep the earlier epoch).
+  enum class stop_on { loss, accuracy } stop = stop_on::loss;
+};
+
+// One epoch of training, as it went.
+struct ann_epoch {
+  double train_loss = 0;           // mean weighted cross-entropy of the epoch's mini-batches (no L2)
+  double validation_loss = 0;      // after the epoch; 0 without a validation set
+  double validation_accuracy = 0;  // mean of the per-state accuracies, 0..1; 0 without validation
+  double learning_rate = 0;        // the step size the epoch ran with
 };
 
 struct ann_training_result {
@@ -33,6 +52,7 @@ struct ann_training_result {
   std::size_t best_epoch = 0;  // 1-based; 0 when there was no validation set
   double train_loss = 0;       // weighted cross-entropy of the last epoch
   double validation_loss = 0;  // weighted cross-entropy at best_epoch (0 without validation)
+  std::vector<ann_epoch> history;  // one per epoch run
 };
 
 // `x`: one column of raw (unnormalised) ann_inputs per sample; `y`: 1 walking, 0 standing.

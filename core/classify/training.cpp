@@ -300,7 +300,7 @@ void record_provenance(model& m, const training_options& opt, std::span<const re
 
 }  // namespace
 
-model train_model(std::span<const recording> recordings, const training_options& opt) {
+model train_model(std::span<const recording> recordings, const training_options& opt, ann_training_result* ann) {
   const factor_params cop_w_factors = opt.cop_w_factors.value_or(opt.factors);
   const std::vector<factored> all = factor_all(recordings, opt.factors, cop_w_factors);
   const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
@@ -318,6 +318,7 @@ model train_model(std::span<const recording> recordings, const training_options&
   const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
   choose_filters(m, opt, fs_hz, all, split.validation);
   record_provenance(m, opt, recordings, split, trained, all);
+  if (ann) *ann = trained;
   return m;
 }
 

@@ -90,8 +90,10 @@ recording_split split_recordings(std::size_t count, double test_fraction, double
 
 // REQUIRES: every recording has height_m, and the training part holds both standing and walking
 // labels. The model's provenance.reports hold the test figures of each method, unfiltered and,
-// where the post-filter is on, filtered.
-model train_model(std::span<const recording> recordings, const training_options& options);
+// where the post-filter is on, filtered. `ann` (optional) receives the ANN's training result,
+// its epoch history included.
+model train_model(std::span<const recording> recordings, const training_options& options,
+                  ann_training_result* ann = nullptr);
 
 // Scores `method` of `m` on `recordings` (all of them). REQUIRES: every recording has height_m.
 evaluation_summary evaluate_model(const model& m, classifier_method method, bool filtered,

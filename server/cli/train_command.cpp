@@ -1,6 +1,7 @@
 // `insoled train --out MODEL.json [OPTIONS] RECORDINGS...` (options: `insoled train --help`): fits
 // TAM, the COP_W threshold and the ANN on labelled recordings split by recording, saves the model,
 // prints the test report.
+#include <iomanip>
 #include <iostream>
 #include <optional>
 
@@ -23,11 +24,17 @@ struct train_args {
   core::training_options opt;
   std::optional<double> cop_w_lowpass_hz;  // unset: the COP_W threshold reads opt.factors
   bool no_class_balance = false;           // --no-class-balance: opt.ann.balance_classes off
+  bool constant_rate = false;              // --ann-constant-rate: opt.ann.halve_learning_rate off
+  std::string stop_on = "loss";            // --ann-stop-on
+  bool history = false;                    // --ann-history: print each epoch
 };
 
 int run_train(train_args& a) {
   config::check_model_writable(a.out);  // before minutes of training, not after
   if (a.no_class_balance) a.opt.ann.balance_classes = false;
+  if (a.constant_rate) a.opt.ann.halve_learning_rate = false;
+  a.opt.ann.stop = a.stop_on == "accuracy" ? core::ann_training_options::stop_on::accuracy
+                                           : core::ann_training_options::stop_on::loss;
   const auto recs = read_recording_inputs(a.inputs);
   std::size_t standing = 0, walking = 0;
   for (const auto& r : recs)
@@ -47,8 +54,20 @@ int run_train(train_args& a) {
   }
   a.opt.date_utc = utc_now();
   a.opt.data = a.inputs;
-  const auto m = core::train_model(recs, a.opt);
+  core::ann_training_result trained;
+  const auto m = core::train_model(recs, a.opt, &trained);
   config::save_model(m, a.out);
+  if (a.history) {
+    std::cout << "epoch  rate      train loss  validation loss  validation accuracy\n";
+    for (std::size_t e = 0; e < trained.history.size(); ++e) {
+      const auto& h = trained.history[e];
+      std::cout << std::setw(5) << e + 1 << "  " << std::setw(8) << std::setprecision(3) << h.learning_rate << "  "
+                << std::fixed << std::setprecision(6) << std::setw(10) << h.train_loss << "  " << std::setw(15)
+                << h.validation_loss << "  " << std::setprecision(4) << std::setw(17)
+                << 100 * h.validation_accuracy << " %" << (e + 1 == trained.best_epoch ? "  best" : "") << "\n"
+                << std::defaultfloat;
+    }
+  }
 
   const auto& p = m.provenance;
   std::cout << "trained on " << recs.size() << " recordings: " << p.train_recordings.size() << " train, "
@@ -128,6 +147,22 @@ void add_train_command(CLI::App& app, command_registry& out) {
                 "ANN: weight each sample alike in the loss (by default each class weighs alike: N / (2 N_c) per "
                 "sample of class c)");
   add_ranged(sub, "--max-epochs", args->opt.ann.max_epochs, "Most ANN epochs", 1, 10000);
+  add_ranged(sub, "--ann-patience", args->opt.ann.patience,
+             "ANN: stop after this many epochs without a better validation score", 1, 10000);
+  add_ranged(sub, "--ann-batch-size", args->opt.ann.batch_size, "ANN: samples per mini-batch", 1, 1 << 20);
+  add_ranged(sub, "--ann-learning-rate", args->opt.ann.learning_rate, "ANN: Adam step size", 1e-6, 1.0);
+  sub->add_flag("--ann-constant-rate", args->constant_rate,
+                "ANN: keep the step size (by default it is halved after each epoch without a better validation "
+                "score)");
+  sub->add_flag("--ann-standardise", args->opt.ann.standardise,
+                "ANN: train on standardised inputs (mean 0, SD 1), stored folded into the paper's max-abs network");
+  add_ranged(sub, "--ann-l2", args->opt.ann.l2, "ANN: L2 penalty 0.5 * l2 * |W|^2 on the weights; 0 = off", 0.0, 1.0);
+  sub->add_option("--ann-stop-on", args->stop_on,
+                  "ANN: the validation score early stopping keeps the best of: loss (weighted cross-entropy) or "
+                  "accuracy (mean of the per-state accuracies) (default loss)")
+      ->check(CLI::IsMember({"loss", "accuracy"}));
+  sub->add_flag("--ann-history", args->history,
+                "Print each ANN epoch: step size, training loss, validation loss and accuracy");
   sub->footer(
       "The model's group is the recordings' `# group:` line (healthy or patient), \"mixed\" when they differ; "
       "the daemon picks its default model by the wearer's group. The split: docs/classifiers.md.");

@@ -28,9 +28,13 @@ struct ann_training_options {
   bool balance_classes = true;  // weight each class by N / (2 N_c): the score is the mean of
                                 // the two per-state accuracies, not the overall share
   // Train in standardised coordinates (each input minus its training mean, over its SD), the
-  // result folded back into the paper's network (inputs over their largest |value|) so that the
-  // model is the same function stored the same way. false: train on the max-abs inputs directly.
-  bool standardise = false;
+  // result folded back into the paper's network (inputs over their largest |value|), so that the
+  // model is stored and run as before. false: train on the max-abs inputs directly, as until
+  // issue 13: there COP_LX and COP_RX (a few mm about +-0.15 m) live in 0.97..1.0, COP_dot and
+  // COP_W (largest values 10-200 times their median) near 0, and the first layer learns them
+  // slowly; early stopping then ends it underfitted (patients: training loss 0.018 against 0.013
+  // standardised, standing 98.4 against 99.1 %; docs/classifiers.md, issue 13 part 2).
+  bool standardise = true;
   // L2 penalty on the weights (not the biases): 0.5 * l2 * |W|^2 added to the mean loss.
   double l2 = 0;
   // The validation score that early stopping keeps the best of: the weighted cross-entropy, or the

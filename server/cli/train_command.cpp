@@ -27,12 +27,14 @@ struct train_args {
   bool constant_rate = false;              // --ann-constant-rate: opt.ann.halve_learning_rate off
   std::string stop_on = "loss";            // --ann-stop-on
   bool history = false;                    // --ann-history: print each epoch
+  bool paper_scaling = false;              // --ann-paper-scaling: opt.ann.standardise off
 };
 
 int run_train(train_args& a) {
   config::check_model_writable(a.out);  // before minutes of training, not after
   if (a.no_class_balance) a.opt.ann.balance_classes = false;
   if (a.constant_rate) a.opt.ann.halve_learning_rate = false;
+  if (a.paper_scaling) a.opt.ann.standardise = false;
   a.opt.ann.stop = a.stop_on == "accuracy" ? core::ann_training_options::stop_on::accuracy
                                            : core::ann_training_options::stop_on::loss;
   const auto recs = read_recording_inputs(a.inputs);
@@ -154,8 +156,9 @@ void add_train_command(CLI::App& app, command_registry& out) {
   sub->add_flag("--ann-constant-rate", args->constant_rate,
                 "ANN: keep the step size (by default it is halved after each epoch without a better validation "
                 "score)");
-  sub->add_flag("--ann-standardise", args->opt.ann.standardise,
-                "ANN: train on standardised inputs (mean 0, SD 1), stored folded into the paper's max-abs network");
+  sub->add_flag("--ann-paper-scaling", args->paper_scaling,
+                "ANN: train on the inputs divided by their largest |value|, as stored (by default training runs on "
+                "standardised inputs, mean 0 and SD 1, folded into that network at the end)");
   add_ranged(sub, "--ann-l2", args->opt.ann.l2, "ANN: L2 penalty 0.5 * l2 * |W|^2 on the weights; 0 = off", 0.0, 1.0);
   sub->add_option("--ann-stop-on", args->stop_on,
                   "ANN: the validation score early stopping keeps the best of: loss (weighted cross-entropy) or "

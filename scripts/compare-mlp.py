@@ -18,10 +18,11 @@ The ANN is scored by `insoled evaluate --json` (post-filtered as the daemon runs
 unfiltered), i.e. the project's own evaluation; the MLP here, by the same rule.
 
 Debian's python3-sklearn is installed with apt-get when missing (only this script needs it).
-  usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR] [--first-seed N] [--train-extra OPTIONS]
+  usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR] [--first-seed N] [--train-extra=OPTIONS]
 --first-seed: the simulated cohorts' seeds are N, N+10, ... (default 601, the table in
 docs/classifiers.md; take others for a tuning set, and fresh ones for figures nobody tuned on).
---train-extra: options added to the default models' for `insoled train` (a variant to measure).
+--train-extra=OPTIONS: options added to the default models' for `insoled train` (a variant to measure;
+with the "=", since they begin with "--").
 With --keep DIR, cohorts already in DIR are reused (not simulated again).
 Prints a markdown table (docs/classifiers.md, "Issue 13 part 2"). About 25 minutes on the shared 2-core machine.
 """

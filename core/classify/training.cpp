@@ -236,8 +236,9 @@ ann_training_result fit_ann(model& m, const training_options& opt, const std::ve
   }
   Eigen::MatrixXf tx, vx;
   Eigen::VectorXf ty, vy;
-  to_matrix(ann_train, parts, m.off_feet, opt.transition_guard_s, gains, tx, ty);
-  to_matrix(all, validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
+  const off_feet_params light = opt.ann_leaves_out_light_samples ? m.off_feet : off_feet_params{.standing_load_n = 0};
+  to_matrix(ann_train, parts, light, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(all, validation, light, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
   auto trained = train_ann(tx, ty, vx, vy, ann_opt);

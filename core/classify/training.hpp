@@ -55,6 +55,10 @@ struct training_options {
   // call real double support standing. The evaluation still scores every labelled sample.
   // 0 = off (every labelled sample trains, as in the paper; the default).
   double transition_guard_s = 0;
+  // true: the ANN's training and validation samples leave out those whose own GRF is below the
+  // off-feet threshold (as until issue 13); false: every labelled sample, as the ANN classifies
+  // every sample in use (the stepping off-feet rule leaves a light walking sample to the method).
+  bool ann_leaves_out_light_samples = true;
   // The post-filters' bridge (core/classify/run_bridge.hpp) in seconds, the same for every method: runs of
   // standing inside walking, or of walking inside standing, shorter than this take the state
   // around them. Not fitted: a walk cannot stop and start again faster (gait termination takes

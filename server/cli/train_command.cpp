@@ -28,6 +28,7 @@ struct train_args {
   std::string stop_on = "loss";            // --ann-stop-on
   bool history = false;                    // --ann-history: print each epoch
   bool paper_scaling = false;              // --ann-paper-scaling: opt.ann.standardise off
+  bool keep_light = false;                 // --ann-keep-light-samples
 };
 
 int run_train(train_args& a) {
@@ -35,6 +36,7 @@ int run_train(train_args& a) {
   if (a.no_class_balance) a.opt.ann.balance_classes = false;
   if (a.constant_rate) a.opt.ann.halve_learning_rate = false;
   if (a.paper_scaling) a.opt.ann.standardise = false;
+  if (a.keep_light) a.opt.ann_leaves_out_light_samples = false;
   a.opt.ann.stop = a.stop_on == "accuracy" ? core::ann_training_options::stop_on::accuracy
                                            : core::ann_training_options::stop_on::loss;
   const auto recs = read_recording_inputs(a.inputs);
@@ -164,6 +166,9 @@ void add_train_command(CLI::App& app, command_registry& out) {
                   "ANN: the validation score early stopping keeps the best of: loss (weighted cross-entropy) or "
                   "accuracy (mean of the per-state accuracies) (default loss)")
       ->check(CLI::IsMember({"loss", "accuracy"}));
+  sub->add_flag("--ann-keep-light-samples", args->keep_light,
+                "ANN: train on every labelled sample (by default those whose GRF is below the off-feet threshold "
+                "are left out)");
   sub->add_flag("--ann-history", args->history,
                 "Print each ANN epoch: step size, training loss, validation loss and accuracy");
   sub->footer(

@@ -19,6 +19,9 @@ unfiltered), i.e. the project's own evaluation; the MLP here, by the same rule.
 
 Debian's python3-sklearn is installed with apt-get when missing (only this script needs it).
   usage: scripts/compare-mlp.py [--only NAME[,NAME...]] [--keep DIR] [--first-seed N] [--train-extra=OPTIONS]
+                                [--as-shipped]
+The ANN is trained with the default models' options less --ann-paper-scaling (insoled train's own
+ANN training); --as-shipped keeps it (the shipped models' way).
 --first-seed: the simulated cohorts' seeds are N, N+10, ... (default 601, the table in
 docs/classifiers.md; take others for a tuning set, and fresh ones for figures nobody tuned on).
 --train-extra=OPTIONS: options added to the default models' for `insoled train` (a variant to measure;
@@ -54,13 +57,18 @@ def ensure_sklearn():
         subprocess.run(apt, check=True, stdout=sys.stderr)
 
 
+AS_SHIPPED = False  # --as-shipped
+
+
 def default_train_options():
-    """The `train_opts=(...)` of scripts/train-default-models.sh: one list of options, not two."""
+    """The `train_opts=(...)` of scripts/train-default-models.sh: one list of options, not two.
+    Without --as-shipped, less --ann-paper-scaling: the comparison is of `insoled train`'s own ANN
+    training (standardised inputs), which the default models do not use."""
     text = open(os.path.join(ROOT, "scripts", "train-default-models.sh")).read()
     m = re.search(r"^train_opts=\((.*)\)$", text, re.M)
     if not m:
         sys.exit("compare-mlp: no train_opts=(...) line in scripts/train-default-models.sh")
-    return shlex.split(m.group(1))
+    return [o for o in shlex.split(m.group(1)) if AS_SHIPPED or o != "--ann-paper-scaling"]
 
 
 def run(args):
@@ -153,9 +161,23 @@ TRAIN_EXTRA = []  # --train-extra
 MLP_CACHE = False  # with --keep: MLP results kept beside the models and reused
 
 
+def train_options():
+    """The default models' options with --train-extra's: an option given in both takes the extra's value."""
+    given = {o for o in TRAIN_EXTRA if o.startswith("--")}
+    out, skip = [], False
+    for o in default_train_options():
+        if skip and not o.startswith("--"):
+            skip = False
+            continue
+        skip = o in given
+        if not skip:
+            out.append(o)
+    return out + TRAIN_EXTRA
+
+
 def one_fold(work, name, train_paths, test_paths, extra, post, paper, mlp, seed):
     model = os.path.join(work, name + ".json")
-    run(["train", "--out", model] + default_train_options() + TRAIN_EXTRA + extra + train_paths)
+    run(["train", "--out", model] + train_options() + extra + train_paths)
     ann_scores(model, test_paths, post, paper)
     mlp_scores(model, train_paths, test_paths, mlp, seed, MLP_CACHE and os.path.join(work, name + ".mlp.json"))
     return model
@@ -177,7 +199,7 @@ def sim_row(work, group, insole, dip, seed):
     paths = simulated(work, group, insole, dip, seed)
     post, paper, mlp = tally(), tally(), tally()
     model = os.path.join(work, f"sim-{group}-{insole}-{dip}-{seed}.json")
-    run(["train", "--out", model] + default_train_options() + TRAIN_EXTRA + paths)
+    run(["train", "--out", model] + train_options() + paths)
     split = json.load(open(model))["provenance"]["split"]
     ann_scores(model, split["test"], post, paper)
     mlp_scores(model, split["train"] + split["validation"], split["test"], mlp, seed,
@@ -219,10 +241,14 @@ def main():
     ap.add_argument("--keep", help="keep the cohorts and models in this folder (cohorts in it are reused)")
     ap.add_argument("--first-seed", type=int, default=601, help="seed of the first simulated cohort (default 601)")
     ap.add_argument("--train-extra", default="", help="options added to the default models' for insoled train")
+    ap.add_argument("--as-shipped", action="store_true",
+                    help="the default models' options as they are (their ANN on max-abs inputs); by default less "
+                         "--ann-paper-scaling, i.e. insoled train's own ANN training")
     a = ap.parse_args()
     TRAIN_EXTRA.extend(shlex.split(a.train_extra))
-    global MLP_CACHE
+    global MLP_CACHE, AS_SHIPPED
     MLP_CACHE = bool(a.keep)
+    AS_SHIPPED = a.as_shipped
     ensure_sklearn()
     if not os.access(INSOLED, os.X_OK):
         sys.exit(f"compare-mlp: {INSOLED} not built (scripts/build.sh)")

@@ -22,7 +22,13 @@ trap 'rm -rf "$scratch"' EXIT
 # unfiltered (it does not need it, and the filter's delay would make it late).
 # Each sensor's preload is learnt from the swings and taken off (--swing-zero-ratio): a real insole
 # in a shoe reads some newtons with the foot in the air, which the simulator's insoles do not.
-train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --contact-n 5 --swing-zero-ratio 0.3 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance)
+# The ANN trains on its max-abs inputs as in the paper (--ann-paper-scaling), not standardised
+# (insoled train's default since issue 13 part 2): retrained standardised, the simulated test
+# sets moved within the spread of a retrain (patients 99.32 -> 99.37 %) while the real figures
+# part 3 was tuned on moved both ways (PD walking called standing, tuning part 0.32 -> 0.72 %,
+# held out 0.06 -> 0.06 %; Moticon x1.4 walking 99.6 -> 96.6 %, healthy model), and the stop delay
+# 12.7 ms (docs/classifiers.md, issue 13 part 2).
+train_opts=(--seed 1 --lowpass-hz 0 --cop-w-lowpass-hz 2 --window 10 --contact-n 5 --swing-zero-ratio 0.3 --grf-gain-spread 0.4 --transition-guard-s 0 --no-class-balance --ann-paper-scaling)
 
 scale_forces() {  # FOLDER OUT GAIN [OFFSET_N]: every recording of FOLDER with its ten forces times GAIN plus OFFSET_N
   mkdir -p "$2"

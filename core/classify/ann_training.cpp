@@ -107,7 +107,8 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
     }
   }
   const vector inv = spread.cwiseInverse();
-  const matrix x = opt.standardise ? matrix(inv.asDiagonal() * (train_x.colwise() - shift)) : matrix(inv.asDiagonal() * train_x);
+  const matrix x =
+      opt.standardise ? matrix(inv.asDiagonal() * (train_x.colwise() - shift)) : matrix(inv.asDiagonal() * train_x);
   const matrix vx = val_x.cols() == 0 ? matrix()
                     : opt.standardise ? matrix(inv.asDiagonal() * (val_x.colwise() - shift))
                                       : matrix(inv.asDiagonal() * val_x);

@@ -23,10 +23,10 @@ struct ann_training_options {
   // were 50 Adam steps, and the ANN said walking everywhere). Sets of 200 x batch_size samples or
   // more (the default models: about a million) take one pass per epoch, as before.
   std::size_t min_batches_per_epoch = 200;
-  double learning_rate = 0.01;  // Adam step size; halved after each epoch without improvement
+  double learning_rate = 0.01;      // Adam step size; halved after each epoch without improvement
   bool halve_learning_rate = true;  // false: the step size stays learning_rate throughout
-  bool balance_classes = true;  // weight each class by N / (2 N_c): the score is the mean of
-                                // the two per-state accuracies, not the overall share
+  bool balance_classes = true;      // weight each class by N / (2 N_c): the score is the mean of
+                                    // the two per-state accuracies, not the overall share
   // Train in standardised coordinates (each input minus its training mean, over its SD), the
   // result folded back into the paper's network (inputs over their largest |value|), so that the
   // model is stored and run as before. false: train on the max-abs inputs directly, as until
@@ -53,9 +53,9 @@ struct ann_epoch {
 struct ann_training_result {
   ann_network net;  // the network of the best validation epoch
   std::size_t epochs_run = 0;
-  std::size_t best_epoch = 0;  // 1-based; 0 when there was no validation set
-  double train_loss = 0;       // weighted cross-entropy of the last epoch
-  double validation_loss = 0;  // weighted cross-entropy at best_epoch (0 without validation)
+  std::size_t best_epoch = 0;      // 1-based; 0 when there was no validation set
+  double train_loss = 0;           // weighted cross-entropy of the last epoch
+  double validation_loss = 0;      // weighted cross-entropy at best_epoch (0 without validation)
   std::vector<ann_epoch> history;  // one per epoch run
 };
 

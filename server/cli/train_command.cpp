@@ -67,8 +67,8 @@ int run_train(train_args& a) {
       const auto& h = trained.history[e];
       std::cout << std::setw(5) << e + 1 << "  " << std::setw(8) << std::setprecision(3) << h.learning_rate << "  "
                 << std::fixed << std::setprecision(6) << std::setw(10) << h.train_loss << "  " << std::setw(15)
-                << h.validation_loss << "  " << std::setprecision(4) << std::setw(17)
-                << 100 * h.validation_accuracy << " %" << (e + 1 == trained.best_epoch ? "  best" : "") << "\n"
+                << h.validation_loss << "  " << std::setprecision(4) << std::setw(17) << 100 * h.validation_accuracy
+                << " %" << (e + 1 == trained.best_epoch ? "  best" : "") << "\n"
                 << std::defaultfloat;
     }
   }

@@ -153,7 +153,7 @@ TEST(ann, standardised_training_is_stored_as_the_papers_network_and_learns_an_il
              test = make_ill_conditioned(2000, 13);
   ann_training_options opt;
   opt.max_epochs = 10;
-  opt.balance_classes = false;  // the loss below is the plain cross-entropy
+  opt.balance_classes = false;   // the loss below is the plain cross-entropy
   ASSERT_TRUE(opt.standardise);  // the default
   const auto r = train_ann(train.x, train.y, val.x, val.y, opt);
 

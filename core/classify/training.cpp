@@ -236,8 +236,9 @@ ann_training_result fit_ann(model& m, const training_options& opt, const std::ve
   }
   Eigen::MatrixXf tx, vx;
   Eigen::VectorXf ty, vy;
-  to_matrix(ann_train, parts, m.off_feet, opt.transition_guard_s, gains, tx, ty);
-  to_matrix(all, validation, m.off_feet, opt.transition_guard_s, {}, vx, vy);
+  const off_feet_params light = opt.ann_leaves_out_light_samples ? m.off_feet : off_feet_params{.standing_load_n = 0};
+  to_matrix(ann_train, parts, light, opt.transition_guard_s, gains, tx, ty);
+  to_matrix(all, validation, light, opt.transition_guard_s, {}, vx, vy);
   auto ann_opt = opt.ann;
   ann_opt.seed = opt.seed;
   auto trained = train_ann(tx, ty, vx, vy, ann_opt);
@@ -300,7 +301,7 @@ void record_provenance(model& m, const training_options& opt, std::span<const re
 
 }  // namespace
 
-model train_model(std::span<const recording> recordings, const training_options& opt) {
+model train_model(std::span<const recording> recordings, const training_options& opt, ann_training_result* ann) {
   const factor_params cop_w_factors = opt.cop_w_factors.value_or(opt.factors);
   const std::vector<factored> all = factor_all(recordings, opt.factors, cop_w_factors);
   const auto split = split_recordings(recordings.size(), opt.test_fraction, opt.validation_fraction, opt.seed);
@@ -318,6 +319,7 @@ model train_model(std::span<const recording> recordings, const training_options&
   const double fs_hz = recordings.empty() ? 100.0 : recordings.front().header.fs_hz;
   choose_filters(m, opt, fs_hz, all, split.validation);
   record_provenance(m, opt, recordings, split, trained, all);
+  if (ann) *ann = trained;
   return m;
 }
 

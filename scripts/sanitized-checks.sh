@@ -24,8 +24,8 @@ source "$root/scripts/fuzz-configure.sh"
 programs=(core_base_tests core_wire_tests core_recording_tests core_daily_tests config_tests records_tests db_tests)
 targets=("${quick_fuzz_targets[@]}" "${server_fuzz_targets[@]}")
 extra=()
-# INSOLED_SANITIZE_SERVER=1: also the server's, the daemon's and the hub's programs (not in CI:
-# their Beast-heavy test sources are as much compile time again as the fuzz target `http`).
+# INSOLED_SANITIZE_SERVER=1: also the server's, the daemon's and the hub's programs (not in CI: their
+# Beast-heavy test sources are more compile on top of the `http` target's, RELIABILITY.md).
 if [ "${INSOLED_SANITIZE_SERVER:-0}" = 1 ]; then
   programs+=(http_tests daemon_tests hub_tests)
   extra=(insoled)

@@ -3,7 +3,7 @@
 #   1. the ordinary build (build/, what scripts/run.sh runs and the benchmarks measure) and the
 #      whole suite, ctest;
 #   2. scripts/sanitized-checks.sh: the parsers' and the store's tests under ASan + UBSan (clang,
-#      build-fuzz/) and a short run of each quick fuzz target, INSOLED_FUZZ_SECONDS per target
+#      build-fuzz/) and a short run of every fuzz target, INSOLED_FUZZ_SECONDS per target
 #      (default 10);
 #   3. scripts/tsan-checks.sh: the threaded parts under ThreadSanitizer (clang, build-tsan/).
 # With --sanitize, instead: the whole suite built with gcc under ASan + UBSan, warnings as errors,
@@ -29,7 +29,7 @@ start_s=$(date +%s)
 step "1/3 the ordinary build and the whole suite (build/)"
 "$root/scripts/build.sh"
 (cd "${INSOLED_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j"$(nproc)" --timeout 600)
-step "2/3 the parsers' and the store's tests under ASan + UBSan, each quick fuzz target (build-fuzz/)"
+step "2/3 the parsers' and the store's tests under ASan + UBSan, every fuzz target (build-fuzz/)"
 "$root/scripts/sanitized-checks.sh" "${INSOLED_FUZZ_SECONDS:-10}"
 step "3/3 the threaded parts under ThreadSanitizer (build-tsan/)"
 "$root/scripts/tsan-checks.sh"

@@ -15,6 +15,9 @@ void rest_of(const force_array& f, std::size_t k, double (&out)[4]) {
     if (o != k) out[j++] = f[o];
 }
 
+constexpr double fit_min_samples = 100;         // a fit is used after this many loaded samples (1 s at 100 Hz)
+constexpr std::size_t never_lifted = 1u << 30;  // since_lift_n_ before the first lift (and its ceiling)
+
 }  // namespace
 
 bool sensor_fault_guard::replaced(sensor_fault f) {
@@ -23,12 +26,17 @@ bool sensor_fault_guard::replaced(sensor_fault f) {
 }
 
 sensor_fault_guard::sensor_fault_guard(const force_array& full_scale_n, double fs_hz, bool substitute)
-    : detector_(full_scale_n, fs_hz), substitute_(substitute) {}
+    : detector_(full_scale_n, fs_hz),
+      substitute_(substitute),
+      hold_n_(static_cast<std::size_t>(std::lround(stepping_hold_s * fs_hz))),
+      standing_fit_min_n_(static_cast<std::size_t>(std::lround(standing_fit_min_s * fs_hz))),
+      smooth_alpha_(1 / (1 + erratic_smooth_s * fs_hz)),
+      since_lift_n_(never_lifted) {}
 
 double sensor_fault_guard::estimate(const fit& f, const double (&rest)[4]) const {
   double sum = 0;
   for (double r : rest) sum += r;
-  if (f.samples < 100) return 0.25 * sum;  // no fit yet (1 s of load)
+  if (f.samples < fit_min_samples) return 0.25 * sum;  // no fit yet
   // Solve (rr + ridge * trace/4 * I) w = rx by Gaussian elimination with partial pivoting.
   double a[4][5];
   double trace = 0;
@@ -78,28 +86,61 @@ bool sensor_fault_guard::apply(force_array& force_n) {
       if (replaced(faults[o])) return false;
     return true;
   };
-  // Learn the fits on the feet whose sensors are all sound.
+  // The regime: a foot lifted when its sensors (those sound on both feet) carry less than
+  // lift_share of the same sensors of the other foot, the other carrying a load.
+  {
+    double foot[2] = {0, 0};
+    for (std::size_t k = 0; k < sensors_per_foot; ++k) {
+      const std::size_t mirror = k + sensors_per_foot;
+      if (replaced(faults[k]) || replaced(faults[mirror])) continue;
+      foot[0] += force_n[k];
+      foot[1] += force_n[mirror];
+    }
+    const double hi = std::max(foot[0], foot[1]);
+    if (hi > loaded_rest_n && std::min(foot[0], foot[1]) < lift_share * hi)
+      since_lift_n_ = 0;
+    else if (since_lift_n_ < never_lifted)
+      ++since_lift_n_;
+  }
+  const int regime = since_lift_n_ < hold_n_ ? 1 : 0;  // 1 stepping, 0 standing
+  // Learn the regime's fits on the feet whose sensors are all sound (an erratic one included).
   const bool sound[2] = {foot_sound(0), foot_sound(sensors_per_foot)};
   for (std::size_t k = 0; k < sensor_count; ++k) {
     if (!sound[k / sensors_per_foot]) continue;
     double rest[4];
     rest_of(force_n, k, rest);
     if (rest[0] + rest[1] + rest[2] + rest[3] <= loaded_rest_n) continue;
-    auto& f = fits_[k];
+    auto& f = fits_[regime][k];
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) f.rr[i][j] = f.rr[i][j] * (1 - fit_decay) + rest[i] * rest[j];
       f.rx[i] = f.rx[i] * (1 - fit_decay) + rest[i] * force_n[k];
     }
     f.samples = std::min(f.samples + 1, 1e9);
   }
+  const auto& standing = fits_[0];
+  const auto standing_ready = [&](std::size_t m) {
+    return standing[m].samples >= static_cast<double>(standing_fit_min_n_);
+  };
   force_array out = force_n;
   for (std::size_t k = 0; k < sensor_count; ++k) {
-    if (!replaced(faults[k])) continue;
+    const bool erratic = faults[k] == sensor_fault::erratic;
+    if (!erratic) erratic_slow_n_[k] = 0;
+    if (!replaced(faults[k]) && !erratic) continue;
     const std::size_t mirror = (k + sensors_per_foot) % sensor_count;
-    const bool mirror_usable = sound[mirror / sensors_per_foot] || fits_[k].samples < 100;
+    // The regime's fits when the mirror's is ready, else the other regime's.
+    const bool use_standing = regime == 0 ? standing_ready(mirror) : fits_[1][mirror].samples < fit_min_samples;
+    const auto& fits = use_standing ? fits_[0] : fits_[1];
+    const bool mirror_usable = sound[mirror / sensors_per_foot] || fits[k].samples < fit_min_samples;
+    const std::size_t from = mirror_usable ? mirror : k;
     double rest[4];
     rest_of(force_n, k, rest);
-    out[k] = estimate(fits_[mirror_usable ? mirror : k], rest);
+    double x = estimate(fits[from], rest);
+    if (!use_standing && standing_ready(mirror)) x = std::max(x, stepping_floor * estimate(standing[from], rest));
+    if (erratic) {
+      erratic_slow_n_[k] += smooth_alpha_ * (force_n[k] - x - erratic_slow_n_[k]);
+      x = std::max(0.0, x + erratic_slow_n_[k]);
+    }
+    out[k] = x;
   }
   force_n = out;
   return changed;

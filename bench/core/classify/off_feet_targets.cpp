@@ -23,7 +23,9 @@
 //          before classification (the daemon's pipeline): detect = detection only (no change),
 //          fresh = substitution, a new guard per recording, kept = one guard per data set, its
 //          faults kept across recordings (the daemon, whose fault state survives a restart); each
-//          recording ending with a sensor faulty prints it
+//          recording ending with a sensor faulty prints it; per data set, the injected sensor's
+//          reading as the factors got it while its fault was declared, against its true reading
+//          (bias and mean |error| in standing and walking); with --dump, both per sample
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -57,6 +59,13 @@ double dump_from_s = -1, dump_to_s = -1;  // --dump FROM:TO: the per-foot sums, 
 // A reference label as its PROTOCOL.md code, -1 for none.
 int code_of(std::optional<core::state> s) { return s ? static_cast<int>(*s) : -1; }
 
+struct estimate_tally {  // the injected sensor's reading given to the factors against its true one
+  double n = 0, bias = 0, abs = 0, truth = 0;
+};
+const std::vector<double>* dump_truth = nullptr;  // --dump: the injected sensor's true readings, per sample
+std::size_t dump_sensor = 0;
+estimate_tally estimate_error[2];  // standing, walking
+
 struct tally {
   std::size_t walk = 0, walk_off = 0, walk_off_early = 0, walk_off_runs = 0;
   std::size_t off = 0, off_hit = 0, late = 0, late_hit = 0;
@@ -84,7 +93,10 @@ struct tally {
           l += s.force_n[k];
           r += s.force_n[5 + k];
         }
-        std::printf("    %.2f L %.1f R %.1f ref %d pred %d\n", s.t_s, l, r, ref, p);
+        std::printf("    %.2f L %.1f R %.1f ref %d pred %d", s.t_s, l, r, ref, p);
+        if (dump_truth && i < dump_truth->size())
+          std::printf(" injected sensor: true %.1f given %.1f", (*dump_truth)[i], s.force_n[dump_sensor]);
+        std::printf("\n");
       }
       if (ref == 1) {
         ++walk;
@@ -230,8 +242,11 @@ int main(int argc, char** argv) try {
     std::optional<core::sensor_fault_guard> guard;  // one per data set with --guard kept
     const auto run = [&](core::recording rec) {
       core::sensor_fault_injector inject(fault, 11);
+      std::vector<double> truth_n;  // the injected sensor's reading before the fault
+      truth_n.reserve(rec.samples.size());
       for (auto& s : rec.samples) {
         for (auto& x : s.force_n) x *= scale;
+        truth_n.push_back(fault.sensor < core::sensor_count ? s.force_n[fault.sensor] : 0.0);
         inject.apply(s.t_s, s.force_n);
       }
       if (guard_mode != "none") {
@@ -246,8 +261,20 @@ int main(int argc, char** argv) try {
         // Each sensor's first fault during the recording (a false alarm may clear before its end).
         std::array<core::sensor_fault, core::sensor_count> first_fault{};
         std::array<double, core::sensor_count> first_t_s{};
-        for (auto& s : rec.samples) {
+        for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+          auto& s = rec.samples[i];
           guard->apply(s.force_n);
+          if (fault.kind != core::injected_fault::none && guard->faults()[fault.sensor] != core::sensor_fault::none) {
+            const int ref = code_of(s.reference);
+            if (ref == 0 || ref == 1) {
+              auto& e = estimate_error[ref];
+              const double err_n = s.force_n[fault.sensor] - truth_n[i];
+              e.n += 1;
+              e.bias += err_n;
+              e.abs += std::abs(err_n);
+              e.truth += truth_n[i];
+            }
+          }
           for (std::size_t k = 0; k < core::sensor_count; ++k)
             if (first_fault[k] == core::sensor_fault::none && guard->faults()[k] != core::sensor_fault::none) {
               first_fault[k] = guard->faults()[k];
@@ -264,9 +291,12 @@ int main(int argc, char** argv) try {
                         std::string(core::fault_name(guard->faults()[k])).c_str());
         }
       }
+      dump_truth = fault.kind != core::injected_fault::none ? &truth_n : nullptr;
+      dump_sensor = fault.sensor;
       std::vector<std::size_t> released_at;
       const auto factors = core::compute_factors(rec, core::factors_of(m, method));
       t.add(rec, core::classify_recording(m, method, filtered, rec, factors, &released_at));
+      dump_truth = nullptr;
       t.samples += released_at.size();
       for (std::size_t i = 0; i < released_at.size(); ++i) {
         const std::size_t lag = released_at[i] - i - 1;
@@ -359,6 +389,15 @@ int main(int argc, char** argv) try {
         d.c_str(), t.recordings, t.walk, t.walk_off, pct(t.walk_off, t.walk), t.walk_off_early, t.walk_off_runs, t.off,
         pct(t.off_hit, t.off), t.late, pct(t.late_hit, t.late), pct(t.stand_ok, t.stand), t.stand_ok, t.stand,
         pct(t.walk_ok, t.walk), t.walk_ok, t.walk, usual_lag, t.held, pct(t.held, t.samples), t.longest_lag);
+    for (int r = 0; r < 2; ++r) {
+      auto& e = estimate_error[r];
+      if (e.n > 0)
+        std::printf(
+            "  %s, injected sensor while declared (%.0f samples): true mean %.2f N, bias %+.2f N, mean |error| %.2f "
+            "N\n",
+            r == 0 ? "standing" : "walking", e.n, e.truth / e.n, e.bias / e.n, e.abs / e.n);
+      e = {};
+    }
     std::fflush(stdout);
   }
   return 0;

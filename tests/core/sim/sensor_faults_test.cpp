@@ -4,6 +4,7 @@
 // (core/signal/sensor_fault_guard.hpp) that fills a faulty reading in, and a restored fault.
 #include "core/signal/sensor_faults.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -162,6 +163,79 @@ TEST(sensor_fault_guard, a_dead_heel_is_filled_in_from_the_rest_of_its_foot_and_
       EXPECT_EQ(faulty_mask(guard.faults()), 0);
     }
   }
+}
+
+// A dead heel in the stands between walks: the guard's standing fit (learnt on the other foot's
+// heel while no foot is lifted) gives it a good part of the load it carries at rest. (The one fit
+// of the first guard, learnt mostly on walking, in which the heel is loaded while the forefoot is
+// not, read 5.0 N of a 13.2 N standing heel over the healthy test cohort of docs/classifiers.md;
+// for this wearer it reads about 60 %: the four weights carry over from the other foot only as far
+// as both feet share the rest of their load alike.)
+TEST(sensor_fault_guard, a_dead_heel_reads_its_standing_load_in_the_stands_between_walks) {
+  const auto w = make_cohort(sim_group::healthy, 1, 9).front();
+  sensor_fault_guard guard(full_scale(), 100);  // one guard over the trials: the fault kept
+  double true_n = 0, given_n = 0;
+  std::size_t standing = 0;
+  for (int trial = 1; trial <= 6; ++trial) {
+    auto sim = make_trial_simulator(w, trial, 9, clean_insole(), {});
+    guard.reset();
+    std::size_t stand_n = 0;  // samples into the stand
+    while (!sim.done()) {
+      const auto& s = sim.next();
+      auto forces = s.force_n;
+      forces[4] = 0;
+      guard.apply(forces);
+      stand_n = s.state == 0 ? stand_n + 1 : 0;
+      if (guard.faults()[4] == sensor_fault::dead && stand_n > 100) {  // a second into the stand
+        true_n += s.force_n[4];
+        given_n += forces[4];
+        ++standing;
+      }
+    }
+  }
+  ASSERT_GT(standing, 1000u) << "the dead heel was declared in the first walks";
+  ASSERT_GT(true_n / static_cast<double>(standing), 5.0) << "a standing heel carries a load";
+  EXPECT_GT(given_n / true_n, 0.5);
+  EXPECT_LT(given_n / true_n, 1.3);
+}
+
+// An erratic sensor keeps its own level and loses its noise: 2 N of noise on the left cuboid, once
+// declared, reads its true load closely (its slow part its own reading, its fast part the estimate),
+// and the other sensors are left as read.
+TEST(sensor_fault_guard, an_erratic_sensor_keeps_its_level_and_loses_its_noise) {
+  auto sim = forty_metre_walk();
+  sensor_fault_guard guard(full_scale(), 100);
+  sensor_fault_injection f;
+  f.kind = injected_fault::noisy;
+  f.sensor = 3;
+  f.noise_sd_n = 2;
+  sensor_fault_injector inject(f, 3);
+  // Roughness: the mean |second difference| per sample (the detector's measure of noise).
+  double true_sum = 0, given_sum = 0, true_rough = 0, noisy_rough = 0, given_rough = 0;
+  double t1 = 0, t2 = 0, n1 = 0, n2 = 0, g1 = 0, g2 = 0;  // the last two samples of each
+  std::size_t declared = 0, others_changed = 0;
+  while (!sim.done()) {
+    const auto& s = sim.next();
+    auto forces = s.force_n;
+    inject.apply(s.t_s, forces);
+    const auto read = forces;
+    guard.apply(forces);
+    for (std::size_t k = 0; k < sensor_count; ++k) others_changed += k != 3 && forces[k] != read[k];
+    if (guard.faults()[3] == sensor_fault::erratic && s.state == 1) {
+      if (++declared > 2) {
+        true_rough += std::abs(s.force_n[3] - 2 * t1 + t2);
+        noisy_rough += std::abs(read[3] - 2 * n1 + n2);
+        given_rough += std::abs(forces[3] - 2 * g1 + g2);
+      }
+      true_sum += s.force_n[3];
+      given_sum += forces[3];
+    }
+    t2 = t1, t1 = s.force_n[3], n2 = n1, n1 = read[3], g2 = g1, g1 = forces[3];
+  }
+  ASSERT_GT(declared, 1000u) << "declared erratic within the walk";
+  EXPECT_EQ(others_changed, 0u);
+  EXPECT_NEAR(given_sum / true_sum, 1.0, 0.1) << "its level is its own";
+  EXPECT_LT(given_rough, 0.5 * noisy_rough) << "its noise is mostly gone";
 }
 
 // A restored fault holds until the strides show the sensor sound for most of a window again.

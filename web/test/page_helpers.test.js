@@ -2,7 +2,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { parseRoute, wearerLink } from '../src/lib/route.js';
 import { dispositionName, rangeProblem } from '../src/lib/download.js';
-import { flatStatus, mergeStatus } from '../src/lib/status.js';
+import { flatStatus, lagText, mergeStatus } from '../src/lib/status.js';
 
 test('routes', () => {
   assert.deepEqual(parseRoute('#/w/abc%2F1/live'), { view: 'live', wearer: 'abc/1' });
@@ -22,7 +22,7 @@ test('download names and date ranges', () => {
 });
 
 test('status from REST and stream merge, the stream winning', () => {
-  const rest = { link: { state: 'up', source: 'simulator', counters: { lost_samples: 3 } }, current: { state: 'standing', probability: 0.9, t_s: 5 }, method: 'ann', lag_s: 0.69 };
+  const rest = { link: { state: 'up', source: 'simulator', counters: { lost_samples: 3 } }, current: { state: 'standing', probability: 0.9, t_s: 5 }, method: 'ann', lag_s: 0.69, max_lag_s: 2.79 };
   const s = flatStatus(rest);
   assert.equal(s.link_up, true);
   assert.equal(s.lost_samples, 3);
@@ -33,5 +33,14 @@ test('status from REST and stream merge, the stream winning', () => {
   assert.equal(m.link_up, false);
   assert.equal(m.lost_samples, 5);
   assert.equal(m.method, 'ann');
+  assert.equal(m.max_lag_s, 2.79, 'the stream has no max_lag_s: the REST answer\'s stays');
   assert.equal(flatStatus(null), null);
+});
+
+test('the lag reads as the usual one, with the longest when the step veto can hold a pause', () => {
+  const s = (x) => (x === null ? '–' : `${x.toFixed(2)} s`);
+  assert.equal(lagText({ lag_s: 0.69, max_lag_s: 2.79 }, s), '0.69 s, up to 2.79 s at a pause');
+  assert.equal(lagText({ lag_s: 0.69, max_lag_s: 0.69 }, s), '0.69 s');
+  assert.equal(lagText({ lag_s: 0.69, max_lag_s: null }, s), '0.69 s');
+  assert.equal(lagText({ lag_s: null, max_lag_s: null }, s), '–');
 });

@@ -3,7 +3,7 @@
 
 const num = (x) => (typeof x === 'number' && Number.isFinite(x) ? x : null);
 
-// REST (docs/api.md): {link: {state, source, counters: {...}}, method, lag_s, current: {state,
+// REST (docs/api.md): {link: {state, source, counters: {...}}, method, lag_s, max_lag_s, current: {state,
 // probability, t_s}, episode_in_progress, uptime_s, version}. Stream: {type: "status", link:
 // "up"|"down"|"connecting"|"stopped", counters, state, last_sample_t_s, lag_s}.
 export function flatStatus(s) {
@@ -27,10 +27,20 @@ export function flatStatus(s) {
     probability: num(current.probability),
     method: s.method ?? null,
     lag_s: num(s.lag_s),
+    max_lag_s: num(s.max_lag_s),
     episode: s.episode_in_progress ?? null,
     uptime_s: num(s.uptime_s),
     version: s.version ?? null,
   };
+}
+
+// How far the live state lags the insole, for reading: the usual lag, and the longest (the step
+// veto holding a short pause between two walks, docs/api.md) when it is longer. `seconds`
+// formats a number of seconds.
+export function lagText(st, seconds) {
+  if (!st || st.lag_s === null || st.lag_s === undefined) return seconds(null);
+  const usual = seconds(st.lag_s);
+  return st.max_lag_s > st.lag_s ? `${usual}, up to ${seconds(st.max_lag_s)} at a pause` : usual;
 }
 
 // The newer of the REST answer and the stream's message, field by field (the stream wins where it

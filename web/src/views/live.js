@@ -10,7 +10,7 @@ import { ErrorNote, ZoneNote } from '../ui/common.js';
 import { live_model, STRIP_S } from '../lib/live_model.js';
 import { live_stream } from '../ui/stream.js';
 import { insole_painter, FULL_SCALE_N } from '../ui/insoles.js';
-import { mergeStatus } from '../lib/status.js';
+import { lagText, mergeStatus } from '../lib/status.js';
 import { SENSOR_NAMES } from '../lib/geometry.js';
 import * as fmt from '../lib/format.js';
 import { localTime } from '../lib/time.js';
@@ -119,7 +119,7 @@ export function LiveView({ wearer }) {
         </div>
         <dl class="figures">
           <div class="figure"><dt>Method</dt><dd id="live-method">${fmt.methodLabel(st.method)}</dd></div>
-          <div class="figure"><dt>Lags the insole by</dt><dd id="live-lag">${fmt.seconds(st.lag_s)}</dd></div>
+          <div class="figure"><dt>Lags the insole by</dt><dd id="live-lag">${lagText(st, fmt.seconds)}</dd></div>
         </dl>
         <h2>Link</h2>
         <dl class="figures" id="link-health">

@@ -2,6 +2,7 @@
 // Builds classified-sample streams for tests: runs of a state at 100 Hz, walking with a regular
 // gait (each foot: swing below GRF_TH, then stance), holes.
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -30,9 +31,9 @@ class episode_stream {
       s.gap_before = gap_next_;
       gap_next_ = false;
       s.grf_th_l_n = s.grf_th_r_n = grf_th_n;
-      const double phase_l = walk_t_s_ - static_cast<long>(walk_t_s_);
+      const double phase_l = walk_t_s_ - std::trunc(walk_t_s_);
       double phase_r = phase_l + 0.5;
-      phase_r -= static_cast<long>(phase_r);
+      phase_r -= std::trunc(phase_r);
       const bool walking = st == core::state::walking;
       s.grf_l_n = walking && phase_l < swing_s ? 5 : 60;
       s.grf_r_n = walking && phase_r < swing_s ? 5 : 60;

@@ -31,6 +31,10 @@ struct adam_state {
 
 float clamp_logit(float z) { return std::clamp(z, -30.0f, 30.0f); }
 
+// The cross-entropy of one sample whose clamped logit is `zz`:
+// -log sigmoid(zz) = log(1 + e^-zz) when walking, -log(1 - sigmoid(zz)) = log(1 + e^zz) when not.
+float cross_entropy(float zz, bool walking) { return walking ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)); }
+
 // Weighted cross-entropy of `x` (already in training coordinates) under `p`, in chunks, and the
 // mean of the two per-state accuracies (walking iff z >= 0; a state without samples is left out).
 struct scored {
@@ -51,8 +55,7 @@ scored score_of(const params& p, const matrix& x, const vector& y, float w0, flo
       const float yk = y[c + k];
       const bool walking = yk > 0.5f;
       const float w = walking ? w1 : w0;
-      // -log sigmoid(z) = log(1 + e^-z); -log(1 - sigmoid(z)) = log(1 + e^z)
-      total += w * (walking ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
+      total += w * cross_entropy(zz, walking);
       weight += w;
       count[walking] += 1;
       right[walking] += (z[k] >= 0) == walking;
@@ -107,11 +110,10 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
     }
   }
   const vector inv = spread.cwiseInverse();
-  const matrix x =
-      opt.standardise ? matrix(inv.asDiagonal() * (train_x.colwise() - shift)) : matrix(inv.asDiagonal() * train_x);
-  const matrix vx = val_x.cols() == 0 ? matrix()
-                    : opt.standardise ? matrix(inv.asDiagonal() * (val_x.colwise() - shift))
-                                      : matrix(inv.asDiagonal() * val_x);
+  // Into training coordinates (without `standardise` the shift is 0, and x - 0 is x exactly).
+  const auto to_training = [&](const matrix& raw) { return matrix(inv.asDiagonal() * (raw.colwise() - shift)); };
+  const matrix x = to_training(train_x);
+  const matrix vx = val_x.cols() ? to_training(val_x) : matrix();
 
   const double n_walk = train_y.sum();
   const double n_all = static_cast<double>(train_y.size());
@@ -174,7 +176,7 @@ ann_training_result train_ann(const matrix& train_x, const vector& train_y, cons
           const float zz = clamp_logit(z[k]);
           const float prob = 1.0f / (1.0f + std::exp(-zz));
           dz[k] = wb[k] * (prob - yb[k]) / wsum;
-          epoch_loss += wb[k] * (yb[k] > 0.5f ? std::log1p(std::exp(-zz)) : std::log1p(std::exp(zz)));
+          epoch_loss += wb[k] * cross_entropy(zz, yb[k] > 0.5f);
         }
         epoch_weight += wsum;
         vector g_w2 = h * dz.transpose();

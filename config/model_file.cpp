@@ -145,6 +145,7 @@ json augmentation_json(const std::optional<core::ann_augmentation_record>& a) {
           {"sensor_gain_spread", a->forces.sensor_gain_spread},
           {"offset_max_n", a->forces.offset_max_n},
           {"dead_sensor_chance", a->forces.dead_sensor_chance},
+          {"stuck_sensor_chance", a->forces.stuck_sensor_chance},
           {"noise_sd_n", a->forces.noise_sd_n},
           {"share", a->share},
           {"adds", a->adds}};
@@ -160,6 +161,8 @@ std::optional<core::ann_augmentation_record> augmentation_from(const json& j, co
   r.forces.sensor_gain_spread = number(field(a, aw, "sensor_gain_spread"), path_of(aw, "sensor_gain_spread"));
   r.forces.offset_max_n = number(field(a, aw, "offset_max_n"), path_of(aw, "offset_max_n"));
   r.forces.dead_sensor_chance = number(field(a, aw, "dead_sensor_chance"), path_of(aw, "dead_sensor_chance"));
+  if (a.contains("stuck_sensor_chance"))  // absent in files from before it existed: off
+    r.forces.stuck_sensor_chance = number(a["stuck_sensor_chance"], path_of(aw, "stuck_sensor_chance"));
   r.forces.noise_sd_n = number(field(a, aw, "noise_sd_n"), path_of(aw, "noise_sd_n"));
   r.share = number(field(a, aw, "share"), path_of(aw, "share"));
   if (a.contains("adds")) {  // absent: the copies replaced their recordings

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/base/seeded_rng.hpp"
 
@@ -14,11 +15,23 @@ recording augment_forces(const recording& rec, const force_augmentation& aug, st
   std::array<double, sensor_count> gain, offset_n;
   for (auto& g : gain) g = std::exp(std::log1p(aug.sensor_gain_spread) * gen.uniform(-1.0, 1.0));
   for (auto& o : offset_n) o = aug.offset_max_n * gen.uniform();
-  std::array<bool, sensor_count> dead{};
+  // Per foot: one draw decides its fault (dead below dead_sensor_chance, stuck in the next
+  // stuck_sensor_chance), one its sensor; the stuck level's draw only where stuck is on, so that
+  // settings without it draw as they did before it existed.
+  std::array<std::optional<double>, sensor_count> held_n{};  // dead: 0; stuck: the level
   for (std::size_t foot = 0; foot < 2; ++foot) {
-    const bool fails = gen.chance(aug.dead_sensor_chance);
-    const std::size_t k = static_cast<std::size_t>(gen.next_u64() % sensors_per_foot);
-    if (fails) dead[foot * sensors_per_foot + k] = true;
+    const double u = gen.uniform();
+    const std::size_t k = foot * sensors_per_foot + static_cast<std::size_t>(gen.next_u64() % sensors_per_foot);
+    if (u < aug.dead_sensor_chance) {
+      held_n[k] = 0.0;
+    } else if (aug.stuck_sensor_chance > 0) {
+      const double level = gen.uniform(0.0, 2.0);
+      if (u < aug.dead_sensor_chance + aug.stuck_sensor_chance) {
+        double peak_n = 0;
+        for (const auto& s : rec.samples) peak_n = std::max(peak_n, s.force_n[k]);
+        held_n[k] = level * peak_n * gain[k];
+      }
+    }
   }
   seeded_rng noise = gen.fork();
 
@@ -29,7 +42,7 @@ recording augment_forces(const recording& rec, const force_augmentation& aug, st
       double f = s.force_n[i];
       if (aug.noise_sd_n > 0 && f > 0) f = std::max(0.0, f + noise.normal(0.0, aug.noise_sd_n));
       f = f * gain[i] + offset_n[i];
-      s.force_n[i] = dead[i] ? 0.0 : f;
+      s.force_n[i] = held_n[i] ? *held_n[i] : f;
     }
   return out;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Force-level augmentation of training recordings: a seeded copy of a recording as another
 // insole of the same kind would have measured it. FSRs differ from sensor to sensor in gain,
-// carry a preload where the shoe presses on them, fail (a dead sensor reads 0) and are noisy;
+// carry a preload where the shoe presses on them, fail (a dead sensor reads 0, a stuck one holds
+// one value) and are noisy;
 // an ANN that has only seen one simulated insole keys on details of it that a real one breaks
 // (a +1 N preload per sensor defines the swing foot's COP and turned real walking into standing).
 // The factors of the copy are computed from its forces as from any recording, so every factor
@@ -21,11 +22,17 @@ struct force_augmentation {
   double offset_max_n = 0;
   // Per foot, the chance that one of its five sensors (drawn uniformly) reads 0 throughout.
   double dead_sensor_chance = 0;
+  // Per foot, the chance that one of its sensors holds one value throughout instead: a level drawn
+  // uniformly from [0, 2] x that sensor's largest reading in the recording (a stuck cell reads
+  // anything up to twice its usual peak). A foot gets at most one fault: dead with
+  // dead_sensor_chance, else stuck with this; the two together at most 1.
+  double stuck_sensor_chance = 0;
   // Gaussian noise of this SD in N on every reading above 0, the result clipped at 0. 0 = off.
   double noise_sd_n = 0;
 
   bool enabled() const {
-    return sensor_gain_spread > 0 || offset_max_n > 0 || dead_sensor_chance > 0 || noise_sd_n > 0;
+    return sensor_gain_spread > 0 || offset_max_n > 0 || dead_sensor_chance > 0 || stuck_sensor_chance > 0 ||
+           noise_sd_n > 0;
   }
   bool operator==(const force_augmentation&) const = default;
 };

@@ -25,7 +25,7 @@ struct train_args {
   std::optional<double> cop_w_lowpass_hz;  // unset: the COP_W threshold reads opt.factors
   bool no_class_balance = false;           // --no-class-balance: opt.ann.balance_classes off
   bool constant_rate = false;              // --ann-constant-rate: opt.ann.halve_learning_rate off
-  std::string stop_on = "loss";            // --ann-stop-on
+  std::string stop_on = "loss";            // --ann-stop-on (a string: CLI11's enum mapping words its refusal badly)
   bool history = false;                    // --ann-history: print each epoch
   bool paper_scaling = false;              // --ann-paper-scaling: opt.ann.standardise off
   bool keep_light = false;                 // --ann-keep-light-samples
@@ -39,6 +39,11 @@ int run_train(train_args& a) {
   if (a.keep_light) a.opt.ann_leaves_out_light_samples = false;
   a.opt.ann.stop = a.stop_on == "accuracy" ? core::ann_training_options::stop_on::accuracy
                                            : core::ann_training_options::stop_on::loss;
+  const auto& aug = a.opt.ann_force_augmentation;
+  if (aug.dead_sensor_chance + aug.stuck_sensor_chance > 1)
+    throw std::runtime_error(
+        "--aug-dead-sensor-chance and --aug-stuck-sensor-chance add up to more than 1 (a foot "
+        "gets at most one fault)");
   const auto recs = read_recording_inputs(a.inputs);
   std::size_t standing = 0, walking = 0;
   for (const auto& r : recs)
@@ -133,6 +138,10 @@ void add_train_command(CLI::App& app, command_registry& out) {
              0.0, 100.0);
   add_ranged(sub, "--aug-dead-sensor-chance", aug.dead_sensor_chance,
              "... per foot, the chance that one sensor reads 0; 0 = off", 0.0, 1.0);
+  add_ranged(sub, "--aug-stuck-sensor-chance", aug.stuck_sensor_chance,
+             "... per foot, the chance that one sensor holds a level in [0, 2] x its peak instead (a foot gets at "
+             "most one fault; with --aug-dead-sensor-chance at most 1); 0 = off",
+             0.0, 1.0);
   add_ranged(sub, "--aug-noise-n", aug.noise_sd_n, "... Gaussian noise of this SD in N on loaded sensors; 0 = off", 0.0,
              100.0);
   add_ranged(sub, "--transition-guard-s", args->opt.transition_guard_s,

@@ -208,6 +208,7 @@ TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
   a.forces.sensor_gain_spread = 0.5;
   a.forces.offset_max_n = 1.25;
   a.forces.dead_sensor_chance = 0.1;
+  a.forces.stuck_sensor_chance = 0.2;
   a.forces.noise_sd_n = 0.3;
   a.share = 0.5;
   a.adds = true;
@@ -219,6 +220,13 @@ TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
   auto j = nlohmann::json::parse(config::model_to_json(m));
   ASSERT_EQ(j["provenance"].erase("ann_augmentation"), 1u);
   EXPECT_FALSE(config::parse_model(j.dump(), "m.json").provenance.ann_augmentation.has_value());
+  // Files from before stuck sensors were an augmentation: none stuck.
+  j = nlohmann::json::parse(config::model_to_json(m));
+  ASSERT_EQ(j["provenance"]["ann_augmentation"].erase("stuck_sensor_chance"), 1u);
+  EXPECT_EQ(config::parse_model(j.dump(), "m.json").provenance.ann_augmentation->forces.stuck_sensor_chance, 0);
+  j["provenance"]["ann_augmentation"]["stuck_sensor_chance"] = "high";
+  EXPECT_EQ(message_of(j.dump()),
+            "m.json: provenance.ann_augmentation.stuck_sensor_chance: expected a number, got string");
   j["provenance"]["ann_augmentation"] = {{"share", 0.5}};
   EXPECT_EQ(message_of(j.dump()), "m.json: provenance.ann_augmentation.grf_gain_spread: missing");
 }

@@ -105,6 +105,70 @@ TEST(force_augmentation, a_dead_sensor_reads_zero_throughout_one_per_foot) {
   }
 }
 
+TEST(force_augmentation, a_stuck_sensor_holds_one_level_up_to_twice_its_peak_one_fault_per_foot) {
+  const auto rec = gait();
+  force_augmentation aug;
+  aug.stuck_sensor_chance = 1;
+  std::size_t above_peak = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto out = augment_forces(rec, aug, seed);
+    for (std::size_t foot = 0; foot < 2; ++foot) {
+      std::size_t stuck = 0;
+      for (std::size_t k = foot * sensors_per_foot; k < (foot + 1) * sensors_per_foot; ++k) {
+        double peak_n = 0;
+        bool constant = true, unchanged = true;
+        for (std::size_t i = 0; i < rec.samples.size(); ++i) {
+          peak_n = std::max(peak_n, rec.samples[i].force_n[k]);
+          constant = constant && out.samples[i].force_n[k] == out.samples[0].force_n[k];
+          unchanged = unchanged && out.samples[i].force_n[k] == rec.samples[i].force_n[k];
+        }
+        ASSERT_TRUE(constant || unchanged) << seed << " " << k;
+        if (!constant) continue;
+        ++stuck;
+        EXPECT_GE(out.samples[0].force_n[k], 0);
+        EXPECT_LE(out.samples[0].force_n[k], 2 * peak_n);
+        above_peak += out.samples[0].force_n[k] > peak_n;
+      }
+      EXPECT_EQ(stuck, 1u) << "seed " << seed << " foot " << foot;
+    }
+  }
+  EXPECT_GT(above_peak, 5u);  // 40 levels drawn from [0, 2] x the peak
+  EXPECT_LT(above_peak, 35u);
+}
+
+TEST(force_augmentation, dead_and_stuck_share_a_foots_one_fault_and_stuck_off_draws_as_before) {
+  const auto rec = gait();
+  force_augmentation both;
+  both.dead_sensor_chance = 0.5;
+  both.stuck_sensor_chance = 0.5;
+  std::size_t dead = 0, stuck = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto out = augment_forces(rec, both, seed);
+    for (std::size_t foot = 0; foot < 2; ++foot) {
+      std::size_t faults = 0;
+      for (std::size_t k = foot * sensors_per_foot; k < (foot + 1) * sensors_per_foot; ++k) {
+        bool constant = true;
+        for (const auto& s : out.samples) constant = constant && s.force_n[k] == out.samples[0].force_n[k];
+        if (!constant) continue;
+        ++faults;
+        (out.samples[0].force_n[k] == 0 ? dead : stuck) += 1;
+      }
+      EXPECT_EQ(faults, 1u) << "seed " << seed << " foot " << foot;
+    }
+  }
+  EXPECT_GT(dead, 5u);
+  EXPECT_GT(stuck, 5u);
+  // Stuck off: the same copy as before the option existed (the draws of the other parts unmoved).
+  force_augmentation dead_only;
+  dead_only.dead_sensor_chance = 0.5;
+  dead_only.noise_sd_n = 0.5;
+  dead_only.sensor_gain_spread = 0.3;
+  force_augmentation with_zero_stuck = dead_only;
+  with_zero_stuck.stuck_sensor_chance = 0;
+  const auto a = augment_forces(rec, dead_only, 7), b = augment_forces(rec, with_zero_stuck, 7);
+  for (std::size_t i = 0; i < rec.samples.size(); ++i) ASSERT_EQ(a.samples[i].force_n, b.samples[i].force_n) << i;
+}
+
 TEST(force_augmentation, noise_touches_loaded_sensors_only_and_stays_non_negative) {
   auto rec = gait();
   for (std::size_t i = 0; i < rec.samples.size(); i += 7) rec.samples[i].force_n[3] = 0;  // unloaded readings

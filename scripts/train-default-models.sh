@@ -8,9 +8,17 @@
 # on every folder of ../shared/data/real/ (and, where a folder mixes groups, on each group's
 # recordings apart) in the model files. The generated cohorts go to a scratch folder and are not
 # kept. Takes about a minute.
-#   usage: scripts/train-default-models.sh
+#   usage: scripts/train-default-models.sh [--out DIR] [EXTRA TRAIN OPTIONS...]
+# --out DIR writes the two models there instead of models/; the extra options are added to
+# train_opts below (a variant to measure, e.g. with scripts/classifier-targets.py --models DIR).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+out_dir="$root/models"
+if [ "${1:-}" = --out ]; then
+  out_dir="$(mkdir -p "$2" && cd "$2" && pwd)"
+  shift 2
+fi
+extra_opts=("$@")
 insoled="${INSOLED_BUILD_DIR:-$root/build}/server/insoled"
 [ -x "$insoled" ] || "$root/scripts/build.sh"
 real="$root/../shared/data/real"
@@ -62,9 +70,9 @@ for group in healthy patient; do
   sim "$group" "$subjects" 3 $((base + 6)) noisy "$scratch/$group/turns_noisy" "${turns[@]}"
   sim "$group" 8 5 $((base + 3)) clean "$scratch/$group/fresh_clean"
   sim "$group" 8 5 $((base + 4)) noisy "$scratch/$group/fresh_noisy"
-  model="$root/models/$group.json"
+  model="$out_dir/$group.json"
   echo "== $group"
-  "$insoled" train --out "$model" "${train_opts[@]}" "$scratch/$group/clean" "$scratch/$group/noisy" \
+  "$insoled" train --out "$model" "${train_opts[@]}" ${extra_opts[@]+"${extra_opts[@]}"} "$scratch/$group/clean" "$scratch/$group/noisy" \
     "$scratch/$group/turns_clean" "$scratch/$group/turns_noisy"
   # The held-out test recordings of each insole apart (the paper's rig is the clean one), and of
   # those the straight trials alone (the paper's protocol: stand, walk 5 m, stop, stand).
@@ -120,4 +128,4 @@ PY
     done
   done
 done
-echo "models written to $root/models/"
+echo "models written to $out_dir/"

@@ -378,6 +378,7 @@ int main(int argc, char** argv) try {
       } else {
         files.push_back(d);
       }
+      std::sort(files.begin(), files.end());  // one order everywhere (--guard kept carries faults across them)
       for (const auto& f : files) {
         run(core::read_recording(f));
       }

@@ -2,6 +2,7 @@
 // The interface every standing/walking classifier implements (METHOD.md section 3): streaming,
 // one sample of factors in, one decision out.
 
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -14,9 +15,10 @@ namespace insoled::core {
 struct classification {
   core::state state = core::state::standing;
   double walking_probability = 0;  // in [0, 1]; threshold methods give 0 or 1
-  // The off-feet rule's step detector (core/classify/off_feet.hpp) found a step at this sample;
-  // set by the classifiers of make_classifier.hpp, read by the post-filter's step veto.
-  bool step = false;
+  // The feet on which the off-feet rule's step detector (core/classify/off_feet.hpp) found a step
+  // at this sample (step_left | step_right; 0: none); set by the classifiers of
+  // make_classifier.hpp, read by the post-filter's step veto.
+  std::uint8_t step = 0;
 };
 
 // Not thread-safe; one instance per stream.

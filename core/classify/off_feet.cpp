@@ -79,7 +79,7 @@ void off_feet_detector::restore(const off_feet_learnt& l) {
 }
 
 bool off_feet_detector::push(double left_n, double right_n, bool method_walking) {
-  stepped_ = false;
+  stepped_ = 0;
   if (p_.standing_load_n <= 0) return false;
   const double grf_n = left_n + right_n;
   if (fill_ == ring_.size())
@@ -93,9 +93,10 @@ bool off_feet_detector::push(double left_n, double right_n, bool method_walking)
     sum_ = 0;
     for (std::size_t k = 0; k < fill_; ++k) sum_ += ring_[k];
   }
-  bool stepped = false;
+  std::uint8_t stepped = 0;
   if (p_.stepping_hold_n > 0) {
     const double foot_n[2] = {left_n, right_n};
+    constexpr std::uint8_t foot_bit[2] = {step_left, step_right};
     const double low_n = off_feet_params::step_low_share * reference_n_;
     const double high_n = off_feet_params::step_high_share * reference_n_;
     // Both events happen with the other foot bearing weight (single support), which feet
@@ -106,14 +107,14 @@ bool off_feet_detector::push(double left_n, double right_n, bool method_walking)
       if (foot_n[f] < low_n) {
         // A foot-off: a weight-bearing foot lifted while the other one carries the weight (not
         // both feet unloading together, as in sitting down).
-        if (held_n_[f] >= off_feet_params::step_min_hold_n && loaded_[f] && other_bears) stepped = true;
+        if (held_n_[f] >= off_feet_params::step_min_hold_n && loaded_[f] && other_bears) stepped |= foot_bit[f];
         if (loaded_[f]) held_n_[f] = 0;
         armed_[f] = true;
         loaded_[f] = false;
         ++held_n_[f];
       } else if (foot_n[f] > high_n) {
         // A heel strike: loading after a swing.
-        if (held_n_[f] >= off_feet_params::step_min_hold_n && armed_[f] && other_bears) stepped = true;
+        if (held_n_[f] >= off_feet_params::step_min_hold_n && armed_[f] && other_bears) stepped |= foot_bit[f];
         if (armed_[f]) held_n_[f] = 0;
         armed_[f] = false;
         loaded_[f] = true;
@@ -129,7 +130,7 @@ bool off_feet_detector::push(double left_n, double right_n, bool method_walking)
   if (p_.learn_blocks > 0) {
     block_sum_ += grf_n;
     block_walking_n_ += method_walking;
-    block_stepped_ = block_stepped_ || stepped;
+    block_stepped_ = block_stepped_ || stepped != 0;
     if (++block_n_ == ring_.size()) end_block();
   }
   last_off_ = off;

@@ -6,9 +6,13 @@
 // strike), so that a walk on an insole that reads low never becomes off feet.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace insoled::core {
+
+// The bits of a step mask (off_feet_detector::stepped, classification::step).
+inline constexpr std::uint8_t step_left = 1, step_right = 2;
 
 struct off_feet_params {
   // The typical standing load of the training cohort: the median GRF (all ten forces) of
@@ -86,9 +90,9 @@ class off_feet_detector {
   // The stepping hold restarts too, unless the last sample was off feet (a gap while seated).
   void reset();
   double reference_load_n() const { return reference_n_; }
-  // Whether the last push() found a step (a heel strike or a foot-off in single support; never
-  // with stepping_hold_n 0).
-  bool stepped() const { return stepped_; }
+  // The feet on which the last push() found a step (a heel strike or a foot-off in single
+  // support; step_left | step_right, 0: none; always 0 with stepping_hold_n 0).
+  std::uint8_t stepped() const { return stepped_; }
 
   off_feet_learnt learnt() const;
   // Replaces what was learnt (the last learn_blocks of `l`) and recomputes the reference.
@@ -110,7 +114,7 @@ class off_feet_detector {
   std::size_t held_n_[2] = {0, 0};   // samples since the foot last changed between the two
   std::size_t quiet_n_ = 0;
   bool last_off_ = false;
-  bool stepped_ = false;
+  std::uint8_t stepped_ = 0;
   // Learning: the block being filled, and the means of the last on-feet blocks (a ring).
   std::size_t block_n_ = 0, block_walking_n_ = 0;
   bool block_stepped_ = false;

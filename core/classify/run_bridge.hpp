@@ -36,6 +36,7 @@
 // Not thread-safe; one instance per stream. The decisions are released in input order.
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <optional>
 
@@ -55,9 +56,9 @@ class run_bridge {
         advance_(advance_samples),
         veto_(veto_samples, confirm_) {}
 
-  // Takes the decision of the next sample; `step`: the off-feet rule's step detector fired at it
-  // (classification::step; only the step veto reads it).
-  void push(state s, bool step = false) {
+  // Takes the decision of the next sample; `step`: the feet the off-feet rule's step detector
+  // found a step on at it (classification::step; only the step veto reads it).
+  void push(state s, std::uint8_t step = 0) {
     pending_.push_back({s, step});
     fill();
     pump();
@@ -89,7 +90,7 @@ class run_bridge {
  private:
   struct decision {
     state s;
-    bool step;
+    std::uint8_t step;
   };
   bool bridge_ready() const { return !pending_.empty() && (finishing_ || pending_.size() >= bridge_ + confirm_); }
   decision pop_bridged();

@@ -3,7 +3,9 @@
 #include "core/classify/step_veto.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,15 +28,18 @@ constexpr auto O = state::off_feet;
 
 struct input {
   std::vector<state> states;
-  std::vector<bool> steps;
+  std::vector<std::uint8_t> steps;  // the feet stepping at each sample (step_left | step_right)
 };
 
-// Runs of {state, length}; a step at every index in `step_at`.
-input make(std::initializer_list<std::pair<state, std::size_t>> runs, std::initializer_list<std::size_t> step_at = {}) {
+// Runs of {state, length}; a step at every index in `step_at`, of the feet in turn (left first),
+// or all of `one_foot` when it is given.
+input make(std::initializer_list<std::pair<state, std::size_t>> runs, std::initializer_list<std::size_t> step_at = {},
+           std::uint8_t one_foot = 0) {
   input in;
   for (const auto& [s, n] : runs) in.states.insert(in.states.end(), n, s);
-  in.steps.assign(in.states.size(), false);
-  for (std::size_t k : step_at) in.steps.at(k) = true;
+  in.steps.assign(in.states.size(), 0);
+  std::size_t nth = 0;
+  for (std::size_t k : step_at) in.steps.at(k) = one_foot ? one_foot : nth++ % 2 ? step_right : step_left;
   return in;
 }
 
@@ -72,7 +77,10 @@ released veto(std::size_t max_n, const input& in, std::size_t confirm = 1) {
 // step (since the last pause or the last other decision) and runs on over standing and over
 // walking runs shorter than `confirm`; one that is at most max_n long (counted to its last
 // standing decision) and ends in walking of at least `confirm`, with a step in it, is walking
-// from its first step on.
+// from its first step on. One that grows past max_n (at a standing decision j) with at least 3
+// steps in it, the last at most max_n / 4 before j, is walking from its first step to its last,
+// and a new pause starts after that last step, walking from its start if it ends in walking.
+// The steps must be of both feet.
 std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   std::vector<state> out = in.states;
   const std::size_t n = in.states.size();
@@ -91,7 +99,7 @@ std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confi
       continue;
     }
     std::size_t j = i;
-    bool confirmed = false;
+    bool confirmed = false, held_from_start = false;
     while (j < n && in.states[j] != O) {
       if (in.states[j] == W) {
         std::size_t e = j;
@@ -103,17 +111,42 @@ std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confi
         j = e;
         continue;
       }
-      if (j - i + 1 > max_n) break;
+      if (j - i + 1 > max_n) {
+        std::size_t steps = 0, first = 0, last = 0;
+        std::uint8_t feet = 0;
+        for (std::size_t k = i; k <= j; ++k)
+          if (in.steps[k]) {
+            if (steps++ == 0) first = k;
+            last = k;
+            feet |= in.steps[k];
+          }
+        if (steps < 3 || feet != (step_left | step_right) || j - last > max_n / 4) break;
+        for (std::size_t m = held_from_start ? i : first; m <= last; ++m) out[m] = W;
+        i = last + 1;  // a new pause, held from its start
+        held_from_start = i <= j;
+      }
       ++j;
     }
     for (std::size_t k = i; confirmed && k < j; ++k)
-      if (in.steps[k]) {
+      if (held_from_start || in.steps[k]) {
         for (std::size_t m = k; m < j; ++m) out[m] = W;
         break;
       }
     walk_stepped = false;
     i = j;
   }
+  return out;
+}
+
+// One character per sample, for failure messages: S W O; the steps as l, r, b (both) or '.'.
+std::string text(const std::vector<state>& v) {
+  std::string out;
+  for (state s : v) out += s == S ? 'S' : s == W ? 'W' : 'O';
+  return out;
+}
+std::string text(const std::vector<std::uint8_t>& steps) {
+  std::string out;
+  for (std::uint8_t b : steps) out += ".lrb"[b & 3];
   return out;
 }
 
@@ -145,6 +178,28 @@ TEST(step_veto, a_run_longer_than_the_limit_stays_standing_and_waits_at_most_the
   for (std::size_t k = 31; k < in.states.size(); ++k) EXPECT_EQ(out.pushed_at[k], k + 1) << k;
   // Exactly at the limit it is a pause.
   EXPECT_EQ(veto(20, make({{W, 10}, {S, 20}, {W, 10}}, {3, 10})).states, states({{W, 40}}));
+}
+
+TEST(step_veto, a_pause_still_stepping_at_the_limit_is_walking_to_its_last_step_and_the_steps_may_go_on) {
+  // Stepping in place that the classifier calls standing for 40 samples and the walk never comes
+  // back: steps every 5 samples from the pause's 3rd sample to its 38th. At the limit (sample 21
+  // of the pause) the last step is 3 samples back: walking from the first step (3) to it (18);
+  // then a new pause, held, walking again to its last step (38) when it too reaches the limit.
+  const auto in = make({{W, 10}, {S, 60}}, {3, 12, 17, 22, 27, 32, 37, 42, 47});
+  const auto out = veto(20, in);
+  EXPECT_EQ(out.states, states({{W, 10}, {S, 2}, {W, 36}, {S, 22}}));
+  EXPECT_EQ(out.states, offline(20, in));
+  for (std::size_t k = 0; k < out.pushed_at.size(); ++k)
+    EXPECT_LE(out.pushed_at[k], k + 1 + step_veto(20).max_hold_samples()) << k;
+  // A stop: two steps (the trailing foot set down) and then still; released as it was.
+  const auto stop = make({{W, 10}, {S, 40}}, {3, 12, 16});
+  EXPECT_EQ(veto(20, stop).states, stop.states);
+  // Three steps, but the last more than a quarter of the limit before it: a stop as well.
+  const auto still = make({{W, 10}, {S, 40}}, {3, 11, 13, 15});
+  EXPECT_EQ(veto(20, still).states, still.states);
+  // Steps of one foot only (a stand on the other, the light foot's load about the thresholds).
+  const auto one_foot = make({{W, 10}, {S, 60}}, {3, 12, 17, 22, 27, 32, 37, 42, 47}, step_left);
+  EXPECT_EQ(veto(20, one_foot).states, one_foot.states);
 }
 
 TEST(step_veto, only_where_the_walking_after_the_pause_holds_for_the_confirmation) {
@@ -181,13 +236,13 @@ TEST(step_veto, off_changes_nothing_and_holds_nothing) {
   run_bridge b(6, 2, 0, 0);
   run_bridge plain(6, 2);
   input no_steps = in;
-  no_steps.steps.assign(in.steps.size(), false);
+  no_steps.steps.assign(in.steps.size(), 0);
   EXPECT_EQ(run(b, in).states, run(plain, no_steps).states);
 }
 
 TEST(step_veto, finish_releases_a_held_run_as_standing_and_starts_a_new_stream) {
   step_veto v(20);
-  for (state s : states({{W, 5}, {S, 4}})) v.push(s, true);
+  for (state s : states({{W, 5}, {S, 4}})) v.push(s, step_left);
   std::vector<state> out;
   while (v.ready()) out.push_back(v.pop());
   EXPECT_EQ(out.size(), 5u);  // the standing run is held from its step (its first sample) on
@@ -196,7 +251,7 @@ TEST(step_veto, finish_releases_a_held_run_as_standing_and_starts_a_new_stream) 
   while (v.ready()) out.push_back(v.pop());
   EXPECT_EQ(out, states({{W, 5}, {S, 4}}));
   // The next stream's first run has no walk before it.
-  for (state s : states({{S, 3}, {W, 2}})) v.push(s, true);
+  for (state s : states({{S, 3}, {W, 2}})) v.push(s, step_left);
   EXPECT_EQ(v.pending(), 5u);
   out.clear();
   while (v.ready()) out.push_back(v.pop());
@@ -207,17 +262,21 @@ TEST(step_veto, streaming_agrees_with_the_rule_written_offline) {
   std::mt19937 gen(11);
   std::discrete_distribution<int> pick({6, 6, 1});
   std::uniform_int_distribution<int> length(1, 30);
-  std::bernoulli_distribution step(0.05);
+  std::bernoulli_distribution rare_step(0.05), frequent_step(0.2);  // the latter: stepping at the limit
+  std::uniform_int_distribution<int> foot(1, 3);
   for (int trial = 0; trial < 300; ++trial) {
+    auto& step = trial % 2 ? rare_step : frequent_step;
     input in;
     while (in.states.size() < 300)
       in.states.insert(in.states.end(), static_cast<std::size_t>(length(gen)), static_cast<state>(pick(gen)));
-    for (std::size_t k = 0; k < in.states.size(); ++k) in.steps.push_back(step(gen));
+    for (std::size_t k = 0; k < in.states.size(); ++k)
+      in.steps.push_back(step(gen) ? static_cast<std::uint8_t>(foot(gen)) : std::uint8_t{0});
     const std::size_t max_n = static_cast<std::size_t>(trial % 25);
     const std::size_t confirm = static_cast<std::size_t>(trial % 7);
     const auto out = veto(max_n, in, confirm);
-    ASSERT_EQ(out.states, max_n == 0 ? in.states : offline(max_n, in, confirm))
-        << "trial " << trial << ", max " << max_n << ", confirm " << confirm;
+    ASSERT_EQ(text(out.states), text(max_n == 0 ? in.states : offline(max_n, in, confirm)))
+        << "trial " << trial << ", max " << max_n << ", confirm " << confirm << "\ninput " << text(in.states)
+        << "\nsteps " << text(in.steps);
     const std::size_t hold = step_veto(max_n, confirm).max_hold_samples();
     for (std::size_t k = 0; k < out.pushed_at.size(); ++k)
       ASSERT_LE(out.pushed_at[k], k + 1 + hold) << "trial " << trial << ": held longer than the limit";

@@ -17,7 +17,9 @@ Tables (markdown, on stdout):
   part 3   real walking called standing (PD and controls), real standing kept, both models;
   part 4   standing / walking % with one sensor dead, stuck at 40 N or noisy (sd 2 N), each of
            the ten in turn: simulated cohorts with the ANN alone and the guard kept (the fault
-           known), real recordings with the ANN alone and a fresh guard per recording (found afresh).
+           known), real recordings with the ANN alone, a fresh guard per recording (found afresh)
+           and a guard per recording that knows the faults the recording shows by its end
+           (found on earlier walks, as the daemon restores them).
   usage: scripts/classifier-targets.py [--models DIR] [--set tuning|heldout] [--parts 1,3,4]
 DIR holds healthy.json and patient.json (default models/). About 5 minutes on a quiet 2-core
 machine (the part 1 days are most of it).
@@ -117,29 +119,29 @@ def part4(models, split, real_all):
     print("\n### Part 4: one faulty sensor, standing / walking %% (%s)\n" % split)
     trials = FAULT_TRIALS[split]
     print("| fault | healthy %s: ANN alone | guard, kept | patients %s: ANN alone | guard, kept | real %s (healthy model): "
-          "ANN alone | guard, fresh |" % (trials["healthy"], trials["patient"], split))
-    print("|---|---|---|---|---|---|---|")
+          "ANN alone | guard, fresh | guard, known |" % (trials["healthy"], trials["patient"], split))
+    print("|---|---|---|---|---|---|---|---|")
     sensors = ["l_toe", "l_met1", "l_met5", "l_mid", "l_heel", "r_toe", "r_met1", "r_met5", "r_mid", "r_heel"]
     faults = [("none", [])]
     for k, name in enumerate(sensors):
         faults += [(name + " dead", ["--fault", "dead:%d" % k]), (name + " stuck at 40 N", ["--fault", "stuck:%d:40" % k]),
                    (name + " noisy (sd 2 N)", ["--fault", "noisy:%d" % k])]
-    met = {"kept": 0, "fresh": 0}
+    met = {"kept": 0, "fresh": 0, "known": 0}
     for label, fault in faults:
         cells = []
-        for model, data, guard in ((models["healthy"], trials["healthy"], "kept"),
-                                   (models["patient"], trials["patient"], "kept"),
-                                   (models["healthy"], real_all, "fresh")):
-            for mode in ("none", guard):
+        for model, data, guards in ((models["healthy"], trials["healthy"], ("kept",)),
+                                    (models["patient"], trials["patient"], ("kept",)),
+                                    (models["healthy"], real_all, ("fresh", "known"))):
+            for mode in ("none",) + guards:
                 r = measure(model, [data], "--guard", mode, *fault)[0]
                 s, w = 100.0 * r["stand_ok"] / r["stand"], 100.0 * r["walk_ok"] / r["walk"]
                 cell = "%.2f / %.2f" % (s, w)
                 cells.append(cell if min(s, w) >= 97 else "**%s**" % cell)
-                if fault and mode == guard:
+                if fault and mode != "none":
                     met[mode] += min(s, w) >= 97
         print("| %s | %s |" % (label, " | ".join(cells)))
     print("\nFaulty rows at 97 %% or more in both states with the guard: simulated (both cohorts, kept) %d of 60, "
-          "real (fresh) %d of 30." % (met["kept"], met["fresh"]))
+          "real (fresh) %d of 30, real (known) %d of 30." % (met["kept"], met["fresh"], met["known"]))
 
 
 def main():

@@ -19,10 +19,12 @@
 //   --fault KIND:SENSOR[:STUCK_N]: one faulty sensor (dead|stuck|saturated|noisy|swapped, sensor 0-9;
 //          swapped exchanges it with its mirror on the other foot, so both are the injected ones) in
 //          every data set from its first sample (core/sim/sim_sensor_fault.hpp)
-//   --guard none|detect|fresh|kept: the readings go through core/signal/sensor_fault_guard.hpp
+//   --guard none|detect|fresh|kept|known: the readings go through core/signal/sensor_fault_guard.hpp
 //          before classification (the daemon's pipeline): detect = detection only (no change),
 //          fresh = substitution, a new guard per recording, kept = one guard per data set, its
-//          faults kept across recordings (the daemon, whose fault state survives a restart); each
+//          faults kept across recordings (the daemon, whose fault state survives a restart),
+//          known = a new guard per recording with the faults the recording shows by its end
+//          restored at its start (a daemon that found them on earlier walks, order-free); each
 //          recording ending with a sensor faulty prints it; per data set, the injected sensor's
 //          reading as the factors got it while its fault was declared, against its true reading
 //          (bias and mean |error| in standing and walking); with --dump, both per sample
@@ -210,8 +212,9 @@ int main(int argc, char** argv) try {
       if (f.size() > 2) fault.stuck_n = std::stod(f[2]);
     } else if (a == "--guard") {
       guard_mode = value();
-      if (guard_mode != "none" && guard_mode != "detect" && guard_mode != "fresh" && guard_mode != "kept")
-        throw std::runtime_error("--guard: none, detect, fresh or kept");
+      if (guard_mode != "none" && guard_mode != "detect" && guard_mode != "fresh" && guard_mode != "kept" &&
+          guard_mode != "known")
+        throw std::runtime_error("--guard: none, detect, fresh, kept or known");
     } else if (a == "--dump") {
       const auto v = value();
       dump_from_s = std::stod(v.substr(0, v.find(':')));
@@ -255,6 +258,16 @@ int main(int argc, char** argv) try {
           core::force_array full_scale;
           for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
           guard.emplace(full_scale, rec.header.fs_hz, guard_mode != "detect");
+          if (guard_mode == "known") {
+            // The faults this recording shows by its end, found by a first pass, restored into
+            // a new guard as the daemon restores them at start (their fits learnt afresh).
+            core::sensor_fault_guard first_pass(full_scale, rec.header.fs_hz, false);
+            for (const auto& s : rec.samples) {
+              core::force_array f = s.force_n;
+              first_pass.apply(f);
+            }
+            guard->restore(first_pass.faults());
+          }
         } else {
           guard->reset();  // the next recording follows a gap; what was found is kept
         }

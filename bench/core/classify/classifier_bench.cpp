@@ -1,5 +1,7 @@
 // ANN training on 500,000 samples (target < 10 s on one core) and streaming ANN classification
 // (target >= 10 M samples/s per core).
+#include <cstdint>
+
 #include <benchmark/benchmark.h>
 
 #include "core/classify/ann.hpp"
@@ -108,7 +110,8 @@ BENCHMARK(bm_model_classifier_ann);
 
 // The post-filter's bridge (core/classify/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
 // the stop advance and the step veto, over a walk with a double-support pause every 0.5 s, a
-// stop every 10 s and a step every 0.5 s (so each stop is held by the veto for its first 2 s):
+// stop every 10 s and a step every 0.5 s, of the feet in turn (so each 3 s stop is stepping in
+// place: held by the veto for 2 s and turned walking to its last step, core/classify/step_veto.hpp):
 // one decision in, and those now final out, per iteration.
 void bm_run_bridge_60(benchmark::State& st) {
   std::vector<state> in(4096);
@@ -118,7 +121,7 @@ void bm_run_bridge_60(benchmark::State& st) {
   run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)), static_cast<std::size_t>(st.range(1)));
   std::size_t k = 0;
   for (auto _ : st) {
-    b.push(in[k], k % 50 == 0);
+    b.push(in[k], k % 50 != 0 ? std::uint8_t{0} : (k / 50) % 2 ? step_right : step_left);
     while (b.ready()) benchmark::DoNotOptimize(b.pop());
     k = (k + 1) & 4095;
   }

@@ -90,8 +90,15 @@ int main(int argc, char** argv) {
   server::http::auth_gate gate(auth);
   db::reader_pool readers(db_path, 8);
   server::status_board board(now_s, "synthetic 100 Hz", "ann");
-  server::http::wearer_view w{"bench",     "Bench Wearer", "healthy", core::time_zone::utc(), 0.69, 2.79,
-                              "synthetic", &board,         &readers};
+  server::http::wearer_view w{.id = "bench",
+                              .name = "Bench Wearer",
+                              .group = "healthy",
+                              .tz = core::time_zone::utc(),
+                              .lag_s = 0.69,
+                              .max_lag_s = 2.79,
+                              .source = "synthetic",
+                              .status = &board,
+                              .store = &readers};
   server::http::http_server srv(cfg, {w}, &gate, "bench", 0.01);
   srv.attach({&board});
   srv.start();

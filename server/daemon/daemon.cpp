@@ -110,18 +110,19 @@ int run_daemon(const config::daemon_config& c) {
   // The one wearer of this home, as the server and the uplink present it (`pool`: the server's
   // read-only connections; the uplink reads none).
   const auto this_wearer = [&](db::reader_pool* pool) {
-    return http::wearer_view{wearer_id,
-                             c.wearer.name,
-                             c.wearer.group,
-                             db::load_time_zone(c.wearer.time_zone),
-                             static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
-                             static_cast<double>(pipeline->max_lag_samples()) / sample_rate_hz,
-                             status.snapshot(0).source,
-                             &status,
-                             pool,
-                             c.wearer.height_m,
-                             storage ? std::function<db::writer_stats()>([&storage] { return storage->stats(); })
-                                     : std::function<db::writer_stats()>()};
+    return http::wearer_view{.id = wearer_id,
+                             .name = c.wearer.name,
+                             .group = c.wearer.group,
+                             .tz = db::load_time_zone(c.wearer.time_zone),
+                             .lag_s = static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
+                             .max_lag_s = static_cast<double>(pipeline->max_lag_samples()) / sample_rate_hz,
+                             .source = status.snapshot(0).source,
+                             .status = &status,
+                             .store = pool,
+                             .height_m = c.wearer.height_m,
+                             .storage = storage
+                                            ? std::function<db::writer_stats()>([&storage] { return storage->stats(); })
+                                            : std::function<db::writer_stats()>()};
   };
   std::unique_ptr<db::reader_pool> readers;
   std::unique_ptr<http::http_server> server;

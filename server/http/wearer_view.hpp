@@ -2,6 +2,10 @@
 // What the server knows of one wearer: identity, zone, live status and store. The home daemon
 // serves one (its list, with the status board and the SQLite readers); the clinic hub makes one
 // per request from PostgreSQL (server/hub), without board or readers.
+//
+// Built with designated initialisers (`{.id = ..., .name = ...}`) or member by member, never by
+// position: a field added in the middle would shift the others silently (several are strings or
+// doubles next to each other).
 
 #include <functional>
 #include <optional>

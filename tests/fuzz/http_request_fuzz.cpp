@@ -25,6 +25,7 @@
 #include "server/http/auth_gate.hpp"
 #include "server/http/request_handler.hpp"
 #include "server/link/status_board.hpp"
+#include "tests/fuzz/fuzz_require.hpp"
 #include "tests/support/summary_days.hpp"
 
 using namespace insoled;
@@ -92,9 +93,37 @@ struct world {
     cfg.web_root = std::string(INSOLED_SOURCE_DIR) + "/web";
     cfg.requests_per_s_per_token = 1e9;  // the limiter would answer 429 to most inputs
     cfg.summaries_cache_s = 0;           // every input reaches the store and the writer
-    wearers.push_back(
-        {"w-fuzz_1", "Fuzz Wearer", "patient", core::time_zone::utc(), 0.69, 2.79, "fuzz", board.get(), readers.get()});
+    wearers.push_back({.id = "w-fuzz_1",
+                       .name = "Fuzz Wearer",
+                       .group = "patient",
+                       .tz = core::time_zone::utc(),
+                       .lag_s = 0.69,
+                       .max_lag_s = 2.79,
+                       .source = "fuzz",
+                       .status = board.get(),
+                       .store = readers.get()});
     handler = std::make_unique<server::http::request_handler>(cfg, wearers, gate.get(), "fuzz", [] { return now_s; });
+    check_the_wearer();
+  }
+  // The wearer as the server reports it, each field where it was put (a value placed in the wrong
+  // member would leave every input running against another wearer than the one seeded).
+  void check_the_wearer() {
+    const auto get = [&](const std::string& target) {
+      server::http::request req(bhttp::verb::get, target, 11);
+      req.set(bhttp::field::authorization, "Bearer fuzz-admin-token");
+      const auto res = handler->handle(req, "127.0.0.1");
+      fuzz::require(res.result_int() == 200, "the fuzz wearer's routes answer 200");
+      return nlohmann::json::parse(res.body());
+    };
+    const auto listed = get("/api/v1/wearers")["wearers"];
+    fuzz::require(listed.size() == 1 && listed[0]["id"] == "w-fuzz_1" && listed[0]["name"] == "Fuzz Wearer" &&
+                      listed[0]["group"] == "patient" && listed[0]["tz"] == "UTC",
+                  "the fuzz wearer is listed with its id, name, group and zone");
+    const auto status = get("/api/v1/wearers/w-fuzz_1/status");
+    fuzz::require(status["lag_s"] == 0.69 && status["max_lag_s"] == 2.79 && status["link"]["source"] == "fuzz",
+                  "the fuzz wearer's status shows its lags and its board");
+    fuzz::require(get("/api/v1/wearers/w-fuzz_1/summaries/daily")["days"].size() == 30,
+                  "the fuzz wearer's summaries come from its store");
   }
   ~world() {
     std::error_code ec;

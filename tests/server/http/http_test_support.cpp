@@ -183,8 +183,15 @@ http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_stor
     store_thirty_summary_days(store.db(), now);
     readers_ = std::make_unique<db::reader_pool>(db_path_);
   }
-  server::http::wearer_view w{wearer_id, "Test Wearer", "patient", core::time_zone::utc(), 0.69,
-                              2.79,      "test source", &status_,  readers_.get()};
+  server::http::wearer_view w{.id = wearer_id,
+                              .name = "Test Wearer",
+                              .group = "patient",
+                              .tz = core::time_zone::utc(),
+                              .lag_s = 0.69,
+                              .max_lag_s = 2.79,
+                              .source = "test source",
+                              .status = &status_,
+                              .store = readers_.get()};
   server::http::access_gate* gate = &gate_;
   if (real_auth) {
     auth_ = std::make_unique<server::auth::auth_service>(db_path_, config::auth_limits{},

@@ -5,7 +5,7 @@
 // body size, read timeout for the first request, idle timeout between keep-alive requests),
 // answers it through the request_handler, one request at a time, and hands a stream upgrade over
 // to a stream_session on the same stream. Logins and password changes
-// (request_handler::needs_worker) run on the slow_worker; the session waits for their answer without
+// (request_handler::plan) run on the slow_worker; the session waits for their answer without
 // holding its I/O thread. Parse errors answer 400, 413 or 431 and close; under TLS the close is
 // a TLS shutdown, bounded by the read timeout.
 //
@@ -36,7 +36,7 @@ struct session_context {
   request_handler& handler;
   // The hub of each wearer, by position in the wearer list.
   std::vector<std::shared_ptr<stream_hub>> hubs;
-  // Runs request_handler::needs_worker requests; null: on the I/O thread.
+  // Runs the requests request_handler::plan sends there; null: on the I/O thread.
   slow_worker* worker = nullptr;
 };
 
@@ -55,7 +55,7 @@ class http_session : public std::enable_shared_from_this<http_session<Stream>> {
   void send(response res);
   void on_write(bool close, boost::beast::error_code ec, std::size_t n);
   void upgrade(request req);
-  void handle_slow(request req);
+  void handle_slow(request req, std::optional<login_body> login);
   void do_close();
   void fail(boost::beast::error_code ec, const char* what);
 

@@ -98,17 +98,18 @@ void http_session<Stream>::on_read(beast::error_code ec, std::size_t) {
         make_error(req, beast_http::status::not_found, "not_found", "WebSocket only at /api/v1/wearers/{id}/stream"));
   }
   const std::string remote = ticket_.address();
-  if (ctx_.worker && ctx_.handler.needs_worker(parser_->get(), remote)) return handle_slow(parser_->release());
-  send(ctx_.handler.handle(parser_->get(), remote));
+  auto plan = ctx_.handler.plan(parser_->get(), remote);
+  if (ctx_.worker && plan.needs_worker) return handle_slow(parser_->release(), std::move(plan.login));
+  send(ctx_.handler.handle(parser_->get(), remote, plan.login ? &*plan.login : nullptr));
 }
 
 template <class Stream>
-void http_session<Stream>::handle_slow(request req) {
+void http_session<Stream>::handle_slow(request req, std::optional<login_body> login) {
   // The job holds the session; its answer comes back to the session's strand. Nothing else is
   // read from this connection meanwhile (one request at a time).
   auto job = [self = this->shared_from_this(), req = std::make_shared<request>(std::move(req)),
-              remote = ticket_.address()] {
-    auto res = std::make_shared<response>(self->ctx_.handler.handle(*req, remote));
+              login = std::move(login), remote = ticket_.address()] {
+    auto res = std::make_shared<response>(self->ctx_.handler.handle(*req, remote, login ? &*login : nullptr));
     boost::asio::post(self->stream_.get_executor(), [self, res] { self->send(std::move(*res)); });
   };
   if (ctx_.worker->submit(std::move(job))) return;

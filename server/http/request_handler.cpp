@@ -63,6 +63,22 @@ bool state_changing(verb v) { return v != verb::get && v != verb::head && v != v
 
 }  // namespace
 
+login_body parse_login_body(std::string_view text) {
+  login_body b;
+  const auto body = json::parse(text, nullptr, false);
+  if (body.is_discarded() || !body.is_object())
+    b.error = bad_parameter("body", "must be a JSON object");
+  else if (!body.contains("user") || !body["user"].is_string())
+    b.error = bad_parameter("user", "must be a string");
+  else if (!body.contains("password") || !body["password"].is_string())
+    b.error = bad_parameter("password", "must be a string");
+  else {
+    b.user = body["user"].get<std::string>();
+    b.password = body["password"].get<std::string>();
+  }
+  return b;
+}
+
 request_handler::request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate,
                                  std::string version, std::function<double()> now_s, hub_parts hub)
     : cfg_(cfg),
@@ -86,23 +102,26 @@ bool request_handler::is_stream_target(std::string_view target) {
          seg[5] == "stream";
 }
 
-bool request_handler::needs_worker(const request& req, std::string_view remote_address) const {
-  if (req.method() != verb::post) return false;
+request_plan request_handler::plan(const request& req, std::string_view remote_address) const {
+  request_plan p;
+  if (req.method() != verb::post) return p;
   const auto path = req.target().substr(0, req.target().find('?'));
-  if (path == "/api/v1/users" || path.starts_with("/api/v1/users/")) return true;
-  if (path != "/api/v1/session") return false;
-  if (!gate_) return false;  // answered 503 at once
-  // The user name as session_route reads it; a body it would refuse is refused as fast here.
-  const auto body = json::parse(req.body(), nullptr, false);
-  if (!body.is_object() || !body.contains("user") || !body["user"].is_string()) return false;
-  const auto locked_s = gate_->login_locked_for_s(body["user"].get_ref<const std::string&>(), remote_address, now_s_());
-  return !(locked_s && *locked_s > 0);
+  if (path == "/api/v1/users" || path.starts_with("/api/v1/users/")) {
+    p.needs_worker = true;
+    return p;
+  }
+  if (path != "/api/v1/session" || !gate_) return p;  // no gate: answered 503 at once
+  p.login = parse_login_body(req.body());
+  if (p.login->error) return p;  // refused as fast on this thread
+  const auto locked_s = gate_->login_locked_for_s(p.login->user, remote_address, now_s_());
+  p.needs_worker = !(locked_s && *locked_s > 0);
+  return p;
 }
 
-response request_handler::handle(const request& req, std::string_view remote_address) {
+response request_handler::handle(const request& req, std::string_view remote_address, const login_body* login) {
   const double now_s = now_s_();
   try {
-    return dispatch(req, remote_address, now_s);
+    return dispatch(req, remote_address, now_s, login);
   } catch (const api_error& e) {
     auto res = make_error(req, e.status, e.error, e.detail);
     if (e.retry_after_s) res.set(field::retry_after, std::to_string(static_cast<long>(std::ceil(*e.retry_after_s))));
@@ -163,7 +182,8 @@ caller request_handler::authenticate(const request& req, std::string_view remote
   return *who;
 }
 
-response request_handler::dispatch(const request& req, std::string_view remote_address, double now_s) {
+response request_handler::dispatch(const request& req, std::string_view remote_address, double now_s,
+                                   const login_body* login) {
   const std::string_view target = req.target();
   if (target.size() > cfg_.max_target_bytes)
     throw api_error(status::uri_too_long, "uri_too_long",
@@ -186,7 +206,7 @@ response request_handler::dispatch(const request& req, std::string_view remote_a
     }
     return json_ok(req, {{"status", "ok"}, {"version", version_}});
   }
-  if (seg[0] == "session" && seg.size() == 1) return session_route(req, remote_address, now_s);
+  if (seg[0] == "session" && seg.size() == 1) return session_route(req, remote_address, now_s, login);
   if (seg[0] == "ingest" && seg.size() == 1 && ingest_) {
     if (req.method() != verb::post) {
       api_error e(status::method_not_allowed, "method_not_allowed", "only POST is allowed here");
@@ -215,20 +235,21 @@ response request_handler::dispatch(const request& req, std::string_view remote_a
   throw api_error(status::not_found, "not_found", "no such API route");
 }
 
-response request_handler::session_route(const request& req, std::string_view remote_address, double now_s) {
+response request_handler::session_route(const request& req, std::string_view remote_address, double now_s,
+                                        const login_body* login) {
   const std::string secure = cfg_.tls_cert.empty() ? "" : "; Secure";
   if (req.method() == verb::post) {
     check_origin(req);
     if (!gate_) throw api_error(status::service_unavailable, "auth_unavailable", "authentication is not available");
     if (req[field::content_type].substr(0, 16) != "application/json")
       throw bad_parameter("Content-Type", "must be application/json");
-    const auto body = json::parse(req.body(), nullptr, false);
-    if (body.is_discarded() || !body.is_object()) throw bad_parameter("body", "must be a JSON object");
-    if (!body.contains("user") || !body["user"].is_string()) throw bad_parameter("user", "must be a string");
-    if (!body.contains("password") || !body["password"].is_string())
-      throw bad_parameter("password", "must be a string");
-    const auto a =
-        gate_->login(body["user"].get<std::string>(), body["password"].get<std::string>(), remote_address, now_s);
+    login_body parsed_here;
+    if (!login) {
+      parsed_here = parse_login_body(req.body());
+      login = &parsed_here;
+    }
+    if (login->error) throw *login->error;
+    const auto a = gate_->login(login->user, login->password, remote_address, now_s);
     if (a.result == login_answer::outcome::rate_limited) {
       api_error e(status::too_many_requests, "rate_limited", "too many failed logins; wait before trying again");
       e.retry_after_s = std::max(1.0, a.retry_after_s);

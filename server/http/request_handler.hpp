@@ -17,6 +17,7 @@
 
 #include "config/daemon_config.hpp"
 #include "server/http/access_gate.hpp"
+#include "server/http/api_error.hpp"
 #include "server/http/http_types.hpp"
 #include "server/http/ingest_route.hpp"
 #include "server/http/rate_limiter.hpp"
@@ -28,6 +29,28 @@
 namespace insoled::server::http {
 
 inline constexpr std::string_view session_cookie = "insoled_session";
+
+// A login's body (POST /api/v1/session {"user","password"}), parsed once: where the session routes
+// the login (request_handler::plan reads the user for the lockout check) and then by the login
+// itself (handle()). `error`: the 400 the login answers, after its Origin, availability and
+// Content-Type checks; user and password are then empty.
+struct login_body {
+  std::string user;
+  std::string password;
+  std::optional<api_error> error;
+};
+login_body parse_login_body(std::string_view body);
+
+// What the session does with a request before handle() (request_handler::plan).
+struct request_plan {
+  // Whether it hashes a password (Argon2id, ~0.2 s of CPU): a login, an admin adding a user or
+  // setting a password; the session runs those on the slow_worker, off its I/O thread. Not a login
+  // the gate already knows to be locked out (access_gate::login_locked_for_s), nor one handle()
+  // refuses for its body: handle() answers those at once, with no hashing, on the caller's thread.
+  bool needs_worker = false;
+  // A login's body, parsed here for handle() to take (POST /api/v1/session with a gate).
+  std::optional<login_body> login;
+};
 
 struct stream_grant {
   caller who;
@@ -49,7 +72,9 @@ class request_handler {
   request_handler(const config::http_config& cfg, const wearer_list& wearers, access_gate* gate, std::string version,
                   std::function<double()> now_s, hub_parts hub = {});
 
-  response handle(const request& req, std::string_view remote_address);
+  // `login`: plan(req, ...).login when the session planned the request (its body is then not
+  // parsed again), else null (parsed here when it is a login).
+  response handle(const request& req, std::string_view remote_address, const login_body* login = nullptr);
 
   // The WebSocket handshake of /api/v1/wearers/{id}/stream: the caller and the wearer, or the
   // error response to send instead. Checks Origin unless a Bearer token is sent (browsers send
@@ -58,15 +83,12 @@ class request_handler {
 
   // Whether `target` is a stream path (/api/v1/wearers/{id}/stream).
   static bool is_stream_target(std::string_view target);
-  // The requests that hash a password (Argon2id, ~0.2 s of CPU): a login, an admin adding a user
-  // or setting a password. The session runs them on the slow_worker, off its I/O thread. Not a
-  // login the gate already knows to be locked out (access_gate::login_locked_for_s): handle()
-  // answers it 429 at once, with no hashing, on the caller's thread.
-  bool needs_worker(const request& req, std::string_view remote_address) const;
+  // Where the session runs `req` (request_plan), a login's body parsed on the way.
+  request_plan plan(const request& req, std::string_view remote_address) const;
 
  private:
-  response dispatch(const request& req, std::string_view remote_address, double now_s);
-  response session_route(const request& req, std::string_view remote_address, double now_s);
+  response dispatch(const request& req, std::string_view remote_address, double now_s, const login_body* login);
+  response session_route(const request& req, std::string_view remote_address, double now_s, const login_body* login);
   response static_route(const request& req, std::string_view path);
   // The caller of an API request, or throws api_error 401 / 429; 403 for a device token unless
   // `device_ok` (POST /ingest).

@@ -9,6 +9,7 @@ insoled_add_test(http_tests
     daemon_fault_test.cpp
     daemon_http_test.cpp
     http_test_support.cpp
+    login_plan_test.cpp
     parsing_test.cpp
     slow_request_test.cpp
     static_files_test.cpp

@@ -349,6 +349,30 @@ TEST_F(api, failed_logins_are_rate_limited_with_retry_after) {
                400, "body");
 }
 
+// Every refusal of a malformed login, word for word (docs/api.md): the checks' order (Origin, then
+// Content-Type, then the body's fields) and their answers, whichever thread parses the body.
+TEST_F(api, malformed_logins_get_their_exact_400) {
+  const std::string origin = "http://127.0.0.1:" + std::to_string(server.port());
+  const std::map<std::string, std::string> as_json{{"Origin", origin}, {"Content-Type", "application/json"}};
+  const auto login = [&](const std::map<std::string, std::string>& headers, const std::string& body) {
+    const auto r = test::fetch(server.port(), bverb::post, "/api/v1/session", headers, body);
+    const auto j = json::parse(r.body, nullptr, false);
+    return std::to_string(r.status) + " " +
+           (j.is_object() ? j.value("error", "?") + ": " + j.value("detail", "?") : r.body);
+  };
+  EXPECT_EQ(login(as_json, "not json"), "400 bad_parameter: body: must be a JSON object");
+  EXPECT_EQ(login(as_json, R"(["ann","ann-password"])"), "400 bad_parameter: body: must be a JSON object");
+  EXPECT_EQ(login(as_json, R"({"password":"ann-password"})"), "400 bad_parameter: user: must be a string");
+  EXPECT_EQ(login(as_json, R"({"user":7,"password":"ann-password"})"), "400 bad_parameter: user: must be a string");
+  EXPECT_EQ(login(as_json, R"({"user":"ann"})"), "400 bad_parameter: password: must be a string");
+  EXPECT_EQ(login(as_json, R"({"user":"ann","password":null})"), "400 bad_parameter: password: must be a string");
+  EXPECT_EQ(login({{"Origin", origin}, {"Content-Type", "text/plain"}}, R"({"user":"ann","password":"ann-password"})"),
+            "400 bad_parameter: Content-Type: must be application/json");
+  EXPECT_EQ(login({{"Content-Type", "application/json"}}, "not json").substr(0, 14), "403 bad_origin");
+  EXPECT_EQ(login(as_json, R"({"user":"ann","password":"no"})"), "401 bad_credentials: unknown user or wrong password");
+  EXPECT_EQ(login(as_json, R"({"user":"ann","password":"ann-password","extra":1})").substr(0, 3), "200");
+}
+
 TEST_F(api, admin_routes_need_an_admin) {
   for (const char* t : {"/api/v1/users", "/api/v1/tokens", "/api/v1/audit"}) {
     expect_error(get(server.port(), t), 403);

@@ -2,6 +2,7 @@
 # a bounded HTTP(S) client.
 insoled_library(insoled_uplink server/uplink
   SOURCES
+    host_lookup.cpp
     hub_client.cpp
     hub_url.cpp
     uplink_batch.cpp

@@ -1,5 +1,6 @@
 #include "server/uplink/hub_client.hpp"
 
+#include <sstream>
 #include <stdexcept>
 
 #include <boost/asio/ip/tcp.hpp>
@@ -33,7 +34,9 @@ beast::error_code run(asio::io_context& io, Start start) {
 hub_client::hub_client(hub_url url, const std::string& ca_file, double timeout_s)
     : url_(std::move(url)),
       where_(url_.host + ":" + std::to_string(url_.port)),
+      timeout_s_(timeout_s),
       timeout_(std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(timeout_s))),
+      lookup_(url_.host, std::to_string(url_.port)),
       io_(1) {
   if (url_.tls) tls_ = http::make_client_tls_context(ca_file);
 }
@@ -52,16 +55,20 @@ void hub_client::close() {
 
 void hub_client::connect(clock::time_point deadline) {
   close();
-  asio::ip::tcp::resolver resolver(io_);
+  const auto endpoints = lookup_.resolve(deadline);
+  if (!endpoints) {
+    std::ostringstream why;
+    why << "cannot resolve " << url_.host << ": the lookup timed out (no answer from the system resolver within "
+        << "uplink.timeout_s, " << timeout_s_ << " s)";
+    throw std::runtime_error(why.str());
+  }
   beast::error_code ec;
-  const auto endpoints = resolver.resolve(url_.host, std::to_string(url_.port), ec);
-  if (ec) throw std::runtime_error("cannot resolve " + url_.host + ": " + ec.message());
   if (tls_)
     secure_.emplace(io_, *tls_);
   else
     plain_.emplace(io_);
   tcp().expires_at(deadline);
-  ec = run(io_, [&](auto handler) { tcp().async_connect(endpoints, handler); });
+  ec = run(io_, [&](auto handler) { tcp().async_connect(*endpoints, handler); });
   if (ec) {
     close();
     throw std::runtime_error("cannot connect to " + where_ + ": " +

@@ -7,13 +7,15 @@
 // closed (the hub's idle timeout, a restart) is replaced once within the same post (ingest is
 // idempotent, a repeated batch stores nothing twice).
 //
-// Bounds: each post (resolve aside, connect, handshake, send and answer) within timeout_s; an
+// Bounds: each post (the host name's lookup, connect, handshake, send and answer) within
+// timeout_s (the lookup by host_lookup.hpp: the system resolver's own timeouts can be longer); an
 // answer of at most 1 MiB.
 //
 // Threading: one thread (the sender's); blocking. Errors: the constructor throws
 // http::tls_error for a CA file that cannot be loaded; post() throws std::runtime_error with one
-// line (cannot resolve, connect, the TLS handshake and why the certificate was refused, timed out,
-// reset, an answer too large or not HTTP) and closes the connection.
+// line (cannot resolve, the lookup timed out, cannot connect, the TLS handshake and why the
+// certificate was refused, timed out, reset, an answer too large or not HTTP) and closes the
+// connection.
 
 #include <memory>
 #include <optional>
@@ -25,6 +27,7 @@
 #include <boost/beast/core/tcp_stream.hpp>
 #include <boost/beast/ssl/ssl_stream.hpp>
 
+#include "server/uplink/host_lookup.hpp"
 #include "server/uplink/hub_url.hpp"
 
 namespace insoled::server::uplink {
@@ -54,7 +57,9 @@ class hub_client {
 
   hub_url url_;
   std::string where_;  // host:port, for the errors
+  double timeout_s_;
   clock::duration timeout_;
+  host_lookup lookup_;  // of url_.host
   boost::asio::io_context io_;
   std::shared_ptr<boost::asio::ssl::context> tls_;  // https only
   std::optional<boost::beast::tcp_stream> plain_;

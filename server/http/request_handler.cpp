@@ -293,10 +293,12 @@ response request_handler::static_route(const request& req, std::string_view path
   const bool gz = !f->gzip_body.empty() && req[field::accept_encoding].find("gzip") != std::string_view::npos;
   response res;
   if (req[field::if_none_match] == f->etag) {
-    res = make_response(req, status::not_modified, {}, f->content_type);
+    res = make_response(req, status::not_modified, std::string(), f->content_type);
     res.content_length(boost::none);
   } else {
-    res = make_response(req, status::ok, gz ? f->gzip_body : f->body, f->content_type);
+    // The cached file's text, shared (the response holds the file until it is written).
+    res = make_response(req, status::ok, std::shared_ptr<const std::string>(f, gz ? &f->gzip_body : &f->body),
+                        f->content_type);
     if (gz) res.set(field::content_encoding, "gzip");
   }
   res.set(field::etag, f->etag);

@@ -362,13 +362,13 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
   const auto format = format_of(req, q, true);
   const auto today_text = core::to_string(today);
   const std::string cache_key = w.id + ' ' + core::to_string(first) + ' ' + core::to_string(last) + ' ' + today_text;
-  auto json_answer = [&](std::string body) {
+  auto json_answer = [&](std::shared_ptr<const std::string> body) {  // shared with the cache, not copied
     auto res = make_response(req, status::ok, std::move(body), "application/json");
     res.set(beast_http::field::cache_control, "no-store");
     return res;
   };
   if (format == export_format::as_json)
-    if (const auto cached = summaries_cache_.find(cache_key, now_s)) return json_answer(*cached);
+    if (const auto cached = summaries_cache_.find(cache_key, now_s)) return json_answer(cached);
   const auto days = read_store([&] { return store_.summaries(w, first, last); });
   const auto ew = export_of(w);
   if (format == export_format::csv) {
@@ -387,7 +387,7 @@ response wearer_routes::summaries(const request& req, const wearer_view& w, std:
   }
   auto text = std::make_shared<const std::string>(summaries_json_text(ew, days, today_text));
   summaries_cache_.put(cache_key, text, now_s);
-  return json_answer(*text);
+  return json_answer(std::move(text));
 }
 
 }  // namespace insoled::server::http

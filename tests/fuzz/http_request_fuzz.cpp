@@ -113,7 +113,7 @@ struct world {
       req.set(bhttp::field::authorization, "Bearer fuzz-admin-token");
       const auto res = handler->handle(req, "127.0.0.1");
       fuzz::require(res.result_int() == 200, "the fuzz wearer's routes answer 200");
-      return nlohmann::json::parse(res.body());
+      return nlohmann::json::parse(res.body().text());
     };
     const auto listed = get("/api/v1/wearers")["wearers"];
     fuzz::require(listed.size() == 1 && listed[0]["id"] == "w-fuzz_1" && listed[0]["name"] == "Fuzz Wearer" &&
@@ -143,7 +143,7 @@ void check(const server::http::response& res) {
   out << res;
   if (out.str().rfind("HTTP/1.", 0) != 0) std::abort();
   if (status >= 400 && res[bhttp::field::content_type] == "application/json") {
-    const auto j = nlohmann::json::parse(res.body(), nullptr, false);
+    const auto j = nlohmann::json::parse(res.body().text(), nullptr, false);
     if (j.is_discarded() || !j.contains("error")) std::abort();
   }
 }

@@ -11,6 +11,7 @@ insoled_add_test(http_tests
     http_test_support.cpp
     login_plan_test.cpp
     parsing_test.cpp
+    shared_body_test.cpp
     slow_request_test.cpp
     static_files_test.cpp
     stream_test.cpp

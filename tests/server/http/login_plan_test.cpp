@@ -62,8 +62,8 @@ TEST_F(login_plan, the_planned_body_is_the_one_logged_in_with) {
   // handle() logs in with the plan's parse, not the body's text: the body is not read again.
   req.body() = "not json";
   const auto res = handler.handle(req, "127.0.0.1", &*plan.login);
-  ASSERT_EQ(res.result_int(), 200u) << res.body();
-  EXPECT_EQ(nlohmann::json::parse(res.body())["user"], "ann");
+  ASSERT_EQ(res.result_int(), 200u) << res.body().text();
+  EXPECT_EQ(nlohmann::json::parse(res.body().text())["user"], "ann");
   // Without a plan, handle() parses the body itself.
   EXPECT_EQ(handler.handle(req, "127.0.0.1").result_int(), 400u);
 }
@@ -81,7 +81,7 @@ TEST_F(login_plan, a_malformed_or_locked_out_login_is_answered_at_once) {
   ASSERT_TRUE(plan.login && plan.login->error);
   const auto res = handler.handle(malformed, "127.0.0.1", &*plan.login);
   EXPECT_EQ(res.result_int(), 400u);
-  EXPECT_EQ(nlohmann::json::parse(res.body())["detail"], "password: must be a string");
+  EXPECT_EQ(nlohmann::json::parse(res.body().text())["detail"], "password: must be a string");
   // Other requests: only an admin's user changes go to the worker, with no body parsed here.
   server::http::request users(bhttp::verb::post, "/api/v1/users", 11);
   plan = handler.plan(users, "127.0.0.1");

@@ -5,17 +5,6 @@
 
 namespace insoled::core {
 
-namespace {
-
-// Per sensor, the force its ADC's full scale (4094, PROTOCOL.md section 4) reads as.
-force_array full_scale_of(const calibration& cal) {
-  force_array out{};
-  for (std::size_t k = 0; k < sensor_count; ++k) out[k] = cal.to_newtons(k, 4094);
-  return out;
-}
-
-}  // namespace
-
 sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& geometry, double fs_hz,
                                  const factor_params& factors, std::unique_ptr<classifier> decide,
                                  const tam_params& steps, run_bridge bridge)
@@ -24,7 +13,7 @@ sample_pipeline::sample_pipeline(const calibration& cal, const sensor_geometry& 
       classifier_(std::move(decide)),
       steps_(steps),
       bridge_(std::move(bridge)),
-      fault_guard_(full_scale_of(cal), fs_hz) {
+      fault_guard_(cal.full_scale_n(), fs_hz) {
   assert(classifier_);
 }
 

@@ -36,6 +36,12 @@ double calibration::to_newtons(std::size_t i, std::uint16_t adc) const {
   return s.table.empty() ? divider_force_n(s.f0_n, a) : interpolate(s.table, a);
 }
 
+force_array calibration::full_scale_n() const {
+  force_array out{};
+  for (std::size_t k = 0; k < sensor_count; ++k) out[k] = to_newtons(k, adc_max - 1);
+  return out;
+}
+
 force_array calibration::to_newtons(const adc_array& adc) const {
   force_array f;
   for (std::size_t i = 0; i < sensor_count; ++i) f[i] = to_newtons(i, adc[i]);

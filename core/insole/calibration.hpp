@@ -38,6 +38,9 @@ class calibration {
 
   double to_newtons(std::size_t sensor, std::uint16_t adc) const;
   force_array to_newtons(const adc_array& adc) const;
+  // Per sensor, the force its ADC's full scale (count 4094; 4095 reads as 4094) reads as: what a
+  // saturated sensor reports.
+  force_array full_scale_n() const;
 
   // The inverse, for simulators: the nearest count whose force is closest to force_n (rounded,
   // clamped to 0..4094). Saturation is therefore real: forces above F(4094) read back as F(4094).

@@ -254,9 +254,7 @@ int main(int argc, char** argv) try {
       }
       if (guard_mode != "none") {
         if (guard_mode != "kept" || !guard) {
-          const core::calibration cal;
-          core::force_array full_scale;
-          for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
+          const auto full_scale = core::calibration{}.full_scale_n();
           guard.emplace(full_scale, rec.header.fs_hz, guard_mode != "detect");
           if (guard_mode == "known") {
             // The faults this recording shows by its end, found by a first pass, restored into
@@ -332,10 +330,7 @@ int main(int argc, char** argv) try {
       auto w = core::make_wearer(group_of(parts[1]), parts[1] == "healthy" ? "H01" : "P01", rng, kind_of(parts[1]));
       const auto limit = static_cast<std::uint64_t>(std::stod(parts[2]) * 3600 * 100);
       core::simulator sim(w, core::make_day_source(w), insole(parts[4], dip), seed, 100, limit);
-      const core::calibration cal;
-      core::force_array full_scale;
-      for (std::size_t k = 0; k < core::sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
-      core::sensor_fault_detector detector(full_scale, 100);
+      core::sensor_fault_detector detector(core::calibration{}.full_scale_n(), 100);
       const auto injected = [&](std::size_t k) {  // the sensors the injected fault is on
         if (fault.kind == core::injected_fault::none) return false;
         return k == fault.sensor || (fault.kind == core::injected_fault::swapped &&

@@ -29,10 +29,7 @@ std::vector<force_array> walk_loads(bool dead_heel) {
 
 void bm_sensor_fault_guard(benchmark::State& st) {
   const auto loads = walk_loads(st.range(0) != 0);
-  const calibration cal;
-  force_array full_scale{};
-  for (std::size_t k = 0; k < sensor_count; ++k) full_scale[k] = cal.to_newtons(k, 4094);
-  sensor_fault_guard guard(full_scale, 100);
+  sensor_fault_guard guard(calibration{}.full_scale_n(), 100);
   std::size_t i = 0;
   for (auto _ : st) {
     force_array f = loads[i];

@@ -23,12 +23,7 @@ namespace {
 
 const std::filesystem::path real_root = INSOLED_SHARED_DIR "/data/real";
 
-force_array full_scale() {
-  const calibration cal;
-  force_array out;
-  for (std::size_t k = 0; k < sensor_count; ++k) out[k] = cal.to_newtons(k, 4094);
-  return out;
-}
+force_array full_scale() { return calibration{}.full_scale_n(); }
 
 std::vector<std::filesystem::path> real_recordings() {
   std::vector<std::filesystem::path> out;

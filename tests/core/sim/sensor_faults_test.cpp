@@ -20,12 +20,7 @@ using namespace insoled::core;
 
 namespace {
 
-force_array full_scale() {
-  const calibration cal;
-  force_array out;
-  for (std::size_t k = 0; k < sensor_count; ++k) out[k] = cal.to_newtons(k, 4094);
-  return out;
-}
+force_array full_scale() { return calibration{}.full_scale_n(); }
 
 struct outcome {
   sensor_fault_array faults{};

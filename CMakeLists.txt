@@ -8,6 +8,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# RelWithDebInfo with line tables (-g1: functions and lines, what a backtrace, perf and a sanitizer
+# report read) instead of CMake's full -g: the code is the same (gcc's -g levels do not change
+# it), and a Boost.Beast file compiles in 40 % less CPU (server/http/stream_session_plain.cpp:
+# 49.5 -> 29.7 s), which keeps CI in its 30 minutes. Replaced only where it is CMake's own
+# default; -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=... (or CMAKE_BUILD_TYPE=Debug) for gdb's locals.
+if(CMAKE_CXX_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo builds" FORCE)
+endif()
 
 option(INSOLED_WERROR "Treat warnings in our own code as errors" OFF)
 option(INSOLED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

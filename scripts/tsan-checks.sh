@@ -25,14 +25,31 @@ programs=(link_tests db_tests http_tests uplink_tests daemon_tests)
 cmake --build "$build" --target "${programs[@]}" insoled -j2
 export TSAN_OPTIONS="halt_on_error=1:exitcode=66:second_deadlock_stack=1:suppressions=$root/tests/tsan-suppressions.txt"
 failed=()
+# Each program as two gtest shards side by side, one per core: the daemon's tests mostly wait on
+# the processes they start (161 s in one shard on the 2-core machine), and the tests are written to
+# run beside each other (ctest -j2 runs them so in build/).
+shards=2
 for p in "${programs[@]}"; do
   exe="$(find "$build/tests" -type f -name "$p" -perm -u+x | head -1)"
   start=$(date +%s)
-  if (cd "$(dirname "$exe")" && "$exe" --gtest_brief=1 >"$build/$p.log" 2>&1); then
-    echo "tsan $p: passed in $(($(date +%s) - start)) s"
+  pids=()
+  for ((k = 0; k < shards; k++)); do
+    (cd "$(dirname "$exe")" && GTEST_TOTAL_SHARDS=$shards GTEST_SHARD_INDEX=$k "$exe" --gtest_brief=1 \
+      >"$build/$p.$k.log" 2>&1) &
+    pids+=($!)
+  done
+  bad=()
+  for ((k = 0; k < shards; k++)); do
+    wait "${pids[$k]}" || bad+=("$k")
+  done
+  if [ ${#bad[@]} -eq 0 ]; then
+    echo "tsan $p: passed in $(($(date +%s) - start)) s ($shards shards)"
   else
-    echo "tsan $p: FAILED (log: $build/$p.log)"
-    grep -n -A40 "WARNING: ThreadSanitizer" "$build/$p.log" | head -120 >&2 || tail -60 "$build/$p.log" >&2
+    for k in "${bad[@]}"; do
+      log="$build/$p.$k.log"
+      echo "tsan $p: FAILED (shard $k of $shards, log: $log)"
+      grep -n -A40 "WARNING: ThreadSanitizer" "$log" | head -120 >&2 || tail -60 "$log" >&2
+    done
     failed+=("$p")
   fi
 done

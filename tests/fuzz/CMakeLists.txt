@@ -19,7 +19,7 @@ function(insoled_fuzz_target name source)
   target_compile_definitions(fuzz_${name} PRIVATE INSOLED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
-insoled_fuzz_target(http http_request_fuzz.cpp insoled_http)
+insoled_fuzz_target(http http_request_fuzz.cpp insoled_http_answers)
 target_compile_definitions(fuzz_http PRIVATE BOOST_BEAST_USE_STD_STRING_VIEW)
 insoled_fuzz_target(frames frames_fuzz.cpp insoled_wire)
 insoled_fuzz_target(recording recording_fuzz.cpp insoled_recording)

@@ -56,7 +56,9 @@ json filter_json(const core::post_filter_params& p) {
           {"bridge_samples", p.bridge_samples},
           {"bridge_confirm_samples", p.bridge_confirm_samples},
           {"stop_advance_samples", p.stop_advance_samples},
-          {"step_veto_samples", p.step_veto_samples}};
+          {"step_veto_samples", p.step_veto_samples},
+          {"step_gate_back_samples", p.step_gate_back_samples},
+          {"step_gate_ahead_samples", p.step_gate_ahead_samples}};
 }
 
 core::post_filter_params filter_from(const json& j, const std::string& w) {
@@ -80,6 +82,9 @@ core::post_filter_params filter_from(const json& j, const std::string& w) {
   p.stop_advance_samples = bridge_field("stop_advance_samples");
   // Absent in files written before the step veto existed: none. It holds a run back as long.
   p.step_veto_samples = bridge_field("step_veto_samples");
+  // Absent in files written before the step gate existed: none.
+  p.step_gate_back_samples = bridge_field("step_gate_back_samples");
+  p.step_gate_ahead_samples = bridge_field("step_gate_ahead_samples");
   return p;
 }
 

@@ -16,6 +16,8 @@ def filter_text(f):
     if f.get("bridge_samples", 0) > 1: parts.append(f"bridge {f['bridge_samples']}")
     if f.get("stop_advance_samples", 0) > 0: parts.append(f"stop advance {f['stop_advance_samples']}")
     if f.get("step_veto_samples", 0) > 0: parts.append(f"step veto {f['step_veto_samples']}")
+    if f.get("step_gate_back_samples", 0) > 0 or f.get("step_gate_ahead_samples", 0) > 0:
+        parts.append(f"step gate {f.get('step_gate_back_samples', 0)} + {f.get('step_gate_ahead_samples', 0)}")
     return ", ".join(parts)
 
 for path in sys.argv[1:]:

@@ -14,6 +14,7 @@ insoled_library(insoled_classify core/classify
     off_feet.cpp
     post_filter.cpp
     run_bridge.cpp
+    step_gate.cpp
     step_veto.cpp
     sample_pipeline.cpp
     surrogate.cpp

@@ -5,7 +5,8 @@
 // runs (core/classify/run_bridge.hpp), which does not shift transitions but releases every decision
 // bridge_samples - 1 samples late, the optional stop advance, which moves the end of each
 // walk earlier and holds every decision back stop_advance_samples more, and the optional step
-// veto, which holds back only the short standing runs with a step inside a walk.
+// veto, which holds back only the short standing runs with a step inside a walk, and the optional
+// step gate, which takes walking with no step near it for standing.
 
 #include <cstddef>
 
@@ -34,16 +35,21 @@ struct post_filter_params {
   // the off-feet rule's detector in it, is walking from that step on (run_bridge.hpp,
   // step_veto.hpp); it needs that detector (off_feet_params::stepping_hold_n > 0). 0 = off.
   std::size_t step_veto_samples = 0;
+  // After it: a walking decision with no step of that detector within step_gate_back_samples
+  // before it or step_gate_ahead_samples after it is standing (step_gate.hpp). Both 0 = off.
+  std::size_t step_gate_back_samples = 0;
+  std::size_t step_gate_ahead_samples = 0;
 
   bool enabled() const {
     return hysteresis > 0 || min_duration_samples > 1 || bridge_samples > 1 || stop_advance_samples > 0 ||
-           step_veto_samples > 0;
+           step_veto_samples > 0 || step_gate_back_samples > 0 || step_gate_ahead_samples > 0;
   }
 };
 
 // The bridge part of `p`, for the pipeline and classify_recording.
 inline run_bridge bridge_of(const post_filter_params& p) {
-  return run_bridge(p.bridge_samples, p.bridge_confirm_samples, p.stop_advance_samples, p.step_veto_samples);
+  return run_bridge(p.bridge_samples, p.bridge_confirm_samples, p.stop_advance_samples, p.step_veto_samples,
+                    p.step_gate_back_samples, p.step_gate_ahead_samples);
 }
 
 // Not thread-safe; one instance per stream.

@@ -48,6 +48,7 @@ void run_bridge::reset_bridge() {
 void run_bridge::reset() {
   reset_bridge();
   veto_.reset();
+  gate_.reset();
 }
 
 }  // namespace insoled::core

@@ -33,13 +33,20 @@
 // its step on, while it is at most that long, and the walking that may confirm it), so
 // lag_samples() stays the usual lag and those few wait up to max_hold_samples() more.
 //
+// After it, optionally, the step gate (core/classify/step_gate.hpp): a walking decision with no
+// step within gate_back_samples before it or gate_ahead_samples after it is standing. It reads the
+// steps of the input as they come in, so it holds nothing back while the usual lag is at least
+// gate_ahead_samples (lag_samples() is the larger of the two).
+//
 // Not thread-safe; one instance per stream. The decisions are released in input order.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <optional>
 
+#include "core/classify/step_gate.hpp"
 #include "core/classify/step_veto.hpp"
 #include "core/recording/recording.hpp"
 
@@ -48,26 +55,30 @@ namespace insoled::core {
 class run_bridge {
  public:
   // bridge_samples 0 or 1: no bridge (confirm_samples unused); advance_samples 0: no stop advance;
-  // veto_samples 0: no step veto; all three: every decision is released at once, unchanged.
+  // veto_samples 0: no step veto; gate_back_samples and gate_ahead_samples 0: no step gate; all
+  // off: every decision is released at once, unchanged.
   explicit run_bridge(std::size_t bridge_samples = 0, std::size_t confirm_samples = 0, std::size_t advance_samples = 0,
-                      std::size_t veto_samples = 0)
+                      std::size_t veto_samples = 0, std::size_t gate_back_samples = 0,
+                      std::size_t gate_ahead_samples = 0)
       : bridge_(bridge_samples),
         confirm_(bridge_samples > 1 ? confirm_samples : 0),
         advance_(advance_samples),
-        veto_(veto_samples, confirm_) {}
+        veto_(veto_samples, confirm_),
+        gate_(gate_back_samples, gate_ahead_samples) {}
 
   // Takes the decision of the next sample; `step`: the feet the off-feet rule's step detector
-  // found a step on at it (classification::step; only the step veto reads it).
+  // found a step on at it (classification::step; the step veto and the step gate read it).
   void push(state s, std::uint8_t step = 0) {
+    gate_.note(step);
     pending_.push_back({s, step});
     fill();
     pump();
   }
   // Whether the oldest pending decision is final: lag_samples() more have come in after it (and
   // the step veto does not hold it), or finish() was called and any are pending.
-  bool ready() const { return veto_.ready(); }
+  bool ready() const { return gate_.ready(); }
   // Releases the oldest pending decision, bridged. REQUIRES: ready().
-  state pop() { return veto_.pop(); }
+  state pop() { return gate_.pop(); }
   // No more input in this stream (a gap, the end): every pending decision becomes final (the open
   // run is kept, a held standing run stays standing). Once the last one is popped the bridge
   // starts a new stream, as after reset().
@@ -78,14 +89,18 @@ class run_bridge {
     pump();
     if (pending_.empty() && bridged_.empty()) reset_bridge();  // nothing was pending
     veto_.finish();
+    gate();
+    gate_.finish();
   }
   // Forgets everything, pending decisions included (call after releasing them with finish()).
   void reset();
 
   // The usual lag; a standing run that the step veto holds waits up to max_hold_samples() more.
-  std::size_t lag_samples() const { return (bridge_ > 1 ? bridge_ - 1 + confirm_ : 0) + advance_; }
+  std::size_t lag_samples() const {
+    return std::max((bridge_ > 1 ? bridge_ - 1 + confirm_ : 0) + advance_, gate_.lag_samples());
+  }
   std::size_t max_hold_samples() const { return veto_.max_hold_samples(); }
-  std::size_t pending() const { return pending_.size() + bridged_.size() + veto_.pending(); }
+  std::size_t pending() const { return pending_.size() + bridged_.size() + veto_.pending() + gate_.pending(); }
 
  private:
   struct decision {
@@ -102,12 +117,16 @@ class run_bridge {
     return !bridged_.empty() && (bridged_.size() > advance_ || (finishing_ && pending_.empty()));
   }
   decision pop_advanced();
-  // Moves the stop advance's final decisions on to the step veto.
+  // Moves the stop advance's final decisions on to the step veto, and its on to the step gate.
   void pump() {
     while (advanced_ready()) {
       const decision d = pop_advanced();
       veto_.push(d.s, d.step);
     }
+    gate();
+  }
+  void gate() {
+    while (veto_.ready()) gate_.push(veto_.pop());
   }
   void reset_bridge();
 
@@ -115,6 +134,7 @@ class run_bridge {
   std::size_t confirm_;
   std::size_t advance_;
   step_veto veto_;
+  step_gate gate_;
   std::deque<decision> pending_;  // not yet bridged
   std::deque<decision> bridged_;  // bridged, waiting for the stop advance
   std::optional<state> last_;     // the last decision released in this stream

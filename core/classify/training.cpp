@@ -265,7 +265,12 @@ void choose_filters(model& m, const training_options& opt, double fs_hz, const s
   choose_filter(m, classifier_method::ann, ann_grid, bridge, confirm, all, validation);
   choose_filter(m, classifier_method::cop_w, cop_w_grid, bridge, confirm, all, validation);
   choose_filter(m, classifier_method::tam, tam_grid, bridge, confirm, all, validation);
-  for (classifier_method method : all_methods) filter_of(m, method).step_veto_samples = samples(opt.step_veto_s);
+  for (classifier_method method : all_methods) {
+    auto& f = filter_of(m, method);
+    f.step_veto_samples = samples(opt.step_veto_s);
+    f.step_gate_back_samples = samples(opt.step_gate_s);
+    f.step_gate_ahead_samples = samples(opt.step_gate_ahead_s);
+  }
 }
 
 // What the model was made from and how, and each method's figures on the test recordings.

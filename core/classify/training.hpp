@@ -77,6 +77,12 @@ struct training_options {
   // first step) takes longer; stepping in place, the quick steps of a turn and a sliding swing
   // foot do not. Needs off_feet.stepping_hold_n > 0 (no step is detected otherwise). 0 = off.
   double step_veto_s = 2.0;
+  // The post-filters' step gate (core/classify/step_gate.hpp) in seconds, the same for every
+  // method, set with the veto: walking with no step of that detector within step_gate_s before it
+  // or step_gate_ahead_s after it is standing. Walking has a step every 0.3-0.8 s, a stand on a
+  // light foot none. Not fitted (issue 13 part 2, docs/classifiers.md). Both 0 = off.
+  double step_gate_s = 1.5;
+  double step_gate_ahead_s = 0.5;
   std::string date_utc;           // stored in the provenance
   std::vector<std::string> data;  // what the recordings came from, for the provenance
 };

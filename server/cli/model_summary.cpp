@@ -15,6 +15,9 @@ std::string filter_text(const core::post_filter_params& p) {
   std::string out = b;
   if (p.stop_advance_samples > 0) out += ", stop advance " + std::to_string(p.stop_advance_samples) + " samples";
   if (p.step_veto_samples > 0) out += ", step veto " + std::to_string(p.step_veto_samples) + " samples";
+  if (p.step_gate_back_samples > 0 || p.step_gate_ahead_samples > 0)
+    out += ", step gate " + std::to_string(p.step_gate_back_samples) + " + " +
+           std::to_string(p.step_gate_ahead_samples) + " samples";
   return out;
 }
 

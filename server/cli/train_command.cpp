@@ -156,6 +156,11 @@ void add_train_command(CLI::App& app, command_registry& out) {
              "Post-filter step veto of every method: a standing run at most this long between two walks, with a "
              "step of the off-feet rule in it, is walking from the step on; 0 = off",
              0.0, 10.0);
+  add_ranged(sub, "--step-gate-s", args->opt.step_gate_s,
+             "Post-filter step gate of every method: walking with no step of the off-feet rule within this long "
+             "before it (or --step-gate-ahead-s after it) is standing; 0 with --step-gate-ahead-s 0 = off",
+             0.0, 10.0);
+  add_ranged(sub, "--step-gate-ahead-s", args->opt.step_gate_ahead_s, "... or within this long after it", 0.0, 10.0);
   sub->add_flag("--no-class-balance", args->no_class_balance,
                 "ANN: weight each sample alike in the loss (by default each class weighs alike: N / (2 N_c) per "
                 "sample of class c)");

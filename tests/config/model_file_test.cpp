@@ -201,6 +201,13 @@ TEST(model_file, the_step_veto_round_trips_and_is_none_in_older_files) {
                                  &core::model::ann_filter, &core::model::tam_filter, "ann");
 }
 
+TEST(model_file, the_step_gate_round_trips_and_is_none_in_older_files) {
+  expect_added_post_filter_field("step_gate_back_samples", &core::post_filter_params::step_gate_back_samples,
+                                 &core::model::tam_filter, &core::model::cop_w_filter, "tam");
+  expect_added_post_filter_field("step_gate_ahead_samples", &core::post_filter_params::step_gate_ahead_samples,
+                                 &core::model::ann_filter, &core::model::cop_w_filter, "ann");
+}
+
 TEST(model_file, the_anns_augmentation_is_kept_and_may_be_absent) {
   auto m = sample_model();
   core::ann_augmentation_record a;

@@ -8,8 +8,10 @@
 //   the decisions held back beyond the post-filter's usual lag (by the step veto,
 //   core/classify/step_veto.hpp): how many, and the longest lag of any decision.
 //   usage: off_feet_targets --model M.json [--hold-n N] [--method ann|tam|cop_w] [--unfiltered]
-//                           [--step-veto-s S] [--dip SHARE] [--scale GAIN] DATA...
+//                           [--step-veto-s S] [--step-gate-s BACK[:AHEAD]] [--dip SHARE] [--scale GAIN] DATA...
 //   --step-veto-s: the method's step veto set to S seconds (0 = off) instead of the model's
+//   --step-gate-s: the method's step gate (core/classify/step_gate.hpp) set to BACK seconds before
+//          and AHEAD (default 0.5) after (0 = off) instead of the model's
 //   DATA:  trials:GROUP:SUBJECTS:TRIALS:SEED:INSOLE[:DISTANCE_M:TURN_EVERY_M]   (GROUP healthy|patient|pd)
 //          day:GROUP:HOURS:SEED:INSOLE
 //          faultweek:GROUP:HOURS:SEED:INSOLE   the sensor-fault detector (core/signal/sensor_faults.hpp)
@@ -179,6 +181,7 @@ int main(int argc, char** argv) try {
   std::string model_path, method_name = "ann";
   long hold_n = -1;
   double veto_s = -1;
+  double gate_back_s = -1, gate_ahead_s = -1;  // --step-gate-s; -1: the model's
   double fraction = -1;
   bool filtered = true;
   double dip = 0, scale = 1;
@@ -197,7 +200,11 @@ int main(int argc, char** argv) try {
       hold_n = std::stol(value());
     else if (a == "--step-veto-s")
       veto_s = std::stod(value());
-    else if (a == "--fraction")
+    else if (a == "--step-gate-s") {
+      const auto g = split(value());
+      gate_back_s = std::stod(g.at(0));
+      gate_ahead_s = g.size() > 1 ? std::stod(g[1]) : (gate_back_s > 0 ? 0.5 : 0.0);
+    } else if (a == "--fraction")
       fraction = std::stod(value());
     else if (a == "--method")
       method_name = value();
@@ -237,6 +244,10 @@ int main(int argc, char** argv) try {
   if (fraction >= 0) m.off_feet.fraction = fraction;
   const auto method = *core::parse_method(method_name);
   if (veto_s >= 0) core::filter_of(m, method).step_veto_samples = static_cast<std::size_t>(std::lround(veto_s * 100));
+  if (gate_back_s >= 0) {
+    core::filter_of(m, method).step_gate_back_samples = static_cast<std::size_t>(std::lround(gate_back_s * 100));
+    core::filter_of(m, method).step_gate_ahead_samples = static_cast<std::size_t>(std::lround(gate_ahead_s * 100));
+  }
   const std::size_t usual_lag = core::bridge_of(core::filter_of(m, method)).lag_samples();
   filtered = filtered && core::filter_of(m, method).enabled();
   for (const auto& d : data) {

@@ -11,6 +11,7 @@ insoled_add_test(core_classify_tests
     off_feet_detector_test.cpp
     post_filter_test.cpp
     run_bridge_test.cpp
+    step_gate_test.cpp
     step_veto_test.cpp
     sample_pipeline_learnt_test.cpp
     surrogate_test.cpp

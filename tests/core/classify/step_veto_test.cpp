@@ -15,6 +15,7 @@
 #include "core/classify/run_bridge.hpp"
 #include "core/classify/sample_pipeline.hpp"
 #include "core/insole/sensor_layout.hpp"
+#include "tests/core/classify/decision_runs.hpp"
 #include "tests/support/synthetic_gait.hpp"
 
 using namespace insoled;
@@ -22,51 +23,7 @@ using namespace insoled::core;
 
 namespace {
 
-constexpr auto S = state::standing;
-constexpr auto W = state::walking;
-constexpr auto O = state::off_feet;
-
-struct input {
-  std::vector<state> states;
-  std::vector<std::uint8_t> steps;  // the feet stepping at each sample (step_left | step_right)
-};
-
-// Runs of {state, length}; a step at every index in `step_at`, of the feet in turn (left first),
-// or all of `one_foot` when it is given.
-input make(std::initializer_list<std::pair<state, std::size_t>> runs, std::initializer_list<std::size_t> step_at = {},
-           std::uint8_t one_foot = 0) {
-  input in;
-  for (const auto& [s, n] : runs) in.states.insert(in.states.end(), n, s);
-  in.steps.assign(in.states.size(), 0);
-  std::size_t nth = 0;
-  for (std::size_t k : step_at) in.steps.at(k) = one_foot ? one_foot : nth++ % 2 ? step_right : step_left;
-  return in;
-}
-
-std::vector<state> states(std::initializer_list<std::pair<state, std::size_t>> runs) { return make(runs).states; }
-
-struct released {
-  std::vector<state> states;
-  std::vector<std::size_t> pushed_at;  // how many inputs had been pushed when each came out
-};
-
-template <class Stage>
-released run(Stage& b, const input& in) {
-  released out;
-  for (std::size_t i = 0; i < in.states.size(); ++i) {
-    b.push(in.states[i], in.steps[i]);
-    while (b.ready()) {
-      out.states.push_back(b.pop());
-      out.pushed_at.push_back(i + 1);
-    }
-  }
-  b.finish();
-  while (b.ready()) {
-    out.states.push_back(b.pop());
-    out.pushed_at.push_back(in.states.size());
-  }
-  return out;
-}
+using namespace insoled::test;
 
 released veto(std::size_t max_n, const input& in, std::size_t confirm = 1) {
   step_veto v(max_n, confirm);
@@ -135,18 +92,6 @@ std::vector<state> offline(std::size_t max_n, const input& in, std::size_t confi
     walk_stepped = false;
     i = j;
   }
-  return out;
-}
-
-// One character per sample, for failure messages: S W O; the steps as l, r, b (both) or '.'.
-std::string text(const std::vector<state>& v) {
-  std::string out;
-  for (state s : v) out += s == S ? 'S' : s == W ? 'W' : 'O';
-  return out;
-}
-std::string text(const std::vector<std::uint8_t>& steps) {
-  std::string out;
-  for (std::uint8_t b : steps) out += ".lrb"[b & 3];
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/classify/model.hpp"
 #include "core/classify/off_feet.hpp"
 #include "core/recording/recording.hpp"
 
@@ -31,8 +32,8 @@ struct input {
 
 // Runs of {state, length}; a step at every index in `step_at`, of the feet in turn (left first),
 // or all of `one_foot` when it is given.
-inline input make(std::initializer_list<std::pair<state, std::size_t>> runs, std::initializer_list<std::size_t> step_at = {},
-           std::uint8_t one_foot = 0) {
+inline input make(std::initializer_list<std::pair<state, std::size_t>> runs,
+                  std::initializer_list<std::size_t> step_at = {}, std::uint8_t one_foot = 0) {
   input in;
   for (const auto& [s, n] : runs) in.states.insert(in.states.end(), n, s);
   in.steps.assign(in.states.size(), 0);
@@ -41,7 +42,9 @@ inline input make(std::initializer_list<std::pair<state, std::size_t>> runs, std
   return in;
 }
 
-inline std::vector<state> states(std::initializer_list<std::pair<state, std::size_t>> runs) { return make(runs).states; }
+inline std::vector<state> states(std::initializer_list<std::pair<state, std::size_t>> runs) {
+  return make(runs).states;
+}
 
 struct released {
   std::vector<state> states;
@@ -78,6 +81,19 @@ inline std::string text(const std::vector<std::uint8_t>& steps) {
   std::string out;
   for (std::uint8_t b : steps) out += ".lrb"[b & 3];
   return out;
+}
+
+// A model for the pipeline tests of these stages on tests/support/synthetic_gait.hpp: TAM at
+// 10 N per foot and the off-feet rule's step detector on a 70 N standing load (its steps feed
+// the veto and the gate); the methods' filters are the test's to set.
+inline core::model tam_stepping_model() {
+  core::model m;
+  m.group = "healthy";
+  m.factors.contact_n = 5;
+  m.off_feet.standing_load_n = 70;
+  m.off_feet.stepping_hold_n = 200;
+  m.tam = {10, 10};
+  return m;
 }
 
 }  // namespace insoled::test

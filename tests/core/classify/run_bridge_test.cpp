@@ -1,42 +1,25 @@
 #include "core/classify/run_bridge.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "tests/core/classify/decision_runs.hpp"
+
 using namespace insoled::core;
 
 namespace {
 
-constexpr auto S = state::standing;
-constexpr auto W = state::walking;
-constexpr auto O = state::off_feet;
+using namespace insoled::test;
 
 // Streams `in` through a bridge and returns every decision with the number of inputs that had
 // been pushed when it came out.
-struct released {
-  std::vector<state> states;
-  std::vector<std::size_t> pushed_at;
-};
-
 released run(std::size_t bridge, const std::vector<state>& in, std::size_t confirm = 0) {
   run_bridge b(bridge, confirm);
-  released out;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    b.push(in[i]);
-    while (b.ready()) {
-      out.states.push_back(b.pop());
-      out.pushed_at.push_back(i + 1);
-    }
-  }
-  b.finish();
-  while (b.ready()) {
-    out.states.push_back(b.pop());
-    out.pushed_at.push_back(in.size());
-  }
-  return out;
+  return run(b, input{in, std::vector<std::uint8_t>(in.size(), 0)});
 }
 
 // The rule written offline, run by run from the left: a run of standing or walking shorter than

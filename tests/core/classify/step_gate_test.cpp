@@ -47,7 +47,8 @@ std::vector<state> offline(std::size_t back, std::size_t ahead, const input& in)
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (out[i] != W) continue;
     bool stepped = false;
-    for (std::size_t k = i >= back ? i - back : 0; k <= i + ahead && k < out.size(); ++k) stepped = stepped || in.steps[k];
+    for (std::size_t k = i >= back ? i - back : 0; k <= i + ahead && k < out.size(); ++k)
+      stepped = stepped || in.steps[k];
     if (!stepped) out[i] = S;
   }
   return out;
@@ -147,12 +148,7 @@ TEST(step_gate, the_pipeline_keeps_a_stand_on_a_light_foot_standing) {
   // threshold (10 N), so TAM calls it walking, seconds at a time; but the foot is never lifted and
   // put down again (8 N is between the step detector's 8 % and 15 % of the 70 N load), so the
   // gate makes it standing from 1.5 s after the walk's last step on. The walk keeps its times.
-  model m;
-  m.group = "healthy";
-  m.factors.contact_n = 5;
-  m.off_feet.standing_load_n = 70;
-  m.off_feet.stepping_hold_n = 200;
-  m.tam = {10, 10};
+  model m = tam_stepping_model();
   auto rec = test::synthetic_gait(test::gait_shape{.stand_s = 3, .walk_s = 8});
   const std::size_t walk_end = 1100, light_from = rec.samples.size();
   for (std::size_t i = 0; i < 500; ++i) {
@@ -188,7 +184,7 @@ TEST(step_gate, the_pipeline_keeps_a_stand_on_a_light_foot_standing) {
     light_walking_gated += gated[k] == W;
   }
   for (std::size_t k = 300; k < walk_end; ++k) walk_changed += plain[k] != gated[k];
-  EXPECT_GT(light_walking_plain, 400u);   // TAM: the light foot is in swing
-  EXPECT_LE(light_walking_gated, 150u);   // at most the look-back after the last step
-  EXPECT_EQ(walk_changed, 0u);            // every stride of the walk has steps
+  EXPECT_GT(light_walking_plain, 400u);  // TAM: the light foot is in swing
+  EXPECT_LE(light_walking_gated, 150u);  // at most the look-back after the last step
+  EXPECT_EQ(walk_changed, 0u);           // every stride of the walk has steps
 }

@@ -247,12 +247,7 @@ TEST(step_veto, in_the_run_bridge_it_acts_on_the_bridged_decisions_and_keeps_the
 TEST(step_veto, the_pipeline_turns_tams_double_supports_into_walking_with_the_off_feet_rules_steps) {
   // TAM calls every double support standing, and each begins with a heel strike: a step of the
   // off-feet rule. The final stop (3 s) is longer than the veto and keeps its times.
-  model m;
-  m.group = "healthy";
-  m.factors.contact_n = 5;
-  m.off_feet.standing_load_n = 70;
-  m.off_feet.stepping_hold_n = 200;
-  m.tam = {10, 10};
+  model m = tam_stepping_model();
   const auto rec = test::synthetic_gait(test::gait_shape{.stand_s = 3, .walk_s = 8});
   const auto classify = [&](std::size_t veto_samples) {
     post_filter_params p;

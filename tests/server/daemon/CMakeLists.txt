@@ -1,5 +1,5 @@
 # `insoled run` as a process (needs the executable).
-insoled_add_test(daemon_tests
+insoled_add_test(daemon_tests COST 50
   SOURCES
     daemon_kill_test.cpp
     daemon_storage_test.cpp

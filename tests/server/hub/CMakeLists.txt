@@ -1,6 +1,6 @@
 # The clinic hub over a real PostgreSQL that the tests start and stop: ingest, who sees whom,
 # the wearers list, the same API as the home, the homes' HTTPS uplink.
-insoled_add_test(hub_tests
+insoled_add_test(hub_tests COST 100
   SOURCES
     ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/postgres_server.cpp

@@ -30,38 +30,23 @@ import os
 import statistics
 import sys
 
-SIDES = (range(0, 5), range(5, 10))  # l_* then r_* (PROTOCOL.md section 5's column order)
+from gait_stats import read as read_recording  # the scripts' reader of PROTOCOL.md section 5
 
 
 def read(path):
-    """(fs_hz, per-sample [left sum, right sum], per-sample state or None)."""
-    fs_hz, rows = 100.0, []
-    header = None
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            if line.startswith("#"):
-                key, _, value = line[1:].partition(":")
-                if key.strip() == "fs_hz":
-                    fs_hz = float(value.split()[0])
-                continue
-            fields = line.split(",")
-            if header is None:
-                header = fields
-                continue
-            rows.append(fields)
-    cols = [header.index(n) for n in
-            ("l_toe", "l_met1", "l_met5", "l_mid", "l_heel", "r_toe", "r_met1", "r_met5", "r_mid", "r_heel")]
-    state_col = header.index("state") if "state" in header else None
-    sums, states = [], []
-    for r in rows:
-        forces = [float(r[c]) for c in cols]
-        sums.append([sum(forces[i] for i in side) for side in SIDES])
-        s = r[state_col].strip() if state_col is not None and state_col < len(r) else ""
-        states.append(int(s) if s else None)
-    return fs_hz, sums, states
+    """(fs_hz, per-sample (left sum, right sum), per-sample state or None)."""
+    head, rows = read_recording(path)
+    return float(head.get("fs_hz", 100)), [(sum(f[:5]), sum(f[5:])) for f, _ in rows], [s for _, s in rows]
+
+
+def light_feet(sums):
+    """Per foot, per sample: below that foot's TAM threshold (min + 10 % of max - min)."""
+    out = []
+    for side in (0, 1):
+        values = [s[side] for s in sums]
+        threshold = min(values) + 0.10 * (max(values) - min(values))
+        out.append([v < threshold for v in values])
+    return out
 
 
 def runs(states, value):
@@ -76,14 +61,10 @@ def runs(states, value):
     return out
 
 
-def last_heel_strike(fs_hz, sums, walk):
-    """The sample index of the last heel strike of the walking run `walk`, or None."""
-    n = len(sums)
-    thresholds = []
-    for side in (0, 1):
-        values = [s[side] for s in sums]
-        thresholds.append(min(values) + 0.10 * (max(values) - min(values)))
-    light = [[s[side] < thresholds[side] for s in sums] for side in (0, 1)]
+def last_heel_strike(fs_hz, light, walk):
+    """The sample index of the last heel strike of the walking run `walk`, or None; `light` is
+    light_feet() of the recording."""
+    n = len(light[0])
     start, end = walk
     # The last heel strike: the last sample up to 0.1 s past the label's end where a light foot
     # is loaded again.
@@ -107,9 +88,10 @@ def main(argv):
     total = {0: 0, 1: 0}
     for p in paths:
         fs_hz, sums, states = read(p)
+        light = light_feet(sums)
         timed = []
         for w in runs(states, 1):
-            strike = last_heel_strike(fs_hz, sums, w)
+            strike = last_heel_strike(fs_hz, light, w)
             if strike is None:
                 skipped += 1
                 continue

@@ -5,8 +5,8 @@
 // ahead_samples after it is standing. The counterpart of the step veto (step_veto.hpp: a pause
 // with steps in it is walking): the same detector, so there is no second one.
 //
-// Why: a hemiparetic patient may stand for seconds with the affected foot carrying a fifth of the
-// load or less, steady (real and simulated hemiparetic stands: 52 N and 18 N). Per 0.1 s of
+// Why: a hemiparetic patient may stand for seconds with the affected foot carrying a quarter of
+// the load or less, steady (a simulated hemiparetic stand: 52 N and 18 N). Per 0.1 s of
 // factors that is a foot in swing, and the ANN calls the stand walking, seconds at a time; no
 // foot has been lifted and put down again, so the detector finds no step. Walking has one every
 // 0.3-0.8 s (each foot's foot-off and heel strike, patients' strides of 1-1.6 s included); a walk's

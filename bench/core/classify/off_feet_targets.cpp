@@ -243,13 +243,15 @@ int main(int argc, char** argv) try {
   if (hold_n >= 0) m.off_feet.stepping_hold_n = static_cast<std::size_t>(hold_n);
   if (fraction >= 0) m.off_feet.fraction = fraction;
   const auto method = *core::parse_method(method_name);
-  if (veto_s >= 0) core::filter_of(m, method).step_veto_samples = static_cast<std::size_t>(std::lround(veto_s * 100));
+  const auto samples = [](double s) { return static_cast<std::size_t>(std::lround(s * 100)); };  // at 100 Hz
+  auto& filter = core::filter_of(m, method);
+  if (veto_s >= 0) filter.step_veto_samples = samples(veto_s);
   if (gate_back_s >= 0) {
-    core::filter_of(m, method).step_gate_back_samples = static_cast<std::size_t>(std::lround(gate_back_s * 100));
-    core::filter_of(m, method).step_gate_ahead_samples = static_cast<std::size_t>(std::lround(gate_ahead_s * 100));
+    filter.step_gate_back_samples = samples(gate_back_s);
+    filter.step_gate_ahead_samples = samples(gate_ahead_s);
   }
-  const std::size_t usual_lag = core::bridge_of(core::filter_of(m, method)).lag_samples();
-  filtered = filtered && core::filter_of(m, method).enabled();
+  const std::size_t usual_lag = core::bridge_of(filter).lag_samples();
+  filtered = filtered && filter.enabled();
   for (const auto& d : data) {
     tally t;
     const auto parts = split(d);

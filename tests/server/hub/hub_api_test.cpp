@@ -51,7 +51,7 @@ core::daily_summary day_of(const std::string& date, const std::string& tz, doubl
 }
 
 std::string date_ago(const std::string& tz_name, int days) {
-  const auto tz = tz_name == "UTC" ? core::time_zone::utc() : core::time_zone::utc();  // dates below are UTC-safe
+  const auto tz = tz_name == "UTC" ? core::time_zone::utc() : db::load_time_zone(tz_name);
   const auto today = tz.local_date(server::host_now_s());
   return core::to_string(core::civil_from_days(core::days_from_civil(today) - days));
 }
@@ -72,13 +72,14 @@ class hub_api : public ::testing::Test {
                                          ep(i % 2 ? core::state::walking : core::state::standing, now - 3600 + 60.0 * i,
                                             now - 3600 + 60.0 * i + 60, i % 2 ? 90 : 0))}});
       items.push_back({{"id", id++}, {"gap", server::records::gap_json({now - 100, now - 90})}});
-      // The wearers' zones are Berlin and UTC: a date 1..14 days ago in UTC is the same local date
-      // in both except near midnight, which the ratios below do not depend on.
+      // The wearers' zones are Berlin and UTC; each day is dated d days before the wearer's own
+      // local today (from 23:00 UTC Berlin is a day ahead of UTC, and the hub's week and baseline
+      // are the wearer's local days).
+      const std::string zone = std::string(w) == "w-a" ? "Europe/Berlin" : "UTC";
       for (int d = 0; d < 14; ++d)
         items.push_back({{"id", id++},
-                         {"summary", server::records::day_json(
-                                         day_of(date_ago("UTC", d), std::string(w) == "w-a" ? "Europe/Berlin" : "UTC",
-                                                (std::string(w) == "w-a" ? 1000.0 : 3000.0) + 100.0 * d))}});
+                         {"summary", server::records::day_json(day_of(
+                                         date_ago(zone, d), zone, (zone == "UTC" ? 3000.0 : 1000.0) + 100.0 * d))}});
       const auto r = post_ingest(
           hub.port(), hub.device_token[w],
           {{"sent_t_s", now},

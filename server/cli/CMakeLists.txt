@@ -25,6 +25,7 @@ insoled_library(insoled_cli server/cli
     simulate_day.cpp
     simulate_stream.cpp
     simulate_trials.cpp
+    stop_signals.cpp
     summarize_command.cpp
     token_command.cpp
     train_command.cpp

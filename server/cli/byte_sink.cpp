@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <netdb.h>
+#include <poll.h>
 #include <stdexcept>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -15,6 +16,13 @@ namespace insoled::server::cli {
 namespace {
 
 [[noreturn]] void fail(const std::string& what) { throw std::runtime_error(what + ": " + std::strerror(errno)); }
+
+// Adds O_NONBLOCK; returns the flags of before.
+int make_non_blocking(int fd, const std::string& kind) {
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags | O_NONBLOCK) < 0) fail("cannot make " + kind + " non-blocking");
+  return flags;
+}
 
 int connect_tcp(const std::string& host_port) {
   const auto colon = host_port.rfind(':');
@@ -52,19 +60,21 @@ byte_sink::byte_sink(const std::string& target) {
     fd_ = STDOUT_FILENO;
     owned_ = false;
     kind_ = "stdout";
+    stdout_flags_ = make_non_blocking(fd_, kind_);
     return;
   }
   if (target.rfind("tcp://", 0) == 0) {
     fd_ = connect_tcp(target.substr(6));
     kind_ = "tcp";
+    make_non_blocking(fd_, kind_);
     return;
   }
   struct stat st {};
   if (::stat(target.c_str(), &st) == 0 && S_ISCHR(st.st_mode)) {
     fd_ = ::open(target.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
     if (fd_ < 0) fail("cannot open " + target);
-    kind_ = "tty";
-    if (::isatty(fd_)) {
+    kind_ = ::isatty(fd_) ? "tty" : "device";
+    if (kind_ == "tty") {
       termios t{};
       if (::tcgetattr(fd_, &t) == 0) {
         ::cfmakeraw(&t);
@@ -73,27 +83,31 @@ byte_sink::byte_sink(const std::string& target) {
         ::tcsetattr(fd_, TCSANOW, &t);
       }
     }
+    make_non_blocking(fd_, kind_);
     return;
   }
   const bool fifo = ::stat(target.c_str(), &st) == 0 && S_ISFIFO(st.st_mode);
   fd_ = ::open(target.c_str(), O_WRONLY | O_CLOEXEC | (fifo ? 0 : O_CREAT | O_TRUNC), 0644);
   if (fd_ < 0) fail("cannot open " + target);
   kind_ = "file";
+  make_non_blocking(fd_, kind_);  // a FIFO's reader may stall; a regular file ignores the flag
 }
 
 byte_sink::~byte_sink() {
   if (owned_ && fd_ >= 0) ::close(fd_);
+  if (stdout_flags_ >= 0) ::fcntl(STDOUT_FILENO, F_SETFL, stdout_flags_);
 }
 
-byte_sink::result byte_sink::write_all(std::string_view bytes, bool (*stop)()) {
+byte_sink::result byte_sink::write_all(std::string_view bytes, stop_signals& stops) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
     if (n >= 0) {
       bytes.remove_prefix(static_cast<std::size_t>(n));
       continue;
     }
-    if (errno == EINTR) {
-      if (stop()) return result::interrupted;
+    if (errno == EINTR) continue;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) {
+      if (stops.wait(fd_, POLLOUT, std::nullopt) == stop_signals::wake::stop) return result::interrupted;
       continue;
     }
     if (errno == EPIPE || errno == ECONNRESET) return result::closed;

@@ -1,10 +1,14 @@
 #pragma once
 // Where `insoled simulate stream` sends its bytes: a file, a serial device or pseudo-terminal
-// (opened O_NOCTTY, put in raw mode), a TCP peer (tcp://HOST:PORT) or stdout ("-"). Blocking
-// writes; POSIX only.
+// (opened O_NOCTTY, put in raw mode), a TCP peer (tcp://HOST:PORT) or stdout ("-"). The
+// descriptor is non-blocking (stdout's flags are put back when the sink closes), so a peer that
+// stops reading holds the writer in stop_signals::wait, where SIGINT or SIGTERM still stop it.
+// Linux only.
 
 #include <string>
 #include <string_view>
+
+#include "server/cli/stop_signals.hpp"
 
 namespace insoled::server::cli {
 
@@ -17,15 +21,19 @@ class byte_sink {
   byte_sink& operator=(const byte_sink&) = delete;
 
   enum class result { ok, closed, interrupted };
-  // Writes all of `bytes`. `closed`: the peer went away (EPIPE, connection reset);
-  // `interrupted`: a signal arrived and stop() says so. Throws on any other I/O error.
-  result write_all(std::string_view bytes, bool (*stop)());
+  // Writes all of `bytes`, waiting in `stops` while the peer is full. `closed`: the peer went
+  // away (EPIPE, connection reset); `interrupted`: a stop arrived first (part of `bytes` may have
+  // been written). Throws on any other I/O error.
+  result write_all(std::string_view bytes, stop_signals& stops);
 
-  std::string_view kind() const { return kind_; }  // "file", "tty", "tcp", "stdout"
+  std::string_view kind() const {
+    return kind_;
+  }  // "file", "tty", "device" (another character device), "tcp", "stdout"
 
  private:
   int fd_ = -1;
   bool owned_ = true;
+  int stdout_flags_ = -1;  // stdout's file status flags before the sink made it non-blocking
   std::string kind_;
 };
 

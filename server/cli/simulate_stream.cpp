@@ -5,20 +5,15 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
-#include <signal.h>
-#include <thread>
 
 #include "core/sim/sim_source.hpp"
 #include "server/cli/byte_sink.hpp"
 #include "server/cli/simulate_command.hpp"
+#include "server/cli/stop_signals.hpp"
 
 namespace insoled::server::cli {
 
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_stop_signal(int) { g_stop = 1; }
-bool stop_requested() { return g_stop != 0; }
 
 struct stream_options {
   simulate_common common;
@@ -48,19 +43,22 @@ int run_stream(const stream_options& o) {
   p.hours = o.hours;
   core::simulated_insole link(p);
 
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;  // no SA_RESTART: a blocked write returns EINTR
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // Pacing and a full peer both wait in `stops`, so SIGINT or SIGTERM stop the stream at any moment.
+  stop_signals stops;
   std::signal(SIGPIPE, SIG_IGN);  // a closed peer shows as EPIPE from write()
 
   byte_sink sink(o.to);
+  std::cerr << "insoled simulate stream: sending " << o.format << " frames to " << sink.kind();
+  if (sink.kind() != "stdout") std::cerr << " " << o.to;
+  if (o.speed > 0)
+    std::cerr << " at " << o.speed << "x real time\n";
+  else
+    std::cerr << " as fast as it takes them\n";
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   std::string batch;
   std::uint64_t sent = 0;
-  while (!link.done() && !stop_requested()) {
+  while (!link.done() && !stops.requested()) {
     // Everything due by now (at least one sample), then one write.
     batch.clear();
     const double wall_s = std::chrono::duration<double>(clock::now() - start).count();
@@ -68,7 +66,7 @@ int run_stream(const stream_options& o) {
       batch += link.next_bytes();
       ++sent;
     } while (!link.done() && (o.speed <= 0 || link.sample_t_s() / o.speed < wall_s) && batch.size() < 65536);
-    const auto r = sink.write_all(batch, stop_requested);
+    const auto r = sink.write_all(batch, stops);
     if (r == byte_sink::result::closed) {
       std::cerr << "insoled simulate stream: peer closed after " << sent << " samples\n";
       return exit_ok;
@@ -76,8 +74,8 @@ int run_stream(const stream_options& o) {
     if (r == byte_sink::result::interrupted) break;
     if (o.speed > 0) {
       const double next_s = (link.sample_t_s() + 1.0 / link.fs_hz()) / o.speed;
-      std::this_thread::sleep_until(start +
-                                    std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(next_s)));
+      const auto due = start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(next_s));
+      if (stops.wait(-1, 0, due) == stop_signals::wake::stop) break;
     }
   }
   std::cerr << "insoled simulate stream: stopped after " << sent << " samples\n";

@@ -7,6 +7,7 @@ insoled_add_test(cli_tests
     factors_command_test.cpp
     simulate_command_test.cpp
     summarize_command_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/support/child_process.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/process.cpp
   LIBS insoled_signal insoled_wire insoled_recording insoled_config nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests insoled)

@@ -1,15 +1,24 @@
 // `insoled simulate trials|day|stream` end to end, through the built executable.
 #include <algorithm>
+#include <fcntl.h>
 #include <fstream>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/ioctl.h>
+#include <termios.h>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
 #include "core/recording/recording_reader.hpp"
 #include "core/wire/binary_frame_parser.hpp"
+#include "tests/support/child_process.hpp"
 #include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
+using namespace std::chrono_literals;
 
 namespace {
 
@@ -77,14 +86,46 @@ TEST(simulate_command, bad_fault_spec_is_a_usage_error_on_one_line) {
 }
 
 TEST(simulate_command, stream_stops_cleanly_on_sigterm_and_on_a_closed_pipe) {
+  test::child_process paced(test::insoled_argv({"simulate", "stream", "--to", "/dev/null"}));
+  ASSERT_TRUE(paced.wait_for_stderr("sending binary frames to device /dev/null at 1x real time", 20s)) << paced.err();
+  paced.signal(SIGTERM);
+  EXPECT_EQ(paced.wait(20s), 0) << paced.err();
+  EXPECT_NE(paced.err().find("stopped after"), std::string::npos) << paced.err();
   const std::string bin = INSOLED_BINARY;
-  const auto term =
-      test::run_process({"/bin/bash", "-c",
-                         bin + " simulate stream --to /dev/null & p=$!; sleep 0.5; kill -TERM $p; wait $p; echo rc=$?"},
-                        {}, std::chrono::seconds(20));
-  EXPECT_NE(term.out.find("rc=0"), std::string::npos) << term.out << term.err;
   const auto pipe = test::run_process(
       {"/bin/bash", "-c", bin + " simulate stream --speed 0 --to - | head -c 100 >/dev/null; echo rc=${PIPESTATUS[0]}"},
       {}, std::chrono::seconds(20));
   EXPECT_NE(pipe.out.find("rc=0"), std::string::npos) << pipe.out << pipe.err;
+}
+
+// The reader of a pty stops reading (a stalled Bluetooth stack): the stream fills it and waits;
+// SIGTERM still stops it at once, and stdout's flags are as they were.
+TEST(simulate_command, stream_into_a_full_pty_stops_on_sigterm) {
+  int master = -1, slave = -1;
+  ASSERT_EQ(::openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+  termios raw{};
+  ASSERT_EQ(::tcgetattr(slave, &raw), 0);
+  ::cfmakeraw(&raw);
+  ASSERT_EQ(::tcsetattr(slave, TCSANOW, &raw), 0);
+  const int flags_before = ::fcntl(master, F_GETFL);
+
+  test::child_process stream(test::insoled_argv({"simulate", "stream", "--speed", "0", "--to", "-"}), master);
+  ASSERT_TRUE(stream.wait_for_stderr("sending binary frames to stdout as fast as it takes them", 20s)) << stream.err();
+  // Full: the slave's line discipline holds its 4 KiB, the pty's buffers behind it fill within
+  // the same write, and the stream waits for room that never comes.
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  int pending = 0;
+  for (;;) {
+    ASSERT_EQ(::ioctl(slave, FIONREAD, &pending), 0);
+    if (pending >= 4095) break;
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << pending << " bytes pending";
+    pollfd p{slave, POLLIN, 0};
+    ::poll(&p, 1, 1);
+  }
+  stream.signal(SIGTERM);
+  EXPECT_EQ(stream.wait(20s), 0) << stream.err();
+  EXPECT_NE(stream.err().find("stopped after"), std::string::npos) << stream.err();
+  EXPECT_EQ(::fcntl(master, F_GETFL), flags_before);
+  ::close(master);
+  ::close(slave);
 }

@@ -60,7 +60,7 @@ stop_signals::wake stop_signals::wait(int fd, short events,
     }
     const int n = ::poll(fds, fd >= 0 ? 2 : 1, timeout_ms);
     if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    if (n <= 0) continue;  // EINTR (another signal) or the timeout: the loop decides
+    if (n <= 0) continue;               // EINTR (another signal) or the timeout: the loop decides
     if (fds[0].revents != 0) continue;  // a stop: requested() reads it
     if (fd >= 0 && fds[1].revents != 0) return wake::ready;
   }

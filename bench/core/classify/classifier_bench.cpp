@@ -109,16 +109,18 @@ void bm_model_classifier_ann(benchmark::State& st) {
 BENCHMARK(bm_model_classifier_ann);
 
 // The post-filter's bridge (core/classify/run_bridge.hpp) at 60 samples, confirmed by 10, with and without
-// the stop advance and the step veto, over a walk with a double-support pause every 0.5 s, a
-// stop every 10 s and a step every 0.5 s, of the feet in turn (so each 3 s stop is stepping in
-// place: held by the veto for 2 s and turned walking to its last step, core/classify/step_veto.hpp):
-// one decision in, and those now final out, per iteration.
+// the stop advance, the step veto and the step gate, over a walk with a double-support pause every
+// 0.5 s, a stop every 10 s and a step every 0.5 s, of the feet in turn (so each 3 s stop is stepping
+// in place: held by the veto for 2 s and turned walking to its last step, core/classify/step_veto.hpp;
+// the gate passes every walking decision, a step being never more than 0.5 s away): one decision
+// in, and those now final out, per iteration.
 void bm_run_bridge_60(benchmark::State& st) {
   std::vector<state> in(4096);
   for (std::size_t k = 0; k < in.size(); ++k)
     in[k] = (k % 1000) < 300 ? state::standing : (k % 50) < 20 ? state::standing : state::walking;
   // The default models' bridge.
-  run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)), static_cast<std::size_t>(st.range(1)));
+  run_bridge b(60, 10, static_cast<std::size_t>(st.range(0)), static_cast<std::size_t>(st.range(1)),
+               static_cast<std::size_t>(st.range(2)), static_cast<std::size_t>(st.range(3)));
   std::size_t k = 0;
   for (auto _ : st) {
     b.push(in[k], k % 50 != 0 ? std::uint8_t{0} : (k / 50) % 2 ? step_right : step_left);
@@ -128,9 +130,10 @@ void bm_run_bridge_60(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(bm_run_bridge_60)
-    ->ArgNames({"stop_advance", "step_veto"})
-    ->Args({0, 0})
-    ->Args({60, 0})    // 60: the patient COP_W
-    ->Args({0, 200});  // 200: the default models' step veto
+    ->ArgNames({"stop_advance", "step_veto", "gate_back", "gate_ahead"})
+    ->Args({0, 0, 0, 0})
+    ->Args({60, 0, 0, 0})       // 60: the patient COP_W
+    ->Args({0, 200, 0, 0})      // 200: the default models' step veto
+    ->Args({0, 200, 150, 50});  // and their step gate (1.5 s back, 0.5 s ahead)
 
 }  // namespace

@@ -96,7 +96,6 @@ int main(int argc, char** argv) {
                               .tz = core::time_zone::utc(),
                               .lag_s = 0.69,
                               .max_lag_s = 2.79,
-                              .source = "synthetic",
                               .status = &board,
                               .store = &readers};
   server::http::http_server srv(cfg, {w}, &gate, "bench", 0.01);

@@ -116,7 +116,6 @@ int run_daemon(const config::daemon_config& c) {
                              .tz = db::load_time_zone(c.wearer.time_zone),
                              .lag_s = static_cast<double>(pipeline->lag_samples()) / sample_rate_hz,
                              .max_lag_s = static_cast<double>(pipeline->max_lag_samples()) / sample_rate_hz,
-                             .source = status.snapshot(0).source,
                              .status = &status,
                              .store = pool,
                              .height_m = c.wearer.height_m,

@@ -26,7 +26,6 @@ struct wearer_view {
   core::time_zone tz = core::time_zone::utc();
   double lag_s = 0;      // how far the live state lags the insole (the post-filter's hold-back)
   double max_lag_s = 0;  // the longest it lags: lag_s, or more while the step veto holds a pause
-  std::string source;    // the link's source description
   // Lifetime: both must outlive the server. At home status is never null and store is null
   // without storage (sqlite_wearer_store reads through them); at the hub both are null.
   const status_board* status = nullptr;

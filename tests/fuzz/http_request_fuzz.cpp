@@ -99,7 +99,6 @@ struct world {
                        .tz = core::time_zone::utc(),
                        .lag_s = 0.69,
                        .max_lag_s = 2.79,
-                       .source = "fuzz",
                        .status = board.get(),
                        .store = readers.get()});
     handler = std::make_unique<server::http::request_handler>(cfg, wearers, gate.get(), "fuzz", [] { return now_s; });

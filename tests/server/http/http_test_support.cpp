@@ -189,7 +189,6 @@ http_fixture::http_fixture(config::http_config cfg, int episodes, bool with_stor
                               .tz = core::time_zone::utc(),
                               .lag_s = 0.69,
                               .max_lag_s = 2.79,
-                              .source = "test source",
                               .status = &status_,
                               .store = readers_.get()};
   server::http::access_gate* gate = &gate_;

@@ -62,8 +62,7 @@ class shared_answers : public ::testing::Test {
       store_thirty_summary_days(store.db(), now_s);
     }
     readers = std::make_unique<db::reader_pool>(db_path);
-    wearers.push_back(
-        {.id = wearer_id, .name = "W", .group = "patient", .source = "test", .status = &board, .store = readers.get()});
+    wearers.push_back({.id = wearer_id, .name = "W", .group = "patient", .status = &board, .store = readers.get()});
     handler = std::make_unique<server::http::request_handler>(cfg, wearers, &gate, "test", [] { return now_s; });
   }
 

@@ -51,17 +51,11 @@ void sensor_fault_detector::restore(const sensor_fault_array& f) {
   faults_ = f;
   for (std::size_t k = 0; k < sensor_count; ++k) {
     cycle_faults_[k] = f[k] == sensor_fault::swapped ? sensor_fault::none : f[k];
-    recent_[k].fill(cycle_faults_[k]);
-    recent_n_[k] = cycle_faults_[k] == sensor_fault::none ? 0 : window;
-    recent_next_[k] = 0;
+    recent_[k].fill(cycle_faults_[k], cycle_faults_[k] != sensor_fault::none);
   }
   for (std::size_t p = 0; p < sensors_per_foot; ++p)
     swapped_[p] = f[p] == sensor_fault::swapped || f[p + sensors_per_foot] == sensor_fault::swapped;
-  for (std::size_t p = 0; p < swap_pairs; ++p) {
-    swap_recent_[p].fill(swapped_[p]);
-    swap_n_[p] = swapped_[p] ? window : 0;
-    swap_next_[p] = 0;
-  }
+  for (std::size_t p = 0; p < swap_pairs; ++p) swap_recent_[p].fill(swapped_[p], swapped_[p]);
 }
 
 bool sensor_fault_detector::stepping(std::size_t k) const {
@@ -97,12 +91,9 @@ bool sensor_fault_detector::judge_pair(std::size_t p) {
   // One swapped pair puts a wrong channel among the other pairs' four too: only the pair that
   // fits the exchange best (of the last blocks) votes for it.
   for (std::size_t q = 0; q < swap_pairs; ++q) vote = vote && (q == p || margin >= last_margin_[q]);
-  auto& r = swap_recent_[p];
-  r[static_cast<std::size_t>(swap_next_[p])] = vote;
-  swap_next_[p] = (swap_next_[p] + 1) % window;
-  swap_n_[p] = std::min(swap_n_[p] + 1, window);
+  swap_recent_[p].add(vote);
   int votes = 0;
-  for (int i = 0; i < swap_n_[p]; ++i) votes += r[static_cast<std::size_t>(i)];
+  for (const bool b : swap_recent_[p].counted()) votes += b;
   if (votes >= declare_of) swapped_[p] = true;
   if (votes <= clear_of) swapped_[p] = false;
   const bool a = compose(p), b = compose(p + sensors_per_foot);
@@ -128,14 +119,10 @@ sensor_fault sensor_fault_detector::verdict(const cycle& c) const {
 }
 
 bool sensor_fault_detector::record(std::size_t k, sensor_fault v) {
-  auto& r = recent_[k];
-  r[static_cast<std::size_t>(recent_next_[k])] = v;
-  recent_next_[k] = (recent_next_[k] + 1) % window;
-  recent_n_[k] = std::min(recent_n_[k] + 1, window);
+  recent_[k].add(v);
   int faulty = 0;
   std::array<int, static_cast<std::size_t>(last_sensor_fault) + 1> by_kind{};
-  for (int i = 0; i < recent_n_[k]; ++i) {
-    const auto f = r[static_cast<std::size_t>(i)];
+  for (const auto f : recent_[k].counted()) {
     faulty += f != sensor_fault::none;
     ++by_kind[static_cast<std::size_t>(f)];
   }

@@ -15,8 +15,10 @@
 //
 // Not thread-safe; one per stream. O(1) per sample.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -116,8 +118,26 @@ class sensor_fault_detector {
   double fs_hz_;
   std::array<cycle, sensor_count> cycle_{};
   std::array<double, sensor_count> peak_ema_n_{};  // recent stance peak of the rest of the foot
-  std::array<std::array<sensor_fault, window>, sensor_count> recent_{};
-  std::array<int, sensor_count> recent_n_{}, recent_next_{};
+  // The last `window` verdicts of one sensor (its cycles) or one pair (its blocks), the oldest
+  // overwritten first.
+  template <class T>
+  struct last_verdicts {
+    std::array<T, window> v{};
+    int n = 0, next = 0;
+    void add(T x) {
+      v[static_cast<std::size_t>(next)] = x;
+      next = (next + 1) % window;
+      n = std::min(n + 1, window);
+    }
+    // Every slot x, counted as a whole window of verdicts when `full`, else as none (restore).
+    void fill(T x, bool full) {
+      v.fill(x);
+      n = full ? window : 0;
+      next = 0;
+    }
+    std::span<const T> counted() const { return {v.data(), static_cast<std::size_t>(n)}; }
+  };
+  std::array<last_verdicts<sensor_fault>, sensor_count> recent_{};
   struct pair_sums {  // correlations of l_k and r_k with each foot's four others (the mirror left out)
     double n = 0, sl = 0, sll = 0, sr = 0, srr = 0;  // l_k, r_k
     double sL = 0, sLL = 0, sR = 0, sRR = 0;         // left four, right four
@@ -130,8 +150,7 @@ class sensor_fault_detector {
   // a stride's.
   bool stepping(std::size_t k) const;
   std::array<pair_sums, swap_pairs> pair_{};
-  std::array<std::array<bool, window>, swap_pairs> swap_recent_{};
-  std::array<int, swap_pairs> swap_n_{}, swap_next_{};
+  std::array<last_verdicts<bool>, swap_pairs> swap_recent_{};
   std::array<double, swap_pairs> last_margin_{};  // exchanged - straight of each pair's last block
   std::array<bool, sensors_per_foot> swapped_{};
   sensor_fault_array cycle_faults_{};  // from the cycles; faults_ adds the swaps

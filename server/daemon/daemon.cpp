@@ -73,7 +73,8 @@ std::string dashboard_url(const config::http_config& h, std::uint16_t port) {
 
 }  // namespace
 
-int run_daemon(const config::daemon_config& c) {
+int run_daemon(const config::daemon_config& configured) {
+  const config::daemon_config c = with_replayed_wearer(configured);
   set_log_level(c.logging.level);
   ::signal(SIGPIPE, SIG_IGN);
   const host_clock_watch clock_watch;  // logs a step of the host's clock; the record keeps its time
@@ -91,7 +92,10 @@ int run_daemon(const config::daemon_config& c) {
       core::calibration{}, core::make_sensor_geometry(c.wearer.height_m), sample_rate_hz, chosen.factors,
       std::move(chosen.classifier), chosen.steps, chosen.bridge);
   log(log_level::info, "insoled: source ", source->description(), ", classifier ", method, " (model ",
-      chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group);
+      chosen.model_path, "), wearer ", c.wearer.height_m, " m ", c.wearer.group,
+      c.wearer.height_m != configured.wearer.height_m || c.wearer.group != configured.wearer.group
+          ? " (the replayed recording's)"
+          : "");
   const std::string wearer_id = c.http.enabled || !c.uplink.url.empty() ? wearer_id_of(c) : std::string();
   if (storage) {
     const auto& r = c.episodes;

@@ -1,6 +1,9 @@
 #include "server/link/source_factory.hpp"
 
+#include <fstream>
+
 #include "core/daily/wall_time.hpp"
+#include "core/recording/recording_reader.hpp"
 #include "server/link/capture_feed.hpp"
 #include "server/link/paced_source.hpp"
 #include "server/link/recording_feed.hpp"
@@ -37,6 +40,17 @@ std::unique_ptr<byte_source> make_byte_source(boost::asio::any_io_executor execu
       return std::make_unique<paced_source>(executor, make_simulator_feed(c), 1.0 / nominal_rate_hz);
   }
   return nullptr;
+}
+
+config::daemon_config with_replayed_wearer(config::daemon_config c) {
+  if (c.source.kind != config::source_kind::replay || !is_recording(c.source.path)) return c;
+  std::ifstream in(c.source.path, std::ios::binary);
+  core::recording_reader reader(in, c.source.path);
+  if (!in || !reader.read_header()) return c;
+  const auto& h = reader.header();
+  if (h.height_m) c.wearer.height_m = *h.height_m;
+  if (!h.group.empty()) c.wearer.group = h.group;
+  return c;
 }
 
 link_params link_params_of(const config::daemon_config& c) {

@@ -1,7 +1,7 @@
 #pragma once
-// A recording of feet resting lightly in shoes (1 N on every sensor, 100 Hz, height 1.70 m, no
-// state column): no strides and nothing to learn from, for tests that restart a daemon on a
-// recording that must change nothing it learnt.
+// A recording of feet resting lightly in shoes (1 N on every sensor, 100 Hz, no state column) of a
+// wearer of `height_m` (a replay's wearer, server/link/source_factory.hpp): no strides and nothing
+// to learn from, for tests that restart a daemon on a recording that must change nothing it learnt.
 
 #include <string>
 
@@ -9,9 +9,9 @@
 
 namespace insoled::test {
 
-inline void write_resting_recording(const std::string& path, int samples = 300) {
+inline void write_resting_recording(const std::string& path, int samples = 300, double height_m = 1.70) {
   core::recording rec;
-  rec.header.height_m = 1.70;
+  rec.header.height_m = height_m;
   rec.header.has_state_column = false;
   for (int k = 0; k < samples; ++k) {
     core::recorded_sample s;

@@ -20,7 +20,8 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// A simulated walk of 15 m with turns, read by an insole with a preload of 1 N on every sensor.
+// A simulated walk of 15 m with turns, read by an insole with a preload of 1 N on every sensor, of
+// a wearer of 1.70 m (a replay takes its wearer from the header).
 void write_walk(const std::string& path) {
   const auto cohort = core::make_cohort(core::sim_group::healthy, 1, 5);
   core::trial_params p;
@@ -30,13 +31,14 @@ void write_walk(const std::string& path) {
   for (auto& s : rec.samples)
     for (auto& f : s.force_n) f += 1.0;
   rec.header.has_state_column = false;
+  rec.header.height_m = 1.70;
   core::write_recording(path, rec);
 }
 
-std::string replay_to_end(const std::string& rec, const std::string& db_path, const std::string& height = "1.70") {
-  test::child_process daemon(test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set",
-                                                 "source.path=" + rec, "--set", "source.replay_speed=200", "--set",
-                                                 "storage.database=" + db_path, "--set", "wearer.height_m=" + height}));
+std::string replay_to_end(const std::string& rec, const std::string& db_path) {
+  test::child_process daemon(
+      test::insoled_argv({"run", "--set", "http.port=0", "--set", "source.kind=replay", "--set", "source.path=" + rec,
+                          "--set", "source.replay_speed=200", "--set", "storage.database=" + db_path}));
   EXPECT_TRUE(daemon.wait_for_stderr("link: finished", 60s)) << daemon.err();
   daemon.signal(SIGINT);
   EXPECT_EQ(daemon.wait(20s), 0) << daemon.err();
@@ -99,7 +101,8 @@ TEST(learnt_state, a_restarted_daemon_keeps_the_standing_load_and_the_swing_zero
   EXPECT_EQ(second.swing_zeros, first.swing_zeros);
 
   // Another wearer (another height) starts afresh and replaces the row.
-  const auto third_log = replay_to_end(rec, db_path, "1.85");
+  test::write_resting_recording(rec, 300, 1.85);
+  const auto third_log = replay_to_end(rec, db_path);
   EXPECT_NE(third_log.find("no learnt state for this wearer and insole"), std::string::npos) << third_log;
   const auto third = read_state(db_path);
   EXPECT_NE(third.identity, first.identity);

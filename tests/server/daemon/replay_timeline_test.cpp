@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "core/recording/recording_reader.hpp"
 #include "core/recording/recording_writer.hpp"
 #include "db/episode_store.hpp"
 #include "tests/server/daemon/stored_record.hpp"
 #include "tests/server/link/frame_script.hpp"
 #include "tests/support/child_process.hpp"
+#include "tests/support/process.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
@@ -77,6 +79,44 @@ TEST(replay_timeline, a_replay_at_1x_and_at_100x_stores_the_same_record_to_the_s
   EXPECT_NEAR(a.episodes.back().end_t_s, start_t_s + 5, 1e-6);
   ASSERT_EQ(a.days.size(), 1u);
   EXPECT_NEAR(a.days.front().coverage_s, 5, 0.02);
+  test::expect_same_record(a, b);
+}
+
+// The recording's header names its wearer: the replay takes the height (the sensor geometry) and
+// the group (the patient model) from it, as an import does, not the configuration's 1.70 m
+// healthy wearer.
+TEST(replay_timeline, a_replay_stores_what_an_import_of_the_same_recording_stores) {
+  test::temp_dir dir;
+  const auto sim = test::run_insoled({"simulate", "trials", "--group", "patient", "--subjects", "1", "--trials", "3",
+                                      "--seed", "4", "--out", dir.path().string()});
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  // The three trials one after another, as a short stretch of a day at 1.55 m.
+  core::recording rec;
+  for (const char* name : {"P01_T1.csv", "P01_T2.csv", "P01_T3.csv"}) {
+    auto trial = core::read_recording(dir.file(name));
+    if (rec.samples.empty()) rec.header = trial.header;
+    const double offset_s = rec.samples.empty() ? 0 : rec.samples.back().t_s + 0.01;
+    for (auto& s : trial.samples) {
+      s.t_s += offset_s;
+      rec.samples.push_back(s);
+    }
+  }
+  ASSERT_EQ(rec.header.group, "patient");
+  rec.header.height_m = 1.55;
+  rec.header.start = "2026-12-06T08:00:00Z";  // start_t_s
+  const auto path = dir.file("patient.csv");
+  core::write_recording(path, rec);
+
+  const auto replayed_db = dir.file("replayed.db"), imported_db = dir.file("imported.db");
+  const auto log = replay_to_end(path, replayed_db, 1000);
+  EXPECT_NE(log.find("wearer 1.55 m patient (the replayed recording's)"), std::string::npos) << log;
+  const auto imported = test::run_insoled(
+      {"import", path, "--set", "storage.database=" + imported_db, "--set", "summaries.valid_min_coverage_h=0"});
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  const auto a = read_store(replayed_db), b = read_store(imported_db);
+  bool walked = false;
+  for (const auto& e : a.episodes) walked |= e.st == core::state::walking;
+  EXPECT_TRUE(walked);
   test::expect_same_record(a, b);
 }
 

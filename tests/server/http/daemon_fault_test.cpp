@@ -28,7 +28,8 @@ constexpr const char* replay_start = "2026-01-05T10:00:00Z";
 constexpr double replay_start_t_s = 1767607200;  // the same instant
 
 // A simulated walk of 60 m with turns every 15 m, with `fault` (e.g. the left heel, sensor 4,
-// reading nothing) from the first sample.
+// reading nothing) from the first sample, of a wearer of 1.70 m (a replay takes its wearer from
+// the header: the resting recording's, for the restart).
 void write_walk(const std::string& path, const core::sensor_fault_injection& f) {
   const auto cohort = core::make_cohort(core::sim_group::healthy, 1, 9);
   core::trial_params p;
@@ -38,6 +39,7 @@ void write_walk(const std::string& path, const core::sensor_fault_injection& f) 
   core::sensor_fault_injector inject(f, 1);
   for (auto& s : rec.samples) inject.apply(s.t_s, s.force_n);
   rec.header.has_state_column = false;
+  rec.header.height_m = 1.70;
   core::write_recording(path, rec);
 }
 

@@ -15,13 +15,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <pthread.h>
 #include <pty.h>
 #include <random>
 #include <sched.h>
 #include <signal.h>
-#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -35,6 +33,7 @@
 #include "core/classify/make_classifier.hpp"
 #include "core/classify/sample_pipeline.hpp"
 #include "core/wire/frame_encoder.hpp"
+#include "proc_stats.hpp"  // beside this file
 #include "server/base/host_clock.hpp"
 #include "server/base/log.hpp"
 #include "server/link/live_link.hpp"
@@ -151,27 +150,6 @@ void latency_through_pty(int seconds, bool fifo = false) {
   std::fflush(stdout);
 }
 
-// utime + stime of `pid` in seconds, and its peak RSS in MiB.
-std::pair<double, double> cpu_and_peak_rss(pid_t pid) {
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), {});
-  std::istringstream fields(text.substr(text.rfind(')') + 2));
-  std::string f;
-  double utime = 0, stime = 0;
-  for (int i = 3; fields >> f; ++i) {
-    if (i == 14) utime = std::stod(f);
-    if (i == 15) {
-      stime = std::stod(f);
-      break;
-    }
-  }
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  double hwm_kib = 0;
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) hwm_kib = std::stod(line.substr(6));
-  return {(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK)), hwm_kib / 1024};
-}
-
 pid_t spawn(const std::vector<std::string>& argv, int stdout_fd) {
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -211,15 +189,15 @@ void resources_of_insoled_run(const std::string& insoled, bool on_pty, int secon
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // opened and in raw mode
   const pid_t insole = on_pty ? spawn({insoled, "simulate", "stream", "--to", "-"}, master) : -1;
   std::this_thread::sleep_for(std::chrono::seconds(2));  // warmed up
-  const auto [cpu0, rss0] = cpu_and_peak_rss(daemon);
+  const double cpu0 = bench::cpu_s(daemon);
   const auto t0 = clock_type::now();
   std::this_thread::sleep_for(std::chrono::seconds(seconds));
-  const auto [cpu1, rss1] = cpu_and_peak_rss(daemon);
+  const double cpu1 = bench::cpu_s(daemon);
+  const double peak_rss_mib = static_cast<double>(bench::status_kib(daemon, "VmHWM")) / 1024;
   const double wall = std::chrono::duration<double>(clock_type::now() - t0).count();
-  (void)rss0;
   std::printf("insoled run, %s, %d s at 100 Hz: CPU %.3f %% of one core, peak RSS %.1f MiB\n",
               on_pty ? "serial pty fed by 'insoled simulate stream'" : "built-in simulator (default)", seconds,
-              100 * (cpu1 - cpu0) / wall, rss1);
+              100 * (cpu1 - cpu0) / wall, peak_rss_mib);
   if (insole > 0) stop(insole);
   stop(daemon);
   if (on_pty) {

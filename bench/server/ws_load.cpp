@@ -9,9 +9,7 @@
 // WARMUP_S (default 15): to connect and take the history before the measurement starts.
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -25,6 +23,7 @@
 #include <boost/beast/websocket.hpp>
 #include <nlohmann/json.hpp>
 
+#include "proc_stats.hpp"  // beside this file
 #include "server/base/host_clock.hpp"
 
 namespace asio = boost::asio;
@@ -103,28 +102,6 @@ class client : public std::enable_shared_from_this<client> {
   bool seen_live_ = false;
 };
 
-long proc_field_kb(int pid, const std::string& name) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(name + ":", 0) == 0) return std::stol(line.substr(name.size() + 1));
-  return -1;
-}
-
-double cpu_s(int pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string s((std::istreambuf_iterator<char>(in)), {});
-  std::istringstream f(s.substr(s.rfind(')') + 2));
-  std::string x;
-  long ut = 0, st = 0;
-  for (int i = 3; i <= 15; ++i) {
-    f >> x;
-    if (i == 14) ut = std::stol(x);
-    if (i == 15) st = std::stol(x);
-  }
-  return static_cast<double>(ut + st) / static_cast<double>(::sysconf(_SC_CLK_TCK));
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -152,15 +129,15 @@ int main(int argc, char** argv) {
   double cpu0 = 0;
   warm.async_wait([&](beast::error_code) {
     s.measuring = true;
-    cpu0 = cpu_s(pid);
+    cpu0 = insoled::bench::cpu_s(pid);
   });
   asio::steady_timer end(io, std::chrono::milliseconds(static_cast<long>((warmup_s + seconds) * 1000)));
   double cpu1 = 0;
   long rss_kb = 0;
   end.async_wait([&](beast::error_code) {
     s.measuring = false;
-    cpu1 = cpu_s(pid);
-    rss_kb = proc_field_kb(pid, "VmRSS");
+    cpu1 = insoled::bench::cpu_s(pid);
+    rss_kb = insoled::bench::status_kib(pid, "VmRSS");
     for (auto& c : clients) c->stop();
   });
   io.run();

@@ -26,9 +26,8 @@ class byte_sink {
   // been written). Throws on any other I/O error.
   result write_all(std::string_view bytes, stop_signals& stops);
 
-  std::string_view kind() const {
-    return kind_;
-  }  // "file", "tty", "device" (another character device), "tcp", "stdout"
+  // "file", "tty", "device" (another character device), "tcp" or "stdout".
+  std::string_view kind() const { return kind_; }
 
  private:
   int fd_ = -1;

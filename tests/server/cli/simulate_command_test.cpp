@@ -1,14 +1,11 @@
 // `insoled simulate trials|day|stream` end to end, through the built executable.
 #include <algorithm>
-#include <arpa/inet.h>
 #include <fcntl.h>
 #include <fstream>
-#include <netinet/in.h>
 #include <poll.h>
 #include <pty.h>
 #include <signal.h>
 #include <sys/ioctl.h>
-#include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -18,6 +15,7 @@
 #include "core/wire/binary_frame_parser.hpp"
 #include "tests/support/child_process.hpp"
 #include "tests/support/process.hpp"
+#include "tests/support/tcp_listener.hpp"
 #include "tests/support/temp_dir.hpp"
 
 using namespace insoled;
@@ -27,29 +25,17 @@ namespace {
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 
-// A TCP listener on 127.0.0.1 at a free port, its receive buffer `rcvbuf` bytes when > 0 (the
-// accepted connection inherits it).
-struct listener {
-  int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  std::uint16_t port = 0;
-  explicit listener(int rcvbuf = 0) {
-    if (rcvbuf > 0) ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &rcvbuf, sizeof rcvbuf);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t n = sizeof a;
-    if (::bind(fd, reinterpret_cast<sockaddr*>(&a), n) != 0 || ::listen(fd, 1) != 0 ||
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0)
-      throw std::runtime_error("cannot listen on 127.0.0.1");
-    port = ntohs(a.sin_port);
-  }
-  ~listener() { ::close(fd); }
-  // The next connection, or -1 when none comes within 20 s.
-  int accept_one() const {
+// Waits until `fd` holds at least `bytes` unread (FIONREAD), at most 20 s; false when it did not.
+bool wait_until_pending(int fd, int bytes) {
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  for (int pending = 0;;) {
+    if (::ioctl(fd, FIONREAD, &pending) != 0) return false;
+    if (pending >= bytes) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
     pollfd p{fd, POLLIN, 0};
-    return ::poll(&p, 1, 20000) == 1 ? ::accept4(fd, nullptr, nullptr, SOCK_CLOEXEC) : -1;
+    ::poll(&p, 1, 1);  // returns at once while bytes come in; a tick while they do not
   }
-};
+}
 
 }  // namespace
 
@@ -140,15 +126,7 @@ TEST(simulate_command, stream_into_a_full_pty_stops_on_sigterm) {
   ASSERT_TRUE(stream.wait_for_stderr("sending binary frames to stdout as fast as it takes them", 20s)) << stream.err();
   // Full: the slave's line discipline holds its 4 KiB, the pty's buffers behind it fill within
   // the same write, and the stream waits for room that never comes.
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
-  int pending = 0;
-  for (;;) {
-    ASSERT_EQ(::ioctl(slave, FIONREAD, &pending), 0);
-    if (pending >= 4095) break;
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << pending << " bytes pending";
-    pollfd p{slave, POLLIN, 0};
-    ::poll(&p, 1, 1);
-  }
+  ASSERT_TRUE(wait_until_pending(slave, 4095)) << stream.err();
   stream.signal(SIGTERM);
   EXPECT_EQ(stream.wait(20s), 0) << stream.err();
   EXPECT_NE(stream.err().find("stopped after"), std::string::npos) << stream.err();
@@ -159,10 +137,10 @@ TEST(simulate_command, stream_into_a_full_pty_stops_on_sigterm) {
 
 TEST(simulate_command, stream_to_a_tcp_peer_sends_every_frame_and_stops_on_sigterm_when_the_peer_stops_reading) {
   {
-    const listener l;
+    const test::tcp_listener l;
     test::child_process stream(test::insoled_argv({"simulate", "stream", "--speed", "0", "--hours", "0.001", "--to",
                                                    "tcp://127.0.0.1:" + std::to_string(l.port)}));
-    const int conn = l.accept_one();
+    const int conn = l.accept_one(20000);
     ASSERT_GE(conn, 0) << stream.err();
     std::string got;
     char buf[4096];
@@ -173,20 +151,12 @@ TEST(simulate_command, stream_to_a_tcp_peer_sends_every_frame_and_stops_on_sigte
     EXPECT_NE(stream.err().find("sending binary frames to tcp tcp://127.0.0.1:"), std::string::npos) << stream.err();
   }
   // A peer that accepts and never reads: its small buffer fills, the stream waits, SIGTERM stops it.
-  const listener l(4096);
+  const test::tcp_listener l(4096);
   test::child_process stream(
       test::insoled_argv({"simulate", "stream", "--speed", "0", "--to", "tcp://127.0.0.1:" + std::to_string(l.port)}));
-  const int conn = l.accept_one();
+  const int conn = l.accept_one(20000);
   ASSERT_GE(conn, 0) << stream.err();
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
-  int pending = 0;
-  for (;;) {
-    ASSERT_EQ(::ioctl(conn, FIONREAD, &pending), 0);
-    if (pending >= 4096) break;
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << pending << " bytes pending";
-    pollfd p{conn, POLLIN, 0};
-    ::poll(&p, 1, 1);
-  }
+  ASSERT_TRUE(wait_until_pending(conn, 4096)) << stream.err();
   stream.signal(SIGTERM);
   EXPECT_EQ(stream.wait(20s), 0) << stream.err();
   EXPECT_NE(stream.err().find("stopped after"), std::string::npos) << stream.err();

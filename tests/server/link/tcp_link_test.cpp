@@ -1,8 +1,6 @@
 // The TCP source against a listener on 127.0.0.1: frames over one connection, the bridge closes
 // it, the daemon reconnects and the stream goes on.
-#include <arpa/inet.h>
 #include <memory>
-#include <netinet/in.h>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/socket.h>
@@ -13,34 +11,13 @@
 #include "server/link/tcp_source.hpp"
 #include "tests/server/link/frame_script.hpp"
 #include "tests/server/link/link_harness.hpp"
+#include "tests/support/tcp_listener.hpp"
 
 using namespace insoled;
 
 namespace {
 
-// A listening socket on 127.0.0.1 and an ephemeral port.
-struct listener {
-  int fd = -1;
-  std::uint16_t port = 0;
-  listener() {
-    fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof a;
-    if (fd < 0 || ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd, 4) != 0 ||
-        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0)
-      throw std::runtime_error("listener");
-    port = ntohs(a.sin_port);
-  }
-  ~listener() { ::close(fd); }
-  // The next connection, waiting at most 10 s (-1 on timeout).
-  int accept_one() const {
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 10000) != 1) return -1;
-    return ::accept4(fd, nullptr, nullptr, SOCK_CLOEXEC);
-  }
-};
+using listener = test::tcp_listener;
 
 void send_all(int fd, const std::string& bytes) {
   std::size_t done = 0;

@@ -11,7 +11,7 @@
 //                           [--step-veto-s S] [--step-gate-s BACK[:AHEAD]] [--dip SHARE] [--scale GAIN] DATA...
 //   --step-veto-s: the method's step veto set to S seconds (0 = off) instead of the model's
 //   --step-gate-s: the method's step gate (core/classify/step_gate.hpp) set to BACK seconds before
-//          and AHEAD (default 0.5) after (0 = off) instead of the model's
+//          and AHEAD (default: `insoled train`'s, 0.5) after (0 = off) instead of the model's
 //   DATA:  trials:GROUP:SUBJECTS:TRIALS:SEED:INSOLE[:DISTANCE_M:TURN_EVERY_M]   (GROUP healthy|patient|pd)
 //          day:GROUP:HOURS:SEED:INSOLE
 //          faultweek:GROUP:HOURS:SEED:INSOLE   the sensor-fault detector (core/signal/sensor_faults.hpp)
@@ -44,6 +44,7 @@
 
 #include "config/model_file.hpp"
 #include "core/classify/make_classifier.hpp"
+#include "core/classify/training.hpp"
 #include "core/insole/calibration.hpp"
 #include "core/recording/recording_reader.hpp"
 #include "core/signal/sensor_fault_guard.hpp"
@@ -203,7 +204,8 @@ int main(int argc, char** argv) try {
     else if (a == "--step-gate-s") {
       const auto g = split(value());
       gate_back_s = std::stod(g.at(0));
-      gate_ahead_s = g.size() > 1 ? std::stod(g[1]) : (gate_back_s > 0 ? 0.5 : 0.0);
+      gate_ahead_s =
+          g.size() > 1 ? std::stod(g[1]) : (gate_back_s > 0 ? core::training_options{}.step_gate_ahead_s : 0.0);
     } else if (a == "--fraction")
       fraction = std::stod(value());
     else if (a == "--method")
